@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Runs every test of the project, installing what the tests need first (and skipping
+# each install when the right version is already there). Used by README and .ci/run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n==> %s\n' "$*"; }
+
+step "toolchain: wasm32 target, rustfmt, clippy"
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  rustup target add wasm32-unknown-unknown
+fi
+for c in rustfmt clippy; do
+  if ! rustup component list --installed | grep -q "^$c"; then rustup component add "$c"; fi
+done
+
+# wasm-bindgen-cli must match the wasm-bindgen in Cargo.lock exactly; installed without
+# --locked because one locked dependency of it is missing from the registry.
+WBG_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
+if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WBG_VERSION" ]; then
+  step "installing wasm-bindgen-cli $WBG_VERSION (about 4 minutes)"
+  cargo install wasm-bindgen-cli --version "$WBG_VERSION" --force
+fi
+if ! command -v wasm-pack >/dev/null 2>&1; then
+  step "installing wasm-pack (about 3 minutes)"
+  cargo install wasm-pack --locked
+fi
+
+step "format"
+cargo fmt --all --check
+
+step "clippy (native, all targets)"
+cargo clippy --all-targets -- -D warnings
+
+step "clippy (wasm32 library)"
+cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
+
+step "native tests"
+cargo test --all-targets
+
+step "doc tests"
+cargo test --doc
+
+step "the core builds for wasm32-unknown-unknown"
+cargo build --lib --target wasm32-unknown-unknown --release
+
+step "wasm tests under Node (wasm-pack test --node)"
+wasm-pack test --node
+
+step "all tests passed"

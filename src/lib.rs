@@ -1,0 +1,68 @@
+//! # smcts-dogfight
+//!
+//! Simultaneous-move Monte Carlo Tree Search (SMCTS) for the two-aircraft 2D dogfight of
+//! Srivastava & Surana, "Monte Carlo Tree Search Based Tactical Maneuvering", with the
+//! paper's one-step matrix-game (MG) player, natively and in WebAssembly.
+//!
+//! The crate root is the *pure core*: dynamics ([`aircraft`]), relative geometry
+//! ([`geometry`]), win sets and rewards ([`rules`]), a generic simultaneous-move game
+//! ([`game`]) with the engagement as one implementation ([`dogfight`]), an exact
+//! matrix-game solver ([`solver`]), tactics ([`tactics`]) and the game runner
+//! ([`runner`]). It reads no clock and no OS entropy: seeds are passed in, and all
+//! transcendental math goes through `libm`, so a seeded engagement gives the same bits
+//! on x86_64 and wasm32.
+//!
+//! ```
+//! use smcts_dogfight::{Dogfight, AircraftState, Maneuver, Player, Tactic, runner, solver};
+//!
+//! // The paper's engagement: two identical aircraft (Table 1).
+//! let game = Dogfight::paper();
+//! let p = *game.params(Player::One);
+//! let blue = AircraftState::new(0.0, 0.0, 0.0, 0.0, &p); // at the origin, heading north
+//! let red = AircraftState::new(2.0, 0.0, 0.0, 0.0, &p); // 2 m ahead, same heading
+//! let start = game.initial_state(blue, red).unwrap();
+//!
+//! // One maneuver: blue holds, red rolls right.
+//! let next = game.step(&start, [Maneuver::Hold, Maneuver::Right]);
+//! assert!((next.time - 1.0).abs() < 1e-12);
+//!
+//! // Blue sits behind red, so MG's one-step matrix game favours blue.
+//! let rel = game.relative(&start, Player::One);
+//! assert!(rel.bearing < 1e-12 && rel.angle_off < 1e-12);
+//!
+//! // Rock-paper-scissors has value 0 and the uniform strategy.
+//! let rps = solver::solve_rows(&[vec![0.0, -1.0, 1.0], vec![1.0, 0.0, -1.0], vec![-1.0, 1.0, 0.0]]).unwrap();
+//! assert!(rps.value.abs() < 1e-12);
+//!
+//! // A whole game (Algorithm 3): MG against MG, 70 maneuvers at most.
+//! let mut mg1 = Tactic::Mg;
+//! let mut mg2 = Tactic::Mg;
+//! let record = runner::play(&game, start, [&mut mg1, &mut mg2], 42, Default::default()).unwrap();
+//! assert!(record.maneuvers.len() <= 70);
+//! ```
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod aircraft;
+pub mod dogfight;
+pub mod error;
+pub mod game;
+pub mod geometry;
+pub mod rng;
+pub mod rules;
+pub mod runner;
+pub mod solver;
+pub mod tactics;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use aircraft::{AircraftParams, AircraftState, Maneuver};
+pub use dogfight::{Dogfight, DogfightState};
+pub use error::{Error, Result};
+pub use game::{MatrixGame, Player, SimultaneousGame};
+pub use rng::Rng;
+pub use rules::{Rules, Shaping, Status, TerminalCheck, WinSet};
+pub use runner::{GameRecord, Outcome};
+pub use tactics::{Pilot, Tactic};

@@ -1,0 +1,204 @@
+//! Playing one engagement: the paper's Algorithm 3 and the draw of initial conditions.
+//!
+//! Algorithm 3 prints `while k <= K_game or s in T`, read as `while k < K_game and s not
+//! in T` (reading notes, item 17): at most `K_game` maneuvers (70 in the paper, 70 s);
+//! no win by then is a draw. Each player draws from its own random stream of the game
+//! seed, so one player's randomness never shifts the other's.
+
+use serde::{Deserialize, Serialize};
+
+use crate::aircraft::{AircraftState, Maneuver};
+use crate::dogfight::{Dogfight, DogfightState};
+use crate::error::{Bound, Error, Result, check_range};
+use crate::game::Player;
+use crate::rng::Rng;
+use crate::rules::Status;
+use crate::tactics::Pilot;
+
+/// The paper's game length `K_game`, maneuvers.
+pub const K_GAME_PAPER: u32 = 70;
+
+/// Largest `K_game` accepted.
+pub const MAX_K_GAME: u32 = 100_000;
+
+/// Random stream of a game seed used by each source of randomness.
+pub mod streams {
+    /// The initial conditions.
+    pub const INITIAL: u64 = 0;
+    /// Player 1's tactic.
+    pub const PLAYER1: u64 = 1;
+    /// Player 2's tactic.
+    pub const PLAYER2: u64 = 2;
+}
+
+/// How a game ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Outcome {
+    /// That aircraft reached its win set first.
+    Win(Player),
+    /// Nobody won within `K_game` maneuvers.
+    Draw,
+}
+
+impl Outcome {
+    /// `"win1"`, `"win2"` or `"draw"`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Outcome::Win(Player::One) => "win1",
+            Outcome::Win(Player::Two) => "win2",
+            Outcome::Draw => "draw",
+        }
+    }
+}
+
+/// The distribution initial conditions are drawn from (reading notes, item 18):
+/// positions uniform in a square centred on the origin, headings uniform in
+/// [0, 2 pi), a fixed bank, redrawn while either aircraft starts inside a win set.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
+pub struct InitialConditions {
+    /// Half the side of the square, m (the default square is 5 m x 5 m).
+    pub half_width: f64,
+    /// Initial bank of both aircraft, rad.
+    pub bank: f64,
+}
+
+impl InitialConditions {
+    /// x, y uniform in [-2.5, 2.5] m, headings uniform, bank 0.
+    pub const DEFAULT: InitialConditions = InitialConditions {
+        half_width: 2.5,
+        bank: 0.0,
+    };
+
+    /// Checks ranges; the error names the field.
+    pub fn validate(&self) -> Result<()> {
+        check_range(
+            "half_width",
+            self.half_width,
+            Bound::Open(0.0),
+            Bound::Closed(crate::aircraft::MAX_POSITION),
+        )?;
+        check_range("bank", self.bank, Bound::Closed(-1.5), Bound::Closed(1.5))?;
+        Ok(())
+    }
+
+    /// Draws an initial state that is not terminal.
+    pub fn draw(&self, game: &Dogfight, rng: &mut Rng) -> Result<DogfightState> {
+        self.validate()?;
+        const ATTEMPTS: u32 = 100_000;
+        let h = self.half_width;
+        for _ in 0..ATTEMPTS {
+            let mut pick = |p: Player| {
+                let x = rng.uniform(-h, h);
+                let y = rng.uniform(-h, h);
+                let heading = rng.uniform(0.0, core::f64::consts::TAU);
+                AircraftState::new(x, y, heading, self.bank, game.params(p))
+            };
+            let a1 = pick(Player::One);
+            let a2 = pick(Player::Two);
+            let s = game.initial_state(a1, a2)?;
+            if !s.status.is_terminal() {
+                return Ok(s);
+            }
+        }
+        Err(Error::Inconsistent {
+            field: "initial_conditions".into(),
+            rule: format!("no start outside both win sets found in {ATTEMPTS} draws"),
+        })
+    }
+}
+
+impl Default for InitialConditions {
+    fn default() -> Self {
+        InitialConditions::DEFAULT
+    }
+}
+
+/// Everything that happened in one game.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct GameRecord {
+    /// Win of one aircraft, or draw.
+    pub outcome: Outcome,
+    /// Time of the win, s (at the substep where it happened), if any.
+    pub win_time: Option<f64>,
+    /// The joint maneuver flown at each decision.
+    pub maneuvers: Vec<[Maneuver; 2]>,
+    /// The initial state, then the state after each joint maneuver.
+    pub states: Vec<DogfightState>,
+    /// Every substep's pair of aircraft states, if recorded (for plots).
+    pub substeps: Option<Vec<[AircraftState; 2]>>,
+}
+
+/// Options of [`play`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PlayOptions {
+    /// `K_game`, maneuvers.
+    pub k_game: u32,
+    /// Keep every substep's states in the record.
+    pub record_substeps: bool,
+}
+
+impl Default for PlayOptions {
+    fn default() -> Self {
+        PlayOptions {
+            k_game: K_GAME_PAPER,
+            record_substeps: false,
+        }
+    }
+}
+
+/// Plays one game (Algorithm 3) from `initial`, each pilot seeded from its own stream
+/// of `seed`.
+pub fn play(
+    game: &Dogfight,
+    initial: DogfightState,
+    pilots: [&mut dyn Pilot; 2],
+    seed: u64,
+    options: PlayOptions,
+) -> Result<GameRecord> {
+    if options.k_game == 0 || options.k_game > MAX_K_GAME {
+        return Err(Error::range(
+            "k_game",
+            f64::from(options.k_game),
+            format!("must be an integer in [1, {MAX_K_GAME}]"),
+        ));
+    }
+    let [p1, p2] = pilots;
+    let mut rngs = [
+        Rng::stream(seed, streams::PLAYER1),
+        Rng::stream(seed, streams::PLAYER2),
+    ];
+    let mut s = initial;
+    let mut states = vec![s];
+    let mut maneuvers = Vec::new();
+    let mut substeps = options.record_substeps.then(|| vec![s.aircraft]);
+    let mut k = 0;
+    while k < options.k_game && !s.status.is_terminal() {
+        // Both decide on the same state before either maneuver is known: simultaneous.
+        let a1 = p1.decide(game, &s, Player::One, &mut rngs[0]);
+        let a2 = p2.decide(game, &s, Player::Two, &mut rngs[1]);
+        let joint = [a1, a2];
+        p1.observe(joint);
+        p2.observe(joint);
+        s = match substeps.as_mut() {
+            Some(out) => game.step_recording(&s, joint, out),
+            None => game.step(&s, joint),
+        };
+        maneuvers.push(joint);
+        states.push(s);
+        k += 1;
+    }
+    let (outcome, win_time) = match s.status {
+        Status::Won(p) => (Outcome::Win(p), Some(s.time)),
+        Status::Ongoing => (Outcome::Draw, None),
+    };
+    Ok(GameRecord {
+        outcome,
+        win_time,
+        maneuvers,
+        states,
+        substeps,
+    })
+}
