@@ -142,15 +142,15 @@ impl AircraftParams {
     /// Table 1: 2.5 m/s, 45 deg/s, 23 deg, dt = 0.05 s, 20 substeps (1 s per maneuver).
     pub const PAPER: AircraftParams = AircraftParams {
         speed: 2.5,
-        roll_rate: 45.0 * core::f64::consts::PI / 180.0,
-        bank_max: 23.0 * core::f64::consts::PI / 180.0,
+        roll_rate: 45f64.to_radians(),
+        bank_max: 23f64.to_radians(),
         dt: 0.05,
         substeps: 20,
     };
 
     /// Table 3, cases III and IV: the paper's aircraft with half the roll rate (22.5 deg/s).
     pub const PAPER_SLOW_ROLL: AircraftParams = AircraftParams {
-        roll_rate: 22.5 * core::f64::consts::PI / 180.0,
+        roll_rate: 22.5f64.to_radians(),
         ..AircraftParams::PAPER
     };
 

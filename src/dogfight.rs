@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep};
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
-use crate::geometry::{Relative, relative, relative_cos};
+use crate::geometry::{Relative, relative, relative_cos_dirs};
 use crate::rules::{Rules, Status, TerminalCheck, WinTest, shaped_reward, terminal_reward};
 
 /// A validated engagement: both aircraft's parameters and the rules.
@@ -129,9 +129,19 @@ impl Dogfight {
     /// Who, if anyone, is in their win set in this geometry.
     #[inline]
     pub fn status_of(&self, a: &[AircraftState; 2]) -> Status {
-        if self.win.contains(&relative_cos(&a[0], &a[1])) {
+        // Each heading's direction is needed by both aircraft's tests: compute it once.
+        let (u1x, u1y) = a[0].direction();
+        let (u2x, u2y) = a[1].direction();
+        let (x1, y1, x2, y2) = (a[0].x, a[0].y, a[1].x, a[1].y);
+        if self
+            .win
+            .contains(&relative_cos_dirs(x1, y1, u1x, u1y, x2, y2, u2x, u2y))
+        {
             Status::Won(Player::One)
-        } else if self.win.contains(&relative_cos(&a[1], &a[0])) {
+        } else if self
+            .win
+            .contains(&relative_cos_dirs(x2, y2, u2x, u2y, x1, y1, u1x, u1y))
+        {
             Status::Won(Player::Two)
         } else {
             Status::Ongoing

@@ -19,16 +19,18 @@
 //! let game = Dogfight::paper();
 //! let p = *game.params(Player::One);
 //! let blue = AircraftState::new(0.0, 0.0, 0.0, 0.0, &p); // at the origin, heading north
-//! let red = AircraftState::new(2.0, 0.0, 0.0, 0.0, &p); // 2 m ahead, same heading
+//! let red = AircraftState::new(3.5, 0.0, 0.0, 0.0, &p); // 3.5 m ahead, same heading
 //! let start = game.initial_state(blue, red).unwrap();
+//! assert!(!start.status.is_terminal()); // 3.5 m is outside the 3 m win range
 //!
-//! // One maneuver: blue holds, red rolls right.
-//! let next = game.step(&start, [Maneuver::Hold, Maneuver::Right]);
-//! assert!((next.time - 1.0).abs() < 1e-12);
-//!
-//! // Blue sits behind red, so MG's one-step matrix game favours blue.
+//! // Red is on blue's nose, flying away: bearing and angle-off are both 0.
 //! let rel = game.relative(&start, Player::One);
-//! assert!(rel.bearing < 1e-12 && rel.angle_off < 1e-12);
+//! assert!(rel.bearing.abs() < 1e-12 && rel.angle_off.abs() < 1e-12);
+//!
+//! // One maneuver (1 s, 20 substeps): both hold, so nothing changes but the position.
+//! let next = game.step(&start, [Maneuver::Hold, Maneuver::Hold]);
+//! assert!((next.time - 1.0).abs() < 1e-12);
+//! assert!((game.relative(&next, Player::One).range - 3.5).abs() < 1e-12);
 //!
 //! // Rock-paper-scissors has value 0 and the uniform strategy.
 //! let rps = solver::solve_rows(&[vec![0.0, -1.0, 1.0], vec![1.0, 0.0, -1.0], vec![-1.0, 1.0, 0.0]]).unwrap();
@@ -66,3 +68,8 @@ pub use rng::Rng;
 pub use rules::{Rules, Shaping, Status, TerminalCheck, WinSet};
 pub use runner::{GameRecord, Outcome};
 pub use tactics::{Pilot, Tactic};
+
+/// The README's Rust example, compiled and run as a doc test so it cannot rot.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -42,8 +42,8 @@ impl WinSet {
     pub const PAPER: WinSet = WinSet {
         d_min: 0.1,
         d_max: 3.0,
-        bearing_max: 30.0 * PI / 180.0,
-        angle_off_max: 60.0 * PI / 180.0,
+        bearing_max: 30f64.to_radians(),
+        angle_off_max: 60f64.to_radians(),
     };
 
     /// Checks ranges and ordering; the error names the field.

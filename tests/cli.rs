@@ -1,0 +1,138 @@
+//! The `dogfight` command: output formats, negative numbers, errors and exit codes.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::Command;
+
+use serde_json::Value;
+use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver, fly_sequence};
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_dogfight")).args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn json(args: &[&str]) -> Value {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?} printed non-JSON {out:?}: {e}"))
+}
+
+#[test]
+fn fly_json_with_negative_numbers_matches_the_library() {
+    let v = json(&["fly", "--init", "-3,2.5,-90,0", "--maneuvers", "LLHRR", "--json"]);
+    let states = v["states"].as_array().unwrap();
+    assert_eq!(states.len(), 6, "initial state plus one per maneuver");
+    let p = AircraftParams::PAPER;
+    let init = AircraftState::new(-3.0, 2.5, (-90f64).to_radians(), 0.0, &p);
+    let ms = Maneuver::parse_sequence("LLHRR").unwrap();
+    let expect = fly_sequence(&init, &ms, &p);
+    for (k, (s, e)) in states.iter().zip(&expect).enumerate() {
+        assert_eq!(s["t"].as_f64().unwrap(), k as f64);
+        for (key, val) in [("x", e.x), ("y", e.y), ("heading", e.heading), ("bank", e.bank)] {
+            assert_eq!(s[key].as_f64().unwrap(), val, "state {k} {key}");
+        }
+    }
+    assert_eq!(states[0]["x"].as_f64().unwrap(), -3.0);
+    // S is accepted for the paper's "straight".
+    let s = json(&["fly", "--init", "0,0,0,0", "--maneuvers", "SS", "--json"]);
+    assert!((s["states"][2]["x"].as_f64().unwrap() - 5.0).abs() < 1e-12);
+    // Aircraft options change the result.
+    let slow = json(&["fly", "--init", "0,0,0,0", "--maneuvers", "R", "--roll-rate", "10", "--json"]);
+    assert!((slow["states"][1]["bank"].as_f64().unwrap() - 10f64.to_radians()).abs() < 1e-12);
+}
+
+#[test]
+fn fly_human_output_is_a_table() {
+    let (code, out, _) = run(&["fly", "--init", "0,0,0,0", "--maneuvers", "RH"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("heading (deg)") && out.lines().count() == 4, "{out}");
+}
+
+#[test]
+fn solve_json() {
+    let v = json(&["solve", "[[0,-1,1],[1,0,-1],[-1,1,0]]", "--json"]);
+    assert!(v["value"].as_f64().unwrap().abs() < 1e-12);
+    for side in ["row", "col"] {
+        let p: Vec<f64> = v[side].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        assert_eq!(p.len(), 3);
+        assert!(p.iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-12), "{p:?}");
+    }
+    // Matching pennies shifted by -2 has value -2; a leading minus sign is not a flag.
+    let v = json(&["solve", "[[-1,-3],[-3,-1]]", "--json"]);
+    assert!((v["value"].as_f64().unwrap() + 2.0).abs() < 1e-12);
+    let (code, out, _) = run(&["solve", "[[3,-1],[-2,1]]"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("value of the game"), "{out}");
+}
+
+#[test]
+fn play_json_and_text() {
+    let v = json(&["play", "--p1", "mg2", "--p2", "mg", "--seed", "3", "--json"]);
+    assert_eq!(v["p1"], "mg2");
+    let outcome = v["outcome"].as_str().unwrap();
+    assert!(["win1", "win2", "draw"].contains(&outcome));
+    let states = v["states"].as_array().unwrap();
+    assert_eq!(states.len(), v["decisions"].as_u64().unwrap() as usize + 1);
+    assert!(states.len() <= 71);
+    assert_eq!(v["maneuvers"][0].as_str().unwrap().len(), states.len() - 1);
+    if outcome != "draw" {
+        let t = v["win_time"].as_f64().unwrap();
+        assert!(t > 0.0 && t <= 70.0);
+    }
+    // The same seed gives the same game; the initial states can be given.
+    assert_eq!(v, json(&["play", "--p1", "mg2", "--p2", "mg", "--seed", "3", "--json"]));
+    let g = json(&[
+        "play", "--p1", "hold", "--p2", "hold", "--init1", "0,0,0,0", "--init2", "3.3,0,0,0", "--json",
+    ]);
+    assert_eq!(g["outcome"], "draw", "same speed and heading, never closing");
+    assert_eq!(g["states"].as_array().unwrap().len(), 71);
+    let g = json(&["play", "--p1", "hold", "--p2", "hold", "--init1", "-4,0,0,0", "--init2", "0,0,180,0", "--substeps", "--json"]);
+    assert!(g["substeps"].as_array().unwrap().len() > 20);
+    let (code, out, _) = run(&["play", "--p1", "mg", "--p2", "random", "--seed", "1"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("aircraft 1 (blue, mg)") && out.contains("maneuvers flown"), "{out}");
+    // Decision-only checks and slower roll rates are accepted.
+    json(&["play", "--check", "decision", "--p2-roll-rate", "22.5", "--seed", "2", "--json"]);
+}
+
+#[test]
+fn errors_are_one_line_with_exit_code_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["fly", "--init", "0,0,0", "--maneuvers", "L"], "X,Y,HEADING_DEG,BANK_DEG"),
+        (&["fly", "--init", "0,0,0,0", "--maneuvers", "LQ"], "\"Q\""),
+        (&["fly", "--init", "0,0,0,0", "--maneuvers", "L", "--speed", "0"], "speed"),
+        (&["fly", "--init", "0,0,0,40", "--maneuvers", "L"], "init.bank"),
+        (&["solve", "[[1,2],[3]]"], "row 1"),
+        (&["solve", "[[1,\"a\"]]"], "matrix"),
+        (&["solve", "not json"], "matrix"),
+        (&["play", "--p1", "alphago"], "p1.tactic"),
+        (&["play", "--init1", "0,0,0,0"], "both initial states or neither"),
+        (&["play", "--check", "sometimes"], "substep or decision"),
+        (&["play", "--k-game", "0"], "k_game"),
+        (&["play", "--p2-roll-rate", "-5"], "aircraft2.roll_rate"),
+        (&["play", "--init1", "0,0,0,0", "--init2", "nan,0,0,0"], "init2"),
+    ];
+    for (args, word) in cases {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {out} {err}");
+        assert!(out.is_empty(), "{args:?} printed {out:?}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: ") && err.contains(word), "{args:?}: {err}");
+    }
+    // clap's own errors also exit with 2.
+    let (code, _, _) = run(&["fly"]);
+    assert_eq!(code, 2);
+    let (code, _, _) = run(&["nonsense"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn demo_runs() {
+    let (code, out, _) = run(&["demo"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("rock-paper-scissors") && out.contains("Play:"), "{out}");
+}
