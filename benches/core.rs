@@ -59,7 +59,10 @@ fn players(c: &mut Criterion) {
             one_step_matrix(&game, black_box(&pool[i]), Player::One)
         })
     });
-    for (name, t) in [("mg_decision", Tactic::Mg), ("mg2_decision", Tactic::MgK(2))] {
+    for (name, t) in [
+        ("mg_decision", Tactic::Mg),
+        ("mg2_decision", Tactic::MgK(2)),
+    ] {
         g.bench_function(name, |b| {
             let mut rng = Rng::new(1);
             let mut i = 0;
@@ -75,7 +78,14 @@ fn players(c: &mut Criterion) {
         b.iter(|| {
             i += 1;
             let (mut a, mut bb) = (Tactic::Mg, Tactic::Mg);
-            play(&game, pool[(i & 255) as usize], [&mut a, &mut bb], i, PlayOptions::default()).unwrap()
+            play(
+                &game,
+                pool[(i & 255) as usize],
+                [&mut a, &mut bb],
+                i,
+                PlayOptions::default(),
+            )
+            .unwrap()
         })
     });
     g.finish();

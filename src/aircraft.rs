@@ -218,7 +218,12 @@ impl AircraftState {
         let pos = Bound::Closed(MAX_POSITION);
         check_range("x", self.x, Bound::Closed(-MAX_POSITION), pos)?;
         check_range("y", self.y, Bound::Closed(-MAX_POSITION), pos)?;
-        check_range("heading", self.heading, Bound::Closed(-1.0e3), Bound::Closed(1.0e3))?;
+        check_range(
+            "heading",
+            self.heading,
+            Bound::Closed(-1.0e3),
+            Bound::Closed(1.0e3),
+        )?;
         check_range(
             "bank",
             self.bank,
@@ -263,7 +268,13 @@ pub fn wrap_angle(a: f64) -> f64 {
         return r;
     }
     let r = a - TAU * libm::floor((a + PI) / TAU);
-    if r <= -PI { r + TAU } else if r > PI { r - TAU } else { r }
+    if r <= -PI {
+        r + TAU
+    } else if r > PI {
+        r - TAU
+    } else {
+        r
+    }
 }
 
 /// One integration substep of Algorithm 2 (roll, turn, translate), for per-substep checks.

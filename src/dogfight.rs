@@ -9,20 +9,32 @@
 //! paper's game states. Both aircraft must share `dt` and `substeps` so that their
 //! substeps line up in time.
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep};
+use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep, wrap_angle};
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
 use crate::geometry::{Relative, relative, relative_cos_dirs};
-use crate::rules::{Rules, Status, TerminalCheck, WinTest, shaped_reward, terminal_reward};
+use crate::rules::{Rules, Status, TerminalCheck, WinTest, shaping_term, terminal_reward};
+use crate::tables::{AircraftTables, ManeuverTable, SharedTables};
 
-/// A validated engagement: both aircraft's parameters and the rules.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A validated engagement: both aircraft's parameters and the rules (plus the
+/// tabulated maneuvers derived from them; cloning shares those).
+#[derive(Clone, Debug)]
 pub struct Dogfight {
     aircraft: [AircraftParams; 2],
     rules: Rules,
     win: WinTest,
+    tables: SharedTables,
+}
+
+impl PartialEq for Dogfight {
+    fn eq(&self, other: &Self) -> bool {
+        // The tables are a function of the parameters.
+        self.aircraft == other.aircraft && self.rules == other.rules
+    }
 }
 
 /// The game state `s = (x_1, x_2)` plus time and status.
@@ -76,16 +88,26 @@ impl Dogfight {
             });
         }
         rules.validate().map_err(|e| e.within("rules"))?;
+        let tables = Arc::new([
+            AircraftTables::new(&aircraft[0]),
+            AircraftTables::new(&aircraft[1]),
+        ]);
         Ok(Dogfight {
             aircraft,
             rules,
             win: rules.win_set.test(),
+            tables,
         })
     }
 
     /// The paper's engagement (Table 1, two identical aircraft, substep checks).
     pub fn paper() -> Dogfight {
         Dogfight::new([AircraftParams::PAPER; 2], Rules::PAPER).expect("paper preset is valid")
+    }
+
+    /// The tabulated banks of each aircraft (the decision-point bank lattice).
+    pub fn tabulated_banks(&self, p: Player) -> &[f64] {
+        self.tables[p.index()].banks()
     }
 
     /// Parameters of one aircraft.
@@ -148,9 +170,17 @@ impl Dogfight {
         }
     }
 
-    /// The transition `T(s, a_1, a_2)`: one maneuver of both aircraft.
+    /// The transition `T(s, a_1, a_2)`: one maneuver of both aircraft. Uses the
+    /// tabulated maneuvers when both banks are on the lattice (always, from a
+    /// wings-level start), else the reference integrator.
     pub fn step(&self, s: &DogfightState, m: [Maneuver; 2]) -> DogfightState {
-        self.step_with(s, m, |_| {})
+        if s.status.is_terminal() {
+            return *s;
+        }
+        match self.tables_for(s, m) {
+            Some((t1, t2)) => self.step_tabulated(s, t1, t2, None),
+            None => self.step_reference_with(s, m, |_| {}),
+        }
     }
 
     /// [`Self::step`], also appending every substep's pair of states to `out` (for plots).
@@ -160,10 +190,184 @@ impl Dogfight {
         m: [Maneuver; 2],
         out: &mut Vec<[AircraftState; 2]>,
     ) -> DogfightState {
-        self.step_with(s, m, |a| out.push(*a))
+        if s.status.is_terminal() {
+            return *s;
+        }
+        match self.tables_for(s, m) {
+            Some((t1, t2)) => self.step_tabulated(s, t1, t2, Some(out)),
+            None => self.step_reference_with(s, m, |a| out.push(*a)),
+        }
     }
 
-    fn step_with(
+    /// The transition by the step-by-step reference integrator (Algorithm 2 substep by
+    /// substep), which the tabulated fast path is tested against.
+    pub fn step_reference(&self, s: &DogfightState, m: [Maneuver; 2]) -> DogfightState {
+        self.step_reference_with(s, m, |_| {})
+    }
+
+    /// All nine successors `T(s, a_1, a_2)`, indexed `[a_1][a_2]`; the trigonometry and
+    /// table look-ups of the start state are shared.
+    pub fn successors(&self, s: &DogfightState) -> [[DogfightState; 3]; 3] {
+        let mut out = [[*s; 3]; 3];
+        if s.status.is_terminal() {
+            return out;
+        }
+        for (i, row) in out.iter_mut().enumerate() {
+            for (j, cell) in row.iter_mut().enumerate() {
+                *cell = self.step(s, [Maneuver::ALL[i], Maneuver::ALL[j]]);
+            }
+        }
+        out
+    }
+
+    #[inline]
+    fn tables_for(
+        &self,
+        s: &DogfightState,
+        m: [Maneuver; 2],
+    ) -> Option<(&ManeuverTable, &ManeuverTable)> {
+        let t1 = self.tables[0].get(s.aircraft[0].bank, m[0])?;
+        let t2 = self.tables[1].get(s.aircraft[1].bank, m[1])?;
+        Some((t1, t2))
+    }
+
+    fn step_tabulated(
+        &self,
+        s: &DogfightState,
+        t1: &ManeuverTable,
+        t2: &ManeuverTable,
+        record: Option<&mut Vec<[AircraftState; 2]>>,
+    ) -> DogfightState {
+        self.step_tables(s, [Some(t1), Some(t2)], record)
+    }
+
+    /// The tabulated transition; an aircraft without a table is held still (the
+    /// greedy look-ahead).
+    fn step_tables(
+        &self,
+        s: &DogfightState,
+        tables: [Option<&ManeuverTable>; 2],
+        record: Option<&mut Vec<[AircraftState; 2]>>,
+    ) -> DogfightState {
+        let n = self.aircraft[0].substeps as usize;
+        let dt = self.aircraft[0].dt;
+        let frames = [0, 1].map(|i| {
+            let a = &s.aircraft[i];
+            (libm::cos(a.heading), libm::sin(a.heading))
+        });
+        // Position and direction of aircraft i after substep k, from its table.
+        let pos = |i: usize, k: usize| {
+            let a = &s.aircraft[i];
+            match tables[i] {
+                Some(t) => {
+                    let (c, sn) = frames[i];
+                    (
+                        a.x + c * t.ox[k] - sn * t.oy[k],
+                        a.y + sn * t.ox[k] + c * t.oy[k],
+                    )
+                }
+                None => (a.x, a.y),
+            }
+        };
+        let dir = |i: usize, k: usize| {
+            let (c, sn) = frames[i];
+            match tables[i] {
+                Some(t) => (c * t.cos[k] - sn * t.sin[k], sn * t.cos[k] + c * t.sin[k]),
+                None => (c, sn),
+            }
+        };
+        let place = |k: usize| {
+            [0, 1].map(|i| {
+                let a = &s.aircraft[i];
+                match tables[i] {
+                    Some(t) => {
+                        let (x, y) = pos(i, k);
+                        AircraftState {
+                            x,
+                            y,
+                            v: self.aircraft[i].speed,
+                            heading: wrap_angle(a.heading + t.turn[k]),
+                            bank: t.bank[k],
+                        }
+                    }
+                    None => *a,
+                }
+            })
+        };
+        // Win test at substep k: directions are the start direction rotated by the
+        // tabulated heading change, so there is no trigonometry per substep.
+        let won_at = |k: usize, (x1, y1): (f64, f64), (x2, y2): (f64, f64)| {
+            let (u1x, u1y) = dir(0, k);
+            let (u2x, u2y) = dir(1, k);
+            if self
+                .win
+                .contains(&relative_cos_dirs(x1, y1, u1x, u1y, x2, y2, u2x, u2y))
+            {
+                Status::Won(Player::One)
+            } else if self
+                .win
+                .contains(&relative_cos_dirs(x2, y2, u2x, u2y, x1, y1, u1x, u1y))
+            {
+                Status::Won(Player::Two)
+            } else {
+                Status::Ongoing
+            }
+        };
+        let mut end = n - 1;
+        let mut status = Status::Ongoing;
+        if let Some(out) = record {
+            // Plots want every substep, so nothing is skipped.
+            for k in 0..n {
+                out.push(place(k));
+                if self.rules.check == TerminalCheck::Substep || k + 1 == n {
+                    status = won_at(k, pos(0, k), pos(1, k));
+                    if status.is_terminal() {
+                        end = k;
+                        break;
+                    }
+                }
+            }
+        } else if self.rules.check == TerminalCheck::Decision {
+            status = won_at(n - 1, pos(0, n - 1), pos(1, n - 1));
+        } else {
+            // Each substep moves an aircraft by exactly `v dt`, so the range changes by
+            // at most the sum of the moving aircraft's `v dt` per substep: while it is
+            // well above `d_max`, whole runs of substeps cannot hold a win and are
+            // skipped (with a margin for rounding).
+            let speeds: f64 = (0..2)
+                .filter(|&i| tables[i].is_some())
+                .map(|i| self.aircraft[i].speed)
+                .sum();
+            let closing = speeds * dt * (1.0 + 1e-9) + 1e-12;
+            let d_max = self.win.d_max;
+            let mut k = 0;
+            while k < n {
+                let (p1, p2) = (pos(0, k), pos(1, k));
+                let (dx, dy) = (p2.0 - p1.0, p2.1 - p1.1);
+                let range = (dx * dx + dy * dy).sqrt();
+                if range >= d_max {
+                    let skip = ((range - d_max) / closing) as usize;
+                    k += skip.max(1);
+                    continue;
+                }
+                status = won_at(k, p1, p2);
+                if status.is_terminal() {
+                    end = k;
+                    break;
+                }
+                k += 1;
+            }
+        }
+        let tick = s.tick + end as u32 + 1;
+        DogfightState {
+            aircraft: place(end),
+            tick,
+            time: f64::from(tick) * dt,
+            status,
+        }
+    }
+
+    fn step_reference_with(
         &self,
         s: &DogfightState,
         m: [Maneuver; 2],
@@ -202,6 +406,26 @@ impl Dogfight {
         if s.status.is_terminal() {
             return *s;
         }
+        match self.tables[mover.index()].get(s.aircraft[mover.index()].bank, m) {
+            Some(t) => {
+                let mut tables = [None, None];
+                tables[mover.index()] = Some(t);
+                self.step_tables(s, tables, None)
+            }
+            None => self.step_one_moving_reference(s, mover, m),
+        }
+    }
+
+    /// [`Self::step_one_moving`] by the step-by-step reference integrator.
+    pub fn step_one_moving_reference(
+        &self,
+        s: &DogfightState,
+        mover: Player,
+        m: Maneuver,
+    ) -> DogfightState {
+        if s.status.is_terminal() {
+            return *s;
+        }
         let p = &self.aircraft[mover.index()];
         let n = p.substeps;
         let mut a = s.aircraft;
@@ -232,14 +456,19 @@ impl Dogfight {
 
     /// Shaped reward `R^s_p` of aircraft `p` in `s` (Eq. 8).
     pub fn shaped_reward(&self, s: &DogfightState, p: Player) -> f64 {
-        shaped_reward(s.status, p, &self.relative(s, p), &self.rules.shaping)
+        self.shaped_rewards(s)[p.index()]
     }
 
-    /// Shaped rewards of both aircraft; they sum to `1 - w`.
+    /// Shaped rewards of both aircraft; they sum to `1 - w`. Aircraft 2's shaping term is
+    /// taken as `1 - Rbar_1` (Eq. 9's identity), which halves the trigonometry and makes
+    /// the constant sum hold by construction.
     pub fn shaped_rewards(&self, s: &DogfightState) -> [f64; 2] {
+        let sh = &self.rules.shaping;
+        let rbar1 = shaping_term(&self.relative(s, Player::One), sh);
+        let w = sh.weight;
         [
-            self.shaped_reward(s, Player::One),
-            self.shaped_reward(s, Player::Two),
+            w * terminal_reward(s.status, Player::One) + (1.0 - w) * rbar1,
+            w * terminal_reward(s.status, Player::Two) + (1.0 - w) * (1.0 - rbar1),
         ]
     }
 }
@@ -280,5 +509,22 @@ impl SimultaneousGame for Dogfight {
         Maneuver::from_index(action)
             .map(|m| m.name().to_string())
             .unwrap_or_else(|| format!("action {action}"))
+    }
+
+    fn is_constant_sum(&self) -> bool {
+        true
+    }
+
+    fn successors_into(&self, state: &DogfightState, out: &mut Vec<DogfightState>) {
+        out.extend(self.successors(state).iter().flatten().copied());
+    }
+
+    fn unilateral(
+        &self,
+        state: &DogfightState,
+        mover: Player,
+        action: usize,
+    ) -> Option<DogfightState> {
+        Some(self.step_one_moving(state, mover, Maneuver::from_index(action)?))
     }
 }

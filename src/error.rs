@@ -95,12 +95,7 @@ pub type Result<T, E = Error> = core::result::Result<T, E>;
 
 /// Checks that `value` is finite and in `lo < value` (open) or `lo <= value` (closed)
 /// and likewise at the top; the rule text is written from the bounds.
-pub(crate) fn check_range(
-    field: &str,
-    value: f64,
-    lo: Bound,
-    hi: Bound,
-) -> Result<f64> {
+pub(crate) fn check_range(field: &str, value: f64, lo: Bound, hi: Bound) -> Result<f64> {
     let ok_lo = match lo {
         Bound::Open(b) => value > b,
         Bound::Closed(b) => value >= b,

@@ -89,6 +89,37 @@ pub trait SimultaneousGame {
 
     /// A short name of an action, for reports (`"left"`, `"row 2"`).
     fn action_name(&self, player: Player, action: usize) -> String;
+
+    /// True when the two players' [`Self::state_rewards`] always sum to the same
+    /// constant (zero-sum or constant-sum): then one solve of the one-step matrix gives
+    /// both players' maxmin strategies in a matrix playout.
+    fn is_constant_sum(&self) -> bool {
+        false
+    }
+
+    /// All successors `T(s, a_1, a_2)` in row-major order (`a_1 * n_2 + a_2`), appended
+    /// to `out`. Games with shared work between successors override it.
+    fn successors_into(&self, state: &Self::State, out: &mut Vec<Self::State>) {
+        let n1 = self.num_actions(state, Player::One);
+        let n2 = self.num_actions(state, Player::Two);
+        for a1 in 0..n1 {
+            for a2 in 0..n2 {
+                out.push(self.transition(state, a1, a2));
+            }
+        }
+    }
+
+    /// The state after `mover` plays `action` while the other player is held still,
+    /// for games where that means something (the dogfight's greedy look-ahead). `None`
+    /// (the default) makes the greedy playout average over the other's actions instead.
+    fn unilateral(
+        &self,
+        _state: &Self::State,
+        _mover: Player,
+        _action: usize,
+    ) -> Option<Self::State> {
+        None
+    }
 }
 
 /// A one-shot zero-sum matrix game: both players choose once, then the row player
@@ -195,5 +226,9 @@ impl SimultaneousGame for MatrixGame {
             Player::One => format!("row {action}"),
             Player::Two => format!("col {action}"),
         }
+    }
+
+    fn is_constant_sum(&self) -> bool {
+        true
     }
 }

@@ -54,7 +54,9 @@ pub mod geometry;
 pub mod rng;
 pub mod rules;
 pub mod runner;
+pub mod search;
 pub mod solver;
+pub mod tables;
 pub mod tactics;
 
 #[cfg(target_arch = "wasm32")]

@@ -50,8 +50,18 @@ impl WinSet {
     pub fn validate(&self) -> Result<()> {
         check_range("d_min", self.d_min, Bound::Closed(0.0), Bound::None)?;
         check_range("d_max", self.d_max, Bound::Open(self.d_min), Bound::None)?;
-        check_range("bearing_max", self.bearing_max, Bound::Open(0.0), Bound::Closed(PI))?;
-        check_range("angle_off_max", self.angle_off_max, Bound::Open(0.0), Bound::Closed(PI))?;
+        check_range(
+            "bearing_max",
+            self.bearing_max,
+            Bound::Open(0.0),
+            Bound::Closed(PI),
+        )?;
+        check_range(
+            "angle_off_max",
+            self.angle_off_max,
+            Bound::Open(0.0),
+            Bound::Closed(PI),
+        )?;
         if libm::cos(self.bearing_max) + libm::cos(self.angle_off_max) < 0.0 {
             return Err(Error::Inconsistent {
                 field: "bearing_max + angle_off_max".into(),
@@ -149,7 +159,12 @@ impl Shaping {
 
     /// Checks ranges; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        check_range("weight", self.weight, Bound::Closed(0.0), Bound::Closed(1.0))?;
+        check_range(
+            "weight",
+            self.weight,
+            Bound::Closed(0.0),
+            Bound::Closed(1.0),
+        )?;
         check_range("d_nom", self.d_nom, Bound::Closed(0.0), Bound::None)?;
         check_range("r_d", self.r_d, Bound::Open(0.0), Bound::None)?;
         Ok(())
@@ -299,7 +314,11 @@ impl Discount {
     /// shaped reward's `[-w, 1]` the two players' normalised values sum to 1.
     pub fn normalise(&self, value: f64, lo: f64, hi: f64) -> f64 {
         let mean = value / self.total_weight();
-        if hi > lo { (mean - lo) / (hi - lo) } else { 0.5 }
+        if hi > lo {
+            (mean - lo) / (hi - lo)
+        } else {
+            0.5
+        }
     }
 }
 

@@ -28,7 +28,9 @@
 //!    invariant under a positive affine map and the value maps back as
 //!    `v = lo + (v' - 1) (hi - lo)`. Working on `[1, 2]` makes the game's
 //!    value positive (so the LP below is bounded and has the slack basis as a
-//!    feasible start) and makes every tolerance below scale-free.
+//!    feasible start) and makes every tolerance below scale-free. (When
+//!    `hi - lo` overflows or is subnormal, the entries are first scaled by an
+//!    exact power of two.)
 //! 4. **2 x 2 closed form**: without a saddle point a 2 x 2 game is fully
 //!    mixed and `p_0 = (d - c) / (a - b - c + d)`, `q_0 = (d - b) / (a - b -
 //!    c + d)`.
@@ -50,6 +52,24 @@
 //!    true value (`rg <= v' <= cg` for *any* pair of strategies), so the
 //!    LP value is clamped into `[rg, cg]`: the reported value is never less
 //!    exact than what the returned strategies prove.
+//! 7. **Fallback**: if that bracket is wider than `1e-12` (normalised), the
+//!    game is solved again by the same simplex in double-double arithmetic
+//!    (~106 bits, from error-free f64 transformations), and the better-proving
+//!    row and column strategies of the two runs are kept. Why: on nearly
+//!    degenerate games (say integer payoffs plus noise of 1e-10) the f64
+//!    simplex can be forced to pivot on an element that is tiny but real,
+//!    say 2e-11, which wrecks the tableau: no f64 pivot tolerance both
+//!    avoids that and stays below the 1e-9 accuracy asked. The fallback
+//!    costs ~0.7 us (3 x 3) to ~7 us (9 x 9) and runs for about 1 game in
+//!    500 even when every game is built that way, and for none of plain
+//!    random games; a healthy f64 solve leaves a bracket of `~1e-14`.
+//!
+//! The 3 x 3 games of the dogfight run through a copy of this path whose
+//! sizes are compile-time constants, so the loops unroll; it performs the
+//! same operations in the same order and so returns the same bits. On the
+//! development machine a 3 x 3 game without saddle point takes ~0.17 us,
+//! one with a saddle point ~0.03 us, a random 9 x 9 ~1.7 us (microlp:
+//! ~16 us for the 3 x 3).
 //!
 //! Everything is plain `f64` arithmetic in a fixed order on fixed-size stack
 //! arrays: no allocation, no randomness, no platform-dependent state, so the
@@ -59,21 +79,6 @@ use serde::{Serialize, Serializer};
 
 /// Largest number of actions (rows or columns) a game may have.
 pub const MAX_ACTIONS: usize = 9;
-
-/// A reduced cost below `-COST_EPS` means the objective can still improve.
-/// Normalised games have objective in `[1/2, 1]` and `y_j <= 1`, so stopping
-/// at this threshold costs at most `~MAX_ACTIONS * COST_EPS` in the value,
-/// far below the `1e-9` accuracy asked of the solver.
-const COST_EPS: f64 = 1e-12;
-
-/// Pivot elements at or below this are treated as zero: dividing by a tiny,
-/// noise-dominated element would wreck the tableau, while ignoring it can
-/// only leave a primal infeasibility of the same tiny size, which the final
-/// clean-up removes.
-const PIVOT_EPS: f64 = 1e-11;
-
-/// Ratios within this of the minimum count as tied in the ratio test.
-const RATIO_TIE: f64 = 1e-12;
 
 /// Safety cap on simplex pivots; Bland's rule needs far fewer on a 9 x 9
 /// game, so the cap only matters if round-off ever defeated it.
@@ -179,6 +184,7 @@ impl Strategy {
     /// Builds a strategy from non-negative weights, clearing negatives (left
     /// by round-off) and renormalising; falls back to uniform when nothing
     /// positive and finite is left.
+    #[inline(always)]
     fn from_weights(w: &[f64; MAX_ACTIONS], n: usize) -> Strategy {
         let mut probs = [0.0; MAX_ACTIONS];
         let mut sum = 0.0;
@@ -192,6 +198,8 @@ impl Strategy {
         if !(sum > 0.0 && sum.is_finite()) {
             return Strategy::uniform(n);
         }
+        // Dividing (rather than multiplying by 1 / sum) costs little and
+        // makes a single-action support exactly 1.
         for p in &mut probs[..n] {
             *p /= sum;
         }
@@ -257,9 +265,7 @@ impl core::fmt::Display for NonFinite {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SolverError {
     /// No rows or no columns.
-    #[error(
-        "matrix is empty ({rows} rows x {cols} columns): it needs at least 1 row and 1 column"
-    )]
+    #[error("matrix is empty ({rows} rows x {cols} columns): it needs at least 1 row and 1 column")]
     Empty {
         /// Rows given.
         rows: usize,
@@ -387,14 +393,22 @@ pub fn row_guarantee(a: &[f64], rows: usize, cols: usize, p: &[f64]) -> f64 {
     if !fits(a, rows, cols) || p.len() != rows {
         return f64::NAN;
     }
+    row_guarantee_of(a, rows, cols, p)
+}
+
+/// [`row_guarantee`] for sizes known to fit. Indexed loops over `rows`
+/// and `cols` (not over `p`) so that constant sizes unroll.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn row_guarantee_of(a: &[f64], rows: usize, cols: usize, p: &[f64]) -> f64 {
     let mut worst = f64::INFINITY;
     for j in 0..cols {
         let mut s = 0.0;
-        for (i, &pi) in p.iter().enumerate() {
-            s += pi * a[i * cols + j];
+        for i in 0..rows {
+            s += p[i] * a[i * cols + j];
         }
         // Written so that a NaN payoff propagates instead of being skipped.
-        if !(s >= worst) {
+        if s < worst || s.is_nan() {
             worst = s;
         }
     }
@@ -410,13 +424,21 @@ pub fn col_guarantee(a: &[f64], rows: usize, cols: usize, q: &[f64]) -> f64 {
     if !fits(a, rows, cols) || q.len() != cols {
         return f64::NAN;
     }
+    col_guarantee_of(a, rows, cols, q)
+}
+
+/// [`col_guarantee`] for sizes known to fit; indexed loops as in
+/// [`row_guarantee_of`].
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn col_guarantee_of(a: &[f64], rows: usize, cols: usize, q: &[f64]) -> f64 {
     let mut worst = f64::NEG_INFINITY;
-    for row in a.chunks_exact(cols) {
+    for i in 0..rows {
         let mut s = 0.0;
-        for (&aij, &qj) in row.iter().zip(q) {
-            s += aij * qj;
+        for j in 0..cols {
+            s += a[i * cols + j] * q[j];
         }
-        if !(s <= worst) {
+        if s > worst || s.is_nan() {
             worst = s;
         }
     }
@@ -508,6 +530,27 @@ impl Normaliser {
 
 /// Solves a validated game with smallest entry `lo` and largest `hi`.
 fn solve_valid(a: &[f64], m: usize, n: usize, lo: f64, hi: f64) -> Solution {
+    if m == 3 && n == 3 {
+        // The dogfight's games are 3 x 3. A copy of the path with the sizes
+        // known at compile time lets the compiler unroll every loop and use a
+        // 4 x 4 tableau; it does the same operations in the same order, so it
+        // gives the same bits as the general path.
+        solve_sized::<4, 9>(a, 3, 3, lo, hi)
+    } else {
+        solve_sized::<{ MAX_ACTIONS + 1 }, { MAX_ACTIONS * MAX_ACTIONS }>(a, m, n, lo, hi)
+    }
+}
+
+/// [`solve_valid`] with a tableau of `S x S` (`S > max(m, n)`) and room for
+/// `W >= m n` normalised entries.
+#[inline(always)]
+fn solve_sized<const S: usize, const W: usize>(
+    a: &[f64],
+    m: usize,
+    n: usize,
+    lo: f64,
+    hi: f64,
+) -> Solution {
     if lo == hi {
         return Solution {
             value: lo,
@@ -519,43 +562,123 @@ fn solve_valid(a: &[f64], m: usize, n: usize, lo: f64, hi: f64) -> Solution {
         return s;
     }
     let norm = Normaliser::new(lo, hi);
-    let mut w = [0.0; MAX_ACTIONS * MAX_ACTIONS];
+    let mut w = [0.0; W];
     for (wk, &x) in w.iter_mut().zip(a) {
         *wk = norm.map(x);
     }
     let w = &w[..m * n];
-    let (p, q, v) = if m == 2 && n == 2 {
+    let fast = if m == 2 && n == 2 {
         mixed_2x2(w)
     } else {
-        simplex(w, m, n)
+        simplex::<f64, S>(w, m, n)
     };
-    let row = Strategy::from_weights(&p, m);
-    let col = Strategy::from_weights(&q, n);
-    // Any pair of strategies brackets the value; clamp the LP's value into
-    // the bracket these strategies prove.
-    let rg = row_guarantee(w, m, n, row.as_slice());
-    let cg = col_guarantee(w, m, n, col.as_slice());
-    let v = if rg <= cg && !v.is_nan() {
-        v.clamp(rg, cg)
-    } else {
-        // rg > cg: both are the value up to round-off.
-        0.5 * rg + 0.5 * cg
-    };
+    let mut best = Certified::new(w, m, n, fast);
+    let gap = best.gap();
+    if gap > CERT_GAP || gap.is_nan() {
+        // Near-degenerate games can make the f64 simplex pivot on an element
+        // that is tiny but real, which wrecks the tableau; the double-double
+        // simplex has 50 more bits to absorb that. Keep whichever strategy of
+        // either run proves more.
+        let slow = Certified::new(w, m, n, simplex_dd(w, m, n));
+        best = best.merge(slow);
+    }
     Solution {
-        value: norm.unmap(v),
-        row,
-        col,
+        value: norm.unmap(best.value()),
+        row: best.row,
+        col: best.col,
+    }
+}
+
+/// Largest gap `cg - rg` (in normalised units, entries in `[1, 2]`) accepted
+/// from the f64 simplex before trying the double-double one. The reported
+/// value is within the gap of the true one, so this is `~2e-12` relative to
+/// the matrix's scale: far inside the `1e-9` asked. A healthy f64 solve of a
+/// 9 x 9 game leaves gaps up to `~1e-13`, so the slow path stays rare (about
+/// 1 in 500 games even when every entry is an integer plus noise between
+/// 1e-17 and 1e-3, none in plain random games).
+const CERT_GAP: f64 = 1e-12;
+
+/// Candidate strategies with the payoffs they guarantee in the normalised
+/// game, and the LP's own value.
+struct Certified {
+    row: Strategy,
+    col: Strategy,
+    rg: f64,
+    cg: f64,
+    lp_value: f64,
+}
+
+impl Certified {
+    #[inline(always)]
+    fn new(w: &[f64], m: usize, n: usize, (p, q, lp_value): (Weights, Weights, f64)) -> Self {
+        let row = Strategy::from_weights(&p, m);
+        let col = Strategy::from_weights(&q, n);
+        Certified {
+            rg: row_guarantee_of(w, m, n, &row.probs),
+            cg: col_guarantee_of(w, m, n, &col.probs),
+            row,
+            col,
+            lp_value,
+        }
+    }
+
+    fn gap(&self) -> f64 {
+        self.cg - self.rg
+    }
+
+    /// The better-proving row strategy and column strategy of two
+    /// candidates; any pair still brackets the value.
+    fn merge(self, other: Certified) -> Certified {
+        let lp_value = if other.gap() < self.gap() {
+            other.lp_value
+        } else {
+            self.lp_value
+        };
+        let (row, rg) = if other.rg > self.rg {
+            (other.row, other.rg)
+        } else {
+            (self.row, self.rg)
+        };
+        let (col, cg) = if other.cg < self.cg {
+            (other.col, other.cg)
+        } else {
+            (self.col, self.cg)
+        };
+        Certified {
+            row,
+            col,
+            rg,
+            cg,
+            lp_value,
+        }
+    }
+
+    /// The LP's value clamped into the bracket `[rg, cg]` that the strategies
+    /// prove: never less exact than the strategies themselves.
+    fn value(&self) -> f64 {
+        let (rg, cg, v) = (self.rg, self.cg, self.lp_value);
+        if rg <= cg && !v.is_nan() {
+            v.clamp(rg, cg)
+        } else {
+            // rg > cg: both are the value up to round-off.
+            0.5 * rg + 0.5 * cg
+        }
     }
 }
 
 /// Pure saddle point, if any: the first maximin row and first minimax column.
+#[inline(always)]
 fn saddle_point(a: &[f64], m: usize, n: usize) -> Option<Solution> {
     let mut maxmin = f64::NEG_INFINITY;
     let mut best_row = 0;
     for (i, row) in a.chunks_exact(n).enumerate() {
         let mut rmin = row[0];
         for &x in &row[1..] {
-            rmin = rmin.min(x);
+            // Entries are finite here, so a plain comparison is enough and
+            // cheaper than `f64::min`'s NaN handling.
+            if x < rmin {
+                rmin = x;
+            }
         }
         if rmin > maxmin {
             maxmin = rmin;
@@ -567,7 +690,10 @@ fn saddle_point(a: &[f64], m: usize, n: usize) -> Option<Solution> {
     for j in 0..n {
         let mut cmax = a[j];
         for i in 1..m {
-            cmax = cmax.max(a[i * n + j]);
+            let x = a[i * n + j];
+            if x > cmax {
+                cmax = x;
+            }
         }
         if cmax < minmax {
             minmax = cmax;
@@ -585,7 +711,9 @@ fn saddle_point(a: &[f64], m: usize, n: usize) -> Option<Solution> {
 type Weights = [f64; MAX_ACTIONS];
 
 /// Closed form for a 2 x 2 game known to have no pure saddle point, in which
-/// case both players mix strictly and the denominator is nonzero.
+/// case both players mix strictly. Without a saddle point `a - b` and `d - c`
+/// have the same sign, so the denominator suffers no cancellation.
+#[inline(always)]
 fn mixed_2x2(w: &[f64]) -> (Weights, Weights, f64) {
     let (a, b, c, d) = (w[0], w[1], w[2], w[3]);
     let den = (a - b) + (d - c);
@@ -603,12 +731,186 @@ fn mixed_2x2(w: &[f64]) -> (Weights, Weights, f64) {
     (p, q, v)
 }
 
+/// Arithmetic the simplex runs in: `f64` for the fast path, [`Dd`] for the
+/// rare near-degenerate game. Tolerances are per type because they must sit
+/// just above that type's round-off.
+trait Scalar:
+    Copy
+    + PartialOrd
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Mul<Output = Self>
+    + core::ops::Div<Output = Self>
+    + core::ops::Neg<Output = Self>
+{
+    /// A reduced cost below `-COST_EPS` means the objective can still
+    /// improve. Normalised games have objective in `[1/2, 1]` and `y_j <= 1`,
+    /// so stopping at this threshold costs at most `~MAX_ACTIONS * COST_EPS`
+    /// in the value.
+    const COST_EPS: f64;
+    /// Pivot elements at or below this are treated as zero: dividing by a
+    /// noise-dominated element would wreck the tableau, while ignoring it
+    /// only leaves a primal infeasibility of the same tiny size.
+    const PIVOT_EPS: f64;
+    /// Ratios within this of the minimum count as tied in the ratio test.
+    const RATIO_TIE: f64;
+    fn from_f64(x: f64) -> Self;
+    fn to_f64(self) -> f64;
+}
+
+impl Scalar for f64 {
+    const COST_EPS: f64 = 1e-12;
+    const PIVOT_EPS: f64 = 1e-11;
+    const RATIO_TIE: f64 = 1e-12;
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self
+    }
+}
+
+impl Scalar for Dd {
+    // Double-double round-off is ~1e-32 times the tableau's growth; pivots
+    // down to 1e-18 keep that growth harmless, and skipping smaller ones
+    // leaves infeasibilities no f64 can see.
+    const COST_EPS: f64 = 1e-26;
+    const PIVOT_EPS: f64 = 1e-18;
+    const RATIO_TIE: f64 = 1e-26;
+    fn from_f64(x: f64) -> Self {
+        Dd { hi: x, lo: 0.0 }
+    }
+    fn to_f64(self) -> f64 {
+        self.hi + self.lo
+    }
+}
+
+/// Double-double number `hi + lo`, `|lo| <= ulp(hi) / 2`: about 106 bits of
+/// precision from plain f64 operations (error-free transformations of Knuth
+/// and Dekker, no FMA, so the bits are the same on every IEEE platform).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Dd {
+    hi: f64,
+    lo: f64,
+}
+
+impl Dd {
+    #[inline]
+    fn two_sum(a: f64, b: f64) -> Dd {
+        let s = a + b;
+        let bb = s - a;
+        Dd {
+            hi: s,
+            lo: (a - (s - bb)) + (b - bb),
+        }
+    }
+
+    #[inline]
+    fn quick_two_sum(a: f64, b: f64) -> Dd {
+        let s = a + b;
+        Dd {
+            hi: s,
+            lo: b - (s - a),
+        }
+    }
+
+    #[inline]
+    fn split(a: f64) -> (f64, f64) {
+        // 2^27 + 1 splits a double into two 26-bit halves.
+        let t = 134_217_729.0 * a;
+        let hi = t - (t - a);
+        (hi, a - hi)
+    }
+
+    #[inline]
+    fn two_prod(a: f64, b: f64) -> Dd {
+        let p = a * b;
+        let (ah, al) = Dd::split(a);
+        let (bh, bl) = Dd::split(b);
+        Dd {
+            hi: p,
+            lo: ((ah * bh - p) + ah * bl + al * bh) + al * bl,
+        }
+    }
+
+    #[inline]
+    fn mul_f64(self, b: f64) -> Dd {
+        let p = Dd::two_prod(self.hi, b);
+        Dd::quick_two_sum(p.hi, p.lo + self.lo * b)
+    }
+}
+
+impl core::ops::Add for Dd {
+    type Output = Dd;
+    #[inline]
+    fn add(self, b: Dd) -> Dd {
+        let s = Dd::two_sum(self.hi, b.hi);
+        let t = Dd::two_sum(self.lo, b.lo);
+        let s = Dd::quick_two_sum(s.hi, s.lo + t.hi);
+        Dd::quick_two_sum(s.hi, s.lo + t.lo)
+    }
+}
+
+impl core::ops::Neg for Dd {
+    type Output = Dd;
+    #[inline]
+    fn neg(self) -> Dd {
+        Dd {
+            hi: -self.hi,
+            lo: -self.lo,
+        }
+    }
+}
+
+impl core::ops::Sub for Dd {
+    type Output = Dd;
+    #[inline]
+    fn sub(self, b: Dd) -> Dd {
+        self + (-b)
+    }
+}
+
+impl core::ops::Mul for Dd {
+    type Output = Dd;
+    #[inline]
+    fn mul(self, b: Dd) -> Dd {
+        let p = Dd::two_prod(self.hi, b.hi);
+        Dd::quick_two_sum(p.hi, p.lo + (self.hi * b.lo + self.lo * b.hi))
+    }
+}
+
+impl core::ops::Div for Dd {
+    type Output = Dd;
+    #[inline]
+    fn div(self, b: Dd) -> Dd {
+        // Long division: three f64 quotient digits.
+        let q1 = self.hi / b.hi;
+        let r = self - b.mul_f64(q1);
+        let q2 = r.hi / b.hi;
+        let r = r - b.mul_f64(q2);
+        let q3 = r.hi / b.hi;
+        let q = Dd::quick_two_sum(q1, q2);
+        q + Dd::from_f64(q3)
+    }
+}
+
+impl PartialOrd for Dd {
+    fn partial_cmp(&self, b: &Dd) -> Option<core::cmp::Ordering> {
+        match self.hi.partial_cmp(&b.hi) {
+            Some(core::cmp::Ordering::Equal) => self.lo.partial_cmp(&b.lo),
+            other => other,
+        }
+    }
+}
+
 /// Compact (Tucker) simplex tableau for `max 1^T y s.t. W y <= 1, y >= 0`.
 ///
 /// Rows `0..m` are the constraints, row `m` the objective; columns `0..n`
 /// are the non-basic variables, column `n` the right-hand side.
-struct Tableau {
-    t: [[f64; MAX_ACTIONS + 1]; MAX_ACTIONS + 1],
+struct Tableau<T, const S: usize> {
+    t: [[T; S]; S],
     /// Label of the basic variable of each constraint row.
     basic: [u8; MAX_ACTIONS],
     /// Label of the non-basic variable of each column.
@@ -617,14 +919,18 @@ struct Tableau {
     n: usize,
 }
 
-impl Tableau {
-    fn new(w: &[f64], m: usize, n: usize) -> Tableau {
-        let mut t = [[0.0; MAX_ACTIONS + 1]; MAX_ACTIONS + 1];
+impl<T: Scalar, const S: usize> Tableau<T, S> {
+    #[inline(always)]
+    fn new(w: &[f64], m: usize, n: usize) -> Tableau<T, S> {
+        let zero = T::from_f64(0.0);
+        let mut t = [[zero; S]; S];
         for (trow, wrow) in t.iter_mut().zip(w.chunks_exact(n)) {
-            trow[..n].copy_from_slice(wrow);
-            trow[n] = 1.0;
+            for (x, &wij) in trow.iter_mut().zip(wrow) {
+                *x = T::from_f64(wij);
+            }
+            trow[n] = T::from_f64(1.0);
         }
-        t[m][..n].fill(-1.0);
+        t[m][..n].fill(T::from_f64(-1.0));
         let mut basic = [0; MAX_ACTIONS];
         let mut nonbasic = [0; MAX_ACTIONS];
         for (i, l) in basic.iter_mut().enumerate() {
@@ -644,11 +950,13 @@ impl Tableau {
 
     /// Entering column: most negative reduced cost (Dantzig) or, under
     /// Bland's rule, the one with the smallest label.
+    #[inline(always)]
     fn entering(&self, bland: bool) -> Option<usize> {
         let obj = &self.t[self.m];
+        let limit = T::from_f64(-T::COST_EPS);
         let mut best: Option<usize> = None;
         for j in 0..self.n {
-            if obj[j] < -COST_EPS {
+            if obj[j] < limit {
                 best = match best {
                     None => Some(j),
                     Some(b) if bland && self.nonbasic[j] < self.nonbasic[b] => Some(j),
@@ -662,25 +970,30 @@ impl Tableau {
 
     /// Leaving row by the minimum-ratio test; ties go to the largest pivot
     /// element or, under Bland's rule, the smallest label.
+    #[inline(always)]
     fn leaving(&self, s: usize, bland: bool) -> Option<usize> {
         let n = self.n;
-        let mut best: Option<(usize, f64)> = None;
+        let zero = T::from_f64(0.0);
+        let eps = T::from_f64(T::PIVOT_EPS);
+        let tie = T::from_f64(T::RATIO_TIE);
+        let mut best: Option<(usize, T)> = None;
         for i in 0..self.m {
             let piv = self.t[i][s];
-            if piv > PIVOT_EPS {
+            if piv > eps {
                 // Round-off can leave a degenerate right-hand side at -1e-17.
-                let ratio = self.t[i][n].max(0.0) / piv;
+                let rhs = self.t[i][n];
+                let ratio = if rhs > zero { rhs / piv } else { zero };
                 best = match best {
                     None => Some((i, ratio)),
-                    Some((_, r)) if ratio < r - RATIO_TIE => Some((i, ratio)),
-                    Some((b, r)) if ratio <= r + RATIO_TIE => {
+                    Some((_, r)) if ratio < r - tie => Some((i, ratio)),
+                    Some((b, r)) if ratio <= r + tie => {
                         let better = if bland {
                             self.basic[i] < self.basic[b]
                         } else {
                             piv > self.t[b][s]
                         };
                         if better {
-                            Some((i, ratio.min(r)))
+                            Some((i, if ratio < r { ratio } else { r }))
                         } else {
                             Some((b, r))
                         }
@@ -692,27 +1005,29 @@ impl Tableau {
         best.map(|(i, _)| i)
     }
 
+    #[inline(always)]
     fn pivot(&mut self, r: usize, s: usize) {
         let (m, n) = (self.m, self.n);
-        let inv = 1.0 / self.t[r][s];
+        let inv = T::from_f64(1.0) / self.t[r][s];
         let prow = {
             let row = &mut self.t[r];
             for x in row[..=n].iter_mut() {
-                *x *= inv;
+                *x = *x * inv;
             }
             row[s] = inv;
             *row
         };
+        let zero = T::from_f64(0.0);
         for (i, row) in self.t[..=m].iter_mut().enumerate() {
             if i == r {
                 continue;
             }
             let f = row[s];
-            if f != 0.0 {
+            if f != zero {
                 for (x, &pr) in row[..=n].iter_mut().zip(&prow[..=n]) {
-                    *x -= f * pr;
+                    *x = *x - f * pr;
                 }
-                row[s] = -f * inv;
+                row[s] = -(f * inv);
             }
         }
         core::mem::swap(&mut self.basic[r], &mut self.nonbasic[s]);
@@ -722,24 +1037,39 @@ impl Tableau {
 /// Solves a normalised (entries in `[1, 2]`) game without saddle point by
 /// the simplex method; returns unnormalised row and column weights and the
 /// normalised value.
-fn simplex(w: &[f64], m: usize, n: usize) -> (Weights, Weights, f64) {
-    let mut tab = Tableau::new(w, m, n);
-    let mut bland = false;
+#[inline(always)]
+fn simplex<T: Scalar, const S: usize>(w: &[f64], m: usize, n: usize) -> (Weights, Weights, f64) {
+    // Cycling needs a run of degenerate pivots; m + n of them in a row is
+    // already suspicious for games this small.
+    simplex_with::<T, S>(w, m, n, m + n)
+}
+
+/// [`simplex`], switching to Bland's rule after more than `patience`
+/// degenerate pivots in a row (tests use 0 to run Bland's rule throughout).
+#[inline(always)]
+fn simplex_with<T: Scalar, const S: usize>(
+    w: &[f64],
+    m: usize,
+    n: usize,
+    patience: usize,
+) -> (Weights, Weights, f64) {
+    let mut tab = Tableau::<T, S>::new(w, m, n);
+    let mut bland = patience == 0;
     let mut stalled = 0;
     for _ in 0..MAX_PIVOTS {
         let Some(s) = tab.entering(bland) else { break };
         // Impossible in exact arithmetic (the LP is bounded since W > 0);
         // if round-off ever gets here, the current basis is the best answer.
-        let Some(r) = tab.leaving(s, bland) else { break };
+        let Some(r) = tab.leaving(s, bland) else {
+            break;
+        };
         let before = tab.t[m][n];
         tab.pivot(r, s);
         if tab.t[m][n] > before {
             stalled = 0;
         } else {
             stalled += 1;
-            // Cycling needs a run of degenerate pivots; m + n of them in a
-            // row is already suspicious for games this small.
-            if stalled > m + n {
+            if stalled > patience {
                 bland = true;
             }
         }
@@ -749,24 +1079,219 @@ fn simplex(w: &[f64], m: usize, n: usize) -> (Weights, Weights, f64) {
     for i in 0..m {
         let l = tab.basic[i] as usize;
         if l < MAX_ACTIONS {
-            q[l] = tab.t[i][n];
+            q[l] = tab.t[i][n].to_f64();
         }
     }
     for j in 0..n {
         let l = tab.nonbasic[j] as usize;
         if l >= MAX_ACTIONS {
-            p[l - MAX_ACTIONS] = tab.t[m][j];
+            p[l - MAX_ACTIONS] = tab.t[m][j].to_f64();
         }
     }
-    (p, q, 1.0 / tab.t[m][n])
+    (p, q, 1.0 / tab.t[m][n].to_f64())
+}
+
+/// The double-double simplex, kept out of line: it is the rare slow path.
+#[inline(never)]
+fn simplex_dd(w: &[f64], m: usize, n: usize) -> (Weights, Weights, f64) {
+    simplex::<Dd, { MAX_ACTIONS + 1 }>(w, m, n)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// Games that reach every path: 2 x 2, f64 simplex, and near-degenerate
+    /// ones (integers plus noise) that need the double-double fallback.
+    fn games(count: usize) -> impl Iterator<Item = [f64; 9]> {
+        let mut state = 0x1234_5678_9abc_def0_u64;
+        let mut next = move || {
+            // xorshift64*: only needs to be deterministic.
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..count).map(move |k| {
+            let mut a = [0.0; 9];
+            for x in &mut a {
+                *x = match k % 3 {
+                    0 => next() * 2.0 - 1.0,
+                    1 => (next() * 5.0).floor() - 2.0,
+                    _ => (next() * 5.0).floor() - 2.0 + (next() - 0.5) * 1e-9,
+                };
+            }
+            a
+        })
+    }
+
+    fn bits(s: &Solution) -> Vec<u64> {
+        let mut v = vec![s.value.to_bits()];
+        v.extend(s.row.as_slice().iter().map(|x| x.to_bits()));
+        v.extend(s.col.as_slice().iter().map(|x| x.to_bits()));
+        v
+    }
+
+    #[test]
+    fn specialised_3x3_path_gives_the_same_bits_as_the_general_one() {
+        for a in games(3000) {
+            let (lo, hi) = scan(&a, 3).unwrap();
+            // black_box hides the sizes, so this runs the general code.
+            let (m, n) = (core::hint::black_box(3), core::hint::black_box(3));
+            let general =
+                solve_sized::<{ MAX_ACTIONS + 1 }, { MAX_ACTIONS * MAX_ACTIONS }>(&a, m, n, lo, hi);
+            let special = solve(&a, 3, 3).unwrap();
+            assert_eq!(bits(&general), bits(&special), "{a:?}");
+        }
+    }
+
+    /// Random normalised games of every size, half of them with small
+    /// integer entries (ties, degenerate vertices), none with a saddle point.
+    fn normalised_games(count: usize, seed: u64) -> Vec<(Vec<f64>, usize, usize)> {
+        let mut state = seed;
+        let mut next = move || {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11
+        };
+        let mut out = Vec::new();
+        while out.len() < count {
+            let (m, n) = (2 + next() as usize % 8, 2 + next() as usize % 8);
+            let ints = out.len() % 2 == 1;
+            let a: Vec<f64> = (0..m * n)
+                .map(|_| {
+                    if ints {
+                        (next() % 4) as f64
+                    } else {
+                        next() as f64 / (1u64 << 53) as f64
+                    }
+                })
+                .collect();
+            let (lo, hi) = scan(&a, n).unwrap();
+            if lo == hi || saddle_point(&a, m, n).is_some() {
+                continue;
+            }
+            let norm = Normaliser::new(lo, hi);
+            out.push((a.iter().map(|&x| norm.map(x)).collect(), m, n));
+        }
+        out
+    }
+
+    // The fallback hides a broken fast path from the public API, so each
+    // path is checked here on its own.
+
+    #[test]
+    fn closed_form_2x2_is_exact_on_its_own() {
+        let mut state = 99u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut tested = 0;
+        while tested < 2000 {
+            let a = [next(), next(), next(), next()];
+            if saddle_point(&a, 2, 2).is_some() {
+                continue;
+            }
+            tested += 1;
+            let c = Certified::new(&a, 2, 2, mixed_2x2(&a));
+            assert!(c.gap() <= 1e-14, "gap {} for {a:?}", c.gap());
+            assert!(c.rg <= c.lp_value + 1e-14 && c.lp_value <= c.cg + 1e-14);
+        }
+    }
+
+    #[test]
+    fn f64_simplex_certifies_ordinary_games_on_its_own() {
+        for (w, m, n) in normalised_games(3000, 7) {
+            let c = Certified::new(&w, m, n, simplex::<f64, 10>(&w, m, n));
+            assert!(c.gap() <= CERT_GAP, "gap {} for {w:?} ({m}x{n})", c.gap());
+            assert!((c.value() - c.lp_value).abs() <= CERT_GAP);
+        }
+    }
+
+    #[test]
+    fn blands_rule_alone_reaches_the_optimum() {
+        for (w, m, n) in normalised_games(3000, 8) {
+            let c = Certified::new(&w, m, n, simplex_with::<f64, 10>(&w, m, n, 0));
+            assert!(c.gap() <= CERT_GAP, "gap {} for {w:?} ({m}x{n})", c.gap());
+        }
+    }
+
+    #[test]
+    fn double_double_simplex_certifies_on_its_own() {
+        for (w, m, n) in normalised_games(1000, 9) {
+            let c = Certified::new(&w, m, n, simplex_dd(&w, m, n));
+            assert!(c.gap() <= 1e-14, "gap {} for {w:?} ({m}x{n})", c.gap());
+        }
+    }
+
+    #[test]
+    fn double_double_fallback_repairs_what_f64_gets_wrong() {
+        // Integers plus 1e-10 noise: the f64 simplex pivots on a tiny element
+        // (2.4e-11) and ends 0.4 away from the value; the fallback fixes it.
+        let a = [
+            -0.9999999995301211,
+            -1.1949487535713367e-10,
+            2.000000000401968,
+            -9.865481773403518e-12,
+            0.9999999997623193,
+            1.9999999998293259,
+            1.9999999999370806,
+            1.9999999996063427,
+            0.9999999998388037,
+            -1.0000000003564142,
+            0.9999999999098755,
+            -0.9999999995529942,
+            1.999999999941608,
+            -0.9999999998228086,
+            0.9999999997701612,
+            4.1796258424170576e-10,
+            2.0000000001217444,
+            -4.3258040389244527e-11,
+            -1.999999999659432,
+            0.9999999997376022,
+            -0.9999999998955191,
+            -1.122099550055209e-10,
+            2.0000000002844693,
+            3.4124557697307647e-10,
+            -2.0000000004652017,
+            -1.9999999998700053,
+            1.9999999995057136,
+        ];
+        let (lo, hi) = scan(&a, 3).unwrap();
+        let norm = Normaliser::new(lo, hi);
+        let w: Vec<f64> = a.iter().map(|&x| norm.map(x)).collect();
+        let fast = Certified::new(&w, 9, 3, simplex::<f64, 10>(&w, 9, 3));
+        assert!(
+            fast.gap() > 0.01,
+            "the f64 path no longer fails here: {}",
+            fast.gap()
+        );
+        let slow = Certified::new(&w, 9, 3, simplex_dd(&w, 9, 3));
+        assert!(slow.gap() <= CERT_GAP, "gap {}", slow.gap());
+        let sol = solve(&a, 9, 3).unwrap();
+        let rg = row_guarantee(&a, 9, 3, sol.row.as_slice());
+        let cg = col_guarantee(&a, 9, 3, sol.col.as_slice());
+        assert!(cg - rg <= 1e-11, "{rg} {cg}");
+    }
+
     #[test]
     fn tiny_prescale_is_a_power_of_two() {
         assert_eq!(TINY_PRESCALE, 2f64.powi(600));
+    }
+
+    #[test]
+    fn double_double_is_more_precise_than_f64() {
+        let third = Dd::from_f64(1.0) / Dd::from_f64(3.0);
+        let back = third * Dd::from_f64(3.0) - Dd::from_f64(1.0);
+        assert!(back.to_f64().abs() < 1e-31, "{back:?}");
+        // 1 + 2^-80 is lost in f64 but kept in double-double.
+        let tiny = Dd::from_f64(2f64.powi(-80));
+        let sum = Dd::from_f64(1.0) + tiny;
+        assert_eq!((sum - Dd::from_f64(1.0)).to_f64(), 2f64.powi(-80));
+        assert!(sum > Dd::from_f64(1.0));
     }
 }

@@ -9,7 +9,11 @@
 //!   mixed strategy (reading notes, item 16);
 //! * `mg2`, `mg3` are MG-k, the k-step recursive matrix game of Austin et al.: the
 //!   value of a state `k` maneuvers deep is the shaped reward there, and each level
-//!   above takes the value of the matrix game of its children. MG-1 is MG.
+//!   above takes the value of the matrix game of its children. MG-1 is MG;
+//! * `smcts`, `smcts-g`, `smcts-m` are the paper's SMCTS with random, greedy and matrix
+//!   playouts (M_tree = 9, UCB1 c = 0.2, K_sim = 10, gamma = 0.8, max child), with every
+//!   knob settable: `smcts-m:policy=rm,iterations=5000,final=mixed` (see
+//!   [`Tactic::with_option`]).
 //!
 //! All randomness comes from the [`Rng`] passed in; ties are broken at random.
 
@@ -23,13 +27,17 @@ use crate::dogfight::{Dogfight, DogfightState};
 use crate::error::{Error, Result};
 use crate::game::Player;
 use crate::rng::Rng;
+use crate::search::{
+    Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SearchReport,
+    SelectionPolicy,
+};
 use crate::solver::{Strategy, solve_3x3};
 
 /// Deepest MG-k recursion accepted (9^k leaf evaluations per decision).
 pub const MAX_MG_DEPTH: u8 = 3;
 
-/// A tactic without search state.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+/// A tactic: how a player chooses its maneuver.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Tactic {
     /// Never rolls.
@@ -42,14 +50,144 @@ pub enum Tactic {
     Mg,
     /// The k-step recursive matrix game (k in 1..=3; k = 1 is MG).
     MgK(u8),
+    /// Simultaneous-move MCTS with this configuration.
+    Smcts(SearchConfig),
 }
 
 impl Tactic {
     /// Every name [`Tactic::from_str`] accepts, for help texts and errors.
-    pub const NAMES: &'static [&'static str] = &["hold", "random", "greedy", "mg", "mg2", "mg3"];
+    pub const NAMES: &'static [&'static str] = &[
+        "hold", "random", "greedy", "mg", "mg2", "mg3", "smcts", "smcts-g", "smcts-m",
+    ];
+
+    /// The paper's SMCTS with the given playout (M_tree = 9, UCB1 c = 0.2, K_sim = 10,
+    /// gamma = 0.8, max child).
+    pub fn smcts(playout: PlayoutPolicy) -> Tactic {
+        Tactic::Smcts(SearchConfig {
+            playout,
+            ..SearchConfig::PAPER_M
+        })
+    }
+
+    /// Checks an SMCTS configuration (other tactics are always valid).
+    pub fn validate(&self) -> Result<()> {
+        match self {
+            Tactic::Smcts(c) => c.validate(),
+            Tactic::MgK(k) if *k == 0 || *k > MAX_MG_DEPTH => Err(Error::range(
+                "tactic mg-k depth",
+                f64::from(*k),
+                format!("k must be in [1, {MAX_MG_DEPTH}]"),
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// Is this a search tactic?
+    pub fn is_search(&self) -> bool {
+        matches!(self, Tactic::Smcts(_))
+    }
+
+    /// Sets one SMCTS option by name: `policy` (ucb1, thompson, ucb1-tuned, exp3, rm),
+    /// `c`, `c1`, `c2`, `explore` (EXP3 / RM exploration gamma), `playout` (random,
+    /// epsilon-greedy, greedy, matrix), `epsilon`, `final` (max, robust, robust-max,
+    /// secure, mixed, nash), `a` (secure's width), `nodes`, `iterations`, `time-ms`,
+    /// `discount` (gamma), `horizon` (K_sim), `reuse` (true / false). Setting a budget
+    /// key replaces the preset budget (so `iterations=5000` alone means 5000 iterations
+    /// with no node cap); budget keys set together combine. Errors name the key.
+    pub fn with_option(self, key: &str, value: &str) -> Result<Tactic> {
+        let Tactic::Smcts(mut c) = self else {
+            return Err(Error::Inconsistent {
+                field: key.into(),
+                rule: format!("is an SMCTS option; tactic {} has no options", self.name()),
+            });
+        };
+        let num = |v: &str| -> Result<f64> {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| Error::parse(key, v, "a number"))
+        };
+        let int = |v: &str| -> Result<u64> {
+            v.trim()
+                .parse::<u64>()
+                .map_err(|_| Error::parse(key, v, "a non-negative integer"))
+        };
+        let key_norm = key.trim().to_ascii_lowercase().replace('_', "-");
+        match key_norm.as_str() {
+            "policy" => {
+                c.policy = SelectionPolicy::from_name(value)?;
+            }
+            "c" => match &mut c.policy {
+                SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => *c = num(value)?,
+                _ => return Err(wrong_policy(key, &c.policy)),
+            },
+            "c1" | "c2" => match &mut c.policy {
+                SelectionPolicy::Thompson { c1, c2 } => {
+                    let v = num(value)?;
+                    if key_norm == "c1" { *c1 = v } else { *c2 = v }
+                }
+                _ => return Err(wrong_policy(key, &c.policy)),
+            },
+            "explore" | "exploration" => match &mut c.policy {
+                SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
+                    *gamma = num(value)?
+                }
+                _ => return Err(wrong_policy(key, &c.policy)),
+            },
+            "playout" => c.playout = PlayoutPolicy::from_name(value)?,
+            "epsilon" => {
+                c.playout = PlayoutPolicy::EpsilonGreedy {
+                    epsilon: num(value)?,
+                }
+            }
+            "final" | "final-move" => c.final_move = FinalMove::from_name(value)?,
+            "a" => c.final_move = FinalMove::Secure { a: num(value)? },
+            "nodes" | "iterations" | "time-ms" => {
+                if c.budget == Budget::PAPER {
+                    c.budget = Budget::default();
+                }
+                match key_norm.as_str() {
+                    "nodes" => {
+                        let n = int(value)?;
+                        c.budget.nodes = Some(u32::try_from(n).unwrap_or(u32::MAX));
+                    }
+                    "iterations" => c.budget.iterations = Some(int(value)?),
+                    _ => c.budget.time_ms = Some(num(value)?),
+                }
+            }
+            "discount" | "gamma" => c.discount.gamma = num(value)?,
+            "horizon" | "k-sim" => {
+                let n = int(value)?;
+                c.discount.horizon = u32::try_from(n).unwrap_or(u32::MAX);
+            }
+            "reuse" => {
+                c.reuse = match value.trim().to_ascii_lowercase().as_str() {
+                    "true" | "yes" | "1" | "on" | "" => true,
+                    "false" | "no" | "0" | "off" => false,
+                    _ => return Err(Error::parse(key, value, "true or false")),
+                }
+            }
+            _ => {
+                return Err(Error::parse(
+                    "smcts option",
+                    key,
+                    "one of policy, c, c1, c2, explore, playout, epsilon, final, a, nodes, \
+                     iterations, time-ms, discount, horizon, reuse",
+                ));
+            }
+        }
+        let t = Tactic::Smcts(c);
+        t.validate()?;
+        Ok(t)
+    }
 
     /// Chooses a maneuver for `me` in `state` (a terminal state gets `Hold`).
-    pub fn decide(&self, game: &Dogfight, state: &DogfightState, me: Player, rng: &mut Rng) -> Maneuver {
+    pub fn decide(
+        &self,
+        game: &Dogfight,
+        state: &DogfightState,
+        me: Player,
+        rng: &mut Rng,
+    ) -> Maneuver {
         if state.status.is_terminal() {
             return Maneuver::Hold;
         }
@@ -66,7 +204,32 @@ impl Tactic {
                 let m = payoff_matrix(game, state, me, |c| mg_value(game, c, me, k - 1));
                 sample(&m, rng)
             }
+            Tactic::Smcts(config) => {
+                let mut pilot = SmctsPilot::new(config, Box::new(NoClock));
+                pilot.decide(game, state, me, rng)
+            }
         }
+    }
+
+    /// A pilot for this tactic: a search tactic gets its own tree (kept between
+    /// decisions with `reuse`) and reads time budgets from `clock`.
+    pub fn pilot(&self, clock: Box<dyn Clock + Send>) -> Result<Box<dyn Pilot + Send>> {
+        self.validate()?;
+        Ok(match *self {
+            Tactic::Smcts(config) => {
+                if config.budget.nodes.is_none()
+                    && config.budget.iterations.is_none()
+                    && !clock.is_real()
+                {
+                    return Err(Error::Inconsistent {
+                        field: "budget.time_ms".into(),
+                        rule: "a time budget alone needs a clock".into(),
+                    });
+                }
+                Box::new(SmctsPilot::new(config, clock))
+            }
+            t => Box::new(t),
+        })
     }
 
     /// The canonical name (`"mg2"` etc.).
@@ -77,8 +240,71 @@ impl Tactic {
             Tactic::Greedy => "greedy".into(),
             Tactic::Mg => "mg".into(),
             Tactic::MgK(k) => format!("mg{k}"),
+            Tactic::Smcts(c) => {
+                let base = match c.playout {
+                    PlayoutPolicy::Random => "smcts",
+                    PlayoutPolicy::Greedy => "smcts-g",
+                    PlayoutPolicy::Matrix => "smcts-m",
+                    PlayoutPolicy::EpsilonGreedy { .. } => "smcts-eg",
+                };
+                let preset = SearchConfig {
+                    playout: c.playout,
+                    ..SearchConfig::PAPER_M
+                };
+                if *c == preset {
+                    base.to_string()
+                } else {
+                    format!("{base}:{}", options_text(c))
+                }
+            }
         }
     }
+}
+
+fn wrong_policy(key: &str, p: &SelectionPolicy) -> Error {
+    Error::Inconsistent {
+        field: key.into(),
+        rule: format!("does not apply to policy {}", p.name()),
+    }
+}
+
+/// The options of an SMCTS configuration as `key=value,...` (what [`Tactic::from_str`]
+/// reads back).
+fn options_text(c: &SearchConfig) -> String {
+    let mut o = vec![format!("policy={}", c.policy.name())];
+    match c.policy {
+        SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => o.push(format!("c={c}")),
+        SelectionPolicy::Thompson { c1, c2 } => {
+            o.push(format!("c1={c1}"));
+            o.push(format!("c2={c2}"));
+        }
+        SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
+            o.push(format!("explore={gamma}"))
+        }
+    }
+    match c.playout {
+        PlayoutPolicy::EpsilonGreedy { epsilon } => o.push(format!("epsilon={epsilon}")),
+        p => o.push(format!("playout={}", p.name())),
+    }
+    match c.final_move {
+        FinalMove::Secure { a } => o.push(format!("a={a}")),
+        f => o.push(format!("final={}", f.name())),
+    }
+    if let Some(n) = c.budget.nodes {
+        o.push(format!("nodes={n}"));
+    }
+    if let Some(n) = c.budget.iterations {
+        o.push(format!("iterations={n}"));
+    }
+    if let Some(t) = c.budget.time_ms {
+        o.push(format!("time-ms={t}"));
+    }
+    o.push(format!("discount={}", c.discount.gamma));
+    o.push(format!("horizon={}", c.discount.horizon));
+    if c.reuse {
+        o.push("reuse=true".into());
+    }
+    o.join(",")
 }
 
 impl fmt::Display for Tactic {
@@ -91,14 +317,20 @@ impl FromStr for Tactic {
     type Err = Error;
     fn from_str(s: &str) -> Result<Tactic> {
         let t = s.trim().to_ascii_lowercase();
-        let unknown = || {
-            Error::parse(
-                "tactic",
-                s,
-                format!("one of {}", Tactic::NAMES.join(", ")),
-            )
-        };
+        let unknown = || Error::parse("tactic", s, format!("one of {}", Tactic::NAMES.join(", ")));
+        if let Some((name, opts)) = t.split_once(':') {
+            let mut tactic: Tactic = name.parse()?;
+            for kv in opts.split(',').filter(|x| !x.trim().is_empty()) {
+                let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+                tactic = tactic.with_option(k, v)?;
+            }
+            return Ok(tactic);
+        }
         match t.as_str() {
+            "smcts" => Ok(Tactic::smcts(PlayoutPolicy::Random)),
+            "smcts-g" => Ok(Tactic::smcts(PlayoutPolicy::Greedy)),
+            "smcts-m" => Ok(Tactic::smcts(PlayoutPolicy::Matrix)),
+            "smcts-eg" => Ok(Tactic::smcts(PlayoutPolicy::EpsilonGreedy { epsilon: 0.1 })),
             "hold" => Ok(Tactic::Hold),
             "random" => Ok(Tactic::Random),
             "greedy" => Ok(Tactic::Greedy),
@@ -164,7 +396,9 @@ pub fn mg_value(game: &Dogfight, state: &DogfightState, me: Player, depth: u8) -
 
 /// The maxmin mixed strategy of a 3 x 3 payoff matrix (uniform if it could not be solved).
 pub fn maxmin_strategy(m: &[[f64; 3]; 3]) -> Strategy {
-    solve_3x3(m).map(|s| s.row).unwrap_or_else(|_| Strategy::uniform(3))
+    solve_3x3(m)
+        .map(|s| s.row)
+        .unwrap_or_else(|_| Strategy::uniform(3))
 }
 
 fn sample(m: &[[f64; 3]; 3], rng: &mut Rng) -> Maneuver {
@@ -181,18 +415,147 @@ fn greedy(game: &Dogfight, state: &DogfightState, me: Player, rng: &mut Rng) -> 
 /// (a search tree that is reused, say).
 pub trait Pilot {
     /// Chooses `me`'s maneuver in `state`.
-    fn decide(&mut self, game: &Dogfight, state: &DogfightState, me: Player, rng: &mut Rng) -> Maneuver;
+    fn decide(
+        &mut self,
+        game: &Dogfight,
+        state: &DogfightState,
+        me: Player,
+        rng: &mut Rng,
+    ) -> Maneuver;
     /// Told the joint maneuver actually flown, after both have decided.
     fn observe(&mut self, _joint: [Maneuver; 2]) {}
+    /// The report of the last decision's search, for search tactics.
+    fn last_report(&self) -> Option<&SearchReport> {
+        None
+    }
     /// A name for reports.
     fn name(&self) -> String;
 }
 
 impl Pilot for Tactic {
-    fn decide(&mut self, game: &Dogfight, state: &DogfightState, me: Player, rng: &mut Rng) -> Maneuver {
+    fn decide(
+        &mut self,
+        game: &Dogfight,
+        state: &DogfightState,
+        me: Player,
+        rng: &mut Rng,
+    ) -> Maneuver {
         Tactic::decide(self, game, state, me, rng)
     }
     fn name(&self) -> String {
         Tactic::name(self)
     }
+}
+
+/// An SMCTS player: one search per decision, or one tree kept across decisions with
+/// `reuse` (the subtree of the joint maneuver flown becomes the next root).
+pub struct SmctsPilot {
+    config: SearchConfig,
+    clock: Box<dyn Clock + Send>,
+    tree: Option<Search<Dogfight>>,
+    report: Option<SearchReport>,
+}
+
+impl SmctsPilot {
+    /// A pilot searching with `config`, reading time budgets from `clock`.
+    pub fn new(config: SearchConfig, clock: Box<dyn Clock + Send>) -> SmctsPilot {
+        SmctsPilot {
+            config,
+            clock,
+            tree: None,
+            report: None,
+        }
+    }
+
+    /// The tree of the last decision (kept only with `reuse`, or until the next
+    /// decision).
+    pub fn tree(&self) -> Option<&Search<Dogfight>> {
+        self.tree.as_ref()
+    }
+}
+
+impl Pilot for SmctsPilot {
+    fn decide(
+        &mut self,
+        game: &Dogfight,
+        state: &DogfightState,
+        me: Player,
+        rng: &mut Rng,
+    ) -> Maneuver {
+        if state.status.is_terminal() {
+            return Maneuver::Hold;
+        }
+        let seed = rng.next_u64();
+        let keep = self.config.reuse
+            && self
+                .tree
+                .as_ref()
+                .is_some_and(|t| t.root_state() == state && t.game() == game);
+        if !keep {
+            match Search::new(game.clone(), *state, self.config, seed) {
+                Ok(t) => self.tree = Some(t),
+                Err(_) => return Maneuver::Hold,
+            }
+        }
+        let Some(tree) = self.tree.as_mut() else {
+            return Maneuver::Hold;
+        };
+        tree.reseed(seed);
+        tree.restart_budget();
+        let clock: &dyn Clock = &*self.clock;
+        if tree.complete(clock).is_err() {
+            // Only a time budget without a clock gets here: search a minimal tree.
+            let _ = tree.set_budget(Budget::PAPER);
+            let _ = tree.complete(clock);
+        }
+        if self.config.final_move == FinalMove::RobustMax {
+            continue_until_robust_max(tree, me, clock);
+        }
+        let a = tree.best(me);
+        self.report = Some(tree.report());
+        Maneuver::from_index(a).unwrap_or(Maneuver::Hold)
+    }
+
+    fn observe(&mut self, joint: [Maneuver; 2]) {
+        if self.config.reuse {
+            if let Some(t) = self.tree.as_mut() {
+                t.advance(joint[0].index(), joint[1].index());
+            }
+        } else {
+            self.tree = None;
+        }
+    }
+
+    fn last_report(&self) -> Option<&SearchReport> {
+        self.report.as_ref()
+    }
+
+    fn name(&self) -> String {
+        Tactic::Smcts(self.config).name()
+    }
+}
+
+/// Robust-max: continue the search (up to the same budget again) until one action has
+/// both the highest mean and the most visits.
+fn continue_until_robust_max(tree: &mut Search<Dogfight>, me: Player, clock: &dyn Clock) {
+    let b = tree.config().budget;
+    let extended = Budget {
+        nodes: b.nodes.map(|n| n.saturating_mul(2)),
+        iterations: b.iterations.map(|n| n.saturating_mul(2)),
+        time_ms: b.time_ms.map(|t| t * 2.0),
+    };
+    if tree.set_budget(extended).is_err() {
+        return;
+    }
+    let config = *tree.config();
+    loop {
+        let (_, settled) = tree.root_stats().final_distribution(me, &config);
+        if settled {
+            break;
+        }
+        if tree.run(16, clock).done {
+            break;
+        }
+    }
+    let _ = tree.set_budget(b);
 }

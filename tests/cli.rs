@@ -1,4 +1,5 @@
 //! The `dogfight` command: output formats, negative numbers, errors and exit codes.
+#![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::process::Command;
@@ -7,7 +8,10 @@ use serde_json::Value;
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver, fly_sequence};
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_dogfight")).args(args).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dogfight"))
+        .args(args)
+        .output()
+        .unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8(out.stdout).unwrap(),
@@ -23,7 +27,14 @@ fn json(args: &[&str]) -> Value {
 
 #[test]
 fn fly_json_with_negative_numbers_matches_the_library() {
-    let v = json(&["fly", "--init", "-3,2.5,-90,0", "--maneuvers", "LLHRR", "--json"]);
+    let v = json(&[
+        "fly",
+        "--init",
+        "-3,2.5,-90,0",
+        "--maneuvers",
+        "LLHRR",
+        "--json",
+    ]);
     let states = v["states"].as_array().unwrap();
     assert_eq!(states.len(), 6, "initial state plus one per maneuver");
     let p = AircraftParams::PAPER;
@@ -32,7 +43,12 @@ fn fly_json_with_negative_numbers_matches_the_library() {
     let expect = fly_sequence(&init, &ms, &p);
     for (k, (s, e)) in states.iter().zip(&expect).enumerate() {
         assert_eq!(s["t"].as_f64().unwrap(), k as f64);
-        for (key, val) in [("x", e.x), ("y", e.y), ("heading", e.heading), ("bank", e.bank)] {
+        for (key, val) in [
+            ("x", e.x),
+            ("y", e.y),
+            ("heading", e.heading),
+            ("bank", e.bank),
+        ] {
             assert_eq!(s[key].as_f64().unwrap(), val, "state {k} {key}");
         }
     }
@@ -41,7 +57,16 @@ fn fly_json_with_negative_numbers_matches_the_library() {
     let s = json(&["fly", "--init", "0,0,0,0", "--maneuvers", "SS", "--json"]);
     assert!((s["states"][2]["x"].as_f64().unwrap() - 5.0).abs() < 1e-12);
     // Aircraft options change the result.
-    let slow = json(&["fly", "--init", "0,0,0,0", "--maneuvers", "R", "--roll-rate", "10", "--json"]);
+    let slow = json(&[
+        "fly",
+        "--init",
+        "0,0,0,0",
+        "--maneuvers",
+        "R",
+        "--roll-rate",
+        "10",
+        "--json",
+    ]);
     assert!((slow["states"][1]["bank"].as_f64().unwrap() - 10f64.to_radians()).abs() < 1e-12);
 }
 
@@ -49,7 +74,10 @@ fn fly_json_with_negative_numbers_matches_the_library() {
 fn fly_human_output_is_a_table() {
     let (code, out, _) = run(&["fly", "--init", "0,0,0,0", "--maneuvers", "RH"]);
     assert_eq!(code, 0);
-    assert!(out.contains("heading (deg)") && out.lines().count() == 4, "{out}");
+    assert!(
+        out.contains("heading (deg)") && out.lines().count() == 4,
+        "{out}"
+    );
 }
 
 #[test]
@@ -57,7 +85,12 @@ fn solve_json() {
     let v = json(&["solve", "[[0,-1,1],[1,0,-1],[-1,1,0]]", "--json"]);
     assert!(v["value"].as_f64().unwrap().abs() < 1e-12);
     for side in ["row", "col"] {
-        let p: Vec<f64> = v[side].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let p: Vec<f64> = v[side]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
         assert_eq!(p.len(), 3);
         assert!(p.iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-12), "{p:?}");
     }
@@ -84,44 +117,109 @@ fn play_json_and_text() {
         assert!(t > 0.0 && t <= 70.0);
     }
     // The same seed gives the same game; the initial states can be given.
-    assert_eq!(v, json(&["play", "--p1", "mg2", "--p2", "mg", "--seed", "3", "--json"]));
+    assert_eq!(
+        v,
+        json(&["play", "--p1", "mg2", "--p2", "mg", "--seed", "3", "--json"])
+    );
     let g = json(&[
-        "play", "--p1", "hold", "--p2", "hold", "--init1", "0,0,0,0", "--init2", "3.3,0,0,0", "--json",
+        "play",
+        "--p1",
+        "hold",
+        "--p2",
+        "hold",
+        "--init1",
+        "0,0,0,0",
+        "--init2",
+        "3.3,0,0,0",
+        "--json",
     ]);
-    assert_eq!(g["outcome"], "draw", "same speed and heading, never closing");
+    assert_eq!(
+        g["outcome"], "draw",
+        "same speed and heading, never closing"
+    );
     assert_eq!(g["states"].as_array().unwrap().len(), 71);
-    let g = json(&["play", "--p1", "hold", "--p2", "hold", "--init1", "-4,0,0,0", "--init2", "0,0,180,0", "--substeps", "--json"]);
+    let g = json(&[
+        "play",
+        "--p1",
+        "hold",
+        "--p2",
+        "hold",
+        "--init1",
+        "-4,0,0,0",
+        "--init2",
+        "0,0,180,0",
+        "--substeps",
+        "--json",
+    ]);
     assert!(g["substeps"].as_array().unwrap().len() > 20);
     let (code, out, _) = run(&["play", "--p1", "mg", "--p2", "random", "--seed", "1"]);
     assert_eq!(code, 0);
-    assert!(out.contains("aircraft 1 (blue, mg)") && out.contains("maneuvers flown"), "{out}");
+    assert!(
+        out.contains("aircraft 1 (blue, mg)") && out.contains("maneuvers flown"),
+        "{out}"
+    );
     // Decision-only checks and slower roll rates are accepted.
-    json(&["play", "--check", "decision", "--p2-roll-rate", "22.5", "--seed", "2", "--json"]);
+    json(&[
+        "play",
+        "--check",
+        "decision",
+        "--p2-roll-rate",
+        "22.5",
+        "--seed",
+        "2",
+        "--json",
+    ]);
 }
 
 #[test]
 fn errors_are_one_line_with_exit_code_2() {
     let cases: &[(&[&str], &str)] = &[
-        (&["fly", "--init", "0,0,0", "--maneuvers", "L"], "X,Y,HEADING_DEG,BANK_DEG"),
+        (
+            &["fly", "--init", "0,0,0", "--maneuvers", "L"],
+            "X,Y,HEADING_DEG,BANK_DEG",
+        ),
         (&["fly", "--init", "0,0,0,0", "--maneuvers", "LQ"], "\"Q\""),
-        (&["fly", "--init", "0,0,0,0", "--maneuvers", "L", "--speed", "0"], "speed"),
-        (&["fly", "--init", "0,0,0,40", "--maneuvers", "L"], "init.bank"),
+        (
+            &[
+                "fly",
+                "--init",
+                "0,0,0,0",
+                "--maneuvers",
+                "L",
+                "--speed",
+                "0",
+            ],
+            "speed",
+        ),
+        (
+            &["fly", "--init", "0,0,0,40", "--maneuvers", "L"],
+            "init.bank",
+        ),
         (&["solve", "[[1,2],[3]]"], "row 1"),
         (&["solve", "[[1,\"a\"]]"], "matrix"),
         (&["solve", "not json"], "matrix"),
         (&["play", "--p1", "alphago"], "p1.tactic"),
-        (&["play", "--init1", "0,0,0,0"], "both initial states or neither"),
+        (
+            &["play", "--init1", "0,0,0,0"],
+            "both initial states or neither",
+        ),
         (&["play", "--check", "sometimes"], "substep or decision"),
         (&["play", "--k-game", "0"], "k_game"),
         (&["play", "--p2-roll-rate", "-5"], "aircraft2.roll_rate"),
-        (&["play", "--init1", "0,0,0,0", "--init2", "nan,0,0,0"], "init2"),
+        (
+            &["play", "--init1", "0,0,0,0", "--init2", "nan,0,0,0"],
+            "init2",
+        ),
     ];
     for (args, word) in cases {
         let (code, out, err) = run(args);
         assert_eq!(code, 2, "{args:?}: {out} {err}");
         assert!(out.is_empty(), "{args:?} printed {out:?}");
         assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.starts_with("error: ") && err.contains(word), "{args:?}: {err}");
+        assert!(
+            err.starts_with("error: ") && err.contains(word),
+            "{args:?}: {err}"
+        );
     }
     // clap's own errors also exit with 2.
     let (code, _, _) = run(&["fly"]);
@@ -134,5 +232,8 @@ fn errors_are_one_line_with_exit_code_2() {
 fn demo_runs() {
     let (code, out, _) = run(&["demo"]);
     assert_eq!(code, 0);
-    assert!(out.contains("rock-paper-scissors") && out.contains("Play:"), "{out}");
+    assert!(
+        out.contains("rock-paper-scissors") && out.contains("Play:"),
+        "{out}"
+    );
 }

@@ -1,5 +1,6 @@
 //! Same seed, same engagement, bit for bit; different seeds differ; and the native
 //! fingerprint that the wasm test compares against (tests/fixtures/engagements.json).
+#![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common {
@@ -9,7 +10,10 @@ mod common {
 use smcts_dogfight::runner::{InitialConditions, PlayOptions, play, streams};
 use smcts_dogfight::{Dogfight, GameRecord, Rng, Tactic};
 
-const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/engagements.json");
+const FIXTURE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/fixtures/engagements.json"
+);
 
 fn game_of(seed: u64, p1: Tactic, p2: Tactic) -> GameRecord {
     let game = Dogfight::paper();
@@ -17,7 +21,17 @@ fn game_of(seed: u64, p1: Tactic, p2: Tactic) -> GameRecord {
         .draw(&game, &mut Rng::stream(seed, streams::INITIAL))
         .unwrap();
     let (mut a, mut b) = (p1, p2);
-    play(&game, start, [&mut a, &mut b], seed, PlayOptions { k_game: 70, record_substeps: true }).unwrap()
+    play(
+        &game,
+        start,
+        [&mut a, &mut b],
+        seed,
+        PlayOptions {
+            k_game: 70,
+            record_substeps: true,
+        },
+    )
+    .unwrap()
 }
 
 #[test]
@@ -48,11 +62,15 @@ fn different_seeds_differ() {
     assert_ne!(a.states[0], b.states[0], "initial draws differ");
     // Same start, different seeds: the mixed strategies sample differently.
     let game = Dogfight::paper();
-    let start = InitialConditions::DEFAULT.draw(&game, &mut Rng::new(9)).unwrap();
+    let start = InitialConditions::DEFAULT
+        .draw(&game, &mut Rng::new(9))
+        .unwrap();
     let runs: Vec<_> = (0..4u64)
         .map(|seed| {
             let (mut x, mut y) = (Tactic::Random, Tactic::Random);
-            play(&game, start, [&mut x, &mut y], seed, PlayOptions::default()).unwrap().maneuvers
+            play(&game, start, [&mut x, &mut y], seed, PlayOptions::default())
+                .unwrap()
+                .maneuvers
         })
         .collect();
     assert!(runs.windows(2).all(|w| w[0] != w[1]), "{runs:?}");
@@ -88,6 +106,9 @@ fn native_fingerprint_matches_the_fixture() {
     );
     // The fixture is not trivial: games of several lengths and outcomes.
     let games = now["games"].as_array().unwrap();
-    let outcomes: std::collections::HashSet<_> = games.iter().map(|g| g["outcome"].as_str().unwrap()).collect();
+    let outcomes: std::collections::HashSet<_> = games
+        .iter()
+        .map(|g| g["outcome"].as_str().unwrap())
+        .collect();
     assert!(outcomes.len() >= 2, "{outcomes:?}");
 }

@@ -1,4 +1,5 @@
 //! The aircraft model against hand-derived cases, symmetry and invariance.
+#![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::f64::consts::PI;
@@ -66,11 +67,20 @@ fn full_bank_turn_matches_coordinated_turn_rate_and_radius() {
     }
     let dtheta = rate * P.dt;
     let discrete = P.speed * P.dt / (2.0 * (dtheta / 2.0).sin());
-    assert!((r0 - discrete).abs() < 1e-9, "{r0} vs polygon radius {discrete}");
+    assert!(
+        (r0 - discrete).abs() < 1e-9,
+        "{r0} vs polygon radius {discrete}"
+    );
     let euler_bound = P.speed * P.dt;
-    assert!((r0 - radius).abs() < euler_bound, "radius {r0} vs analytical {radius}");
+    assert!(
+        (r0 - radius).abs() < euler_bound,
+        "radius {r0} vs analytical {radius}"
+    );
     // Sanity of the hand numbers: 1.666 rad/s and 1.50 m at the paper's settings.
-    assert!((rate - 1.6664).abs() < 1e-3 && (radius - 1.5002).abs() < 1e-3, "{rate} {radius}");
+    assert!(
+        (rate - 1.6664).abs() < 1e-3 && (radius - 1.5002).abs() < 1e-3,
+        "{rate} {radius}"
+    );
 }
 
 fn circumcentre(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> (f64, f64) {
@@ -87,7 +97,11 @@ fn full_bank_turn_radius_converges_as_dt_shrinks() {
     let radius = P.speed * P.speed / (GRAVITY * bank.tan());
     let mut errors = vec![];
     for dt in [0.05, 0.005, 0.0005] {
-        let p = AircraftParams { dt, substeps: (1.0 / dt).round() as u32, ..P };
+        let p = AircraftParams {
+            dt,
+            substeps: (1.0 / dt).round() as u32,
+            ..P
+        };
         let mut s = AircraftState::new(0.0, 0.0, 0.0, bank, &p);
         let mut worst: f64 = 0.0;
         for _ in 0..3 {
@@ -98,7 +112,10 @@ fn full_bank_turn_radius_converges_as_dt_shrinks() {
         errors.push(worst);
     }
     // First order: ten times smaller steps, about ten times smaller error.
-    assert!(errors[1] < errors[0] / 5.0 && errors[2] < errors[1] / 5.0, "{errors:?}");
+    assert!(
+        errors[1] < errors[0] / 5.0 && errors[2] < errors[1] / 5.0,
+        "{errors:?}"
+    );
 }
 
 #[test]
@@ -114,7 +131,11 @@ fn roll_rate_and_clamp() {
     assert_eq!(s.bank, P.bank_max);
     // From +23 deg one left maneuver rolls 45 deg to -22 deg, the next hits the clamp.
     let s = fly(&s, Maneuver::Left, &P);
-    assert!((s.bank + 22f64.to_radians()).abs() < 1e-12, "{}", s.bank.to_degrees());
+    assert!(
+        (s.bank + 22f64.to_radians()).abs() < 1e-12,
+        "{}",
+        s.bank.to_degrees()
+    );
     let s = fly(&s, Maneuver::Left, &P);
     assert_eq!(s.bank, -P.bank_max);
     // Hold keeps whatever bank it has.
@@ -122,7 +143,11 @@ fn roll_rate_and_clamp() {
     assert_eq!(fly(&mid, Maneuver::Hold, &P).bank, mid.bank);
     // The slow-roll preset needs about 1.02 s to reach the limit from wings level.
     let slow = AircraftParams::PAPER_SLOW_ROLL;
-    let s = fly(&AircraftState::new(0.0, 0.0, 0.0, 0.0, &slow), Maneuver::Left, &slow);
+    let s = fly(
+        &AircraftState::new(0.0, 0.0, 0.0, 0.0, &slow),
+        Maneuver::Left,
+        &slow,
+    );
     assert!(s.bank > -slow.bank_max && (s.bank + 22.5f64.to_radians()).abs() < 1e-12);
 }
 
@@ -192,8 +217,15 @@ fn maneuver_letters_and_names() {
     assert_eq!(
         Maneuver::parse_sequence("LlHhSsRr, L").unwrap(),
         vec![
-            Maneuver::Left, Maneuver::Left, Maneuver::Hold, Maneuver::Hold, Maneuver::Hold,
-            Maneuver::Hold, Maneuver::Right, Maneuver::Right, Maneuver::Left
+            Maneuver::Left,
+            Maneuver::Left,
+            Maneuver::Hold,
+            Maneuver::Hold,
+            Maneuver::Hold,
+            Maneuver::Hold,
+            Maneuver::Right,
+            Maneuver::Right,
+            Maneuver::Left
         ]
     );
     let e = Maneuver::parse_sequence("LXR").unwrap_err().to_string();

@@ -1,4 +1,5 @@
 //! Geometry identities, win sets and rewards.
+#![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::f64::consts::PI;
@@ -33,8 +34,14 @@ fn hand_computed_bearing_and_angle_off() {
     assert!((r1.angle_off - PI / 2.0).abs() < 1e-12, "red flies across");
     assert!((r1.range - 2.0).abs() < 1e-15);
     let r2 = relative(&red, &blue);
-    assert!((r2.bearing - PI / 2.0).abs() < 1e-12, "blue is abeam of red");
-    assert!((r2.angle_off - PI).abs() < 1e-12, "blue points straight at red");
+    assert!(
+        (r2.bearing - PI / 2.0).abs() < 1e-12,
+        "blue is abeam of red"
+    );
+    assert!(
+        (r2.angle_off - PI).abs() < 1e-12,
+        "blue points straight at red"
+    );
     // 45 degrees off the nose.
     let r = relative(&st(0.0, 0.0, 45.0), &st(1.0, 0.0, 0.0));
     assert!((r.bearing - PI / 4.0).abs() < 1e-12 && r.angle_off.abs() < 1e-12);
@@ -57,9 +64,15 @@ fn zero_range_is_neutral_and_never_a_win() {
 fn win_set_membership_by_hand() {
     let game = Dogfight::paper();
     // Blue 2 m behind red, both north: blue wins.
-    assert_eq!(game.status_of(&[st(0.0, 0.0, 0.0), st(2.0, 0.0, 0.0)]), Status::Won(Player::One));
+    assert_eq!(
+        game.status_of(&[st(0.0, 0.0, 0.0), st(2.0, 0.0, 0.0)]),
+        Status::Won(Player::One)
+    );
     // Swapped roles: red wins.
-    assert_eq!(game.status_of(&[st(2.0, 0.0, 0.0), st(0.0, 0.0, 0.0)]), Status::Won(Player::Two));
+    assert_eq!(
+        game.status_of(&[st(2.0, 0.0, 0.0), st(0.0, 0.0, 0.0)]),
+        Status::Won(Player::Two)
+    );
     // Too far (3.5 m), too close (0.05 m), head-on (angle-off 180 deg): nobody.
     for pair in [
         [st(0.0, 0.0, 0.0), st(3.5, 0.0, 0.0)],
@@ -69,12 +82,30 @@ fn win_set_membership_by_hand() {
         assert_eq!(game.status_of(&pair), Status::Ongoing, "{pair:?}");
     }
     // Bearing just inside / outside 30 deg at 2 m.
-    let at = |deg: f64| st(2.0 * deg.to_radians().cos(), 2.0 * deg.to_radians().sin(), 0.0);
-    assert_eq!(game.status_of(&[st(0.0, 0.0, 0.0), at(29.9)]), Status::Won(Player::One));
-    assert_eq!(game.status_of(&[st(0.0, 0.0, 0.0), at(30.1)]), Status::Ongoing);
+    let at = |deg: f64| {
+        st(
+            2.0 * deg.to_radians().cos(),
+            2.0 * deg.to_radians().sin(),
+            0.0,
+        )
+    };
+    assert_eq!(
+        game.status_of(&[st(0.0, 0.0, 0.0), at(29.9)]),
+        Status::Won(Player::One)
+    );
+    assert_eq!(
+        game.status_of(&[st(0.0, 0.0, 0.0), at(30.1)]),
+        Status::Ongoing
+    );
     // Angle-off just inside / outside 60 deg, target on the nose.
-    assert_eq!(game.status_of(&[st(0.0, 0.0, 0.0), st(2.0, 0.0, 59.9)]), Status::Won(Player::One));
-    assert_eq!(game.status_of(&[st(0.0, 0.0, 0.0), st(2.0, 0.0, 60.1)]), Status::Ongoing);
+    assert_eq!(
+        game.status_of(&[st(0.0, 0.0, 0.0), st(2.0, 0.0, 59.9)]),
+        Status::Won(Player::One)
+    );
+    assert_eq!(
+        game.status_of(&[st(0.0, 0.0, 0.0), st(2.0, 0.0, 60.1)]),
+        Status::Ongoing
+    );
 }
 
 proptest! {
@@ -142,7 +173,10 @@ fn shaping_term_as_printed() {
 
 #[test]
 fn discounted_value_and_absorbing_terminal() {
-    let d = Discount { gamma: 0.5, horizon: 4 };
+    let d = Discount {
+        gamma: 0.5,
+        horizon: 4,
+    };
     assert_eq!(d.total_weight(), 1.0 + 0.5 + 0.25 + 0.125);
     assert_eq!(d.value(&[1.0, 2.0, 3.0, 4.0]), 1.0 + 1.0 + 0.75 + 0.5);
     // Longer sequences are cut at the horizon.
@@ -170,16 +204,29 @@ fn substep_check_catches_a_pass_through_the_zone() {
     let sub = Dogfight::paper();
     let dec = Dogfight::new(
         [P, P],
-        Rules { check: TerminalCheck::Decision, ..Rules::PAPER },
+        Rules {
+            check: TerminalCheck::Decision,
+            ..Rules::PAPER
+        },
     )
     .unwrap();
     let mut found = false;
     'outer: for i in 0..40 {
         for j in 0..36 {
             let blue = st(0.0, 0.0, 0.0);
-            let red = AircraftState::new(0.5 + 0.1 * f64::from(i), 0.0, f64::from(j * 10).to_radians(), 0.0, &P);
-            let Ok(s) = sub.initial_state(blue, red) else { continue };
-            if s.status.is_terminal() { continue; }
+            let red = AircraftState::new(
+                0.5 + 0.1 * f64::from(i),
+                0.0,
+                f64::from(j * 10).to_radians(),
+                0.0,
+                &P,
+            );
+            let Ok(s) = sub.initial_state(blue, red) else {
+                continue;
+            };
+            if s.status.is_terminal() {
+                continue;
+            }
             let m = [Maneuver::Hold, Maneuver::Hold];
             let a = sub.step(&s, m);
             let b = dec.step(&s, m);
@@ -193,7 +240,10 @@ fn substep_check_catches_a_pass_through_the_zone() {
             }
         }
     }
-    assert!(found, "no start where the zone is flown through between decisions");
+    assert!(
+        found,
+        "no start where the zone is flown through between decisions"
+    );
 }
 
 #[test]

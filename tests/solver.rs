@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 //! Tests of the matrix-game solver: hand-solved games, error cases, a bulk
 //! comparison with microlp as an independent LP oracle, and properties.
@@ -8,11 +9,11 @@
 //! value to within 1e-9. The guarantees are computed here independently of
 //! the crate's own `row_guarantee` / `col_guarantee` (which are tested too).
 
-use microlp::{ComparisonOp, OptimizationDirection, Problem};
+use microlp::{ComparisonOp, OptimizationDirection, Problem, SolveOptions};
 use proptest::prelude::*;
 use smcts_dogfight::solver::{
-    MAX_ACTIONS, NonFinite, Solution, SolverError, Strategy as Mixed, col_guarantee, row_guarantee, solve,
-    solve_3x3, solve_rows,
+    MAX_ACTIONS, NonFinite, Solution, SolverError, Strategy as Mixed, col_guarantee, row_guarantee,
+    solve, solve_3x3, solve_rows,
 };
 
 /// Accuracy asked of the solver, relative to `max(1, max |entry|)`.
@@ -64,7 +65,7 @@ fn assert_distribution(s: &Mixed, len: usize, what: &str) {
     assert_eq!(s.len(), len, "{what}: wrong length");
     assert_eq!(s.as_slice().len(), len);
     for (i, &x) in s.as_slice().iter().enumerate() {
-        assert!(x >= 0.0 && x <= 1.0, "{what}: probability [{i}] = {x}");
+        assert!((0.0..=1.0).contains(&x), "{what}: probability [{i}] = {x}");
     }
     let sum: f64 = s.as_slice().iter().sum();
     assert!((sum - 1.0).abs() <= 1e-12, "{what}: sum {sum}");
@@ -77,7 +78,11 @@ fn assert_optimal(a: &[f64], m: usize, n: usize, sol: &Solution) {
     assert_distribution(&sol.col, n, "col strategy");
     // Payoffs near f64::MAX would overflow the sums: check on a copy scaled
     // by a power of two (exact) to magnitude <= 1 when the entries are huge.
-    let shrink = if scale_of(a) > 1e300 { 2f64.powi(-1024 + 53) } else { 1.0 };
+    let shrink = if scale_of(a) > 1e300 {
+        2f64.powi(-1024 + 53)
+    } else {
+        1.0
+    };
     let a: Vec<f64> = a.iter().map(|x| x * shrink).collect();
     let value = sol.value * shrink;
     let scale = scale_of(&a);
@@ -95,34 +100,71 @@ fn assert_optimal(a: &[f64], m: usize, n: usize, sol: &Solution) {
     );
 }
 
-/// The game's value by microlp: max v s.t. p^T A >= v 1, sum p = 1, p >= 0.
-fn oracle_value(a: &[f64], m: usize, n: usize) -> f64 {
+/// The game's value by microlp: max v s.t. p^T A >= v 1, sum p = 1, p >= 0,
+/// and the feasibility tolerance microlp needed.
+///
+/// microlp wants the coefficients of a constraint within about 1e6 of each
+/// other (an entry of 1e-11 next to 2 makes it fail), so it is given the
+/// game mapped affinely onto [1, 2], which has the same optimal strategies,
+/// and the value is mapped back. Its feasibility tolerance goes down from
+/// the default 1e-7, with which nearly degenerate games come back up to 4e-8
+/// off, to the smallest it takes, 1e-10; on some nearly degenerate games it
+/// then fails ("did not reach a verified optimum"), so it is retried with
+/// 3e-10 and 1e-9. Its answer can be off by a few times its tolerance (seen:
+/// 3.5e-10 at 3e-10, outside the bracket that the games' pure strategies
+/// already prove).
+fn oracle_value(a: &[f64], m: usize, n: usize) -> (f64, f64) {
+    let lo = a.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = a.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if hi == lo {
+        return (lo, 0.0);
+    }
+    let range = hi - lo;
     let mut lp = Problem::new(OptimizationDirection::Maximize);
     let v = lp.add_var(1.0, (f64::NEG_INFINITY, f64::INFINITY));
     let p: Vec<_> = (0..m).map(|_| lp.add_var(0.0, (0.0, 1.0))).collect();
     for j in 0..n {
-        let mut terms: Vec<_> = (0..m).map(|i| (p[i], a[i * n + j])).collect();
+        let mut terms: Vec<_> = (0..m)
+            .map(|i| (p[i], 1.0 + (a[i * n + j] - lo) / range))
+            .collect();
         terms.push((v, -1.0));
         lp.add_constraint(terms, ComparisonOp::Ge, 0.0);
     }
     lp.add_constraint(p.iter().map(|&x| (x, 1.0)), ComparisonOp::Eq, 1.0);
-    lp.solve()
-        .expect("microlp solves every finite game")
-        .into_solution()
-        .expect("no time limit was set")
-        .objective()
+    let mut last_error = None;
+    for feasibility in [1e-10, 3e-10, 1e-9] {
+        let mut options = SolveOptions::default();
+        options.tolerances.feasibility = feasibility;
+        match lp.solve_with(options) {
+            Ok(outcome) => {
+                let v01 = outcome
+                    .into_solution()
+                    .expect("no time limit was set")
+                    .objective();
+                return (lo + (v01 - 1.0) * range, feasibility);
+            }
+            Err(e) => last_error = Some(e),
+        }
+    }
+    panic!("microlp fails on {a:?}: {}", last_error.unwrap());
 }
 
-fn assert_matches_oracle(a: &[f64], m: usize, n: usize) -> Solution {
+/// Solves and checks against microlp; returns the solution and whether
+/// microlp needed a looser tolerance than 1e-10.
+fn assert_matches_oracle(a: &[f64], m: usize, n: usize) -> (Solution, bool) {
     let sol = solve(a, m, n).unwrap_or_else(|e| panic!("{e} for {a:?}"));
     assert_optimal(a, m, n, &sol);
-    let want = oracle_value(a, m, n);
+    let (want, feasibility) = oracle_value(a, m, n);
+    let strict = feasibility <= 1e-10;
+    // With its tightest tolerance microlp must agree to 1e-9; when it needed
+    // a looser one, its own error (a few times that) is allowed on top.
+    let tol = if strict { TOL } else { TOL + 4.0 * feasibility };
     assert!(
-        (sol.value - want).abs() <= TOL * scale_of(a),
+        (sol.value - want).abs() <= tol * scale_of(a),
         "value {} but microlp says {want} for {a:?} ({m}x{n})",
         sol.value
     );
-    sol
+    (sol, !strict)
 }
 
 fn assert_close(got: &[f64], want: &[f64], tol: f64) {
@@ -205,7 +247,11 @@ fn matching_pennies() {
 fn asymmetric_two_by_two() {
     let a = [3.0, -1.0, -2.0, 1.0];
     let sol = solve(&a, 2, 2).unwrap();
-    assert!((sol.value - 1.0 / 7.0).abs() <= 1e-12, "value {}", sol.value);
+    assert!(
+        (sol.value - 1.0 / 7.0).abs() <= 1e-12,
+        "value {}",
+        sol.value
+    );
     assert_close(sol.row.as_slice(), &[3.0 / 7.0, 4.0 / 7.0], 1e-12);
     assert_close(sol.col.as_slice(), &[2.0 / 7.0, 5.0 / 7.0], 1e-12);
 }
@@ -275,7 +321,9 @@ fn degenerate_games() {
         (&[1.0, -1.0, 1.0, -1.0, -1.0, 1.0], 3, 2),
         // duplicated columns of RPS
         (
-            &[0.0, 0.0, -1.0, 1.0, 1.0, 1.0, 0.0, -1.0, -1.0, -1.0, 1.0, 0.0],
+            &[
+                0.0, 0.0, -1.0, 1.0, 1.0, 1.0, 0.0, -1.0, -1.0, -1.0, 1.0, 0.0,
+            ],
             3,
             4,
         ),
@@ -289,7 +337,8 @@ fn degenerate_games() {
         (&[1.0, 1.0, 0.0, 2.0], 2, 2),
     ];
     for &(a, m, n) in games {
-        assert_matches_oracle(a, m, n);
+        let (_, loose) = assert_matches_oracle(a, m, n);
+        assert!(!loose);
     }
     let identity = solve(games[5].0, 3, 3).unwrap();
     assert!((identity.value - 1.0 / 3.0).abs() <= 1e-12);
@@ -349,7 +398,9 @@ fn solve_3x3_and_solve_rows_agree_with_solve() {
 
 #[test]
 fn deterministic_bits() {
-    let a = [0.3, -0.7, 0.11, 0.9, -0.2, 0.05, -0.4, 0.6, 0.0, 0.2, 0.1, -0.3];
+    let a = [
+        0.3, -0.7, 0.11, 0.9, -0.2, 0.05, -0.4, 0.6, 0.0, 0.2, 0.1, -0.3,
+    ];
     let first = solve(&a, 3, 4).unwrap();
     for _ in 0..10 {
         let again = solve(&a, 3, 4).unwrap();
@@ -372,12 +423,19 @@ fn random_game(rng: &mut SplitMix64, kind: u64) -> (Vec<f64>, usize, usize) {
         _ => (rng.size(), rng.size()),
     };
     let mut a = vec![0.0; m * n];
-    match kind % 5 {
+    match kind % 6 {
         // continuous
         0 | 1 => a.iter_mut().for_each(|x| *x = rng.unit() * 2.0 - 1.0),
         // small integers: ties and degenerate vertices
         2 => a.iter_mut().for_each(|x| *x = rng.int(-2, 2) as f64),
         3 => a.iter_mut().for_each(|x| *x = rng.int(0, 1) as f64),
+        // nearly degenerate: integers plus noise of 1e-13 to 1e-6, where
+        // the f64 simplex can meet tiny pivots and needs the fallback
+        4 => {
+            let noise = 10f64.powi(-rng.int(6, 13) as i32);
+            a.iter_mut()
+                .for_each(|x| *x = rng.int(-2, 2) as f64 + (rng.unit() - 0.5) * noise)
+        }
         // shifted and scaled
         _ => {
             let scale = 10f64.powi(rng.int(-3, 6) as i32);
@@ -389,12 +447,18 @@ fn random_game(rng: &mut SplitMix64, kind: u64) -> (Vec<f64>, usize, usize) {
     // Duplicated rows or columns in a fifth of the games.
     if kind % 7 < 2 && m > 1 && n > 1 {
         if rng.int(0, 1) == 0 {
-            let (src, dst) = (rng.int(0, m as i64 - 1) as usize, rng.int(0, m as i64 - 1) as usize);
+            let (src, dst) = (
+                rng.int(0, m as i64 - 1) as usize,
+                rng.int(0, m as i64 - 1) as usize,
+            );
             for j in 0..n {
                 a[dst * n + j] = a[src * n + j];
             }
         } else {
-            let (src, dst) = (rng.int(0, n as i64 - 1) as usize, rng.int(0, n as i64 - 1) as usize);
+            let (src, dst) = (
+                rng.int(0, n as i64 - 1) as usize,
+                rng.int(0, n as i64 - 1) as usize,
+            );
             for i in 0..m {
                 a[i * n + dst] = a[i * n + src];
             }
@@ -405,17 +469,21 @@ fn random_game(rng: &mut SplitMix64, kind: u64) -> (Vec<f64>, usize, usize) {
 
 #[test]
 fn ten_thousand_random_games_match_microlp() {
-    let mut rng = SplitMix64(0x5eed_0f_d0_9f16);
-    let mut mixed = 0;
-    for k in 0..10_500u64 {
+    let mut rng = SplitMix64(0x5eed_0fd0_9f16);
+    let games = 10_500u64;
+    let (mut mixed, mut loose) = (0, 0);
+    for k in 0..games {
         let (a, m, n) = random_game(&mut rng, k);
-        let sol = assert_matches_oracle(&a, m, n);
+        let (sol, needed_loose_oracle) = assert_matches_oracle(&a, m, n);
         if sol.row.as_slice().iter().filter(|&&p| p > 0.0).count() > 1 {
             mixed += 1;
         }
+        loose += needed_loose_oracle as u64;
     }
     // The generators must exercise the simplex, not only saddle points.
     assert!(mixed > 3000, "only {mixed} games needed a mixed strategy");
+    // The strict 1e-9 comparison must cover nearly all games.
+    assert!(loose * 100 < games, "{loose} games needed a loose oracle");
 }
 
 // ------------------------------------------------------------------ helpers
@@ -550,7 +618,10 @@ fn error_empty() {
     let e = solve_rows(&[]).unwrap_err();
     assert!(e.to_string().contains("empty"), "{e}");
     let e = solve_rows(&[vec![], vec![]]).unwrap_err();
-    assert!(matches!(e, SolverError::Empty { rows: 2, cols: 0 }), "{e:?}");
+    assert!(
+        matches!(e, SolverError::Empty { rows: 2, cols: 0 }),
+        "{e:?}"
+    );
 }
 
 #[test]
@@ -608,7 +679,10 @@ fn error_length_mismatch() {
         }
     );
     let msg = e.to_string();
-    assert!(msg.contains("3 entries") && msg.contains("needs 4"), "{msg}");
+    assert!(
+        msg.contains("3 entries") && msg.contains("needs 4"),
+        "{msg}"
+    );
     assert!(solve(&[0.0; 10], 3, 3).is_err());
 }
 

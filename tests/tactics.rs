@@ -1,4 +1,5 @@
 //! Tactics: hold, random, greedy, MG and MG-k.
+#![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver};
@@ -15,7 +16,8 @@ fn st(x: f64, y: f64, heading_deg: f64) -> AircraftState {
 /// Blue heading north with red 45 degrees off its right side, flying the same way:
 /// turning right puts red on blue's nose whatever red does.
 fn red_off_the_right(game: &Dogfight) -> DogfightState {
-    game.initial_state(st(0.0, 0.0, 0.0), st(1.6, 1.6, 0.0)).unwrap()
+    game.initial_state(st(0.0, 0.0, 0.0), st(1.6, 1.6, 0.0))
+        .unwrap()
 }
 
 fn dominant_row(m: &[[f64; 3]; 3]) -> Option<usize> {
@@ -33,22 +35,34 @@ fn mg_rolls_toward_a_target_off_its_right_side() {
     assert!((sol.row.as_slice()[2] - 1.0).abs() < 1e-12);
     let mut rng = Rng::new(1);
     for _ in 0..200 {
-        assert_eq!(Tactic::Mg.decide(&game, &s, Player::One, &mut rng), Maneuver::Right);
-        assert_eq!(Tactic::Greedy.decide(&game, &s, Player::One, &mut rng), Maneuver::Right);
+        assert_eq!(
+            Tactic::Mg.decide(&game, &s, Player::One, &mut rng),
+            Maneuver::Right
+        );
+        assert_eq!(
+            Tactic::Greedy.decide(&game, &s, Player::One, &mut rng),
+            Maneuver::Right
+        );
     }
     // The mirror image (red off the left side) gives left.
     let mirrored = game
         .initial_state(s.aircraft[0].mirror(), s.aircraft[1].mirror())
         .unwrap();
     for _ in 0..200 {
-        assert_eq!(Tactic::Mg.decide(&game, &mirrored, Player::One, &mut rng), Maneuver::Left);
+        assert_eq!(
+            Tactic::Mg.decide(&game, &mirrored, Player::One, &mut rng),
+            Maneuver::Left
+        );
     }
     // Same picture with the roles swapped: aircraft 2 sees it from its own side.
     let swapped = game.initial_state(s.aircraft[1], s.aircraft[0]).unwrap();
     let m2 = one_step_matrix(&game, &swapped, Player::Two);
     assert_eq!(dominant_row(&m2), Some(Maneuver::Right.index()), "{m2:?}");
     for _ in 0..200 {
-        assert_eq!(Tactic::Mg.decide(&game, &swapped, Player::Two, &mut rng), Maneuver::Right);
+        assert_eq!(
+            Tactic::Mg.decide(&game, &swapped, Player::Two, &mut rng),
+            Maneuver::Right
+        );
     }
 }
 
@@ -90,14 +104,19 @@ fn mg_k_with_k_1_is_mg_and_deeper_values_are_matrix_game_values() {
             assert_eq!(a, b, "both consumed the same draws");
             // MG-2's matrix entries are the values of MG's one-step games at the children.
             let m2 = payoff_matrix(&game, &s, me, |c| mg_value(&game, c, me, 1));
-            let first = game.step(&s, match me {
-                Player::One => [Maneuver::Left, Maneuver::Right],
-                Player::Two => [Maneuver::Right, Maneuver::Left],
-            });
+            let first = game.step(
+                &s,
+                match me {
+                    Player::One => [Maneuver::Left, Maneuver::Right],
+                    Player::Two => [Maneuver::Right, Maneuver::Left],
+                },
+            );
             let expect = if first.status.is_terminal() {
                 game.shaped_reward(&first, me)
             } else {
-                solver::solve_3x3(&one_step_matrix(&game, &first, me)).unwrap().value
+                solver::solve_3x3(&one_step_matrix(&game, &first, me))
+                    .unwrap()
+                    .value
             };
             assert_eq!(m2[0][2], expect);
         }
@@ -111,8 +130,13 @@ fn hold_never_rolls_and_random_is_uniform() {
     let mut rng = Rng::new(5);
     let mut counts = [0u32; 3];
     for _ in 0..3000 {
-        assert_eq!(Tactic::Hold.decide(&game, &s, Player::One, &mut rng), Maneuver::Hold);
-        counts[Tactic::Random.decide(&game, &s, Player::One, &mut rng).index()] += 1;
+        assert_eq!(
+            Tactic::Hold.decide(&game, &s, Player::One, &mut rng),
+            Maneuver::Hold
+        );
+        counts[Tactic::Random
+            .decide(&game, &s, Player::One, &mut rng)
+            .index()] += 1;
     }
     // 3000 draws: each count is 1000 +- 26 (1 sd); 5 sd either way.
     for c in counts {
@@ -125,25 +149,46 @@ fn greedy_ignores_the_opponent_move_and_breaks_ties_at_random() {
     let game = Dogfight::paper();
     // Red far away dead ahead, blue wings level heading at it: left and right are
     // mirror images, so they tie exactly; hold is best (keeps red on the nose).
-    let s = game.initial_state(st(0.0, 0.0, 0.0), st(30.0, 0.0, 0.0)).unwrap();
+    let s = game
+        .initial_state(st(0.0, 0.0, 0.0), st(30.0, 0.0, 0.0))
+        .unwrap();
     let mut rng = Rng::new(3);
     for _ in 0..50 {
-        assert_eq!(Tactic::Greedy.decide(&game, &s, Player::One, &mut rng), Maneuver::Hold);
+        assert_eq!(
+            Tactic::Greedy.decide(&game, &s, Player::One, &mut rng),
+            Maneuver::Hold
+        );
     }
     // Red 4 m dead astern of blue (outside its win set): left and right tie exactly.
-    let s = game.initial_state(st(0.0, 0.0, 0.0), st(-4.0, 0.0, 0.0)).unwrap();
+    let s = game
+        .initial_state(st(0.0, 0.0, 0.0), st(-4.0, 0.0, 0.0))
+        .unwrap();
     assert!(!s.status.is_terminal());
-    let l = game.shaped_reward(&game.step_one_moving(&s, Player::One, Maneuver::Left), Player::One);
-    let r = game.shaped_reward(&game.step_one_moving(&s, Player::One, Maneuver::Right), Player::One);
-    let h = game.shaped_reward(&game.step_one_moving(&s, Player::One, Maneuver::Hold), Player::One);
+    let l = game.shaped_reward(
+        &game.step_one_moving(&s, Player::One, Maneuver::Left),
+        Player::One,
+    );
+    let r = game.shaped_reward(
+        &game.step_one_moving(&s, Player::One, Maneuver::Right),
+        Player::One,
+    );
+    let h = game.shaped_reward(
+        &game.step_one_moving(&s, Player::One, Maneuver::Hold),
+        Player::One,
+    );
     assert_eq!(l, r);
     assert!(l > h);
     let mut seen = [0u32; 3];
     for _ in 0..400 {
-        seen[Tactic::Greedy.decide(&game, &s, Player::One, &mut rng).index()] += 1;
+        seen[Tactic::Greedy
+            .decide(&game, &s, Player::One, &mut rng)
+            .index()] += 1;
     }
     assert_eq!(seen[1], 0);
-    assert!(seen[0] > 140 && seen[2] > 140, "ties broken at random, not by index: {seen:?}");
+    assert!(
+        seen[0] > 140 && seen[2] > 140,
+        "ties broken at random, not by index: {seen:?}"
+    );
 }
 
 #[test]
@@ -157,7 +202,10 @@ fn tactic_names_parse_and_round_trip() {
     let e = "mg4".parse::<Tactic>().unwrap_err().to_string();
     assert!(e.contains("[1, 3]"), "{e}");
     let e = "alphago".parse::<Tactic>().unwrap_err().to_string();
-    assert!(e.contains("alphago") && e.contains("greedy") && e.contains("mg3"), "{e}");
+    assert!(
+        e.contains("alphago") && e.contains("greedy") && e.contains("mg3"),
+        "{e}"
+    );
     assert!("mg0".parse::<Tactic>().is_err());
     assert!("mgx".parse::<Tactic>().is_err());
 }

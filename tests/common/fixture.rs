@@ -33,14 +33,35 @@ pub fn fingerprint() -> serde_json::Value {
     let mut games = Vec::new();
     for &(p1, p2, seed, check, k_game, slow) in SCENARIOS {
         let check: TerminalCheck = check.parse().unwrap();
-        let a2 = if slow { AircraftParams::PAPER_SLOW_ROLL } else { AircraftParams::PAPER };
-        let game = Dogfight::new([AircraftParams::PAPER, a2], Rules { check, ..Rules::PAPER }).unwrap();
+        let a2 = if slow {
+            AircraftParams::PAPER_SLOW_ROLL
+        } else {
+            AircraftParams::PAPER
+        };
+        let game = Dogfight::new(
+            [AircraftParams::PAPER, a2],
+            Rules {
+                check,
+                ..Rules::PAPER
+            },
+        )
+        .unwrap();
         let start = InitialConditions::DEFAULT
             .draw(&game, &mut Rng::stream(seed, streams::INITIAL))
             .unwrap();
         let mut t1: Tactic = p1.parse().unwrap();
         let mut t2: Tactic = p2.parse().unwrap();
-        let rec = play(&game, start, [&mut t1, &mut t2], seed, PlayOptions { k_game, record_substeps: false }).unwrap();
+        let rec = play(
+            &game,
+            start,
+            [&mut t1, &mut t2],
+            seed,
+            PlayOptions {
+                k_game,
+                record_substeps: false,
+            },
+        )
+        .unwrap();
         let states: Vec<String> = rec
             .states
             .iter()

@@ -65,7 +65,11 @@ impl AircraftOpts {
 #[derive(Args, Debug)]
 struct FlyArgs {
     /// Initial state X,Y,HEADING_DEG,BANK_DEG (m, m, deg clockwise from north, deg).
-    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,HEADING_DEG,BANK_DEG")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "X,Y,HEADING_DEG,BANK_DEG"
+    )]
     init: String,
     /// Maneuver letters: L (left), H or S (hold), R (right), e.g. LLHRR.
     #[arg(long)]
@@ -96,10 +100,18 @@ struct PlayArgs {
     #[arg(long, default_value = "mg")]
     p2: String,
     /// Aircraft 1's initial state X,Y,HEADING_DEG,BANK_DEG (drawn from the seed if absent).
-    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,HEADING_DEG,BANK_DEG")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "X,Y,HEADING_DEG,BANK_DEG"
+    )]
     init1: Option<String>,
     /// Aircraft 2's initial state (drawn from the seed if absent).
-    #[arg(long, allow_hyphen_values = true, value_name = "X,Y,HEADING_DEG,BANK_DEG")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "X,Y,HEADING_DEG,BANK_DEG"
+    )]
     init2: Option<String>,
     /// Seed of the game (initial draw and both tactics' randomness).
     #[arg(long, default_value_t = 0)]
@@ -206,7 +218,8 @@ fn fly(a: FlyArgs) -> Result<String, Error> {
             .collect();
         return Ok(json!({ "states": list }).to_string());
     }
-    let mut out = String::from("    t (s)        x (m)        y (m)  heading (deg)  bank (deg)  next\n");
+    let mut out =
+        String::from("    t (s)        x (m)        y (m)  heading (deg)  bank (deg)  next\n");
     for (k, s) in states.iter().enumerate() {
         let next = maneuvers.get(k).map(|m| m.name()).unwrap_or("");
         let _ = writeln!(
@@ -230,9 +243,17 @@ fn solve(a: SolveArgs) -> Result<String, Error> {
     })?;
     let sol = solver::solve_rows(&rows)?;
     if a.json {
-        return Ok(json!({"value": sol.value, "row": sol.row.as_slice(), "col": sol.col.as_slice()}).to_string());
+        return Ok(
+            json!({"value": sol.value, "row": sol.row.as_slice(), "col": sol.col.as_slice()})
+                .to_string(),
+        );
     }
-    let fmt = |p: &[f64]| p.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join("  ");
+    let fmt = |p: &[f64]| {
+        p.iter()
+            .map(|x| format!("{x:.6}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
     Ok(format!(
         "value of the game (row player's payoff): {:.9}\nrow player's maxmin strategy:    {}\ncolumn player's minmax strategy: {}",
         sol.value,
@@ -255,7 +276,13 @@ fn play(a: PlayArgs) -> Result<String, Error> {
         ..AircraftParams::PAPER
     };
     let check: TerminalCheck = a.check.parse()?;
-    let game = Dogfight::new([p1, p2], Rules { check, ..Rules::PAPER })?;
+    let game = Dogfight::new(
+        [p1, p2],
+        Rules {
+            check,
+            ..Rules::PAPER
+        },
+    )?;
     let mut t1: Tactic = a.p1.parse().map_err(|e: Error| e.within("p1"))?;
     let mut t2: Tactic = a.p2.parse().map_err(|e: Error| e.within("p2"))?;
     let initial = match (&a.init1, &a.init2) {
@@ -264,12 +291,14 @@ fn play(a: PlayArgs) -> Result<String, Error> {
             let s2 = parse_init("init2", i2, &p2)?;
             game.initial_state(s1, s2)?
         }
-        (None, None) => InitialConditions::DEFAULT
-            .draw(&game, &mut Rng::stream(a.seed, streams::INITIAL))?,
+        (None, None) => {
+            InitialConditions::DEFAULT.draw(&game, &mut Rng::stream(a.seed, streams::INITIAL))?
+        }
         _ => {
             return Err(Error::Inconsistent {
                 field: "init1/init2".into(),
-                rule: "give both initial states or neither (then both are drawn from --seed)".into(),
+                rule: "give both initial states or neither (then both are drawn from --seed)"
+                    .into(),
             });
         }
     };
@@ -284,7 +313,13 @@ fn play(a: PlayArgs) -> Result<String, Error> {
         },
     )?;
     let end_time = record.states.last().map(|s| s.time).unwrap_or(0.0);
-    let seq = |p: usize| record.maneuvers.iter().map(|m| m[p].letter()).collect::<String>();
+    let seq = |p: usize| {
+        record
+            .maneuvers
+            .iter()
+            .map(|m| m[p].letter())
+            .collect::<String>()
+    };
     if a.json {
         let aircraft_json = |s: &[AircraftState; 2]| {
             json!([
@@ -335,10 +370,17 @@ fn play(a: PlayArgs) -> Result<String, Error> {
         Outcome::Win(p) => format!(
             "aircraft {} ({}) wins at t = {:.2} s",
             p.number(),
-            if p == Player::One { t1.name() } else { t2.name() },
+            if p == Player::One {
+                t1.name()
+            } else {
+                t2.name()
+            },
             record.win_time.unwrap_or(end_time)
         ),
-        Outcome::Draw => format!("draw: no win within {} maneuvers ({end_time:.0} s)", a.k_game),
+        Outcome::Draw => format!(
+            "draw: no win within {} maneuvers ({end_time:.0} s)",
+            a.k_game
+        ),
     };
     Ok(format!(
         "aircraft 1 (blue, {}): {}\naircraft 2 (red,  {}): {}\nseed {}, wins checked after every {}\n\n{verdict}\n\nmaneuvers flown (L left, H hold, R right):\n  1: {}\n  2: {}",
@@ -347,7 +389,10 @@ fn play(a: PlayArgs) -> Result<String, Error> {
         t2.name(),
         show(&s0[1]),
         a.seed,
-        match check { TerminalCheck::Substep => "substep", TerminalCheck::Decision => "maneuver" },
+        match check {
+            TerminalCheck::Substep => "substep",
+            TerminalCheck::Decision => "maneuver",
+        },
         seq(0),
         seq(1),
     ))
@@ -360,12 +405,25 @@ fn demo() -> Result<String, Error> {
     out.push_str(&fly(FlyArgs {
         init: "0,0,0,0".into(),
         maneuvers: "RRHHLL".into(),
-        aircraft: AircraftOpts { speed: 2.5, roll_rate: 45.0, bank_max: 23.0, dt: 0.05, substeps: 20 },
+        aircraft: AircraftOpts {
+            speed: 2.5,
+            roll_rate: 45.0,
+            bank_max: 23.0,
+            dt: 0.05,
+            substeps: 20,
+        },
         json: false,
     })?);
-    out.push_str("\n\n2. Solve: rock-paper-scissors, whose maxmin strategy is uniform with value 0.\n\n");
-    out.push_str(&solve(SolveArgs { matrix: "[[0,-1,1],[1,0,-1],[-1,1,0]]".into(), json: false })?);
-    out.push_str("\n\n3. Play: MG (the paper's one-step matrix game) against a greedy pilot, seed 7.\n\n");
+    out.push_str(
+        "\n\n2. Solve: rock-paper-scissors, whose maxmin strategy is uniform with value 0.\n\n",
+    );
+    out.push_str(&solve(SolveArgs {
+        matrix: "[[0,-1,1],[1,0,-1],[-1,1,0]]".into(),
+        json: false,
+    })?);
+    out.push_str(
+        "\n\n3. Play: MG (the paper's one-step matrix game) against a greedy pilot, seed 7.\n\n",
+    );
     out.push_str(&play(PlayArgs {
         p1: "mg".into(),
         p2: "greedy".into(),

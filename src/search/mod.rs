@@ -1,0 +1,606 @@
+//! Simultaneous-move Monte Carlo Tree Search (the paper's Algorithm 1, Section 5).
+//!
+//! A generic engine over [`SimultaneousGame`]: an arena tree (`Vec<Node>` with `u32`
+//! ids), children keyed by joint action, per-player marginal statistics at each node
+//! (`n_ij`, `q_ij` of Eq. 4), decoupled selection (each player's bandit on its own
+//! marginals), expansion, a fixed-horizon discounted playout and backup of both
+//! players' rewards.
+//!
+//! * **Expansion** follows Algorithm 1: a node that is not fully expanded expands a
+//!   random untried joint action before any selection happens there. EXP3 and regret
+//!   matching instead select first and expand the selected joint action if it is new,
+//!   so that every visit is a policy sample (their convergence guarantees need it).
+//! * **Budgets** ([`Budget`]): a node cap alone stops the search when the tree has
+//!   that many nodes below the root (`M_tree = 9` expands the root's nine joint actions
+//!   once each); with an iteration or time budget the cap only stops growth, and
+//!   iterations go on without expanding (a playout from the unexpanded joint action's
+//!   state is backed up through the path). Time is read from an injected [`Clock`].
+//! * **Anytime**: [`Search::run`] continues a search by at most `n` iterations and
+//!   reports progress; the best move and the report can be read at any point.
+//! * **Tree reuse**: [`Search::advance`] keeps the subtree of the joint action played.
+//! * **Root-parallel merge**: [`RootStats`] of independent searches add up exactly.
+
+mod config;
+pub mod matrix;
+mod playout;
+pub mod policy;
+mod report;
+
+pub use config::{
+    Budget, FinalMove, MAX_ITERATIONS, MAX_NODES, PlayoutPolicy, SearchConfig, SelectionPolicy,
+};
+pub use playout::Playout;
+pub use policy::Marginal;
+pub use report::{PlayerReport, RootStats, SearchReport, choose};
+
+use crate::error::{Error, Result};
+use crate::game::{Player, SimultaneousGame};
+use crate::rng::Rng;
+
+/// Milliseconds from some fixed origin; injected so that the core reads no clock.
+pub trait Clock {
+    /// The current time, ms.
+    fn now_ms(&self) -> f64;
+    /// False for a clock that never advances ([`NoClock`]).
+    fn is_real(&self) -> bool {
+        true
+    }
+}
+
+/// A clock that never advances: for searches without a time budget.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoClock;
+
+impl Clock for NoClock {
+    fn now_ms(&self) -> f64 {
+        0.0
+    }
+    fn is_real(&self) -> bool {
+        false
+    }
+}
+
+impl<F: Fn() -> f64> Clock for F {
+    fn now_ms(&self) -> f64 {
+        self()
+    }
+}
+
+const NONE: u32 = u32::MAX;
+
+/// Longest principal line reported.
+const MAX_LINE: usize = 64;
+
+#[derive(Clone, Debug)]
+struct Node<S> {
+    state: S,
+    /// Index of this node's joint action in the parent's children (`a1 * n2 + a2`).
+    joint: u16,
+    n: [u8; 2],
+    terminal: bool,
+    depth: u32,
+    /// Untried joint actions left.
+    untried: u16,
+    visits: u64,
+    /// Sums of normalised rewards `Q_1`, `Q_2`.
+    value: [f64; 2],
+    /// Offset of the `n1 * n2` child ids in `Search::children` (NONE when terminal).
+    children: u32,
+    /// Offset of the `n1 + n2` marginals in `Search::marginals`.
+    marginals: u32,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Step {
+    node: u32,
+    actions: [u16; 2],
+    probs: [f64; 2],
+}
+
+/// How far a search has got.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Progress {
+    /// Iterations run so far (since creation or the last [`Search::restart_budget`]).
+    pub iterations: u64,
+    /// Nodes below the root.
+    pub nodes: u64,
+    /// Time spent, ms (0 without a clock).
+    pub elapsed_ms: f64,
+    /// True when the budget is spent (or nothing is left to search).
+    pub done: bool,
+}
+
+/// An SMCTS search over a simultaneous-move game.
+#[derive(Clone, Debug)]
+pub struct Search<G: SimultaneousGame> {
+    game: G,
+    config: SearchConfig,
+    nodes: Vec<Node<G::State>>,
+    children: Vec<u32>,
+    marginals: Vec<Marginal>,
+    rng: Rng,
+    iterations: u64,
+    max_depth: u32,
+    /// Non-terminal nodes with untried joint actions.
+    open: u64,
+    started_ms: Option<f64>,
+    elapsed_ms: f64,
+    path: Vec<Step>,
+    playout: Playout<G::State>,
+}
+
+impl<G: SimultaneousGame + Clone> Search<G> {
+    /// A search from `root` with the given configuration, seeded by `seed`.
+    pub fn new(game: G, root: G::State, config: SearchConfig, seed: u64) -> Result<Self> {
+        config.validate()?;
+        let mut s = Search {
+            playout: Playout::new(config.playout, &config.discount),
+            game,
+            config,
+            nodes: Vec::new(),
+            children: Vec::new(),
+            marginals: Vec::new(),
+            rng: Rng::new(seed),
+            iterations: 0,
+            max_depth: 0,
+            open: 0,
+            started_ms: None,
+            elapsed_ms: 0.0,
+            path: Vec::new(),
+        };
+        s.add_node(root, 0, 0);
+        Ok(s)
+    }
+
+    /// The game searched.
+    pub fn game(&self) -> &G {
+        &self.game
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &SearchConfig {
+        &self.config
+    }
+
+    /// The root's state.
+    pub fn root_state(&self) -> &G::State {
+        &self.nodes[0].state
+    }
+
+    /// Iterations so far.
+    pub fn iterations(&self) -> u64 {
+        self.iterations
+    }
+
+    /// Nodes below the root (the paper's tree size).
+    pub fn nodes_below_root(&self) -> u64 {
+        self.nodes.len() as u64 - 1
+    }
+
+    /// Deepest node, in joint actions below the root.
+    pub fn max_depth(&self) -> u32 {
+        self.max_depth
+    }
+
+    /// Replaces the search's random stream (e.g. one fresh seed per decision).
+    pub fn reseed(&mut self, seed: u64) {
+        self.rng = Rng::new(seed);
+    }
+
+    /// Starts the iteration and time budgets afresh (the tree is kept): for the next
+    /// decision of a reused tree.
+    pub fn restart_budget(&mut self) {
+        self.iterations = 0;
+        self.started_ms = None;
+        self.elapsed_ms = 0.0;
+    }
+
+    /// Replaces the budget (e.g. to continue a robust-max search).
+    pub fn set_budget(&mut self, budget: Budget) -> Result<()> {
+        budget.validate()?;
+        self.config.budget = budget;
+        Ok(())
+    }
+
+    fn add_node(&mut self, state: G::State, joint: u16, depth: u32) -> u32 {
+        let terminal = self.game.is_terminal(&state);
+        let (n1, n2) = if terminal {
+            (0, 0)
+        } else {
+            (
+                self.game.num_actions(&state, Player::One).clamp(1, 9),
+                self.game.num_actions(&state, Player::Two).clamp(1, 9),
+            )
+        };
+        let id = self.nodes.len() as u32;
+        let children = if terminal {
+            NONE
+        } else {
+            let off = self.children.len() as u32;
+            self.children.resize(self.children.len() + n1 * n2, NONE);
+            off
+        };
+        let marginals = self.marginals.len() as u32;
+        self.marginals
+            .resize(self.marginals.len() + n1 + n2, Marginal::default());
+        if !terminal {
+            self.open += 1;
+        }
+        self.max_depth = self.max_depth.max(depth);
+        self.nodes.push(Node {
+            state,
+            joint,
+            n: [n1 as u8, n2 as u8],
+            terminal,
+            depth,
+            untried: (n1 * n2) as u16,
+            visits: 0,
+            value: [0.0; 2],
+            children,
+            marginals,
+        });
+        id
+    }
+
+    fn expand(&mut self, node: u32, a1: usize, a2: usize) -> u32 {
+        let nd = &self.nodes[node as usize];
+        let n2 = nd.n[1] as usize;
+        let joint = a1 * n2 + a2;
+        let state = self.game.transition(&nd.state, a1, a2);
+        let depth = nd.depth + 1;
+        let slot = nd.children as usize + joint;
+        let child = self.add_node(state, joint as u16, depth);
+        self.children[slot] = child;
+        let nd = &mut self.nodes[node as usize];
+        nd.untried -= 1;
+        if nd.untried == 0 {
+            self.open -= 1;
+        }
+        child
+    }
+
+    fn can_expand(&self) -> bool {
+        self.config
+            .budget
+            .nodes
+            .is_none_or(|cap| self.nodes_below_root() < u64::from(cap))
+    }
+
+    /// Is the budget spent (before running another iteration)?
+    fn spent(&self, now: f64) -> bool {
+        let b = &self.config.budget;
+        if self.nodes[0].terminal {
+            return true;
+        }
+        if let Some(n) = b.iterations
+            && self.iterations >= n
+        {
+            return true;
+        }
+        if let Some(t) = b.time_ms
+            && now - self.started_ms.unwrap_or(now) + self.elapsed_ms >= t
+            && self.started_ms.is_some()
+        {
+            return true;
+        }
+        if b.iterations.is_none() && b.time_ms.is_none() {
+            // A node cap alone: done when reached, or when nothing is left to expand.
+            return !self.can_expand() || self.open == 0;
+        }
+        false
+    }
+
+    /// Runs at most `n` more iterations within the budget and reports progress.
+    pub fn run(&mut self, n: u64, clock: &dyn Clock) -> Progress {
+        let t0 = clock.now_ms();
+        if self.started_ms.is_none() {
+            self.started_ms = Some(t0);
+        }
+        let mut done = false;
+        let mut now = t0;
+        for _ in 0..n {
+            if self.config.budget.time_ms.is_some() {
+                now = clock.now_ms();
+            }
+            if self.spent(now) {
+                done = true;
+                break;
+            }
+            self.iterate();
+        }
+        if !done {
+            if self.config.budget.time_ms.is_some() {
+                now = clock.now_ms();
+            }
+            done = self.spent(now);
+        }
+        Progress {
+            iterations: self.iterations,
+            nodes: self.nodes_below_root(),
+            elapsed_ms: now - self.started_ms.unwrap_or(now) + self.elapsed_ms,
+            done,
+        }
+    }
+
+    /// Runs until the budget is spent. A time budget needs a real clock: with
+    /// [`NoClock`] and only a time budget this is refused.
+    pub fn complete(&mut self, clock: &dyn Clock) -> Result<Progress> {
+        let b = &self.config.budget;
+        if b.iterations.is_none() && b.nodes.is_none() && !clock.is_real() {
+            return Err(Error::Inconsistent {
+                field: "budget.time_ms".into(),
+                rule: "a time budget alone needs a clock (none was given)".into(),
+            });
+        }
+        loop {
+            let p = self.run(1 << 12, clock);
+            if p.done {
+                return Ok(p);
+            }
+        }
+    }
+
+    /// One iteration: selection (with expansion), playout, backup.
+    fn iterate(&mut self) {
+        let can_expand = self.can_expand();
+        let select_first = matches!(
+            self.config.policy,
+            SelectionPolicy::Exp3 { .. } | SelectionPolicy::RegretMatching { .. }
+        );
+        let policy = self.config.policy;
+        self.path.clear();
+        let mut node = 0u32;
+        let mut detached: Option<G::State> = None;
+        loop {
+            let nd = &self.nodes[node as usize];
+            if nd.terminal {
+                break;
+            }
+            let [n1, n2] = [nd.n[0] as usize, nd.n[1] as usize];
+            if !select_first && nd.untried > 0 && can_expand {
+                // Algorithm 1: expand a random untried joint action.
+                let pick = self.rng.below(u32::from(nd.untried));
+                let base = nd.children as usize;
+                let joint = (0..n1 * n2)
+                    .filter(|&j| self.children[base + j] == NONE)
+                    .nth(pick as usize)
+                    .unwrap_or(0);
+                let (a1, a2) = (joint / n2, joint % n2);
+                self.path.push(Step {
+                    node,
+                    actions: [a1 as u16, a2 as u16],
+                    probs: [1.0, 1.0],
+                });
+                node = self.expand(node, a1, a2);
+                break;
+            }
+            let m = nd.marginals as usize;
+            let (a1, p1) = policy::select(&policy, &self.marginals[m..m + n1], &mut self.rng);
+            let (a2, p2) =
+                policy::select(&policy, &self.marginals[m + n1..m + n1 + n2], &mut self.rng);
+            self.path.push(Step {
+                node,
+                actions: [a1 as u16, a2 as u16],
+                probs: [p1, p2],
+            });
+            let child = self.children[nd.children as usize + a1 * n2 + a2];
+            if child == NONE {
+                if can_expand {
+                    node = self.expand(node, a1, a2);
+                } else {
+                    detached = Some(self.game.transition(&nd.state, a1, a2));
+                    node = NONE;
+                }
+                break;
+            }
+            node = child;
+        }
+        let values = match &detached {
+            Some(s) => self.playout.run(&self.game, s, &mut self.rng),
+            None => self
+                .playout
+                .run(&self.game, &self.nodes[node as usize].state, &mut self.rng),
+        };
+        if node != NONE {
+            let nd = &mut self.nodes[node as usize];
+            nd.visits += 1;
+            nd.value[0] += values[0];
+            nd.value[1] += values[1];
+        }
+        for step in self.path.iter().rev() {
+            let nd = &mut self.nodes[step.node as usize];
+            nd.visits += 1;
+            nd.value[0] += values[0];
+            nd.value[1] += values[1];
+            let (m, n1, n2) = (nd.marginals as usize, nd.n[0] as usize, nd.n[1] as usize);
+            policy::update(
+                &policy,
+                &mut self.marginals[m..m + n1],
+                step.actions[0] as usize,
+                step.probs[0],
+                values[0],
+            );
+            policy::update(
+                &policy,
+                &mut self.marginals[m + n1..m + n1 + n2],
+                step.actions[1] as usize,
+                step.probs[1],
+                values[1],
+            );
+        }
+        self.iterations += 1;
+    }
+
+    /// The root's statistics: marginals and the joint-action matrix (mergeable).
+    pub fn root_stats(&self) -> RootStats {
+        self.node_stats(0)
+    }
+
+    fn node_stats(&self, id: u32) -> RootStats {
+        let nd = &self.nodes[id as usize];
+        let [n1, n2] = [nd.n[0] as usize, nd.n[1] as usize];
+        let m = nd.marginals as usize;
+        let mut joint_visits = vec![0u64; n1 * n2];
+        let mut joint_value = vec![[0.0f64; 2]; n1 * n2];
+        if !nd.terminal {
+            for j in 0..n1 * n2 {
+                let c = self.children[nd.children as usize + j];
+                if c != NONE {
+                    let cn = &self.nodes[c as usize];
+                    joint_visits[j] = cn.visits;
+                    joint_value[j] = cn.value;
+                }
+            }
+        }
+        RootStats {
+            actions: [n1, n2],
+            visits: nd.visits,
+            value: nd.value,
+            marginals: [
+                self.marginals[m..m + n1].to_vec(),
+                self.marginals[m + n1..m + n1 + n2].to_vec(),
+            ],
+            joint_visits,
+            joint_value,
+        }
+    }
+
+    /// The principal joint-action line: from the root, the most visited child each time.
+    pub fn principal_line(&self) -> Vec<[usize; 2]> {
+        let mut line = Vec::new();
+        let mut id = 0u32;
+        while line.len() < MAX_LINE {
+            let nd = &self.nodes[id as usize];
+            if nd.terminal {
+                break;
+            }
+            let n2 = nd.n[1] as usize;
+            let count = nd.n[0] as usize * n2;
+            let best = (0..count)
+                .filter_map(|j| {
+                    let c = self.children[nd.children as usize + j];
+                    (c != NONE).then(|| (j, c, self.nodes[c as usize].visits))
+                })
+                .max_by_key(|&(j, _, v)| (v, core::cmp::Reverse(j)));
+            match best {
+                Some((j, c, v)) if v > 0 => {
+                    line.push([j / n2, j % n2]);
+                    id = c;
+                }
+                _ => break,
+            }
+        }
+        line
+    }
+
+    /// The final move of `player` under the configured rule, sampled where the rule is
+    /// mixed, with ties broken at random from the search's stream.
+    pub fn best(&mut self, player: Player) -> usize {
+        let stats = self.root_stats();
+        choose(&stats, player, &self.config, &mut self.rng)
+    }
+
+    /// The full report of the root (marginals, root matrix, Nash strategy, line).
+    pub fn report(&self) -> SearchReport {
+        SearchReport::new(
+            &self.game,
+            self.root_stats(),
+            &self.config,
+            self.iterations,
+            self.nodes_below_root(),
+            self.max_depth,
+            self.principal_line(),
+        )
+    }
+
+    /// Tree reuse: after the joint action `(a1, a2)` was played, the subtree below it
+    /// becomes the tree (its statistics unchanged); without such a child the tree
+    /// restarts from the successor state. Returns true when a subtree was kept.
+    pub fn advance(&mut self, a1: usize, a2: usize) -> bool {
+        let root = &self.nodes[0];
+        let (n1, n2) = (root.n[0] as usize, root.n[1] as usize);
+        let child = if root.terminal || a1 >= n1 || a2 >= n2 {
+            NONE
+        } else {
+            self.children[root.children as usize + a1 * n2 + a2]
+        };
+        if child == NONE {
+            let next = if root.terminal {
+                root.state.clone()
+            } else {
+                self.game
+                    .transition(&root.state, a1.min(n1 - 1), a2.min(n2 - 1))
+            };
+            self.reset(next);
+            return false;
+        }
+        self.reroot(child);
+        true
+    }
+
+    /// Drops the tree and starts from `state`.
+    pub fn reset(&mut self, state: G::State) {
+        self.nodes.clear();
+        self.children.clear();
+        self.marginals.clear();
+        self.open = 0;
+        self.max_depth = 0;
+        self.add_node(state, 0, 0);
+        self.restart_budget();
+    }
+
+    /// Copies the subtree of `new_root` into fresh arenas (breadth first), keeping
+    /// every statistic.
+    fn reroot(&mut self, new_root: u32) {
+        let old_nodes = core::mem::take(&mut self.nodes);
+        let old_children = core::mem::take(&mut self.children);
+        let old_marginals = core::mem::take(&mut self.marginals);
+        let base_depth = old_nodes[new_root as usize].depth;
+        self.open = 0;
+        self.max_depth = 0;
+        let mut queue = std::collections::VecDeque::from([(new_root, NONE)]);
+        while let Some((old, parent)) = queue.pop_front() {
+            let o = &old_nodes[old as usize];
+            let id = self.nodes.len() as u32;
+            let count = o.n[0] as usize * o.n[1] as usize;
+            let children = if o.terminal {
+                NONE
+            } else {
+                let off = self.children.len() as u32;
+                self.children.resize(self.children.len() + count, NONE);
+                off
+            };
+            let m = self.marginals.len() as u32;
+            let k = o.n[0] as usize + o.n[1] as usize;
+            self.marginals
+                .extend_from_slice(&old_marginals[o.marginals as usize..o.marginals as usize + k]);
+            if parent != NONE {
+                let p = &self.nodes[parent as usize];
+                self.children[p.children as usize + o.joint as usize] = id;
+            }
+            if !o.terminal && o.untried > 0 {
+                self.open += 1;
+            }
+            let depth = o.depth - base_depth;
+            self.max_depth = self.max_depth.max(depth);
+            self.nodes.push(Node {
+                state: o.state.clone(),
+                joint: if parent == NONE { 0 } else { o.joint },
+                depth,
+                children,
+                marginals: m,
+                ..o.clone()
+            });
+            if !o.terminal {
+                for j in 0..count {
+                    let c = old_children[o.children as usize + j];
+                    if c != NONE {
+                        queue.push_back((c, id));
+                    }
+                }
+            }
+        }
+        self.restart_budget();
+    }
+}

@@ -1,0 +1,209 @@
+//! Playouts: the simulation step of Algorithm 1 with the paper's fixed horizon.
+//!
+//! From the leaf's state `s(0)`, `K_sim - 1` joint actions are played by the playout
+//! policy and the per-state rewards `R^s_i(s(k))`, `k = 0..K_sim-1`, are summed with
+//! discount `gamma^k`. A terminal state is absorbing: it pays its reward for every
+//! remaining step (reading notes, item 9). The sum is normalised onto [0, 1] by the
+//! game's reward bounds (item 10), so the two players' values of a constant-sum game
+//! sum to 1.
+
+use super::config::PlayoutPolicy;
+use super::policy::sample;
+use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
+use crate::rng::Rng;
+use crate::rules::Discount;
+use crate::solver;
+
+/// Reusable buffers and precomputed weights of a playout (no allocation per playout).
+#[derive(Clone, Debug)]
+pub struct Playout<S> {
+    policy: PlayoutPolicy,
+    /// `gamma^k` for `k < K_sim`.
+    weights: Vec<f64>,
+    /// `sum_{j >= k} gamma^j`: what an absorbing terminal state at step `k` still earns.
+    tails: Vec<f64>,
+    successors: Vec<S>,
+}
+
+impl<S: Clone> Playout<S> {
+    /// Precomputes the discount weights.
+    pub fn new(policy: PlayoutPolicy, discount: &Discount) -> Self {
+        let k = discount.horizon as usize;
+        let mut weights = Vec::with_capacity(k);
+        let mut g = 1.0;
+        for _ in 0..k {
+            weights.push(g);
+            g *= discount.gamma;
+        }
+        let mut tails = vec![0.0; k + 1];
+        for i in (0..k).rev() {
+            tails[i] = tails[i + 1] + weights[i];
+        }
+        Playout {
+            policy,
+            weights,
+            tails,
+            successors: Vec::with_capacity(MAX_ACTIONS * MAX_ACTIONS),
+        }
+    }
+
+    /// Plays out from `start` and returns both players' normalised values in [0, 1].
+    pub fn run<G: SimultaneousGame<State = S>>(
+        &mut self,
+        game: &G,
+        start: &S,
+        rng: &mut Rng,
+    ) -> [f64; 2] {
+        let horizon = self.weights.len();
+        let mut acc = [0.0f64; 2];
+        let mut state = start.clone();
+        let mut rewards = game.state_rewards(&state);
+        for k in 0..horizon {
+            if game.is_terminal(&state) {
+                acc[0] += self.tails[k] * rewards[0];
+                acc[1] += self.tails[k] * rewards[1];
+                break;
+            }
+            acc[0] += self.weights[k] * rewards[0];
+            acc[1] += self.weights[k] * rewards[1];
+            if k + 1 == horizon {
+                break;
+            }
+            let (next, r) = self.advance(game, &state, rng);
+            state = next;
+            rewards = r;
+        }
+        let bounds = game.reward_bounds();
+        let total = self.tails[0];
+        [0, 1].map(|p| {
+            let (lo, hi) = bounds[p];
+            if hi > lo {
+                ((acc[p] / total - lo) / (hi - lo)).clamp(0.0, 1.0)
+            } else {
+                0.5
+            }
+        })
+    }
+
+    /// One playout step: the next state and its rewards.
+    fn advance<G: SimultaneousGame<State = S>>(
+        &mut self,
+        game: &G,
+        s: &S,
+        rng: &mut Rng,
+    ) -> (S, [f64; 2]) {
+        let n1 = game.num_actions(s, Player::One);
+        let n2 = game.num_actions(s, Player::Two);
+        let (a1, a2) = match self.policy {
+            PlayoutPolicy::Random => (rng.below(n1 as u32) as usize, rng.below(n2 as u32) as usize),
+            PlayoutPolicy::Greedy => (
+                greedy(game, s, Player::One, n1, n2, &mut self.successors, rng),
+                greedy(game, s, Player::Two, n2, n1, &mut self.successors, rng),
+            ),
+            PlayoutPolicy::EpsilonGreedy { epsilon } => {
+                let pick = |p: Player, n: usize, m: usize, buf: &mut Vec<S>, rng: &mut Rng| {
+                    if rng.chance(epsilon) {
+                        rng.below(n as u32) as usize
+                    } else {
+                        greedy(game, s, p, n, m, buf, rng)
+                    }
+                };
+                let a1 = pick(Player::One, n1, n2, &mut self.successors, rng);
+                let a2 = pick(Player::Two, n2, n1, &mut self.successors, rng);
+                (a1, a2)
+            }
+            PlayoutPolicy::Matrix => {
+                // The nine successors serve both the matrix and the next state.
+                self.successors.clear();
+                game.successors_into(s, &mut self.successors);
+                let mut r = [[0.0f64; MAX_ACTIONS * MAX_ACTIONS]; 2];
+                for (i, next) in self.successors.iter().enumerate() {
+                    let x = game.state_rewards(next);
+                    r[0][i] = x[0];
+                    r[1][i] = x[1];
+                }
+                let (a1, a2) = matrix_actions(game, &r, n1, n2, rng);
+                let i = a1 * n2 + a2;
+                return (self.successors[i].clone(), [r[0][i], r[1][i]]);
+            }
+        };
+        let next = game.transition(s, a1, a2);
+        let r = game.state_rewards(&next);
+        (next, r)
+    }
+}
+
+/// Both players' actions sampled from the maxmin strategies of their one-step payoff
+/// matrices (`r[p][a1 * n2 + a2]`).
+fn matrix_actions<G: SimultaneousGame>(
+    game: &G,
+    r: &[[f64; MAX_ACTIONS * MAX_ACTIONS]; 2],
+    n1: usize,
+    n2: usize,
+    rng: &mut Rng,
+) -> (usize, usize) {
+    let m = n1 * n2;
+    let (x, y) = if game.is_constant_sum() {
+        // One solve: the column player's minmax strategy of player 1's matrix is player
+        // 2's maxmin strategy of its own (constant minus the transpose).
+        match solver::solve(&r[0][..m], n1, n2) {
+            Ok(sol) => (sol.row, sol.col),
+            Err(_) => (solver::Strategy::uniform(n1), solver::Strategy::uniform(n2)),
+        }
+    } else {
+        let mut t = [0.0f64; MAX_ACTIONS * MAX_ACTIONS];
+        for a1 in 0..n1 {
+            for a2 in 0..n2 {
+                t[a2 * n1 + a1] = r[1][a1 * n2 + a2];
+            }
+        }
+        let x = solver::solve(&r[0][..m], n1, n2).map(|s| s.row);
+        let y = solver::solve(&t[..m], n2, n1).map(|s| s.row);
+        (
+            x.unwrap_or_else(|_| solver::Strategy::uniform(n1)),
+            y.unwrap_or_else(|_| solver::Strategy::uniform(n2)),
+        )
+    };
+    (sample(x.as_slice(), rng), sample(y.as_slice(), rng))
+}
+
+/// The greedy action of `p` (`n` own actions, `m` of the other): best own reward one
+/// step ahead with the other held still, or averaged over the other's actions where
+/// the game has no notion of holding still. Ties are broken at random.
+fn greedy<G: SimultaneousGame>(
+    game: &G,
+    s: &G::State,
+    p: Player,
+    n: usize,
+    m: usize,
+    buf: &mut Vec<G::State>,
+    rng: &mut Rng,
+) -> usize {
+    let mut scores = [0.0f64; MAX_ACTIONS];
+    let mut averaged = false;
+    for (a, score) in scores.iter_mut().enumerate().take(n) {
+        match game.unilateral(s, p, a) {
+            Some(next) => *score = game.state_rewards(&next)[p.index()],
+            None => {
+                averaged = true;
+                break;
+            }
+        }
+    }
+    if averaged {
+        buf.clear();
+        game.successors_into(s, buf);
+        for (a, score) in scores.iter_mut().enumerate().take(n) {
+            let mut total = 0.0;
+            for b in 0..m {
+                let i = match p {
+                    Player::One => a * m + b,
+                    Player::Two => b * n + a,
+                };
+                total += game.state_rewards(&buf[i])[p.index()];
+            }
+            *score = total / m as f64;
+        }
+    }
+    rng.argmax_tie_random(&scores[..n])
+}

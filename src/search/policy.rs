@@ -1,0 +1,258 @@
+//! Decoupled selection: one player's bandit over its marginal statistics at a node.
+
+use serde::{Deserialize, Serialize};
+
+use super::config::SelectionPolicy;
+use crate::game::MAX_ACTIONS;
+use crate::rng::Rng;
+
+/// One player's statistics of one action at one node: the paper's `n_ij` and
+/// `q_ij = sum / n_ij`, plus what UCB1-Tuned, EXP3 and regret matching keep.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Marginal {
+    /// Visits `n_ij`.
+    pub visits: u64,
+    /// Sum of the normalised rewards backed up through this action.
+    pub sum: f64,
+    /// Sum of their squares (UCB1-Tuned's variance).
+    pub sum_sq: f64,
+    /// EXP3: importance-weighted reward sum `S_j`; regret matching: cumulative regret.
+    pub score: f64,
+    /// Regret matching: cumulative probability of the regret-matching strategy (its
+    /// average strategy, without the exploration mix).
+    pub average: f64,
+}
+
+impl Marginal {
+    /// The mean `q_ij` (0 when unvisited).
+    #[inline]
+    pub fn mean(&self) -> f64 {
+        if self.visits == 0 {
+            0.0
+        } else {
+            self.sum / self.visits as f64
+        }
+    }
+
+    /// Adds another search's statistics (root-parallel merge).
+    pub fn merge(&mut self, o: &Marginal) {
+        self.visits += o.visits;
+        self.sum += o.sum;
+        self.sum_sq += o.sum_sq;
+        self.score += o.score;
+        self.average += o.average;
+    }
+}
+
+/// Chooses an action from `m` (one player's marginals at a node) and returns it with
+/// the probability it had of being chosen (1 for deterministic policies; needed by
+/// EXP3's and regret matching's importance weights).
+pub fn select(policy: &SelectionPolicy, m: &[Marginal], rng: &mut Rng) -> (usize, f64) {
+    let k = m.len();
+    let mut scores = [0.0f64; MAX_ACTIONS];
+    let scores = &mut scores[..k];
+    match *policy {
+        SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => {
+            if let Some(a) = untried(m, rng) {
+                return (a, 1.0);
+            }
+            let n: u64 = m.iter().map(|x| x.visits).sum();
+            let ln_n = libm::log(n as f64);
+            let tuned = matches!(policy, SelectionPolicy::Ucb1Tuned { .. });
+            for (s, x) in scores.iter_mut().zip(m) {
+                let nj = x.visits as f64;
+                let q = x.sum / nj;
+                *s = if tuned {
+                    let var = (x.sum_sq / nj - q * q).max(0.0) + (2.0 * ln_n / nj).sqrt();
+                    q + c * (ln_n / nj * var.min(0.25)).sqrt()
+                } else {
+                    q + c * (ln_n / nj).sqrt()
+                };
+            }
+            (rng.argmax_tie_random(scores), 1.0)
+        }
+        SelectionPolicy::Thompson { c1, c2 } => {
+            for (s, x) in scores.iter_mut().zip(m) {
+                let nj = x.visits as f64;
+                let q = x.mean();
+                *s = beta(rng, c1 + q * nj, c2 + (1.0 - q) * nj);
+            }
+            (rng.argmax_tie_random(scores), 1.0)
+        }
+        SelectionPolicy::Exp3 { .. } | SelectionPolicy::RegretMatching { .. } => {
+            let mut probs = [0.0f64; MAX_ACTIONS];
+            sampling_distribution(policy, m, &mut probs[..k]);
+            let a = sample(&probs[..k], rng);
+            (a, probs[a])
+        }
+    }
+}
+
+/// Backs up reward `r` (in [0, 1]) of action `a`, chosen with probability `p`.
+#[inline]
+pub fn update(policy: &SelectionPolicy, m: &mut [Marginal], a: usize, p: f64, r: f64) {
+    let k = m.len();
+    // Baselines: each action's mean reward so far (before this update). Subtracting a
+    // baseline and adding it back keeps the importance-weighted estimates unbiased but
+    // cuts their variance by orders of magnitude (Schmid et al. 2019, VR-MCCFR), which
+    // is what lets EXP3 and regret matching converge in ~10^5 samples.
+    let mut estimate = [0.0f64; MAX_ACTIONS];
+    for (j, x) in m.iter().enumerate() {
+        let base = if x.visits > 0 {
+            x.sum / x.visits as f64
+        } else {
+            0.5
+        };
+        estimate[j] = if j == a { base + (r - base) / p } else { base };
+    }
+    let x = &mut m[a];
+    x.visits += 1;
+    x.sum += r;
+    x.sum_sq += r * r;
+    match *policy {
+        SelectionPolicy::Exp3 { .. } => {
+            for (j, x) in m.iter_mut().enumerate() {
+                x.score += estimate[j];
+            }
+        }
+        SelectionPolicy::RegretMatching { .. } => {
+            // Regret matching+ (Tammelin 2015): cumulative regrets clipped at zero, and
+            // the strategy played (without the exploration mix) averaged with weight t,
+            // the visit number. Both speed up convergence several-fold over plain
+            // regret matching with uniform averaging; the clipped regrets keep it
+            // no-regret, so the average still converges to an equilibrium.
+            let mut rm = [0.0f64; MAX_ACTIONS];
+            regret_matching(m, &mut rm[..k]);
+            let expected: f64 = (0..k).map(|j| rm[j] * estimate[j]).sum();
+            let t = m.iter().map(|x| x.visits).sum::<u64>() as f64;
+            for (j, x) in m.iter_mut().enumerate() {
+                x.average += t * rm[j];
+                x.score = (x.score + estimate[j] - expected).max(0.0);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The distribution EXP3 or regret matching samples from at this node.
+pub fn sampling_distribution(policy: &SelectionPolicy, m: &[Marginal], out: &mut [f64]) {
+    let k = m.len() as f64;
+    match *policy {
+        SelectionPolicy::Exp3 { gamma } => {
+            let eta = gamma / k;
+            let top = m.iter().map(|x| x.score).fold(f64::NEG_INFINITY, f64::max);
+            let mut total = 0.0;
+            for (o, x) in out.iter_mut().zip(m) {
+                // Shifted by the largest score so that exp never overflows.
+                *o = libm::exp(eta * (x.score - top));
+                total += *o;
+            }
+            for o in out.iter_mut() {
+                *o = (1.0 - gamma) * *o / total + gamma / k;
+            }
+        }
+        SelectionPolicy::RegretMatching { gamma } => {
+            regret_matching(m, out);
+            for o in out.iter_mut() {
+                *o = (1.0 - gamma) * *o + gamma / k;
+            }
+        }
+        _ => {
+            let n: u64 = m.iter().map(|x| x.visits).sum();
+            for (o, x) in out.iter_mut().zip(m) {
+                *o = if n == 0 {
+                    1.0 / k
+                } else {
+                    x.visits as f64 / n as f64
+                };
+            }
+        }
+    }
+}
+
+/// Regret matching: probabilities proportional to the positive cumulative regrets,
+/// uniform when none is positive.
+fn regret_matching(m: &[Marginal], out: &mut [f64]) {
+    let pos: f64 = m.iter().map(|x| x.score.max(0.0)).sum();
+    let k = m.len() as f64;
+    for (o, x) in out.iter_mut().zip(m) {
+        *o = if pos > 0.0 {
+            x.score.max(0.0) / pos
+        } else {
+            1.0 / k
+        };
+    }
+}
+
+/// A random unvisited action, if any (UCB's index is infinite there).
+fn untried(m: &[Marginal], rng: &mut Rng) -> Option<usize> {
+    let count = m.iter().filter(|x| x.visits == 0).count() as u32;
+    if count == 0 {
+        return None;
+    }
+    let mut pick = rng.below(count);
+    for (i, x) in m.iter().enumerate() {
+        if x.visits == 0 {
+            if pick == 0 {
+                return Some(i);
+            }
+            pick -= 1;
+        }
+    }
+    None
+}
+
+/// Samples an index from probabilities summing to ~1.
+pub fn sample(p: &[f64], rng: &mut Rng) -> usize {
+    let u = rng.unit() * p.iter().sum::<f64>();
+    let mut acc = 0.0;
+    let mut last = 0;
+    for (i, &x) in p.iter().enumerate() {
+        if x > 0.0 {
+            acc += x;
+            last = i;
+            if u < acc {
+                return i;
+            }
+        }
+    }
+    last
+}
+
+/// A standard normal draw (Box-Muller with `libm`, so it is portable bit for bit).
+fn normal(rng: &mut Rng) -> f64 {
+    let u1 = 1.0 - rng.unit(); // in (0, 1]
+    let u2 = rng.unit();
+    libm::sqrt(-2.0 * libm::log(u1)) * libm::cos(core::f64::consts::TAU * u2)
+}
+
+/// A Gamma(shape, 1) draw (Marsaglia and Tsang; shape < 1 by the boost
+/// `Gamma(a) = Gamma(a + 1) U^(1/a)`), with `libm` for portability.
+fn gamma(rng: &mut Rng, shape: f64) -> f64 {
+    if shape < 1.0 {
+        let u = 1.0 - rng.unit();
+        return gamma(rng, shape + 1.0) * libm::pow(u, 1.0 / shape);
+    }
+    let d = shape - 1.0 / 3.0;
+    let c = 1.0 / libm::sqrt(9.0 * d);
+    loop {
+        let x = normal(rng);
+        let v = 1.0 + c * x;
+        if v <= 0.0 {
+            continue;
+        }
+        let v = v * v * v;
+        let u = 1.0 - rng.unit();
+        if libm::log(u) < 0.5 * x * x + d - d * v + d * libm::log(v) {
+            return d * v;
+        }
+    }
+}
+
+/// A Beta(a, b) draw from two Gamma draws.
+pub fn beta(rng: &mut Rng, a: f64, b: f64) -> f64 {
+    let x = gamma(rng, a);
+    let y = gamma(rng, b);
+    if x + y > 0.0 { x / (x + y) } else { 0.5 }
+}

@@ -1,0 +1,365 @@
+//! Root statistics, final move selection and the search report.
+
+use serde::{Deserialize, Serialize};
+
+use super::config::{FinalMove, SearchConfig, SelectionPolicy};
+use super::policy::{Marginal, sample, sampling_distribution};
+use crate::error::{Error, Result};
+use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
+use crate::rng::Rng;
+use crate::solver;
+
+/// The root's statistics: what final move selection needs, and what independent
+/// searches (root parallelism) merge by adding.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RootStats {
+    /// Number of actions of each player.
+    pub actions: [usize; 2],
+    /// Visits of the root.
+    pub visits: u64,
+    /// Sums of both players' normalised rewards at the root.
+    pub value: [f64; 2],
+    /// Each player's marginal statistics per action.
+    pub marginals: [Vec<Marginal>; 2],
+    /// Visits of each joint-action child, row-major (`a1 * n2 + a2`).
+    pub joint_visits: Vec<u64>,
+    /// Reward sums `[Q_1, Q_2]` of each joint-action child.
+    pub joint_value: Vec<[f64; 2]>,
+}
+
+impl RootStats {
+    /// Adds another search's root statistics (same root, same action sets).
+    pub fn merge(&mut self, other: &RootStats) -> Result<()> {
+        if self.actions != other.actions
+            || self.marginals[0].len() != other.marginals[0].len()
+            || self.marginals[1].len() != other.marginals[1].len()
+            || self.joint_visits.len() != other.joint_visits.len()
+            || self.joint_value.len() != other.joint_value.len()
+        {
+            return Err(Error::Inconsistent {
+                field: "merge".into(),
+                rule: format!(
+                    "root statistics must have the same action sets ({:?} vs {:?})",
+                    self.actions, other.actions
+                ),
+            });
+        }
+        self.visits += other.visits;
+        self.value[0] += other.value[0];
+        self.value[1] += other.value[1];
+        for p in 0..2 {
+            for (a, b) in self.marginals[p].iter_mut().zip(&other.marginals[p]) {
+                a.merge(b);
+            }
+        }
+        for (a, b) in self.joint_visits.iter_mut().zip(&other.joint_visits) {
+            *a += b;
+        }
+        for (a, b) in self.joint_value.iter_mut().zip(&other.joint_value) {
+            a[0] += b[0];
+            a[1] += b[1];
+        }
+        Ok(())
+    }
+
+    /// `player`'s mean value of each joint action, rows its own actions and columns the
+    /// other's; an unvisited joint action gets the root's mean (a neutral guess).
+    pub fn value_matrix(&self, player: Player) -> Vec<Vec<f64>> {
+        let [n1, n2] = self.actions;
+        let p = player.index();
+        let neutral = if self.visits > 0 {
+            self.value[p] / self.visits as f64
+        } else {
+            0.5
+        };
+        let cell = |a1: usize, a2: usize| {
+            let j = a1 * n2 + a2;
+            let v = self.joint_visits[j];
+            if v > 0 {
+                self.joint_value[j][p] / v as f64
+            } else {
+                neutral
+            }
+        };
+        match player {
+            Player::One => (0..n1)
+                .map(|a| (0..n2).map(|b| cell(a, b)).collect())
+                .collect(),
+            Player::Two => (0..n2)
+                .map(|a| (0..n1).map(|b| cell(b, a)).collect())
+                .collect(),
+        }
+    }
+
+    /// The Nash solution of player 1's root value matrix.
+    pub fn nash(&self) -> Option<solver::Solution> {
+        solver::solve_rows(&self.value_matrix(Player::One)).ok()
+    }
+
+    /// The distribution `player`'s final move is drawn from under `config`'s rule (one-hot
+    /// or uniform over ties for the deterministic rules), and whether robust-max's
+    /// condition holds.
+    pub fn final_distribution(&self, player: Player, config: &SearchConfig) -> (Vec<f64>, bool) {
+        let m = &self.marginals[player.index()];
+        let k = m.len();
+        if k == 0 {
+            return (Vec::new(), true);
+        }
+        let visited = m.iter().any(|x| x.visits > 0);
+        let uniform_over = |mask: &[bool]| {
+            let c = mask.iter().filter(|&&b| b).count();
+            if c == 0 {
+                vec![1.0 / k as f64; k]
+            } else {
+                mask.iter()
+                    .map(|&b| if b { 1.0 / c as f64 } else { 0.0 })
+                    .collect()
+            }
+        };
+        let argmax = |score: &dyn Fn(&Marginal) -> f64| {
+            let scores: Vec<f64> = m
+                .iter()
+                .map(|x| {
+                    if x.visits > 0 {
+                        score(x)
+                    } else {
+                        f64::NEG_INFINITY
+                    }
+                })
+                .collect();
+            let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            scores
+                .iter()
+                .map(|&s| s == best && s > f64::NEG_INFINITY)
+                .collect::<Vec<bool>>()
+        };
+        if !visited {
+            return (vec![1.0 / k as f64; k], true);
+        }
+        let by_mean = || argmax(&|x: &Marginal| x.mean());
+        let by_visits = || argmax(&|x: &Marginal| x.visits as f64);
+        match config.final_move {
+            FinalMove::Max => (uniform_over(&by_mean()), true),
+            FinalMove::Robust => (uniform_over(&by_visits()), true),
+            FinalMove::RobustMax => {
+                let (a, b) = (by_mean(), by_visits());
+                let both: Vec<bool> = a.iter().zip(&b).map(|(x, y)| *x && *y).collect();
+                if both.iter().any(|&x| x) {
+                    (uniform_over(&both), true)
+                } else {
+                    (uniform_over(&b), false)
+                }
+            }
+            FinalMove::Secure { a } => (
+                uniform_over(&argmax(&|x: &Marginal| {
+                    x.mean() - a / (x.visits as f64).sqrt()
+                })),
+                true,
+            ),
+            FinalMove::Mixed => {
+                let mut p = vec![0.0; k];
+                match config.policy {
+                    SelectionPolicy::Exp3 { gamma } => {
+                        // Remove the expected exploration samples (gamma / K of all visits).
+                        let n: u64 = m.iter().map(|x| x.visits).sum();
+                        let explore = gamma * n as f64 / k as f64;
+                        for (o, x) in p.iter_mut().zip(m) {
+                            *o = (x.visits as f64 - explore).max(0.0);
+                        }
+                    }
+                    SelectionPolicy::RegretMatching { .. } => {
+                        for (o, x) in p.iter_mut().zip(m) {
+                            *o = x.average;
+                        }
+                    }
+                    _ => {
+                        let mut probs = [0.0f64; MAX_ACTIONS];
+                        sampling_distribution(&config.policy, m, &mut probs[..k]);
+                        p.copy_from_slice(&probs[..k]);
+                    }
+                }
+                let total: f64 = p.iter().sum();
+                if total > 0.0 {
+                    p.iter_mut().for_each(|x| *x /= total);
+                    (p, true)
+                } else {
+                    (uniform_over(&by_visits()), true)
+                }
+            }
+            FinalMove::Nash => match solver::solve_rows(&self.value_matrix(player)) {
+                Ok(sol) => (sol.row.as_slice().to_vec(), true),
+                Err(_) => (uniform_over(&by_visits()), true),
+            },
+        }
+    }
+}
+
+/// Draws `player`'s final move from the root statistics.
+pub fn choose(stats: &RootStats, player: Player, config: &SearchConfig, rng: &mut Rng) -> usize {
+    let (p, _) = stats.final_distribution(player, config);
+    if p.is_empty() { 0 } else { sample(&p, rng) }
+}
+
+/// One player's view of the root.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PlayerReport {
+    /// Action names.
+    pub actions: Vec<String>,
+    /// Marginal visits `n_ij`.
+    pub visits: Vec<u64>,
+    /// Marginal means `q_ij` (normalised rewards in [0, 1]; 0 when unvisited).
+    pub mean: Vec<f64>,
+    /// Probability of each action under the final-move rule.
+    pub probabilities: Vec<f64>,
+}
+
+/// The Nash solution of the root value matrix.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct NashReport {
+    /// Value for player 1 (normalised).
+    pub value: f64,
+    /// Player 1's strategy.
+    pub row: Vec<f64>,
+    /// Player 2's strategy.
+    pub col: Vec<f64>,
+}
+
+/// What a search found: per-player marginals, the root value matrix and its Nash
+/// strategy, and the search's size.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SearchReport {
+    /// Iterations run.
+    pub iterations: u64,
+    /// Nodes below the root.
+    pub nodes: u64,
+    /// Deepest node below the root.
+    pub max_depth: u32,
+    /// Selection policy name.
+    pub policy: String,
+    /// Final-move rule name.
+    pub final_move: String,
+    /// Player 1 and player 2.
+    pub players: [PlayerReport; 2],
+    /// Player 1's mean value of each joint action (rows its actions).
+    pub root_matrix: Vec<Vec<f64>>,
+    /// Visits of each joint action (rows player 1's actions).
+    pub root_visits: Vec<Vec<u64>>,
+    /// Nash solution of the root matrix.
+    pub nash: Option<NashReport>,
+    /// Most visited joint actions from the root down.
+    pub principal_line: Vec<[usize; 2]>,
+    /// Whether robust-max's condition held for each player (always true for other rules).
+    pub settled: [bool; 2],
+    /// The mergeable statistics everything above is computed from.
+    pub stats: RootStats,
+}
+
+impl SearchReport {
+    /// Builds the report views from root statistics.
+    pub fn new<G: SimultaneousGame>(
+        game: &G,
+        stats: RootStats,
+        config: &SearchConfig,
+        iterations: u64,
+        nodes: u64,
+        max_depth: u32,
+        principal_line: Vec<[usize; 2]>,
+    ) -> SearchReport {
+        let names: [Vec<String>; 2] = [0, 1].map(|p| {
+            let player = Player::BOTH[p];
+            (0..stats.actions[p])
+                .map(|a| game.action_name(player, a))
+                .collect()
+        });
+        Self::from_parts(
+            names,
+            stats,
+            config,
+            iterations,
+            nodes,
+            max_depth,
+            principal_line,
+        )
+    }
+
+    fn from_parts(
+        names: [Vec<String>; 2],
+        stats: RootStats,
+        config: &SearchConfig,
+        iterations: u64,
+        nodes: u64,
+        max_depth: u32,
+        principal_line: Vec<[usize; 2]>,
+    ) -> SearchReport {
+        let mut settled = [true; 2];
+        let players = [0, 1].map(|p| {
+            let (probabilities, ok) = stats.final_distribution(Player::BOTH[p], config);
+            settled[p] = ok;
+            let m = &stats.marginals[p];
+            PlayerReport {
+                actions: names[p].clone(),
+                visits: m.iter().map(|x| x.visits).collect(),
+                mean: m.iter().map(Marginal::mean).collect(),
+                probabilities,
+            }
+        });
+        let [n1, n2] = stats.actions;
+        let root_visits = (0..n1)
+            .map(|a| (0..n2).map(|b| stats.joint_visits[a * n2 + b]).collect())
+            .collect();
+        let nash = stats.nash().map(|s| NashReport {
+            value: s.value,
+            row: s.row.as_slice().to_vec(),
+            col: s.col.as_slice().to_vec(),
+        });
+        SearchReport {
+            iterations,
+            nodes,
+            max_depth,
+            policy: config.policy.name().into(),
+            final_move: config.final_move.name().into(),
+            players,
+            root_matrix: if n1 * n2 > 0 {
+                stats.value_matrix(Player::One)
+            } else {
+                Vec::new()
+            },
+            root_visits,
+            nash,
+            principal_line,
+            settled,
+            stats,
+        }
+    }
+
+    /// Merges another search's report of the same root (root parallelism): statistics
+    /// add, sizes add, the principal line of the larger search is kept, and every view
+    /// is recomputed under `config`.
+    pub fn merge(&mut self, other: &SearchReport, config: &SearchConfig) -> Result<()> {
+        let mut stats = self.stats.clone();
+        stats.merge(&other.stats)?;
+        let line = if other.iterations > self.iterations {
+            other.principal_line.clone()
+        } else {
+            self.principal_line.clone()
+        };
+        let names = [
+            self.players[0].actions.clone(),
+            self.players[1].actions.clone(),
+        ];
+        *self = Self::from_parts(
+            names,
+            stats,
+            config,
+            self.iterations + other.iterations,
+            self.nodes + other.nodes,
+            self.max_depth.max(other.max_depth),
+            line,
+        );
+        Ok(())
+    }
+}
