@@ -16,9 +16,55 @@ use serde::{Deserialize, Serialize};
 use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep, wrap_angle};
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
-use crate::geometry::{Relative, relative, relative_cos_dirs};
+use crate::geometry::{Relative, relative_cos_dirs};
 use crate::rules::{Rules, Status, TerminalCheck, WinTest, shaping_term, terminal_reward};
 use crate::tables::{AircraftTables, ManeuverTable, SharedTables};
+
+/// Longest maneuver (in substeps) whose tracks [`Dogfight::successors`] keeps on the
+/// stack; longer ones take the per-pair path.
+const TRACK: usize = 64;
+
+/// One aircraft's maneuver placed in the world: positions and directions per substep,
+/// computed exactly as the tabulated transition computes them.
+struct Track {
+    len: usize,
+    x: [f64; TRACK],
+    y: [f64; TRACK],
+    ux: [f64; TRACK],
+    uy: [f64; TRACK],
+}
+
+impl Track {
+    #[inline]
+    fn new(a: &AircraftState, (c, s): (f64, f64), t: &ManeuverTable) -> Track {
+        let len = t.ox.len().min(TRACK);
+        let mut tr = Track {
+            len,
+            x: [0.0; TRACK],
+            y: [0.0; TRACK],
+            ux: [0.0; TRACK],
+            uy: [0.0; TRACK],
+        };
+        for k in 0..len {
+            tr.x[k] = a.x + c * t.ox[k] - s * t.oy[k];
+            tr.y[k] = a.y + s * t.ox[k] + c * t.oy[k];
+            tr.ux[k] = c * t.cos[k] - s * t.sin[k];
+            tr.uy[k] = s * t.cos[k] + c * t.sin[k];
+        }
+        tr
+    }
+}
+
+fn all3<T>(t: [Option<T>; 3]) -> Option<[T; 3]> {
+    let [a, b, c] = t;
+    Some([a?, b?, c?])
+}
+
+/// (cos, sin) of an aircraft's heading: the rotation that puts its tables in the world.
+#[inline]
+fn frame(a: &AircraftState) -> (f64, f64) {
+    (libm::cos(a.heading), libm::sin(a.heading))
+}
 
 /// A validated engagement: both aircraft's parameters and the rules (plus the
 /// tabulated maneuvers derived from them; cloning shares those).
@@ -38,8 +84,13 @@ impl PartialEq for Dogfight {
 }
 
 /// The game state `s = (x_1, x_2)` plus time and status.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+///
+/// Made by [`Dogfight::initial_state`] and the transitions. It also caches each
+/// heading's (cos, sin), which the tabulated transitions carry forward by rotation, so
+/// the inner loop of a search needs no trigonometry for directions; the cache is not
+/// part of the state's identity (equality ignores it) and is rebuilt on deserialising.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", from = "StateData")]
 pub struct DogfightState {
     /// Aircraft 1 and 2.
     pub aircraft: [AircraftState; 2],
@@ -49,12 +100,55 @@ pub struct DogfightState {
     pub time: f64,
     /// Ongoing, or won by one aircraft (terminal).
     pub status: Status,
+    #[serde(skip)]
+    dirs: [(f64, f64); 2],
+}
+
+impl PartialEq for DogfightState {
+    fn eq(&self, o: &Self) -> bool {
+        self.aircraft == o.aircraft
+            && self.tick == o.tick
+            && self.time == o.time
+            && self.status == o.status
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct StateData {
+    aircraft: [AircraftState; 2],
+    tick: u32,
+    time: f64,
+    status: Status,
+}
+
+impl From<StateData> for DogfightState {
+    fn from(d: StateData) -> Self {
+        DogfightState::new(d.aircraft, d.tick, d.time, d.status)
+    }
 }
 
 impl DogfightState {
+    /// A state from its parts (the direction cache is computed here).
+    fn new(aircraft: [AircraftState; 2], tick: u32, time: f64, status: Status) -> Self {
+        DogfightState {
+            dirs: [frame(&aircraft[0]), frame(&aircraft[1])],
+            aircraft,
+            tick,
+            time,
+            status,
+        }
+    }
+
     /// The state of one aircraft.
     pub fn of(&self, p: Player) -> &AircraftState {
         &self.aircraft[p.index()]
+    }
+
+    /// Unit velocity direction (north, east) of aircraft `p`.
+    #[inline]
+    pub fn direction(&self, p: Player) -> (f64, f64) {
+        self.dirs[p.index()]
     }
 }
 
@@ -140,12 +234,12 @@ impl Dogfight {
         let a1 = AircraftState::new(a1.x, a1.y, a1.heading, a1.bank, &self.aircraft[0]);
         let a2 = AircraftState::new(a2.x, a2.y, a2.heading, a2.bank, &self.aircraft[1]);
         let aircraft = [a1, a2];
-        Ok(DogfightState {
+        Ok(DogfightState::new(
             aircraft,
-            tick: 0,
-            time: 0.0,
-            status: self.status_of(&aircraft),
-        })
+            0,
+            0.0,
+            self.status_of(&aircraft),
+        ))
     }
 
     /// Who, if anyone, is in their win set in this geometry.
@@ -178,7 +272,7 @@ impl Dogfight {
             return *s;
         }
         match self.tables_for(s, m) {
-            Some((t1, t2)) => self.step_tabulated(s, t1, t2, None),
+            Some((t1, t2)) => self.step_both(s, t1, t2, s.dirs[0], s.dirs[1]),
             None => self.step_reference_with(s, m, |_| {}),
         }
     }
@@ -212,12 +306,191 @@ impl Dogfight {
         if s.status.is_terminal() {
             return out;
         }
+        let t1 = Maneuver::ALL.map(|m| self.tables[0].get(s.aircraft[0].bank, m));
+        let t2 = Maneuver::ALL.map(|m| self.tables[1].get(s.aircraft[1].bank, m));
+        let n = self.aircraft[0].substeps as usize;
+        if let (Some(a), Some(b)) = (all3(t1), all3(t2))
+            && n <= TRACK
+        {
+            // Each aircraft's three tracks are the same whatever the other does: place
+            // them in the world once (6 tracks instead of 18) and pair them up.
+            let tracks1 = [0, 1, 2].map(|i| Track::new(&s.aircraft[0], s.dirs[0], a[i]));
+            let tracks2 = [0, 1, 2].map(|j| Track::new(&s.aircraft[1], s.dirs[1], b[j]));
+            for (i, row) in out.iter_mut().enumerate() {
+                for (j, cell) in row.iter_mut().enumerate() {
+                    *cell = self.pair(s, &tracks1[i], &tracks2[j], a[i], b[j]);
+                }
+            }
+            return out;
+        }
         for (i, row) in out.iter_mut().enumerate() {
             for (j, cell) in row.iter_mut().enumerate() {
                 *cell = self.step(s, [Maneuver::ALL[i], Maneuver::ALL[j]]);
             }
         }
         out
+    }
+
+    /// The joint transition of two tracks placed in the world.
+    fn pair(
+        &self,
+        s: &DogfightState,
+        p: &Track,
+        q: &Track,
+        t1: &ManeuverTable,
+        t2: &ManeuverTable,
+    ) -> DogfightState {
+        let n = p.len.min(q.len);
+        let d_max2 = self.win.d_max * self.win.d_max;
+        let mut end = n - 1;
+        let mut status = Status::Ongoing;
+        let check_all = self.rules.check == TerminalCheck::Substep;
+        for k in (if check_all { 0 } else { n - 1 })..n {
+            let (dx, dy) = (q.x[k] - p.x[k], q.y[k] - p.y[k]);
+            if dx * dx + dy * dy < d_max2 {
+                status = self.win_status(dx, dy, (p.ux[k], p.uy[k]), (q.ux[k], q.uy[k]));
+                if status.is_terminal() {
+                    end = k;
+                    break;
+                }
+            }
+        }
+        let tick = s.tick + end as u32 + 1;
+        let [a1, a2] = &s.aircraft;
+        DogfightState {
+            aircraft: [
+                AircraftState {
+                    x: p.x[end],
+                    y: p.y[end],
+                    v: self.aircraft[0].speed,
+                    heading: wrap_angle(a1.heading + t1.turn[end]),
+                    bank: t1.bank[end],
+                },
+                AircraftState {
+                    x: q.x[end],
+                    y: q.y[end],
+                    v: self.aircraft[1].speed,
+                    heading: wrap_angle(a2.heading + t2.turn[end]),
+                    bank: t2.bank[end],
+                },
+            ],
+            tick,
+            time: f64::from(tick) * self.aircraft[0].dt,
+            status,
+            dirs: [(p.ux[end], p.uy[end]), (q.ux[end], q.uy[end])],
+        }
+    }
+
+    /// Who is in their win set, from the line of sight `d_1 = (dx, dy)` (aircraft 1 to
+    /// 2) and the two unit velocity directions. The same test as [`Self::status_of`]
+    /// with the divisions by the range multiplied out and the range shared: aircraft
+    /// 2's bearing and angle-off cosines are the negated angle-off and bearing cosines
+    /// of aircraft 1, since `d_2 = -d_1`.
+    #[inline]
+    fn win_status(&self, dx: f64, dy: f64, u1: (f64, f64), u2: (f64, f64)) -> Status {
+        let w = &self.win;
+        let r = (dx * dx + dy * dy).sqrt();
+        if !(r > w.d_min && r < w.d_max) {
+            return Status::Ongoing;
+        }
+        let bearing1 = dx * u1.0 + dy * u1.1; // r cos(psi_1)
+        let angle_off1 = dx * u2.0 + dy * u2.1; // r cos(phi_1)
+        if bearing1 > w.cos_bearing_max * r && angle_off1 > w.cos_angle_off_max * r {
+            Status::Won(Player::One)
+        } else if -angle_off1 > w.cos_bearing_max * r && -bearing1 > w.cos_angle_off_max * r {
+            Status::Won(Player::Two)
+        } else {
+            Status::Ongoing
+        }
+    }
+
+    /// The tabulated transition of both aircraft without recording, with the start
+    /// headings' (cos, sin) given: the hot path of every search, kept free of closures
+    /// and bounds checks.
+    #[inline]
+    fn step_both(
+        &self,
+        s: &DogfightState,
+        t1: &ManeuverTable,
+        t2: &ManeuverTable,
+        (c1, s1): (f64, f64),
+        (c2, s2): (f64, f64),
+    ) -> DogfightState {
+        let [a1, a2] = &s.aircraft;
+        let n = t1.ox.len().min(t2.ox.len());
+        let (ox1, oy1, co1, si1) = (&t1.ox[..n], &t1.oy[..n], &t1.cos[..n], &t1.sin[..n]);
+        let (ox2, oy2, co2, si2) = (&t2.ox[..n], &t2.oy[..n], &t2.cos[..n], &t2.sin[..n]);
+        let mut end = n - 1;
+        let mut status = Status::Ongoing;
+        let test = |k: usize, x1: f64, y1: f64, x2: f64, y2: f64| {
+            let u1 = (c1 * co1[k] - s1 * si1[k], s1 * co1[k] + c1 * si1[k]);
+            let u2 = (c2 * co2[k] - s2 * si2[k], s2 * co2[k] + c2 * si2[k]);
+            self.win_status(x2 - x1, y2 - y1, u1, u2)
+        };
+        if self.rules.check == TerminalCheck::Decision {
+            let k = n - 1;
+            status = test(
+                k,
+                a1.x + c1 * ox1[k] - s1 * oy1[k],
+                a1.y + s1 * ox1[k] + c1 * oy1[k],
+                a2.x + c2 * ox2[k] - s2 * oy2[k],
+                a2.y + s2 * ox2[k] + c2 * oy2[k],
+            );
+        } else {
+            // See step_tables: the range changes by at most (v1 + v2) dt per substep, so
+            // runs of substeps far outside d_max are skipped.
+            let p = &self.aircraft;
+            let per_substep = 1.0 / ((p[0].speed + p[1].speed) * p[0].dt * (1.0 + 1e-9) + 1e-12);
+            let d_max = self.win.d_max;
+            let d_max2 = d_max * d_max;
+            let mut k = 0;
+            while k < n {
+                let x1 = a1.x + c1 * ox1[k] - s1 * oy1[k];
+                let y1 = a1.y + s1 * ox1[k] + c1 * oy1[k];
+                let x2 = a2.x + c2 * ox2[k] - s2 * oy2[k];
+                let y2 = a2.y + s2 * ox2[k] + c2 * oy2[k];
+                let (dx, dy) = (x2 - x1, y2 - y1);
+                let d2 = dx * dx + dy * dy;
+                if d2 >= d_max2 {
+                    let skip = ((d2.sqrt() - d_max) * per_substep) as usize;
+                    k += skip.max(1);
+                    continue;
+                }
+                status = test(k, x1, y1, x2, y2);
+                if status.is_terminal() {
+                    end = k;
+                    break;
+                }
+                k += 1;
+            }
+        }
+        let tick = s.tick + end as u32 + 1;
+        let k = end;
+        DogfightState {
+            dirs: [
+                (c1 * co1[k] - s1 * si1[k], s1 * co1[k] + c1 * si1[k]),
+                (c2 * co2[k] - s2 * si2[k], s2 * co2[k] + c2 * si2[k]),
+            ],
+            aircraft: [
+                AircraftState {
+                    x: a1.x + c1 * ox1[k] - s1 * oy1[k],
+                    y: a1.y + s1 * ox1[k] + c1 * oy1[k],
+                    v: self.aircraft[0].speed,
+                    heading: wrap_angle(a1.heading + t1.turn[k]),
+                    bank: t1.bank[k],
+                },
+                AircraftState {
+                    x: a2.x + c2 * ox2[k] - s2 * oy2[k],
+                    y: a2.y + s2 * ox2[k] + c2 * oy2[k],
+                    v: self.aircraft[1].speed,
+                    heading: wrap_angle(a2.heading + t2.turn[k]),
+                    bank: t2.bank[k],
+                },
+            ],
+            tick,
+            time: f64::from(tick) * self.aircraft[0].dt,
+            status,
+        }
     }
 
     #[inline]
@@ -251,10 +524,7 @@ impl Dogfight {
     ) -> DogfightState {
         let n = self.aircraft[0].substeps as usize;
         let dt = self.aircraft[0].dt;
-        let frames = [0, 1].map(|i| {
-            let a = &s.aircraft[i];
-            (libm::cos(a.heading), libm::sin(a.heading))
-        });
+        let frames = s.dirs;
         // Position and direction of aircraft i after substep k, from its table.
         let pos = |i: usize, k: usize| {
             let a = &s.aircraft[i];
@@ -297,21 +567,7 @@ impl Dogfight {
         // Win test at substep k: directions are the start direction rotated by the
         // tabulated heading change, so there is no trigonometry per substep.
         let won_at = |k: usize, (x1, y1): (f64, f64), (x2, y2): (f64, f64)| {
-            let (u1x, u1y) = dir(0, k);
-            let (u2x, u2y) = dir(1, k);
-            if self
-                .win
-                .contains(&relative_cos_dirs(x1, y1, u1x, u1y, x2, y2, u2x, u2y))
-            {
-                Status::Won(Player::One)
-            } else if self
-                .win
-                .contains(&relative_cos_dirs(x2, y2, u2x, u2y, x1, y1, u1x, u1y))
-            {
-                Status::Won(Player::Two)
-            } else {
-                Status::Ongoing
-            }
+            self.win_status(x2 - x1, y2 - y1, dir(0, k), dir(1, k))
         };
         let mut end = n - 1;
         let mut status = Status::Ongoing;
@@ -364,6 +620,7 @@ impl Dogfight {
             tick,
             time: f64::from(tick) * dt,
             status,
+            dirs: [dir(0, end), dir(1, end)],
         }
     }
 
@@ -392,12 +649,7 @@ impl Dogfight {
                 }
             }
         }
-        DogfightState {
-            aircraft: a,
-            tick,
-            time: f64::from(tick) * p1.dt,
-            status,
-        }
+        DogfightState::new(a, tick, f64::from(tick) * p1.dt, status)
     }
 
     /// One maneuver of `mover` while the other aircraft is held where it is (not moved):
@@ -441,17 +693,14 @@ impl Dogfight {
                 }
             }
         }
-        DogfightState {
-            aircraft: a,
-            tick,
-            time: f64::from(tick) * p.dt,
-            status,
-        }
+        DogfightState::new(a, tick, f64::from(tick) * p.dt, status)
     }
 
     /// Bearing, angle-off and range of aircraft `p` relative to the other.
     pub fn relative(&self, s: &DogfightState, p: Player) -> Relative {
-        relative(s.of(p), s.of(p.other()))
+        let (me, other) = (s.of(p), s.of(p.other()));
+        let (u, w) = (s.direction(p), s.direction(p.other()));
+        relative_cos_dirs(me.x, me.y, u.0, u.1, other.x, other.y, w.0, w.1).angles()
     }
 
     /// Shaped reward `R^s_p` of aircraft `p` in `s` (Eq. 8).

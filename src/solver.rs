@@ -20,8 +20,9 @@
 //!    biasing a playout towards action 0).
 //! 2. **Pure saddle point** (one more pass): if `max_i min_j a_ij ==
 //!    min_j max_i a_ij` (compared exactly; both are matrix entries), the
-//!    first maximin row and the first minimax column are optimal and the value
-//!    is that entry, with no rounding at all. This is the common case in the
+//!    maximin rows and the minimax columns are optimal (their uniform mixtures
+//!    are returned, so that ties are not broken by index) and the value is that
+//!    entry, with no rounding at all. This is the common case in the
 //!    dogfight and it also settles every 1 x n and m x 1 game.
 //! 3. **Normalisation**: entries are mapped by the affine map
 //!    `a' = 1 + (a - lo) / (hi - lo)` onto `[1, 2]`. Optimal strategies are
@@ -666,11 +667,14 @@ impl Certified {
     }
 }
 
-/// Pure saddle point, if any: the first maximin row and first minimax column.
+/// Pure saddle point, if any. Every maximin row (and every minimax column) is then
+/// optimal, and so is any mixture of them: the uniform mixture is returned, so that ties
+/// are never broken by index (a player sampling from it would otherwise always prefer
+/// its first action, e.g. always turn left in a mirror-symmetric position).
 #[inline(always)]
 fn saddle_point(a: &[f64], m: usize, n: usize) -> Option<Solution> {
+    let mut row_min = [0.0f64; MAX_ACTIONS];
     let mut maxmin = f64::NEG_INFINITY;
-    let mut best_row = 0;
     for (i, row) in a.chunks_exact(n).enumerate() {
         let mut rmin = row[0];
         for &x in &row[1..] {
@@ -680,13 +684,13 @@ fn saddle_point(a: &[f64], m: usize, n: usize) -> Option<Solution> {
                 rmin = x;
             }
         }
+        row_min[i] = rmin;
         if rmin > maxmin {
             maxmin = rmin;
-            best_row = i;
         }
     }
+    let mut col_max = [0.0f64; MAX_ACTIONS];
     let mut minmax = f64::INFINITY;
-    let mut best_col = 0;
     for j in 0..n {
         let mut cmax = a[j];
         for i in 1..m {
@@ -695,16 +699,32 @@ fn saddle_point(a: &[f64], m: usize, n: usize) -> Option<Solution> {
                 cmax = x;
             }
         }
+        col_max[j] = cmax;
         if cmax < minmax {
             minmax = cmax;
-            best_col = j;
         }
     }
     // maxmin <= minmax always holds exactly, as both are matrix entries.
-    (maxmin == minmax).then(|| Solution {
+    if maxmin != minmax {
+        return None;
+    }
+    let uniform_over = |len: usize, hit: &dyn Fn(usize) -> bool| {
+        let mut probs = [0.0f64; MAX_ACTIONS];
+        let count = (0..len).filter(|&i| hit(i)).count();
+        for (i, p) in probs.iter_mut().enumerate().take(len) {
+            if hit(i) {
+                *p = 1.0 / count as f64;
+            }
+        }
+        Strategy {
+            probs,
+            len: len as u8,
+        }
+    };
+    Some(Solution {
         value: maxmin,
-        row: Strategy::pure(m, best_row),
-        col: Strategy::pure(n, best_col),
+        row: uniform_over(m, &|i| row_min[i] == maxmin),
+        col: uniform_over(n, &|j| col_max[j] == minmax),
     })
 }
 

@@ -828,3 +828,23 @@ proptest! {
         let _ = solve_rows(&rows);
     }
 }
+
+/// Tied saddle points: every maximin row is optimal, and the solver mixes them
+/// uniformly rather than picking the first (which would always favour action 0).
+#[test]
+fn tied_saddle_points_are_mixed_uniformly() {
+    // Row minima 2, 2, 0 and column maxima 2, 9: value 2, rows 0 and 1 tie.
+    let sol = solve_rows(&[vec![2.0, 3.0], vec![2.0, 5.0], vec![0.0, 9.0]]).unwrap();
+    assert_eq!(sol.value, 2.0);
+    assert_eq!(sol.row.as_slice(), &[0.5, 0.5, 0.0]);
+    assert_eq!(sol.col.as_slice(), &[1.0, 0.0]);
+    // A mirror-symmetric 3 x 3 (left and right rows and columns swap into each other):
+    // the strategies are mirror-symmetric too.
+    let m = [[0.9, 0.2, 0.7], [0.1, 0.1, 0.1], [0.7, 0.2, 0.9]];
+    let sol = solve_3x3(&m).unwrap();
+    let r = sol.row.as_slice();
+    let c = sol.col.as_slice();
+    assert_eq!(r[0], r[2], "{r:?}");
+    assert_eq!(c[0], c[2], "{c:?}");
+    assert_eq!((sol.value, r[0], c[1]), (0.2, 0.5, 1.0));
+}

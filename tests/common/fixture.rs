@@ -4,6 +4,7 @@
 
 use smcts_dogfight::rules::{Rules, TerminalCheck};
 use smcts_dogfight::runner::{InitialConditions, PlayOptions, play, streams};
+use smcts_dogfight::search::NoClock;
 use smcts_dogfight::{AircraftParams, Dogfight, Rng, Tactic};
 
 /// The engagements in the fixture: (p1, p2, seed, check, k_game, aircraft 2 slow roll).
@@ -15,6 +16,31 @@ pub const SCENARIOS: &[(&str, &str, u64, &str, u32, bool)] = &[
     ("mg3", "mg", 11, "substep", 12, false),
     ("random", "hold", 1, "substep", 70, false),
     ("greedy", "mg", 10, "decision", 70, false),
+    ("smcts-m", "mg", 4, "substep", 70, false),
+    (
+        "smcts:policy=thompson,iterations=150,final=mixed",
+        "smcts-g:policy=ucb1-tuned,iterations=100,reuse=true",
+        8,
+        "substep",
+        25,
+        false,
+    ),
+    (
+        "smcts-m:policy=exp3,iterations=120,final=nash",
+        "smcts-m:policy=rm,iterations=120,final=robust-max",
+        9,
+        "decision",
+        20,
+        true,
+    ),
+    (
+        "smcts:policy=rm,epsilon=0.3,iterations=200,final=secure",
+        "mg2",
+        12,
+        "substep",
+        20,
+        false,
+    ),
 ];
 
 fn hex(x: f64) -> String {

@@ -8,7 +8,27 @@ use serde_json::{Value, json};
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver, fly_sequence};
 use smcts_dogfight::rules::{Rules, TerminalCheck};
 use smcts_dogfight::runner::{self, InitialConditions, Outcome, PlayOptions, streams};
+use smcts_dogfight::search::matrix::matrix_search as run_matrix_search;
+use smcts_dogfight::search::{Budget, Clock, FinalMove, SearchConfig, SelectionPolicy};
 use smcts_dogfight::{Dogfight, Error, Player, Rng, Tactic, solver};
+
+use crate::bench;
+
+/// Wall time from `std::time::Instant`, injected into the core's searches.
+pub struct WallClock(std::time::Instant);
+
+impl WallClock {
+    /// A clock starting now.
+    pub fn new() -> Self {
+        WallClock(std::time::Instant::now())
+    }
+}
+
+impl Clock for WallClock {
+    fn now_ms(&self) -> f64 {
+        self.0.elapsed().as_secs_f64() * 1e3
+    }
+}
 
 /// Simultaneous-move MCTS for a two-aircraft dogfight: fly, solve matrix games, play.
 #[derive(Parser, Debug)]
@@ -26,8 +46,159 @@ enum Command {
     Solve(SolveArgs),
     /// Play one engagement (the paper's Algorithm 3) between two tactics.
     Play(PlayArgs),
+    /// Run the SMCTS engine on a one-shot matrix game and show where each policy's
+    /// mixed strategy ends up (regret matching converges to Nash; DUCT may not).
+    MatrixSearch(MatrixSearchArgs),
+    /// Measure the engine's speed (iterations per second, decision times).
+    Bench(BenchArgs),
     /// A short tour: fly, solve and play, with explanations.
     Demo,
+}
+
+/// SMCTS knobs shared by both players' search tactics (a tactic string such as
+/// `smcts-m:policy=rm,iterations=5000` sets them per player and wins over these).
+#[derive(Args, Debug, Clone, Default)]
+struct SearchOpts {
+    /// Selection policy: ucb1, thompson, ucb1-tuned, exp3, rm.
+    #[arg(long)]
+    policy: Option<String>,
+    /// Playout: random, epsilon-greedy, greedy, matrix.
+    #[arg(long)]
+    playout: Option<String>,
+    /// Final move: max, robust, robust-max, secure, mixed, nash.
+    #[arg(long = "final")]
+    final_move: Option<String>,
+    /// Tree-size budget M_tree (nodes below the root).
+    #[arg(long)]
+    nodes: Option<u64>,
+    /// Iteration budget.
+    #[arg(long)]
+    iterations: Option<u64>,
+    /// Time budget per decision, ms (wall clock).
+    #[arg(long)]
+    time_ms: Option<f64>,
+    /// Keep the subtree of the joint maneuver flown as the next root.
+    #[arg(long)]
+    reuse: bool,
+    /// UCB1 / UCB1-Tuned exploration constant c.
+    #[arg(long, allow_hyphen_values = true)]
+    c: Option<f64>,
+    /// Thompson prior c1.
+    #[arg(long, allow_hyphen_values = true)]
+    c1: Option<f64>,
+    /// Thompson prior c2.
+    #[arg(long, allow_hyphen_values = true)]
+    c2: Option<f64>,
+    /// EXP3 / regret-matching exploration gamma.
+    #[arg(long, allow_hyphen_values = true)]
+    explore: Option<f64>,
+    /// Epsilon of the epsilon-greedy playout.
+    #[arg(long, allow_hyphen_values = true)]
+    epsilon: Option<f64>,
+    /// Width a of the secure final move's bound.
+    #[arg(long, allow_hyphen_values = true)]
+    secure_a: Option<f64>,
+    /// Playout discount gamma.
+    #[arg(long, allow_hyphen_values = true)]
+    discount: Option<f64>,
+    /// Playout horizon K_sim, maneuvers.
+    #[arg(long)]
+    horizon: Option<u64>,
+}
+
+impl SearchOpts {
+    fn pairs(&self) -> Vec<(&'static str, String)> {
+        let mut o: Vec<(&'static str, String)> = Vec::new();
+        // Order matters: the policy before its parameters, the playout before epsilon.
+        if let Some(v) = &self.policy {
+            o.push(("policy", v.clone()));
+        }
+        if let Some(v) = &self.playout {
+            o.push(("playout", v.clone()));
+        }
+        if let Some(v) = &self.final_move {
+            o.push(("final", v.clone()));
+        }
+        let nums: [(&'static str, Option<f64>); 8] = [
+            ("c", self.c),
+            ("c1", self.c1),
+            ("c2", self.c2),
+            ("explore", self.explore),
+            ("epsilon", self.epsilon),
+            ("a", self.secure_a),
+            ("discount", self.discount),
+            ("time-ms", self.time_ms),
+        ];
+        for (k, v) in nums {
+            if let Some(v) = v {
+                o.push((k, v.to_string()));
+            }
+        }
+        if let Some(v) = self.nodes {
+            o.push(("nodes", v.to_string()));
+        }
+        if let Some(v) = self.iterations {
+            o.push(("iterations", v.to_string()));
+        }
+        if let Some(v) = self.horizon {
+            o.push(("horizon", v.to_string()));
+        }
+        if self.reuse {
+            o.push(("reuse", "true".into()));
+        }
+        o
+    }
+
+    /// Applies the shared knobs to a search tactic, then the tactic's own options.
+    fn tactic(&self, field: &str, text: &str) -> Result<Tactic, Error> {
+        let (name, own) = text.split_once(':').unwrap_or((text, ""));
+        let mut t: Tactic = name.parse().map_err(|e: Error| e.within(field))?;
+        if t.is_search() {
+            for (k, v) in self.pairs() {
+                t = t.with_option(k, &v).map_err(|e| e.within(field))?;
+            }
+        }
+        for kv in own.split(',').filter(|x| !x.trim().is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            t = t.with_option(k, v).map_err(|e| e.within(field))?;
+        }
+        Ok(t)
+    }
+}
+
+#[derive(Args, Debug)]
+struct MatrixSearchArgs {
+    /// The row player's payoff matrix as JSON.
+    #[arg(allow_hyphen_values = true)]
+    matrix: String,
+    /// Selection policy: ucb1, thompson, ucb1-tuned, exp3, rm.
+    #[arg(long, default_value = "rm")]
+    policy: String,
+    /// Iterations.
+    #[arg(long, default_value_t = 100_000)]
+    iterations: u64,
+    /// Final move whose distribution is reported: mixed (default), nash, robust, max.
+    #[arg(long = "final", default_value = "mixed")]
+    final_move: String,
+    /// Exploration gamma for exp3 / rm, or c for ucb1.
+    #[arg(long, allow_hyphen_values = true)]
+    explore: Option<f64>,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+struct BenchArgs {
+    /// Seconds to spend on each measurement.
+    #[arg(long, default_value_t = 1.0)]
+    seconds: f64,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 /// Aircraft parameters; angles in degrees, the paper's Table 1 by default.
@@ -143,6 +314,8 @@ struct PlayArgs {
     /// Include every integration substep in the JSON trajectory.
     #[arg(long)]
     substeps: bool,
+    #[command(flatten)]
+    search: SearchOpts,
     /// Print JSON (with the whole trajectory).
     #[arg(long)]
     json: bool,
@@ -162,6 +335,8 @@ pub fn main() -> i32 {
         Command::Fly(a) => fly(a),
         Command::Solve(a) => solve(a),
         Command::Play(a) => play(a),
+        Command::MatrixSearch(a) => matrix_search(a),
+        Command::Bench(a) => bench::run(a.seconds, a.json),
         Command::Demo => demo(),
     };
     match result {
@@ -283,8 +458,18 @@ fn play(a: PlayArgs) -> Result<String, Error> {
             ..Rules::PAPER
         },
     )?;
-    let mut t1: Tactic = a.p1.parse().map_err(|e: Error| e.within("p1"))?;
-    let mut t2: Tactic = a.p2.parse().map_err(|e: Error| e.within("p2"))?;
+    let t1 = a.search.tactic("p1", &a.p1)?;
+    let t2 = a.search.tactic("p2", &a.p2)?;
+    if !t1.is_search() && !t2.is_search() && !a.search.pairs().is_empty() {
+        return Err(Error::Inconsistent {
+            field: "search options".into(),
+            rule:
+                "apply to SMCTS tactics only (smcts, smcts-g, smcts-m), and neither player uses one"
+                    .into(),
+        });
+    }
+    let mut pilot1 = t1.pilot(Box::new(WallClock::new()))?;
+    let mut pilot2 = t2.pilot(Box::new(WallClock::new()))?;
     let initial = match (&a.init1, &a.init2) {
         (Some(i1), Some(i2)) => {
             let s1 = parse_init("init1", i1, &p1)?;
@@ -305,7 +490,7 @@ fn play(a: PlayArgs) -> Result<String, Error> {
     let record = runner::play(
         &game,
         initial,
-        [&mut t1, &mut t2],
+        [&mut *pilot1, &mut *pilot2],
         a.seed,
         PlayOptions {
             k_game: a.k_game,
@@ -439,8 +624,102 @@ fn demo() -> Result<String, Error> {
         p1_bank_max: 23.0,
         p2_bank_max: 23.0,
         substeps: false,
+        search: SearchOpts::default(),
         json: false,
     })?);
-    out.push_str("\n\nTry: dogfight play --p1 mg2 --p2 mg --seed 3\n     dogfight solve '[[3,-1],[-2,1]]'\n     dogfight fly --init -3,2.5,-90,0 --maneuvers LLHRR --json\n");
+    out.push_str("\n\n4. Play: the paper's SMCTS-M (M_tree = 9, UCB1 c = 0.2, matrix playouts) against MG, seed 7.\n\n");
+    out.push_str(&play(PlayArgs {
+        p1: "smcts-m".into(),
+        p2: "mg".into(),
+        init1: None,
+        init2: None,
+        seed: 7,
+        k_game: runner::K_GAME_PAPER,
+        check: "substep".into(),
+        p1_roll_rate: 45.0,
+        p2_roll_rate: 45.0,
+        p1_speed: 2.5,
+        p2_speed: 2.5,
+        p1_bank_max: 23.0,
+        p2_bank_max: 23.0,
+        substeps: false,
+        search: SearchOpts::default(),
+        json: false,
+    })?);
+    out.push_str("\n\n5. Matrix search: regret matching on rock-paper-scissors converges to (1/3, 1/3, 1/3).\n\n");
+    out.push_str(&matrix_search(MatrixSearchArgs {
+        matrix: "[[0,-1,1],[1,0,-1],[-1,1,0]]".into(),
+        policy: "rm".into(),
+        iterations: 100_000,
+        final_move: "mixed".into(),
+        explore: None,
+        seed: 1,
+        json: false,
+    })?);
+    out.push_str("\n\nTry: dogfight play --p1 smcts-m --p2 mg --iterations 2000 --seed 3\n     dogfight play --p1 smcts-m:policy=rm,final=mixed,time-ms=20 --p2 mg2\n     dogfight matrix-search '[[0,-1,2],[1,0,-1],[-2,1,0]]' --policy ucb1\n     dogfight solve '[[3,-1],[-2,1]]'\n     dogfight fly --init -3,2.5,-90,0 --maneuvers LLHRR --json\n     dogfight bench\n");
     Ok(out)
+}
+
+fn matrix_search(a: MatrixSearchArgs) -> Result<String, Error> {
+    let rows: Vec<Vec<f64>> = serde_json::from_str(&a.matrix).map_err(|e| Error::Parse {
+        field: "matrix".into(),
+        input: a.matrix.clone(),
+        expected: format!("a JSON array of rows of numbers ({e})"),
+    })?;
+    let mut policy = SelectionPolicy::from_name(&a.policy)?;
+    if let Some(x) = a.explore {
+        match &mut policy {
+            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
+                *gamma = x
+            }
+            SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => *c = x,
+            SelectionPolicy::Thompson { .. } => {
+                return Err(Error::Inconsistent {
+                    field: "explore".into(),
+                    rule: "does not apply to policy thompson".into(),
+                });
+            }
+        }
+    }
+    let config = SearchConfig {
+        policy,
+        final_move: FinalMove::from_name(&a.final_move)?,
+        budget: Budget {
+            iterations: Some(a.iterations),
+            ..Budget::default()
+        },
+        ..SearchConfig::PAPER_M
+    };
+    let r = run_matrix_search(&rows, &config, a.seed)?;
+    if a.json {
+        return Ok(json!({
+            "policy": policy.name(),
+            "iterations": r.iterations,
+            "row": r.row,
+            "col": r.col,
+            "exploitability": r.exploitability,
+            "value": r.value,
+            "nash_row": r.nash_row,
+            "nash_col": r.nash_col,
+        })
+        .to_string());
+    }
+    let fmt = |p: &[f64]| {
+        p.iter()
+            .map(|x| format!("{x:.4}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
+    Ok(format!(
+        "{} after {} iterations ({} final move):\n  row player:    {}   (Nash {})\n  column player: {}   (Nash {})\n  exploitability {:.5} (game value {:.6})",
+        policy.name(),
+        r.iterations,
+        config.final_move.name(),
+        fmt(&r.row),
+        fmt(&r.nash_row),
+        fmt(&r.col),
+        fmt(&r.nash_col),
+        r.exploitability,
+        r.value
+    ))
 }

@@ -4,6 +4,8 @@
 //! wasm32-unknown-unknown` can build every target without pulling the CLI into wasm.
 
 #[cfg(not(target_arch = "wasm32"))]
+mod bench;
+#[cfg(not(target_arch = "wasm32"))]
 mod cli;
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,0 +1,135 @@
+//! `dogfight bench`: the engine's speed at the paper's settings, single thread.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use serde_json::json;
+
+use smcts_dogfight::aircraft::Maneuver;
+use smcts_dogfight::runner::InitialConditions;
+use smcts_dogfight::search::{Budget, NoClock, PlayoutPolicy, Search, SearchConfig};
+use smcts_dogfight::{Dogfight, DogfightState, Error, Player, Rng, Tactic, solver};
+
+fn starts(game: &Dogfight, n: usize) -> Vec<DogfightState> {
+    let mut rng = Rng::new(2026);
+    (0..n)
+        .map(|_| {
+            InitialConditions::DEFAULT
+                .draw(game, &mut rng)
+                .expect("paper draws work")
+        })
+        .collect()
+}
+
+/// Calls `f` on successive items until `seconds` have passed; returns calls and time.
+fn time_loop(seconds: f64, mut f: impl FnMut(usize) -> u64) -> (u64, f64) {
+    let t0 = Instant::now();
+    let mut work = 0;
+    let mut i = 0;
+    loop {
+        work += f(i);
+        i += 1;
+        let dt = t0.elapsed().as_secs_f64();
+        if dt >= seconds {
+            return (work, dt);
+        }
+    }
+}
+
+/// Iterations per second of SMCTS with this playout at the paper's settings (UCB1
+/// c = 0.2, K_sim = 10, gamma = 0.8, M_tree = 9), searches of 10,000 iterations each
+/// (with the node cap the tree stops at 9 nodes and iterations go on without
+/// expanding, so this measures playouts plus selection and backup).
+fn iterations_per_s(
+    game: &Dogfight,
+    pool: &[DogfightState],
+    playout: PlayoutPolicy,
+    seconds: f64,
+) -> f64 {
+    let config = SearchConfig {
+        playout,
+        budget: Budget {
+            nodes: Some(9),
+            iterations: Some(10_000),
+            time_ms: None,
+        },
+        ..SearchConfig::PAPER_M
+    };
+    let (work, dt) = time_loop(seconds, |i| {
+        let mut s = Search::new(game.clone(), pool[i % pool.len()], config, i as u64)
+            .expect("valid config");
+        s.complete(&NoClock).expect("iteration budget");
+        black_box(s.best(Player::One));
+        s.iterations()
+    });
+    work as f64 / dt
+}
+
+/// Runs the benchmarks and formats the figures.
+pub fn run(seconds: f64, as_json: bool) -> Result<String, Error> {
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= 600.0) {
+        return Err(Error::OutOfRange {
+            field: "seconds".into(),
+            value: seconds,
+            rule: "must be a finite number in (0, 600]".into(),
+        });
+    }
+    let game = Dogfight::paper();
+    let pool = starts(&game, 512);
+    let random = iterations_per_s(&game, &pool, PlayoutPolicy::Random, seconds);
+    let greedy = iterations_per_s(&game, &pool, PlayoutPolicy::Greedy, seconds);
+    let matrix = iterations_per_s(&game, &pool, PlayoutPolicy::Matrix, seconds);
+    let mut rng = Rng::new(1);
+    let paper = Tactic::smcts(PlayoutPolicy::Matrix);
+    let (n, dt) = time_loop(seconds, |i| {
+        black_box(paper.decide(&game, &pool[i % pool.len()], Player::One, &mut rng));
+        1
+    });
+    let paper_decision_ms = dt * 1e3 / n as f64;
+    let (n, dt) = time_loop(seconds, |i| {
+        black_box(Tactic::Mg.decide(&game, &pool[i % pool.len()], Player::One, &mut rng));
+        1
+    });
+    let mg_decision_ms = dt * 1e3 / n as f64;
+    let (n, dt) = time_loop(seconds, |i| {
+        black_box(game.step(&pool[i % pool.len()], [Maneuver::Left, Maneuver::Right]));
+        1
+    });
+    let maneuver_ns = dt * 1e9 / n as f64;
+    let games: Vec<[[f64; 3]; 3]> = (0..1024)
+        .map(|_| {
+            let mut m = [[0.0; 3]; 3];
+            m.iter_mut().flatten().for_each(|x| *x = rng.unit());
+            m
+        })
+        .collect();
+    let (n, dt) = time_loop(seconds, |i| {
+        black_box(solver::solve_3x3(&games[i % games.len()]).ok());
+        1
+    });
+    let solver_ns = dt * 1e9 / n as f64;
+    if as_json {
+        return Ok(json!({
+            "random_playout_iterations_per_s": random,
+            "greedy_playout_iterations_per_s": greedy,
+            "matrix_playout_iterations_per_s": matrix,
+            "paper_decision_ms": paper_decision_ms,
+            "mg_decision_ms": mg_decision_ms,
+            "joint_maneuver_ns": maneuver_ns,
+            "solver_3x3_random_ns": solver_ns,
+            "threads": 1,
+            "seconds_per_measurement": seconds,
+        })
+        .to_string());
+    }
+    Ok(format!(
+        "single thread, paper settings (UCB1 c = 0.2, K_sim = 10, gamma = 0.8, M_tree = 9)\n\
+         random playout   {random:>12.0} iterations/s   (target >= 500,000)\n\
+         greedy playout   {greedy:>12.0} iterations/s\n\
+         matrix playout   {matrix:>12.0} iterations/s   (target >= 50,000)\n\
+         SMCTS-M decision {paper_decision_ms:>12.4} ms           (paper preset; target <= 0.2 ms)\n\
+         MG decision      {mg_decision_ms:>12.4} ms\n\
+         joint maneuver   {maneuver_ns:>12.1} ns           (both aircraft, 20 substeps, win checks)\n\
+         3 x 3 solve      {solver_ns:>12.1} ns           (random entries; target < 1,000 ns)"
+    ))
+}
