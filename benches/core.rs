@@ -30,6 +30,21 @@ fn model(c: &mut Criterion) {
         let s = pool[0].aircraft[0];
         b.iter(|| fly(black_box(&s), black_box(Maneuver::Right), &p))
     });
+    // The step-by-step reference integrator (the "before" of the tabulated fast path).
+    g.bench_function("step_joint_maneuver_reference", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) & 255;
+            game.step_reference(black_box(&pool[i]), [Maneuver::Left, Maneuver::Right])
+        })
+    });
+    g.bench_function("successors_nine_joint_maneuvers", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) & 255;
+            game.successors(black_box(&pool[i]))
+        })
+    });
     // One joint maneuver of both aircraft with a win check after each of the 20 substeps.
     g.bench_function("step_joint_maneuver_substep_checks", |b| {
         let mut i = 0;

@@ -7,8 +7,8 @@
 //! The crate root is the *pure core*: dynamics ([`aircraft`]), relative geometry
 //! ([`geometry`]), win sets and rewards ([`rules`]), a generic simultaneous-move game
 //! ([`game`]) with the engagement as one implementation ([`dogfight`]), an exact
-//! matrix-game solver ([`solver`]), tactics ([`tactics`]) and the game runner
-//! ([`runner`]). It reads no clock and no OS entropy: seeds are passed in, and all
+//! matrix-game solver ([`solver`]), the SMCTS engine ([`search`]), tactics
+//! ([`tactics`]) and the game runner ([`runner`]). It reads no clock and no OS entropy: seeds are passed in, and all
 //! transcendental math goes through `libm`, so a seeded engagement gives the same bits
 //! on x86_64 and wasm32.
 //!
@@ -41,6 +41,18 @@
 //! let mut mg2 = Tactic::Mg;
 //! let record = runner::play(&game, start, [&mut mg1, &mut mg2], 42, Default::default()).unwrap();
 //! assert!(record.maneuvers.len() <= 70);
+//!
+//! // SMCTS-M (the paper's preset: M_tree = 9, UCB1 c = 0.2, matrix playouts), then a
+//! // bigger search with regret matching, read through its report.
+//! use smcts_dogfight::search::{NoClock, Search, SearchConfig};
+//! let paper: Tactic = "smcts-m".parse().unwrap();
+//! let _m = paper.decide(&game, &start, Player::One, &mut smcts_dogfight::Rng::new(1));
+//! let Tactic::Smcts(config) = "smcts-m:policy=rm,iterations=2000".parse().unwrap() else { unreachable!() };
+//! let mut search = Search::new(game.clone(), start, config, 7).unwrap();
+//! search.complete(&NoClock).unwrap();
+//! let report = search.report();
+//! assert_eq!(report.iterations, 2000);
+//! assert_eq!(report.players[0].actions, ["left", "hold", "right"]);
 //! ```
 
 #![forbid(unsafe_code)]

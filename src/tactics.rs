@@ -362,14 +362,15 @@ pub fn payoff_matrix(
     me: Player,
     mut value: impl FnMut(&DogfightState) -> f64,
 ) -> [[f64; 3]; 3] {
+    // The nine successors share their tracks, so compute them together.
+    let next = game.successors(state);
     let mut p = [[0.0; 3]; 3];
-    for (j, &mine) in Maneuver::ALL.iter().enumerate() {
-        for (k, &theirs) in Maneuver::ALL.iter().enumerate() {
-            let joint = match me {
-                Player::One => [mine, theirs],
-                Player::Two => [theirs, mine],
+    for (j, row) in p.iter_mut().enumerate() {
+        for (k, cell) in row.iter_mut().enumerate() {
+            *cell = match me {
+                Player::One => value(&next[j][k]),
+                Player::Two => value(&next[k][j]),
             };
-            p[j][k] = value(&game.step(state, joint));
         }
     }
     p

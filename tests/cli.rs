@@ -237,3 +237,182 @@ fn demo_runs() {
         "{out}"
     );
 }
+
+#[test]
+fn play_with_smcts_and_its_flags() {
+    let v = json(&[
+        "play", "--p1", "smcts-m", "--p2", "mg", "--seed", "4", "--json",
+    ]);
+    assert_eq!(v["p1"], "smcts-m");
+    assert!(v["decisions"].as_u64().unwrap() >= 1);
+    // Shared flags apply to SMCTS players; the tactic's own options win over them.
+    let v = json(&[
+        "play",
+        "--p1",
+        "smcts-m:final=robust",
+        "--p2",
+        "smcts",
+        "--policy",
+        "rm",
+        "--iterations",
+        "200",
+        "--final",
+        "mixed",
+        "--k-game",
+        "5",
+        "--seed",
+        "1",
+        "--json",
+    ]);
+    let p1 = v["p1"].as_str().unwrap();
+    let p2 = v["p2"].as_str().unwrap();
+    assert!(
+        p1.contains("policy=rm") && p1.contains("final=robust") && p1.contains("iterations=200"),
+        "{p1}"
+    );
+    assert!(
+        p2.contains("policy=rm") && p2.contains("final=mixed"),
+        "{p2}"
+    );
+    // A wall-clock budget works from the CLI.
+    let v = json(&[
+        "play",
+        "--p1",
+        "smcts-g",
+        "--p2",
+        "greedy",
+        "--time-ms",
+        "3",
+        "--k-game",
+        "4",
+        "--json",
+    ]);
+    assert!(v["p1"].as_str().unwrap().contains("time-ms=3"));
+    // Every knob is accepted.
+    json(&[
+        "play",
+        "--p1",
+        "smcts",
+        "--p2",
+        "mg",
+        "--policy",
+        "thompson",
+        "--c1",
+        "2",
+        "--c2",
+        "1.5",
+        "--epsilon",
+        "0.2",
+        "--secure-a",
+        "0.5",
+        "--discount",
+        "0.9",
+        "--horizon",
+        "6",
+        "--nodes",
+        "40",
+        "--reuse",
+        "--k-game",
+        "3",
+        "--json",
+    ]);
+    json(&[
+        "play",
+        "--p1",
+        "smcts",
+        "--p2",
+        "mg",
+        "--policy",
+        "exp3",
+        "--explore",
+        "0.1",
+        "--k-game",
+        "2",
+        "--json",
+    ]);
+    json(&[
+        "play",
+        "--p1",
+        "smcts",
+        "--p2",
+        "mg",
+        "--policy",
+        "ucb1-tuned",
+        "--c",
+        "0.7",
+        "--final",
+        "robust-max",
+        "--k-game",
+        "2",
+        "--json",
+    ]);
+    let (code, _, err) = run(&["play", "--p1", "mg", "--p2", "mg", "--policy", "rm"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("SMCTS tactics only"), "{err}");
+    let (code, _, err) = run(&["play", "--p1", "smcts", "--c1", "2"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("does not apply to policy ucb1"), "{err}");
+    let (code, _, err) = run(&["play", "--p1", "smcts-m:iterations=0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("p1.budget.iterations"), "{err}");
+}
+
+#[test]
+fn matrix_search_reports_strategies_and_exploitability() {
+    let v = json(&[
+        "matrix-search",
+        "[[0,-1,1],[1,0,-1],[-1,1,0]]",
+        "--policy",
+        "rm",
+        "--iterations",
+        "100000",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    assert!(v["exploitability"].as_f64().unwrap() <= 0.02, "{v}");
+    assert_eq!(v["iterations"], 100000);
+    let row: Vec<f64> = v["row"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-9);
+    assert!(v["value"].as_f64().unwrap().abs() < 1e-12);
+    let (code, out, _) = run(&[
+        "matrix-search",
+        "[[0,-1,2],[1,0,-1],[-2,1,0]]",
+        "--policy",
+        "ucb1",
+        "--iterations",
+        "5000",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("exploitability") && out.contains("Nash"),
+        "{out}"
+    );
+    let (code, _, err) = run(&["matrix-search", "[[1]]", "--policy", "nope"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("policy"), "{err}");
+}
+
+#[test]
+fn bench_json_has_the_documented_keys() {
+    let v = json(&["bench", "--seconds", "0.05", "--json"]);
+    for key in [
+        "random_playout_iterations_per_s",
+        "greedy_playout_iterations_per_s",
+        "matrix_playout_iterations_per_s",
+        "paper_decision_ms",
+    ] {
+        let x = v[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{key} missing in {v}"));
+        assert!(x.is_finite() && x > 0.0, "{key} = {x}");
+    }
+    let (code, _, err) = run(&["bench", "--seconds", "-1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("seconds"), "{err}");
+}

@@ -75,12 +75,15 @@ pub fn fingerprint() -> serde_json::Value {
         let start = InitialConditions::DEFAULT
             .draw(&game, &mut Rng::stream(seed, streams::INITIAL))
             .unwrap();
-        let mut t1: Tactic = p1.parse().unwrap();
-        let mut t2: Tactic = p2.parse().unwrap();
+        let t1: Tactic = p1.parse().unwrap();
+        let t2: Tactic = p2.parse().unwrap();
+        // Pilots, so that the reuse scenario really keeps its tree between decisions.
+        let mut a = t1.pilot(Box::new(NoClock)).unwrap();
+        let mut b = t2.pilot(Box::new(NoClock)).unwrap();
         let rec = play(
             &game,
             start,
-            [&mut t1, &mut t2],
+            [&mut *a, &mut *b],
             seed,
             PlayOptions {
                 k_game,

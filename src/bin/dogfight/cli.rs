@@ -45,7 +45,7 @@ enum Command {
     /// Solve a zero-sum matrix game (row player's payoffs) exactly.
     Solve(SolveArgs),
     /// Play one engagement (the paper's Algorithm 3) between two tactics.
-    Play(PlayArgs),
+    Play(Box<PlayArgs>),
     /// Run the SMCTS engine on a one-shot matrix game and show where each policy's
     /// mixed strategy ends up (regret matching converges to Nash; DUCT may not).
     MatrixSearch(MatrixSearchArgs),
@@ -194,7 +194,7 @@ struct MatrixSearchArgs {
 #[derive(Args, Debug)]
 struct BenchArgs {
     /// Seconds to spend on each measurement.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     seconds: f64,
     /// Print JSON.
     #[arg(long)]
@@ -334,7 +334,7 @@ pub fn main() -> i32 {
     let result = match cli.command {
         Command::Fly(a) => fly(a),
         Command::Solve(a) => solve(a),
-        Command::Play(a) => play(a),
+        Command::Play(a) => play(*a),
         Command::MatrixSearch(a) => matrix_search(a),
         Command::Bench(a) => bench::run(a.seconds, a.json),
         Command::Demo => demo(),
