@@ -161,8 +161,15 @@ impl AircraftParams {
 
     /// Checks every field; the error names the field and its allowed range.
     pub fn validate(&self) -> Result<()> {
-        check_range("speed", self.speed, Bound::Open(0.0), Bound::None)?;
-        check_range("roll_rate", self.roll_rate, Bound::Closed(0.0), Bound::None)?;
+        // The upper limits are far beyond any aircraft; they keep positions and turn
+        // rates finite whatever the input.
+        check_range("speed", self.speed, Bound::Open(0.0), Bound::Closed(1.0e4))?;
+        check_range(
+            "roll_rate",
+            self.roll_rate,
+            Bound::Closed(0.0),
+            Bound::Closed(1.0e4),
+        )?;
         check_range(
             "bank_max",
             self.bank_max,

@@ -232,3 +232,95 @@ impl SimultaneousGame for MatrixGame {
         true
     }
 }
+
+/// A multi-stage zero-sum game: the same matrix game played `stages` times in a row,
+/// each player seeing the previous joint actions; player 1 receives the sum of the
+/// stage payoffs (player 2 its negation) when the last stage is played. The reward is
+/// terminal only, so search it with a playout discount of 1 and a horizon longer than
+/// the game (then every playout's value is exactly the final payoff).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StagedMatrixGame {
+    stage: MatrixGame,
+    stages: u8,
+}
+
+/// The state of a [`StagedMatrixGame`]: stages played and the payoff so far.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StagedState {
+    /// Stages played.
+    pub played: u8,
+    /// Player 1's payoff accumulated so far.
+    pub total: f64,
+}
+
+/// Most stages of a [`StagedMatrixGame`].
+pub const MAX_STAGES: u8 = 32;
+
+impl StagedMatrixGame {
+    /// `stages` repetitions (1 to [`MAX_STAGES`]) of the game with these payoff rows.
+    pub fn new(rows: &[Vec<f64>], stages: u8) -> Result<StagedMatrixGame> {
+        if stages == 0 || stages > MAX_STAGES {
+            return Err(Error::range(
+                "stages",
+                f64::from(stages),
+                format!("must be an integer in [1, {MAX_STAGES}]"),
+            ));
+        }
+        Ok(StagedMatrixGame {
+            stage: MatrixGame::new(rows)?,
+            stages,
+        })
+    }
+
+    /// The stage game.
+    pub fn stage(&self) -> &MatrixGame {
+        &self.stage
+    }
+}
+
+impl SimultaneousGame for StagedMatrixGame {
+    type State = StagedState;
+
+    fn num_actions(&self, _state: &StagedState, player: Player) -> usize {
+        self.stage.num_actions(&MatrixState::default(), player)
+    }
+
+    fn transition(&self, state: &StagedState, a1: usize, a2: usize) -> StagedState {
+        if state.played >= self.stages {
+            return *state;
+        }
+        let (i, j) = (a1.min(self.stage.rows - 1), a2.min(self.stage.cols - 1));
+        StagedState {
+            played: state.played + 1,
+            total: state.total + self.stage.entry(i, j),
+        }
+    }
+
+    fn is_terminal(&self, state: &StagedState) -> bool {
+        state.played >= self.stages
+    }
+
+    fn rewards(&self, state: &StagedState) -> [f64; 2] {
+        if self.is_terminal(state) {
+            [state.total, -state.total]
+        } else {
+            [0.0, 0.0]
+        }
+    }
+
+    fn reward_bounds(&self) -> [(f64, f64); 2] {
+        let (lo, hi) = self.stage.bounds;
+        let t = f64::from(self.stages);
+        // Non-terminal states pay 0, which may lie outside the stage bounds' multiple.
+        let (lo, hi) = ((lo * t).min(0.0), (hi * t).max(0.0));
+        [(lo, hi), (-hi, -lo)]
+    }
+
+    fn action_name(&self, player: Player, action: usize) -> String {
+        self.stage.action_name(player, action)
+    }
+
+    fn is_constant_sum(&self) -> bool {
+        true
+    }
+}

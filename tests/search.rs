@@ -13,7 +13,7 @@ use smcts_dogfight::search::{
     Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SelectionPolicy,
 };
 use smcts_dogfight::tactics::one_step_matrix;
-use smcts_dogfight::{Dogfight, Error, Player, Rng, Tactic};
+use smcts_dogfight::{Dogfight, Error, Player, Rng, SimultaneousGame, Tactic};
 
 fn rps() -> Vec<Vec<f64>> {
     vec![
@@ -366,9 +366,12 @@ fn tree_reuse_keeps_the_subtree_statistics() {
     let before_nodes = s.nodes_below_root();
     let child_state = game.step(&start, [Maneuver::ALL[a1], Maneuver::ALL[a2]]);
     let mut reused = s.clone();
+    let child = s.child_stats(a1, a2).unwrap();
     assert!(reused.advance(a1, a2));
     assert_eq!(*reused.root_state(), child_state);
     let stats = reused.root_stats();
+    // Exactly the child's statistics: marginals, joint matrix, visits, values.
+    assert_eq!(stats, child);
     let joint = s.root_stats().joint_visits[a1 * 3 + a2];
     assert_eq!(stats.visits, joint, "the new root keeps the child's visits");
     assert!(reused.nodes_below_root() < before_nodes);
@@ -810,4 +813,58 @@ fn tactic_strings_round_trip() {
         "smcts-m".parse::<Tactic>().unwrap(),
         Tactic::Smcts(SearchConfig::PAPER_M)
     );
+}
+
+#[test]
+fn the_engine_searches_multi_stage_matrix_games() {
+    use smcts_dogfight::game::{StagedMatrixGame, StagedState};
+    use smcts_dogfight::rules::Discount;
+    // Two stages of rock-paper-scissors: the root's stage strategy is still uniform.
+    let game = StagedMatrixGame::new(&rps(), 2).unwrap();
+    let cfg = SearchConfig {
+        policy: SelectionPolicy::from_name("rm").unwrap(),
+        final_move: FinalMove::Mixed,
+        budget: Budget {
+            iterations: Some(60_000),
+            ..Budget::default()
+        },
+        discount: Discount {
+            gamma: 1.0,
+            horizon: 3,
+        },
+        ..SearchConfig::PAPER_M
+    };
+    let mut s = Search::new(game.clone(), StagedState::default(), cfg, 3).unwrap();
+    s.complete(&NoClock).unwrap();
+    let stats = s.root_stats();
+    let (x, _) = stats.final_distribution(Player::One, &cfg);
+    let (y, _) = stats.final_distribution(Player::Two, &cfg);
+    let stage: Vec<f64> = rps().concat();
+    assert!(exploitability(&stage, 3, 3, &x, &y) < 0.03, "{x:?} {y:?}");
+    assert!(s.max_depth() >= 2, "the tree reaches the second stage");
+    // A dominant action in every stage is found at the root (and the game ends).
+    let dom = StagedMatrixGame::new(
+        &[
+            vec![0.3, 0.5, 0.1],
+            vec![0.6, 0.9, 0.4],
+            vec![0.2, 0.4, 0.0],
+        ],
+        3,
+    )
+    .unwrap();
+    let cfg = SearchConfig {
+        final_move: FinalMove::Robust,
+        policy: SelectionPolicy::PAPER,
+        ..cfg
+    };
+    let mut s = Search::new(dom.clone(), StagedState::default(), cfg, 1).unwrap();
+    s.complete(&NoClock).unwrap();
+    assert_eq!((s.best(Player::One), s.best(Player::Two)), (1, 2));
+    let end = dom.transition(
+        &dom.transition(&dom.transition(&StagedState::default(), 1, 2), 1, 2),
+        1,
+        2,
+    );
+    assert!(dom.is_terminal(&end) && (end.total - 1.2).abs() < 1e-12);
+    assert!(StagedMatrixGame::new(&rps(), 0).is_err());
 }

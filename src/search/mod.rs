@@ -466,6 +466,18 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         }
     }
 
+    /// The statistics of the root's child after the joint action `(a1, a2)`, if it was
+    /// expanded: what the root would show after [`Search::advance`] to it.
+    pub fn child_stats(&self, a1: usize, a2: usize) -> Option<RootStats> {
+        let root = &self.nodes[0];
+        let (n1, n2) = (root.n[0] as usize, root.n[1] as usize);
+        if root.terminal || a1 >= n1 || a2 >= n2 {
+            return None;
+        }
+        let c = self.children[root.children as usize + a1 * n2 + a2];
+        (c != NONE).then(|| self.node_stats(c))
+    }
+
     /// The principal joint-action line: from the root, the most visited child each time.
     pub fn principal_line(&self) -> Vec<[usize; 2]> {
         let mut line = Vec::new();
