@@ -134,7 +134,7 @@ fn random_arguments_never_panic() {
                 args.push(rng.pick(VALUES).to_string());
             }
         }
-        if rng.next() % 2 == 0 {
+        if rng.next().is_multiple_of(2) {
             args.push("--json".into());
         }
         let out = Command::new(env!("CARGO_BIN_EXE_dogfight"))
