@@ -42,7 +42,8 @@ pub enum Error {
 }
 
 impl Error {
-    pub(crate) fn range(field: impl Into<String>, value: f64, rule: impl Into<String>) -> Self {
+    /// An [`Error::OutOfRange`].
+    pub fn range(field: impl Into<String>, value: f64, rule: impl Into<String>) -> Self {
         Error::OutOfRange {
             field: field.into(),
             value,
@@ -50,7 +51,8 @@ impl Error {
         }
     }
 
-    pub(crate) fn parse(
+    /// An [`Error::Parse`].
+    pub fn parse(
         field: impl Into<String>,
         input: impl Into<String>,
         expected: impl Into<String>,

@@ -68,6 +68,7 @@ pub mod rules;
 pub mod runner;
 pub mod search;
 pub mod solver;
+pub mod study;
 pub mod tables;
 pub mod tactics;
 

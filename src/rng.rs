@@ -21,6 +21,13 @@ pub fn mix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// The seed of stream `stream` under `seed` (what [`Rng::stream`] seeds with): for
+/// deriving per-game seeds from a study seed, independent of order and thread count.
+#[inline]
+pub fn derive_seed(seed: u64, stream: u64) -> u64 {
+    mix64(seed ^ mix64(stream.wrapping_add(0x9e37_79b9_7f4a_7c15)))
+}
+
 impl Rng {
     /// A generator from a 64-bit seed.
     pub fn new(seed: u64) -> Self {
@@ -30,8 +37,7 @@ impl Rng {
     /// The generator of stream `stream` under `seed`: streams of one seed are
     /// independent of each other and of the order in which they are made.
     pub fn stream(seed: u64, stream: u64) -> Self {
-        let key = mix64(seed ^ mix64(stream.wrapping_add(0x9e37_79b9_7f4a_7c15)));
-        Rng::new(key)
+        Rng::new(derive_seed(seed, stream))
     }
 
     /// 64 random bits.

@@ -1,5 +1,9 @@
 //! Playing one engagement: the paper's Algorithm 3 and the draw of initial conditions.
 //!
+//! The record keeps the trajectory (every substep on request, for plots), each side's
+//! maneuvers and, on request, each decision's search report, the outcome and the time
+//! of the win.
+//!
 //! Algorithm 3 prints `while k <= K_game or s in T`, read as `while k < K_game and s not
 //! in T` (reading notes, item 17): at most `K_game` maneuvers (70 in the paper, 70 s);
 //! no win by then is a draw. Each player draws from its own random stream of the game
@@ -13,6 +17,7 @@ use crate::error::{Bound, Error, Result, check_range};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::rules::Status;
+use crate::search::SearchReport;
 use crate::tactics::Pilot;
 
 /// The paper's game length `K_game`, maneuvers.
@@ -129,6 +134,9 @@ pub struct GameRecord {
     pub states: Vec<DogfightState>,
     /// Every substep's pair of aircraft states, if recorded (for plots).
     pub substeps: Option<Vec<[AircraftState; 2]>>,
+    /// Each decision's search reports of both players (`None` for a non-search
+    /// tactic), if recorded.
+    pub reports: Option<Vec<[Option<SearchReport>; 2]>>,
 }
 
 /// Options of [`play`].
@@ -138,6 +146,8 @@ pub struct PlayOptions {
     pub k_game: u32,
     /// Keep every substep's states in the record.
     pub record_substeps: bool,
+    /// Keep each decision's search reports in the record.
+    pub record_reports: bool,
 }
 
 impl Default for PlayOptions {
@@ -145,6 +155,7 @@ impl Default for PlayOptions {
         PlayOptions {
             k_game: K_GAME_PAPER,
             record_substeps: false,
+            record_reports: false,
         }
     }
 }
@@ -174,12 +185,16 @@ pub fn play(
     let mut states = vec![s];
     let mut maneuvers = Vec::new();
     let mut substeps = options.record_substeps.then(|| vec![s.aircraft]);
+    let mut reports = options.record_reports.then(Vec::new);
     let mut k = 0;
     while k < options.k_game && !s.status.is_terminal() {
         // Both decide on the same state before either maneuver is known: simultaneous.
         let a1 = p1.decide(game, &s, Player::One, &mut rngs[0]);
         let a2 = p2.decide(game, &s, Player::Two, &mut rngs[1]);
         let joint = [a1, a2];
+        if let Some(r) = reports.as_mut() {
+            r.push([p1.last_report().cloned(), p2.last_report().cloned()]);
+        }
         p1.observe(joint);
         p2.observe(joint);
         s = match substeps.as_mut() {
@@ -200,5 +215,6 @@ pub fn play(
         maneuvers,
         states,
         substeps,
+        reports,
     })
 }

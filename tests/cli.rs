@@ -416,3 +416,187 @@ fn bench_json_has_the_documented_keys() {
     assert_eq!(code, 2);
     assert!(err.contains("seconds"), "{err}");
 }
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("dogfight-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn study_json_csv_plot_and_shards_merge_exactly() {
+    let dir = temp_dir("study");
+    let csv = dir.join("games.csv");
+    let svg = dir.join("bars.svg");
+    let full = json(&[
+        "study",
+        "--case",
+        "II",
+        "--games",
+        "24",
+        "--seed",
+        "5",
+        "--threads",
+        "2",
+        "--json",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(full["games"], 24);
+    let (w1, w2, d) = (
+        full["wins1"].as_u64().unwrap(),
+        full["wins2"].as_u64().unwrap(),
+        full["draws"].as_u64().unwrap(),
+    );
+    assert_eq!(w1 + w2 + d, 24);
+    assert!((full["p_w1"].as_f64().unwrap() - w1 as f64 / 24.0).abs() < 1e-12);
+    let ci = full["ci"]["p_w1"].as_array().unwrap();
+    assert!(ci[0].as_f64().unwrap() <= full["p_w1"].as_f64().unwrap());
+    assert!(full["decisions_per_s"].as_f64().unwrap() > 0.0);
+    let rows = smcts_dogfight::study::from_csv(&std::fs::read_to_string(&csv).unwrap()).unwrap();
+    assert_eq!(rows.len(), 24);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("<svg") && text.contains("Case II"),
+        "bar plot"
+    );
+    // One thread gives the same study.
+    let single = json(&[
+        "study",
+        "--case",
+        "II",
+        "--games",
+        "24",
+        "--seed",
+        "5",
+        "--threads",
+        "1",
+        "--json",
+    ]);
+    for key in ["wins1", "wins2", "draws", "p_w1", "ci", "mean_win_time"] {
+        assert_eq!(single[key], full[key], "{key}");
+    }
+    // Three shards, merged, give the same study.
+    let mut files = vec![];
+    for k in 1..=3 {
+        let f = dir.join(format!("part{k}.json"));
+        let (code, out, err) = run(&[
+            "study",
+            "--case",
+            "II",
+            "--games",
+            "24",
+            "--seed",
+            "5",
+            "--shard",
+            &format!("{k}/3"),
+            "--out",
+            f.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("written to"), "{out}");
+        files.push(f.to_str().unwrap().to_string());
+    }
+    let mut args = vec!["merge".to_string()];
+    args.extend(files.iter().cloned().rev());
+    args.push("--json".into());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let merged = json(&args);
+    for key in [
+        "games",
+        "wins1",
+        "wins2",
+        "draws",
+        "p_w1",
+        "p_w2",
+        "p_d",
+        "ci",
+        "mean_win_time",
+    ] {
+        assert_eq!(merged[key], full[key], "{key}");
+    }
+    // A missing shard is an error naming the gap.
+    let (code, _, err) = run(&["merge", &files[0], &files[2]]);
+    assert_eq!(code, 2);
+    assert!(err.contains("missing"), "{err}");
+    // A custom study with search flags, and bad input.
+    let v = json(&[
+        "study",
+        "--p1",
+        "smcts",
+        "--p2",
+        "greedy",
+        "--iterations",
+        "50",
+        "--games",
+        "4",
+        "--p2-roll-rate",
+        "30",
+        "--json",
+    ]);
+    assert!(
+        v["config"]["tactics"][0]["smcts"].is_object(),
+        "{}",
+        v["config"]
+    );
+    for (args, word) in [
+        (vec!["study", "--case", "V"], "I, II, III or IV"),
+        (vec!["study", "--games", "0"], "games"),
+        (vec!["study", "--shard", "4/3"], "shard"),
+        (vec!["study", "--shard", "x"], "K/N"),
+        (
+            vec!["study", "--case", "II", "--p1", "greedy"],
+            "--case fixes both tactics",
+        ),
+        (vec!["study", "--threads", "0"], "threads"),
+        (
+            vec!["study", "--games", "2", "--plot", "/tmp/x.bmp"],
+            "plot",
+        ),
+    ] {
+        let (code, _, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.contains(word), "{args:?}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn plot_game_draws_a_trajectory() {
+    let dir = temp_dir("plot-game");
+    for ext in ["svg", "png"] {
+        let f = dir.join(format!("game.{ext}"));
+        let (code, out, err) = run(&[
+            "plot-game",
+            "--case",
+            "II",
+            "--games",
+            "10",
+            "--game",
+            "3",
+            "--out",
+            f.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("plot written"), "{out}");
+        let bytes = std::fs::read(&f).unwrap();
+        assert!(bytes.len() > 1000, "{ext}: {} bytes", bytes.len());
+    }
+    let (code, _, err) = run(&[
+        "plot-game",
+        "--case",
+        "II",
+        "--games",
+        "10",
+        "--game",
+        "10",
+        "--out",
+        "/tmp/x.svg",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("game"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -29,6 +29,7 @@ fn game_of(seed: u64, p1: Tactic, p2: Tactic) -> GameRecord {
         PlayOptions {
             k_game: 70,
             record_substeps: true,
+            record_reports: false,
         },
     )
     .unwrap()

@@ -868,3 +868,36 @@ fn the_engine_searches_multi_stage_matrix_games() {
     assert!(dom.is_terminal(&end) && (end.total - 1.2).abs() < 1e-12);
     assert!(StagedMatrixGame::new(&rps(), 0).is_err());
 }
+
+#[test]
+fn the_runner_records_each_decisions_search_report() {
+    use smcts_dogfight::runner::{PlayOptions, play};
+    let game = Dogfight::paper();
+    let start = InitialConditions::DEFAULT
+        .draw(&game, &mut Rng::new(10))
+        .unwrap();
+    let mut a = "smcts-m"
+        .parse::<Tactic>()
+        .unwrap()
+        .pilot(Box::new(NoClock))
+        .unwrap();
+    let mut b = Tactic::Mg.pilot(Box::new(NoClock)).unwrap();
+    let opts = PlayOptions {
+        k_game: 12,
+        record_substeps: true,
+        record_reports: true,
+    };
+    let rec = play(&game, start, [&mut *a, &mut *b], 3, opts).unwrap();
+    let reports = rec.reports.as_ref().unwrap();
+    assert_eq!(reports.len(), rec.maneuvers.len());
+    for (k, [r1, r2]) in reports.iter().enumerate() {
+        let r1 = r1.as_ref().expect("SMCTS reports");
+        assert!(r2.is_none(), "MG has no search report");
+        assert_eq!((r1.iterations, r1.nodes), (9, 9));
+        // The reported distribution puts the maneuver flown in its support.
+        let flown = rec.maneuvers[k][0].index();
+        assert!(r1.players[0].probabilities[flown] > 0.0, "decision {k}");
+    }
+    let sub = rec.substeps.as_ref().unwrap();
+    assert_eq!(sub.len() as u32, rec.states.last().unwrap().tick + 1);
+}

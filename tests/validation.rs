@@ -29,7 +29,7 @@ fn aircraft_parameters() {
     let cases: Vec<(AircraftParams, &[&str])> = vec![
         (
             AircraftParams { speed: 0.0, ..P },
-            &["aircraft1.speed", "> 0"],
+            &["aircraft1.speed", "(0, 10000]"],
         ),
         (AircraftParams { speed: -1.0, ..P }, &["aircraft1.speed"]),
         (
@@ -51,7 +51,7 @@ fn aircraft_parameters() {
                 roll_rate: -0.1,
                 ..P
             },
-            &["aircraft1.roll_rate", ">= 0"],
+            &["aircraft1.roll_rate", "[0, 10000]"],
         ),
         (
             AircraftParams {
@@ -292,6 +292,7 @@ fn game_length_tactics_players_and_matrices() {
                 PlayOptions {
                     k_game: k,
                     record_substeps: false,
+                    record_reports: false,
                 },
             ),
             &["k_game", "[1, 100000]"],

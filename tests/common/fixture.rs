@@ -88,6 +88,7 @@ pub fn fingerprint() -> serde_json::Value {
             PlayOptions {
                 k_game,
                 record_substeps: false,
+                record_reports: false,
             },
         )
         .unwrap();

@@ -65,8 +65,21 @@ fn iterations_per_s(
     work as f64 / dt
 }
 
-/// Runs the benchmarks and formats the figures.
-pub fn run(seconds: f64, as_json: bool) -> Result<String, Error> {
+/// Wall time of the paper's four cases at M_s = 100 each on `threads` threads.
+fn cases_wall(threads: usize) -> Result<f64, Error> {
+    use smcts_dogfight::rules::TerminalCheck;
+    use smcts_dogfight::study::Case;
+    let t0 = Instant::now();
+    for case in Case::ALL {
+        let cfg = case.config(100, 2026, TerminalCheck::Substep);
+        crate::study::run_games(&cfg, 0, cfg.games, threads)?;
+    }
+    Ok(t0.elapsed().as_secs_f64())
+}
+
+/// Runs the benchmarks and formats the figures; with `cases`, also times the paper's
+/// four cases at M_s = 100 on all cores and on one.
+pub fn run(seconds: f64, as_json: bool, cases: bool) -> Result<String, Error> {
     if !(seconds.is_finite() && seconds > 0.0 && seconds <= 600.0) {
         return Err(Error::OutOfRange {
             field: "seconds".into(),
@@ -108,8 +121,18 @@ pub fn run(seconds: f64, as_json: bool) -> Result<String, Error> {
         1
     });
     let solver_ns = dt * 1e9 / n as f64;
+    let cores = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1);
+    let cases_timing = if cases {
+        let all = cases_wall(cores)?;
+        let one = cases_wall(1)?;
+        Some((all, one))
+    } else {
+        None
+    };
     if as_json {
-        return Ok(json!({
+        let mut v = json!({
             "random_playout_iterations_per_s": random,
             "greedy_playout_iterations_per_s": greedy,
             "matrix_playout_iterations_per_s": matrix,
@@ -119,9 +142,22 @@ pub fn run(seconds: f64, as_json: bool) -> Result<String, Error> {
             "solver_3x3_random_ns": solver_ns,
             "threads": 1,
             "seconds_per_measurement": seconds,
-        })
-        .to_string());
+        });
+        if let Some((all, one)) = cases_timing {
+            v["paper_cases_m100_wall_s"] = json!(all);
+            v["paper_cases_m100_threads"] = json!(cores);
+            v["paper_cases_m100_wall_s_1_thread"] = json!(one);
+            v["paper_cases_speedup"] = json!(one / all);
+        }
+        return Ok(v.to_string());
     }
+    let cases_text = match cases_timing {
+        Some((all, one)) => format!(
+            "\nCases I-IV, M_s = 100 each: {all:.2} s on {cores} threads, {one:.2} s on 1 (speed-up {:.2}x; target < 5 s)",
+            one / all
+        ),
+        None => String::new(),
+    };
     Ok(format!(
         "single thread, paper settings (UCB1 c = 0.2, K_sim = 10, gamma = 0.8, M_tree = 9)\n\
          random playout   {random:>12.0} iterations/s   (target >= 500,000)\n\
@@ -130,6 +166,6 @@ pub fn run(seconds: f64, as_json: bool) -> Result<String, Error> {
          SMCTS-M decision {paper_decision_ms:>12.4} ms           (paper preset; target <= 0.2 ms)\n\
          MG decision      {mg_decision_ms:>12.4} ms\n\
          joint maneuver   {maneuver_ns:>12.1} ns           (both aircraft, 20 substeps, win checks)\n\
-         3 x 3 solve      {solver_ns:>12.1} ns           (random entries; target < 1,000 ns)"
+         3 x 3 solve      {solver_ns:>12.1} ns           (random entries; target < 1,000 ns){cases_text}"
     ))
 }

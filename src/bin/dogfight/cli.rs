@@ -51,6 +51,14 @@ enum Command {
     MatrixSearch(MatrixSearchArgs),
     /// Measure the engine's speed (iterations per second, decision times).
     Bench(BenchArgs),
+    /// A Monte Carlo study: a paper case (--case I..IV) or a custom setup, in parallel.
+    Study(Box<crate::study::StudyArgs>),
+    /// Combine the partial results of a sharded study exactly.
+    Merge(crate::study::MergeArgs),
+    /// Draw one game of a study like the paper's Figure 4 (.svg or .png).
+    PlotGame(Box<crate::study::PlotGameArgs>),
+    /// Regenerate docs/results.md and its figures (the paper's cases and beyond).
+    Results(crate::results::ResultsArgs),
     /// A short tour: fly, solve and play, with explanations.
     Demo,
 }
@@ -58,7 +66,7 @@ enum Command {
 /// SMCTS knobs shared by both players' search tactics (a tactic string such as
 /// `smcts-m:policy=rm,iterations=5000` sets them per player and wins over these).
 #[derive(Args, Debug, Clone, Default)]
-struct SearchOpts {
+pub struct SearchOpts {
     /// Selection policy: ucb1, thompson, ucb1-tuned, exp3, rm.
     #[arg(long)]
     policy: Option<String>,
@@ -107,7 +115,7 @@ struct SearchOpts {
 }
 
 impl SearchOpts {
-    fn pairs(&self) -> Vec<(&'static str, String)> {
+    pub fn pairs(&self) -> Vec<(&'static str, String)> {
         let mut o: Vec<(&'static str, String)> = Vec::new();
         // Order matters: the policy before its parameters, the playout before epsilon.
         if let Some(v) = &self.policy {
@@ -150,7 +158,7 @@ impl SearchOpts {
     }
 
     /// Applies the shared knobs to a search tactic, then the tactic's own options.
-    fn tactic(&self, field: &str, text: &str) -> Result<Tactic, Error> {
+    pub fn tactic(&self, field: &str, text: &str) -> Result<Tactic, Error> {
         let (name, own) = text.split_once(':').unwrap_or((text, ""));
         let mut t: Tactic = name.parse().map_err(|e: Error| e.within(field))?;
         if t.is_search() {
@@ -196,6 +204,9 @@ struct BenchArgs {
     /// Seconds to spend on each measurement.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     seconds: f64,
+    /// Also time the paper's four cases at M_s = 100 (all cores and one).
+    #[arg(long)]
+    cases: bool,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -336,7 +347,11 @@ pub fn main() -> i32 {
         Command::Solve(a) => solve(a),
         Command::Play(a) => play(*a),
         Command::MatrixSearch(a) => matrix_search(a),
-        Command::Bench(a) => bench::run(a.seconds, a.json),
+        Command::Bench(a) => bench::run(a.seconds, a.json, a.cases),
+        Command::Study(a) => crate::study::study(*a),
+        Command::Merge(a) => crate::study::merge(a),
+        Command::PlotGame(a) => crate::study::plot_game(*a),
+        Command::Results(a) => crate::results::run(a),
         Command::Demo => demo(),
     };
     match result {
@@ -495,6 +510,7 @@ fn play(a: PlayArgs) -> Result<String, Error> {
         PlayOptions {
             k_game: a.k_game,
             record_substeps: a.substeps,
+            record_reports: false,
         },
     )?;
     let end_time = record.states.last().map(|s| s.time).unwrap_or(0.0);

@@ -1,0 +1,542 @@
+//! Monte Carlo studies (Section 6, Tables 2-3, Figures 2-3).
+//!
+//! A study plays `games` engagements between two tactics from random initial
+//! conditions and counts wins of each aircraft and draws. Game `g` uses draw `g / 2`;
+//! odd games replay the same draw with the two aircraft's starting states swapped (the
+//! paper's symmetrisation), so `games` counts games, as `M_s` does. Every game's
+//! randomness comes from seeds derived from `(study seed, draw, swapped)`, so a study's
+//! results do not depend on the number of threads, the order in which games run, or how
+//! it is split into shards. Proportions come with Wilson 95% intervals.
+
+use serde::{Deserialize, Serialize};
+
+use crate::aircraft::{AircraftParams, AircraftState};
+use crate::dogfight::Dogfight;
+use crate::error::{Error, Result};
+use crate::game::Player;
+use crate::rng::{Rng, derive_seed};
+use crate::rules::{Rules, TerminalCheck};
+use crate::runner::{self, InitialConditions, K_GAME_PAPER, Outcome, PlayOptions, streams};
+use crate::search::{Clock, NoClock, PlayoutPolicy};
+use crate::tactics::Tactic;
+
+/// Largest number of games in one study.
+pub const MAX_GAMES: u32 = 100_000_000;
+
+/// Everything that defines a study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct StudyConfig {
+    /// Aircraft 1's and 2's parameters.
+    pub aircraft: [AircraftParams; 2],
+    /// Win sets, check mode, shaping.
+    pub rules: Rules,
+    /// Aircraft 1's and 2's tactics.
+    pub tactics: [Tactic; 2],
+    /// Distribution of the initial conditions.
+    #[serde(default)]
+    pub initial: InitialConditions,
+    /// Game length `K_game`, maneuvers.
+    #[serde(default = "default_k_game")]
+    pub k_game: u32,
+    /// Number of games `M_s` (draws are played twice, the second time swapped).
+    pub games: u32,
+    /// Study seed.
+    pub seed: u64,
+}
+
+fn default_k_game() -> u32 {
+    K_GAME_PAPER
+}
+
+/// The paper's cases (Table 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Case {
+    /// MG vs MG.
+    I,
+    /// SMCTS-M vs MG.
+    II,
+    /// SMCTS-M vs MG, aircraft 2 rolls at 22.5 deg/s.
+    III,
+    /// SMCTS-M vs MG, aircraft 1 rolls at 22.5 deg/s.
+    IV,
+}
+
+impl Case {
+    /// All four cases.
+    pub const ALL: [Case; 4] = [Case::I, Case::II, Case::III, Case::IV];
+
+    /// `"I"` to `"IV"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Case::I => "I",
+            Case::II => "II",
+            Case::III => "III",
+            Case::IV => "IV",
+        }
+    }
+
+    /// What the paper reports for the case (reading notes, item 20).
+    pub fn paper_finding(self) -> &'static str {
+        match self {
+            Case::I => "similar win rates for both aircraft",
+            Case::II => {
+                "aircraft 2's wins mostly become draws; aircraft 1 wins slightly less than in I"
+            }
+            Case::III => "aircraft 1 wins about 70%",
+            Case::IV => "aircraft 1 turns most of its losses into draws despite the slower roll",
+        }
+    }
+
+    /// The case as a study.
+    pub fn config(self, games: u32, seed: u64, check: TerminalCheck) -> StudyConfig {
+        let smcts_m = Tactic::smcts(PlayoutPolicy::Matrix);
+        let (tactics, aircraft) = match self {
+            Case::I => ([Tactic::Mg, Tactic::Mg], [AircraftParams::PAPER; 2]),
+            Case::II => ([smcts_m, Tactic::Mg], [AircraftParams::PAPER; 2]),
+            Case::III => (
+                [smcts_m, Tactic::Mg],
+                [AircraftParams::PAPER, AircraftParams::PAPER_SLOW_ROLL],
+            ),
+            Case::IV => (
+                [smcts_m, Tactic::Mg],
+                [AircraftParams::PAPER_SLOW_ROLL, AircraftParams::PAPER],
+            ),
+        };
+        StudyConfig {
+            aircraft,
+            rules: Rules {
+                check,
+                ..Rules::PAPER
+            },
+            tactics,
+            initial: InitialConditions::DEFAULT,
+            k_game: K_GAME_PAPER,
+            games,
+            seed,
+        }
+    }
+}
+
+impl core::str::FromStr for Case {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Case> {
+        match s.trim().to_ascii_uppercase().as_str() {
+            "I" | "1" => Ok(Case::I),
+            "II" | "2" => Ok(Case::II),
+            "III" | "3" => Ok(Case::III),
+            "IV" | "4" => Ok(Case::IV),
+            _ => Err(Error::parse("case", s, "I, II, III or IV")),
+        }
+    }
+}
+
+impl StudyConfig {
+    /// Checks every part and builds the engagement.
+    pub fn validate(&self) -> Result<Dogfight> {
+        if self.games == 0 || self.games > MAX_GAMES {
+            return Err(Error::range(
+                "games",
+                f64::from(self.games),
+                format!("must be an integer in [1, {MAX_GAMES}]"),
+            ));
+        }
+        if self.k_game == 0 || self.k_game > runner::MAX_K_GAME {
+            return Err(Error::range(
+                "k_game",
+                f64::from(self.k_game),
+                format!("must be an integer in [1, {}]", runner::MAX_K_GAME),
+            ));
+        }
+        self.tactics[0].validate().map_err(|e| e.within("p1"))?;
+        self.tactics[1].validate().map_err(|e| e.within("p2"))?;
+        self.initial.validate().map_err(|e| e.within("initial"))?;
+        Dogfight::new(self.aircraft, self.rules)
+    }
+
+    /// Games `[from, to)` of shard `k` (1-based) of `n`: disjoint, contiguous, covering
+    /// all games.
+    pub fn shard(&self, k: u32, n: u32) -> Result<(u32, u32)> {
+        if n == 0 || k == 0 || k > n {
+            return Err(Error::Inconsistent {
+                field: "shard".into(),
+                rule: format!("K/N needs 1 <= K <= N (got {k}/{n})"),
+            });
+        }
+        let m = u64::from(self.games);
+        let from = (m * u64::from(k - 1) / u64::from(n)) as u32;
+        let to = (m * u64::from(k) / u64::from(n)) as u32;
+        Ok((from, to))
+    }
+}
+
+/// One game of a study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct GameResult {
+    /// Game index `g` in the study.
+    pub index: u32,
+    /// Draw of initial conditions (`g / 2`).
+    pub draw: u32,
+    /// True for the replay with the aircraft's starting states swapped.
+    pub swapped: bool,
+    /// Win of an aircraft, or draw.
+    pub outcome: Outcome,
+    /// Time of the win, s.
+    pub win_time: Option<f64>,
+    /// Joint maneuvers flown (each is two decisions).
+    pub maneuvers: u32,
+    /// The initial states of aircraft 1 and 2.
+    pub initial: [AircraftState; 2],
+}
+
+/// The initial state and tactic seed of game `index`.
+fn setup(cfg: &StudyConfig, game: &Dogfight, index: u32) -> Result<(crate::DogfightState, u64)> {
+    let draw = index / 2;
+    let swapped = index % 2 == 1;
+    let draw_seed = derive_seed(cfg.seed, u64::from(draw));
+    let s = cfg
+        .initial
+        .draw(game, &mut Rng::stream(draw_seed, streams::INITIAL))?;
+    let s = if swapped {
+        game.initial_state(s.aircraft[1], s.aircraft[0])?
+    } else {
+        s
+    };
+    Ok((s, derive_seed(draw_seed, 1 + u64::from(swapped))))
+}
+
+/// Plays game `index` of the study (time budgets read `clock`).
+pub fn play_game_with_clock(
+    cfg: &StudyConfig,
+    game: &Dogfight,
+    index: u32,
+    clock: &dyn Fn() -> Box<dyn Clock + Send>,
+) -> Result<GameResult> {
+    let (start, seed) = setup(cfg, game, index)?;
+    let mut p1 = cfg.tactics[0].pilot(clock()).map_err(|e| e.within("p1"))?;
+    let mut p2 = cfg.tactics[1].pilot(clock()).map_err(|e| e.within("p2"))?;
+    let rec = runner::play(
+        game,
+        start,
+        [&mut *p1, &mut *p2],
+        seed,
+        PlayOptions {
+            k_game: cfg.k_game,
+            record_substeps: false,
+            record_reports: false,
+        },
+    )?;
+    Ok(GameResult {
+        index,
+        draw: index / 2,
+        swapped: index % 2 == 1,
+        outcome: rec.outcome,
+        win_time: rec.win_time,
+        maneuvers: rec.maneuvers.len() as u32,
+        initial: start.aircraft,
+    })
+}
+
+/// Plays game `index` of the study (no clock: time budgets are refused).
+pub fn play_game(cfg: &StudyConfig, game: &Dogfight, index: u32) -> Result<GameResult> {
+    play_game_with_clock(cfg, game, index, &|| Box::new(NoClock))
+}
+
+/// The full record of game `index` (trajectory with every substep), for replaying or
+/// plotting one game of a study.
+pub fn replay_game(
+    cfg: &StudyConfig,
+    index: u32,
+    clock: &dyn Fn() -> Box<dyn Clock + Send>,
+) -> Result<runner::GameRecord> {
+    let game = cfg.validate()?;
+    if index >= cfg.games {
+        return Err(Error::range(
+            "game",
+            f64::from(index),
+            format!("must be a game index in [0, {})", cfg.games),
+        ));
+    }
+    let (start, seed) = setup(cfg, &game, index)?;
+    let mut p1 = cfg.tactics[0].pilot(clock())?;
+    let mut p2 = cfg.tactics[1].pilot(clock())?;
+    runner::play(
+        &game,
+        start,
+        [&mut *p1, &mut *p2],
+        seed,
+        PlayOptions {
+            k_game: cfg.k_game,
+            record_substeps: true,
+            record_reports: false,
+        },
+    )
+}
+
+/// Plays games `[from, to)` in order on this thread.
+pub fn run_range(cfg: &StudyConfig, from: u32, to: u32) -> Result<Vec<GameResult>> {
+    let game = cfg.validate()?;
+    (from..to.min(cfg.games))
+        .map(|g| play_game(cfg, &game, g))
+        .collect()
+}
+
+/// The Wilson score interval for `k` successes in `n` trials at 95% (z = 1.959964).
+pub fn wilson(k: u64, n: u64) -> [f64; 2] {
+    if n == 0 {
+        return [0.0, 1.0];
+    }
+    const Z: f64 = 1.959_963_984_540_054;
+    let n = n as f64;
+    let p = k as f64 / n;
+    let z2 = Z * Z;
+    let centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+    let half = Z / (1.0 + z2 / n) * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
+    [(centre - half).max(0.0), (centre + half).min(1.0)]
+}
+
+/// The 95% intervals of the three proportions.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Intervals {
+    /// Of `P_w1`.
+    pub p_w1: [f64; 2],
+    /// Of `P_w2`.
+    pub p_w2: [f64; 2],
+    /// Of `P_d`.
+    pub p_d: [f64; 2],
+}
+
+/// What a study found.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Games played.
+    pub games: u64,
+    /// Wins of aircraft 1.
+    pub wins1: u64,
+    /// Wins of aircraft 2.
+    pub wins2: u64,
+    /// Draws.
+    pub draws: u64,
+    /// `P_w1 = M_w1 / M_s`.
+    pub p_w1: f64,
+    /// `P_w2`.
+    pub p_w2: f64,
+    /// `P_d`.
+    pub p_d: f64,
+    /// Wilson 95% intervals.
+    pub ci: Intervals,
+    /// Mean time to win of aircraft 1's wins, s.
+    pub mean_win_time1: Option<f64>,
+    /// Mean time to win of aircraft 2's wins, s.
+    pub mean_win_time2: Option<f64>,
+    /// Mean time to win over all wins, s.
+    pub mean_win_time: Option<f64>,
+    /// Decisions taken (two per joint maneuver).
+    pub decisions: u64,
+}
+
+/// Counts, proportions and intervals of a set of game results.
+pub fn summarize(results: &[GameResult]) -> Summary {
+    let n = results.len() as u64;
+    let mut wins = [0u64; 2];
+    let mut time = [0.0f64; 2];
+    let mut decisions = 0u64;
+    for r in results {
+        decisions += 2 * u64::from(r.maneuvers);
+        if let Outcome::Win(p) = r.outcome {
+            wins[p.index()] += 1;
+            time[p.index()] += r.win_time.unwrap_or(0.0);
+        }
+    }
+    let draws = n - wins[0] - wins[1];
+    let frac = |k: u64| if n == 0 { 0.0 } else { k as f64 / n as f64 };
+    let mean = |t: f64, k: u64| (k > 0).then(|| t / k as f64);
+    Summary {
+        games: n,
+        wins1: wins[0],
+        wins2: wins[1],
+        draws,
+        p_w1: frac(wins[0]),
+        p_w2: frac(wins[1]),
+        p_d: frac(draws),
+        ci: Intervals {
+            p_w1: wilson(wins[0], n),
+            p_w2: wilson(wins[1], n),
+            p_d: wilson(draws, n),
+        },
+        mean_win_time1: mean(time[0], wins[0]),
+        mean_win_time2: mean(time[1], wins[1]),
+        mean_win_time: mean(time[0] + time[1], wins[0] + wins[1]),
+        decisions,
+    }
+}
+
+/// A shard's (or a whole study's) results with the configuration that made them:
+/// what `dogfight study --shard` writes and `dogfight merge` combines.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Partial {
+    /// Format version.
+    pub version: u32,
+    /// The study.
+    pub config: StudyConfig,
+    /// Games `[from, to)`.
+    pub range: [u32; 2],
+    /// One result per game, in index order.
+    pub results: Vec<GameResult>,
+}
+
+/// Combines partial results of one study exactly: same configuration, disjoint ranges,
+/// together covering every game. Returns the results in game order.
+pub fn merge(parts: &[Partial]) -> Result<(StudyConfig, Vec<GameResult>)> {
+    let Some(first) = parts.first() else {
+        return Err(Error::Inconsistent {
+            field: "merge".into(),
+            rule: "needs at least one partial result".into(),
+        });
+    };
+    for (i, p) in parts.iter().enumerate() {
+        if p.config != first.config {
+            return Err(Error::Inconsistent {
+                field: format!("merge: file {}", i + 1),
+                rule: "is a shard of a different study (its configuration differs from the first file's)".into(),
+            });
+        }
+        let [from, to] = p.range;
+        let ok = p.results.len() == (to.saturating_sub(from)) as usize
+            && p.results.iter().zip(from..to).all(|(r, g)| r.index == g);
+        if !ok {
+            return Err(Error::Inconsistent {
+                field: format!("merge: file {}", i + 1),
+                rule: format!("its results do not match its range [{from}, {to})"),
+            });
+        }
+    }
+    let mut ordered: Vec<&Partial> = parts.iter().collect();
+    ordered.sort_by_key(|p| p.range[0]);
+    let mut next = 0u32;
+    for p in &ordered {
+        if p.range[0] != next {
+            return Err(Error::Inconsistent {
+                field: "merge".into(),
+                rule: if p.range[0] < next {
+                    format!("shards overlap at game {}", p.range[0])
+                } else {
+                    format!("games [{next}, {}) are missing", p.range[0])
+                },
+            });
+        }
+        next = p.range[1];
+    }
+    if next != first.config.games {
+        return Err(Error::Inconsistent {
+            field: "merge".into(),
+            rule: format!("games [{next}, {}) are missing", first.config.games),
+        });
+    }
+    let results = ordered
+        .iter()
+        .flat_map(|p| p.results.iter().cloned())
+        .collect();
+    Ok((first.config.clone(), results))
+}
+
+/// Mirror check used by tests and docs: the outcome seen from the other aircraft.
+pub fn swap_outcome(o: Outcome) -> Outcome {
+    match o {
+        Outcome::Win(p) => Outcome::Win(p.other()),
+        Outcome::Draw => Outcome::Draw,
+    }
+}
+
+/// The player of an outcome, if a win.
+pub fn winner(o: Outcome) -> Option<Player> {
+    match o {
+        Outcome::Win(p) => Some(p),
+        Outcome::Draw => None,
+    }
+}
+
+/// The CSV header of [`to_csv`].
+pub const CSV_HEADER: &str =
+    "index,draw,swapped,outcome,win_time,maneuvers,x1,y1,v1,heading1,bank1,x2,y2,v2,heading2,bank2";
+
+/// Per-game results as CSV (one row per game; floats in shortest round-trip form, so
+/// [`from_csv`] reads back exactly the same results).
+pub fn to_csv(results: &[GameResult]) -> String {
+    let mut out = String::with_capacity(64 + results.len() * 160);
+    out.push_str(CSV_HEADER);
+    out.push('\n');
+    for r in results {
+        let [a, b] = &r.initial;
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            r.index,
+            r.draw,
+            r.swapped,
+            r.outcome.code(),
+            r.win_time.map(|t| t.to_string()).unwrap_or_default(),
+            r.maneuvers,
+            a.x,
+            a.y,
+            a.v,
+            a.heading,
+            a.bank,
+            b.x,
+            b.y,
+            b.v,
+            b.heading,
+            b.bank
+        ));
+    }
+    out
+}
+
+/// Reads the CSV written by [`to_csv`].
+pub fn from_csv(text: &str) -> Result<Vec<GameResult>> {
+    let mut lines = text.lines();
+    if lines.next().map(str::trim) != Some(CSV_HEADER) {
+        return Err(Error::parse(
+            "csv",
+            text.lines().next().unwrap_or(""),
+            CSV_HEADER,
+        ));
+    }
+    let mut out = Vec::new();
+    for (n, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        let row = n + 2;
+        let f: Vec<&str> = line.split(',').collect();
+        let bad = |what: &str| Error::parse(format!("csv line {row}"), line, what.to_string());
+        if f.len() != 16 {
+            return Err(bad("16 comma-separated fields"));
+        }
+        let num = |i: usize| f[i].parse::<f64>().map_err(|_| bad("a number"));
+        let int = |i: usize| f[i].parse::<u32>().map_err(|_| bad("an integer"));
+        let outcome = match f[3] {
+            "win1" => Outcome::Win(Player::One),
+            "win2" => Outcome::Win(Player::Two),
+            "draw" => Outcome::Draw,
+            _ => return Err(bad("win1, win2 or draw")),
+        };
+        let state = |i: usize| -> Result<AircraftState> {
+            Ok(AircraftState {
+                x: num(i)?,
+                y: num(i + 1)?,
+                v: num(i + 2)?,
+                heading: num(i + 3)?,
+                bank: num(i + 4)?,
+            })
+        };
+        out.push(GameResult {
+            index: int(0)?,
+            draw: int(1)?,
+            swapped: f[2].parse::<bool>().map_err(|_| bad("true or false"))?,
+            outcome,
+            win_time: if f[4].is_empty() { None } else { Some(num(4)?) },
+            maneuvers: int(5)?,
+            initial: [state(6)?, state(11)?],
+        });
+    }
+    Ok(out)
+}
