@@ -901,3 +901,32 @@ fn the_runner_records_each_decisions_search_report() {
     let sub = rec.substeps.as_ref().unwrap();
     assert_eq!(sub.len() as u32, rec.states.last().unwrap().tick + 1);
 }
+
+#[test]
+fn a_node_cap_alone_stops_when_the_tree_stops_growing() {
+    // From this draw, selection keeps returning to terminal joint actions (aircraft 1
+    // wins whatever aircraft 2 does), so the tree stays at the root's nine children and
+    // a node cap of 30 is never reached; the search must still end.
+    let game = Dogfight::paper();
+    let start = InitialConditions::DEFAULT
+        .draw(&game, &mut Rng::new(23))
+        .unwrap();
+    let cfg = SearchConfig {
+        budget: Budget {
+            nodes: Some(30),
+            ..Budget::default()
+        },
+        ..SearchConfig::PAPER_M
+    };
+    let mut s = Search::new(game, start, cfg, 1).unwrap();
+    let p = s.complete(&NoClock).unwrap();
+    assert!(p.done);
+    assert!(s.nodes_below_root() < 30, "this position stalls the tree");
+    // It stopped after 100 iterations in a row without growth, not at once.
+    assert!(
+        s.iterations() >= 100 + s.nodes_below_root(),
+        "{}",
+        s.iterations()
+    );
+    assert!(s.iterations() < 100_000);
+}

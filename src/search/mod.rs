@@ -12,7 +12,9 @@
 //!   so that every visit is a policy sample (their convergence guarantees need it).
 //! * **Budgets** ([`Budget`]): a node cap alone stops the search when the tree has
 //!   that many nodes below the root (`M_tree = 9` expands the root's nine joint actions
-//!   once each); with an iteration or time budget the cap only stops growth, and
+//!   once each), or when it has stopped growing (as many iterations in a row as the cap,
+//!   at least 100, added no node: selection kept returning to terminal states); with an
+//!   iteration or time budget the cap only stops growth, and
 //!   iterations go on without expanding (a playout from the unexpanded joint action's
 //!   state is backed up through the path). Time is read from an injected [`Clock`].
 //! * **Anytime**: [`Search::run`] continues a search by at most `n` iterations and
@@ -126,6 +128,8 @@ pub struct Search<G: SimultaneousGame> {
     open: u64,
     started_ms: Option<f64>,
     elapsed_ms: f64,
+    /// Consecutive iterations that added no node (see [`Search::spent`]).
+    stalled: u64,
     path: Vec<Step>,
     playout: Playout<G::State>,
 }
@@ -147,6 +151,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             open: 0,
             started_ms: None,
             elapsed_ms: 0.0,
+            stalled: 0,
             path: Vec::new(),
         };
         s.add_node(root, 0, 0);
@@ -192,6 +197,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
     /// decision of a reused tree.
     pub fn restart_budget(&mut self) {
         self.iterations = 0;
+        self.stalled = 0;
         self.started_ms = None;
         self.elapsed_ms = 0.0;
     }
@@ -285,8 +291,13 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             return true;
         }
         if b.iterations.is_none() && b.time_ms.is_none() {
-            // A node cap alone: done when reached, or when nothing is left to expand.
-            return !self.can_expand() || self.open == 0;
+            // A node cap alone: done when reached, or when nothing is left to expand, or
+            // when the tree has stopped growing: selection can keep returning to terminal
+            // states (a won position, say), where no node can be added, and then the cap
+            // would never be reached. "Stopped" means as many iterations in a row as the
+            // cap (at least 100) added no node.
+            let patience = u64::from(b.nodes.unwrap_or(0)).max(100);
+            return !self.can_expand() || self.open == 0 || self.stalled >= patience;
         }
         false
     }
@@ -343,6 +354,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
 
     /// One iteration: selection (with expansion), playout, backup.
     fn iterate(&mut self) {
+        let nodes_before = self.nodes_below_root();
         let can_expand = self.can_expand();
         let select_first = matches!(
             self.config.policy,
@@ -430,6 +442,8 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             );
         }
         self.iterations += 1;
+        let grew = self.nodes.len() as u64 - 1 > nodes_before;
+        self.stalled = if grew { 0 } else { self.stalled + 1 };
     }
 
     /// The root's statistics: marginals and the joint-action matrix (mergeable).
