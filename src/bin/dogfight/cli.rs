@@ -599,6 +599,28 @@ fn play(a: PlayArgs) -> Result<String, Error> {
     ))
 }
 
+/// The demo's games: the paper's aircraft, seed 7, human-readable output.
+fn demo_game(p1: &str, p2: &str) -> PlayArgs {
+    PlayArgs {
+        p1: p1.into(),
+        p2: p2.into(),
+        init1: None,
+        init2: None,
+        seed: 7,
+        k_game: runner::K_GAME_PAPER,
+        check: "substep".into(),
+        p1_roll_rate: 45.0,
+        p2_roll_rate: 45.0,
+        p1_speed: 2.5,
+        p2_speed: 2.5,
+        p1_bank_max: 23.0,
+        p2_bank_max: 23.0,
+        substeps: false,
+        search: SearchOpts::default(),
+        json: false,
+    }
+}
+
 fn demo() -> Result<String, Error> {
     let mut out = String::new();
     out.push_str("== smcts-dogfight demo ==\n\n");
@@ -625,43 +647,9 @@ fn demo() -> Result<String, Error> {
     out.push_str(
         "\n\n3. Play: MG (the paper's one-step matrix game) against a greedy pilot, seed 7.\n\n",
     );
-    out.push_str(&play(PlayArgs {
-        p1: "mg".into(),
-        p2: "greedy".into(),
-        init1: None,
-        init2: None,
-        seed: 7,
-        k_game: runner::K_GAME_PAPER,
-        check: "substep".into(),
-        p1_roll_rate: 45.0,
-        p2_roll_rate: 45.0,
-        p1_speed: 2.5,
-        p2_speed: 2.5,
-        p1_bank_max: 23.0,
-        p2_bank_max: 23.0,
-        substeps: false,
-        search: SearchOpts::default(),
-        json: false,
-    })?);
+    out.push_str(&play(demo_game("mg", "greedy"))?);
     out.push_str("\n\n4. Play: the paper's SMCTS-M (M_tree = 9, UCB1 c = 0.2, matrix playouts) against MG, seed 7.\n\n");
-    out.push_str(&play(PlayArgs {
-        p1: "smcts-m".into(),
-        p2: "mg".into(),
-        init1: None,
-        init2: None,
-        seed: 7,
-        k_game: runner::K_GAME_PAPER,
-        check: "substep".into(),
-        p1_roll_rate: 45.0,
-        p2_roll_rate: 45.0,
-        p1_speed: 2.5,
-        p2_speed: 2.5,
-        p1_bank_max: 23.0,
-        p2_bank_max: 23.0,
-        substeps: false,
-        search: SearchOpts::default(),
-        json: false,
-    })?);
+    out.push_str(&play(demo_game("smcts-m", "mg"))?);
     out.push_str("\n\n5. Matrix search: regret matching on rock-paper-scissors converges to (1/3, 1/3, 1/3).\n\n");
     out.push_str(&matrix_search(MatrixSearchArgs {
         matrix: "[[0,-1,1],[1,0,-1],[-1,1,0]]".into(),

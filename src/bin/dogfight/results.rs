@@ -474,50 +474,15 @@ pub fn run(a: ResultsArgs) -> Result<String, Error> {
 }
 
 fn trajectory(cfg: &StudyConfig, index: u32, path: &std::path::Path) -> Result<(), Error> {
-    let rec = study::replay_game(cfg, index, &|| Box::new(smcts_dogfight::search::NoClock))?;
-    let dt = cfg.aircraft[0].dt;
-    let sub = rec.substeps.as_deref().unwrap_or(&[]);
-    let track = |i: usize| -> Vec<plot::TrackPoint> {
-        sub.iter()
-            .enumerate()
-            .map(|(k, s)| plot::TrackPoint {
-                t: k as f64 * dt,
-                x: s[i].x,
-                y: s[i].y,
-                heading: s[i].heading,
-            })
-            .collect()
-    };
-    let outcome = match rec.outcome {
-        Outcome::Win(p) => format!(
-            "aircraft {} wins at t = {:.2} s",
-            p.number(),
-            rec.win_time.unwrap_or(0.0)
-        ),
-        Outcome::Draw => format!("draw after {} s", rec.maneuvers.len()),
-    };
-    let ws = &cfg.rules.win_set;
-    plot::trajectory(
-        path,
-        &format!(
-            "Case II, game {index}{}",
-            if index % 2 == 1 {
-                " (swapped start)"
-            } else {
-                ""
-            }
-        ),
-        &outcome,
-        &track(0),
-        &track(1),
-        &plot::WinCone {
-            d_min: ws.d_min,
-            d_max: ws.d_max,
-            bearing_max: ws.bearing_max,
-        },
-        10.0,
-    )
-    .map_err(plot_err)
+    let title = format!(
+        "Case II, game {index}{}",
+        if index % 2 == 1 {
+            " (swapped start)"
+        } else {
+            ""
+        }
+    );
+    crate::study::draw_game(cfg, index, path, &title, 10.0).map(|_| ())
 }
 
 /// Puts the hand-written discussion (`results-discussion.md` beside the output, one

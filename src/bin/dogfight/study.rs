@@ -9,6 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
+use smcts_dogfight::Error;
 use smcts_dogfight::aircraft::AircraftParams;
 use smcts_dogfight::rules::{Rules, TerminalCheck};
 use smcts_dogfight::runner::{InitialConditions, Outcome};
@@ -16,7 +17,6 @@ use smcts_dogfight::search::Clock;
 use smcts_dogfight::study::{
     self, Case, GameResult, Partial, StudyConfig, Summary, play_game_with_clock, summarize,
 };
-use smcts_dogfight::{Error, Player};
 
 use crate::cli::{SearchOpts, WallClock};
 use crate::plot;
@@ -474,12 +474,17 @@ pub fn merge(a: MergeArgs) -> Result<String, Error> {
     )
 }
 
-/// `dogfight plot-game`.
-pub fn plot_game(a: PlotGameArgs) -> Result<String, Error> {
-    let cfg = a.spec.config()?;
-    let rec = study::replay_game(&cfg, a.game, &clock)?;
-    let game = cfg.validate()?;
-    let dt = game.params(Player::One).dt;
+/// Replays game `index` of the study and draws it like the paper's Figure 4; returns
+/// the outcome in words.
+pub fn draw_game(
+    cfg: &StudyConfig,
+    index: u32,
+    path: &Path,
+    title: &str,
+    stamp_every: f64,
+) -> Result<String, Error> {
+    let rec = study::replay_game(cfg, index, &clock)?;
+    let dt = cfg.aircraft[0].dt;
     let sub = rec.substeps.as_deref().unwrap_or(&[]);
     let track = |i: usize| -> Vec<plot::TrackPoint> {
         sub.iter()
@@ -506,6 +511,25 @@ pub fn plot_game(a: PlotGameArgs) -> Result<String, Error> {
         d_max: ws.d_max,
         bearing_max: ws.bearing_max,
     };
+    plot::trajectory(
+        path,
+        title,
+        &outcome,
+        &track(0),
+        &track(1),
+        &cone,
+        stamp_every,
+    )
+    .map_err(|e| Error::Inconsistent {
+        field: "plot".into(),
+        rule: e,
+    })?;
+    Ok(outcome)
+}
+
+/// `dogfight plot-game`.
+pub fn plot_game(a: PlotGameArgs) -> Result<String, Error> {
+    let cfg = a.spec.config()?;
     let title = format!(
         "{} game {}{}: {} (blue) vs {} (red)",
         label_of(&a.spec),
@@ -514,18 +538,6 @@ pub fn plot_game(a: PlotGameArgs) -> Result<String, Error> {
         cfg.tactics[0].name(),
         cfg.tactics[1].name()
     );
-    plot::trajectory(
-        &a.out,
-        &title,
-        &outcome,
-        &track(0),
-        &track(1),
-        &cone,
-        a.stamp_every,
-    )
-    .map_err(|e| Error::Inconsistent {
-        field: "plot".into(),
-        rule: e,
-    })?;
+    let outcome = draw_game(&cfg, a.game, &a.out, &title, a.stamp_every)?;
     Ok(format!("{outcome}; plot written to {}", a.out.display()))
 }
