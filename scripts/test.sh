@@ -26,6 +26,12 @@ if ! command -v wasm-pack >/dev/null 2>&1; then
   cargo install wasm-pack --locked
 fi
 
+# PNG plots (and their tests) render text with DejaVu Sans.
+if [ ! -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] && [ -z "${DOGFIGHT_FONT:-}" ]; then
+  step "installing fonts-dejavu-core (for PNG plots)"
+  apt-get update -qq && apt-get install -y -qq fonts-dejavu-core
+fi
+
 step "format"
 cargo fmt --all --check
 
