@@ -65,3 +65,197 @@ fn js_sys_get(obj: &wasm_bindgen::JsValue, key: &str) -> f64 {
         .unwrap()
         .value
 }
+
+mod api {
+    use serde_json::{Value, json};
+    use smcts_dogfight::wasm::{Engagement, matrix_search, paper_presets};
+    use wasm_bindgen::JsValue;
+    use wasm_bindgen_test::*;
+
+    fn js(v: Value) -> JsValue {
+        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
+    }
+
+    fn rs(v: JsValue) -> Value {
+        serde_wasm_bindgen::from_value(v).unwrap()
+    }
+
+    fn err_text(e: wasm_bindgen::JsError) -> String {
+        let v: JsValue = e.into();
+        js_sys::Error::from(v).message().into()
+    }
+
+    #[wasm_bindgen_test]
+    fn engagement_steps_snapshots_and_resets() {
+        let mut e = Engagement::new(JsValue::UNDEFINED).unwrap();
+        let s0 = rs(e.state().unwrap());
+        assert_eq!(s0["outcome"], "ongoing");
+        assert_eq!(s0["aircraft"].as_array().unwrap().len(), 2);
+        assert_eq!(e.snapshot().length(), 7, "the initial state");
+        let out = e.step("left", "hold").unwrap();
+        let n = e.snapshot().length();
+        assert!(n % 7 == 0 && n >= 7 && n <= 20 * 7, "{n}");
+        let s1 = rs(e.state().unwrap());
+        assert_eq!(s1["maneuvers"], 1);
+        assert_eq!(s1["outcome"], out.as_str());
+        e.reset();
+        assert_eq!(rs(e.state().unwrap()), s0);
+        // Given starts: red 3.3 m ahead, both hold: a draw after kGame maneuvers.
+        let mut e = Engagement::new(js(json!({
+            "start1": {"x": 0.0, "y": 0.0, "heading": 0.0},
+            "start2": {"x": 3.3, "y": 0.0, "heading": 0.0},
+            "kGame": 5
+        })))
+        .unwrap();
+        for _ in 0..5 {
+            e.step("hold", "hold").unwrap();
+        }
+        assert_eq!(e.outcome(), "draw");
+        assert_eq!(
+            e.step("left", "left").unwrap(),
+            "draw",
+            "a finished engagement does not move"
+        );
+        let x = e.snapshot();
+        assert_eq!(x.length(), 0);
+    }
+
+    #[wasm_bindgen_test]
+    fn every_bad_input_is_a_clear_error_and_the_instance_survives() {
+        for (cfg, word) in [
+            (json!({"aircraft1": {"speed": -1.0}}), "aircraft1.speed"),
+            (
+                json!({"aircraft2": {"rollRate": 1e9}}),
+                "aircraft2.roll_rate",
+            ),
+            (json!({"rules": {"winSet": {"dMax": 0.0}}}), "d_max"),
+            (
+                json!({"rules": {"check": "sometimes"}}),
+                "config.rules.check: unknown variant",
+            ),
+            (json!({"seed": -3}), "seed"),
+            (json!({"seed": 1.5}), "seed"),
+            (json!({"kGame": 0}), "kGame"),
+            (json!({"start1": {"x": 0.0}}), "both or neither"),
+            (json!({"start1": {"x": 1e9}, "start2": {}}), "x"),
+            (json!({"bogus": 1}), "bogus"),
+            (
+                json!({"aircraft1": {"speed": "fast"}}),
+                "config.aircraft1.speed",
+            ),
+            (json!(7), "config"),
+        ] {
+            let e = match Engagement::new(js(cfg.clone())) {
+                Ok(_) => panic!("{cfg} accepted"),
+                Err(e) => err_text(e),
+            };
+            assert!(e.contains(word), "{cfg}: {e}");
+        }
+        let mut e = Engagement::new(js(json!({"seed": 3}))).unwrap();
+        assert!(err_text(e.step("sideways", "left").unwrap_err()).contains("a1"));
+        assert!(err_text(e.step("left", "up").unwrap_err()).contains("a2"));
+        assert!(err_text(e.decide(3.0, JsValue::from_str("mg")).unwrap_err()).contains("player"));
+        assert!(err_text(e.decide(1.5, JsValue::from_str("mg")).unwrap_err()).contains("player"));
+        assert!(
+            err_text(e.decide(1.0, JsValue::from_str("alphago")).unwrap_err()).contains("tactic")
+        );
+        assert!(
+            err_text(
+                e.decide(1.0, js(json!({"kind": "smcts-m", "iterations": -1})))
+                    .unwrap_err()
+            )
+            .contains("iterations")
+        );
+        assert!(
+            err_text(e.decide(1.0, js(json!({"iterations": 5}))).unwrap_err()).contains("kind")
+        );
+        assert!(
+            err_text(
+                e.decide(1.0, js(json!({"kind": "mg", "nodes": 5})))
+                    .unwrap_err()
+            )
+            .contains("no options")
+        );
+        // Still works.
+        assert_eq!(
+            rs(e.decide(2.0, JsValue::from_str("hold")).unwrap())["action"],
+            "hold"
+        );
+        e.step("left", "right").unwrap();
+    }
+
+    #[wasm_bindgen_test]
+    fn decide_runs_every_tactic_and_reports_searches() {
+        let mut e = Engagement::new(js(json!({"seed": 11}))).unwrap();
+        for t in [
+            "hold", "random", "greedy", "mg", "mg2", "smcts", "smcts-g", "smcts-m",
+        ] {
+            let d = rs(e.decide(1.0, JsValue::from_str(t)).unwrap());
+            assert!(
+                ["left", "hold", "right"].contains(&d["action"].as_str().unwrap()),
+                "{t}"
+            );
+            assert_eq!(d["report"].is_null(), !t.starts_with("smcts"), "{t}");
+        }
+        let d = rs(e
+            .decide(
+                2.0,
+                js(json!({"kind": "smcts-m", "policy": "rm", "iterations": 300, "final": "mixed"})),
+            )
+            .unwrap());
+        assert_eq!(d["report"]["iterations"], 300);
+        assert_eq!(d["report"]["policy"], "rm");
+        let d = rs(e
+            .decide(1.0, js(json!({"kind": "smcts", "timeMs": 5})))
+            .unwrap());
+        assert!(d["report"]["iterations"].as_u64().unwrap() >= 1);
+        let p = rs(paper_presets().unwrap());
+        assert_eq!(p["kGame"], 70);
+        assert_eq!(p["smctsM"]["budget"]["nodes"], 9);
+        let r = rs(matrix_search(
+            js(json!([[0, -1, 1], [1, 0, -1], [-1, 1, 0]])),
+            js(json!({"iterations": 50000, "seed": 2})),
+        )
+        .unwrap());
+        assert!(r["exploitability"].as_f64().unwrap() < 0.05, "{r}");
+        assert!(matrix_search(js(json!([[1, 2], [3]])), JsValue::UNDEFINED).is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn the_api_reproduces_the_native_fixture_bit_for_bit() {
+        // Fixture game 0: MG vs greedy, seed 5, drawn start, substep checks. The
+        // engagement's tactic streams are the runner's, so stepping it through the API
+        // with decide() must give the native trajectory exactly.
+        let saved: Value = serde_json::from_str(super::FIXTURE).unwrap();
+        let g = &saved["games"][0];
+        assert_eq!(
+            (g["p1"].as_str(), g["p2"].as_str(), g["seed"].as_u64()),
+            (Some("mg"), Some("greedy"), Some(5))
+        );
+        let mut e = Engagement::new(js(json!({"seed": 5}))).unwrap();
+        let hex = |v: &Value| format!("{:016x}", v.as_f64().unwrap().to_bits());
+        let states = g["states"].as_array().unwrap();
+        for (k, want) in states.iter().enumerate() {
+            let s = rs(e.state().unwrap());
+            let got: Vec<String> = s["aircraft"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|a| ["x", "y", "heading", "bank"].map(|f| hex(&a[f])))
+                .collect();
+            assert_eq!(got.join(" "), want.as_str().unwrap(), "state {k}");
+            if k + 1 < states.len() {
+                let a1 = rs(e.decide(1.0, JsValue::from_str("mg")).unwrap())["action"]
+                    .as_str()
+                    .unwrap()
+                    .to_string();
+                let a2 = rs(e.decide(2.0, JsValue::from_str("greedy")).unwrap())["action"]
+                    .as_str()
+                    .unwrap()
+                    .to_string();
+                e.step(&a1, &a2).unwrap();
+            }
+        }
+        assert_eq!(e.outcome(), g["outcome"].as_str().unwrap());
+    }
+}
