@@ -443,3 +443,188 @@ pub fn matrix_search(matrix: JsValue, options: JsValue) -> Result<JsValue, JsErr
         .map_err(js_err)?;
     to_js(&r)
 }
+
+/// An SMCTS search from an engagement's current state, run in chunks (anytime use in
+/// a worker: `run(n)`, post progress, check for a stop request, repeat).
+#[wasm_bindgen]
+pub struct Search {
+    inner: crate::search::Search<Dogfight>,
+    player: Player,
+    rng: Rng,
+}
+
+#[wasm_bindgen]
+impl Search {
+    /// A search for `player` (1 or 2) from `engagement`'s current state with an SMCTS
+    /// `tactic` (name or `{ kind, ...options }`, as in `Engagement.decide`), seeded by
+    /// `seed` (different seeds in different workers, then `merge` the reports).
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        engagement: &Engagement,
+        player: f64,
+        tactic: JsValue,
+        seed: f64,
+    ) -> Result<Search, JsError> {
+        if player.fract() != 0.0 {
+            return Err(JsError::new(&format!(
+                "player = {player} is not allowed: must be 1 or 2"
+            )));
+        }
+        let player = Player::from_number(player as i64).map_err(js_err)?;
+        let Tactic::Smcts(config) = tactic_of(tactic)? else {
+            return Err(JsError::new(
+                "tactic: a Search needs an SMCTS tactic (smcts, smcts-g, smcts-m)",
+            ));
+        };
+        let seed = seed_of("seed", seed)?;
+        let inner =
+            crate::search::Search::new(engagement.game.clone(), engagement.state, config, seed)
+                .map_err(js_err)?;
+        Ok(Search {
+            inner,
+            player,
+            rng: Rng::stream(seed, 99),
+        })
+    }
+
+    /// Runs at most `iterations` more iterations within the budget (time budgets read
+    /// `Date.now()`); returns `{ iterations, nodes, elapsedMs, done }`.
+    pub fn run(&mut self, iterations: f64) -> Result<JsValue, JsError> {
+        let n = seed_of("iterations", iterations)?;
+        to_js(&self.inner.run(n, &JsClock))
+    }
+
+    /// The final move now (`"left" | "hold" | "right"`), under the tactic's final-move
+    /// rule, ties broken at random.
+    pub fn best(&mut self) -> String {
+        let stats = self.inner.root_stats();
+        let a = crate::search::choose(&stats, self.player, self.inner.config(), &mut self.rng);
+        Maneuver::from_index(a)
+            .unwrap_or(Maneuver::Hold)
+            .name()
+            .to_string()
+    }
+
+    /// The search report (marginals, root value matrix, Nash strategy, principal line).
+    pub fn report(&self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.report())
+    }
+
+    /// This search's report merged with `other` (a report of a search of the same
+    /// position, e.g. from another worker): statistics add, views are recomputed.
+    pub fn merge(&self, other: JsValue) -> Result<JsValue, JsError> {
+        let other: crate::search::SearchReport = from_js("other", other)?;
+        let mut mine = self.inner.report();
+        mine.merge(&other, self.inner.config()).map_err(js_err)?;
+        to_js(&mine)
+    }
+}
+
+/// A study as JS gives it: a paper case or a custom setup.
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct StudyDto {
+    #[serde(default)]
+    case: Option<String>,
+    #[serde(default)]
+    p1: Option<String>,
+    #[serde(default)]
+    p2: Option<String>,
+    #[serde(default)]
+    aircraft1: Option<AircraftParams>,
+    #[serde(default)]
+    aircraft2: Option<AircraftParams>,
+    #[serde(default)]
+    check: Option<String>,
+    #[serde(default)]
+    initial_conditions: Option<InitialConditions>,
+    #[serde(default)]
+    k_game: Option<u32>,
+    games: u32,
+    #[serde(default)]
+    seed: f64,
+}
+
+fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
+    let d: StudyDto = from_js("study", v)?;
+    let check: crate::rules::TerminalCheck = match &d.check {
+        Some(c) => c.parse().map_err(js_err)?,
+        None => crate::rules::TerminalCheck::Substep,
+    };
+    let seed = seed_of("seed", d.seed)?;
+    let mut cfg = match &d.case {
+        Some(c) => {
+            if d.p1.is_some() || d.p2.is_some() {
+                return Err(JsError::new(
+                    "study: a case fixes both tactics; leave out p1/p2 or case",
+                ));
+            }
+            c.parse::<crate::study::Case>()
+                .map_err(js_err)?
+                .config(d.games, seed, check)
+        }
+        None => crate::study::StudyConfig {
+            aircraft: [AircraftParams::PAPER; 2],
+            rules: Rules {
+                check,
+                ..Rules::PAPER
+            },
+            tactics: [
+                d.p1.as_deref()
+                    .unwrap_or("mg")
+                    .parse()
+                    .map_err(|e: crate::Error| js_err(e.within("p1")))?,
+                d.p2.as_deref()
+                    .unwrap_or("mg")
+                    .parse()
+                    .map_err(|e: crate::Error| js_err(e.within("p2")))?,
+            ],
+            initial: InitialConditions::DEFAULT,
+            k_game: K_GAME_PAPER,
+            games: d.games,
+            seed,
+        },
+    };
+    if let Some(a) = d.aircraft1 {
+        cfg.aircraft[0] = a;
+    }
+    if let Some(a) = d.aircraft2 {
+        cfg.aircraft[1] = a;
+    }
+    if let Some(i) = d.initial_conditions {
+        cfg.initial = i;
+    }
+    if let Some(k) = d.k_game {
+        cfg.k_game = k;
+    }
+    cfg.validate().map_err(js_err)?;
+    Ok(cfg)
+}
+
+/// Plays games `[from, to)` of a study (a worker's slice) and returns their results.
+/// `study`: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?, aircraft1?, aircraft2?,
+/// check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
+/// study is sliced: game seeds derive from (seed, game index).
+#[wasm_bindgen(js_name = runGames)]
+pub fn run_games(study: JsValue, from: u32, to: u32) -> Result<JsValue, JsError> {
+    let cfg = study_of(study)?;
+    if from > to || to > cfg.games {
+        return Err(JsError::new(&format!(
+            "from/to: need 0 <= from <= to <= games ({}), got [{from}, {to})",
+            cfg.games
+        )));
+    }
+    let game = cfg.validate().map_err(js_err)?;
+    let results: Result<Vec<_>, _> = (from..to)
+        .map(|g| crate::study::play_game_with_clock(&cfg, &game, g, &|| Box::new(JsClock)))
+        .collect();
+    to_js(&results.map_err(js_err)?)
+}
+
+/// Counts, shares with Wilson 95% intervals and mean times to win of game results (the
+/// concatenated outputs of `runGames`).
+#[wasm_bindgen]
+pub fn summarize(results: JsValue) -> Result<JsValue, JsError> {
+    let r: Vec<crate::study::GameResult> = from_js("results", results)?;
+    to_js(&crate::study::summarize(&r))
+}

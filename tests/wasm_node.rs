@@ -259,3 +259,114 @@ mod api {
         assert_eq!(e.outcome(), g["outcome"].as_str().unwrap());
     }
 }
+
+mod api_search_study {
+    use serde_json::{Value, json};
+    use smcts_dogfight::wasm::{Engagement, Search, run_games, summarize};
+    use wasm_bindgen::JsValue;
+    use wasm_bindgen_test::*;
+
+    fn js(v: Value) -> JsValue {
+        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
+    }
+
+    fn rs(v: JsValue) -> Value {
+        serde_wasm_bindgen::from_value(v).unwrap()
+    }
+
+    #[wasm_bindgen_test]
+    fn anytime_search_in_chunks_and_merge() {
+        let e = Engagement::new(js(json!({"seed": 4}))).unwrap();
+        let tactic = || js(json!({"kind": "smcts-m", "iterations": 400}));
+        let mut a = Search::new(&e, 1.0, tactic(), 1.0).unwrap();
+        let mut last = 0;
+        loop {
+            let p = rs(a.run(64.0).unwrap());
+            let n = p["iterations"].as_u64().unwrap();
+            assert!(n >= last && n <= 400);
+            last = n;
+            if p["done"].as_bool().unwrap() {
+                break;
+            }
+        }
+        assert_eq!(last, 400);
+        assert!(["left", "hold", "right"].contains(&a.best().as_str()));
+        let mut b = Search::new(&e, 1.0, tactic(), 2.0).unwrap();
+        rs(b.run(1000.0).unwrap());
+        let merged = rs(a.merge(b.report().unwrap()).unwrap());
+        assert_eq!(merged["iterations"], 800);
+        let va: u64 = rs(a.report().unwrap())["players"][0]["visits"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .sum();
+        let vm: u64 = merged["players"][0]["visits"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .sum();
+        assert_eq!(vm, 2 * va);
+        assert!(Search::new(&e, 1.0, JsValue::from_str("mg"), 0.0).is_err());
+        assert!(Search::new(&e, 0.0, tactic(), 0.0).is_err());
+        assert!(a.merge(js(json!({"nope": 1}))).is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn run_games_in_slices_and_summarize() {
+        let study = || js(json!({"case": "II", "games": 12, "seed": 3}));
+        let whole = rs(run_games(study(), 0, 12).unwrap());
+        let a = rs(run_games(study(), 0, 5).unwrap());
+        let b = rs(run_games(study(), 5, 12).unwrap());
+        let mut joined = a.as_array().unwrap().clone();
+        joined.extend(b.as_array().unwrap().iter().cloned());
+        assert_eq!(
+            Value::Array(joined.clone()),
+            whole,
+            "slices give the same games"
+        );
+        let s = rs(summarize(js(Value::Array(joined))).unwrap());
+        assert_eq!(s["games"], 12);
+        let total = s["wins1"].as_u64().unwrap()
+            + s["wins2"].as_u64().unwrap()
+            + s["draws"].as_u64().unwrap();
+        assert_eq!(total, 12);
+        // The same study natively (inside this wasm run, through the core) agrees.
+        let native = smcts_dogfight::study::run_range(
+            &smcts_dogfight::study::Case::II.config(
+                12,
+                3,
+                smcts_dogfight::rules::TerminalCheck::Substep,
+            ),
+            0,
+            12,
+        )
+        .unwrap();
+        assert_eq!(
+            s["wins1"].as_u64().unwrap(),
+            smcts_dogfight::study::summarize(&native).wins1
+        );
+        let custom = rs(run_games(
+            js(json!({"p1": "smcts:iterations=20", "p2": "greedy", "games": 2, "kGame": 5})),
+            0,
+            2,
+        )
+        .unwrap());
+        assert_eq!(custom.as_array().unwrap().len(), 2);
+        for (bad, word) in [
+            (json!({"case": "V", "games": 2}), "case"),
+            (json!({"games": 0}), "games"),
+            (json!({"case": "I", "p1": "mg", "games": 2}), "fixes both"),
+            (json!({"p1": "alphago", "games": 2}), "p1"),
+            (json!({"games": 2, "extra": true}), "extra"),
+        ] {
+            let e: JsValue = run_games(js(bad.clone()), 0, 1).unwrap_err().into();
+            let msg: String = js_sys::Error::from(e).message().into();
+            assert!(msg.contains(word), "{bad}: {msg}");
+        }
+        assert!(run_games(study(), 5, 3).is_err());
+        assert!(run_games(study(), 0, 13).is_err());
+        assert!(summarize(js(json!([{"bad": 1}]))).is_err());
+    }
+}
