@@ -36,6 +36,15 @@ pub enum Error {
         /// What was expected instead.
         expected: String,
     },
+    /// A configuration (JSON from JS or a file) that does not decode: the path of the
+    /// offending field and what is wrong with it.
+    #[error("{path}: {message}")]
+    Decode {
+        /// Dotted path, e.g. `config.rules.check`.
+        path: String,
+        /// What is wrong, e.g. "unknown variant `sometimes`, expected `substep` or `decision`".
+        message: String,
+    },
     /// A matrix game that the solver refuses.
     #[error(transparent)]
     Solver(#[from] crate::solver::SolverError),

@@ -59,6 +59,7 @@
 #![warn(missing_docs)]
 
 pub mod aircraft;
+pub mod api;
 pub mod dogfight;
 pub mod error;
 pub mod game;

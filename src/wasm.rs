@@ -5,15 +5,16 @@
 //! the field and the rule, and no input can panic (a panic would kill the instance).
 //! Angles are radians, lengths metres, times seconds, as in the core.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use crate::aircraft::{AircraftParams, AircraftState, Maneuver};
+use crate::api;
 use crate::dogfight::{Dogfight, DogfightState};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::rules::{Rules, Status};
-use crate::runner::{InitialConditions, K_GAME_PAPER, streams};
+use crate::runner::{K_GAME_PAPER, streams};
 use crate::search::{Clock, SearchConfig};
 use crate::tactics::Tactic;
 
@@ -34,23 +35,25 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
         .map_err(js_err)
 }
 
-/// Decodes a JS value through its JSON text, so that unknown fields are refused and
-/// every error names the path of the offending field (`config.rules.check: unknown
-/// variant ...`). NaN and infinities become `null` in JSON and so are refused too.
-fn from_js<T: for<'de> Deserialize<'de>>(field: &str, v: JsValue) -> Result<T, JsError> {
-    let text = js_sys::JSON::stringify(&v)
+/// The JSON text of a JS value (`undefined` is `null`), for the core's decoders, which
+/// refuse unknown fields and name the path of a bad one (serde-wasm-bindgen would
+/// silently ignore unknown keys). NaN and infinities become `null` and are refused.
+fn json_of(field: &str, v: &JsValue) -> Result<String, JsError> {
+    if v.is_undefined() {
+        return Ok("null".into());
+    }
+    js_sys::JSON::stringify(v)
         .ok()
         .and_then(|s| s.as_string())
-        .ok_or_else(|| JsError::new(&format!("{field}: not representable as JSON")))?;
-    let de = &mut serde_json::Deserializer::from_str(&text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        if path == "." {
-            JsError::new(&format!("{field}: {}", e.inner()))
-        } else {
-            JsError::new(&format!("{field}.{path}: {}", e.inner()))
-        }
-    })
+        .ok_or_else(|| JsError::new(&format!("{field}: not representable as JSON")))
+}
+
+fn from_js<T: serde::de::DeserializeOwned>(field: &str, v: JsValue) -> Result<T, JsError> {
+    api::decode(field, &json_of(field, &v)?).map_err(js_err)
+}
+
+fn seed_of(field: &str, x: f64) -> Result<u64, JsError> {
+    api::whole_number(field, x).map_err(js_err)
 }
 
 /// The crate version.
@@ -80,62 +83,13 @@ struct SolutionDto {
 /// Returns `{ value, row, col }`: the game's value and both maxmin mixed strategies.
 #[wasm_bindgen(js_name = solveMatrixGame)]
 pub fn solve_matrix_game(matrix: JsValue) -> Result<JsValue, JsError> {
-    let rows: Vec<Vec<f64>> = from_js("matrix (expected number[][])", matrix)?;
+    let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
     let sol = crate::solver::solve_rows(&rows).map_err(js_err)?;
     to_js(&SolutionDto {
         value: sol.value,
         row: sol.row.as_slice().to_vec(),
         col: sol.col.as_slice().to_vec(),
     })
-}
-
-/// Where an aircraft starts: position (m), heading and bank (rad).
-#[derive(Clone, Copy, Debug, Default, Deserialize)]
-#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
-struct StartDto {
-    x: f64,
-    y: f64,
-    heading: f64,
-    bank: f64,
-}
-
-/// The engagement's configuration; every field is optional and defaults to the paper.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
-struct EngagementConfig {
-    aircraft1: AircraftParams,
-    aircraft2: AircraftParams,
-    rules: Rules,
-    start1: Option<StartDto>,
-    start2: Option<StartDto>,
-    seed: f64,
-    initial_conditions: InitialConditions,
-    k_game: u32,
-}
-
-impl Default for EngagementConfig {
-    fn default() -> Self {
-        EngagementConfig {
-            aircraft1: AircraftParams::PAPER,
-            aircraft2: AircraftParams::PAPER,
-            rules: Rules::PAPER,
-            start1: None,
-            start2: None,
-            seed: 0.0,
-            initial_conditions: InitialConditions::DEFAULT,
-            k_game: K_GAME_PAPER,
-        }
-    }
-}
-
-fn seed_of(field: &str, x: f64) -> Result<u64, JsError> {
-    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x <= 9_007_199_254_740_991.0 {
-        Ok(x as u64)
-    } else {
-        Err(JsError::new(&format!(
-            "{field} = {x} is not allowed: must be an integer in [0, 2^53 - 1]"
-        )))
-    }
 }
 
 #[derive(Serialize)]
@@ -170,33 +124,12 @@ impl Engagement {
     /// `kGame`.
     #[wasm_bindgen(constructor)]
     pub fn new(config: JsValue) -> Result<Engagement, JsError> {
-        let cfg: EngagementConfig = if config.is_undefined() || config.is_null() {
-            EngagementConfig::default()
-        } else {
-            from_js("config", config)?
-        };
-        if cfg.k_game == 0 || cfg.k_game > crate::runner::MAX_K_GAME {
-            return Err(JsError::new(&format!(
-                "kGame = {} is not allowed: must be an integer in [1, {}]",
-                cfg.k_game,
-                crate::runner::MAX_K_GAME
-            )));
-        }
-        let game = Dogfight::new([cfg.aircraft1, cfg.aircraft2], cfg.rules).map_err(js_err)?;
-        let seed = seed_of("seed", cfg.seed)?;
-        let initial = match (cfg.start1, cfg.start2) {
-            (Some(a), Some(b)) => {
-                let p = game.aircraft();
-                let s1 = AircraftState::new(a.x, a.y, a.heading, a.bank, &p[0]);
-                let s2 = AircraftState::new(b.x, b.y, b.heading, b.bank, &p[1]);
-                game.initial_state(s1, s2).map_err(js_err)?
-            }
-            (None, None) => cfg
-                .initial_conditions
-                .draw(&game, &mut Rng::stream(seed, streams::INITIAL))
-                .map_err(js_err)?,
-            _ => return Err(JsError::new("start1/start2: give both or neither")),
-        };
+        let api::EngagementSetup {
+            game,
+            initial,
+            k_game,
+            seed,
+        } = api::engagement(&json_of("config", &config)?).map_err(js_err)?;
         Ok(Engagement {
             rngs: [
                 Rng::stream(seed, streams::PLAYER1),
@@ -206,7 +139,7 @@ impl Engagement {
             game,
             initial,
             state: initial,
-            k_game: cfg.k_game,
+            k_game,
             maneuvers: 0,
             seed,
         })
@@ -321,60 +254,7 @@ impl Engagement {
 
 /// A tactic from a JS name or `{ kind, ...options }` object.
 fn tactic_of(v: JsValue) -> Result<Tactic, JsError> {
-    if let Some(s) = v.as_string() {
-        return s.parse::<Tactic>().map_err(js_err);
-    }
-    let map: std::collections::BTreeMap<String, serde_json_lite::Value> = from_js("tactic", v)?;
-    let kind = match map.get("kind") {
-        Some(serde_json_lite::Value::Str(s)) => s.clone(),
-        _ => {
-            return Err(JsError::new(
-                "tactic: expected a name or an object with a string `kind`",
-            ));
-        }
-    };
-    let mut t: Tactic = kind.parse().map_err(js_err)?;
-    for (k, v) in &map {
-        if k == "kind" {
-            continue;
-        }
-        // camelCase keys (timeMs) to the core's names (time-ms).
-        let key: String = k
-            .chars()
-            .flat_map(|c| {
-                if c.is_ascii_uppercase() {
-                    vec!['-', c.to_ascii_lowercase()]
-                } else {
-                    vec![c]
-                }
-            })
-            .collect();
-        t = t.with_option(&key, &v.text()).map_err(js_err)?;
-    }
-    Ok(t)
-}
-
-/// Just enough of a JSON value for tactic options (strings, numbers, booleans).
-mod serde_json_lite {
-    use serde::Deserialize;
-
-    #[derive(Deserialize)]
-    #[serde(untagged)]
-    pub enum Value {
-        Bool(bool),
-        Num(f64),
-        Str(String),
-    }
-
-    impl Value {
-        pub fn text(&self) -> String {
-            match self {
-                Value::Bool(b) => b.to_string(),
-                Value::Num(x) => x.to_string(),
-                Value::Str(s) => s.clone(),
-            }
-        }
-    }
+    api::tactic(&json_of("tactic", &v)?).map_err(js_err)
 }
 
 /// The paper's presets: `{ aircraft, slowRoll, rules, smctsM, kGame }`.
@@ -404,43 +284,10 @@ pub fn paper_presets() -> Result<JsValue, JsError> {
 /// iterations }`.
 #[wasm_bindgen(js_name = matrixSearch)]
 pub fn matrix_search(matrix: JsValue, options: JsValue) -> Result<JsValue, JsError> {
-    #[derive(Deserialize)]
-    #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
-    struct Options {
-        policy: String,
-        iterations: f64,
-        #[serde(rename = "final")]
-        final_move: String,
-        seed: f64,
-    }
-    impl Default for Options {
-        fn default() -> Self {
-            Options {
-                policy: "rm".into(),
-                iterations: 100_000.0,
-                final_move: "mixed".into(),
-                seed: 0.0,
-            }
-        }
-    }
-    let rows: Vec<Vec<f64>> = from_js("matrix (expected number[][])", matrix)?;
-    let o: Options = if options.is_undefined() || options.is_null() {
-        Options::default()
-    } else {
-        from_js("options", options)?
-    };
-    let iterations = seed_of("iterations", o.iterations)?;
-    let config = SearchConfig {
-        policy: crate::search::SelectionPolicy::from_name(&o.policy).map_err(js_err)?,
-        final_move: crate::search::FinalMove::from_name(&o.final_move).map_err(js_err)?,
-        budget: crate::search::Budget {
-            iterations: Some(iterations),
-            ..Default::default()
-        },
-        ..SearchConfig::PAPER_M
-    };
-    let r = crate::search::matrix::matrix_search(&rows, &config, seed_of("seed", o.seed)?)
-        .map_err(js_err)?;
+    let (rows, config, seed) =
+        api::matrix_search(&json_of("matrix", &matrix)?, &json_of("options", &options)?)
+            .map_err(js_err)?;
+    let r = crate::search::matrix::matrix_search(&rows, &config, seed).map_err(js_err)?;
     to_js(&r)
 }
 
@@ -520,85 +367,8 @@ impl Search {
     }
 }
 
-/// A study as JS gives it: a paper case or a custom setup.
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct StudyDto {
-    #[serde(default)]
-    case: Option<String>,
-    #[serde(default)]
-    p1: Option<String>,
-    #[serde(default)]
-    p2: Option<String>,
-    #[serde(default)]
-    aircraft1: Option<AircraftParams>,
-    #[serde(default)]
-    aircraft2: Option<AircraftParams>,
-    #[serde(default)]
-    check: Option<String>,
-    #[serde(default)]
-    initial_conditions: Option<InitialConditions>,
-    #[serde(default)]
-    k_game: Option<u32>,
-    games: u32,
-    #[serde(default)]
-    seed: f64,
-}
-
 fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
-    let d: StudyDto = from_js("study", v)?;
-    let check: crate::rules::TerminalCheck = match &d.check {
-        Some(c) => c.parse().map_err(js_err)?,
-        None => crate::rules::TerminalCheck::Substep,
-    };
-    let seed = seed_of("seed", d.seed)?;
-    let mut cfg = match &d.case {
-        Some(c) => {
-            if d.p1.is_some() || d.p2.is_some() {
-                return Err(JsError::new(
-                    "study: a case fixes both tactics; leave out p1/p2 or case",
-                ));
-            }
-            c.parse::<crate::study::Case>()
-                .map_err(js_err)?
-                .config(d.games, seed, check)
-        }
-        None => crate::study::StudyConfig {
-            aircraft: [AircraftParams::PAPER; 2],
-            rules: Rules {
-                check,
-                ..Rules::PAPER
-            },
-            tactics: [
-                d.p1.as_deref()
-                    .unwrap_or("mg")
-                    .parse()
-                    .map_err(|e: crate::Error| js_err(e.within("p1")))?,
-                d.p2.as_deref()
-                    .unwrap_or("mg")
-                    .parse()
-                    .map_err(|e: crate::Error| js_err(e.within("p2")))?,
-            ],
-            initial: InitialConditions::DEFAULT,
-            k_game: K_GAME_PAPER,
-            games: d.games,
-            seed,
-        },
-    };
-    if let Some(a) = d.aircraft1 {
-        cfg.aircraft[0] = a;
-    }
-    if let Some(a) = d.aircraft2 {
-        cfg.aircraft[1] = a;
-    }
-    if let Some(i) = d.initial_conditions {
-        cfg.initial = i;
-    }
-    if let Some(k) = d.k_game {
-        cfg.k_game = k;
-    }
-    cfg.validate().map_err(js_err)?;
-    Ok(cfg)
+    api::study(&json_of("study", &v)?).map_err(js_err)
 }
 
 /// Plays games `[from, to)` of a study (a worker's slice) and returns their results.

@@ -1,0 +1,338 @@
+//! Decoding the configurations that JavaScript (or any JSON) gives: engagements,
+//! tactics, studies, matrix searches. Pure and platform-free, so the WebAssembly
+//! bindings stay thin and the decoding can be fuzzed natively.
+//!
+//! Every decoder takes JSON text. Unknown fields are refused, and an error names the
+//! dotted path of the offending field (`config.rules.check: unknown variant ...`);
+//! values are then validated by the core, whose errors name the field and the rule.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+use serde::de::DeserializeOwned;
+
+use crate::aircraft::{AircraftParams, AircraftState};
+use crate::dogfight::{Dogfight, DogfightState};
+use crate::error::{Error, Result};
+use crate::rng::Rng;
+use crate::rules::{Rules, TerminalCheck};
+use crate::runner::{InitialConditions, K_GAME_PAPER, MAX_K_GAME, streams};
+use crate::search::{Budget, FinalMove, SearchConfig, SelectionPolicy};
+use crate::study::{Case, StudyConfig};
+use crate::tactics::Tactic;
+
+/// Decodes `json` into `T`; errors carry the path below `field`.
+pub fn decode<T: DeserializeOwned>(field: &str, json: &str) -> Result<T> {
+    let de = &mut serde_json::Deserializer::from_str(json);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        Error::Decode {
+            path: if path == "." {
+                field.to_string()
+            } else {
+                format!("{field}.{path}")
+            },
+            message: e.inner().to_string(),
+        }
+    })
+}
+
+/// An integer given as a JS number: finite, whole, in `[0, 2^53 - 1]`.
+pub fn whole_number(field: &str, x: f64) -> Result<u64> {
+    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x <= 9_007_199_254_740_991.0 {
+        Ok(x as u64)
+    } else {
+        Err(Error::range(
+            field,
+            x,
+            "must be an integer in [0, 2^53 - 1]",
+        ))
+    }
+}
+
+/// Where an aircraft starts: position (m), heading and bank (rad).
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
+pub struct Start {
+    /// North, m.
+    pub x: f64,
+    /// East, m.
+    pub y: f64,
+    /// Heading, rad.
+    pub heading: f64,
+    /// Bank, rad.
+    pub bank: f64,
+}
+
+/// An engagement's configuration; every field is optional and defaults to the paper.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
+pub struct EngagementConfig {
+    /// Aircraft 1's parameters.
+    pub aircraft1: AircraftParams,
+    /// Aircraft 2's parameters.
+    pub aircraft2: AircraftParams,
+    /// Win set, check mode, shaping.
+    pub rules: Rules,
+    /// Aircraft 1's start (with `start2`; else drawn from `seed`).
+    pub start1: Option<Start>,
+    /// Aircraft 2's start.
+    pub start2: Option<Start>,
+    /// Seed of the initial draw and the tactics' random streams.
+    pub seed: f64,
+    /// The distribution of drawn starts.
+    pub initial_conditions: InitialConditions,
+    /// Game length, maneuvers.
+    pub k_game: u32,
+}
+
+impl Default for EngagementConfig {
+    fn default() -> Self {
+        EngagementConfig {
+            aircraft1: AircraftParams::PAPER,
+            aircraft2: AircraftParams::PAPER,
+            rules: Rules::PAPER,
+            start1: None,
+            start2: None,
+            seed: 0.0,
+            initial_conditions: InitialConditions::DEFAULT,
+            k_game: K_GAME_PAPER,
+        }
+    }
+}
+
+/// A validated engagement ready to play.
+#[derive(Clone, Debug)]
+pub struct EngagementSetup {
+    /// The game.
+    pub game: Dogfight,
+    /// Its initial state.
+    pub initial: DogfightState,
+    /// Game length, maneuvers.
+    pub k_game: u32,
+    /// The seed.
+    pub seed: u64,
+}
+
+/// Decodes and validates an engagement configuration (`null` or `{}` is the paper's).
+pub fn engagement(json: &str) -> Result<EngagementSetup> {
+    let cfg: EngagementConfig = if json.trim() == "null" {
+        EngagementConfig::default()
+    } else {
+        decode("config", json)?
+    };
+    if cfg.k_game == 0 || cfg.k_game > MAX_K_GAME {
+        return Err(Error::range(
+            "kGame",
+            f64::from(cfg.k_game),
+            format!("must be an integer in [1, {MAX_K_GAME}]"),
+        ));
+    }
+    let game = Dogfight::new([cfg.aircraft1, cfg.aircraft2], cfg.rules)?;
+    let seed = whole_number("seed", cfg.seed)?;
+    let initial = match (cfg.start1, cfg.start2) {
+        (Some(a), Some(b)) => {
+            let p = game.aircraft();
+            let s1 = AircraftState::new(a.x, a.y, a.heading, a.bank, &p[0]);
+            let s2 = AircraftState::new(b.x, b.y, b.heading, b.bank, &p[1]);
+            game.initial_state(s1, s2)?
+        }
+        (None, None) => cfg
+            .initial_conditions
+            .draw(&game, &mut Rng::stream(seed, streams::INITIAL))?,
+        _ => {
+            return Err(Error::Inconsistent {
+                field: "start1/start2".into(),
+                rule: "give both or neither".into(),
+            });
+        }
+    };
+    Ok(EngagementSetup {
+        game,
+        initial,
+        k_game: cfg.k_game,
+        seed,
+    })
+}
+
+/// Just enough of a JSON value for tactic options (strings, numbers, booleans).
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum OptionValue {
+    Bool(bool),
+    Num(f64),
+    Str(String),
+}
+
+impl OptionValue {
+    fn text(&self) -> String {
+        match self {
+            OptionValue::Bool(b) => b.to_string(),
+            OptionValue::Num(x) => x.to_string(),
+            OptionValue::Str(s) => s.clone(),
+        }
+    }
+}
+
+/// A tactic from JSON: a name (`"smcts-m:policy=rm"`) or an object `{ kind, ...options }`
+/// whose camelCase keys are the tactic options (`timeMs` is `time-ms`).
+pub fn tactic(json: &str) -> Result<Tactic> {
+    if let Ok(name) = serde_json::from_str::<String>(json) {
+        return name.parse();
+    }
+    let map: BTreeMap<String, OptionValue> = decode("tactic", json)?;
+    let kind = match map.get("kind") {
+        Some(OptionValue::Str(s)) => s.clone(),
+        _ => {
+            return Err(Error::Inconsistent {
+                field: "tactic".into(),
+                rule: "must be a name or an object with a string `kind`".into(),
+            });
+        }
+    };
+    let mut t: Tactic = kind.parse()?;
+    for (k, v) in &map {
+        if k == "kind" {
+            continue;
+        }
+        let mut key = String::with_capacity(k.len() + 2);
+        for c in k.chars() {
+            if c.is_ascii_uppercase() {
+                key.push('-');
+                key.push(c.to_ascii_lowercase());
+            } else {
+                key.push(c);
+            }
+        }
+        t = t.with_option(&key, &v.text())?;
+    }
+    Ok(t)
+}
+
+/// A study as JS gives it: a paper case or a custom setup.
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct StudyDto {
+    #[serde(default)]
+    case: Option<String>,
+    #[serde(default)]
+    p1: Option<String>,
+    #[serde(default)]
+    p2: Option<String>,
+    #[serde(default)]
+    aircraft1: Option<AircraftParams>,
+    #[serde(default)]
+    aircraft2: Option<AircraftParams>,
+    #[serde(default)]
+    check: Option<String>,
+    #[serde(default)]
+    initial_conditions: Option<InitialConditions>,
+    #[serde(default)]
+    k_game: Option<u32>,
+    games: u32,
+    #[serde(default)]
+    seed: f64,
+}
+
+/// Decodes and validates a study: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?,
+/// aircraft1?, aircraft2?, check?, initialConditions?, kGame?, games, seed? }`.
+pub fn study(json: &str) -> Result<StudyConfig> {
+    let d: StudyDto = decode("study", json)?;
+    let check: TerminalCheck = match &d.check {
+        Some(c) => c.parse()?,
+        None => TerminalCheck::Substep,
+    };
+    let seed = whole_number("seed", d.seed)?;
+    let mut cfg = match &d.case {
+        Some(c) => {
+            if d.p1.is_some() || d.p2.is_some() {
+                return Err(Error::Inconsistent {
+                    field: "study".into(),
+                    rule: "a case fixes both tactics; leave out p1/p2 or case".into(),
+                });
+            }
+            c.parse::<Case>()?.config(d.games, seed, check)
+        }
+        None => StudyConfig {
+            aircraft: [AircraftParams::PAPER; 2],
+            rules: Rules {
+                check,
+                ..Rules::PAPER
+            },
+            tactics: [
+                d.p1.as_deref()
+                    .unwrap_or("mg")
+                    .parse()
+                    .map_err(|e: Error| e.within("p1"))?,
+                d.p2.as_deref()
+                    .unwrap_or("mg")
+                    .parse()
+                    .map_err(|e: Error| e.within("p2"))?,
+            ],
+            initial: InitialConditions::DEFAULT,
+            k_game: K_GAME_PAPER,
+            games: d.games,
+            seed,
+        },
+    };
+    if let Some(a) = d.aircraft1 {
+        cfg.aircraft[0] = a;
+    }
+    if let Some(a) = d.aircraft2 {
+        cfg.aircraft[1] = a;
+    }
+    if let Some(i) = d.initial_conditions {
+        cfg.initial = i;
+    }
+    if let Some(k) = d.k_game {
+        cfg.k_game = k;
+    }
+    cfg.validate()?;
+    Ok(cfg)
+}
+
+/// Options of a matrix search: `{ policy?, iterations?, final?, seed? }` (regret
+/// matching, 100,000 iterations, mixed final move, seed 0 by default).
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
+struct MatrixSearchOptions {
+    policy: String,
+    iterations: f64,
+    #[serde(rename = "final")]
+    final_move: String,
+    seed: f64,
+}
+
+impl Default for MatrixSearchOptions {
+    fn default() -> Self {
+        MatrixSearchOptions {
+            policy: "rm".into(),
+            iterations: 100_000.0,
+            final_move: "mixed".into(),
+            seed: 0.0,
+        }
+    }
+}
+
+/// Decodes a matrix (`number[][]`) and matrix-search options (`null` for defaults):
+/// the rows, the search configuration and the seed.
+pub fn matrix_search(matrix: &str, options: &str) -> Result<(Vec<Vec<f64>>, SearchConfig, u64)> {
+    let rows: Vec<Vec<f64>> = decode("matrix", matrix)?;
+    let o: MatrixSearchOptions = if options.trim() == "null" {
+        MatrixSearchOptions::default()
+    } else {
+        decode("options", options)?
+    };
+    let iterations = whole_number("iterations", o.iterations)?;
+    let config = SearchConfig {
+        policy: SelectionPolicy::from_name(&o.policy)?,
+        final_move: FinalMove::from_name(&o.final_move)?,
+        budget: Budget {
+            iterations: Some(iterations),
+            ..Budget::default()
+        },
+        ..SearchConfig::PAPER_M
+    };
+    config.validate()?;
+    Ok((rows, config, whole_number("seed", o.seed)?))
+}

@@ -1,0 +1,176 @@
+//! The JSON decoders behind the WebAssembly bindings, natively: clear errors with field
+//! paths, and no input (random JSON, random mutations of valid configurations) panics.
+#![cfg(not(target_arch = "wasm32"))]
+
+use proptest::prelude::*;
+use serde_json::{Value, json};
+use smcts_dogfight::api;
+
+fn leaf() -> impl Strategy<Value = Value> {
+    prop_oneof![
+        Just(Value::Null),
+        any::<bool>().prop_map(Value::Bool),
+        any::<i64>().prop_map(|x| json!(x)),
+        any::<f64>()
+            .prop_filter("JSON has no NaN", |x| x.is_finite())
+            .prop_map(|x| json!(x)),
+        prop_oneof![
+            Just("mg"),
+            Just("smcts-m"),
+            Just("left"),
+            Just("substep"),
+            Just("II"),
+            Just(""),
+            Just("smcts:iterations=3"),
+            Just("rm"),
+            Just("nash")
+        ]
+        .prop_map(|s| json!(s)),
+        "[a-zA-Z]{0,8}".prop_map(Value::String),
+    ]
+}
+
+fn any_json() -> impl Strategy<Value = Value> {
+    let keys = prop_oneof![
+        Just("aircraft1"),
+        Just("aircraft2"),
+        Just("rules"),
+        Just("winSet"),
+        Just("dMax"),
+        Just("check"),
+        Just("shaping"),
+        Just("start1"),
+        Just("start2"),
+        Just("seed"),
+        Just("kGame"),
+        Just("speed"),
+        Just("rollRate"),
+        Just("x"),
+        Just("heading"),
+        Just("kind"),
+        Just("iterations"),
+        Just("policy"),
+        Just("games"),
+        Just("case"),
+        Just("p1"),
+        Just("final"),
+        Just("timeMs"),
+        Just("bogus"),
+    ];
+    leaf().prop_recursive(4, 48, 6, move |inner| {
+        prop_oneof![
+            prop::collection::vec(inner.clone(), 0..5).prop_map(Value::Array),
+            prop::collection::btree_map(keys.clone().prop_map(String::from), inner, 0..5)
+                .prop_map(|m| Value::Object(m.into_iter().collect())),
+        ]
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Random JSON never panics any decoder; it either decodes or gives an error.
+    #[test]
+    fn random_json_never_panics(v in any_json(), w in any_json()) {
+        let (a, b) = (v.to_string(), w.to_string());
+        let _ = api::engagement(&a);
+        let _ = api::tactic(&a);
+        let _ = api::study(&a);
+        let _ = api::matrix_search(&a, &b);
+        let _ = api::decode::<Vec<smcts_dogfight::study::GameResult>>("results", &a);
+        let _ = api::decode::<smcts_dogfight::search::SearchReport>("other", &a);
+    }
+
+    /// Mutating one field of a valid configuration: decodes (and then validates) or
+    /// errors, never panics; errors are one line.
+    #[test]
+    fn mutated_configs_give_errors_not_panics(
+        key in prop_oneof![Just("seed"), Just("kGame"), Just("aircraft1"), Just("rules"), Just("start1")],
+        v in any_json(),
+    ) {
+        let mut cfg = json!({"seed": 1, "kGame": 10, "aircraft1": {"speed": 2.5}, "rules": {"check": "decision"}});
+        cfg[key] = v;
+        if let Err(e) = api::engagement(&cfg.to_string()) {
+            prop_assert!(!e.to_string().contains('\n'));
+        }
+    }
+}
+
+#[test]
+fn errors_name_the_path_and_the_rule() {
+    let cases = [
+        (
+            json!({"rules": {"check": "sometimes"}}),
+            "config.rules.check: unknown variant",
+        ),
+        (
+            json!({"aircraft2": {"speed": "fast"}}),
+            "config.aircraft2.speed: invalid type",
+        ),
+        (
+            json!({"rules": {"winSet": {"dMax": null}}}),
+            "config.rules.winSet.dMax",
+        ),
+        (json!({"bogus": 1}), "unknown field `bogus`"),
+        (
+            json!({"aircraft1": {"rollRate": -1.0}}),
+            "aircraft1.roll_rate = -1 is not allowed",
+        ),
+        (json!({"seed": 2.5}), "seed = 2.5 is not allowed"),
+        (json!({"kGame": 0}), "kGame"),
+        (json!({"start1": {"x": 0.0}}), "give both or neither"),
+        (
+            json!({"start1": {"x": 0.0, "y": 1.0}, "start2": {"bank": 2.0}}),
+            "aircraft2.state.bank",
+        ),
+    ];
+    for (cfg, want) in cases {
+        let e = api::engagement(&cfg.to_string()).unwrap_err().to_string();
+        assert!(e.contains(want), "{cfg}: {e}");
+    }
+    // null and {} are the paper's engagement.
+    let a = api::engagement("null").unwrap();
+    let b = api::engagement("{}").unwrap();
+    assert_eq!(a.initial, b.initial);
+    assert_eq!(a.k_game, 70);
+    // Tactics: names, option objects, bad options.
+    let t = api::tactic(
+        &json!({"kind": "smcts-m", "iterations": 500, "policy": "rm", "timeMs": 20}).to_string(),
+    )
+    .unwrap();
+    assert!(
+        t.name().contains("iterations=500") && t.name().contains("time-ms=20"),
+        "{}",
+        t.name()
+    );
+    assert_eq!(
+        api::tactic("\"mg2\"").unwrap(),
+        smcts_dogfight::Tactic::MgK(2)
+    );
+    for (bad, want) in [
+        (json!({"iterations": 3}), "string `kind`"),
+        (json!({"kind": "smcts", "c1": 2}), "does not apply"),
+        (json!({"kind": "mg", "nodes": 2}), "no options"),
+        (json!("alphago"), "alphago"),
+        (json!(5), "tactic"),
+    ] {
+        let e = api::tactic(&bad.to_string()).unwrap_err().to_string();
+        assert!(e.contains(want), "{bad}: {e}");
+    }
+    // Studies and matrix searches.
+    let s = api::study(&json!({"case": "III", "games": 10, "seed": 4}).to_string()).unwrap();
+    assert_eq!((s.games, s.seed), (10, 4));
+    assert!(
+        api::study(&json!({"games": 10, "p1": "smcts-m:iterations=0"}).to_string())
+            .unwrap_err()
+            .to_string()
+            .contains("p1")
+    );
+    let (rows, cfg, seed) = api::matrix_search("[[1,2],[3,4]]", "null").unwrap();
+    assert_eq!(
+        (rows.len(), cfg.budget.iterations, seed),
+        (2, Some(100_000), 0)
+    );
+    assert!(api::matrix_search("[[1,2],[3,4]]", &json!({"iterations": -1}).to_string()).is_err());
+    assert!(api::matrix_search("[[1,2],[3,4]]", &json!({"policy": "nope"}).to_string()).is_err());
+}
