@@ -18,6 +18,81 @@ use crate::runner::{K_GAME_PAPER, streams};
 use crate::search::{Clock, SearchConfig};
 use crate::tactics::Tactic;
 
+/// TypeScript types of the configurations and results that cross the boundary as
+/// plain JS objects (the functions below refer to them by name).
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+/** A maneuver, held for one decision period (1 s in the paper). */
+export type Maneuver = "left" | "hold" | "right";
+/** Where an engagement stands. */
+export type Outcome = "ongoing" | "win1" | "win2" | "draw";
+/** Per-aircraft parameters (SI units, radians); omitted fields are the paper's Table 1. */
+export interface AircraftParams { speed?: number; rollRate?: number; bankMax?: number; dt?: number; substeps?: number; }
+/** The win set (m, rad). */
+export interface WinSet { dMin?: number; dMax?: number; bearingMax?: number; angleOffMax?: number; }
+/** Reward shaping (Eqs. 8-9). */
+export interface Shaping { weight?: number; dNom?: number; rD?: number; }
+/** Rules: win set, when it is checked, shaping. */
+export interface Rules { winSet?: WinSet; check?: "substep" | "decision"; shaping?: Shaping; }
+/** A start: position (m), heading and bank (rad). */
+export interface Start { x?: number; y?: number; heading?: number; bank?: number; }
+/** The distribution of drawn starts. */
+export interface InitialConditions { halfWidth?: number; bank?: number; }
+/** An engagement's configuration; everything is optional. */
+export interface EngagementConfig { aircraft1?: AircraftParams; aircraft2?: AircraftParams; rules?: Rules; start1?: Start; start2?: Start; seed?: number; initialConditions?: InitialConditions; kGame?: number; }
+/** One aircraft's state. */
+export interface AircraftState { x: number; y: number; v: number; heading: number; bank: number; }
+/** Bearing, angle-off (rad) and range (m) of one aircraft relative to the other. */
+export interface Relative { bearing: number; angleOff: number; range: number; }
+/** The state of an engagement. */
+export interface EngagementState { time: number; maneuvers: number; outcome: Outcome; aircraft: [AircraftState, AircraftState]; relative: [Relative, Relative]; }
+/** A tactic's name, optionally with options: "smcts-m:policy=rm,iterations=500". */
+export type TacticName = "hold" | "random" | "greedy" | "mg" | "mg2" | "mg3" | "smcts" | "smcts-g" | "smcts-m" | (string & {});
+/** A tactic as an object: its kind and SMCTS options. */
+export interface TacticOptions {
+  kind: TacticName;
+  policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm";
+  c?: number; c1?: number; c2?: number; explore?: number;
+  playout?: "random" | "epsilon-greedy" | "greedy" | "matrix"; epsilon?: number;
+  final?: "max" | "robust" | "robust-max" | "secure" | "mixed" | "nash"; a?: number;
+  nodes?: number; iterations?: number; timeMs?: number;
+  discount?: number; horizon?: number; reuse?: boolean;
+}
+/** A tactic: a name or an options object. */
+export type TacticSpec = TacticName | TacticOptions;
+/** One player's view of a search's root. */
+export interface PlayerReport { actions: string[]; visits: number[]; mean: number[]; probabilities: number[]; }
+/** What a search found; `stats` is the mergeable raw form. */
+export interface SearchReport {
+  iterations: number; nodes: number; maxDepth: number; policy: string; finalMove: string;
+  players: [PlayerReport, PlayerReport]; rootMatrix: number[][]; rootVisits: number[][];
+  nash: { value: number; row: number[]; col: number[] } | null;
+  principalLine: [number, number][]; settled: [boolean, boolean]; stats: unknown;
+}
+/** A decision: the maneuver and, for search tactics, the report. */
+export interface Decision { action: Maneuver; report: SearchReport | null; }
+/** How far a search has got. */
+export interface Progress { iterations: number; nodes: number; elapsedMs: number; done: boolean; }
+/** A study: a paper case or a custom setup. */
+export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
+/** One game of a study. */
+export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
+/** A study's counts and shares with Wilson 95% intervals. */
+export interface Summary {
+  games: number; wins1: number; wins2: number; draws: number; p_w1: number; p_w2: number; p_d: number;
+  ci: { p_w1: [number, number]; p_w2: [number, number]; p_d: [number, number] };
+  mean_win_time1: number | null; mean_win_time2: number | null; mean_win_time: number | null; decisions: number;
+}
+/** A matrix game's solution. */
+export interface MatrixSolution { value: number; row: number[]; col: number[]; }
+/** Options of a matrix search. */
+export interface MatrixSearchOptions { policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm"; iterations?: number; final?: "max" | "robust" | "robust-max" | "secure" | "mixed" | "nash"; seed?: number; }
+/** What a matrix search found. */
+export interface MatrixSearchResult { row: number[]; col: number[]; exploitability: number; value: number; nashRow: number[]; nashCol: number[]; iterations: number; }
+/** The paper's presets. */
+export interface PaperPresets { aircraft: Required<AircraftParams>; slowRoll: Required<AircraftParams>; rules: Rules; smctsM: unknown; kGame: number; }
+"#;
+
 /// Installs the panic hook (when the `console_error_panic_hook` feature is on) once,
 /// when the module is instantiated.
 #[wasm_bindgen(start)]
@@ -81,8 +156,10 @@ struct SolutionDto {
 /// Solves a zero-sum matrix game given as the row player's payoff rows
 /// (`number[][]`, 1 to 9 rows of equal length 1 to 9, finite entries).
 /// Returns `{ value, row, col }`: the game's value and both maxmin mixed strategies.
-#[wasm_bindgen(js_name = solveMatrixGame)]
-pub fn solve_matrix_game(matrix: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = solveMatrixGame, unchecked_return_type = "MatrixSolution")]
+pub fn solve_matrix_game(
+    #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
+) -> Result<JsValue, JsError> {
     let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
     let sol = crate::solver::solve_rows(&rows).map_err(js_err)?;
     to_js(&SolutionDto {
@@ -123,7 +200,9 @@ impl Engagement {
     /// from `seed` when absent), `seed`, `initialConditions` (`{ halfWidth, bank }`),
     /// `kGame`.
     #[wasm_bindgen(constructor)]
-    pub fn new(config: JsValue) -> Result<Engagement, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "EngagementConfig | undefined")] config: JsValue,
+    ) -> Result<Engagement, JsError> {
         let api::EngagementSetup {
             game,
             initial,
@@ -147,6 +226,7 @@ impl Engagement {
 
     /// The current state: `{ time, maneuvers, outcome, aircraft: [{ x, y, v, heading,
     /// bank }, ...], relative: [{ bearing, angleOff, range }, ...] }`.
+    #[wasm_bindgen(unchecked_return_type = "EngagementState")]
     pub fn state(&self) -> Result<JsValue, JsError> {
         to_js(&StateDto {
             time: self.state.time,
@@ -230,7 +310,12 @@ impl Engagement {
     /// null). `tactic` is a name (`"mg"`, `"smcts-m"`, `"smcts-m:policy=rm,iterations=500"`)
     /// or an object `{ kind: "smcts-m", iterations: 500, policy: "rm", ... }` whose keys are
     /// the tactic options. Time budgets (`timeMs`) read `Date.now()`.
-    pub fn decide(&mut self, player: f64, tactic: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "Decision")]
+    pub fn decide(
+        &mut self,
+        player: f64,
+        #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+    ) -> Result<JsValue, JsError> {
         if player.fract() != 0.0 {
             return Err(JsError::new(&format!(
                 "player = {player} is not allowed: must be 1 or 2"
@@ -258,7 +343,7 @@ fn tactic_of(v: JsValue) -> Result<Tactic, JsError> {
 }
 
 /// The paper's presets: `{ aircraft, slowRoll, rules, smctsM, kGame }`.
-#[wasm_bindgen(js_name = paperPresets)]
+#[wasm_bindgen(js_name = paperPresets, unchecked_return_type = "PaperPresets")]
 pub fn paper_presets() -> Result<JsValue, JsError> {
     #[derive(Serialize)]
     #[serde(rename_all = "camelCase")]
@@ -282,8 +367,11 @@ pub fn paper_presets() -> Result<JsValue, JsError> {
 /// `{ policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm", iterations?,
 /// final?, seed? }`; returns `{ row, col, exploitability, value, nashRow, nashCol,
 /// iterations }`.
-#[wasm_bindgen(js_name = matrixSearch)]
-pub fn matrix_search(matrix: JsValue, options: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = matrixSearch, unchecked_return_type = "MatrixSearchResult")]
+pub fn matrix_search(
+    #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "MatrixSearchOptions | undefined")] options: JsValue,
+) -> Result<JsValue, JsError> {
     let (rows, config, seed) =
         api::matrix_search(&json_of("matrix", &matrix)?, &json_of("options", &options)?)
             .map_err(js_err)?;
@@ -309,7 +397,7 @@ impl Search {
     pub fn new(
         engagement: &Engagement,
         player: f64,
-        tactic: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
         seed: f64,
     ) -> Result<Search, JsError> {
         if player.fract() != 0.0 {
@@ -336,6 +424,7 @@ impl Search {
 
     /// Runs at most `iterations` more iterations within the budget (time budgets read
     /// `Date.now()`); returns `{ iterations, nodes, elapsedMs, done }`.
+    #[wasm_bindgen(unchecked_return_type = "Progress")]
     pub fn run(&mut self, iterations: f64) -> Result<JsValue, JsError> {
         let n = seed_of("iterations", iterations)?;
         to_js(&self.inner.run(n, &JsClock))
@@ -353,13 +442,18 @@ impl Search {
     }
 
     /// The search report (marginals, root value matrix, Nash strategy, principal line).
+    #[wasm_bindgen(unchecked_return_type = "SearchReport")]
     pub fn report(&self) -> Result<JsValue, JsError> {
         to_js(&self.inner.report())
     }
 
     /// This search's report merged with `other` (a report of a search of the same
     /// position, e.g. from another worker): statistics add, views are recomputed.
-    pub fn merge(&self, other: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "SearchReport")]
+    pub fn merge(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "SearchReport")] other: JsValue,
+    ) -> Result<JsValue, JsError> {
         let other: crate::search::SearchReport = from_js("other", other)?;
         let mut mine = self.inner.report();
         mine.merge(&other, self.inner.config()).map_err(js_err)?;
@@ -375,8 +469,12 @@ fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
 /// `study`: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?, aircraft1?, aircraft2?,
 /// check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
 /// study is sliced: game seeds derive from (seed, game index).
-#[wasm_bindgen(js_name = runGames)]
-pub fn run_games(study: JsValue, from: u32, to: u32) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = runGames, unchecked_return_type = "GameResult[]")]
+pub fn run_games(
+    #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
+    from: u32,
+    to: u32,
+) -> Result<JsValue, JsError> {
     let cfg = study_of(study)?;
     if from > to || to > cfg.games {
         return Err(JsError::new(&format!(
@@ -393,8 +491,10 @@ pub fn run_games(study: JsValue, from: u32, to: u32) -> Result<JsValue, JsError>
 
 /// Counts, shares with Wilson 95% intervals and mean times to win of game results (the
 /// concatenated outputs of `runGames`).
-#[wasm_bindgen]
-pub fn summarize(results: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(unchecked_return_type = "Summary")]
+pub fn summarize(
+    #[wasm_bindgen(unchecked_param_type = "GameResult[]")] results: JsValue,
+) -> Result<JsValue, JsError> {
     let r: Vec<crate::study::GameResult> = from_js("results", results)?;
     to_js(&crate::study::summarize(&r))
 }

@@ -1,0 +1,44 @@
+// Type-checked (never run) against the generated declarations by scripts/test.sh:
+// the JS API's configurations and results have real types, and wrong ones are refused.
+import init, {
+  Engagement,
+  Search,
+  runGames,
+  summarize,
+  solveMatrixGame,
+  matrixSearch,
+  paperPresets,
+  type Decision,
+  type EngagementState,
+  type GameResult,
+  type Summary,
+} from "../../target/pkg-web/smcts_dogfight.js";
+
+export async function demo(): Promise<number> {
+  await init();
+  const e = new Engagement({ seed: 42, rules: { check: "substep" }, aircraft2: { rollRate: 0.39 } });
+  const s: EngagementState = e.state();
+  const d: Decision = e.decide(1, { kind: "smcts-m", policy: "rm", iterations: 500, final: "mixed" });
+  const d2: Decision = e.decide(2, "mg");
+  e.step(d.action, d2.action);
+  const xs: Float64Array = e.snapshot();
+  const best: number | undefined = d.report?.players[0].probabilities[0];
+  const search = new Search(e, 1, "smcts-m:iterations=1000", 7);
+  const p = search.run(100);
+  const done: boolean = p.done;
+  const merged = search.merge(search.report());
+  const games: GameResult[] = runGames({ case: "II", games: 10, seed: 1 }, 0, 10);
+  const sum: Summary = summarize(games);
+  const v: number = solveMatrixGame([[0, -1], [-1, 0]]).value;
+  const r = matrixSearch([[0, -1, 1], [1, 0, -1], [-1, 1, 0]], { policy: "exp3", iterations: 1000 });
+  const k: number = paperPresets().kGame;
+  // @ts-expect-error: not a maneuver
+  const bad: Decision["action"] = "up";
+  // @ts-expect-error: not a policy
+  e.decide(1, { kind: "smcts-m", policy: "alphazero" });
+  // @ts-expect-error: a study needs games
+  runGames({ case: "I" }, 0, 1);
+  // @ts-expect-error: the check mode is one of two
+  new Engagement({ rules: { check: "sometimes" } });
+  return s.time + xs.length + (best ?? 0) + Number(done) + merged.iterations + sum.p_w1 + v + r.exploitability + k + bad.length;
+}
