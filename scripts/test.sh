@@ -61,4 +61,7 @@ if [ ! -x "$TSC" ] || [ "$("$TSC" --version)" != "Version 5.9.3" ]; then
 fi
 "$TSC" -p tests/ts/tsconfig.json
 
+step "the npm package: build, npm pack, install into a fresh project, run from Node ESM, tsc"
+bash scripts/test-npm.sh
+
 step "all tests passed"

@@ -241,6 +241,7 @@ impl Engagement {
     }
 
     /// `"ongoing"`, `"win1"`, `"win2"` or `"draw"` (no win within `kGame` maneuvers).
+    #[wasm_bindgen(unchecked_return_type = "Outcome")]
     pub fn outcome(&self) -> String {
         self.outcome_code().to_string()
     }
@@ -261,7 +262,12 @@ impl Engagement {
 impl Engagement {
     /// Flies one maneuver of both aircraft (`"left" | "hold" | "right"`, chosen
     /// simultaneously) and returns the outcome. A finished engagement does not move.
-    pub fn step(&mut self, a1: &str, a2: &str) -> Result<String, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "Outcome")]
+    pub fn step(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: &str,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: &str,
+    ) -> Result<String, JsError> {
         let m1: Maneuver = a1
             .parse()
             .map_err(|e: crate::Error| js_err(e.within("a1")))?;
@@ -432,6 +438,7 @@ impl Search {
 
     /// The final move now (`"left" | "hold" | "right"`), under the tactic's final-move
     /// rule, ties broken at random.
+    #[wasm_bindgen(unchecked_return_type = "Maneuver")]
     pub fn best(&mut self) -> String {
         let stats = self.inner.root_stats();
         let a = crate::search::choose(&stats, self.player, self.inner.config(), &mut self.rng);
