@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep, wrap_angle};
+use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep};
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
 use crate::geometry::{Relative, relative_cos_dirs};
@@ -36,8 +36,8 @@ struct Track {
 
 impl Track {
     #[inline]
-    fn new(a: &AircraftState, (c, s): (f64, f64), t: &ManeuverTable) -> Track {
-        let len = t.ox.len().min(TRACK);
+    fn new(a: &AircraftState, frame: (f64, f64), t: &ManeuverTable) -> Track {
+        let len = t.len().min(TRACK);
         let mut tr = Track {
             len,
             x: [0.0; TRACK],
@@ -45,11 +45,9 @@ impl Track {
             ux: [0.0; TRACK],
             uy: [0.0; TRACK],
         };
-        for k in 0..len {
-            tr.x[k] = a.x + c * t.ox[k] - s * t.oy[k];
-            tr.y[k] = a.y + s * t.ox[k] + c * t.oy[k];
-            tr.ux[k] = c * t.cos[k] - s * t.sin[k];
-            tr.uy[k] = s * t.cos[k] + c * t.sin[k];
+        for (k, e) in t.substeps[..len].iter().enumerate() {
+            (tr.x[k], tr.y[k]) = e.position(a, frame);
+            (tr.ux[k], tr.uy[k]) = e.direction(frame);
         }
         tr
     }
@@ -288,7 +286,7 @@ impl Dogfight {
             return *s;
         }
         match self.tables_for(s, m) {
-            Some((t1, t2)) => self.step_tabulated(s, t1, t2, Some(out)),
+            Some((t1, t2)) => self.step_tables(s, [Some(t1), Some(t2)], Some(out)),
             None => self.step_reference_with(s, m, |a| out.push(*a)),
         }
     }
@@ -355,30 +353,54 @@ impl Dogfight {
                 }
             }
         }
-        let tick = s.tick + end as u32 + 1;
         let [a1, a2] = &s.aircraft;
+        // The same arithmetic as the tracks, so the end state matches them bit for bit.
+        let aircraft = [
+            t1.substeps[end].state(a1, s.dirs[0], self.aircraft[0].speed),
+            t2.substeps[end].state(a2, s.dirs[1], self.aircraft[1].speed),
+        ];
+        let dirs = [(p.ux[end], p.uy[end]), (q.ux[end], q.uy[end])];
+        self.ended(s, end, aircraft, dirs, status)
+    }
+
+    /// The state at substep `end` of a tabulated maneuver begun in `s`.
+    #[inline]
+    fn ended(
+        &self,
+        s: &DogfightState,
+        end: usize,
+        aircraft: [AircraftState; 2],
+        dirs: [(f64, f64); 2],
+        status: Status,
+    ) -> DogfightState {
+        let tick = s.tick + end as u32 + 1;
         DogfightState {
-            aircraft: [
-                AircraftState {
-                    x: p.x[end],
-                    y: p.y[end],
-                    v: self.aircraft[0].speed,
-                    heading: wrap_angle(a1.heading + t1.turn[end]),
-                    bank: t1.bank[end],
-                },
-                AircraftState {
-                    x: q.x[end],
-                    y: q.y[end],
-                    v: self.aircraft[1].speed,
-                    heading: wrap_angle(a2.heading + t2.turn[end]),
-                    bank: t2.bank[end],
-                },
-            ],
+            aircraft,
             tick,
             time: f64::from(tick) * self.aircraft[0].dt,
             status,
-            dirs: [(p.ux[end], p.uy[end]), (q.ux[end], q.uy[end])],
+            dirs,
         }
+    }
+
+    /// How many substeps can certainly not hold a win when the range is `range`
+    /// (>= `d_max`) and closes by at most `1 / per_closing` per substep: each substep
+    /// moves an aircraft by exactly `v dt`, so whole runs of substeps far outside `d_max`
+    /// are skipped (at least one; the closing bound has a margin for rounding).
+    #[inline]
+    fn clear_substeps(&self, range: f64, per_closing: f64) -> usize {
+        (((range - self.win.d_max) * per_closing) as usize).max(1)
+    }
+
+    /// The reciprocal of the rounding-safe bound on how much the range can close per
+    /// substep when the aircraft of `moving` move (a reciprocal, so that the hot loop
+    /// multiplies instead of dividing).
+    fn per_closing(&self, moving: [bool; 2]) -> f64 {
+        let speeds: f64 = (0..2)
+            .filter(|&i| moving[i])
+            .map(|i| self.aircraft[i].speed)
+            .sum();
+        1.0 / (speeds * self.aircraft[0].dt * (1.0 + 1e-9) + 1e-12)
     }
 
     /// Who is in their win set, from the line of sight `d_1 = (dx, dy)` (aircraft 1 to
@@ -413,50 +435,34 @@ impl Dogfight {
         s: &DogfightState,
         t1: &ManeuverTable,
         t2: &ManeuverTable,
-        (c1, s1): (f64, f64),
-        (c2, s2): (f64, f64),
+        f1: (f64, f64),
+        f2: (f64, f64),
     ) -> DogfightState {
         let [a1, a2] = &s.aircraft;
-        let n = t1.ox.len().min(t2.ox.len());
-        let (ox1, oy1, co1, si1) = (&t1.ox[..n], &t1.oy[..n], &t1.cos[..n], &t1.sin[..n]);
-        let (ox2, oy2, co2, si2) = (&t2.ox[..n], &t2.oy[..n], &t2.cos[..n], &t2.sin[..n]);
+        let n = t1.len().min(t2.len());
+        // Slices of equal length n let the compiler drop the bounds checks in the loop.
+        let (e1, e2) = (&t1.substeps[..n], &t2.substeps[..n]);
         let mut end = n - 1;
         let mut status = Status::Ongoing;
-        let test = |k: usize, x1: f64, y1: f64, x2: f64, y2: f64| {
-            let u1 = (c1 * co1[k] - s1 * si1[k], s1 * co1[k] + c1 * si1[k]);
-            let u2 = (c2 * co2[k] - s2 * si2[k], s2 * co2[k] + c2 * si2[k]);
-            self.win_status(x2 - x1, y2 - y1, u1, u2)
+        let test = |k: usize, (x1, y1): (f64, f64), (x2, y2): (f64, f64)| {
+            self.win_status(x2 - x1, y2 - y1, e1[k].direction(f1), e2[k].direction(f2))
         };
         if self.rules.check == TerminalCheck::Decision {
             let k = n - 1;
-            status = test(
-                k,
-                a1.x + c1 * ox1[k] - s1 * oy1[k],
-                a1.y + s1 * ox1[k] + c1 * oy1[k],
-                a2.x + c2 * ox2[k] - s2 * oy2[k],
-                a2.y + s2 * ox2[k] + c2 * oy2[k],
-            );
+            status = test(k, e1[k].position(a1, f1), e2[k].position(a2, f2));
         } else {
-            // See step_tables: the range changes by at most (v1 + v2) dt per substep, so
-            // runs of substeps far outside d_max are skipped.
-            let p = &self.aircraft;
-            let per_substep = 1.0 / ((p[0].speed + p[1].speed) * p[0].dt * (1.0 + 1e-9) + 1e-12);
-            let d_max = self.win.d_max;
-            let d_max2 = d_max * d_max;
+            let per_closing = self.per_closing([true, true]);
+            let d_max2 = self.win.d_max * self.win.d_max;
             let mut k = 0;
             while k < n {
-                let x1 = a1.x + c1 * ox1[k] - s1 * oy1[k];
-                let y1 = a1.y + s1 * ox1[k] + c1 * oy1[k];
-                let x2 = a2.x + c2 * ox2[k] - s2 * oy2[k];
-                let y2 = a2.y + s2 * ox2[k] + c2 * oy2[k];
-                let (dx, dy) = (x2 - x1, y2 - y1);
+                let (p1, p2) = (e1[k].position(a1, f1), e2[k].position(a2, f2));
+                let (dx, dy) = (p2.0 - p1.0, p2.1 - p1.1);
                 let d2 = dx * dx + dy * dy;
                 if d2 >= d_max2 {
-                    let skip = ((d2.sqrt() - d_max) * per_substep) as usize;
-                    k += skip.max(1);
+                    k += self.clear_substeps(d2.sqrt(), per_closing);
                     continue;
                 }
-                status = test(k, x1, y1, x2, y2);
+                status = test(k, p1, p2);
                 if status.is_terminal() {
                     end = k;
                     break;
@@ -464,33 +470,12 @@ impl Dogfight {
                 k += 1;
             }
         }
-        let tick = s.tick + end as u32 + 1;
-        let k = end;
-        DogfightState {
-            dirs: [
-                (c1 * co1[k] - s1 * si1[k], s1 * co1[k] + c1 * si1[k]),
-                (c2 * co2[k] - s2 * si2[k], s2 * co2[k] + c2 * si2[k]),
-            ],
-            aircraft: [
-                AircraftState {
-                    x: a1.x + c1 * ox1[k] - s1 * oy1[k],
-                    y: a1.y + s1 * ox1[k] + c1 * oy1[k],
-                    v: self.aircraft[0].speed,
-                    heading: wrap_angle(a1.heading + t1.turn[k]),
-                    bank: t1.bank[k],
-                },
-                AircraftState {
-                    x: a2.x + c2 * ox2[k] - s2 * oy2[k],
-                    y: a2.y + s2 * ox2[k] + c2 * oy2[k],
-                    v: self.aircraft[1].speed,
-                    heading: wrap_angle(a2.heading + t2.turn[k]),
-                    bank: t2.bank[k],
-                },
-            ],
-            tick,
-            time: f64::from(tick) * self.aircraft[0].dt,
-            status,
-        }
+        let aircraft = [
+            e1[end].state(a1, f1, self.aircraft[0].speed),
+            e2[end].state(a2, f2, self.aircraft[1].speed),
+        ];
+        let dirs = [e1[end].direction(f1), e2[end].direction(f2)];
+        self.ended(s, end, aircraft, dirs, status)
     }
 
     #[inline]
@@ -504,16 +489,6 @@ impl Dogfight {
         Some((t1, t2))
     }
 
-    fn step_tabulated(
-        &self,
-        s: &DogfightState,
-        t1: &ManeuverTable,
-        t2: &ManeuverTable,
-        record: Option<&mut Vec<[AircraftState; 2]>>,
-    ) -> DogfightState {
-        self.step_tables(s, [Some(t1), Some(t2)], record)
-    }
-
     /// The tabulated transition; an aircraft without a table is held still (the
     /// greedy look-ahead).
     fn step_tables(
@@ -523,49 +498,24 @@ impl Dogfight {
         record: Option<&mut Vec<[AircraftState; 2]>>,
     ) -> DogfightState {
         let n = self.aircraft[0].substeps as usize;
-        let dt = self.aircraft[0].dt;
         let frames = s.dirs;
-        // Position and direction of aircraft i after substep k, from its table.
+        // Position, direction and state of aircraft i after substep k: from its table,
+        // or where it started if it is held still.
         let pos = |i: usize, k: usize| {
             let a = &s.aircraft[i];
-            match tables[i] {
-                Some(t) => {
-                    let (c, sn) = frames[i];
-                    (
-                        a.x + c * t.ox[k] - sn * t.oy[k],
-                        a.y + sn * t.ox[k] + c * t.oy[k],
-                    )
-                }
-                None => (a.x, a.y),
-            }
+            tables[i].map_or((a.x, a.y), |t| t.substeps[k].position(a, frames[i]))
         };
         let dir = |i: usize, k: usize| {
-            let (c, sn) = frames[i];
-            match tables[i] {
-                Some(t) => (c * t.cos[k] - sn * t.sin[k], sn * t.cos[k] + c * t.sin[k]),
-                None => (c, sn),
-            }
+            tables[i].map_or(frames[i], |t| t.substeps[k].direction(frames[i]))
         };
         let place = |k: usize| {
             [0, 1].map(|i| {
                 let a = &s.aircraft[i];
-                match tables[i] {
-                    Some(t) => {
-                        let (x, y) = pos(i, k);
-                        AircraftState {
-                            x,
-                            y,
-                            v: self.aircraft[i].speed,
-                            heading: wrap_angle(a.heading + t.turn[k]),
-                            bank: t.bank[k],
-                        }
-                    }
-                    None => *a,
-                }
+                tables[i].map_or(*a, |t| {
+                    t.substeps[k].state(a, frames[i], self.aircraft[i].speed)
+                })
             })
         };
-        // Win test at substep k: directions are the start direction rotated by the
-        // tabulated heading change, so there is no trigonometry per substep.
         let won_at = |k: usize, (x1, y1): (f64, f64), (x2, y2): (f64, f64)| {
             self.win_status(x2 - x1, y2 - y1, dir(0, k), dir(1, k))
         };
@@ -586,24 +536,14 @@ impl Dogfight {
         } else if self.rules.check == TerminalCheck::Decision {
             status = won_at(n - 1, pos(0, n - 1), pos(1, n - 1));
         } else {
-            // Each substep moves an aircraft by exactly `v dt`, so the range changes by
-            // at most the sum of the moving aircraft's `v dt` per substep: while it is
-            // well above `d_max`, whole runs of substeps cannot hold a win and are
-            // skipped (with a margin for rounding).
-            let speeds: f64 = (0..2)
-                .filter(|&i| tables[i].is_some())
-                .map(|i| self.aircraft[i].speed)
-                .sum();
-            let closing = speeds * dt * (1.0 + 1e-9) + 1e-12;
-            let d_max = self.win.d_max;
+            let per_closing = self.per_closing([tables[0].is_some(), tables[1].is_some()]);
             let mut k = 0;
             while k < n {
                 let (p1, p2) = (pos(0, k), pos(1, k));
                 let (dx, dy) = (p2.0 - p1.0, p2.1 - p1.1);
                 let range = (dx * dx + dy * dy).sqrt();
-                if range >= d_max {
-                    let skip = ((range - d_max) / closing) as usize;
-                    k += skip.max(1);
+                if range >= self.win.d_max {
+                    k += self.clear_substeps(range, per_closing);
                     continue;
                 }
                 status = won_at(k, p1, p2);
@@ -614,14 +554,7 @@ impl Dogfight {
                 k += 1;
             }
         }
-        let tick = s.tick + end as u32 + 1;
-        DogfightState {
-            aircraft: place(end),
-            tick,
-            time: f64::from(tick) * dt,
-            status,
-            dirs: [dir(0, end), dir(1, end)],
-        }
+        self.ended(s, end, place(end), [dir(0, end), dir(1, end)], status)
     }
 
     fn step_reference_with(

@@ -313,12 +313,18 @@ impl Discount {
     /// total weight, then map `[lo, hi]` affinely (reading notes, item 10). With the
     /// shaped reward's `[-w, 1]` the two players' normalised values sum to 1.
     pub fn normalise(&self, value: f64, lo: f64, hi: f64) -> f64 {
-        let mean = value / self.total_weight();
-        if hi > lo {
-            (mean - lo) / (hi - lo)
-        } else {
-            0.5
-        }
+        normalise_mean(value / self.total_weight(), lo, hi)
+    }
+}
+
+/// Maps a per-step mean reward in `[lo, hi]` affinely onto [0, 1] (0.5 for a
+/// degenerate range): the normalisation of [`Discount::normalise`] and of every playout.
+#[inline]
+pub fn normalise_mean(mean: f64, lo: f64, hi: f64) -> f64 {
+    if hi > lo {
+        (mean - lo) / (hi - lo)
+    } else {
+        0.5
     }
 }
 

@@ -12,46 +12,80 @@
 
 use std::sync::Arc;
 
-use crate::aircraft::{AircraftParams, GRAVITY, Maneuver};
+use crate::aircraft::{AircraftParams, AircraftState, GRAVITY, Maneuver, wrap_angle};
 
 /// Most decision-point banks tabulated per aircraft; parameter sets whose bank lattice
 /// is larger use the reference integrator for the rest.
 pub const MAX_TABULATED_BANKS: usize = 64;
 
-/// One maneuver from one bank, in the aircraft's frame (start at the origin, heading 0).
+/// One substep of a tabulated maneuver, in the aircraft's frame at the maneuver's start
+/// (origin, heading 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Substep {
+    /// North offset.
+    pub ox: f64,
+    /// East offset.
+    pub oy: f64,
+    /// cos of the heading change.
+    pub cos: f64,
+    /// sin of the heading change.
+    pub sin: f64,
+    /// Heading change (not wrapped).
+    pub turn: f64,
+    /// Bank.
+    pub bank: f64,
+}
+
+impl Substep {
+    /// Position (north, east) of an aircraft that began the maneuver at `a`, its
+    /// heading's (cos, sin) being `frame`: the entry rotated and translated into the
+    /// world.
+    #[inline]
+    pub fn position(&self, a: &AircraftState, (c, s): (f64, f64)) -> (f64, f64) {
+        (
+            a.x + c * self.ox - s * self.oy,
+            a.y + s * self.ox + c * self.oy,
+        )
+    }
+
+    /// Unit velocity direction: the start direction `frame` rotated by the tabulated
+    /// heading change (no trigonometry).
+    #[inline]
+    pub fn direction(&self, (c, s): (f64, f64)) -> (f64, f64) {
+        (c * self.cos - s * self.sin, s * self.cos + c * self.sin)
+    }
+
+    /// The aircraft's whole state (see [`Self::position`]).
+    #[inline]
+    pub fn state(&self, a: &AircraftState, frame: (f64, f64), speed: f64) -> AircraftState {
+        let (x, y) = self.position(a, frame);
+        AircraftState {
+            x,
+            y,
+            v: speed,
+            heading: wrap_angle(a.heading + self.turn),
+            bank: self.bank,
+        }
+    }
+}
+
+/// One maneuver from one bank: its substeps in the aircraft's frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ManeuverTable {
-    /// North offset after substep `k + 1`.
-    pub ox: Box<[f64]>,
-    /// East offset after substep `k + 1`.
-    pub oy: Box<[f64]>,
-    /// cos of the heading change after substep `k + 1`.
-    pub cos: Box<[f64]>,
-    /// sin of the heading change after substep `k + 1`.
-    pub sin: Box<[f64]>,
-    /// Heading change after substep `k + 1` (not wrapped).
-    pub turn: Box<[f64]>,
-    /// Bank after substep `k + 1`.
-    pub bank: Box<[f64]>,
+    /// Substep `k` is the state after `k + 1` integration steps.
+    pub substeps: Box<[Substep]>,
 }
 
 impl ManeuverTable {
     fn build(bank0: f64, m: Maneuver, p: &AircraftParams) -> ManeuverTable {
         let n = p.substeps as usize;
-        let mut t = ManeuverTable {
-            ox: vec![0.0; n].into(),
-            oy: vec![0.0; n].into(),
-            cos: vec![0.0; n].into(),
-            sin: vec![0.0; n].into(),
-            turn: vec![0.0; n].into(),
-            bank: vec![0.0; n].into(),
-        };
+        let mut substeps = Vec::with_capacity(n);
         // The same operations, in the same order, as `aircraft::substep`, so the banks
         // come out bit-identical and the positions differ only by the rotation's rounding.
         let roll = p.roll_rate * p.dt;
         let step = p.speed * p.dt;
         let (mut x, mut y, mut h, mut b) = (0.0f64, 0.0f64, 0.0f64, bank0);
-        for k in 0..n {
+        for _ in 0..n {
             b = match m {
                 Maneuver::Left => (b - roll).max(-p.bank_max),
                 Maneuver::Hold => b,
@@ -61,19 +95,33 @@ impl ManeuverTable {
             let (c, s) = (libm::cos(h), libm::sin(h));
             x += step * c;
             y += step * s;
-            t.ox[k] = x;
-            t.oy[k] = y;
-            t.cos[k] = c;
-            t.sin[k] = s;
-            t.turn[k] = h;
-            t.bank[k] = b;
+            substeps.push(Substep {
+                ox: x,
+                oy: y,
+                cos: c,
+                sin: s,
+                turn: h,
+                bank: b,
+            });
         }
-        t
+        ManeuverTable {
+            substeps: substeps.into(),
+        }
+    }
+
+    /// Number of substeps.
+    pub fn len(&self) -> usize {
+        self.substeps.len()
+    }
+
+    /// True for a table without substeps (never built: a maneuver has at least one).
+    pub fn is_empty(&self) -> bool {
+        self.substeps.is_empty()
     }
 
     /// The bank at the end of the maneuver.
     pub fn end_bank(&self) -> f64 {
-        self.bank[self.bank.len() - 1]
+        self.substeps[self.substeps.len() - 1].bank
     }
 }
 

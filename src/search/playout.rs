@@ -11,7 +11,7 @@ use super::config::PlayoutPolicy;
 use super::policy::sample;
 use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
 use crate::rng::Rng;
-use crate::rules::Discount;
+use crate::rules::{Discount, normalise_mean};
 use crate::solver;
 
 /// Reusable buffers and precomputed weights of a playout (no allocation per playout).
@@ -77,11 +77,7 @@ impl<S: Clone> Playout<S> {
         let total = self.tails[0];
         [0, 1].map(|p| {
             let (lo, hi) = bounds[p];
-            if hi > lo {
-                ((acc[p] / total - lo) / (hi - lo)).clamp(0.0, 1.0)
-            } else {
-                0.5
-            }
+            normalise_mean(acc[p] / total, lo, hi).clamp(0.0, 1.0)
         })
     }
 
