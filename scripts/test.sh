@@ -6,25 +6,11 @@ cd "$(dirname "$0")/.."
 
 step() { printf '\n==> %s\n' "$*"; }
 
-step "toolchain: wasm32 target, rustfmt, clippy"
-if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
-  rustup target add wasm32-unknown-unknown
-fi
+step "toolchain: wasm32 target, rustfmt, clippy, wasm-bindgen, wasm-pack, wasm-opt"
 for c in rustfmt clippy; do
   if ! rustup component list --installed | grep -q "^$c"; then rustup component add "$c"; fi
 done
-
-# wasm-bindgen-cli must match the wasm-bindgen in Cargo.lock exactly; installed without
-# --locked because one locked dependency of it is missing from the registry.
-WBG_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
-if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WBG_VERSION" ]; then
-  step "installing wasm-bindgen-cli $WBG_VERSION (about 4 minutes)"
-  cargo install wasm-bindgen-cli --version "$WBG_VERSION" --force
-fi
-if ! command -v wasm-pack >/dev/null 2>&1; then
-  step "installing wasm-pack (about 3 minutes)"
-  cargo install wasm-pack --locked
-fi
+source scripts/tools.sh
 
 # PNG plots (and their tests) render text with DejaVu Sans.
 if [ ! -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] && [ -z "${DOGFIGHT_FONT:-}" ]; then
@@ -63,5 +49,12 @@ fi
 
 step "the npm package: build, npm pack, install into a fresh project, run from Node ESM, tsc"
 bash scripts/test-npm.sh
+
+step "the page's own modules under Node (node --test tests/www/)"
+node --test tests/www/
+
+step "the playground end to end in headless Chromium (scripts/e2e.sh)"
+build_www_pkg
+bash scripts/e2e.sh
 
 step "all tests passed"

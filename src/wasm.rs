@@ -74,9 +74,11 @@ export interface Decision { action: Maneuver; report: SearchReport | null; }
 /** How far a search has got. */
 export interface Progress { iterations: number; nodes: number; elapsedMs: number; done: boolean; }
 /** A study: a paper case or a custom setup. */
-export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
+export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; winSet?: WinSet; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
 /** One game of a study. */
 export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
+/** One study game replayed: its whole trajectory (layout of `Engagement.snapshot()`). */
+export interface GameReplay { frames: Float64Array; maneuvers: [Maneuver, Maneuver][]; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; initial: [AircraftState, AircraftState]; }
 /** A study's counts and shares with Wilson 95% intervals. */
 export interface Summary {
   games: number; wins1: number; wins2: number; draws: number; p_w1: number; p_w2: number; p_d: number;
@@ -179,6 +181,14 @@ struct StateDto {
     relative: [crate::geometry::Relative; 2],
 }
 
+#[wasm_bindgen]
+extern "C" {
+    /// A JS `EngagementConfig` object, typed so the constructor's argument is optional
+    /// in the declarations (`config?: EngagementConfig | null`).
+    #[wasm_bindgen(typescript_type = "EngagementConfig")]
+    pub type EngagementConfigJs;
+}
+
 /// One engagement between two aircraft that JS steps maneuver by maneuver.
 #[wasm_bindgen]
 pub struct Engagement {
@@ -200,9 +210,8 @@ impl Engagement {
     /// from `seed` when absent), `seed`, `initialConditions` (`{ halfWidth, bank }`),
     /// `kGame`.
     #[wasm_bindgen(constructor)]
-    pub fn new(
-        #[wasm_bindgen(unchecked_param_type = "EngagementConfig | undefined")] config: JsValue,
-    ) -> Result<Engagement, JsError> {
+    pub fn new(config: Option<EngagementConfigJs>) -> Result<Engagement, JsError> {
+        let config: JsValue = config.map_or(JsValue::UNDEFINED, Into::into);
         let api::EngagementSetup {
             game,
             initial,
@@ -284,20 +293,45 @@ impl Engagement {
         Ok(self.outcome_code().to_string())
     }
 
-    /// Both aircraft's substep positions flown by the last `step` (after `reset`: the
-    /// initial state), 7 numbers per substep: `t, x1, y1, heading1, x2, y2, heading2`.
+    /// Both aircraft's substeps flown by the last `step` (after `reset`: the initial
+    /// state), [`SNAPSHOT_STRIDE`] = 9 numbers per substep: `t, x1, y1, heading1, bank1,
+    /// x2, y2, heading2, bank2` (s, m, rad).
     pub fn snapshot(&self) -> js_sys::Float64Array {
-        let dt = self.game.params(Player::One).dt;
         let n = self.substeps.len() as u32;
         let first_tick = self.state.tick + 1 - n.min(self.state.tick + 1);
-        let mut out = Vec::with_capacity(self.substeps.len() * 7);
-        for (k, s) in self.substeps.iter().enumerate() {
-            out.push(f64::from(first_tick + k as u32) * dt);
-            for a in s {
-                out.extend_from_slice(&[a.x, a.y, a.heading]);
+        frames(&self.substeps, first_tick, self.game.params(Player::One).dt)
+    }
+
+    /// The substeps (same layout as `snapshot`, starting with the current state) of
+    /// flying `line` from the current state without changing it: `line` is a list of
+    /// joint maneuvers `[a1, a2]` as indices 0 = left, 1 = hold, 2 = right (a search
+    /// report's `principalLine`). Stops at a win.
+    pub fn preview(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "[number, number][]")] line: JsValue,
+    ) -> Result<js_sys::Float64Array, JsError> {
+        let line: Vec<[usize; 2]> = from_js("line", line)?;
+        let mut out = vec![self.state.aircraft];
+        let mut s = self.state;
+        for (k, [a1, a2]) in line.iter().enumerate() {
+            let m = |a: usize| {
+                Maneuver::from_index(a).ok_or_else(|| {
+                    JsError::new(&format!(
+                        "line[{k}] = [{a1}, {a2}] is not allowed: maneuver indices are 0, 1 or 2"
+                    ))
+                })
+            };
+            let joint = [m(*a1)?, m(*a2)?];
+            if s.status.is_terminal() {
+                break;
             }
+            s = self.game.step_recording(&s, joint, &mut out);
         }
-        js_sys::Float64Array::from(&out[..])
+        Ok(frames(
+            &out,
+            self.state.tick,
+            self.game.params(Player::One).dt,
+        ))
     }
 
     /// Back to the initial state (and the tactics' random streams to their start).
@@ -315,22 +349,28 @@ impl Engagement {
     /// `{ action, report }` (`report` is the search report of search tactics, else
     /// null). `tactic` is a name (`"mg"`, `"smcts-m"`, `"smcts-m:policy=rm,iterations=500"`)
     /// or an object `{ kind: "smcts-m", iterations: 500, policy: "rm", ... }` whose keys are
-    /// the tactic options. Time budgets (`timeMs`) read `Date.now()`.
+    /// the tactic options. Time budgets (`timeMs`) read `Date.now()`. Without `seed` the
+    /// engagement's own random stream for that player is used (as in a native game);
+    /// with `seed`, a fresh stream from it (a worker that only sees this position).
     #[wasm_bindgen(unchecked_return_type = "Decision")]
     pub fn decide(
         &mut self,
         player: f64,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+        seed: Option<f64>,
     ) -> Result<JsValue, JsError> {
-        if player.fract() != 0.0 {
-            return Err(JsError::new(&format!(
-                "player = {player} is not allowed: must be 1 or 2"
-            )));
-        }
-        let p = Player::from_number(player as i64).map_err(js_err)?;
+        let p = player_of(player)?;
         let t = tactic_of(tactic)?;
         let mut pilot = t.pilot(Box::new(JsClock)).map_err(js_err)?;
-        let m = pilot.decide(&self.game, &self.state, p, &mut self.rngs[p.index()]);
+        let mut own;
+        let rng = match seed {
+            Some(x) => {
+                own = Rng::stream(seed_of("seed", x)?, 1 + p.index() as u64);
+                &mut own
+            }
+            None => &mut self.rngs[p.index()],
+        };
+        let m = pilot.decide(&self.game, &self.state, p, rng);
         #[derive(Serialize)]
         struct Decision<'a> {
             action: &'static str,
@@ -341,6 +381,100 @@ impl Engagement {
             report: pilot.last_report(),
         })
     }
+}
+
+/// Player 1 or 2 from a JS number.
+fn player_of(player: f64) -> Result<Player, JsError> {
+    if player.fract() != 0.0 {
+        return Err(JsError::new(&format!(
+            "player = {player} is not allowed: must be 1 or 2"
+        )));
+    }
+    Player::from_number(player as i64).map_err(js_err)
+}
+
+/// Substeps as a flat `Float64Array`, [`SNAPSHOT_STRIDE`] numbers each, the first at
+/// tick `first_tick`.
+fn frames(substeps: &[[AircraftState; 2]], first_tick: u32, dt: f64) -> js_sys::Float64Array {
+    let mut out = Vec::with_capacity(substeps.len() * SNAPSHOT_STRIDE);
+    for (k, s) in substeps.iter().enumerate() {
+        out.push(f64::from(first_tick + k as u32) * dt);
+        for a in s {
+            out.extend_from_slice(&[a.x, a.y, a.heading, a.bank]);
+        }
+    }
+    js_sys::Float64Array::from(&out[..])
+}
+
+/// Numbers per substep in `snapshot()` and `preview()`: `t, x1, y1, heading1, bank1, x2,
+/// y2, heading2, bank2`.
+pub const SNAPSHOT_STRIDE: usize = 9;
+
+/// Numbers per substep in `Engagement.snapshot()` and `Engagement.preview()` (9).
+#[wasm_bindgen(js_name = snapshotStride)]
+pub fn snapshot_stride() -> u32 {
+    SNAPSHOT_STRIDE as u32
+}
+
+/// The canonical name of a tactic (`"smcts-m:policy=rm,iterations=500"` and the like),
+/// or an error naming what is wrong with it: lets a page validate a tactic before use.
+#[wasm_bindgen(js_name = checkTactic)]
+pub fn check_tactic(
+    #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+) -> Result<String, JsError> {
+    Ok(tactic_of(tactic)?.name())
+}
+
+/// The SMCTS configuration of a search tactic (an error for other tactics).
+fn search_config_of(tactic: JsValue) -> Result<SearchConfig, JsError> {
+    match tactic_of(tactic)? {
+        Tactic::Smcts(config) => Ok(config),
+        _ => Err(JsError::new(
+            "tactic: needs an SMCTS tactic (smcts, smcts-g, smcts-m, smcts-eg)",
+        )),
+    }
+}
+
+/// Merges the reports of searches of the same position (root-parallel search, e.g.
+/// one per worker): statistics add and the views (marginals, matrix, Nash strategy)
+/// are recomputed under `tactic`'s final-move rule.
+#[wasm_bindgen(js_name = mergeReports, unchecked_return_type = "SearchReport")]
+pub fn merge_reports(
+    #[wasm_bindgen(unchecked_param_type = "SearchReport[]")] reports: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+) -> Result<JsValue, JsError> {
+    let config = search_config_of(tactic)?;
+    let reports: Vec<crate::search::SearchReport> = from_js("reports", reports)?;
+    let mut it = reports.into_iter();
+    let mut merged = it
+        .next()
+        .ok_or_else(|| JsError::new("reports: needs at least one report"))?;
+    for (k, r) in it.enumerate() {
+        merged
+            .merge(&r, &config)
+            .map_err(|e| js_err(e.within(&format!("reports[{}]", k + 1))))?;
+    }
+    to_js(&merged)
+}
+
+/// The final move of `player` (1 or 2) from a (merged) search report under `tactic`'s
+/// final-move rule, ties and mixed strategies drawn from `seed`.
+#[wasm_bindgen(js_name = chooseMove, unchecked_return_type = "Maneuver")]
+pub fn choose_move(
+    #[wasm_bindgen(unchecked_param_type = "SearchReport")] report: JsValue,
+    player: f64,
+    #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+    seed: f64,
+) -> Result<String, JsError> {
+    let p = player_of(player)?;
+    let config = search_config_of(tactic)?;
+    let report: crate::search::SearchReport = from_js("report", report)?;
+    let mut rng = Rng::stream(seed_of("seed", seed)?, 99);
+    let a = crate::search::choose(&report.stats, p, &config, &mut rng);
+    Ok(Maneuver::from_index(a)
+        .unwrap_or(Maneuver::Hold)
+        .name()
+        .to_string())
 }
 
 /// A tactic from a JS name or `{ kind, ...options }` object.
@@ -406,12 +540,7 @@ impl Search {
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
         seed: f64,
     ) -> Result<Search, JsError> {
-        if player.fract() != 0.0 {
-            return Err(JsError::new(&format!(
-                "player = {player} is not allowed: must be 1 or 2"
-            )));
-        }
-        let player = Player::from_number(player as i64).map_err(js_err)?;
+        let player = player_of(player)?;
         let Tactic::Smcts(config) = tactic_of(tactic)? else {
             return Err(JsError::new(
                 "tactic: a Search needs an SMCTS tactic (smcts, smcts-g, smcts-m)",
@@ -448,6 +577,32 @@ impl Search {
             .to_string()
     }
 
+    /// Moves the root to the child of the joint maneuver actually flown (tree reuse,
+    /// exact statistics of that child kept); `false` when that child was never
+    /// expanded, in which case the search starts afresh from the new position.
+    pub fn advance(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: &str,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: &str,
+    ) -> Result<bool, JsError> {
+        let m1: Maneuver = a1
+            .parse()
+            .map_err(|e: crate::Error| js_err(e.within("a1")))?;
+        let m2: Maneuver = a2
+            .parse()
+            .map_err(|e: crate::Error| js_err(e.within("a2")))?;
+        Ok(self.inner.advance(m1.index(), m2.index()))
+    }
+
+    /// Replaces the search's random stream (one fresh seed per decision of a reused
+    /// tree).
+    pub fn reseed(&mut self, seed: f64) -> Result<(), JsError> {
+        let seed = seed_of("seed", seed)?;
+        self.inner.reseed(seed);
+        self.rng = Rng::stream(seed, 99);
+        Ok(())
+    }
+
     /// The search report (marginals, root value matrix, Nash strategy, principal line).
     #[wasm_bindgen(unchecked_return_type = "SearchReport")]
     pub fn report(&self) -> Result<JsValue, JsError> {
@@ -474,7 +629,7 @@ fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
 
 /// Plays games `[from, to)` of a study (a worker's slice) and returns their results.
 /// `study`: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?, aircraft1?, aircraft2?,
-/// check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
+/// winSet?, check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
 /// study is sliced: game seeds derive from (seed, game index).
 #[wasm_bindgen(js_name = runGames, unchecked_return_type = "GameResult[]")]
 pub fn run_games(
@@ -494,6 +649,47 @@ pub fn run_games(
         .map(|g| crate::study::play_game_with_clock(&cfg, &game, g, &|| Box::new(JsClock)))
         .collect();
     to_js(&results.map_err(js_err)?)
+}
+
+/// The full trajectory of game `index` of a study, for replaying it: `{ frames,
+/// maneuvers, outcome, winTime, initial }` where `frames` is a `Float64Array` laid out
+/// as `Engagement.snapshot()` (from the initial state to the end) and `maneuvers` the
+/// joint maneuvers flown. Bit-identical to the game `runGames` played.
+#[wasm_bindgen(js_name = replayGame, unchecked_return_type = "GameReplay")]
+pub fn replay_game(
+    #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
+    index: u32,
+) -> Result<JsValue, JsError> {
+    let cfg = study_of(study)?;
+    let rec = crate::study::replay_game(&cfg, index, &|| Box::new(JsClock)).map_err(js_err)?;
+    #[derive(Serialize)]
+    #[serde(rename_all = "camelCase")]
+    struct Replay {
+        maneuvers: Vec<[&'static str; 2]>,
+        outcome: crate::runner::Outcome,
+        win_time: Option<f64>,
+        initial: [AircraftState; 2],
+    }
+    let initial = rec
+        .states
+        .first()
+        .map(|s| s.aircraft)
+        .ok_or_else(|| JsError::new("replay: the game has no initial state"))?;
+    let out = to_js(&Replay {
+        maneuvers: rec
+            .maneuvers
+            .iter()
+            .map(|[a, b]| [a.name(), b.name()])
+            .collect(),
+        outcome: rec.outcome,
+        win_time: rec.win_time,
+        initial,
+    })?;
+    let substeps = rec.substeps.unwrap_or_default();
+    let dt = cfg.aircraft[0].dt;
+    js_sys::Reflect::set(&out, &"frames".into(), &frames(&substeps, 0, dt))
+        .map_err(|_| JsError::new("replay: cannot build the result"))?;
+    Ok(out)
 }
 
 /// Counts, shares with Wilson 95% intervals and mean times to win of game results (the

@@ -80,6 +80,11 @@ mod api {
         serde_wasm_bindgen::from_value(v).unwrap()
     }
 
+    fn cfg(v: Value) -> Option<smcts_dogfight::wasm::EngagementConfigJs> {
+        use wasm_bindgen::JsCast;
+        Some(js(v).unchecked_into())
+    }
+
     fn err_text(e: wasm_bindgen::JsError) -> String {
         let v: JsValue = e.into();
         js_sys::Error::from(v).message().into()
@@ -87,21 +92,21 @@ mod api {
 
     #[wasm_bindgen_test]
     fn engagement_steps_snapshots_and_resets() {
-        let mut e = Engagement::new(JsValue::UNDEFINED).unwrap();
+        let mut e = Engagement::new(None).unwrap();
         let s0 = rs(e.state().unwrap());
         assert_eq!(s0["outcome"], "ongoing");
         assert_eq!(s0["aircraft"].as_array().unwrap().len(), 2);
-        assert_eq!(e.snapshot().length(), 7, "the initial state");
+        assert_eq!(e.snapshot().length(), 9, "the initial state");
         let out = e.step("left", "hold").unwrap();
         let n = e.snapshot().length();
-        assert!(n % 7 == 0 && n >= 7 && n <= 20 * 7, "{n}");
+        assert!(n % 9 == 0 && n >= 9 && n <= 20 * 9, "{n}");
         let s1 = rs(e.state().unwrap());
         assert_eq!(s1["maneuvers"], 1);
         assert_eq!(s1["outcome"], out.as_str());
         e.reset();
         assert_eq!(rs(e.state().unwrap()), s0);
         // Given starts: red 3.3 m ahead, both hold: a draw after kGame maneuvers.
-        let mut e = Engagement::new(js(json!({
+        let mut e = Engagement::new(cfg(json!({
             "start1": {"x": 0.0, "y": 0.0, "heading": 0.0},
             "start2": {"x": 3.3, "y": 0.0, "heading": 0.0},
             "kGame": 5
@@ -122,7 +127,7 @@ mod api {
 
     #[wasm_bindgen_test]
     fn every_bad_input_is_a_clear_error_and_the_instance_survives() {
-        for (cfg, word) in [
+        for (config, word) in [
             (json!({"aircraft1": {"speed": -1.0}}), "aircraft1.speed"),
             (
                 json!({"aircraft2": {"rollRate": 1e9}}),
@@ -145,40 +150,52 @@ mod api {
             ),
             (json!(7), "config"),
         ] {
-            let e = match Engagement::new(js(cfg.clone())) {
-                Ok(_) => panic!("{cfg} accepted"),
+            let e = match Engagement::new(cfg(config.clone())) {
+                Ok(_) => panic!("{config} accepted"),
                 Err(e) => err_text(e),
             };
-            assert!(e.contains(word), "{cfg}: {e}");
+            assert!(e.contains(word), "{config}: {e}");
         }
-        let mut e = Engagement::new(js(json!({"seed": 3}))).unwrap();
+        let mut e = Engagement::new(cfg(json!({"seed": 3}))).unwrap();
         assert!(err_text(e.step("sideways", "left").unwrap_err()).contains("a1"));
         assert!(err_text(e.step("left", "up").unwrap_err()).contains("a2"));
-        assert!(err_text(e.decide(3.0, JsValue::from_str("mg")).unwrap_err()).contains("player"));
-        assert!(err_text(e.decide(1.5, JsValue::from_str("mg")).unwrap_err()).contains("player"));
         assert!(
-            err_text(e.decide(1.0, JsValue::from_str("alphago")).unwrap_err()).contains("tactic")
+            err_text(e.decide(3.0, JsValue::from_str("mg"), None).unwrap_err()).contains("player")
+        );
+        assert!(
+            err_text(e.decide(1.5, JsValue::from_str("mg"), None).unwrap_err()).contains("player")
         );
         assert!(
             err_text(
-                e.decide(1.0, js(json!({"kind": "smcts-m", "iterations": -1})))
+                e.decide(1.0, JsValue::from_str("alphago"), None)
+                    .unwrap_err()
+            )
+            .contains("tactic")
+        );
+        assert!(
+            err_text(
+                e.decide(1.0, js(json!({"kind": "smcts-m", "iterations": -1})), None)
                     .unwrap_err()
             )
             .contains("iterations")
         );
         assert!(
-            err_text(e.decide(1.0, js(json!({"iterations": 5}))).unwrap_err()).contains("kind")
+            err_text(
+                e.decide(1.0, js(json!({"iterations": 5})), None)
+                    .unwrap_err()
+            )
+            .contains("kind")
         );
         assert!(
             err_text(
-                e.decide(1.0, js(json!({"kind": "mg", "nodes": 5})))
+                e.decide(1.0, js(json!({"kind": "mg", "nodes": 5})), None)
                     .unwrap_err()
             )
             .contains("no options")
         );
         // Still works.
         assert_eq!(
-            rs(e.decide(2.0, JsValue::from_str("hold")).unwrap())["action"],
+            rs(e.decide(2.0, JsValue::from_str("hold"), None).unwrap())["action"],
             "hold"
         );
         e.step("left", "right").unwrap();
@@ -186,11 +203,11 @@ mod api {
 
     #[wasm_bindgen_test]
     fn decide_runs_every_tactic_and_reports_searches() {
-        let mut e = Engagement::new(js(json!({"seed": 11}))).unwrap();
+        let mut e = Engagement::new(cfg(json!({"seed": 11}))).unwrap();
         for t in [
             "hold", "random", "greedy", "mg", "mg2", "smcts", "smcts-g", "smcts-m",
         ] {
-            let d = rs(e.decide(1.0, JsValue::from_str(t)).unwrap());
+            let d = rs(e.decide(1.0, JsValue::from_str(t), None).unwrap());
             assert!(
                 ["left", "hold", "right"].contains(&d["action"].as_str().unwrap()),
                 "{t}"
@@ -201,12 +218,13 @@ mod api {
             .decide(
                 2.0,
                 js(json!({"kind": "smcts-m", "policy": "rm", "iterations": 300, "final": "mixed"})),
+                None,
             )
             .unwrap());
         assert_eq!(d["report"]["iterations"], 300);
         assert_eq!(d["report"]["policy"], "rm");
         let d = rs(e
-            .decide(1.0, js(json!({"kind": "smcts", "timeMs": 5})))
+            .decide(1.0, js(json!({"kind": "smcts", "timeMs": 5})), None)
             .unwrap());
         assert!(d["report"]["iterations"].as_u64().unwrap() >= 1);
         let p = rs(paper_presets().unwrap());
@@ -232,7 +250,7 @@ mod api {
             (g["p1"].as_str(), g["p2"].as_str(), g["seed"].as_u64()),
             (Some("mg"), Some("greedy"), Some(5))
         );
-        let mut e = Engagement::new(js(json!({"seed": 5}))).unwrap();
+        let mut e = Engagement::new(cfg(json!({"seed": 5}))).unwrap();
         let hex = |v: &Value| format!("{:016x}", v.as_f64().unwrap().to_bits());
         let states = g["states"].as_array().unwrap();
         for (k, want) in states.iter().enumerate() {
@@ -245,11 +263,11 @@ mod api {
                 .collect();
             assert_eq!(got.join(" "), want.as_str().unwrap(), "state {k}");
             if k + 1 < states.len() {
-                let a1 = rs(e.decide(1.0, JsValue::from_str("mg")).unwrap())["action"]
+                let a1 = rs(e.decide(1.0, JsValue::from_str("mg"), None).unwrap())["action"]
                     .as_str()
                     .unwrap()
                     .to_string();
-                let a2 = rs(e.decide(2.0, JsValue::from_str("greedy")).unwrap())["action"]
+                let a2 = rs(e.decide(2.0, JsValue::from_str("greedy"), None).unwrap())["action"]
                     .as_str()
                     .unwrap()
                     .to_string();
@@ -274,9 +292,14 @@ mod api_search_study {
         serde_wasm_bindgen::from_value(v).unwrap()
     }
 
+    fn cfg(v: Value) -> Option<smcts_dogfight::wasm::EngagementConfigJs> {
+        use wasm_bindgen::JsCast;
+        Some(js(v).unchecked_into())
+    }
+
     #[wasm_bindgen_test]
     fn anytime_search_in_chunks_and_merge() {
-        let e = Engagement::new(js(json!({"seed": 4}))).unwrap();
+        let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
         let tactic = || js(json!({"kind": "smcts-m", "iterations": 400}));
         let mut a = Search::new(&e, 1.0, tactic(), 1.0).unwrap();
         let mut last = 0;
@@ -368,5 +391,216 @@ mod api_search_study {
         assert!(run_games(study(), 5, 3).is_err());
         assert!(run_games(study(), 0, 13).is_err());
         assert!(summarize(js(json!([{"bad": 1}]))).is_err());
+    }
+}
+
+/// The pieces the browser playground's workers use: seeded decisions, previews of
+/// principal lines, merging reports from several workers, tree reuse.
+mod api_playground {
+    use serde_json::{Value, json};
+    use smcts_dogfight::wasm::{
+        Engagement, EngagementConfigJs, Search, check_tactic, choose_move, merge_reports,
+        replay_game, run_games, snapshot_stride,
+    };
+    use wasm_bindgen::{JsCast, JsValue};
+    use wasm_bindgen_test::*;
+
+    fn js(v: Value) -> JsValue {
+        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
+    }
+
+    fn rs(v: JsValue) -> Value {
+        serde_wasm_bindgen::from_value(v).unwrap()
+    }
+
+    fn cfg(v: Value) -> Option<EngagementConfigJs> {
+        Some(js(v).unchecked_into())
+    }
+
+    fn err_text(e: wasm_bindgen::JsError) -> String {
+        let v: JsValue = e.into();
+        js_sys::Error::from(v).message().into()
+    }
+
+    #[wasm_bindgen_test]
+    fn snapshots_carry_the_bank_and_previews_fly_a_line_without_moving() {
+        let stride = snapshot_stride() as usize;
+        assert_eq!(stride, 9);
+        let mut e = Engagement::new(cfg(json!({"seed": 2}))).unwrap();
+        e.step("left", "right").unwrap();
+        let x = e.snapshot().to_vec();
+        assert_eq!(x.len(), 20 * stride);
+        let last = &x[x.len() - stride..];
+        let s = rs(e.state().unwrap());
+        assert_eq!(last[0], s["time"].as_f64().unwrap());
+        assert_eq!(last[4], s["aircraft"][0]["bank"].as_f64().unwrap());
+        assert_eq!(last[8], s["aircraft"][1]["bank"].as_f64().unwrap());
+        assert!(
+            last[4] < 0.0 && last[8] > 0.0,
+            "left banks negative: {last:?}"
+        );
+        let before = rs(e.state().unwrap());
+        let p = e
+            .preview(js(json!([[0, 2], [1, 1], [2, 0]])))
+            .unwrap()
+            .to_vec();
+        assert_eq!(rs(e.state().unwrap()), before, "a preview does not move");
+        assert_eq!(&p[..stride], last, "starts at the current state");
+        assert!(p.len() == (1 + 60) * stride || p.len() < (1 + 60) * stride);
+        assert!(p.len() >= 2 * stride && p.len() % stride == 0);
+        // The preview's first maneuver is exactly what step() would fly.
+        let mut f = Engagement::new(cfg(json!({"seed": 2}))).unwrap();
+        f.step("left", "right").unwrap();
+        f.step("left", "right").unwrap();
+        let flown = f.snapshot().to_vec();
+        assert_eq!(
+            &p[stride..stride + flown.len().min(p.len() - stride)],
+            &flown[..flown.len().min(p.len() - stride)]
+        );
+        assert!(err_text(e.preview(js(json!([[0, 3]]))).unwrap_err()).contains("line[0]"));
+        assert!(e.preview(js(json!("LR"))).is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn seeded_decisions_are_reproducible_and_differ_between_seeds() {
+        let mut e = Engagement::new(cfg(json!({"seed": 9}))).unwrap();
+        let pick = |e: &mut Engagement, seed: f64| {
+            rs(e.decide(1.0, JsValue::from_str("random"), Some(seed))
+                .unwrap())["action"]
+                .as_str()
+                .unwrap()
+                .to_string()
+        };
+        let a: Vec<String> = (0..24).map(|k| pick(&mut e, k as f64)).collect();
+        let b: Vec<String> = (0..24).map(|k| pick(&mut e, k as f64)).collect();
+        assert_eq!(a, b, "same seed, same choice");
+        let kinds: std::collections::BTreeSet<&String> = a.iter().collect();
+        assert!(
+            kinds.len() > 1,
+            "different seeds give different draws: {a:?}"
+        );
+        assert!(
+            err_text(
+                e.decide(1.0, JsValue::from_str("mg"), Some(-1.0))
+                    .unwrap_err()
+            )
+            .contains("seed")
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn reports_of_several_workers_merge_and_give_a_move() {
+        let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
+        let tactic = || js(json!({"kind": "smcts-m", "iterations": 300}));
+        let mut reports = Vec::new();
+        let mut first = None;
+        for seed in 1..=3 {
+            let mut s = Search::new(&e, 1.0, tactic(), seed as f64).unwrap();
+            rs(s.run(1000.0).unwrap());
+            reports.push(rs(s.report().unwrap()));
+            if first.is_none() {
+                first = Some(s);
+            }
+        }
+        let merged = rs(merge_reports(js(Value::Array(reports.clone())), tactic()).unwrap());
+        assert_eq!(merged["iterations"], 900);
+        // Same as merging pairwise through a Search.
+        let a = first.unwrap();
+        let ab = rs(a.merge(js(reports[1].clone())).unwrap());
+        let two = rs(merge_reports(js(json!([reports[0], reports[1]])), tactic()).unwrap());
+        assert_eq!(ab["players"], two["players"]);
+        let m = choose_move(js(merged.clone()), 1.0, tactic(), 5.0).unwrap();
+        assert!(["left", "hold", "right"].contains(&m.as_str()));
+        assert_eq!(
+            m,
+            choose_move(js(merged.clone()), 1.0, tactic(), 5.0).unwrap()
+        );
+        assert!(
+            err_text(merge_reports(js(json!([])), tactic()).unwrap_err()).contains("at least one")
+        );
+        assert!(
+            err_text(merge_reports(js(json!([merged])), JsValue::from_str("mg")).unwrap_err())
+                .contains("SMCTS")
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn tactics_check_and_trees_are_reused() {
+        assert_eq!(
+            check_tactic(js(
+                json!({"kind": "smcts-m", "policy": "rm", "iterations": 500})
+            ))
+            .unwrap(),
+            check_tactic(JsValue::from_str("smcts-m:policy=rm,iterations=500")).unwrap()
+        );
+        assert!(
+            err_text(check_tactic(JsValue::from_str("smcts:policy=thompson,c=1")).unwrap_err())
+                .contains('c')
+        );
+        let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
+        let mut s = Search::new(
+            &e,
+            1.0,
+            js(json!({"kind": "smcts", "iterations": 2000})),
+            1.0,
+        )
+        .unwrap();
+        rs(s.run(5000.0).unwrap());
+        assert!(
+            s.advance("hold", "hold").unwrap(),
+            "a visited child is kept"
+        );
+        let r = rs(s.report().unwrap());
+        assert!(
+            r["iterations"] == 0,
+            "the budget restarts: {}",
+            r["iterations"]
+        );
+        s.reseed(7.0).unwrap();
+        let p = rs(s.run(5000.0).unwrap());
+        assert_eq!(p["iterations"], 2000);
+        assert!(s.advance("up", "hold").is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn a_study_game_replays_exactly() {
+        let study = || js(json!({"case": "II", "games": 4, "seed": 8}));
+        let games = rs(run_games(study(), 0, 4).unwrap());
+        for k in 0..4u32 {
+            let r = replay_game(study(), k).unwrap();
+            let frames: Vec<f64> =
+                js_sys::Float64Array::from(js_sys::Reflect::get(&r, &"frames".into()).unwrap())
+                    .to_vec();
+            js_sys::Reflect::delete_property(&r.clone().into(), &"frames".into()).unwrap();
+            let r = rs(r);
+            let g = &games[k as usize];
+            assert_eq!(r["outcome"], g["outcome"], "game {k}");
+            assert_eq!(r["initial"], g["initial"], "game {k}");
+            assert_eq!(
+                r["maneuvers"].as_array().unwrap().len() as u64,
+                g["maneuvers"].as_u64().unwrap()
+            );
+            assert_eq!(frames.len() % 9, 0);
+            assert_eq!(frames[0], 0.0);
+            assert_eq!(frames[1], g["initial"][0]["x"].as_f64().unwrap());
+            assert_eq!(frames[6], g["initial"][1]["y"].as_f64().unwrap());
+            if let Some(t) = g["winTime"].as_f64() {
+                assert_eq!(frames[frames.len() - 9], t, "the replay ends at the win");
+            }
+        }
+        assert!(err_text(replay_game(study(), 4).unwrap_err()).contains("game"));
+    }
+
+    #[wasm_bindgen_test]
+    fn studies_take_a_win_set() {
+        let base = json!({"p1": "mg", "p2": "mg", "games": 6, "seed": 1});
+        let mut wide = base.clone();
+        wide["winSet"] = json!({"dMax": 6.0, "bearingMax": 1.2});
+        let a = rs(run_games(js(base), 0, 6).unwrap());
+        let b = rs(run_games(js(wide), 0, 6).unwrap());
+        assert_ne!(a, b, "a wider win set changes the games");
+        let mut bad = json!({"p1": "mg", "games": 2});
+        bad["winSet"] = json!({"dMax": -1.0});
+        assert!(err_text(run_games(js(bad), 0, 2).unwrap_err()).contains("d_max"));
     }
 }

@@ -8,6 +8,10 @@ import init, {
   solveMatrixGame,
   matrixSearch,
   paperPresets,
+  mergeReports,
+  chooseMove,
+  checkTactic,
+  snapshotStride,
   type Decision,
   type EngagementState,
   type GameResult,
@@ -32,6 +36,17 @@ export async function demo(): Promise<number> {
   const v: number = solveMatrixGame([[0, -1], [-1, 0]]).value;
   const r = matrixSearch([[0, -1, 1], [1, 0, -1], [-1, 1, 0]], { policy: "exp3", iterations: 1000 });
   const k: number = paperPresets().kGame;
+  const fresh = new Engagement();
+  const ghost: Float64Array = fresh.preview([[0, 2], [1, 1]]);
+  const seeded: Decision = fresh.decide(1, "random", 3);
+  const both = mergeReports([search.report(), search.report()], "smcts-m");
+  const m: "left" | "hold" | "right" = chooseMove(both, 1, "smcts-m", 1);
+  const name: string = checkTactic({ kind: "smcts", policy: "thompson" });
+  const kept: boolean = search.advance("left", m);
+  search.reseed(2);
+  const stride: number = snapshotStride() + ghost.length + name.length + Number(kept) + seeded.action.length;
+  // @ts-expect-error: a preview is a list of index pairs
+  fresh.preview("LR");
   // @ts-expect-error: not a maneuver
   const bad: Decision["action"] = "up";
   // @ts-expect-error: not a policy
@@ -40,5 +55,5 @@ export async function demo(): Promise<number> {
   runGames({ case: "I" }, 0, 1);
   // @ts-expect-error: the check mode is one of two
   new Engagement({ rules: { check: "sometimes" } });
-  return s.time + xs.length + (best ?? 0) + Number(done) + merged.iterations + sum.p_w1 + v + r.exploitability + k + bad.length;
+  return s.time + xs.length + (best ?? 0) + Number(done) + merged.iterations + sum.p_w1 + v + r.exploitability + k + stride + bad.length;
 }

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs what building the wasm needs, each only when missing: the wasm32 target,
+# wasm-bindgen-cli at exactly the Cargo.lock version (without --locked: one locked
+# dependency of it is missing from the registry) and wasm-pack. Sourced by
+# scripts/playground.sh and scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  echo "==> adding the wasm32-unknown-unknown target"
+  rustup target add wasm32-unknown-unknown
+fi
+WBG_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
+if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WBG_VERSION" ]; then
+  echo "==> installing wasm-bindgen-cli $WBG_VERSION (about 4 minutes, once)"
+  cargo install wasm-bindgen-cli --version "$WBG_VERSION" --force
+fi
+if ! command -v wasm-pack >/dev/null 2>&1; then
+  echo "==> installing wasm-pack (about 3 minutes, once)"
+  cargo install wasm-pack --locked
+fi
+# wasm-opt from npm's binaryen (Debian's v108 breaks the output): shrinks the .wasm.
+BINARYEN_VERSION=132.0.0
+if [ "$(target/ts-tools/node_modules/.bin/wasm-opt --version 2>/dev/null | awk '{print $3}')" != "${BINARYEN_VERSION%%.*}" ]; then
+  echo "==> installing binaryen $BINARYEN_VERSION from npm (wasm-opt)"
+  npm install --silent --no-audit --no-fund --prefix target/ts-tools "binaryen@$BINARYEN_VERSION" || echo "(binaryen not installed: the .wasm stays unoptimised)"
+fi
+
+# Builds the web package into www/pkg when a source is newer than it (or it is absent).
+build_www_pkg() {
+  local out=www/pkg/smcts_dogfight_bg.wasm
+  if [ ! -f "$out" ] || [ -n "$(find src Cargo.toml Cargo.lock -newer "$out" -print -quit)" ]; then
+    echo "==> building the wasm package into www/pkg"
+    wasm-pack build --release --target web --out-dir www/pkg --out-name smcts_dogfight >/dev/null 2>&1 \
+      || wasm-pack build --release --target web --out-dir www/pkg --out-name smcts_dogfight
+    local opt=target/ts-tools/node_modules/.bin/wasm-opt
+    if [ -x "$opt" ]; then
+      "$opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+        --enable-mutable-globals "$out" -o "$out"
+    fi
+    rm -f www/pkg/.gitignore www/pkg/package.json www/pkg/README.md
+  fi
+}

@@ -1,0 +1,643 @@
+// Tests of www/setup.js: the setup model, the URL-hash codec and the tactic syntax.
+// Run with `node --test tests/www/`.
+
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+
+import {
+  DEFAULT_SETUP, CASES, TACTIC_KINDS, SMCTS_OPTIONS, SETUP_FIELDS,
+  presetSetup, cloneSetup, encodeHash, decodeHash, parseTactic, formatTactic,
+  toEngagementConfig, toStudyConfig, describeSetup, setField, validateSetup, matchCase, fieldText,
+} from '../../www/setup.js';
+
+const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const deg = (d) => d * (Math.PI / 180);
+
+// A small seeded generator (mulberry32) so that the random setups are the same on every run.
+function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+const pick = (r, list) => list[Math.floor(r() * list.length)];
+
+/// A value of one SMCTS option: "nice" decimals half the time, raw doubles otherwise.
+function optionValue(r, spec) {
+  if (spec.type === 'boolean') return r() < 0.5;
+  if (spec.type === 'enum') return pick(r, spec.values);
+  const lo = spec.min;
+  const hi = Math.min(spec.max, spec.type === 'integer' ? 100000 : 50);
+  let v = lo + (hi - lo) * r();
+  if (spec.type === 'integer') v = Math.max(spec.min, Math.round(v));
+  else if (r() < 0.5) v = Math.round(v * 1000) / 1000;
+  if (spec.minOpen && v <= spec.min) v = spec.min + 1e-3;
+  if (v > spec.max) v = spec.max;
+  return v;
+}
+
+/// A random valid tactic as `{ kind, options }` (options valid for the chosen enums).
+function randomTactic(r) {
+  const kind = pick(r, TACTIC_KINDS);
+  if (!kind.startsWith('smcts')) return { kind, options: {} };
+  const options = {};
+  const enums = {};
+  for (const spec of SMCTS_OPTIONS) {
+    if (spec.when) {
+      const [k, allowed] = Object.entries(spec.when)[0];
+      const current = enums[k] ?? (k === 'playout' ? spec.defaults?.[kind] ?? { smcts: 'random', 'smcts-g': 'greedy', 'smcts-m': 'matrix', 'smcts-eg': 'epsilon-greedy' }[kind] : k === 'policy' ? 'ucb1' : 'max');
+      if (!allowed.includes(current)) continue;
+    }
+    if (r() < 0.35) continue;
+    const v = optionValue(r, spec);
+    options[spec.key] = v;
+    if (spec.type === 'enum') enums[spec.key] = v;
+  }
+  return { kind, options };
+}
+
+/// A random valid setup (case derived from its values, as decodeHash derives it).
+function randomSetup(r) {
+  const t1 = formatTactic(randomTactic(r));
+  const t2 = formatTactic(randomTactic(r));
+  const aircraft = () => ({
+    speed: r() < 0.5 ? 0.5 + Math.round(r() * 100) / 10 : 0.01 + r() * 100,
+    rollRate: r() < 0.5 ? deg(Math.round(r() * 180)) : r() * 3,
+    bankMax: r() < 0.5 ? deg(Math.round(r() * 89)) : r() * (Math.PI / 2) * 0.999,
+  });
+  const aircraft1 = aircraft();
+  const aircraft2 = aircraft();
+  const dMin = r() < 0.5 ? Math.round(r() * 50) / 10 : r() * 5;
+  const dMax = dMin + 0.01 + r() * 10;
+  const bearingMax = 0.01 + r() * (Math.PI - 0.2);
+  const angleOffMax = 0.01 + (Math.PI - bearingMax - 0.02) * r();
+  const starts = r() < 0.5;
+  const start = (a) => ({
+    x: (r() - 0.5) * 20,
+    y: (r() - 0.5) * 20,
+    heading: (r() - 0.5) * 2 * Math.PI,
+    bank: (r() - 0.5) * 2 * a.bankMax * 0.999,
+  });
+  const s = {
+    case: null,
+    p1: t1,
+    p2: t2,
+    aircraft1,
+    aircraft2,
+    winSet: { dMin, dMax, bearingMax, angleOffMax },
+    check: pick(r, ['substep', 'decision']),
+    start1: starts ? start(aircraft1) : null,
+    start2: starts ? start(aircraft2) : null,
+    seed: Math.floor(r() * 2 ** 32) * 2 ** 21 + Math.floor(r() * 2 ** 21),
+    kGame: 1 + Math.floor(r() * 100000),
+  };
+  s.case = matchCase(s);
+  return s;
+}
+
+const ANGLES = new Set(['rollRate', 'bankMax', 'bearingMax', 'angleOffMax', 'heading', 'bank']);
+
+/// Deep equality with angles (which travel as degrees) compared at 1e-9 relative.
+function assertSetupClose(actual, expected, where = 'setup') {
+  if (expected === null || typeof expected !== 'object') {
+    assert.equal(actual, expected, where);
+    return;
+  }
+  assert.ok(actual && typeof actual === 'object', `${where}: expected an object`);
+  assert.deepEqual(Object.keys(actual).sort(), Object.keys(expected).sort(), `${where}: keys`);
+  for (const [k, v] of Object.entries(expected)) {
+    const a = actual[k];
+    if (ANGLES.has(k)) {
+      assert.ok(Math.abs(a - v) <= 1e-9 * Math.abs(v), `${where}.${k}: ${a} vs ${v}`);
+    } else {
+      assertSetupClose(a, v, `${where}.${k}`);
+    }
+  }
+}
+
+test('the presets: DEFAULT_SETUP is case II with seed 1, everything frozen', () => {
+  assert.deepEqual(Object.keys(CASES), ['I', 'II', 'III', 'IV']);
+  assert.deepEqual(cloneSetup(DEFAULT_SETUP), presetSetup('II', 1));
+  assert.equal(DEFAULT_SETUP.case, 'II');
+  assert.ok(Object.isFrozen(DEFAULT_SETUP) && Object.isFrozen(DEFAULT_SETUP.aircraft1) && Object.isFrozen(CASES.III.aircraft2));
+  assert.ok(Object.isFrozen(SMCTS_OPTIONS) && Object.isFrozen(SMCTS_OPTIONS[0]) && Object.isFrozen(TACTIC_KINDS));
+  assert.throws(() => { 'use strict'; DEFAULT_SETUP.aircraft1.speed = 3; }, TypeError);
+  // Table 1 and Table 3 of the paper, with 45 deg computed as the core does.
+  assert.equal(DEFAULT_SETUP.aircraft1.speed, 2.5);
+  assert.equal(DEFAULT_SETUP.aircraft1.rollRate, 45 * (Math.PI / 180));
+  assert.equal(DEFAULT_SETUP.aircraft2.bankMax, 23 * (Math.PI / 180));
+  assert.deepEqual(DEFAULT_SETUP.winSet, { dMin: 0.1, dMax: 3, bearingMax: deg(30), angleOffMax: deg(60) });
+  assert.equal(DEFAULT_SETUP.check, 'substep');
+  assert.equal(DEFAULT_SETUP.kGame, 70);
+  assert.equal(CASES.I.p1, 'mg');
+  assert.equal(CASES.I.p2, 'mg');
+  for (const c of ['II', 'III', 'IV']) assert.equal(CASES[c].p1, 'smcts-m');
+  assert.equal(CASES.III.aircraft2.rollRate, deg(22.5));
+  assert.equal(CASES.III.aircraft1.rollRate, deg(45));
+  assert.equal(CASES.IV.aircraft1.rollRate, deg(22.5));
+  assert.equal(CASES.IV.aircraft2.rollRate, deg(45));
+  const p = presetSetup('IV', 42);
+  assert.equal(p.seed, 42);
+  assert.equal(p.case, 'IV');
+  p.aircraft1.speed = 9; // a fresh, mutable copy
+  assert.equal(CASES.IV.aircraft1.speed, 2.5);
+  assert.throws(() => presetSetup('V', 1), RangeError);
+  assert.throws(() => presetSetup('II', -1), RangeError);
+  assert.throws(() => presetSetup('II', 1.5), RangeError);
+});
+
+test('the default encodes to an empty string and decodes back', () => {
+  assert.equal(encodeHash(DEFAULT_SETUP), '');
+  for (const h of ['', '#']) {
+    const { setup, errors } = decodeHash(h);
+    assert.deepEqual(errors, []);
+    assert.deepEqual(setup, cloneSetup(DEFAULT_SETUP));
+  }
+});
+
+test('every case round-trips for several seeds, naming the case', () => {
+  for (const c of Object.keys(CASES)) {
+    for (const seed of [0, 1, 3, 123456789, Number.MAX_SAFE_INTEGER]) {
+      const s = presetSetup(c, seed);
+      const h = encodeHash(s);
+      if (!(c === 'II' && seed === 1)) assert.match(h, new RegExp(`^case=${c}(&|$)`));
+      // A case differs from its preset only in the seed, so nothing else is written.
+      assert.equal(h.replace(/^case=[IV]+&?/, '').replace(/seed=\d+/, ''), '', h);
+      const { setup, errors } = decodeHash(h);
+      assert.deepEqual(errors, [], h);
+      assert.deepEqual(setup, s, h);
+      assert.equal(describeSetup(setup), `Case ${c}: ${c === 'I' ? 'MG' : 'SMCTS-M'} vs MG, seed ${seed}`);
+    }
+  }
+});
+
+test('many random valid setups round-trip through the hash', () => {
+  const r = rng(20240601);
+  for (let i = 0; i < 500; i++) {
+    const s = randomSetup(r);
+    assert.deepEqual(validateSetup(s), [], JSON.stringify(s));
+    const h = encodeHash(s);
+    const { setup, errors } = decodeHash(`#${h}`);
+    assert.deepEqual(errors, [], h);
+    assertSetupClose(setup, s, `setup ${i} (${h})`);
+    // The text is stable: encoding the decoded setup gives the same hash.
+    assert.equal(encodeHash(setup), h);
+  }
+});
+
+test('the hash writes only what differs, in the stable key order, angles in degrees', () => {
+  const s = presetSetup('II', 3);
+  s.p1 = 'smcts-m:policy=rm';
+  s.aircraft2.rollRate = deg(30);
+  s.winSet.bearingMax = deg(25);
+  s.kGame = 100;
+  s.check = 'decision';
+  s.start1 = { x: 1, y: -2, heading: deg(90), bank: 0 };
+  s.start2 = { x: 0, y: 0, heading: deg(-45), bank: deg(10) };
+  const h = encodeHash(s);
+  assert.equal(h, 'p1=smcts-m%3Apolicy%3Drm&roll2=30&psi=25&check=decision&s1=1%2C-2%2C90%2C0&s2=0%2C0%2C-45%2C10&seed=3&k=100');
+  const keys = [...new URLSearchParams(h).keys()];
+  const order = ['case', 'p1', 'p2', 'v1', 'roll1', 'bank1', 'v2', 'roll2', 'bank2', 'dmin', 'dmax', 'psi', 'phi', 'check', 's1', 's2', 'seed', 'k'];
+  assert.deepEqual(keys, order.filter((k) => keys.includes(k)));
+  assert.deepEqual(SETUP_FIELDS.map((f) => f.key), order);
+  // An angle that is not a round number of degrees keeps full precision.
+  const t = cloneSetup(DEFAULT_SETUP);
+  t.aircraft1.bankMax = 0.3;
+  const v = new URLSearchParams(encodeHash(t)).get('bank1');
+  assert.ok(v.length > 10, v);
+  assert.equal(decodeHash(encodeHash(t)).setup.aircraft1.bankMax, 0.3);
+  // A tiny perturbation of a round angle still writes the round number.
+  t.aircraft1.bankMax = deg(20) * (1 + 1e-12);
+  assert.equal(new URLSearchParams(encodeHash(t)).get('bank1'), '20');
+});
+
+test('the paper case is read from the values, and case= starts from that preset', () => {
+  const { setup, errors } = decodeHash('case=III&seed=7');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(setup, presetSetup('III', 7));
+  // The same values without case= are still case III.
+  const d = decodeHash('roll2=22.5&seed=7');
+  assert.deepEqual(d.setup, presetSetup('III', 7));
+  // A case with another key on top is that case's values plus the key.
+  const e = decodeHash('case=IV&k=10');
+  assert.equal(e.setup.aircraft1.rollRate, deg(22.5));
+  assert.equal(e.setup.kGame, 10);
+  assert.equal(e.setup.case, null);
+  assert.equal(describeSetup(e.setup), 'custom: smcts-m vs mg');
+  assert.equal(decodeHash('case=ii').setup.case, 'II');
+});
+
+// Bad values of every key: each gives exactly one error that names the key, and the
+// default stays.
+const BAD_VALUES = {
+  case: ['V', '0', '', 'I I'],
+  p1: ['foo', 'mg:policy=rm', 'smcts-m:policy=thompson,c=1', 'mg4', 'smcts:c=-1', 'smcts-m:nodes=0', ''],
+  p2: ['smcts-m:discount=0', 'mg-0', 'smcts:bogus=1'],
+  v1: ['0', '-1', 'abc', '10000.001', '1e999', 'NaN', 'Infinity', '', '0x10', '2.5m'],
+  roll1: ['-1', 'abc', '572958', '-0.001'],
+  bank1: ['90', '-1', '1000', ''],
+  v2: ['-2.5', '1e5'],
+  roll2: ['1e6', 'x'],
+  bank2: ['90.0', '180'],
+  dmin: ['-0.1', '5', 'abc', '3'],
+  dmax: ['0.05', '0', '-1', '0.1', 'inf'],
+  psi: ['0', '181', 'abc', '-30'],
+  phi: ['0', '170', '200', '150.0001'],
+  check: ['sometimes', '', 'sub step'],
+  seed: ['-1', '1.5', '9007199254740992', 'abc', '', '1e3', '+5'],
+  k: ['0', '100001', '1.5', 'abc', '-70'],
+};
+
+test('each bad value gives one error naming the key and keeps the default', () => {
+  for (const [key, values] of Object.entries(BAD_VALUES)) {
+    for (const value of values) {
+      const hash = new URLSearchParams([[key, value]]).toString();
+      const { setup, errors } = decodeHash(hash);
+      assert.equal(errors.length, 1, `${hash}: ${JSON.stringify(errors)}`);
+      assert.equal(errors[0].key, key, hash);
+      assert.equal(errors[0].value, value, hash);
+      assert.ok(errors[0].message.startsWith(`${key} = ${JSON.stringify(value)} is not allowed: `), errors[0].message);
+      assert.deepEqual(setup, cloneSetup(DEFAULT_SETUP), hash);
+    }
+  }
+  // The message gives the rule with its unit.
+  assert.equal(decodeHash('roll1=abc').errors[0].message,
+    'roll1 = "abc" is not allowed: must be a number in [0, 572957.8] deg/s');
+  assert.equal(decodeHash('bank1=90').errors[0].message,
+    'bank1 = "90" is not allowed: must be a number in [0, 90) deg');
+  assert.match(decodeHash('dmax=0.05').errors[0].message, /greater than d_min \(0\.1 m\)/);
+});
+
+test('bad starts: each start is checked, against its own aircraft\'s bank limit', () => {
+  const good = '1,2,90,0';
+  for (const bad of ['1,2,3', 'a,b,c,d', '0,0,0,30', '2e6,0,0,0', '0,0,1e7,0', '', '1,2,3,4,5']) {
+    for (const [k, other] of [['s1', 's2'], ['s2', 's1']]) {
+      const hash = new URLSearchParams([[k, bad], [other, good]]).toString();
+      const { setup, errors } = decodeHash(hash);
+      assert.equal(errors.length, 1, `${hash}: ${JSON.stringify(errors)}`);
+      assert.equal(errors[0].key, k);
+      assert.match(errors[0].message, new RegExp(`^${k} = `));
+      assert.equal(setup.start1, null);
+      assert.equal(setup.start2, null);
+    }
+  }
+  // A bank of 30 deg is fine once that aircraft's bank limit allows it.
+  const ok = decodeHash('bank1=40&s1=0,0,0,30&s2=1,1,0,-23');
+  assert.deepEqual(ok.errors, []);
+  assert.equal(ok.setup.start1.bank, deg(30));
+  assert.equal(ok.setup.start2.bank, deg(-23));
+  assert.equal(decodeHash('bank2=10&s1=0,0,0,0&s2=1,1,0,-23').errors[0].key, 's2');
+});
+
+test('s1 without s2 (and s2 without s1) is an error; the starts stay drawn', () => {
+  for (const k of ['s1', 's2']) {
+    const { setup, errors } = decodeHash(`${k}=0,0,0,0`);
+    assert.equal(errors.length, 1);
+    assert.equal(errors[0].key, k);
+    assert.match(errors[0].message, /both starts or neither/);
+    assert.equal(setup.start1, null);
+    assert.equal(setup.start2, null);
+  }
+});
+
+test('unknown and repeated keys are reported; "#" is optional', () => {
+  for (const [hash, key] of [['foo=1', 'foo'], ['SEED=3', 'SEED'], ['seed=3&Seed=4', 'Seed'], ['=5', ''], ['s3=1', 's3']]) {
+    const { setup, errors } = decodeHash(hash);
+    assert.equal(errors.length, 1, hash);
+    assert.equal(errors[0].key, key);
+    assert.match(errors[0].message, /is not a setup key: use one of case, p1, p2/);
+    assert.equal(setup.seed, hash.startsWith('seed=3') ? 3 : 1);
+  }
+  const dup = decodeHash('seed=2&seed=3');
+  assert.equal(dup.setup.seed, 2);
+  assert.equal(dup.errors.length, 1);
+  assert.match(dup.errors[0].message, /^seed = "3" is not allowed: given more than once/);
+  assert.deepEqual(decodeHash('#seed=3&k=5'), decodeHash('seed=3&k=5'));
+  assert.equal(decodeHash('#seed=3').setup.seed, 3);
+});
+
+test('hostile input never throws and comes back as plain data', () => {
+  const xss = '<img src=x onerror=alert(1)>';
+  for (const hash of [
+    `p1=${encodeURIComponent(xss)}`, `${encodeURIComponent(xss)}=1`, xss, `#${xss}`,
+    '%E0%A4%A', 'seed=%E0%A4%A', '%', '%%%', 'p1=%FF%FE', '====', '#?#?',
+  ]) {
+    const { setup, errors } = decodeHash(hash);
+    assert.ok(Array.isArray(errors));
+    assert.ok(errors.length >= 1, hash);
+    for (const e of errors) {
+      assert.deepEqual(Object.keys(e).sort(), ['key', 'message', 'value']);
+      for (const v of Object.values(e)) assert.equal(typeof v, 'string');
+    }
+    assert.deepEqual(setup, cloneSetup(DEFAULT_SETUP), hash);
+  }
+  const e = decodeHash(`p1=${encodeURIComponent(xss)}`).errors[0];
+  assert.equal(e.key, 'p1');
+  assert.equal(e.value, xss); // the raw text, for textContent; never markup
+  // Over-long values are refused and cut in the report.
+  const long = `p1=${'x'.repeat(10000)}`;
+  assert.equal(long.length, 10003);
+  const l = decodeHash(long);
+  assert.equal(l.errors.length, 1);
+  assert.match(l.errors[0].message, /longer than 200 characters/);
+  assert.ok(l.errors[0].value.length <= 201 && l.errors[0].message.length < 300);
+  assert.equal(decodeHash(`seed=${'9'.repeat(201)}`).errors.length, 1);
+  // Thousands of junk keys are cut off.
+  const junk = decodeHash('a&'.repeat(5000));
+  assert.ok(junk.errors.length <= 65, String(junk.errors.length));
+  // Empty entries are no entries.
+  assert.deepEqual(decodeHash('&&&'), { setup: cloneSetup(DEFAULT_SETUP), errors: [] });
+  // Not even a string.
+  for (const v of [undefined, null, 42, {}, []]) assert.deepEqual(decodeHash(v).setup, cloneSetup(DEFAULT_SETUP));
+});
+
+// Canonical strings of every kind and option.
+const CANONICAL = [
+  ...TACTIC_KINDS,
+  'smcts-m:policy=thompson', 'smcts-m:policy=thompson,c1=2,c2=0.5', 'smcts-m:policy=ucb1-tuned',
+  'smcts-m:policy=ucb1-tuned,c=0.7', 'smcts-m:c=0', 'smcts-m:c=1000000', 'smcts:policy=exp3',
+  'smcts:policy=exp3,explore=0.1', 'smcts-g:policy=rm', 'smcts-g:policy=rm,explore=1',
+  'smcts-eg:epsilon=0', 'smcts-eg:epsilon=1', 'smcts-eg:epsilon=0.25',
+  'smcts-m:final=robust', 'smcts-m:final=robust-max', 'smcts-m:final=secure', 'smcts-m:final=secure,a=0',
+  'smcts-m:final=secure,a=2.5', 'smcts-m:final=mixed', 'smcts-m:final=nash',
+  'smcts-m:iterations=1', 'smcts-m:iterations=10000000000', 'smcts-m:time-ms=0.5', 'smcts-m:time-ms=3600000',
+  'smcts-m:nodes=1', 'smcts-m:nodes=50000000', 'smcts-m:iterations=500,nodes=9',
+  'smcts-m:iterations=500,time-ms=20,nodes=100', 'smcts-m:time-ms=20,nodes=9',
+  'smcts-m:discount=1', 'smcts-m:discount=0.001', 'smcts-m:horizon=1', 'smcts-m:horizon=1000',
+  'smcts-m:reuse=true', 'smcts-m:policy=rm,explore=0.05,final=mixed,iterations=5000,discount=0.9,horizon=20,reuse=true',
+];
+
+test('tactics: parse and format round-trip for every kind and option', () => {
+  for (const t of CANONICAL) {
+    const p = parseTactic(t);
+    assert.equal(formatTactic(p), t);
+    assert.deepEqual(parseTactic(formatTactic(p)), p, t);
+    assert.ok(TACTIC_KINDS.includes(p.kind));
+  }
+  for (const kind of TACTIC_KINDS) assert.deepEqual(parseTactic(kind), { kind, options: {} });
+  // Options are typed and keyed as in SMCTS_OPTIONS.
+  assert.deepEqual(parseTactic('smcts-m:final=secure,a=2,iterations=500,time-ms=20,reuse=true'),
+    { kind: 'smcts-m', options: { final: 'secure', a: 2, iterations: 500, 'time-ms': 20, reuse: true } });
+  const keys = SMCTS_OPTIONS.map((o) => o.key);
+  for (const k of ['policy', 'c', 'c1', 'c2', 'explore', 'playout', 'epsilon', 'final', 'a', 'nodes', 'iterations', 'time-ms', 'discount', 'horizon', 'reuse']) {
+    assert.ok(keys.includes(k), k);
+  }
+  // The random tactics of the setup generator too.
+  const r = rng(7);
+  for (let i = 0; i < 2000; i++) {
+    const text = formatTactic(randomTactic(r));
+    assert.equal(formatTactic(parseTactic(text)), text);
+  }
+});
+
+test('tactics: the core\'s spellings and its left-to-right rules', () => {
+  const canon = (t) => formatTactic(parseTactic(t));
+  assert.equal(canon('mg-2'), 'mg2');
+  assert.equal(canon('MG-3'), 'mg3');
+  assert.equal(canon('mg1'), 'mg');
+  assert.equal(canon(' SMCTS-M : POLICY = RM , Iterations = 500 '), 'smcts-m:policy=rm,iterations=500');
+  assert.equal(canon('smcts-m:policy=ucb,final_move=robustmax,k_sim=5,gamma=0.5'), 'smcts-m:final=robust-max,discount=0.5,horizon=5');
+  assert.equal(canon('smcts-m:policy=rm,exploration=0.1'), 'smcts-m:policy=rm,explore=0.1');
+  assert.equal(canon('smcts-m:policy=duct'), 'smcts-m');
+  assert.equal(canon('smcts-m:policy=ucb1,c=0.2,nodes=9'), 'smcts-m'); // the paper's own values
+  assert.equal(canon('smcts-m:c=0.5,policy=rm'), 'smcts-m:policy=rm'); // policy= resets its parameters
+  assert.equal(canon('smcts-m:nodes=9,iterations=500'), 'smcts-m:iterations=500'); // nodes=9 is the paper budget, which iterations= replaces
+  assert.equal(canon('smcts-m:iterations=500,nodes=9'), 'smcts-m:iterations=500,nodes=9');
+  assert.equal(canon('smcts-m:playout=random'), 'smcts'); // the kind follows the playout, as the core names it
+  assert.equal(canon('smcts:playout=eps-greedy'), 'smcts-eg');
+  assert.equal(canon('smcts-m:epsilon=0.3'), 'smcts-eg:epsilon=0.3');
+  assert.equal(canon('smcts-m:a=3'), 'smcts-m:final=secure,a=3');
+  assert.equal(canon('smcts-m:reuse'), 'smcts-m:reuse=true');
+  assert.equal(canon('smcts-m:reuse=off'), 'smcts-m');
+  assert.equal(canon('smcts-m:,,'), 'smcts-m');
+  assert.equal(canon('hold:'), 'hold');
+  // Options as a form gives them: text, empty = not set, timeMs spelled the JS way.
+  assert.equal(formatTactic({ kind: 'smcts-m', options: { policy: 'thompson', c1: '2', c2: '', nodes: null, reuse: false } }), 'smcts-m:policy=thompson,c1=2');
+  assert.equal(formatTactic({ kind: 'smcts-m', options: { timeMs: 50, iterations: '100' } }), 'smcts-m:iterations=100,time-ms=50');
+  assert.equal(formatTactic({ kind: 'mg', options: {} }), 'mg');
+  assert.equal(formatTactic({ kind: 'smcts-m' }), 'smcts-m');
+});
+
+test('tactics: bad strings throw errors that name the problem', () => {
+  const cases = [
+    ['foo', 'kind', /"foo" is not a tactic: use one of hold, random/],
+    ['', 'kind', /empty tactic/],
+    ['mg4', 'kind', /depth k must be in \[1, 3\]/],
+    ['mg0', 'kind', /depth/],
+    [':policy=rm', 'kind', /is not a tactic/],
+    ['mg:policy=rm', 'kind', /tactic mg has no options/],
+    ['hold:c=1', 'kind', /tactic hold has no options/],
+    ['smcts-m:policy=thompson,c=1', 'c', /c does not apply to policy thompson/],
+    ['smcts-m:c1=1', 'c1', /c1 does not apply to policy ucb1/],
+    ['smcts-m:explore=0.1', 'explore', /explore does not apply to policy ucb1/],
+    ['smcts-m:policy=rm,c=1', 'c', /does not apply to policy rm/],
+    ['smcts-m:c=abc', 'c', /^c = "abc" is not allowed: must be a number in \[0, 1000000\]/],
+    ['smcts-m:c=-1', 'c', /^c = "-1" is not allowed/],
+    ['smcts-m:c=1e7', 'c', /not allowed/],
+    ['smcts-m:policy=thompson,c1=0', 'c1', /must be a number in \(0, 1000000\]/],
+    ['smcts-m:policy=rm,explore=0', 'explore', /in \(0, 1\]/],
+    ['smcts-m:policy=exp3,explore=1.5', 'explore', /in \(0, 1\]/],
+    ['smcts-m:epsilon=1.5', 'epsilon', /in \[0, 1\]/],
+    ['smcts-m:a=-1', 'a', /in \[0, 1000000\]/],
+    ['smcts-m:nodes=0', 'nodes', /must be an integer in \[1, 50000000\]/],
+    ['smcts-m:nodes=50000001', 'nodes', /integer/],
+    ['smcts-m:nodes=1.5', 'nodes', /integer/],
+    ['smcts-m:nodes=1e3', 'nodes', /integer/],
+    ['smcts-m:iterations=10000000001', 'iterations', /in \[1, 10000000000\]/],
+    ['smcts-m:iterations=-5', 'iterations', /integer/],
+    ['smcts-m:time-ms=0', 'time-ms', /in \(0, 3600000\]/],
+    ['smcts-m:time-ms=nan', 'time-ms', /a number/],
+    ['smcts-m:discount=0', 'discount', /in \(0, 1\]/],
+    ['smcts-m:discount=1.01', 'discount', /in \(0, 1\]/],
+    ['smcts-m:horizon=0', 'horizon', /in \[1, 1000\]/],
+    ['smcts-m:horizon=1001', 'horizon', /in \[1, 1000\]/],
+    ['smcts-m:policy=foo', 'policy', /must be one of ucb1, thompson, ucb1-tuned, exp3, rm/],
+    ['smcts-m:policy', 'policy', /must be one of/],
+    ['smcts-m:playout=foo', 'playout', /must be one of random, epsilon-greedy, greedy, matrix/],
+    ['smcts-m:final=foo', 'final', /must be one of max, robust, robust-max, secure, mixed, nash/],
+    ['smcts-m:reuse=maybe', 'reuse', /true or false/],
+    ['smcts-m:bogus=1', 'kind', /"bogus" is not an SMCTS option: use one of policy, c, c1/],
+    ['smcts-m:=1', 'kind', /is not an SMCTS option/],
+    [`smcts-m:${'c=0.2,'.repeat(40)}`, 'kind', /longer than 200/],
+  ];
+  for (const [text, key, re] of cases) {
+    assert.throws(() => parseTactic(text), (e) => {
+      assert.ok(e instanceof Error);
+      assert.match(e.message, re, text);
+      assert.equal(e.key, key, text);
+      return true;
+    }, text);
+  }
+  assert.throws(() => parseTactic(undefined), Error);
+  assert.throws(() => formatTactic({ kind: 'smcts-m', options: { policy: 'thompson', c: 1 } }), /c does not apply to policy thompson/);
+  assert.throws(() => formatTactic({ kind: 'mg', options: { policy: 'rm' } }), /no options/);
+  assert.throws(() => formatTactic({ kind: 'smcts-m', options: { horizon: 1.5 } }), /integer/);
+  assert.throws(() => formatTactic({ kind: 'smcts-m', options: { nope: 1 } }), /not an SMCTS option/);
+  assert.throws(() => formatTactic({ kind: 'nope' }), /not a tactic/);
+});
+
+test('SMCTS_OPTIONS describes every option with its type, range and default', () => {
+  for (const o of SMCTS_OPTIONS) {
+    assert.equal(typeof o.key, 'string');
+    assert.ok(['enum', 'number', 'integer', 'boolean'].includes(o.type), o.key);
+    assert.ok(o.label && o.help, o.key);
+    if (o.type === 'enum') {
+      assert.ok(o.values.includes(o.default), o.key);
+      for (const v of o.values) assert.equal(formatTactic(parseTactic(`smcts-m:${o.key}=${v}`)).length > 0, true);
+    }
+    if (o.type === 'number' || o.type === 'integer') {
+      assert.ok(o.max > o.min, o.key);
+      // The bounds are the core's: the ends are accepted or refused as the table says.
+      const when = o.when ? Object.entries(o.when).map(([k, v]) => `${k}=${v[0]},`).join('') : '';
+      const at = (v) => () => parseTactic(`smcts-m:${when}${o.key}=${v}`);
+      if (o.minOpen) assert.throws(at(o.min), o.key); else at(o.min)();
+      if (o.maxOpen) assert.throws(at(o.max), o.key); else at(o.max)();
+      assert.throws(at(o.max * 1.001 + 1), o.key);
+      if (o.default !== null) at(o.default)();
+    }
+  }
+});
+
+test('toEngagementConfig and toStudyConfig give the wasm shapes', () => {
+  const s = presetSetup('III', 9);
+  const e = toEngagementConfig(s);
+  assert.deepEqual(e, {
+    aircraft1: { speed: 2.5, rollRate: deg(45), bankMax: deg(23) },
+    aircraft2: { speed: 2.5, rollRate: deg(22.5), bankMax: deg(23) },
+    rules: { winSet: { dMin: 0.1, dMax: 3, bearingMax: deg(30), angleOffMax: deg(60) }, check: 'substep' },
+    seed: 9,
+    kGame: 70,
+  });
+  assert.ok(!('start1' in e) && !('start2' in e));
+  s.start1 = { x: 1, y: 2, heading: 0.5, bank: 0 };
+  s.start2 = { x: -1, y: 0, heading: -0.5, bank: 0.1 };
+  const f = toEngagementConfig(s);
+  assert.deepEqual(f.start1, s.start1);
+  assert.deepEqual(f.start2, s.start2);
+  assert.notEqual(f.start1, s.start1); // a copy, not the setup's object
+  const st = toStudyConfig(presetSetup('IV', 5), 200);
+  assert.deepEqual(st, {
+    p1: 'smcts-m', p2: 'mg',
+    aircraft1: { speed: 2.5, rollRate: deg(22.5), bankMax: deg(23) },
+    aircraft2: { speed: 2.5, rollRate: deg(45), bankMax: deg(23) },
+    winSet: { dMin: 0.1, dMax: 3, bearingMax: deg(30), angleOffMax: deg(60) },
+    check: 'substep', kGame: 70, games: 200, seed: 5,
+  });
+});
+
+test('describeSetup names the case or the tactics', () => {
+  assert.equal(describeSetup(presetSetup('II', 3)), 'Case II: SMCTS-M vs MG, seed 3');
+  assert.equal(describeSetup(presetSetup('I', 0)), 'Case I: MG vs MG, seed 0');
+  const s = presetSetup('II', 3);
+  s.p1 = 'smcts-m:policy=rm';
+  s.p2 = 'mg-3';
+  assert.equal(describeSetup(s), 'custom: smcts-m:policy=rm vs mg3');
+});
+
+test('setField edits one field, checks it against the rest, resets the case', () => {
+  const s = presetSetup('II', 1);
+  const a = setField(s, 'roll2', '22.5');
+  assert.equal(a.error, null);
+  assert.equal(a.setup.aircraft2.rollRate, deg(22.5));
+  assert.equal(a.setup.case, null);
+  assert.equal(matchCase(a.setup), 'III');
+  assert.equal(s.aircraft2.rollRate, deg(45)); // the input is not touched
+  const b = setField(s, 'dmin', '3');
+  assert.equal(b.error.key, 'dmin');
+  assert.match(b.error.message, /^dmin = "3" is not allowed: must be less than d_max \(3 m\)/);
+  assert.deepEqual(b.setup, s);
+  assert.equal(setField(s, 'phi', '151').error.key, 'phi');
+  assert.equal(setField(s, 'p1', 'smcts-m:c=9,policy=rm').setup.p1, 'smcts-m:policy=rm');
+  assert.match(setField(s, 'p1', 'mg:c=1').error.message, /^p1 = "mg:c=1" is not allowed: tactic mg has no options/);
+  assert.equal(setField(s, 'k', '12').setup.kGame, 12);
+  assert.equal(setField(s, 'check', 'decision').setup.check, 'decision');
+  assert.equal(setField(s, 'seed', '77').setup.seed, 77);
+  assert.equal(setField(s, 'case', 'I').error.key, 'case');
+  // A custom start's bank limits the bank limit, and the starts go in pairs.
+  const c = cloneSetup(s);
+  c.start1 = { x: 0, y: 0, heading: 0, bank: deg(20) };
+  c.start2 = { x: 1, y: 1, heading: 0, bank: 0 };
+  assert.match(setField(c, 'bank1', '15').error.message, /custom start's bank \(20 deg\)/);
+  assert.equal(setField(c, 'bank1', '25').error, null);
+  assert.equal(setField(c, 's1', '1,1,45,-10').setup.start1.heading, deg(45));
+  assert.equal(setField(s, 's1', '1,1,45,-10').error.key, 's1');
+  const cleared = setField(c, 's2', '');
+  assert.equal(cleared.setup.start1, null);
+  assert.equal(cleared.setup.start2, null);
+  // fieldText is what the form shows.
+  assert.equal(fieldText(s, 'roll1'), '45');
+  assert.equal(fieldText(c, 's1'), '0,0,0,20');
+  assert.equal(fieldText(s, 's1'), '');
+});
+
+test('validateSetup reports what the core would refuse', () => {
+  assert.deepEqual(validateSetup(DEFAULT_SETUP), []);
+  const s = cloneSetup(DEFAULT_SETUP);
+  s.aircraft1.speed = 0;
+  s.winSet.dMax = 0.05;
+  s.p2 = 'smcts-m:policy=thompson,c=1';
+  s.start1 = { x: 0, y: 0, heading: 0, bank: 0 };
+  s.seed = -1;
+  s.kGame = 0;
+  const keys = validateSetup(s).map((e) => e.key);
+  assert.deepEqual(keys, ['p2', 'v1', 'dmax', 's1', 'seed', 'k']);
+  for (const bad of [null, 5, 'x', {}]) assert.ok(validateSetup(bad).length > 0);
+});
+
+// The same values are refused by this module and by the core (the native CLI reads
+// the same validation as the wasm build). Skipped without cargo.
+test('the numeric limits agree with the core (native CLI)', { timeout: 900000 }, (t) => {
+  const which = spawnSync('cargo', ['--version'], { encoding: 'utf8' });
+  if (which.error || which.status !== 0) {
+    t.skip('cargo is not installed: cannot run the native CLI to compare limits');
+    return;
+  }
+  const help = spawnSync('cargo', ['run', '--release', '-q', '--bin', 'dogfight', '--', 'play', '--help'], { cwd: REPO, encoding: 'utf8' });
+  if (help.status !== 0) {
+    t.skip(`the native CLI did not build or run (status ${help.status}): ${String(help.stderr).slice(0, 300)}`);
+    return;
+  }
+  for (const flag of ['--p1-roll-rate', '--p2-bank-max', '--p1-speed', '--k-game', '--p1']) assert.ok(help.stdout.includes(flag), flag);
+  const targetDir = process.env.CARGO_TARGET_DIR ? path.resolve(REPO, process.env.CARGO_TARGET_DIR) : path.join(REPO, 'target');
+  const bin = path.join(targetDir, 'release', process.platform === 'win32' ? 'dogfight.exe' : 'dogfight');
+  const run = (args) => {
+    // One maneuver is enough to get past validation; keep the accepted runs short.
+    const all = ['play', ...(args[0] === '--k-game' ? [] : ['--k-game', '1']), ...args];
+    const r = existsSync(bin)
+      ? spawnSync(bin, all, { cwd: REPO, encoding: 'utf8' })
+      : spawnSync('cargo', ['run', '--release', '-q', '--bin', 'dogfight', '--', ...all], { cwd: REPO, encoding: 'utf8' });
+    return r.status;
+  };
+  // [CLI flag, value, hash key (same units: deg/s, deg, m/s), should both refuse?]
+  const limits = [
+    ['--p1-roll-rate', '-1', 'roll1', true],
+    ['--p1-roll-rate', '572957', 'roll1', false],
+    ['--p1-roll-rate', '572958', 'roll1', true], // just above 10^4 rad/s
+    ['--p2-bank-max', '90', 'bank2', true],
+    ['--p2-bank-max', '89.99', 'bank2', false],
+    ['--p1-speed', '0', 'v1', true],
+    ['--p1-speed', '10000', 'v1', false],
+    ['--p1-speed', '10000.01', 'v1', true],
+    ['--k-game', '0', 'k', true],
+    ['--k-game', '100001', 'k', true],
+    ['--p1', 'smcts-m:policy=thompson,c=1', 'p1', true],
+    ['--p1', 'smcts-m:horizon=1001', 'p1', true],
+    ['--p1', 'smcts-m:horizon=1000,nodes=1', 'p1', false],
+    ['--p1', 'smcts-m:policy=rm,explore=0', 'p1', true],
+    ['--p1', 'mg4', 'p1', true],
+  ];
+  for (const [flag, value, key, refuse] of limits) {
+    const status = run([flag, value]);
+    const js = decodeHash(new URLSearchParams([[key, value]]).toString()).errors;
+    assert.equal(status, refuse ? 2 : 0, `CLI ${flag} ${value}: exit ${status}`);
+    assert.equal(js.length > 0, refuse, `JS ${key}=${value}: ${JSON.stringify(js)}`);
+  }
+});
