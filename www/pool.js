@@ -34,7 +34,7 @@ export class Cancelled extends Error {
 
 const MAX_ATTEMPTS = 3;
 
-export class Pool {
+export class Pool extends EventTarget {
   /**
    * @param {object} o
    * @param {object} o.wasm the page's initialised wasm module (for merging reports)
@@ -42,15 +42,23 @@ export class Pool {
    * @param {URL|string} [o.workerUrl] the worker script
    * @param {string} [o.module] the wasm glue module's URL, as the worker imports it
    * @param {string} [o.wasmUrl] the .wasm URL (default: next to the glue module)
-   * @param {(pool: Pool) => void} [o.onChange] called when workers die or are replaced
+   * @param {WebAssembly.Module} [o.wasmModule] the compiled module, sent to every worker
+   *   so that the page compiles the wasm once
+   * @param {(pool: Pool) => void} [o.onChange] called when workers start, die or are
+   *   replaced (also dispatched as a `change` event)
    */
-  constructor({ wasm, size, workerUrl, module, wasmUrl, onChange } = {}) {
+  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange } = {}) {
+    super();
     this.wasm = wasm;
+    this.wasmModule = wasmModule;
     this.size = Math.max(1, Math.min(64, size ?? (globalThis.navigator?.hardwareConcurrency || 2)));
     this.workerUrl = workerUrl ?? new URL('./worker.js', import.meta.url);
     this.module = module ?? new URL('./pkg/smcts_dogfight.js', import.meta.url).href;
     this.wasmUrl = wasmUrl;
-    this.onChange = onChange ?? (() => {});
+    this.onChange = (pool) => {
+      onChange?.(pool);
+      this.dispatchEvent(new Event('change'));
+    };
     /** How many workers were replaced after a death. */
     this.replaced = 0;
     this.queue = [];
@@ -103,7 +111,7 @@ export class Pool {
         this.#died(slot, ev.message ?? 'error');
       };
       worker.onmessageerror = () => this.#died(slot, 'message error');
-      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl });
+      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule });
     });
   }
 

@@ -7,6 +7,8 @@
 //                                             result { decision } (non-search tactic) or
 //                                             result { report, progress } (SMCTS)
 //   games { study, from, to }              -> progress { done }* then result { results }
+//   matrix { matrix, policy, schedule, final?, seed? }
+//                                          -> progress { points }* then result { points }
 //   replay { study, index }                -> result { replay } (one study game's frames)
 //   cancel { target }                      -> the running request `target` stops and
 //                                             replies error { cancelled: true }
@@ -141,11 +143,27 @@ async function games(msg) {
   post({ type: 'result', id: msg.id, results });
 }
 
+/** The engine on a one-shot matrix game at growing budgets: a convergence curve. */
+async function matrixRuns(msg) {
+  const points = [];
+  const nash = wasm.solveMatrixGame(msg.matrix);
+  for (const iterations of msg.schedule) {
+    const r = wasm.matrixSearch(msg.matrix, { policy: msg.policy, iterations, final: msg.final ?? 'mixed', seed: msg.seed ?? 0 });
+    points.push({ ...r, iterations, nashRow: r.nashRow ?? nash.row, nashCol: r.nashCol ?? nash.col });
+    post({ type: 'progress', id: msg.id, points });
+    await yieldNow();
+    checkCancel(msg.id);
+  }
+  post({ type: 'result', id: msg.id, points });
+}
+
 async function handle(msg) {
   switch (msg.type) {
     case 'init': {
       const mod = await import(msg.module ?? './pkg/smcts_dogfight.js');
-      await mod.default(msg.wasmUrl ? { module_or_path: msg.wasmUrl } : undefined);
+      // A compiled module from the page (compiled once per page), else the URL.
+      const source = msg.wasmModule ?? msg.wasmUrl;
+      await mod.default(source ? { module_or_path: source } : undefined);
       wasm = mod;
       post({ type: 'ready', id: msg.id, version: mod.version() });
       return;
@@ -154,6 +172,8 @@ async function handle(msg) {
       return decide(msg);
     case 'games':
       return games(msg);
+    case 'matrix':
+      return matrixRuns(msg);
     case 'replay': {
       const replay = wasm.replayGame(msg.study, msg.index);
       post({ type: 'result', id: msg.id, replay }, [replay.frames.buffer]);

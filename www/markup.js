@@ -1,0 +1,143 @@
+// The playground's markup, shared by the page (index.html) and the widget
+// (widget.js): one static template, no data in it (everything dynamic is set through
+// textContent and attributes by playground.js), so it is safe to parse.
+
+/** The static markup of one playground (ids are unique within its root). */
+export const PLAYGROUND_HTML = `
+<div role="alert" class="banner error" data-testid="hash-error" id="hash-error" hidden></div>
+<div class="layout">
+  <section class="stage" id="arena-section" data-part="arena" aria-labelledby="arena-title">
+    <h2 id="arena-title" class="visually-hidden">Arena</h2>
+    <div class="toolbar" data-part="toolbar" role="toolbar" aria-label="Engagement">
+      <button type="button" id="play" data-testid="play" aria-pressed="false" title="Play / pause (space)">Play</button>
+      <button type="button" id="step" data-testid="step" title="One maneuver of both aircraft (n)">Step</button>
+      <button type="button" id="reset" data-testid="reset" title="Back to the start (r)">Reset</button>
+      <label class="inline">Speed
+        <select id="speed" data-testid="speed">
+          <option value="0.5">0.5×</option>
+          <option value="1" selected>1×</option>
+          <option value="2">2×</option>
+          <option value="4">4×</option>
+          <option value="16">16×</option>
+        </select>
+      </label>
+      <label class="inline" title="Workers that search each decision in parallel (root-parallel search, statistics merged)">Search workers
+        <select id="search-workers" data-testid="search-workers"></select>
+      </label>
+      <button type="button" id="fit" title="Zoom to fit (0)">Fit</button>
+      <span class="status" id="status" data-testid="status" role="status" aria-live="polite" data-outcome="ongoing" data-maneuvers="0">loading…</span>
+    </div>
+    <div class="arena-wrap">
+      <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
+    </div>
+    <p class="setup-label" id="setup-label" aria-live="polite"></p>
+
+    <section class="human" data-part="human" aria-labelledby="human-title">
+      <h3 id="human-title">You vs the AI</h3>
+      <div class="human-row">
+        <label class="inline">Fly
+          <select id="human-side" data-testid="human-side">
+            <option value="none" selected>nobody (watch)</option>
+            <option value="1">blue (1)</option>
+            <option value="2">red (2)</option>
+          </select>
+        </label>
+        <label class="inline">Timing
+          <select id="human-mode" data-testid="human-mode">
+            <option value="turn" selected>turn by turn</option>
+            <option value="realtime">real time (1 maneuver / s)</option>
+          </select>
+        </label>
+        <div class="human-buttons" role="group" aria-label="Your maneuver">
+          <button type="button" id="human-left" data-testid="human-left" aria-keyshortcuts="ArrowLeft a" disabled>◀ Left <kbd>A</kbd></button>
+          <button type="button" id="human-hold" data-testid="human-hold" aria-keyshortcuts="ArrowDown s" disabled>Hold <kbd>S</kbd></button>
+          <button type="button" id="human-right" data-testid="human-right" aria-keyshortcuts="ArrowRight d" disabled>Right ▶ <kbd>D</kbd></button>
+        </div>
+        <span class="score" id="score" data-testid="score" data-you="0" data-ai="0" data-draws="0">You 0 – AI 0 – draws 0</span>
+      </div>
+      <p class="hint" id="human-hint">Pick a side to fly it with ← ↓ → or A S D. Both choices are committed at the same time: the AI decides without seeing yours.</p>
+    </section>
+  </section>
+
+  <section class="panel setup-panel" data-part="setup" aria-labelledby="setup-title">
+    <h2 id="setup-title">Setup</h2>
+    <div id="controls"></div>
+    <p class="hint">The whole setup is in the page address: copy the link to share it.</p>
+  </section>
+
+  <section class="panel insight-panel" data-part="insight" aria-labelledby="insight-title">
+    <h2 id="insight-title">Search insight: the last decision</h2>
+    <div id="insight"></div>
+  </section>
+
+  <section class="panel study-panel" data-part="study" aria-labelledby="study-title">
+    <h2 id="study-title">Monte Carlo study</h2>
+    <p class="hint">Many games from random starts (each start is played twice, the second time with the aircraft swapped), spread over the worker pool: the paper's Figures 2–3.</p>
+    <div class="study-form">
+      <label class="inline">Setup
+        <select id="study-case" data-testid="study-case">
+          <option value="current">the current setup</option>
+          <option value="I">Case I: MG vs MG</option>
+          <option value="II" selected>Case II: SMCTS-M vs MG</option>
+          <option value="III">Case III: SMCTS-M vs MG, red rolls slower</option>
+          <option value="IV">Case IV: SMCTS-M vs MG, blue rolls slower</option>
+        </select>
+      </label>
+      <label class="inline">Games <input id="study-games" data-testid="study-games" type="number" min="1" max="100000" step="1" value="100" inputmode="numeric"></label>
+      <label class="inline">Seed <input id="study-seed" data-testid="study-seed" type="number" min="0" step="1" value="1" inputmode="numeric"></label>
+      <button type="button" id="study-run" data-testid="study-run">Run study</button>
+      <button type="button" id="study-cancel" data-testid="study-cancel" disabled>Cancel</button>
+    </div>
+    <div class="study-progress">
+      <progress id="study-progress" data-testid="study-progress" value="0" max="100" aria-label="Study progress"></progress>
+      <span id="study-eta" aria-live="polite"></span>
+    </div>
+    <p class="error-text" id="study-error" role="alert" hidden></p>
+    <div id="study-result" data-testid="study-result" hidden>
+      <canvas id="study-chart" class="chart" role="img" aria-label="Win, loss and draw shares with 95% intervals"></canvas>
+      <p class="hint" id="study-claim"></p>
+      <table class="summary" id="study-summary">
+        <caption>Outcomes (Wilson 95% intervals)</caption>
+        <thead><tr><th scope="col">outcome</th><th scope="col">games</th><th scope="col">share</th><th scope="col">95% interval</th><th scope="col">mean time to win</th></tr></thead>
+        <tbody></tbody>
+      </table>
+      <div class="exports">
+        <button type="button" id="export-json" data-testid="export-json">Export JSON</button>
+        <button type="button" id="export-csv" data-testid="export-csv">Export CSV</button>
+        <button type="button" id="export-png" data-testid="export-png">Chart as PNG</button>
+      </div>
+      <details class="games-list">
+        <summary>Every game (click one to replay it in the arena)</summary>
+        <table class="games" id="study-games-table">
+          <caption>Games of the study</caption>
+          <thead><tr><th scope="col">#</th><th scope="col">start</th><th scope="col">swapped</th><th scope="col">outcome</th><th scope="col">win time</th><th scope="col">maneuvers</th></tr></thead>
+          <tbody></tbody>
+        </table>
+      </details>
+    </div>
+  </section>
+
+  <section class="panel about" id="about" data-part="about" aria-labelledby="about-title">
+    <h2 id="about-title">How it works</h2>
+    <p>This is the game of Srivastava &amp; Surana, <cite>Monte Carlo Tree Search Based Tactical Maneuvering</cite>. Two aircraft fly at a constant 2.5 m/s in a plane.
+      Every second each one picks a <strong>maneuver</strong>: roll <em>left</em>, <em>hold</em> the bank, or roll <em>right</em> (45°/s, up to 23° of bank; §4, Algorithm 2).
+      Both choose <strong>at the same time</strong>, without seeing the other's choice: a simultaneous-move game.</p>
+    <p>An aircraft <strong>wins</strong> when the other is in its <em>win set</em> (§4, Table 1): between 0.1 m and 3 m away, within 30° of its nose (the <em>bearing</em> ψ),
+      and flying away from it (the <em>angle-off</em> φ under 60°): behind the other's tail, pointing at it. The shaded sectors in the arena are the win cones. After 70 maneuvers with no win the game is a draw.</p>
+    <p><strong>MG</strong> (§3) looks one maneuver ahead: it scores the 3 × 3 joint maneuvers with a shaped reward (range and angles, Eqs. 8–9), solves that matrix game and plays its mixed Nash strategy.
+      <strong>SMCTS</strong> (§5, Algorithm 1) grows a tree whose children are joint maneuvers; each aircraft keeps its own statistics per maneuver (decoupled UCT) and picks by UCB1; leaves are scored by <em>playouts</em> of 10 s (random, greedy or MG moves: SMCTS-M uses MG).
+      The insight panel shows those statistics, the root's 3 × 3 value matrix with its Nash strategy and the principal line (ghost tracks in the arena).</p>
+    <p>The paper's <strong>Cases I–IV</strong> (§6, Table 3) compare MG against itself and SMCTS-M against MG, with equal or unequal roll rates; the study panel reproduces them.
+      Wins are checked after every 0.05 s substep by default (the aircraft close at up to 5 m/s and could otherwise fly through the win set between two checks); the paper's check between maneuvers is an option.
+      Every modelling choice is argued in <a href="https://github.com/smcts-dogfight/smcts-dogfight/blob/main/docs/model.md">docs/model.md</a>, the reproduced cases in <a href="https://github.com/smcts-dogfight/smcts-dogfight/blob/main/docs/results.md">docs/results.md</a>.</p>
+    <p class="hint">Keys: space play/pause, n step, r reset, 0 fit; when flying: ← ↓ → or A S D. Frame: x north to the right, y east downwards, so a right turn looks right.</p>
+  </section>
+</div>
+`;
+
+/** A fresh copy of the playground's markup as a DocumentFragment. */
+export function playgroundFragment(doc = document) {
+  const t = doc.createElement('template');
+  t.innerHTML = PLAYGROUND_HTML;
+  return t.content;
+}

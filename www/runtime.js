@@ -1,0 +1,58 @@
+// What every playground on a page shares: the wasm (fetched and compiled once, then
+// instantiated on the main thread and handed as a compiled module to each worker)
+// and one worker pool, reference-counted: the first playground starts it, the last
+// one to go terminates it. One pool rather than one per widget, because searches are
+// CPU-bound: navigator.hardwareConcurrency workers keep every core busy, and more
+// would only compete for them (and each worker holds its own wasm memory).
+
+import init, * as wasm from './pkg/smcts_dogfight.js';
+import { Pool } from './pool.js';
+
+const glueUrl = new URL('./pkg/smcts_dogfight.js', import.meta.url).href;
+const wasmUrl = new URL('./pkg/smcts_dogfight_bg.wasm', import.meta.url);
+let loading = null;
+let pool = null;
+let users = 0;
+
+async function compile() {
+  try {
+    return await WebAssembly.compileStreaming(fetch(wasmUrl));
+  } catch {
+    // A server that does not send application/wasm: compile from the bytes.
+    const res = await fetch(wasmUrl);
+    if (!res.ok) throw new Error(`cannot load ${wasmUrl.href}: HTTP ${res.status}`);
+    return WebAssembly.compile(await res.arrayBuffer());
+  }
+}
+
+/** The wasm module, initialised once per page: `{ wasm, module }`. */
+export function loadWasm() {
+  loading ??= (async () => {
+    const module = await compile();
+    await init({ module_or_path: module });
+    return { wasm, module };
+  })();
+  return loading;
+}
+
+/** The page's shared pool (started on first use); pair every call with releasePool. */
+export async function acquirePool() {
+  const { module } = await loadWasm();
+  users += 1;
+  pool ??= new Pool({ wasm, wasmModule: module, module: glueUrl });
+  return pool;
+}
+
+/** One user fewer; the last one terminates the workers. */
+export function releasePool() {
+  users = Math.max(0, users - 1);
+  if (users === 0 && pool) {
+    pool.destroy();
+    pool = null;
+  }
+}
+
+/** How many playgrounds hold the pool, and the pool itself (for tests). */
+export function poolState() {
+  return { users, pool };
+}
