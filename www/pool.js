@@ -96,8 +96,23 @@ export class Pool extends EventTarget {
     this.queue = [];
   }
 
+  /** A module worker from `workerUrl`, or, where the page's origin is opaque (a
+   * sandboxed iframe without allow-same-origin, where only same-origin worker URLs are
+   * allowed), from a same-origin blob that imports it (the files then need CORS). */
+  #newWorker(slot) {
+    const opts = { type: 'module', name: `dogfight-${slot.index}` };
+    try {
+      return new Worker(this.workerUrl, opts);
+    } catch (err) {
+      if (err?.name !== 'SecurityError') throw err;
+      const href = new URL(this.workerUrl, globalThis.location?.href).href;
+      const boot = new Blob([`import ${JSON.stringify(href)};\n`], { type: 'text/javascript' });
+      return new Worker(URL.createObjectURL(boot), opts);
+    }
+  }
+
   #spawn(slot) {
-    const worker = new Worker(this.workerUrl, { type: 'module', name: `dogfight-${slot.index}` });
+    const worker = this.#newWorker(slot);
     slot.worker = worker;
     slot.ready = false;
     return new Promise((resolve, reject) => {

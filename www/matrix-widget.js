@@ -1,0 +1,56 @@
+// The widget's matrix mode (<smcts-dogfight mode="matrix" game="rps" policy="rm">): the
+// SMCTS engine on a one-shot matrix game at growing budgets, run in the shared worker
+// pool, drawn by matrix-view.js as a convergence curve.
+
+import { renderMatrixView, MATRIX_PRESETS, DEFAULT_PRESET, MATRIX_POLICIES } from './matrix-view.js';
+
+let runs = 0;
+
+export class MatrixWidget {
+  /**
+   * @param {HTMLElement} container
+   * @param {{ wasm: object, pool: import('./pool.js').Pool, host: HTMLElement }} o
+   */
+  constructor(container, { pool, host }) {
+    this.pool = pool;
+    this.group = `matrix${++runs}`;
+    const game = (host.getAttribute('game') ?? '').trim();
+    const policy = (host.getAttribute('policy') ?? '').trim().toLowerCase();
+    const preset = Object.hasOwn(MATRIX_PRESETS, game) ? game : DEFAULT_PRESET;
+    const known = MATRIX_POLICIES.some((p) => p.value === policy);
+    this.box = document.createElement('div');
+    container.replaceChildren(this.box);
+    this.view = renderMatrixView(this.box, {
+      preset,
+      policy: known ? policy : 'rm',
+      onRun: (req) => this.run(req),
+    });
+    if (game && !Object.hasOwn(MATRIX_PRESETS, game)) {
+      this.view.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(MATRIX_PRESETS).join(', ')}`));
+    } else if (policy && !known) {
+      this.view.showError(new Error(`policy = "${policy}" is not allowed: must be one of ${MATRIX_POLICIES.map((p) => p.value).join(', ')}`));
+    }
+  }
+
+  async run({ matrix, policy, schedule }) {
+    this.pool.cancel(this.group);
+    this.view.setBusy(true);
+    try {
+      const r = await this.pool.run({ type: 'matrix', matrix, policy, schedule, final: 'mixed', seed: 1 }, {
+        group: this.group,
+        onProgress: (p) => this.view.showProgress(p.points),
+      });
+      this.view.showResult(r.points);
+    } catch (err) {
+      if (!err?.cancelled) this.view.showError(err);
+    } finally {
+      this.view?.setBusy(false);
+    }
+  }
+
+  destroy() {
+    this.pool.cancel(this.group);
+    this.view.destroy();
+    this.view = null;
+  }
+}
