@@ -53,8 +53,7 @@ bash scripts/test-npm.sh
 step "the page's own modules under Node (node --test tests/www/)"
 node --test tests/www/
 
-step "the playground end to end in headless Chromium (scripts/e2e.sh)"
-build_www_pkg
+step "the playground and the widget end to end in headless Chromium (scripts/e2e.sh)"
 bash scripts/e2e.sh
 
 step "all tests passed"

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The browser playground's end-to-end tests: headless Debian chromium driven by
+# playwright-core against www/ served on 127.0.0.1. Installs what it needs only when it
+# is missing (chromium from Debian, playwright-core at one pinned version), rebuilds the
+# wasm web package when its sources are newer, builds the native CLI (the studies are
+# compared with it), then runs tests/e2e/ under one global time bound.
+#
+#   bash scripts/e2e.sh                      # every e2e test
+#   bash scripts/e2e.sh tests/e2e/serve.test.mjs   # some files only
+#
+# Exit code: non-zero when anything fails (124 when the time bound ran out).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# playwright-core 1.66.0 drives Debian 12's chromium (tried with 148 and 156) over CDP and
+# needs Node >= 20. Only the driver is installed: it downloads no browser by itself, and
+# the harness always launches /usr/bin/chromium.
+PLAYWRIGHT_VERSION=1.66.0
+TOOLS=target/e2e-tools
+TIME_BOUND=${E2E_TIME_BOUND:-900}
+
+step() { printf '\n==> %s\n' "$*"; }
+
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if [ "$node_major" -lt 20 ]; then
+  echo "e2e: Node >= 20 is needed (found $(node --version 2>/dev/null || echo none))" >&2
+  exit 1
+fi
+
+if [ ! -x /usr/bin/chromium ]; then
+  step "installing Debian's chromium"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+fi
+# The Debian wrapper script prints a harmless shell warning on some machines; keep the version line.
+echo "chromium: $(/usr/bin/chromium --version 2>/dev/null | grep -i chromium | head -1)"
+
+installed_pw=$(node -p "require('./$TOOLS/node_modules/playwright-core/package.json').version" 2>/dev/null || true)
+if [ "$installed_pw" != "$PLAYWRIGHT_VERSION" ]; then
+  step "installing playwright-core $PLAYWRIGHT_VERSION into $TOOLS"
+  PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$TOOLS" "playwright-core@$PLAYWRIGHT_VERSION"
+fi
+echo "playwright-core: $PLAYWRIGHT_VERSION"
+
+# The wasm web package in www/pkg (tools.sh installs wasm-pack and wasm-bindgen when
+# missing and rebuilds only when a source is newer).
+source scripts/tools.sh
+build_www_pkg
+
+step "building the native CLI (for the native comparison)"
+cargo build --release --bin dogfight
+
+mkdir -p tests/artifacts
+if [ "$#" -eq 0 ]; then set -- tests/e2e/; fi
+step "end-to-end tests (bound: ${TIME_BOUND} s): $*"
+# --kill-after: a test process that ignores SIGTERM (or a stuck chromium) still ends.
+timeout --kill-after=20 "$TIME_BOUND" node --test --test-concurrency=1 "$@"

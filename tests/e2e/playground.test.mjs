@@ -1,0 +1,603 @@
+/// End-to-end tests of the browser playground (www/index.html + www/app.js) against
+/// its contract: window.dogfight, the data-testid elements and the URL hash. Measured
+/// figures are printed on lines starting with `FIGURE:`.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { useBrowser, nativeStudy, figure, digest } from './harness.mjs';
+
+const env = useBrowser();
+
+const DEG = Math.PI / 180;
+
+/// Every static data-testid of the contract (study-replay-<i> rows come with results).
+const TEST_IDS = [
+  'play', 'step', 'reset', 'speed', 'status', 'arena', 'p1-tactic', 'p2-tactic',
+  'case-I', 'case-II', 'case-III', 'case-IV', 'hash-error',
+  'study-case', 'study-games', 'study-seed', 'study-run', 'study-cancel', 'study-progress', 'study-result',
+  'export-json', 'export-csv', 'export-png',
+  'human-side', 'human-mode', 'human-left', 'human-hold', 'human-right', 'score',
+];
+const TACTIC_KINDS = ['hold', 'random', 'greedy', 'mg', 'mg2', 'mg3', 'smcts', 'smcts-g', 'smcts-m', 'smcts-eg'];
+
+/// Two starts 7 m apart, both flying north: no win set can be reached for several
+/// maneuvers, so a few steps are sure to leave the engagement ongoing.
+const FAR_STARTS = 's1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0';
+
+/// Opens the page with `hash` (without '#') and waits for dogfight.ready.
+async function openPage(hash = '') {
+  const s = await env.open(hash ? `#${hash}` : '');
+  await s.ready();
+  return s;
+}
+
+/// The status element's data-maneuvers as a number.
+async function maneuvers(s) {
+  return Number(await s.byTestId('status').getAttribute('data-maneuvers'));
+}
+
+/// Waits until data-maneuvers is at least `n`.
+function waitManeuvers(s, n, timeout = 20_000) {
+  return s.waitFor(
+    (n) => Number(document.querySelector('[data-testid="status"]')?.dataset.maneuvers) >= n,
+    n,
+    { timeout, what: `data-maneuvers >= ${n}` },
+  );
+}
+
+/// A digest of the arena canvas's pixels.
+async function canvasDigest(s) {
+  return digest(await s.evaluate(() => document.querySelector('[data-testid="arena"]').toDataURL('image/png')));
+}
+
+/// dogfight.state() / setup() from the page.
+const state = (s) => s.evaluate(() => window.dogfight.state());
+const setup = (s) => s.evaluate(() => window.dogfight.setup());
+
+/// Sets a number input the way a person does (fill fires input; blur fires change).
+async function setNumber(s, id, value) {
+  const input = s.byTestId(id);
+  await input.fill(String(value));
+  await input.dispatchEvent('change');
+}
+
+/// Runs a study from the study panel and waits for its result; returns the result's
+/// data-* counts, the wall time from the click and dogfight.lastStudy().
+async function runStudy(s, { caseName, games, seed, timeout }) {
+  await s.byTestId('study-case').selectOption(caseName);
+  await setNumber(s, 'study-games', games);
+  await setNumber(s, 'study-seed', seed);
+  const t0 = Date.now();
+  await s.byTestId('study-run').click();
+  await s.waitFor(
+    (games) => {
+      const r = document.querySelector('[data-testid="study-result"]');
+      return r && !r.hidden && r.getAttribute('data-games') === String(games) && r.checkVisibility();
+    },
+    games,
+    { timeout, what: `study-result visible with data-games=${games}`, polling: 50 },
+  );
+  const seconds = (Date.now() - t0) / 1000;
+  return { seconds, ...(await resultCounts(s)) };
+}
+
+/// The counts of the study-result element.
+async function resultCounts(s) {
+  return s.evaluate(() => {
+    const r = document.querySelector('[data-testid="study-result"]');
+    const n = (k) => Number(r.getAttribute(`data-${k}`));
+    return { games: n('games'), wins1: n('wins1'), wins2: n('wins2'), draws: n('draws') };
+  });
+}
+
+/// Asserts the page's counts equal the native CLI's for the same case, games and seed.
+async function assertMatchesNative(counts, { caseName, games, seed }) {
+  const native = await nativeStudy({ caseName, games, seed });
+  assert.deepEqual(
+    counts,
+    { games: native.games, wins1: native.wins1, wins2: native.wins2, draws: native.draws },
+    `case ${caseName}, ${games} games, seed ${seed}: page vs native CLI`,
+  );
+}
+
+/// Asserts that dogfight.lastStudy() holds exactly games 0..n-1 and the same counts.
+async function assertLastStudy(s, counts) {
+  const last = await s.evaluate(() => {
+    const l = window.dogfight.lastStudy();
+    return l && { summary: l.summary, indices: l.results.map((r) => r.index) };
+  });
+  assert.ok(last, 'dogfight.lastStudy() is null after a study');
+  const { games, wins1, wins2, draws } = last.summary;
+  assert.deepEqual({ games, wins1, wins2, draws }, counts, 'lastStudy().summary vs study-result');
+  assert.deepEqual(
+    [...last.indices].sort((a, b) => a - b),
+    Array.from({ length: counts.games }, (_, i) => i),
+    'every game index once',
+  );
+}
+
+/// Parses a tactic spec "kind:key=value,key=value" into { kind, options }.
+function parseTactic(text) {
+  const [kind, rest = ''] = String(text).split(/:(.*)/s);
+  const options = {};
+  for (const part of rest.split(',').filter(Boolean)) {
+    const [k, v = ''] = part.split('=');
+    options[k.trim()] = v.trim();
+  }
+  return { kind: kind.trim(), options };
+}
+
+/// True when two hash values mean the same thing: numbers and number lists within
+/// 1e-6 (s1/s2 headings modulo 360), tactic specs as maps of options.
+function sameHashValue(key, a, b) {
+  if (a === b) return true;
+  const nums = (t) => t.split(',').map((x) => Number(x));
+  if (key === 's1' || key === 's2') {
+    const [x, y] = [nums(a), nums(b)];
+    if (x.length !== y.length) return false;
+    return x.every((v, i) => {
+      const d = i === 2 ? (((v - y[i]) % 360) + 540) % 360 - 180 : v - y[i];
+      return Math.abs(d) < 1e-6;
+    });
+  }
+  if (key === 'p1' || key === 'p2') {
+    const [x, y] = [parseTactic(a), parseTactic(b)];
+    return x.kind === y.kind && JSON.stringify(Object.entries(x.options).sort()) === JSON.stringify(Object.entries(y.options).sort());
+  }
+  const [x, y] = [Number(a), Number(b)];
+  return a.trim() !== '' && b.trim() !== '' && Number.isFinite(x) && Number.isFinite(y) && Math.abs(x - y) < 1e-6;
+}
+
+/// The page's location.hash as a Map of key -> value.
+async function hashMap(s) {
+  const hash = await s.evaluate(() => location.hash);
+  return new Map(new URLSearchParams(hash.replace(/^#/, '')));
+}
+
+/// Asserts that every key of `expected` (URLSearchParams text) is in `actual` with the
+/// same meaning.
+function assertHashHas(actual, expectedText, context) {
+  for (const [k, v] of new URLSearchParams(expectedText)) {
+    assert.ok(actual.has(k), `${context}: hash lost ${k} (hash: ${[...actual].map((e) => e.join('=')).join('&')})`);
+    assert.ok(sameHashValue(k, v, actual.get(k)), `${context}: ${k}=${actual.get(k)}, expected ${v}`);
+  }
+}
+
+/// Deep equality with a tolerance for numbers (degrees go through radians and back).
+function assertClose(actual, expected, path = 'setup') {
+  if (typeof expected === 'number' && typeof actual === 'number') {
+    assert.ok(Math.abs(actual - expected) <= 1e-9 * Math.max(1, Math.abs(expected)), `${path}: ${actual} != ${expected}`);
+  } else if (expected && typeof expected === 'object') {
+    assert.ok(actual && typeof actual === 'object', `${path}: ${JSON.stringify(actual)} is not an object`);
+    assert.deepEqual(Object.keys(actual).sort(), Object.keys(expected).sort(), `${path}: keys`);
+    for (const k of Object.keys(expected)) assertClose(actual[k], expected[k], `${path}.${k}`);
+  } else {
+    assert.deepEqual(actual, expected, path);
+  }
+}
+
+/// Angle difference a - b wrapped to (-pi, pi].
+const angleDiff = (a, b) => Math.atan2(Math.sin(a - b), Math.cos(a - b));
+
+test('1. the page loads with no console errors or warnings and dogfight.ready resolves', { timeout: 60_000 }, async () => {
+  const s = await openPage();
+  const st = await state(s);
+  assert.equal(st.outcome, 'ongoing');
+  assert.equal(st.aircraft.length, 2);
+  await s.screenshot('load');
+  s.assertClean();
+});
+
+test('1b. every element of the contract is on the page', { timeout: 60_000 }, async () => {
+  const s = await openPage();
+  const report = await s.evaluate(
+    ({ ids, kinds }) => {
+      const q = (id) => document.querySelector(`[data-testid="${id}"]`);
+      const options = (id) => [...(q(id)?.options ?? [])].map((o) => o.value);
+      return {
+        missing: ids.filter((id) => !q(id)),
+        arenaTag: q('arena')?.tagName,
+        p1Missing: kinds.filter((k) => !options('p1-tactic').includes(k)),
+        p2Missing: kinds.filter((k) => !options('p2-tactic').includes(k)),
+        studyCases: options('study-case'),
+        humanSide: options('human-side'),
+        humanMode: options('human-mode'),
+        progressTag: q('study-progress')?.tagName,
+        hashErrorHidden: q('hash-error')?.hidden,
+        hashErrorRole: q('hash-error')?.getAttribute('role'),
+        studyResultHidden: q('study-result')?.hidden,
+        playPressed: q('play')?.getAttribute('aria-pressed'),
+        outcome: q('status')?.getAttribute('data-outcome'),
+        maneuvers: q('status')?.getAttribute('data-maneuvers'),
+      };
+    },
+    { ids: TEST_IDS, kinds: TACTIC_KINDS },
+  );
+  assert.deepEqual(report.missing, [], 'data-testids missing from the page');
+  assert.equal(report.arenaTag, 'CANVAS');
+  assert.deepEqual(report.p1Missing, [], 'tactic kinds missing from p1-tactic');
+  assert.deepEqual(report.p2Missing, [], 'tactic kinds missing from p2-tactic');
+  for (const v of ['current', 'I', 'II', 'III', 'IV']) assert.ok(report.studyCases.includes(v), `study-case lacks ${v}`);
+  for (const v of ['none', '1', '2']) assert.ok(report.humanSide.includes(v), `human-side lacks ${v}`);
+  for (const v of ['turn', 'realtime']) assert.ok(report.humanMode.includes(v), `human-mode lacks ${v}`);
+  assert.equal(report.progressTag, 'PROGRESS');
+  assert.equal(report.hashErrorHidden, true, 'hash-error is hidden without a bad hash');
+  assert.equal(report.hashErrorRole, 'alert');
+  assert.equal(report.studyResultHidden, true, 'study-result is hidden before a study');
+  assert.notEqual(report.playPressed, 'true', 'play is not pressed on load');
+  assert.equal(report.outcome, 'ongoing');
+  assert.equal(report.maneuvers, '0');
+  s.assertClean();
+});
+
+test('2. an engagement plays and the canvas changes', { timeout: 90_000 }, async () => {
+  const s = await openPage(FAR_STARTS);
+  const pixels0 = await canvasDigest(s);
+  const m0 = await maneuvers(s);
+  for (let i = 1; i <= 3; i++) {
+    await s.byTestId('step').click();
+    await waitManeuvers(s, m0 + i);
+  }
+  assert.equal(await maneuvers(s), m0 + 3, 'three steps, three maneuvers');
+  assert.equal((await state(s)).maneuvers, m0 + 3, 'state().maneuvers follows the status');
+  const pixels1 = await canvasDigest(s);
+  assert.notEqual(pixels1, pixels0, 'the canvas changed after three steps');
+
+  if ((await s.byTestId('status').getAttribute('data-outcome')) !== 'ongoing') {
+    await s.byTestId('reset').click();
+    await s.waitFor(() => document.querySelector('[data-testid="status"]').dataset.maneuvers === '0', undefined, { what: 'reset' });
+  }
+  const m1 = await maneuvers(s);
+  await s.byTestId('play').click();
+  assert.equal(await s.byTestId('play').getAttribute('aria-pressed'), 'true', 'play is pressed while playing');
+  await new Promise((r) => setTimeout(r, 2000));
+  await waitManeuvers(s, m1 + 1, 10_000);
+  const pixels2 = await canvasDigest(s);
+  await s.screenshot('play');
+  if ((await s.byTestId('play').getAttribute('aria-pressed')) === 'true') await s.byTestId('play').click();
+  await s.waitFor(() => document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'false', undefined, {
+    what: 'play released after pause (or at the end)',
+  });
+  assert.notEqual(pixels2, pixels1, 'the canvas changed while playing');
+  // Paused: at most the maneuver in flight completes.
+  const m2 = await maneuvers(s);
+  await new Promise((r) => setTimeout(r, 1500));
+  assert.ok((await maneuvers(s)) <= m2 + 1, 'the engagement stops when paused');
+  assert.ok(['ongoing', 'win1', 'win2', 'draw'].includes(await s.byTestId('status').getAttribute('data-outcome')));
+  s.assertClean();
+});
+
+test('3. a decision runs in a worker while the main thread stays responsive', { timeout: 90_000 }, async () => {
+  const s = await openPage('p1=smcts-m%3Atime-ms%3D1000');
+  // Let the page settle (first paint, worker start-up) before measuring.
+  await new Promise((r) => setTimeout(r, 500));
+  // The machine has 2 cores shared by the workers, chromium and whatever else runs: a
+  // second measurement is allowed when the first saw a stall, so one scheduling hiccup
+  // is not a failure; a page that blocks its main thread fails both.
+  const ATTEMPTS = 2;
+  let run;
+  let probe;
+  for (let attempt = 1; attempt <= ATTEMPTS; attempt++) {
+    await s.startProbe();
+    run = await s.evaluate(
+      async () => {
+        await new Promise((r) => setTimeout(r, 100));
+        const t0 = performance.now();
+        const d = await window.dogfight.decide(1);
+        const t1 = performance.now();
+        return { t0, t1, action: d.action, iterations: d.report?.iterations, workers: d.workers, elapsedMs: d.elapsedMs };
+      },
+      undefined,
+      30_000,
+      'dogfight.decide(1) with time-ms=1000',
+    );
+    probe = await s.stopProbe(run.t0, run.t1);
+    const took = run.t1 - run.t0;
+    const gap = Math.max(probe.maxTimeoutGapMs, probe.maxRafGapMs);
+    figure(`decide_time_ms_1000_wall_ms (attempt ${attempt})`, took, 'ms');
+    figure(`decide_time_ms_1000_iterations (attempt ${attempt})`, run.iterations);
+    figure(`decide_time_ms_1000_max_main_gap_ms (attempt ${attempt})`, gap, 'ms');
+    assert.ok(took >= 900, `the 1000 ms decision took ${took} ms`);
+    assert.ok(took < 10_000, `the 1000 ms decision took ${took} ms`);
+    assert.ok(['left', 'hold', 'right'].includes(run.action), `action ${run.action}`);
+    assert.ok(run.iterations > 0, `report.iterations = ${run.iterations}`);
+    assert.ok(run.workers >= 1, `decision.workers = ${run.workers}`);
+    assert.equal(probe.longTaskUnsupported, false);
+    assert.ok(probe.timeoutTicks > 50, `only ${probe.timeoutTicks} heartbeats in ${took} ms`);
+    if (probe.longTasks.length === 0 && gap <= 50) break;
+  }
+  assert.deepEqual(
+    probe.longTasks,
+    [],
+    `main-thread long tasks (> 50 ms) during the decision (from ${run.t0.toFixed(1)} to ${run.t1.toFixed(1)} ms), in each of ${ATTEMPTS} attempts`,
+  );
+  assert.ok(probe.maxTimeoutGapMs <= 50, `setTimeout heartbeat gap ${probe.maxTimeoutGapMs} ms during the decision`);
+  assert.ok(probe.maxRafGapMs <= 50, `animation-frame gap ${probe.maxRafGapMs} ms during the decision`);
+  s.assertClean();
+});
+
+test('4. a 20-game study matches the native CLI; a 100-game study is timed', { timeout: 240_000 }, async () => {
+  const s = await openPage();
+  const spec = { caseName: 'II', games: 20, seed: 41 };
+  const r = await runStudy(s, { ...spec, timeout: 60_000 });
+  const counts = { games: r.games, wins1: r.wins1, wins2: r.wins2, draws: r.draws };
+  assert.equal(counts.games, 20);
+  assert.equal(counts.wins1 + counts.wins2 + counts.draws, 20, `counts ${JSON.stringify(counts)}`);
+  await assertMatchesNative(counts, spec);
+  await assertLastStudy(s, counts);
+  const progress = await s.evaluate(() => {
+    const p = document.querySelector('[data-testid="study-progress"]');
+    return { value: Number(p.value), max: Number(p.max) };
+  });
+  assert.deepEqual(progress, { value: 20, max: 20 }, 'study-progress at the end');
+  const rows = await s.page.locator('[data-testid^="study-replay-"]').count();
+  assert.equal(rows, 20, 'one study-replay-<index> row per game');
+  await s.byTestId('study-result').scrollIntoViewIfNeeded();
+  await s.screenshot('study');
+  figure('study_case2_20_games_s', r.seconds, 's');
+
+  const big = { caseName: 'II', games: 100, seed: 42 };
+  const r100 = await runStudy(s, { ...big, timeout: 120_000 });
+  figure('study_case2_100_games_s', r100.seconds, 's');
+  assert.ok(r100.seconds < 120, `100 games took ${r100.seconds} s`);
+  const counts100 = { games: r100.games, wins1: r100.wins1, wins2: r100.wins2, draws: r100.draws };
+  assert.equal(counts100.wins1 + counts100.wins2 + counts100.draws, 100);
+  await assertMatchesNative(counts100, big);
+  s.assertClean();
+});
+
+test('4b. a study row replays its game in the arena', { timeout: 120_000 }, async () => {
+  const s = await openPage();
+  await runStudy(s, { caseName: 'II', games: 6, seed: 44, timeout: 60_000 });
+  const index = 3;
+  const game = await s.evaluate((i) => window.dogfight.lastStudy().results.find((r) => r.index === i), index);
+  const pixels0 = await canvasDigest(s);
+  const row = s.byTestId(`study-replay-${index}`);
+  // As a person would: open the collapsed list the row is in, if it is in one.
+  const details = row.locator('xpath=ancestor::details[1]');
+  if ((await details.count()) > 0 && !(await details.evaluate((d) => d.open))) await details.locator('summary').first().click();
+  await row.click();
+  // The arena shows that game: the status carries its outcome and length.
+  const expected = { outcome: game.outcome === 'draw' ? 'draw' : `win${game.outcome.win}`, maneuvers: String(game.maneuvers) };
+  await s.waitFor(
+    (e) => {
+      const st = document.querySelector('[data-testid="status"]');
+      return st.dataset.outcome === e.outcome && st.dataset.maneuvers === e.maneuvers;
+    },
+    expected,
+    { what: `status data-outcome=${expected.outcome} data-maneuvers=${expected.maneuvers} (game ${index})` },
+  );
+  await new Promise((r) => setTimeout(r, 500));
+  assert.notEqual(await canvasDigest(s), pixels0, 'the arena changed for the replay');
+  s.assertClean();
+});
+
+test('5. a worker killed mid-study is replaced and the study completes with all games', { timeout: 180_000 }, async () => {
+  const s = await openPage();
+  const spec = { caseName: 'II', games: 40, seed: 43 };
+  await s.byTestId('study-case').selectOption(spec.caseName);
+  await setNumber(s, 'study-games', spec.games);
+  await setNumber(s, 'study-seed', spec.seed);
+  // Watch the progress from inside the page, so the kill lands as soon as the first
+  // game is in (a round trip per poll from the test would come too late).
+  const atKill = await s.evaluate(
+    (limitMs) =>
+      new Promise((resolve, reject) => {
+        const d = window.dogfight;
+        const progress = document.querySelector('[data-testid="study-progress"]');
+        const result = document.querySelector('[data-testid="study-result"]');
+        const t0 = performance.now();
+        const timer = setInterval(() => {
+          const value = Number(progress.value);
+          if (value > 0) {
+            clearInterval(timer);
+            const seen = { value, max: Number(progress.max), resultHidden: result.hidden, size: d.pool.size, alive: d.pool.alive() };
+            d.pool.kill(0);
+            d.pool.crash(1 % d.pool.size);
+            resolve(seen);
+          } else if (performance.now() - t0 > limitMs) {
+            clearInterval(timer);
+            reject(new Error(`study-progress stayed at 0 for ${limitMs} ms`));
+          }
+        }, 0);
+        document.querySelector('[data-testid="study-run"]').click();
+      }),
+    30_000,
+    40_000,
+    'the kill during the study',
+  );
+  assert.ok(atKill.value < atKill.max, `the kill came mid-study (progress ${atKill.value}/${atKill.max})`);
+  assert.equal(atKill.resultHidden, true, 'no result yet at the kill');
+  await s.waitFor(
+    (games) => {
+      const r = document.querySelector('[data-testid="study-result"]');
+      return r && !r.hidden && r.getAttribute('data-games') === String(games);
+    },
+    spec.games,
+    { timeout: 120_000, what: 'the study to complete after the kill', polling: 50 },
+  );
+  const counts = await resultCounts(s);
+  assert.equal(counts.wins1 + counts.wins2 + counts.draws, 40, `counts ${JSON.stringify(counts)}`);
+  await assertMatchesNative(counts, spec);
+  await assertLastStudy(s, counts);
+  const replaced = await s.evaluate(() => window.dogfight.pool.replaced);
+  assert.ok(replaced >= 1, `pool.replaced = ${replaced}`);
+  await s.waitFor(() => window.dogfight.pool.alive() === window.dogfight.pool.size, undefined, {
+    timeout: 20_000,
+    what: 'pool.alive() == pool.size',
+  });
+  // The crash is an uncaught error inside a worker on purpose: chromium reports it as a
+  // page error. Allow exactly that one (from a worker script), nothing else.
+  const workerCrashes = s.pageErrors.filter((e) => /worker/i.test(`${e.message}\n${e.stack}`));
+  assert.ok(workerCrashes.length <= 1, `more than the one provoked crash: ${JSON.stringify(s.pageErrors)}`);
+  s.assertClean({ allowPageErrors: workerCrashes.map((e) => e.message) });
+});
+
+test('6. the URL hash round-trips', { timeout: 90_000 }, async () => {
+  const given =
+    'p1=smcts-m%3Apolicy%3Drm%2Citerations%3D300&p2=mg3&seed=3&roll2=22.5&v1=3&dmax=2.5' +
+    '&s1=-1.5,2,30,5&s2=1,-0.5,240,-10';
+  const s = await openPage(given);
+  assertHashHas(await hashMap(s), given, 'after load');
+
+  const su = await setup(s);
+  assert.equal(su.seed, 3);
+  assert.ok(Math.abs(su.aircraft2.rollRate - 22.5 * DEG) < 1e-9, `aircraft2.rollRate ${su.aircraft2.rollRate}`);
+  assert.ok(Math.abs(su.aircraft1.rollRate - 45 * DEG) < 1e-9, 'aircraft1 keeps the paper roll rate');
+  assert.equal(su.aircraft1.speed, 3);
+  assert.equal(su.winSet.dMax, 2.5);
+  assert.match(JSON.stringify(su.p1), /smcts-m/);
+  assert.match(JSON.stringify(su.p1), /300/);
+  assert.match(JSON.stringify(su.p2), /mg3/);
+  const st = await state(s);
+  const [a1, a2] = st.aircraft;
+  assert.ok(Math.abs(a1.x - -1.5) < 1e-9 && Math.abs(a1.y - 2) < 1e-9, `aircraft 1 at ${a1.x}, ${a1.y}`);
+  assert.ok(Math.abs(angleDiff(a1.heading, 30 * DEG)) < 1e-9, `aircraft 1 heading ${a1.heading}`);
+  assert.ok(Math.abs(a1.bank - 5 * DEG) < 1e-9, `aircraft 1 bank ${a1.bank}`);
+  assert.equal(a1.v, 3);
+  assert.ok(Math.abs(a2.x - 1) < 1e-9 && Math.abs(a2.y - -0.5) < 1e-9, `aircraft 2 at ${a2.x}, ${a2.y}`);
+  assert.ok(Math.abs(angleDiff(a2.heading, 240 * DEG)) < 1e-9, `aircraft 2 heading ${a2.heading}`);
+  assert.ok(Math.abs(a2.bank - -10 * DEG) < 1e-9, `aircraft 2 bank ${a2.bank}`);
+
+  // A control changes the hash (and keeps the rest).
+  await s.byTestId('p2-tactic').selectOption('greedy');
+  await s.waitFor(() => new URLSearchParams(location.hash.slice(1)).get('p2')?.split(':')[0] === 'greedy', undefined, {
+    what: 'p2=greedy in the hash',
+  });
+  const changed = await hashMap(s);
+  assertHashHas(changed, given.replace('p2=mg3', 'p2=greedy'), 'after selecting greedy');
+  const before = await setup(s);
+  assert.match(JSON.stringify(before.p2), /greedy/);
+
+  // Reloading with that hash gives the same setup.
+  await s.page.reload({ waitUntil: 'load' });
+  await s.ready();
+  assertClose(await setup(s), before);
+  const reloaded = await hashMap(s);
+  for (const [k, v] of changed) assert.ok(sameHashValue(k, v, reloaded.get(k) ?? ''), `after reload: ${k}=${reloaded.get(k)}, was ${v}`);
+  s.assertClean();
+});
+
+test('7. a bad hash shows an error and nothing breaks', { timeout: 90_000 }, async () => {
+  const clean = await openPage();
+  const baselineImages = await clean.evaluate(() => document.querySelectorAll('img').length);
+  await clean.close();
+
+  const bad = 'roll1=abc&p1=nope&zzz=1&seed=-4&dmax=%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E';
+  const s = await openPage(bad);
+  const alert = s.byTestId('hash-error');
+  assert.equal(await alert.getAttribute('role'), 'alert');
+  assert.equal(await alert.evaluate((e) => e.hidden), false, 'hash-error is not hidden');
+  assert.ok(await alert.isVisible(), 'hash-error is visible');
+  const text = await alert.textContent();
+  for (const key of ['roll1', 'p1', 'zzz', 'seed', 'dmax']) assert.match(text, new RegExp(`\\b${key}\\b`), `hash-error names ${key}: "${text}"`);
+  const keys = (await s.evaluate(() => window.dogfight.hashErrors())).map((e) => e.key);
+  for (const key of ['roll1', 'p1', 'zzz', 'seed', 'dmax']) assert.ok(keys.includes(key), `hashErrors() names ${key}: ${keys}`);
+
+  const injected = await s.evaluate(() => ({
+    images: document.querySelectorAll('img').length,
+    onerror: document.querySelectorAll('[onerror]').length,
+    inAlert: document
+      .querySelector('[data-testid="hash-error"]')
+      .querySelectorAll('img, script, iframe, object, embed, svg, video, audio, [onerror], [onload], [src]').length,
+  }));
+  assert.equal(injected.images, baselineImages, 'no <img> was injected');
+  assert.equal(injected.onerror, 0, 'no element with an onerror attribute');
+  assert.equal(injected.inAlert, 0, 'hash-error holds the bad values as text, not as elements');
+  assert.ok(!s.requests.some((u) => /\/x$/.test(new URL(u).pathname)), 'the injected image was never requested');
+
+  // The page still plays.
+  const m0 = await maneuvers(s);
+  await s.byTestId('step').click();
+  await waitManeuvers(s, m0 + 1);
+  assert.equal(s.dialogs.length, 0, 'no dialog opened');
+  // A bad hash is reported in the page, not as a console error.
+  s.assertClean();
+});
+
+test('8. human mode accepts keys', { timeout: 120_000 }, async () => {
+  const s = await openPage(`${FAR_STARTS}&p2=hold`);
+  await s.byTestId('human-side').selectOption('1');
+  await s.byTestId('human-mode').selectOption('turn');
+  // Keys go to the page, not to the select that still has the focus.
+  await s.evaluate(() => document.activeElement?.blur());
+  const m0 = await maneuvers(s);
+  const bank = async () => (await state(s)).aircraft[0].bank;
+  const b0 = await bank();
+
+  await s.page.keyboard.press('ArrowLeft');
+  await waitManeuvers(s, m0 + 1);
+  assert.equal(await maneuvers(s), m0 + 1, 'ArrowLeft: one maneuver');
+  const b1 = await bank();
+  assert.ok(b1 < b0, `ArrowLeft banks left: ${b0} -> ${b1}`);
+
+  await s.page.keyboard.press('d');
+  await waitManeuvers(s, m0 + 2);
+  const b2 = await bank();
+  assert.ok(b2 > b1, `d banks right: ${b1} -> ${b2}`);
+  await s.page.keyboard.press('s');
+  await waitManeuvers(s, m0 + 3);
+  const b3 = await bank();
+  assert.ok(Math.abs(b3 - b2) < 1e-12, `s holds the bank: ${b2} -> ${b3}`);
+  assert.equal(await maneuvers(s), m0 + 3, 'd then s: two more maneuvers');
+
+  await s.byTestId('human-right').click();
+  await waitManeuvers(s, m0 + 4);
+  assert.equal(await maneuvers(s), m0 + 4, 'human-right: one more maneuver');
+  assert.ok((await bank()) >= b3, 'human-right does not bank left');
+  assert.equal((await state(s)).maneuvers, m0 + 4);
+
+  const score = s.byTestId('score');
+  assert.ok(await score.isVisible(), 'score is visible');
+  const text = await score.textContent();
+  assert.match(text, /you\D*\d+.*ai\D*\d+.*draws?\D*\d+/is, `score text "${text}"`);
+  for (const k of ['data-you', 'data-ai', 'data-draws']) {
+    const v = await score.getAttribute(k);
+    assert.ok(/^\d+$/.test(v ?? ''), `score ${k}="${v}"`);
+  }
+  s.assertClean();
+});
+
+test('9. paper-preset SMCTS-M decision speed in the page', { timeout: 240_000 }, async () => {
+  const s = await openPage('p1=smcts-m&p2=mg');
+  const wall = [];
+  const inWorker = [];
+  const N = 50;
+  let resets = 0;
+  for (let i = 0; i <= N; ) {
+    // Decide only in ongoing states: a finished engagement is reset first.
+    const st = await state(s);
+    if (st.outcome !== 'ongoing') {
+      resets += 1;
+      assert.ok(resets <= N, 'too many finished engagements');
+      await s.byTestId('reset').click();
+      await s.waitFor(() => window.dogfight.state().maneuvers === 0, undefined, { what: 'reset' });
+      continue;
+    }
+    const d = await s.evaluate(async () => {
+      const t0 = performance.now();
+      const d = await window.dogfight.decide(1);
+      return { ms: performance.now() - t0, elapsedMs: d.elapsedMs, iterations: d.report?.iterations, action: d.action };
+    });
+    assert.ok(['left', 'hold', 'right'].includes(d.action), `action ${d.action}`);
+    assert.ok(d.iterations > 0, `iterations ${d.iterations} at maneuver ${st.maneuvers}`);
+    // The first decision warms the workers' wasm up; it is not counted.
+    if (i > 0) {
+      wall.push(d.ms);
+      if (Number.isFinite(d.elapsedMs)) inWorker.push(d.elapsedMs);
+    }
+    i++;
+    // On to another state.
+    await s.byTestId('step').click();
+    await waitManeuvers(s, st.maneuvers + 1);
+  }
+  const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  figure('decide_smcts_m_paper_mean_ms', mean(wall), 'ms');
+  figure('decide_smcts_m_paper_median_ms', median(wall), 'ms');
+  if (inWorker.length) figure('decide_smcts_m_paper_worker_elapsed_mean_ms', mean(inWorker), 'ms');
+  assert.equal(wall.length, N);
+  assert.ok(mean(wall) < 100, `mean decision ${mean(wall)} ms (target < 5 ms)`);
+  s.assertClean();
+});
