@@ -20,3 +20,13 @@ for (const [kind, playout] of [['smcts', 'random'], ['smcts-g', 'greedy'], ['smc
 }
 const r = time('paper', 2000, i => { engines[i % 64].decide(1, 'smcts-m'); return 1; });
 console.log(`paper_decision_ms ${r.per.toFixed(4)}`);
+// The same decision without building the JS report object: the engine alone
+// (Search.run to the budget, then the final move), as `dogfight bench` measures it.
+const q = time('engine', 2000, i => {
+  const s = new m.Search(engines[i % 64], 1, 'smcts-m', i);
+  s.run(1000);
+  s.best();
+  s.free();
+  return 1;
+});
+console.log(`paper_decision_engine_only_ms ${q.per.toFixed(4)}`);
