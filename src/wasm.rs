@@ -277,12 +277,7 @@ impl Engagement {
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: &str,
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: &str,
     ) -> Result<String, JsError> {
-        let m1: Maneuver = a1
-            .parse()
-            .map_err(|e: crate::Error| js_err(e.within("a1")))?;
-        let m2: Maneuver = a2
-            .parse()
-            .map_err(|e: crate::Error| js_err(e.within("a2")))?;
+        let [m1, m2] = joint_of(a1, a2)?;
         self.substeps.clear();
         if self.outcome_code() == "ongoing" {
             self.state = self
@@ -381,6 +376,12 @@ impl Engagement {
             report: pilot.last_report(),
         })
     }
+}
+
+/// A joint maneuver from the two JS names (`"left" | "hold" | "right"`).
+fn joint_of(a1: &str, a2: &str) -> Result<[Maneuver; 2], JsError> {
+    let m = |field: &str, a: &str| a.parse::<Maneuver>().map_err(|e| js_err(e.within(field)));
+    Ok([m("a1", a1)?, m("a2", a2)?])
 }
 
 /// Player 1 or 2 from a JS number.
@@ -585,12 +586,7 @@ impl Search {
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: &str,
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: &str,
     ) -> Result<bool, JsError> {
-        let m1: Maneuver = a1
-            .parse()
-            .map_err(|e: crate::Error| js_err(e.within("a1")))?;
-        let m2: Maneuver = a2
-            .parse()
-            .map_err(|e: crate::Error| js_err(e.within("a2")))?;
+        let [m1, m2] = joint_of(a1, a2)?;
         Ok(self.inner.advance(m1.index(), m2.index()))
     }
 

@@ -21,6 +21,8 @@ const DASH = '\u2013'; // en dash: "no value"
 
 /// Exploitability is drawn on a log scale; zero (an exact equilibrium), tiny negative
 /// float noise and anything below this are drawn at this floor.
+import { FALLBACK_THEME, readTheme, fitCanvas as fitChartCanvas } from './charts.js';
+
 export const LOG_FLOOR = 1e-6;
 
 /// The selection policies of `matrixSearch`, in the order of the picker (regret
@@ -397,38 +399,14 @@ export function describeStrategy(points, rows = []) {
 // ---------------------------------------------------------------------------------
 // Theme and canvas
 
-/// Light-theme colours used when a CSS custom property is missing.
-export const FALLBACK_COLORS = Object.freeze({
-  fg: '#1b1f24',
-  bg: '#ffffff',
-  muted: '#636c76',
-  grid: '#d8dee4',
-  accent: '#bf8700',
-  blue: '#1f6feb',
-  red: '#cf222e',
-});
+/// Light-theme colours used when a CSS custom property is missing (the charts').
+export const FALLBACK_COLORS = FALLBACK_THEME;
 
 /// The chart colours from the CSS custom properties `--fg`, `--bg`, ... computed on
-/// `el`, each falling back to `FALLBACK_COLORS` (also without a DOM, as in Node), and
-/// the element's font family.
+/// `el`, with the charts' fallbacks (also without a DOM, as in Node) and its font.
 /// @param {Element | null | undefined} el
-/// @returns {{fg: string, bg: string, muted: string, grid: string, accent: string, blue: string, red: string, font: string}}
 export function readColors(el) {
-  const theme = { ...FALLBACK_COLORS, font: 'system-ui, sans-serif' };
-  const gcs = globalThis.getComputedStyle;
-  if (!el || typeof gcs !== 'function') return theme;
-  let style;
-  try {
-    style = gcs.call(globalThis, el);
-  } catch {
-    return theme; // not an Element (a stub canvas in the tests)
-  }
-  for (const k of Object.keys(FALLBACK_COLORS)) {
-    const v = String(style.getPropertyValue(`--${k}`) || '').trim();
-    if (v) theme[k] = v;
-  }
-  if (style.fontFamily) theme.font = style.fontFamily;
-  return theme;
+  return readTheme(el);
 }
 
 /// The colour of action `i` of the row player: blue, red, accent, then the text
@@ -442,37 +420,14 @@ export function actionColor(theme, i) {
   return palette[((i % palette.length) + palette.length) % palette.length];
 }
 
-// The CSS size each canvas was last drawn at, to detect a canvas that has no CSS size
-// (its box then follows its width/height attributes and would grow at every draw).
-const cssSizes = new WeakMap();
-
 /// Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` (crisp on
 /// high-DPI screens) and returns the 2D context scaled to CSS pixels, or `null` when
 /// the canvas is not laid out (hidden, zero-sized) or has no 2D context.
 /// @param {HTMLCanvasElement} canvas
-/// @returns {{ ctx: CanvasRenderingContext2D, width: number, height: number } | null}
 export function fitCanvas(canvas) {
-  if (!canvas || typeof canvas.getContext !== 'function') return null;
-  const dprRaw = Number(globalThis.devicePixelRatio);
-  const dpr = Number.isFinite(dprRaw) && dprRaw > 0 ? Math.min(dprRaw, 4) : 1;
-  let w = canvas.clientWidth || 0;
-  let h = canvas.clientHeight || 0;
-  if (!(w > 0 && h > 0)) return null;
-  const last = cssSizes.get(canvas);
-  if (last && dpr !== 1 && w === canvas.width && h === canvas.height && (w !== last.w || h !== last.h)) {
-    // The box grew to the backing store we set: it is sized by its attributes, so keep
-    // the first size instead of doubling it at every redraw.
-    ({ w, h } = last);
-  }
-  const bw = Math.max(1, Math.round(w * dpr));
-  const bh = Math.max(1, Math.round(h * dpr));
-  if (canvas.width !== bw) canvas.width = bw;
-  if (canvas.height !== bh) canvas.height = bh;
-  cssSizes.set(canvas, { w, h });
-  const ctx = canvas.getContext('2d');
-  if (!ctx) return null;
-  ctx.setTransform(bw / w, 0, 0, bh / h, 0, 0);
-  return { ctx, width: w, height: h };
+  if (!canvas || !(canvas.clientWidth > 0 && canvas.clientHeight > 0)) return null;
+  const fit = fitChartCanvas(canvas);
+  return fit && { ctx: fit.ctx, width: fit.width, height: fit.height };
 }
 
 function setFont(ctx, theme, size, weight = 'normal') {

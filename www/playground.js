@@ -171,6 +171,8 @@ export class Playground {
 
   #setupChanged() {
     this.$('setup-label').textContent = describeSetup(this.setup);
+    // The study panel follows the setup: its case, or the custom setup itself.
+    if (!this.studyRunning) this.$('study-case').value = this.setup.case ?? 'current';
     this.emit('setupchange', { setup: cloneSetup(this.setup), text: this.setupString() });
   }
 
@@ -227,7 +229,7 @@ export class Playground {
     const what = s.outcome === 'ongoing'
       ? (this.current ? 'deciding…' : 'ongoing')
       : (shownAll ? outcomeText(s.outcome, s.time, this.setup.kGame) : 'ongoing');
-    el.textContent = `t = ${Math.min(this.shownT, s.time).toFixed(1)} s · ${s.maneuvers} maneuvers · ${what}`;
+    el.textContent = `t = ${Math.min(this.shownT, s.time).toFixed(1)} s · ${s.maneuvers} maneuver${s.maneuvers === 1 ? '' : 's'} · ${what}`;
   }
 
   /** A decision request for `player` in the current position. */

@@ -113,8 +113,6 @@ export class SmctsDogfightElement extends HTMLElement {
         }
       },
     });
-    // A widget's study runs its own setup unless the reader picks a case.
-    this.body.querySelector('#study-case').value = 'current';
     this.#layout();
     this.#speed();
     if (this.hasAttribute('autoplay')) this.#pg.play();
