@@ -294,16 +294,31 @@ export function useBrowser({ root = process.env.E2E_WWW || path.join(REPO, 'www'
     url: null,
     browser: null,
     server: null,
+    /// Servers started by `serve()` (closed with the main one).
+    extraServers: [],
     sessions: new Set(),
+    /// True for a URL of one of this environment's servers (the only ones reachable).
+    isOurs(href) {
+      return [env.url, ...env.extraServers.map((s) => s.url)].some((base) => base && href.startsWith(base));
+    },
+    /// Starts one more static server (same options as scripts/serve.mjs's
+    /// startServer: `root`, `mounts`, `headers`), for tests that need other headers or
+    /// another layout than the main server; its URL is reachable from every context
+    /// and it is closed in the after hook. Resolves to `{ url, port, close() }`.
+    async serve(options) {
+      const server = await startServer(options);
+      env.extraServers.push(server);
+      return server;
+    },
     /// A fresh context and page, navigated to `target` (see Session.goto) unless null.
     async open(target = '', { viewport: vp = viewport } = {}) {
       if (!env.browser) throw new Error('useBrowser: the browser did not start (see the before hook error)');
       const context = await env.browser.newContext({ viewport: vp, serviceWorkers: 'block' });
       context.setDefaultTimeout(TIMEOUTS.action);
       context.setDefaultNavigationTimeout(TIMEOUTS.navigation);
-      // Only our own server: any other request would be a bug (and there is no network).
+      // Only our own servers: any other request would be a bug (and there is no network).
       await context.route(
-        (u) => !u.href.startsWith(env.url) && !u.protocol.startsWith('data') && !u.protocol.startsWith('blob'),
+        (u) => !env.isOurs(u.href) && !u.protocol.startsWith('data') && !u.protocol.startsWith('blob'),
         (r) => r.abort('blockedbyclient'),
       );
       const page = await context.newPage();
@@ -327,6 +342,7 @@ export function useBrowser({ root = process.env.E2E_WWW || path.join(REPO, 'www'
     env.sessions.clear();
     if (env.browser) await withTimeout(env.browser.close(), 15_000, 'browser.close').catch(() => {});
     if (env.server) await env.server.close();
+    for (const server of env.extraServers.splice(0)) await server.close();
   });
   return env;
 }
