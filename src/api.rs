@@ -15,7 +15,7 @@ use crate::aircraft::{AircraftParams, AircraftState};
 use crate::dogfight::{Dogfight, DogfightState};
 use crate::error::{Error, Result};
 use crate::rng::Rng;
-use crate::rules::{Rules, TerminalCheck, WinSet};
+use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
 use crate::runner::{InitialConditions, K_GAME_PAPER, MAX_K_GAME, streams};
 use crate::search::{Budget, FinalMove, SearchConfig, SelectionPolicy};
 use crate::study::{Case, StudyConfig};
@@ -226,6 +226,8 @@ struct StudyDto {
     #[serde(default)]
     win_set: Option<WinSet>,
     #[serde(default)]
+    shaping: Option<Shaping>,
+    #[serde(default)]
     check: Option<String>,
     #[serde(default)]
     initial_conditions: Option<InitialConditions>,
@@ -237,7 +239,8 @@ struct StudyDto {
 }
 
 /// Decodes and validates a study: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?,
-/// aircraft1?, aircraft2?, winSet?, check?, initialConditions?, kGame?, games, seed? }`.
+/// aircraft1?, aircraft2?, winSet?, shaping?, check?, initialConditions?, kGame?, games,
+/// seed? }`.
 pub fn study(json: &str) -> Result<StudyConfig> {
     let d: StudyDto = decode("study", json)?;
     let check: TerminalCheck = match &d.check {
@@ -285,6 +288,9 @@ pub fn study(json: &str) -> Result<StudyConfig> {
     }
     if let Some(w) = d.win_set {
         cfg.rules.win_set = w;
+    }
+    if let Some(sh) = d.shaping {
+        cfg.rules.shaping = sh;
     }
     if let Some(i) = d.initial_conditions {
         cfg.initial = i;

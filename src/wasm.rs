@@ -74,7 +74,7 @@ export interface Decision { action: Maneuver; report: SearchReport | null; }
 /** How far a search has got. */
 export interface Progress { iterations: number; nodes: number; elapsedMs: number; done: boolean; }
 /** A study: a paper case or a custom setup. */
-export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; winSet?: WinSet; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
+export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; winSet?: WinSet; shaping?: Shaping; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
 /** One game of a study. */
 export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
 /** One study game replayed: its whole trajectory (layout of `Engagement.snapshot()`). */
@@ -625,7 +625,7 @@ fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
 
 /// Plays games `[from, to)` of a study (a worker's slice) and returns their results.
 /// `study`: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?, aircraft1?, aircraft2?,
-/// winSet?, check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
+/// winSet?, shaping?, check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
 /// study is sliced: game seeds derive from (seed, game index).
 #[wasm_bindgen(js_name = runGames, unchecked_return_type = "GameResult[]")]
 pub fn run_games(

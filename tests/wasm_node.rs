@@ -599,6 +599,18 @@ mod api_playground {
         let a = rs(run_games(js(base), 0, 6).unwrap());
         let b = rs(run_games(js(wide), 0, 6).unwrap());
         assert_ne!(a, b, "a wider win set changes the games");
+        // w weighs the terminal reward against the shaping term: it changes searches
+        // whose playouts reach wins.
+        let mut search = json!({"p1": "smcts-m", "p2": "mg", "games": 6, "seed": 1});
+        let plain = rs(run_games(js(search.clone()), 0, 6).unwrap());
+        search["shaping"] = json!({"weight": 0.0});
+        let unshaped = rs(run_games(js(search.clone()), 0, 6).unwrap());
+        assert_ne!(
+            plain, unshaped,
+            "the shaping weight reaches the study's tactics"
+        );
+        search["shaping"] = json!({"weight": 2.0});
+        assert!(err_text(run_games(js(search), 0, 6).unwrap_err()).contains("weight"));
         let mut bad = json!({"p1": "mg", "games": 2});
         bad["winSet"] = json!({"dMax": -1.0});
         assert!(err_text(run_games(js(bad), 0, 2).unwrap_err()).contains("d_max"));

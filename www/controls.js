@@ -371,7 +371,7 @@ export function renderControls(container, setup, { onChange } = {}) {
 
   // ---- rules
   const rules = h('fieldset', { cls: `${C.fieldset} ${C.rules}` }, h('legend', { text: 'Rules' }));
-  for (const k of ['dmin', 'dmax', 'psi', 'phi', 'check', 'k']) setupField(k, rules);
+  for (const k of ['dmin', 'dmax', 'psi', 'phi', 'check', 'k', 'w']) setupField(k, rules);
   root.append(rules);
 
   // ---- seed and starts

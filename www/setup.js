@@ -549,6 +549,7 @@ function caseSetup(name, p1, aircraft1, aircraft2) {
     start2: null,
     seed: 1,
     kGame: 70,
+    shaping: { weight: 0.5 },
   };
 }
 
@@ -588,6 +589,7 @@ export function cloneSetup(s) {
     start2: start(s?.start2),
     seed: s?.seed,
     kGame: s?.kGame,
+    shaping: { weight: s?.shaping?.weight ?? 0.5 },
   };
 }
 
@@ -652,6 +654,8 @@ const FIELD_LIST = [
     help: 'Seeds the drawn starts and both tactics\u2019 randomness.' },
   { key: 'k', label: 'K_game', unit: 'maneuvers', type: 'integer', ...RANGE(1, MAX_K_GAME, false, false), get: (s) => s.kGame, set: (s, v) => { s.kGame = v; },
     help: "Maneuvers before the game is a draw (the paper's 70)." },
+  numberField('w', 'Shaping weight w', '', (s) => s.shaping.weight, (s, v) => { s.shaping.weight = v; },
+    RANGE(0, 1, false, false), { help: "Weight of the range term in the shaped reward that playouts and MG score (Eqs. 8-9; the paper's 0.5)." }),
 ];
 const FIELDS = new Map(FIELD_LIST.map((f) => [f.key, f]));
 /// The hash keys in their stable order.
@@ -1018,7 +1022,7 @@ export function toEngagementConfig(setup) {
   const c = {
     aircraft1: aircraftConfig(setup.aircraft1),
     aircraft2: aircraftConfig(setup.aircraft2),
-    rules: { winSet: winSetConfig(setup.winSet), check: setup.check },
+    rules: { winSet: winSetConfig(setup.winSet), check: setup.check, shaping: { weight: setup.shaping.weight } },
     seed: setup.seed,
     kGame: setup.kGame,
   };
@@ -1040,6 +1044,7 @@ export function toStudyConfig(setup, games) {
     aircraft1: aircraftConfig(setup.aircraft1),
     aircraft2: aircraftConfig(setup.aircraft2),
     winSet: winSetConfig(setup.winSet),
+    shaping: { weight: setup.shaping.weight },
     check: setup.check,
     kGame: setup.kGame,
     games,

@@ -98,6 +98,7 @@ function randomSetup(r) {
     start2: starts ? start(aircraft2) : null,
     seed: Math.floor(r() * 2 ** 32) * 2 ** 21 + Math.floor(r() * 2 ** 21),
     kGame: 1 + Math.floor(r() * 100000),
+    shaping: { weight: r() < 0.5 ? 0.5 : Math.round(r() * 1000) / 1000 },
   };
   s.case = matchCase(s);
   return s;
@@ -199,13 +200,14 @@ test('the hash writes only what differs, in the stable key order, angles in degr
   s.aircraft2.rollRate = deg(30);
   s.winSet.bearingMax = deg(25);
   s.kGame = 100;
+  s.shaping.weight = 0.25;
   s.check = 'decision';
   s.start1 = { x: 1, y: -2, heading: deg(90), bank: 0 };
   s.start2 = { x: 0, y: 0, heading: deg(-45), bank: deg(10) };
   const h = encodeHash(s);
-  assert.equal(h, 'p1=smcts-m%3Apolicy%3Drm&roll2=30&psi=25&check=decision&s1=1%2C-2%2C90%2C0&s2=0%2C0%2C-45%2C10&seed=3&k=100');
+  assert.equal(h, 'p1=smcts-m%3Apolicy%3Drm&roll2=30&psi=25&check=decision&s1=1%2C-2%2C90%2C0&s2=0%2C0%2C-45%2C10&seed=3&k=100&w=0.25');
   const keys = [...new URLSearchParams(h).keys()];
-  const order = ['case', 'p1', 'p2', 'v1', 'roll1', 'bank1', 'v2', 'roll2', 'bank2', 'dmin', 'dmax', 'psi', 'phi', 'check', 's1', 's2', 'seed', 'k'];
+  const order = ['case', 'p1', 'p2', 'v1', 'roll1', 'bank1', 'v2', 'roll2', 'bank2', 'dmin', 'dmax', 'psi', 'phi', 'check', 's1', 's2', 'seed', 'k', 'w'];
   assert.deepEqual(keys, order.filter((k) => keys.includes(k)));
   assert.deepEqual(SETUP_FIELDS.map((f) => f.key), order);
   // An angle that is not a round number of degrees keeps full precision.
@@ -512,7 +514,7 @@ test('toEngagementConfig and toStudyConfig give the wasm shapes', () => {
   assert.deepEqual(e, {
     aircraft1: { speed: 2.5, rollRate: deg(45), bankMax: deg(23) },
     aircraft2: { speed: 2.5, rollRate: deg(22.5), bankMax: deg(23) },
-    rules: { winSet: { dMin: 0.1, dMax: 3, bearingMax: deg(30), angleOffMax: deg(60) }, check: 'substep' },
+    rules: { winSet: { dMin: 0.1, dMax: 3, bearingMax: deg(30), angleOffMax: deg(60) }, check: 'substep', shaping: { weight: 0.5 } },
     seed: 9,
     kGame: 70,
   });
@@ -529,6 +531,7 @@ test('toEngagementConfig and toStudyConfig give the wasm shapes', () => {
     aircraft1: { speed: 2.5, rollRate: deg(22.5), bankMax: deg(23) },
     aircraft2: { speed: 2.5, rollRate: deg(45), bankMax: deg(23) },
     winSet: { dMin: 0.1, dMax: 3, bearingMax: deg(30), angleOffMax: deg(60) },
+    shaping: { weight: 0.5 },
     check: 'substep', kGame: 70, games: 200, seed: 5,
   });
 });
