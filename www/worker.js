@@ -20,7 +20,7 @@
 let wasm = null;
 const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
-let lastSearch = null; // { key, moves, search }: a tree kept for reuse
+const kept = new Map(); // key (config, player, tactic) -> { moves, search }: trees kept for reuse
 
 const SLICE_MS = 10;
 
@@ -75,27 +75,35 @@ function checkCancel(id) {
   }
 }
 
-/** A search for this request, the kept tree when reuse is on and it fits. */
+/** A search for this request: the kept tree when reuse is on and it fits. Returns
+ * `{ search, owned }`; an owned search is freed after the decision. */
 function searchFor(msg, e) {
   const key = JSON.stringify([msg.config, msg.player, msg.tactic]);
   const reuse = /(^|[:,])reuse(=(true|yes|1|on))?($|,)/.test(String(msg.tactic))
     || (typeof msg.tactic === 'object' && msg.tactic.reuse === true);
-  const kept = lastSearch;
-  if (reuse && kept && kept.key === key && kept.moves.length + 1 === msg.moves.length
-      && movesEqualPrefix(kept.moves, msg.moves)) {
+  const tree = kept.get(key);
+  if (tree && reuse && tree.moves.length + 1 === msg.moves.length && movesEqualPrefix(tree.moves, msg.moves)) {
     const [a1, a2] = msg.moves[msg.moves.length - 1];
-    kept.search.advance(a1, a2);
-    kept.search.reseed(msg.seed);
-    kept.moves = msg.moves.slice();
-    return kept.search;
+    tree.search.advance(a1, a2);
+    tree.search.reseed(msg.seed);
+    tree.moves = msg.moves.slice();
+    return { search: tree.search, owned: false };
   }
-  if (kept) {
-    kept.search.free();
-    lastSearch = null;
+  if (tree) {
+    tree.search.free();
+    kept.delete(key);
+  }
+  // Trees of another engagement are of no further use.
+  for (const [k, t] of kept) {
+    if (!k.startsWith(`[${JSON.stringify(msg.config)},`)) {
+      t.search.free();
+      kept.delete(k);
+    }
   }
   const search = new wasm.Search(e, msg.player, msg.tactic, msg.seed);
-  if (reuse) lastSearch = { key, moves: msg.moves.slice(), search };
-  return search;
+  if (!reuse) return { search, owned: true };
+  kept.set(key, { moves: msg.moves.slice(), search });
+  return { search, owned: false };
 }
 
 async function decide(msg) {
@@ -105,8 +113,7 @@ async function decide(msg) {
     post({ type: 'result', id: msg.id, decision });
     return;
   }
-  const search = searchFor(msg, e);
-  const owned = lastSearch?.search !== search;
+  const { search, owned } = searchFor(msg, e);
   try {
     let chunk = 64;
     let lastPost = 0;
