@@ -98,16 +98,21 @@ export class Pool extends EventTarget {
 
   /** A module worker from `workerUrl`, or, where the page's origin is opaque (a
    * sandboxed iframe without allow-same-origin, where only same-origin worker URLs are
-   * allowed), from a same-origin blob that imports it (the files then need CORS). */
+   * allowed and Chromium refuses module workers from blobs), a classic worker from a
+   * same-origin blob that imports worker.js (the files then need CORS). Messages that
+   * arrive before worker.js has loaded are kept and handed to it. */
   #newWorker(slot) {
-    const opts = { type: 'module', name: `dogfight-${slot.index}` };
+    const name = `dogfight-${slot.index}`;
     try {
-      return new Worker(this.workerUrl, opts);
+      return new Worker(this.workerUrl, { type: 'module', name });
     } catch (err) {
       if (err?.name !== 'SecurityError') throw err;
       const href = new URL(this.workerUrl, globalThis.location?.href).href;
-      const boot = new Blob([`import ${JSON.stringify(href)};\n`], { type: 'text/javascript' });
-      return new Worker(URL.createObjectURL(boot), opts);
+      const boot = new Blob([
+        'const early = []; self.onmessage = (e) => early.push(e);\n'
+        + `import(${JSON.stringify(href)}).then(() => { for (const e of early) self.onmessage(e); });\n`,
+      ], { type: 'text/javascript' });
+      return new Worker(URL.createObjectURL(boot), { name });
     }
   }
 
