@@ -81,6 +81,7 @@ export const PLAYGROUND_HTML = `
           <option value="II" selected>Case II: SMCTS-M vs MG</option>
           <option value="III">Case III: SMCTS-M vs MG, red rolls slower</option>
           <option value="IV">Case IV: SMCTS-M vs MG, blue rolls slower</option>
+          <option value="all">Cases I–IV side by side (the paper's Figures 2–3)</option>
         </select>
       </label>
       <label class="inline">Games <input id="study-games" data-testid="study-games" type="number" min="1" max="100000" step="1" value="100" inputmode="numeric"></label>

@@ -525,8 +525,8 @@ export class Playground {
 
   // ------------------------------------------------------------ study
 
-  #studyConfig(gamesOverride) {
-    const which = this.$('study-case').value;
+  #studyConfig(gamesOverride, caseOverride) {
+    const which = caseOverride ?? this.$('study-case').value;
     const games = gamesOverride ?? Number(this.$('study-games').value);
     const seed = Number(this.$('study-seed').value);
     if (!Number.isInteger(games) || games < 1 || games > 100000) throw new Error(`games = ${games} is not allowed: must be a whole number in [1, 100000]`);
@@ -535,14 +535,32 @@ export class Playground {
     return { case: which, games, seed, check: this.setup.check };
   }
 
-  /** Runs a Monte Carlo study across the pool; resolves with `{ config, summary, results }`. */
+  /** Runs a Monte Carlo study across the pool; resolves with `{ config, summary, results }`
+   * (for "Cases I-IV", the last case's, after all four are in the chart). */
   async runStudy(games) {
     if (this.studyRunning) return this.studyRunning;
+    if (this.$('study-case').value !== 'all') return this.#runStudy(games);
+    // The paper's Figures 2-3: the four cases side by side, one after the other.
+    const all = (async () => {
+      this.history = [];
+      let last = null;
+      for (const c of ['I', 'II', 'III', 'IV']) {
+        last = await this.#runStudy(games, c);
+        if (!last || this.destroyed) return null;
+        this.studyRunning = all;
+      }
+      return last;
+    })();
+    this.studyRunning = all;
+    return all.finally(() => { if (this.studyRunning === all) this.studyRunning = null; });
+  }
+
+  async #runStudy(games, caseOverride) {
     const err = this.$('study-error');
     err.hidden = true;
     let config;
     try {
-      config = this.#studyConfig(games);
+      config = this.#studyConfig(games, caseOverride);
       this.wasm.runGames(config, 0, 0); // validates the whole config here, plays nothing
     } catch (e) {
       err.textContent = e.message;
@@ -564,7 +582,7 @@ export class Playground {
             progress.value = done;
             const el = (performance.now() - t0) / 1000;
             const left = done > 0 ? (el / done) * (total - done) : NaN;
-            eta.textContent = `${done} / ${total} games · ${el.toFixed(1)} s${Number.isFinite(left) && done < total ? ` · about ${Math.ceil(left)} s left` : ''}`;
+            eta.textContent = `${caseOverride ? `Case ${caseOverride}: ` : ''}${done} / ${total} games · ${el.toFixed(1)} s${Number.isFinite(left) && done < total ? ` · about ${Math.ceil(left)} s left` : ''}`;
             this.emit('studyprogress', { done, games: total, elapsedMs: el * 1000 });
           },
         });

@@ -347,6 +347,25 @@ test('4. a 20-game study matches the native CLI; a 100-game study is timed', { t
   s.assertClean();
 });
 
+test('4c. "Cases I-IV" runs the four paper cases into one chart, each equal to native', { timeout: 240_000 }, async () => {
+  const s = await openPage();
+  await s.byTestId('study-case').selectOption('all');
+  await setNumber(s, 'study-games', 12);
+  await setNumber(s, 'study-seed', 5);
+  const groups = await s.evaluate(async () => {
+    await window.dogfight.playground.runStudy();
+    return window.dogfight.playground.history.map((g) => ({ label: g.label, games: g.games, wins1: g.wins1, wins2: g.wins2, draws: g.draws }));
+  }, undefined, 180_000, 'four case studies');
+  assert.deepEqual(groups.map((g) => g.label), ['Case I', 'Case II', 'Case III', 'Case IV']);
+  for (const g of groups) {
+    const caseName = g.label.slice(5);
+    await assertMatchesNative({ games: g.games, wins1: g.wins1, wins2: g.wins2, draws: g.draws }, { caseName, games: 12, seed: 5 });
+  }
+  await s.byTestId('study-result').scrollIntoViewIfNeeded();
+  await s.screenshot('study-cases');
+  s.assertClean();
+});
+
 test('4b. a study row replays its game in the arena', { timeout: 120_000 }, async () => {
   const s = await openPage();
   await runStudy(s, { caseName: 'II', games: 6, seed: 44, timeout: 60_000 });
