@@ -22,7 +22,7 @@ for d in www/pkg node; do
   fi
 done
 # The playground and the widget: every module and stylesheet of www/ except demos.
-for f in www/*.js www/*.css www/index.html www/course-example.html; do
+for f in www/*.js www/*.d.ts www/*.css www/index.html www/course-example.html; do
   cp "$f" pkg/www/
 done
 # The Node build is CommonJS inside a "type": "module" package.

@@ -11,7 +11,8 @@ TARBALL=$(ls "$PWD"/target/npm/smcts-dogfight-*.tgz)
 cd target/npm/consumer
 echo '{ "name": "consumer", "private": true, "type": "module" }' > package.json
 npm install --silent --no-audit --no-fund "$TARBALL" typescript@5.9.3
-cp ../../../tests/npm/consumer.mjs ../../../tests/npm/consumer.ts .
+cp ../../../tests/npm/consumer.mjs ../../../tests/npm/consumer.ts ../../../tests/npm/consumer-widget.ts .
 node consumer.mjs
 npx tsc --strict --noEmit --module nodenext --moduleResolution nodenext --target es2022 --lib esnext consumer.ts
+npx tsc --strict --noEmit --module nodenext --moduleResolution nodenext --target es2022 --lib esnext,dom consumer-widget.ts
 echo "npm package: $(basename "$TARBALL"), $(stat -c %s "$TARBALL") bytes packed"
