@@ -66,29 +66,36 @@ fn js_sys_get(obj: &wasm_bindgen::JsValue, key: &str) -> f64 {
         .value
 }
 
+/// Conversions between serde_json values and JS values, shared by the API tests.
+mod conv {
+    use serde_json::Value;
+    use smcts_dogfight::wasm::EngagementConfigJs;
+    use wasm_bindgen::{JsCast, JsValue};
+
+    pub fn js(v: Value) -> JsValue {
+        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
+    }
+
+    pub fn rs(v: JsValue) -> Value {
+        serde_wasm_bindgen::from_value(v).unwrap()
+    }
+
+    pub fn cfg(v: Value) -> Option<EngagementConfigJs> {
+        Some(js(v).unchecked_into())
+    }
+
+    pub fn err_text(e: wasm_bindgen::JsError) -> String {
+        let v: JsValue = e.into();
+        js_sys::Error::from(v).message().into()
+    }
+}
+
 mod api {
+    use super::conv::{cfg, err_text, js, rs};
     use serde_json::{Value, json};
     use smcts_dogfight::wasm::{Engagement, matrix_search, paper_presets};
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::*;
-
-    fn js(v: Value) -> JsValue {
-        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
-    }
-
-    fn rs(v: JsValue) -> Value {
-        serde_wasm_bindgen::from_value(v).unwrap()
-    }
-
-    fn cfg(v: Value) -> Option<smcts_dogfight::wasm::EngagementConfigJs> {
-        use wasm_bindgen::JsCast;
-        Some(js(v).unchecked_into())
-    }
-
-    fn err_text(e: wasm_bindgen::JsError) -> String {
-        let v: JsValue = e.into();
-        js_sys::Error::from(v).message().into()
-    }
 
     #[wasm_bindgen_test]
     fn engagement_steps_snapshots_and_resets() {
@@ -279,23 +286,11 @@ mod api {
 }
 
 mod api_search_study {
+    use super::conv::{cfg, js, rs};
     use serde_json::{Value, json};
     use smcts_dogfight::wasm::{Engagement, Search, run_games, summarize};
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::*;
-
-    fn js(v: Value) -> JsValue {
-        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
-    }
-
-    fn rs(v: JsValue) -> Value {
-        serde_wasm_bindgen::from_value(v).unwrap()
-    }
-
-    fn cfg(v: Value) -> Option<smcts_dogfight::wasm::EngagementConfigJs> {
-        use wasm_bindgen::JsCast;
-        Some(js(v).unchecked_into())
-    }
 
     #[wasm_bindgen_test]
     fn anytime_search_in_chunks_and_merge() {
@@ -397,30 +392,14 @@ mod api_search_study {
 /// The pieces the browser playground's workers use: seeded decisions, previews of
 /// principal lines, merging reports from several workers, tree reuse.
 mod api_playground {
+    use super::conv::{cfg, err_text, js, rs};
     use serde_json::{Value, json};
     use smcts_dogfight::wasm::{
-        Engagement, EngagementConfigJs, Search, check_tactic, choose_move, merge_reports,
-        replay_game, run_games, snapshot_stride,
+        Engagement, Search, check_tactic, choose_move, merge_reports, replay_game, run_games,
+        snapshot_stride,
     };
-    use wasm_bindgen::{JsCast, JsValue};
+    use wasm_bindgen::JsValue;
     use wasm_bindgen_test::*;
-
-    fn js(v: Value) -> JsValue {
-        serde::Serialize::serialize(&v, &serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
-    }
-
-    fn rs(v: JsValue) -> Value {
-        serde_wasm_bindgen::from_value(v).unwrap()
-    }
-
-    fn cfg(v: Value) -> Option<EngagementConfigJs> {
-        Some(js(v).unchecked_into())
-    }
-
-    fn err_text(e: wasm_bindgen::JsError) -> String {
-        let v: JsValue = e.into();
-        js_sys::Error::from(v).message().into()
-    }
 
     #[wasm_bindgen_test]
     fn snapshots_carry_the_bank_and_previews_fly_a_line_without_moving() {
