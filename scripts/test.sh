@@ -24,8 +24,8 @@ cargo fmt --all --check
 step "clippy (native, all targets)"
 cargo clippy --all-targets -- -D warnings
 
-step "clippy (wasm32 library)"
-cargo clippy --lib --target wasm32-unknown-unknown -- -D warnings
+step "clippy (wasm32 library and wasm tests)"
+cargo clippy --lib --tests --target wasm32-unknown-unknown -- -D warnings
 
 step "native tests"
 cargo test --all-targets

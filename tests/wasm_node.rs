@@ -106,7 +106,7 @@ mod api {
         assert_eq!(e.snapshot().length(), 9, "the initial state");
         let out = e.step("left", "hold").unwrap();
         let n = e.snapshot().length();
-        assert!(n % 9 == 0 && n >= 9 && n <= 20 * 9, "{n}");
+        assert!(n.is_multiple_of(9) && (9..=20 * 9).contains(&n), "{n}");
         let s1 = rs(e.state().unwrap());
         assert_eq!(s1["maneuvers"], 1);
         assert_eq!(s1["outcome"], out.as_str());
@@ -425,8 +425,11 @@ mod api_playground {
             .to_vec();
         assert_eq!(rs(e.state().unwrap()), before, "a preview does not move");
         assert_eq!(&p[..stride], last, "starts at the current state");
-        assert!(p.len() == (1 + 60) * stride || p.len() < (1 + 60) * stride);
-        assert!(p.len() >= 2 * stride && p.len() % stride == 0);
+        assert!(
+            p.len() <= (1 + 60) * stride,
+            "at most the 3 maneuvers of the line"
+        );
+        assert!(p.len() >= 2 * stride && p.len().is_multiple_of(stride));
         // The preview's first maneuver is exactly what step() would fly.
         let mut f = Engagement::new(cfg(json!({"seed": 2}))).unwrap();
         f.step("left", "right").unwrap();
