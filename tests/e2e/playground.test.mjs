@@ -578,6 +578,30 @@ test('8. human mode accepts keys', { timeout: 120_000 }, async () => {
   s.assertClean();
 });
 
+test('8b. real-time human play: one maneuver a second, hold without a key, the last key counts', { timeout: 120_000 }, async () => {
+  const s = await openPage(`${FAR_STARTS}&p2=hold`);
+  await s.byTestId('human-side').selectOption('1');
+  await s.byTestId('human-mode').selectOption('realtime');
+  await s.evaluate(() => document.activeElement?.blur());
+  const bank = async () => (await state(s)).aircraft[0].bank;
+  const b0 = await bank();
+  await s.byTestId('play').click();
+  const t0 = Date.now();
+  await waitManeuvers(s, 2);
+  const seconds = (Date.now() - t0) / 1000;
+  assert.ok(seconds >= 1.5, `two real-time maneuvers took ${seconds} s (at most one a second)`);
+  assert.equal(await bank(), b0, 'no key: the human side holds its bank');
+  const m = await maneuvers(s);
+  await s.page.keyboard.press('ArrowLeft');
+  await s.page.keyboard.press('d');
+  // Two maneuvers later the bank is right of the start whether both keys fell in one
+  // second (right, then hold) or the second boundary split them (left, then right).
+  await waitManeuvers(s, m + 2);
+  assert.ok((await bank()) > b0, 'the last key pressed (d) was flown');
+  await s.byTestId('play').click();
+  s.assertClean();
+});
+
 test('9. paper-preset SMCTS-M decision speed in the page', { timeout: 240_000 }, async () => {
   const s = await openPage('p1=smcts-m&p2=mg');
   const wall = [];
