@@ -258,13 +258,8 @@ pub fn study(json: &str) -> Result<StudyConfig> {
             }
             c.parse::<Case>()?.config(d.games, seed, check)
         }
-        None => StudyConfig {
-            aircraft: [AircraftParams::PAPER; 2],
-            rules: Rules {
-                check,
-                ..Rules::PAPER
-            },
-            tactics: [
+        None => StudyConfig::paper(
+            [
                 d.p1.as_deref()
                     .unwrap_or("mg")
                     .parse()
@@ -274,11 +269,10 @@ pub fn study(json: &str) -> Result<StudyConfig> {
                     .parse()
                     .map_err(|e: Error| e.within("p2"))?,
             ],
-            initial: InitialConditions::DEFAULT,
-            k_game: K_GAME_PAPER,
-            games: d.games,
+            d.games,
             seed,
-        },
+            check,
+        ),
     };
     if let Some(a) = d.aircraft1 {
         cfg.aircraft[0] = a;

@@ -90,8 +90,17 @@ impl Case {
 
     /// The case as a study.
     pub fn config(self, games: u32, seed: u64, check: TerminalCheck) -> StudyConfig {
+        let (tactics, aircraft) = self.setup();
+        StudyConfig {
+            aircraft,
+            ..StudyConfig::paper(tactics, games, seed, check)
+        }
+    }
+
+    /// The case's tactics and aircraft.
+    fn setup(self) -> ([Tactic; 2], [AircraftParams; 2]) {
         let smcts_m = Tactic::smcts(PlayoutPolicy::Matrix);
-        let (tactics, aircraft) = match self {
+        match self {
             Case::I => ([Tactic::Mg, Tactic::Mg], [AircraftParams::PAPER; 2]),
             Case::II => ([smcts_m, Tactic::Mg], [AircraftParams::PAPER; 2]),
             Case::III => (
@@ -102,18 +111,6 @@ impl Case {
                 [smcts_m, Tactic::Mg],
                 [AircraftParams::PAPER_SLOW_ROLL, AircraftParams::PAPER],
             ),
-        };
-        StudyConfig {
-            aircraft,
-            rules: Rules {
-                check,
-                ..Rules::PAPER
-            },
-            tactics,
-            initial: InitialConditions::DEFAULT,
-            k_game: K_GAME_PAPER,
-            games,
-            seed,
         }
     }
 }
@@ -132,6 +129,23 @@ impl core::str::FromStr for Case {
 }
 
 impl StudyConfig {
+    /// A study of `tactics` with the paper's aircraft, win set, shaping, start
+    /// distribution and K_game, wins checked as `check` (a custom study's base).
+    pub fn paper(tactics: [Tactic; 2], games: u32, seed: u64, check: TerminalCheck) -> StudyConfig {
+        StudyConfig {
+            aircraft: [AircraftParams::PAPER; 2],
+            rules: Rules {
+                check,
+                ..Rules::PAPER
+            },
+            tactics,
+            initial: InitialConditions::DEFAULT,
+            k_game: K_GAME_PAPER,
+            games,
+            seed,
+        }
+    }
+
     /// Checks every part and builds the engagement.
     pub fn validate(&self) -> Result<Dogfight> {
         if self.games == 0 || self.games > MAX_GAMES {

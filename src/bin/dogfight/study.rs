@@ -11,8 +11,8 @@ use serde_json::{Value, json};
 
 use smcts_dogfight::Error;
 use smcts_dogfight::aircraft::AircraftParams;
-use smcts_dogfight::rules::{Rules, TerminalCheck};
-use smcts_dogfight::runner::{InitialConditions, Outcome};
+use smcts_dogfight::rules::TerminalCheck;
+use smcts_dogfight::runner::Outcome;
 use smcts_dogfight::search::Clock;
 use smcts_dogfight::study::{
     self, Case, GameResult, Partial, StudyConfig, Summary, play_game_with_clock, summarize,
@@ -77,16 +77,13 @@ impl StudySpec {
         let mut cfg = match &self.case {
             Some(c) => c.parse::<Case>()?.config(self.games, self.seed, check),
             None => StudyConfig {
-                aircraft: [AircraftParams::PAPER; 2],
-                rules: Rules {
-                    check,
-                    ..Rules::PAPER
-                },
-                tactics: [self.p1.parse()?, self.p2.parse()?],
-                initial: InitialConditions::DEFAULT,
                 k_game: self.k_game,
-                games: self.games,
-                seed: self.seed,
+                ..StudyConfig::paper(
+                    [self.p1.parse()?, self.p2.parse()?],
+                    self.games,
+                    self.seed,
+                    check,
+                )
             },
         };
         if self.case.is_some() && (self.p1 != "mg" || self.p2 != "mg") {
