@@ -3,23 +3,17 @@
 #   www/pkg/  the web/bundler ESM build of the wasm API (the package's browser entry)
 #   www/      the playground's modules: widget.js (<smcts-dogfight>), the page, workers
 #   node/     the Node build
-# one package.json choosing between them. wasm-opt runs when the npm package binaryen
-# is installed in target/ts-tools (scripts/tools.sh installs it); Debian's binaryen is
-# never used (its version breaks the output).
+# one package.json choosing between them. wasm-opt (binaryen from npm, never Debian's,
+# whose version breaks the output) runs as scripts/tools.sh sets it up.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/tools.sh
 rm -rf pkg
-wasm-pack build --release --target web --out-dir pkg/www/pkg --out-name smcts_dogfight >/dev/null 2>&1 \
-  || wasm-pack build --release --target web --out-dir pkg/www/pkg --out-name smcts_dogfight
-wasm-pack build --release --target nodejs --out-dir pkg/node --out-name smcts_dogfight >/dev/null 2>&1 \
-  || wasm-pack build --release --target nodejs --out-dir pkg/node --out-name smcts_dogfight
-WASM_OPT=target/ts-tools/node_modules/.bin/wasm-opt
+wasm_pack_build web pkg/www/pkg
+wasm_pack_build nodejs pkg/node
 for d in www/pkg node; do
   rm -f pkg/$d/package.json pkg/$d/README.md pkg/$d/.gitignore
-  if [ -x "$WASM_OPT" ]; then
-    "$WASM_OPT" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-      --enable-mutable-globals pkg/$d/smcts_dogfight_bg.wasm -o pkg/$d/smcts_dogfight_bg.wasm
-  fi
+  optimize_wasm pkg/$d/smcts_dogfight_bg.wasm
 done
 # The playground and the widget: every module and stylesheet of www/ except demos.
 for f in www/*.js www/*.d.ts www/*.css www/index.html www/course-example.html; do

@@ -40,7 +40,7 @@ step "wasm tests under Node (wasm-pack test --node)"
 wasm-pack test --node
 
 step "the TypeScript declarations type-check (tsc --strict on tests/ts/check.ts)"
-wasm-pack build --release --target web --out-dir target/pkg-web >/dev/null 2>&1 || wasm-pack build --release --target web --out-dir target/pkg-web
+wasm_pack_build web target/pkg-web
 TSC=target/ts-tools/node_modules/.bin/tsc
 if [ ! -x "$TSC" ] || [ "$("$TSC" --version)" != "Version 5.9.3" ]; then
   npm install --silent --no-audit --no-fund --prefix target/ts-tools typescript@5.9.3

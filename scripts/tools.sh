@@ -26,18 +26,28 @@ if [ "$(target/ts-tools/node_modules/.bin/wasm-opt --version 2>/dev/null | awk '
   npm install --silent --no-audit --no-fund --prefix target/ts-tools "binaryen@$BINARYEN_VERSION" || echo "(binaryen not installed: the .wasm stays unoptimised)"
 fi
 
+# wasm-pack quietly, its output shown only when it fails: wasm_pack_build TARGET DIR.
+wasm_pack_build() {
+  wasm-pack build --release --target "$1" --out-dir "$2" --out-name smcts_dogfight >/dev/null 2>&1 \
+    || wasm-pack build --release --target "$1" --out-dir "$2" --out-name smcts_dogfight
+}
+
+# wasm-opt -O3 on a .wasm in place, when binaryen from npm is installed.
+optimize_wasm() {
+  local opt=target/ts-tools/node_modules/.bin/wasm-opt
+  if [ -x "$opt" ]; then
+    "$opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+      --enable-mutable-globals "$1" -o "$1"
+  fi
+}
+
 # Builds the web package into www/pkg when a source is newer than it (or it is absent).
 build_www_pkg() {
   local out=www/pkg/smcts_dogfight_bg.wasm
   if [ ! -f "$out" ] || [ -n "$(find src Cargo.toml Cargo.lock -newer "$out" -print -quit)" ]; then
     echo "==> building the wasm package into www/pkg"
-    wasm-pack build --release --target web --out-dir www/pkg --out-name smcts_dogfight >/dev/null 2>&1 \
-      || wasm-pack build --release --target web --out-dir www/pkg --out-name smcts_dogfight
-    local opt=target/ts-tools/node_modules/.bin/wasm-opt
-    if [ -x "$opt" ]; then
-      "$opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-        --enable-mutable-globals "$out" -o "$out"
-    fi
+    wasm_pack_build web www/pkg
+    optimize_wasm "$out"
     rm -f www/pkg/.gitignore www/pkg/package.json www/pkg/README.md
   fi
 }

@@ -471,11 +471,21 @@ pub fn choose_move(
     let config = search_config_of(tactic)?;
     let report: crate::search::SearchReport = from_js("report", report)?;
     let mut rng = Rng::stream(seed_of("seed", seed)?, 99);
-    let a = crate::search::choose(&report.stats, p, &config, &mut rng);
-    Ok(Maneuver::from_index(a)
+    Ok(final_move(&report.stats, p, &config, &mut rng))
+}
+
+/// The maneuver `player` plays from root statistics under `config`'s final-move rule.
+fn final_move(
+    stats: &crate::search::RootStats,
+    player: Player,
+    config: &SearchConfig,
+    rng: &mut Rng,
+) -> String {
+    let a = crate::search::choose(stats, player, config, rng);
+    Maneuver::from_index(a)
         .unwrap_or(Maneuver::Hold)
         .name()
-        .to_string())
+        .to_string()
 }
 
 /// A tactic from a JS name or `{ kind, ...options }` object.
@@ -571,11 +581,7 @@ impl Search {
     #[wasm_bindgen(unchecked_return_type = "Maneuver")]
     pub fn best(&mut self) -> String {
         let stats = self.inner.root_stats();
-        let a = crate::search::choose(&stats, self.player, self.inner.config(), &mut self.rng);
-        Maneuver::from_index(a)
-            .unwrap_or(Maneuver::Hold)
-            .name()
-            .to_string()
+        final_move(&stats, self.player, self.inner.config(), &mut self.rng)
     }
 
     /// Moves the root to the child of the joint maneuver actually flown (tree reuse,

@@ -16,7 +16,6 @@ async function main() {
   };
   pool.addEventListener('change', info);
   info();
-  let writing = false;
   const pg = new Playground($('playground'), {
     wasm,
     pool,
@@ -26,16 +25,11 @@ async function main() {
     emit: (type, detail) => {
       if (type !== 'setupchange') return;
       const url = `${location.pathname}${location.search}${detail.text ? `#${detail.text}` : ''}`;
-      if (`${location.pathname}${location.search}${location.hash}` !== url) {
-        writing = true;
-        history.replaceState(null, '', url);
-        writing = false;
-      }
+      // replaceState fires no hashchange, so this does not loop back.
+      if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
     },
   });
-  window.addEventListener('hashchange', () => {
-    if (!writing) pg.applySetupString(location.hash);
-  });
+  window.addEventListener('hashchange', () => pg.applySetupString(location.hash));
   await pool.ready;
   return pg;
 }

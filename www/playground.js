@@ -184,10 +184,7 @@ export class Playground {
     this.pool.cancel(this.groups.game);
     this.current = null;
     this.replayed = null;
-    this.engagement?.free();
-    this.config = toEngagementConfig(this.setup);
-    this.engagement = new this.wasm.Engagement(this.config);
-    this.frames = this.engagement.snapshot();
+    this.#load(this.setup);
     this.moves = [];
     this.shownT = 0;
     this.lastDecision = [null, null];
@@ -195,9 +192,7 @@ export class Playground {
     this.#cancelHuman();
     const a = this.arena;
     a.setRules(this.setup.winSet);
-    a.setFrames(this.frames);
     a.setGhosts([]);
-    a.setTime(0);
     a.setHighlight(null);
     a.setEditable(true);
     a.fit();
@@ -326,7 +321,7 @@ export class Playground {
     const token = this.token;
     while (this.playing && token === this.token && !this.destroyed) {
       // Keep at most one maneuver decided ahead of what is shown.
-      const end = this.replayed ? this.arena.duration : this.engagement.state().time;
+      const end = this.arena.duration;
       const over = this.replayed || this.engagement.outcome() !== 'ongoing';
       if (this.shownT < end - 1e-9) {
         await this.#frame();
@@ -390,7 +385,8 @@ export class Playground {
     const tick = (now) => {
       this.rafs.delete(this.rafId);
       if (this.destroyed) return;
-      const end = this.replayed ? this.arena.duration : this.engagement.state().time;
+      // The flown frames end at the engagement's time (or the replay's end).
+      const end = this.arena.duration;
       if (last !== null && this.shownT < end) {
         this.shownT = this.speed >= 1000 ? end : Math.min(end, this.shownT + ((now - last) / 1000) * this.speed);
         this.arena.setTime(this.shownT);
@@ -744,13 +740,18 @@ export class Playground {
     this.controls.update(s);
     this.#setupChanged();
     // Move the aircraft without a full reset, so that the drag stays live.
-    this.engagement.free();
-    this.config = toEngagementConfig(s);
+    this.#load(s);
+    this.#status();
+  }
+
+  /** The engagement of `setup` at its start, shown in the arena at t = 0. */
+  #load(setup) {
+    this.engagement?.free();
+    this.config = toEngagementConfig(setup);
     this.engagement = new this.wasm.Engagement(this.config);
     this.frames = this.engagement.snapshot();
     this.arena.setFrames(this.frames);
     this.arena.setTime(0);
-    this.#status();
   }
 
   #wire() {

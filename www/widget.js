@@ -27,6 +27,13 @@ const PANELS = ['arena', 'insight', 'study', 'setup', 'about'];
 const CONTROLS = ['none', 'minimal', 'full'];
 const CSS_LENGTH = /^\d+(\.\d+)?(px|em|rem|%|vw|vh|ch)?$/;
 
+/** A CSS length from an attribute (a bare number is pixels), or '' when absent or bad. */
+function cssLength(v) {
+  const t = (v ?? '').trim();
+  if (!CSS_LENGTH.test(t)) return '';
+  return /\d$/.test(t) ? `${t}px` : t;
+}
+
 /** The setup string a widget's attributes describe (the URL-hash syntax). */
 export function setupFromAttributes(get) {
   const params = new URLSearchParams((get('setup') ?? '').replace(/^#/, ''));
@@ -185,15 +192,12 @@ export class SmctsDogfightElement extends HTMLElement {
     }
     this.body.dataset.controls = controls;
     this.body.dataset.show = [...show].join(' ');
-    const w = this.getAttribute('width');
-    const h = this.getAttribute('height');
     // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
-    this.style.width = w && CSS_LENGTH.test(w.trim()) ? (/\d$/.test(w.trim()) ? `${w.trim()}px` : w.trim()) : '';
+    this.style.width = cssLength(this.getAttribute('width'));
     const wrap = this.body.querySelector('.arena-wrap');
     if (wrap) {
-      const ok = h && CSS_LENGTH.test(h.trim());
-      wrap.style.height = ok ? (/\d$/.test(h.trim()) ? `${h.trim()}px` : h.trim()) : '';
-      wrap.style.aspectRatio = ok ? 'auto' : '';
+      wrap.style.height = cssLength(this.getAttribute('height'));
+      wrap.style.aspectRatio = wrap.style.height ? 'auto' : '';
     }
   }
 
