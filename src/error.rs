@@ -101,6 +101,36 @@ impl Error {
     }
 }
 
+impl Error {
+    /// The same error about `field` instead (for a value the user spelled differently
+    /// from the field that holds it: `time-ms` for `budget.time_ms`).
+    pub fn with_field(self, field: &str) -> Self {
+        match self {
+            Error::OutOfRange { value, rule, .. } => Error::OutOfRange {
+                field: field.into(),
+                value,
+                rule,
+            },
+            Error::Inconsistent { rule, .. } => Error::Inconsistent {
+                field: field.into(),
+                rule,
+            },
+            Error::Parse {
+                input, expected, ..
+            } => Error::Parse {
+                field: field.into(),
+                input,
+                expected,
+            },
+            Error::Decode { message, .. } => Error::Decode {
+                path: field.into(),
+                message,
+            },
+            other => other,
+        }
+    }
+}
+
 /// Result alias used across the crate.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
 

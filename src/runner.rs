@@ -160,15 +160,35 @@ impl Default for PlayOptions {
     }
 }
 
+/// One maneuver of a game as it is flown, handed to the observer of [`play_observed`].
+#[derive(Clone, Copy, Debug)]
+pub struct Flown<'a> {
+    /// Maneuvers flown so far, this one included (1 for the first).
+    pub k: u32,
+    /// The joint maneuver.
+    pub joint: [Maneuver; 2],
+    /// The state after it.
+    pub state: &'a DogfightState,
+    /// Its substeps' pairs of aircraft states (empty unless substeps are recorded).
+    pub substeps: &'a [[AircraftState; 2]],
+    /// Both players' search reports of this decision, if asked for.
+    pub reports: [Option<&'a SearchReport>; 2],
+}
+
 /// Plays one game (Algorithm 3) from `initial`, each pilot seeded from its own stream
-/// of `seed`.
-pub fn play(
+/// of `seed`, and hands every maneuver to `observe` as it is flown (only the current
+/// maneuver's substeps are held, so a long game can be streamed to a file in bounded
+/// memory). `options.record_*` say what the [`Flown`] carries; nothing is kept here.
+/// An error from `observe` ends the game with that error. Returns the outcome and the
+/// time of the win.
+pub fn play_observed(
     game: &Dogfight,
     initial: DogfightState,
     pilots: [&mut dyn Pilot; 2],
     seed: u64,
     options: PlayOptions,
-) -> Result<GameRecord> {
+    observe: &mut dyn FnMut(Flown<'_>) -> Result<()>,
+) -> Result<(Outcome, Option<f64>)> {
     if options.k_game == 0 || options.k_game > MAX_K_GAME {
         return Err(Error::range(
             "k_game",
@@ -182,33 +202,65 @@ pub fn play(
         Rng::stream(seed, streams::PLAYER2),
     ];
     let mut s = initial;
-    let mut states = vec![s];
-    let mut maneuvers = Vec::new();
-    let mut substeps = options.record_substeps.then(|| vec![s.aircraft]);
-    let mut reports = options.record_reports.then(Vec::new);
+    let mut substeps: Vec<[AircraftState; 2]> = Vec::new();
     let mut k = 0;
     while k < options.k_game && !s.status.is_terminal() {
         // Both decide on the same state before either maneuver is known: simultaneous.
         let a1 = p1.decide(game, &s, Player::One, &mut rngs[0]);
         let a2 = p2.decide(game, &s, Player::Two, &mut rngs[1]);
         let joint = [a1, a2];
-        if let Some(r) = reports.as_mut() {
-            r.push([p1.last_report().cloned(), p2.last_report().cloned()]);
-        }
         p1.observe(joint);
         p2.observe(joint);
-        s = match substeps.as_mut() {
-            Some(out) => game.step_recording(&s, joint, out),
-            None => game.step(&s, joint),
+        s = if options.record_substeps {
+            substeps.clear();
+            game.step_recording(&s, joint, &mut substeps)
+        } else {
+            game.step(&s, joint)
         };
-        maneuvers.push(joint);
-        states.push(s);
         k += 1;
+        let reports = if options.record_reports {
+            [p1.last_report(), p2.last_report()]
+        } else {
+            [None, None]
+        };
+        observe(Flown {
+            k,
+            joint,
+            state: &s,
+            substeps: &substeps,
+            reports,
+        })?;
     }
-    let (outcome, win_time) = match s.status {
+    Ok(match s.status {
         Status::Won(p) => (Outcome::Win(p), Some(s.time)),
         Status::Ongoing => (Outcome::Draw, None),
-    };
+    })
+}
+
+/// Plays one game (Algorithm 3) from `initial`, each pilot seeded from its own stream
+/// of `seed`, and keeps its record (every substep and report only on request).
+pub fn play(
+    game: &Dogfight,
+    initial: DogfightState,
+    pilots: [&mut dyn Pilot; 2],
+    seed: u64,
+    options: PlayOptions,
+) -> Result<GameRecord> {
+    let mut states = vec![initial];
+    let mut maneuvers = Vec::new();
+    let mut substeps = options.record_substeps.then(|| vec![initial.aircraft]);
+    let mut reports = options.record_reports.then(Vec::new);
+    let (outcome, win_time) = play_observed(game, initial, pilots, seed, options, &mut |f| {
+        maneuvers.push(f.joint);
+        states.push(*f.state);
+        if let Some(out) = substeps.as_mut() {
+            out.extend_from_slice(f.substeps);
+        }
+        if let Some(r) = reports.as_mut() {
+            r.push(f.reports.map(|x| x.cloned()));
+        }
+        Ok(())
+    })?;
     Ok(GameRecord {
         outcome,
         win_time,

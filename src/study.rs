@@ -288,6 +288,93 @@ pub fn replay_game(
     )
 }
 
+/// Most frames a [`Replay`] holds (about 17 MB): the paper's 70-maneuver game has
+/// 1,400 substeps, all kept; a longer one is thinned to every `stride`-th substep.
+pub const MAX_REPLAY_FRAMES: u64 = 200_000;
+
+/// One game of a study flown again, with its frames (for a replay or a plot): bounded
+/// in size whatever the game's length, see [`MAX_REPLAY_FRAMES`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Replay {
+    /// The joint maneuver flown at each decision.
+    pub maneuvers: Vec<[crate::aircraft::Maneuver; 2]>,
+    /// Win of an aircraft, or draw.
+    pub outcome: Outcome,
+    /// Time of the win, s.
+    pub win_time: Option<f64>,
+    /// The initial state.
+    pub initial: crate::DogfightState,
+    /// Substeps per frame: 1 (every substep) unless the game could be longer than
+    /// [`MAX_REPLAY_FRAMES`] substeps.
+    pub stride: u32,
+    /// `(tick, both aircraft)`: the initial state, every `stride`-th substep and the
+    /// last one.
+    pub frames: Vec<(u32, [AircraftState; 2])>,
+}
+
+/// Substeps per frame so that a game of `k_game` maneuvers of `substeps` substeps has
+/// at most `max_frames` frames (plus the last).
+pub fn frame_stride(k_game: u32, substeps: u32, max_frames: u64) -> u32 {
+    let n = u64::from(k_game) * u64::from(substeps);
+    n.div_ceil(max_frames.max(1)).clamp(1, u64::from(u32::MAX)) as u32
+}
+
+/// Game `index` of the study flown again with its frames, in memory bounded by
+/// [`MAX_REPLAY_FRAMES`] (time budgets read `clock`). The same game as
+/// [`play_game_with_clock`] plays.
+pub fn replay_frames(
+    cfg: &StudyConfig,
+    index: u32,
+    clock: &dyn Fn() -> Box<dyn Clock + Send>,
+) -> Result<Replay> {
+    let game = cfg.validate()?;
+    if index >= cfg.games {
+        return Err(Error::range(
+            "game",
+            f64::from(index),
+            format!("must be a game index in [0, {})", cfg.games),
+        ));
+    }
+    let (start, seed) = setup(cfg, &game, index)?;
+    let mut p1 = cfg.tactics[0].pilot(clock())?;
+    let mut p2 = cfg.tactics[1].pilot(clock())?;
+    let stride = frame_stride(cfg.k_game, cfg.aircraft[0].substeps, MAX_REPLAY_FRAMES);
+    let mut frames = vec![(start.tick, start.aircraft)];
+    let mut maneuvers = Vec::new();
+    let (outcome, win_time) = runner::play_observed(
+        &game,
+        start,
+        [&mut *p1, &mut *p2],
+        seed,
+        PlayOptions {
+            k_game: cfg.k_game,
+            record_substeps: true,
+            record_reports: false,
+        },
+        &mut |f| {
+            maneuvers.push(f.joint);
+            let first = f.state.tick + 1 - f.substeps.len() as u32;
+            let last = f.substeps.len().saturating_sub(1);
+            for (j, a) in f.substeps.iter().enumerate() {
+                let tick = first + j as u32;
+                let end = j == last && (f.state.status.is_terminal() || f.k == cfg.k_game);
+                if tick.is_multiple_of(stride) || end {
+                    frames.push((tick, *a));
+                }
+            }
+            Ok(())
+        },
+    )?;
+    Ok(Replay {
+        maneuvers,
+        outcome,
+        win_time,
+        initial: start,
+        stride,
+        frames,
+    })
+}
+
 /// Plays games `[from, to)` in order on this thread.
 pub fn run_range(cfg: &StudyConfig, from: u32, to: u32) -> Result<Vec<GameResult>> {
     let game = cfg.validate()?;

@@ -91,9 +91,10 @@ impl Tactic {
     /// `c`, `c1`, `c2`, `explore` (EXP3 / RM exploration gamma), `playout` (random,
     /// epsilon-greedy, greedy, matrix), `epsilon`, `final` (max, robust, robust-max,
     /// secure, mixed, nash), `a` (secure's width), `nodes`, `iterations`, `time-ms`,
-    /// `discount` (gamma), `horizon` (K_sim), `reuse` (true / false). Setting a budget
-    /// key replaces the preset budget (so `iterations=5000` alone means 5000 iterations
-    /// with no node cap); budget keys set together combine. Errors name the key.
+    /// `discount` (gamma), `horizon` (K_sim), `reuse` (true / false), `memory-mb` (the
+    /// tree's memory ceiling, MiB). Setting a budget key replaces the preset budget (so
+    /// `iterations=5000` alone means 5000 iterations with no node cap); budget keys set
+    /// together combine. Errors name the key as it was written.
     pub fn with_option(self, key: &str, value: &str) -> Result<Tactic> {
         let Tactic::Smcts(mut c) = self else {
             return Err(Error::Inconsistent {
@@ -159,6 +160,10 @@ impl Tactic {
                 let n = int(value)?;
                 c.discount.horizon = u32::try_from(n).unwrap_or(u32::MAX);
             }
+            "memory-mb" | "memory" => {
+                let n = int(value)?;
+                c.memory_mb = u32::try_from(n).unwrap_or(u32::MAX);
+            }
             "reuse" => {
                 c.reuse = match value.trim().to_ascii_lowercase().as_str() {
                     "true" | "yes" | "1" | "on" | "" => true,
@@ -171,12 +176,14 @@ impl Tactic {
                     "smcts option",
                     key,
                     "one of policy, c, c1, c2, explore, playout, epsilon, final, a, nodes, \
-                     iterations, time-ms, discount, horizon, reuse",
+                     iterations, time-ms, discount, horizon, reuse, memory-mb",
                 ));
             }
         }
         let t = Tactic::Smcts(c);
-        t.validate()?;
+        // Every earlier option was checked when it was set, so whatever fails now is
+        // this key's value: name it as the user wrote it, not as the field is called.
+        t.validate().map_err(|e| e.with_field(key.trim()))?;
         Ok(t)
     }
 
@@ -303,6 +310,9 @@ fn options_text(c: &SearchConfig) -> String {
     o.push(format!("horizon={}", c.discount.horizon));
     if c.reuse {
         o.push("reuse=true".into());
+    }
+    if c.memory_mb != crate::search::DEFAULT_MEMORY_MB {
+        o.push(format!("memory-mb={}", c.memory_mb));
     }
     o.join(",")
 }

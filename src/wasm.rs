@@ -57,6 +57,8 @@ export interface TacticOptions {
   final?: "max" | "robust" | "robust-max" | "secure" | "mixed" | "nash"; a?: number;
   nodes?: number; iterations?: number; timeMs?: number;
   discount?: number; horizon?: number; reuse?: boolean;
+  /** The tree's memory ceiling, MiB (default 128, at most 1024 in wasm). */
+  memoryMb?: number;
 }
 /** A tactic: a name or an options object. */
 export type TacticSpec = TacticName | TacticOptions;
@@ -67,18 +69,21 @@ export interface SearchReport {
   iterations: number; nodes: number; maxDepth: number; policy: string; finalMove: string;
   players: [PlayerReport, PlayerReport]; rootMatrix: number[][]; rootVisits: number[][];
   nash: { value: number; row: number[]; col: number[] } | null;
-  principalLine: [number, number][]; settled: [boolean, boolean]; stats: unknown;
+  principalLine: [number, number][]; settled: [boolean, boolean];
+  /** True when the memory ceiling stopped the tree's growth. */
+  ceilingReached: boolean;
+  stats: unknown;
 }
 /** A decision: the maneuver and, for search tactics, the report. */
 export interface Decision { action: Maneuver; report: SearchReport | null; }
 /** How far a search has got. */
-export interface Progress { iterations: number; nodes: number; elapsedMs: number; done: boolean; }
+export interface Progress { iterations: number; nodes: number; elapsedMs: number; done: boolean; ceilingReached: boolean; }
 /** A study: a paper case or a custom setup. */
 export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; winSet?: WinSet; shaping?: Shaping; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
 /** One game of a study. */
 export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
 /** One study game replayed: its whole trajectory (layout of `Engagement.snapshot()`). */
-export interface GameReplay { frames: Float64Array; maneuvers: [Maneuver, Maneuver][]; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; initial: [AircraftState, AircraftState]; }
+export interface GameReplay { frames: Float64Array; frameStride: number; maneuvers: [Maneuver, Maneuver][]; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; initial: [AircraftState, AircraftState]; }
 /** A study's counts and shares with Wilson 95% intervals. */
 export interface Summary {
   games: number; wins1: number; wins2: number; draws: number; p_w1: number; p_w2: number; p_d: number;
@@ -129,22 +134,108 @@ fn from_js<T: serde::de::DeserializeOwned>(field: &str, v: JsValue) -> Result<T,
     api::decode(field, &json_of(field, &v)?).map_err(js_err)
 }
 
-fn seed_of(field: &str, x: f64) -> Result<u64, JsError> {
-    api::whole_number(field, x).map_err(js_err)
-}
-
 /// The crate version.
 #[wasm_bindgen]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-/// Wall time from `Date.now()` (available in browsers, workers and Node).
+/// Wall time from `Date.now()` (available in browsers, workers and Node); its tick
+/// calls the heartbeat of the running call, if it was given one.
 struct JsClock;
+
+/// Least time between two heartbeats, ms.
+const HEARTBEAT_MS: f64 = 100.0;
+
+thread_local! {
+    /// The heartbeat of the call running now (`runGames`, `replayGame`) and when it
+    /// last beat.
+    static HEARTBEAT: core::cell::RefCell<Option<(js_sys::Function, f64)>> =
+        const { core::cell::RefCell::new(None) };
+}
 
 impl Clock for JsClock {
     fn now_ms(&self) -> f64 {
         js_sys::Date::now()
+    }
+    fn tick(&self) {
+        beat();
+    }
+}
+
+/// Calls the heartbeat if one is set and it last beat at least [`HEARTBEAT_MS`] ago.
+fn beat() {
+    let due = HEARTBEAT.with(|h| {
+        let mut h = h.borrow_mut();
+        let (f, last) = h.as_mut()?;
+        let now = js_sys::Date::now();
+        (now - *last >= HEARTBEAT_MS).then(|| {
+            *last = now;
+            f.clone()
+        })
+    });
+    // Called outside the borrow: the heartbeat may call back into the module. What it
+    // throws is its own business and does not stop the work.
+    if let Some(f) = due {
+        let _ = f.call0(&JsValue::NULL);
+    }
+}
+
+/// Sets the heartbeat for the length of one call (cleared when dropped).
+struct Heartbeat;
+
+impl Heartbeat {
+    fn set(field: &str, f: JsValue) -> Result<Heartbeat, JsError> {
+        if f.is_undefined() || f.is_null() {
+            return Ok(Heartbeat);
+        }
+        let f: js_sys::Function = f
+            .dyn_into()
+            .map_err(|_| JsError::new(&format!("{field}: must be a function or undefined")))?;
+        HEARTBEAT.with(|h| *h.borrow_mut() = Some((f, js_sys::Date::now())));
+        Ok(Heartbeat)
+    }
+}
+
+impl Drop for Heartbeat {
+    fn drop(&mut self) {
+        HEARTBEAT.with(|h| h.borrow_mut().take());
+    }
+}
+
+/// A number argument from any JS value: a named error for anything that is not a
+/// number (BigInt, string, symbol, object, undefined).
+fn number_of(field: &str, v: &JsValue) -> Result<f64, JsError> {
+    v.as_f64()
+        .ok_or_else(|| JsError::new(&format!("{field}: must be a number (got {})", type_name(v))))
+}
+
+/// An integer argument in `[lo, hi]` from any JS value, refused by name otherwise.
+fn integer_of(field: &str, v: &JsValue, lo: u64, hi: u64) -> Result<u64, JsError> {
+    let x = number_of(field, v)?;
+    if x.is_finite() && x.fract() == 0.0 && x >= lo as f64 && x <= hi as f64 {
+        Ok(x as u64)
+    } else {
+        Err(JsError::new(&format!(
+            "{field} = {x} is not allowed: must be an integer in [{lo}, {hi}]"
+        )))
+    }
+}
+
+/// A string argument from any JS value, refused by name otherwise.
+fn string_of(field: &str, v: &JsValue) -> Result<String, JsError> {
+    v.as_string()
+        .ok_or_else(|| JsError::new(&format!("{field}: must be a string (got {})", type_name(v))))
+}
+
+/// `typeof v`, with `null` and arrays told apart.
+fn type_name(v: &JsValue) -> String {
+    if v.is_null() {
+        "null".into()
+    } else if js_sys::Array::is_array(v) {
+        "an array".into()
+    } else {
+        v.js_typeof().as_string().unwrap_or_default()
     }
 }
 
@@ -274,10 +365,10 @@ impl Engagement {
     #[wasm_bindgen(unchecked_return_type = "Outcome")]
     pub fn step(
         &mut self,
-        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: &str,
-        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: &str,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: JsValue,
     ) -> Result<String, JsError> {
-        let [m1, m2] = joint_of(a1, a2)?;
+        let [m1, m2] = joint_of(&a1, &a2)?;
         self.substeps.clear();
         if self.outcome_code() == "ongoing" {
             self.state = self
@@ -306,6 +397,16 @@ impl Engagement {
         #[wasm_bindgen(unchecked_param_type = "[number, number][]")] line: JsValue,
     ) -> Result<js_sys::Float64Array, JsError> {
         let line: Vec<[usize; 2]> = from_js("line", line)?;
+        let substeps = u64::from(self.game.params(Player::One).substeps);
+        let most = crate::study::MAX_REPLAY_FRAMES / substeps;
+        if line.len() as u64 > most {
+            return Err(JsError::new(&format!(
+                "line: {} maneuvers is too long: at most {most} at {substeps} substeps each \
+                 (a preview holds at most {} substeps)",
+                line.len(),
+                crate::study::MAX_REPLAY_FRAMES
+            )));
+        }
         let mut out = vec![self.state.aircraft];
         let mut s = self.state;
         for (k, [a1, a2]) in line.iter().enumerate() {
@@ -350,20 +451,19 @@ impl Engagement {
     #[wasm_bindgen(unchecked_return_type = "Decision")]
     pub fn decide(
         &mut self,
-        player: f64,
+        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
-        seed: Option<f64>,
+        #[wasm_bindgen(unchecked_param_type = "number | undefined")] seed: JsValue,
     ) -> Result<JsValue, JsError> {
-        let p = player_of(player)?;
+        let p = player_of(&player)?;
         let t = tactic_of(tactic)?;
         let mut pilot = t.pilot(Box::new(JsClock)).map_err(js_err)?;
         let mut own;
-        let rng = match seed {
-            Some(x) => {
-                own = Rng::stream(seed_of("seed", x)?, 1 + p.index() as u64);
-                &mut own
-            }
-            None => &mut self.rngs[p.index()],
+        let rng = if seed.is_undefined() || seed.is_null() {
+            &mut self.rngs[p.index()]
+        } else {
+            own = Rng::stream(seed_arg(&seed)?, 1 + p.index() as u64);
+            &mut own
         };
         let m = pilot.decide(&self.game, &self.state, p, rng);
         #[derive(Serialize)]
@@ -379,20 +479,33 @@ impl Engagement {
 }
 
 /// A joint maneuver from the two JS names (`"left" | "hold" | "right"`).
-fn joint_of(a1: &str, a2: &str) -> Result<[Maneuver; 2], JsError> {
-    let m = |field: &str, a: &str| a.parse::<Maneuver>().map_err(|e| js_err(e.within(field)));
+fn joint_of(a1: &JsValue, a2: &JsValue) -> Result<[Maneuver; 2], JsError> {
+    let m = |field: &str, a: &JsValue| {
+        string_of(field, a)?
+            .parse::<Maneuver>()
+            .map_err(|e| js_err(e.with_field(field)))
+    };
     Ok([m("a1", a1)?, m("a2", a2)?])
 }
 
-/// Player 1 or 2 from a JS number.
-fn player_of(player: f64) -> Result<Player, JsError> {
-    if player.fract() != 0.0 {
+/// Player 1 or 2 from a JS value.
+fn player_of(player: &JsValue) -> Result<Player, JsError> {
+    let x = number_of("player", player)?;
+    if x != 1.0 && x != 2.0 {
         return Err(JsError::new(&format!(
-            "player = {player} is not allowed: must be 1 or 2"
+            "player = {x} is not allowed: must be 1 or 2"
         )));
     }
-    Player::from_number(player as i64).map_err(js_err)
+    Player::from_number(x as i64).map_err(js_err)
 }
+
+/// A seed from a JS value: an integer in [0, 2^53 - 1].
+fn seed_arg(v: &JsValue) -> Result<u64, JsError> {
+    integer_of("seed", v, 0, MAX_SAFE_INTEGER)
+}
+
+/// JavaScript's `Number.MAX_SAFE_INTEGER`.
+const MAX_SAFE_INTEGER: u64 = (1 << 53) - 1;
 
 /// Substeps as a flat `Float64Array`, [`SNAPSHOT_STRIDE`] numbers each, the first at
 /// tick `first_tick`.
@@ -446,6 +559,10 @@ pub fn merge_reports(
 ) -> Result<JsValue, JsError> {
     let config = search_config_of(tactic)?;
     let reports: Vec<crate::search::SearchReport> = from_js("reports", reports)?;
+    for (k, r) in reports.iter().enumerate() {
+        r.validate()
+            .map_err(|e| js_err(e.within(&format!("reports[{k}]"))))?;
+    }
     let mut it = reports.into_iter();
     let mut merged = it
         .next()
@@ -463,14 +580,14 @@ pub fn merge_reports(
 #[wasm_bindgen(js_name = chooseMove, unchecked_return_type = "Maneuver")]
 pub fn choose_move(
     #[wasm_bindgen(unchecked_param_type = "SearchReport")] report: JsValue,
-    player: f64,
+    #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
     #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
-    seed: f64,
+    #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
 ) -> Result<String, JsError> {
-    let p = player_of(player)?;
+    let p = player_of(&player)?;
     let config = search_config_of(tactic)?;
-    let report: crate::search::SearchReport = from_js("report", report)?;
-    let mut rng = Rng::stream(seed_of("seed", seed)?, 99);
+    let report = report_of("report", report)?;
+    let mut rng = Rng::stream(seed_arg(&seed)?, 99);
     Ok(final_move(&report.stats, p, &config, &mut rng))
 }
 
@@ -486,6 +603,13 @@ fn final_move(
         .unwrap_or(Maneuver::Hold)
         .name()
         .to_string()
+}
+
+/// A search report from JS, decoded and checked (its shapes and counts) like any input.
+fn report_of(field: &str, v: JsValue) -> Result<crate::search::SearchReport, JsError> {
+    let r: crate::search::SearchReport = from_js(field, v)?;
+    r.validate().map_err(|e| js_err(e.within(field)))?;
+    Ok(r)
 }
 
 /// A tactic from a JS name or `{ kind, ...options }` object.
@@ -547,17 +671,17 @@ impl Search {
     #[wasm_bindgen(constructor)]
     pub fn new(
         engagement: &Engagement,
-        player: f64,
+        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
-        seed: f64,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<Search, JsError> {
-        let player = player_of(player)?;
+        let player = player_of(&player)?;
         let Tactic::Smcts(config) = tactic_of(tactic)? else {
             return Err(JsError::new(
                 "tactic: a Search needs an SMCTS tactic (smcts, smcts-g, smcts-m)",
             ));
         };
-        let seed = seed_of("seed", seed)?;
+        let seed = seed_arg(&seed)?;
         let inner =
             crate::search::Search::new(engagement.game.clone(), engagement.state, config, seed)
                 .map_err(js_err)?;
@@ -571,8 +695,11 @@ impl Search {
     /// Runs at most `iterations` more iterations within the budget (time budgets read
     /// `Date.now()`); returns `{ iterations, nodes, elapsedMs, done }`.
     #[wasm_bindgen(unchecked_return_type = "Progress")]
-    pub fn run(&mut self, iterations: f64) -> Result<JsValue, JsError> {
-        let n = seed_of("iterations", iterations)?;
+    pub fn run(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] iterations: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let n = integer_of("iterations", &iterations, 0, MAX_SAFE_INTEGER)?;
         to_js(&self.inner.run(n, &JsClock))
     }
 
@@ -589,17 +716,20 @@ impl Search {
     /// expanded, in which case the search starts afresh from the new position.
     pub fn advance(
         &mut self,
-        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: &str,
-        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: &str,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: JsValue,
     ) -> Result<bool, JsError> {
-        let [m1, m2] = joint_of(a1, a2)?;
+        let [m1, m2] = joint_of(&a1, &a2)?;
         Ok(self.inner.advance(m1.index(), m2.index()))
     }
 
     /// Replaces the search's random stream (one fresh seed per decision of a reused
     /// tree).
-    pub fn reseed(&mut self, seed: f64) -> Result<(), JsError> {
-        let seed = seed_of("seed", seed)?;
+    pub fn reseed(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+    ) -> Result<(), JsError> {
+        let seed = seed_arg(&seed)?;
         self.inner.reseed(seed);
         self.rng = Rng::stream(seed, 99);
         Ok(())
@@ -618,7 +748,7 @@ impl Search {
         &self,
         #[wasm_bindgen(unchecked_param_type = "SearchReport")] other: JsValue,
     ) -> Result<JsValue, JsError> {
-        let other: crate::search::SearchReport = from_js("other", other)?;
+        let other = report_of("other", other)?;
         let mut mine = self.inner.report();
         mine.merge(&other, self.inner.config()).map_err(js_err)?;
         to_js(&mine)
@@ -629,41 +759,61 @@ fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
     api::study(&json_of("study", &v)?).map_err(js_err)
 }
 
+/// Most games one `runGames` call plays: its results stay a few MB.
+pub const MAX_GAMES_PER_CALL: u32 = 100_000;
+
 /// Plays games `[from, to)` of a study (a worker's slice) and returns their results.
 /// `study`: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?, aircraft1?, aircraft2?,
-/// winSet?, shaping?, check?, initialConditions?, kGame?, games, seed? }`. Results do not depend on how a
-/// study is sliced: game seeds derive from (seed, game index).
+/// winSet?, shaping?, check?, initialConditions?, kGame?, games, seed? }`; at most
+/// [`MAX_GAMES_PER_CALL`] games a call. `heartbeat`, if given, is called at least every
+/// few hundred ms of work (between search chunks and games) so that a watchdog can tell
+/// a long game from a hung one. Results do not depend on how a study is sliced: game
+/// seeds derive from (seed, game index).
 #[wasm_bindgen(js_name = runGames, unchecked_return_type = "GameResult[]")]
 pub fn run_games(
     #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
-    from: u32,
-    to: u32,
+    #[wasm_bindgen(unchecked_param_type = "number")] from: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] to: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "(() => void) | undefined")] heartbeat: JsValue,
 ) -> Result<JsValue, JsError> {
     let cfg = study_of(study)?;
-    if from > to || to > cfg.games {
+    let games = u64::from(cfg.games);
+    let from = integer_of("from", &from, 0, games)? as u32;
+    let to = integer_of("to", &to, u64::from(from), games)? as u32;
+    if to - from > MAX_GAMES_PER_CALL {
         return Err(JsError::new(&format!(
-            "from/to: need 0 <= from <= to <= games ({}), got [{from}, {to})",
-            cfg.games
+            "to - from = {} is not allowed: at most {MAX_GAMES_PER_CALL} games a call",
+            to - from
         )));
     }
+    let _beat = Heartbeat::set("heartbeat", heartbeat)?;
     let game = cfg.validate().map_err(js_err)?;
     let results: Result<Vec<_>, _> = (from..to)
-        .map(|g| crate::study::play_game_with_clock(&cfg, &game, g, &|| Box::new(JsClock)))
+        .map(|g| {
+            beat();
+            crate::study::play_game_with_clock(&cfg, &game, g, &|| Box::new(JsClock))
+        })
         .collect();
     to_js(&results.map_err(js_err)?)
 }
 
 /// The full trajectory of game `index` of a study, for replaying it: `{ frames,
-/// maneuvers, outcome, winTime, initial }` where `frames` is a `Float64Array` laid out
-/// as `Engagement.snapshot()` (from the initial state to the end) and `maneuvers` the
-/// joint maneuvers flown. Bit-identical to the game `runGames` played.
+/// frameStride, maneuvers, outcome, winTime, initial }` where `frames` is a
+/// `Float64Array` laid out as `Engagement.snapshot()` (from the initial state to the
+/// end) and `maneuvers` the joint maneuvers flown. Every substep is a frame
+/// (`frameStride` 1) unless the game could fly more than 200,000 substeps; then every
+/// `frameStride`-th substep and the last one. Bit-identical to the game `runGames`
+/// played. `heartbeat` as in `runGames`.
 #[wasm_bindgen(js_name = replayGame, unchecked_return_type = "GameReplay")]
 pub fn replay_game(
     #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
-    index: u32,
+    #[wasm_bindgen(unchecked_param_type = "number")] index: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "(() => void) | undefined")] heartbeat: JsValue,
 ) -> Result<JsValue, JsError> {
     let cfg = study_of(study)?;
-    let rec = crate::study::replay_game(&cfg, index, &|| Box::new(JsClock)).map_err(js_err)?;
+    let index = integer_of("index", &index, 0, u64::from(cfg.games) - 1)? as u32;
+    let _beat = Heartbeat::set("heartbeat", heartbeat)?;
+    let rec = crate::study::replay_frames(&cfg, index, &|| Box::new(JsClock)).map_err(js_err)?;
     #[derive(Serialize)]
     #[serde(rename_all = "camelCase")]
     struct Replay {
@@ -671,12 +821,8 @@ pub fn replay_game(
         outcome: crate::runner::Outcome,
         win_time: Option<f64>,
         initial: [AircraftState; 2],
+        frame_stride: u32,
     }
-    let initial = rec
-        .states
-        .first()
-        .map(|s| s.aircraft)
-        .ok_or_else(|| JsError::new("replay: the game has no initial state"))?;
     let out = to_js(&Replay {
         maneuvers: rec
             .maneuvers
@@ -685,12 +831,23 @@ pub fn replay_game(
             .collect(),
         outcome: rec.outcome,
         win_time: rec.win_time,
-        initial,
+        initial: rec.initial.aircraft,
+        frame_stride: rec.stride,
     })?;
-    let substeps = rec.substeps.unwrap_or_default();
     let dt = cfg.aircraft[0].dt;
-    js_sys::Reflect::set(&out, &"frames".into(), &frames(&substeps, 0, dt))
-        .map_err(|_| JsError::new("replay: cannot build the result"))?;
+    let mut flat = Vec::with_capacity(rec.frames.len() * SNAPSHOT_STRIDE);
+    for (tick, s) in &rec.frames {
+        flat.push(f64::from(*tick) * dt);
+        for a in s {
+            flat.extend_from_slice(&[a.x, a.y, a.heading, a.bank]);
+        }
+    }
+    js_sys::Reflect::set(
+        &out,
+        &"frames".into(),
+        &js_sys::Float64Array::from(&flat[..]),
+    )
+    .map_err(|_| JsError::new("replay: cannot build the result"))?;
     Ok(out)
 }
 

@@ -354,7 +354,7 @@ fn play_with_smcts_and_its_flags() {
     assert!(err.contains("does not apply to policy ucb1"), "{err}");
     let (code, _, err) = run(&["play", "--p1", "smcts-m:iterations=0"]);
     assert_eq!(code, 2);
-    assert!(err.contains("p1.budget.iterations"), "{err}");
+    assert!(err.contains("p1.iterations = 0"), "{err}");
 }
 
 #[test]

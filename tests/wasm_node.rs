@@ -104,7 +104,9 @@ mod api {
         assert_eq!(s0["outcome"], "ongoing");
         assert_eq!(s0["aircraft"].as_array().unwrap().len(), 2);
         assert_eq!(e.snapshot().length(), 9, "the initial state");
-        let out = e.step("left", "hold").unwrap();
+        let out = e
+            .step(JsValue::from("left"), JsValue::from("hold"))
+            .unwrap();
         let n = e.snapshot().length();
         assert!(n.is_multiple_of(9) && (9..=20 * 9).contains(&n), "{n}");
         let s1 = rs(e.state().unwrap());
@@ -120,11 +122,13 @@ mod api {
         })))
         .unwrap();
         for _ in 0..5 {
-            e.step("hold", "hold").unwrap();
+            e.step(JsValue::from("hold"), JsValue::from("hold"))
+                .unwrap();
         }
         assert_eq!(e.outcome(), "draw");
         assert_eq!(
-            e.step("left", "left").unwrap(),
+            e.step(JsValue::from("left"), JsValue::from("left"))
+                .unwrap(),
             "draw",
             "a finished engagement does not move"
         );
@@ -164,48 +168,98 @@ mod api {
             assert!(e.contains(word), "{config}: {e}");
         }
         let mut e = Engagement::new(cfg(json!({"seed": 3}))).unwrap();
-        assert!(err_text(e.step("sideways", "left").unwrap_err()).contains("a1"));
-        assert!(err_text(e.step("left", "up").unwrap_err()).contains("a2"));
         assert!(
-            err_text(e.decide(3.0, JsValue::from_str("mg"), None).unwrap_err()).contains("player")
-        );
-        assert!(
-            err_text(e.decide(1.5, JsValue::from_str("mg"), None).unwrap_err()).contains("player")
+            err_text(
+                e.step(JsValue::from("sideways"), JsValue::from("left"))
+                    .unwrap_err()
+            )
+            .contains("a1")
         );
         assert!(
             err_text(
-                e.decide(1.0, JsValue::from_str("alphago"), None)
+                e.step(JsValue::from("left"), JsValue::from("up"))
                     .unwrap_err()
+            )
+            .contains("a2")
+        );
+        assert!(
+            err_text(
+                e.decide(
+                    JsValue::from(3.0),
+                    JsValue::from_str("mg"),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
+            )
+            .contains("player")
+        );
+        assert!(
+            err_text(
+                e.decide(
+                    JsValue::from(1.5),
+                    JsValue::from_str("mg"),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
+            )
+            .contains("player")
+        );
+        assert!(
+            err_text(
+                e.decide(
+                    JsValue::from(1.0),
+                    JsValue::from_str("alphago"),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
             )
             .contains("tactic")
         );
         assert!(
             err_text(
-                e.decide(1.0, js(json!({"kind": "smcts-m", "iterations": -1})), None)
-                    .unwrap_err()
+                e.decide(
+                    JsValue::from(1.0),
+                    js(json!({"kind": "smcts-m", "iterations": -1})),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
             )
             .contains("iterations")
         );
         assert!(
             err_text(
-                e.decide(1.0, js(json!({"iterations": 5})), None)
-                    .unwrap_err()
+                e.decide(
+                    JsValue::from(1.0),
+                    js(json!({"iterations": 5})),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
             )
             .contains("kind")
         );
         assert!(
             err_text(
-                e.decide(1.0, js(json!({"kind": "mg", "nodes": 5})), None)
-                    .unwrap_err()
+                e.decide(
+                    JsValue::from(1.0),
+                    js(json!({"kind": "mg", "nodes": 5})),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
             )
             .contains("no options")
         );
         // Still works.
         assert_eq!(
-            rs(e.decide(2.0, JsValue::from_str("hold"), None).unwrap())["action"],
+            rs(e.decide(
+                JsValue::from(2.0),
+                JsValue::from_str("hold"),
+                JsValue::UNDEFINED
+            )
+            .unwrap())["action"],
             "hold"
         );
-        e.step("left", "right").unwrap();
+        e.step(JsValue::from("left"), JsValue::from("right"))
+            .unwrap();
     }
 
     #[wasm_bindgen_test]
@@ -214,7 +268,9 @@ mod api {
         for t in [
             "hold", "random", "greedy", "mg", "mg2", "smcts", "smcts-g", "smcts-m",
         ] {
-            let d = rs(e.decide(1.0, JsValue::from_str(t), None).unwrap());
+            let d = rs(e
+                .decide(JsValue::from(1.0), JsValue::from_str(t), JsValue::UNDEFINED)
+                .unwrap());
             assert!(
                 ["left", "hold", "right"].contains(&d["action"].as_str().unwrap()),
                 "{t}"
@@ -223,15 +279,19 @@ mod api {
         }
         let d = rs(e
             .decide(
-                2.0,
+                JsValue::from(2.0),
                 js(json!({"kind": "smcts-m", "policy": "rm", "iterations": 300, "final": "mixed"})),
-                None,
+                JsValue::UNDEFINED,
             )
             .unwrap());
         assert_eq!(d["report"]["iterations"], 300);
         assert_eq!(d["report"]["policy"], "rm");
         let d = rs(e
-            .decide(1.0, js(json!({"kind": "smcts", "timeMs": 5})), None)
+            .decide(
+                JsValue::from(1.0),
+                js(json!({"kind": "smcts", "timeMs": 5})),
+                JsValue::UNDEFINED,
+            )
             .unwrap());
         assert!(d["report"]["iterations"].as_u64().unwrap() >= 1);
         let p = rs(paper_presets().unwrap());
@@ -270,15 +330,28 @@ mod api {
                 .collect();
             assert_eq!(got.join(" "), want.as_str().unwrap(), "state {k}");
             if k + 1 < states.len() {
-                let a1 = rs(e.decide(1.0, JsValue::from_str("mg"), None).unwrap())["action"]
+                let a1 = rs(e
+                    .decide(
+                        JsValue::from(1.0),
+                        JsValue::from_str("mg"),
+                        JsValue::UNDEFINED,
+                    )
+                    .unwrap())["action"]
                     .as_str()
                     .unwrap()
                     .to_string();
-                let a2 = rs(e.decide(2.0, JsValue::from_str("greedy"), None).unwrap())["action"]
+                let a2 = rs(e
+                    .decide(
+                        JsValue::from(2.0),
+                        JsValue::from_str("greedy"),
+                        JsValue::UNDEFINED,
+                    )
+                    .unwrap())["action"]
                     .as_str()
                     .unwrap()
                     .to_string();
-                e.step(&a1, &a2).unwrap();
+                e.step(JsValue::from(a1.as_str()), JsValue::from(a2.as_str()))
+                    .unwrap();
             }
         }
         assert_eq!(e.outcome(), g["outcome"].as_str().unwrap());
@@ -296,10 +369,10 @@ mod api_search_study {
     fn anytime_search_in_chunks_and_merge() {
         let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
         let tactic = || js(json!({"kind": "smcts-m", "iterations": 400}));
-        let mut a = Search::new(&e, 1.0, tactic(), 1.0).unwrap();
+        let mut a = Search::new(&e, JsValue::from(1.0), tactic(), JsValue::from(1.0)).unwrap();
         let mut last = 0;
         loop {
-            let p = rs(a.run(64.0).unwrap());
+            let p = rs(a.run(JsValue::from(64.0)).unwrap());
             let n = p["iterations"].as_u64().unwrap();
             assert!(n >= last && n <= 400);
             last = n;
@@ -309,8 +382,8 @@ mod api_search_study {
         }
         assert_eq!(last, 400);
         assert!(["left", "hold", "right"].contains(&a.best().as_str()));
-        let mut b = Search::new(&e, 1.0, tactic(), 2.0).unwrap();
-        rs(b.run(1000.0).unwrap());
+        let mut b = Search::new(&e, JsValue::from(1.0), tactic(), JsValue::from(2.0)).unwrap();
+        rs(b.run(JsValue::from(1000.0)).unwrap());
         let merged = rs(a.merge(b.report().unwrap()).unwrap());
         assert_eq!(merged["iterations"], 800);
         let va: u64 = rs(a.report().unwrap())["players"][0]["visits"]
@@ -326,17 +399,43 @@ mod api_search_study {
             .map(|x| x.as_u64().unwrap())
             .sum();
         assert_eq!(vm, 2 * va);
-        assert!(Search::new(&e, 1.0, JsValue::from_str("mg"), 0.0).is_err());
-        assert!(Search::new(&e, 0.0, tactic(), 0.0).is_err());
+        assert!(
+            Search::new(
+                &e,
+                JsValue::from(1.0),
+                JsValue::from_str("mg"),
+                JsValue::from(0.0)
+            )
+            .is_err()
+        );
+        assert!(Search::new(&e, JsValue::from(0.0), tactic(), JsValue::from(0.0)).is_err());
         assert!(a.merge(js(json!({"nope": 1}))).is_err());
     }
 
     #[wasm_bindgen_test]
     fn run_games_in_slices_and_summarize() {
         let study = || js(json!({"case": "II", "games": 12, "seed": 3}));
-        let whole = rs(run_games(study(), 0, 12).unwrap());
-        let a = rs(run_games(study(), 0, 5).unwrap());
-        let b = rs(run_games(study(), 5, 12).unwrap());
+        let whole = rs(run_games(
+            study(),
+            JsValue::from(0),
+            JsValue::from(12),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
+        let a = rs(run_games(
+            study(),
+            JsValue::from(0),
+            JsValue::from(5),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
+        let b = rs(run_games(
+            study(),
+            JsValue::from(5),
+            JsValue::from(12),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
         let mut joined = a.as_array().unwrap().clone();
         joined.extend(b.as_array().unwrap().iter().cloned());
         assert_eq!(
@@ -367,8 +466,9 @@ mod api_search_study {
         );
         let custom = rs(run_games(
             js(json!({"p1": "smcts:iterations=20", "p2": "greedy", "games": 2, "kGame": 5})),
-            0,
-            2,
+            JsValue::from(0),
+            JsValue::from(2),
+            JsValue::UNDEFINED,
         )
         .unwrap());
         assert_eq!(custom.as_array().unwrap().len(), 2);
@@ -379,12 +479,35 @@ mod api_search_study {
             (json!({"p1": "alphago", "games": 2}), "p1"),
             (json!({"games": 2, "extra": true}), "extra"),
         ] {
-            let e: JsValue = run_games(js(bad.clone()), 0, 1).unwrap_err().into();
+            let e: JsValue = run_games(
+                js(bad.clone()),
+                JsValue::from(0),
+                JsValue::from(1),
+                JsValue::UNDEFINED,
+            )
+            .unwrap_err()
+            .into();
             let msg: String = js_sys::Error::from(e).message().into();
             assert!(msg.contains(word), "{bad}: {msg}");
         }
-        assert!(run_games(study(), 5, 3).is_err());
-        assert!(run_games(study(), 0, 13).is_err());
+        assert!(
+            run_games(
+                study(),
+                JsValue::from(5),
+                JsValue::from(3),
+                JsValue::UNDEFINED
+            )
+            .is_err()
+        );
+        assert!(
+            run_games(
+                study(),
+                JsValue::from(0),
+                JsValue::from(13),
+                JsValue::UNDEFINED
+            )
+            .is_err()
+        );
         assert!(summarize(js(json!([{"bad": 1}]))).is_err());
     }
 }
@@ -406,7 +529,8 @@ mod api_playground {
         let stride = snapshot_stride() as usize;
         assert_eq!(stride, 9);
         let mut e = Engagement::new(cfg(json!({"seed": 2}))).unwrap();
-        e.step("left", "right").unwrap();
+        e.step(JsValue::from("left"), JsValue::from("right"))
+            .unwrap();
         let x = e.snapshot().to_vec();
         assert_eq!(x.len(), 20 * stride);
         let last = &x[x.len() - stride..];
@@ -432,8 +556,10 @@ mod api_playground {
         assert!(p.len() >= 2 * stride && p.len().is_multiple_of(stride));
         // The preview's first maneuver is exactly what step() would fly.
         let mut f = Engagement::new(cfg(json!({"seed": 2}))).unwrap();
-        f.step("left", "right").unwrap();
-        f.step("left", "right").unwrap();
+        f.step(JsValue::from("left"), JsValue::from("right"))
+            .unwrap();
+        f.step(JsValue::from("left"), JsValue::from("right"))
+            .unwrap();
         let flown = f.snapshot().to_vec();
         assert_eq!(
             &p[stride..stride + flown.len().min(p.len() - stride)],
@@ -447,8 +573,12 @@ mod api_playground {
     fn seeded_decisions_are_reproducible_and_differ_between_seeds() {
         let mut e = Engagement::new(cfg(json!({"seed": 9}))).unwrap();
         let pick = |e: &mut Engagement, seed: f64| {
-            rs(e.decide(1.0, JsValue::from_str("random"), Some(seed))
-                .unwrap())["action"]
+            rs(e.decide(
+                JsValue::from(1.0),
+                JsValue::from_str("random"),
+                JsValue::from(seed),
+            )
+            .unwrap())["action"]
                 .as_str()
                 .unwrap()
                 .to_string()
@@ -463,8 +593,12 @@ mod api_playground {
         );
         assert!(
             err_text(
-                e.decide(1.0, JsValue::from_str("mg"), Some(-1.0))
-                    .unwrap_err()
+                e.decide(
+                    JsValue::from(1.0),
+                    JsValue::from_str("mg"),
+                    JsValue::from(-1.0)
+                )
+                .unwrap_err()
             )
             .contains("seed")
         );
@@ -477,8 +611,9 @@ mod api_playground {
         let mut reports = Vec::new();
         let mut first = None;
         for seed in 1..=3 {
-            let mut s = Search::new(&e, 1.0, tactic(), seed as f64).unwrap();
-            rs(s.run(1000.0).unwrap());
+            let mut s =
+                Search::new(&e, JsValue::from(1.0), tactic(), JsValue::from(seed as f64)).unwrap();
+            rs(s.run(JsValue::from(1000.0)).unwrap());
             reports.push(rs(s.report().unwrap()));
             if first.is_none() {
                 first = Some(s);
@@ -491,11 +626,23 @@ mod api_playground {
         let ab = rs(a.merge(js(reports[1].clone())).unwrap());
         let two = rs(merge_reports(js(json!([reports[0], reports[1]])), tactic()).unwrap());
         assert_eq!(ab["players"], two["players"]);
-        let m = choose_move(js(merged.clone()), 1.0, tactic(), 5.0).unwrap();
+        let m = choose_move(
+            js(merged.clone()),
+            JsValue::from(1.0),
+            tactic(),
+            JsValue::from(5.0),
+        )
+        .unwrap();
         assert!(["left", "hold", "right"].contains(&m.as_str()));
         assert_eq!(
             m,
-            choose_move(js(merged.clone()), 1.0, tactic(), 5.0).unwrap()
+            choose_move(
+                js(merged.clone()),
+                JsValue::from(1.0),
+                tactic(),
+                JsValue::from(5.0)
+            )
+            .unwrap()
         );
         assert!(
             err_text(merge_reports(js(json!([])), tactic()).unwrap_err()).contains("at least one")
@@ -522,14 +669,15 @@ mod api_playground {
         let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
         let mut s = Search::new(
             &e,
-            1.0,
+            JsValue::from(1.0),
             js(json!({"kind": "smcts", "iterations": 2000})),
-            1.0,
+            JsValue::from(1.0),
         )
         .unwrap();
-        rs(s.run(5000.0).unwrap());
+        rs(s.run(JsValue::from(5000.0)).unwrap());
         assert!(
-            s.advance("hold", "hold").unwrap(),
+            s.advance(JsValue::from("hold"), JsValue::from("hold"))
+                .unwrap(),
             "a visited child is kept"
         );
         let r = rs(s.report().unwrap());
@@ -538,18 +686,27 @@ mod api_playground {
             "the budget restarts: {}",
             r["iterations"]
         );
-        s.reseed(7.0).unwrap();
-        let p = rs(s.run(5000.0).unwrap());
+        s.reseed(JsValue::from(7.0)).unwrap();
+        let p = rs(s.run(JsValue::from(5000.0)).unwrap());
         assert_eq!(p["iterations"], 2000);
-        assert!(s.advance("up", "hold").is_err());
+        assert!(
+            s.advance(JsValue::from("up"), JsValue::from("hold"))
+                .is_err()
+        );
     }
 
     #[wasm_bindgen_test]
     fn a_study_game_replays_exactly() {
         let study = || js(json!({"case": "II", "games": 4, "seed": 8}));
-        let games = rs(run_games(study(), 0, 4).unwrap());
+        let games = rs(run_games(
+            study(),
+            JsValue::from(0),
+            JsValue::from(4),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
         for k in 0..4u32 {
-            let r = replay_game(study(), k).unwrap();
+            let r = replay_game(study(), JsValue::from(k), JsValue::UNDEFINED).unwrap();
             let frames: Vec<f64> =
                 js_sys::Float64Array::from(js_sys::Reflect::get(&r, &"frames".into()).unwrap())
                     .to_vec();
@@ -570,7 +727,10 @@ mod api_playground {
                 assert_eq!(frames[frames.len() - 9], t, "the replay ends at the win");
             }
         }
-        assert!(err_text(replay_game(study(), 4).unwrap_err()).contains("game"));
+        assert!(
+            err_text(replay_game(study(), JsValue::from(4), JsValue::UNDEFINED).unwrap_err())
+                .contains("index = 4 is not allowed")
+        );
     }
 
     #[wasm_bindgen_test]
@@ -578,23 +738,69 @@ mod api_playground {
         let base = json!({"p1": "mg", "p2": "mg", "games": 6, "seed": 1});
         let mut wide = base.clone();
         wide["winSet"] = json!({"dMax": 6.0, "bearingMax": 1.2});
-        let a = rs(run_games(js(base), 0, 6).unwrap());
-        let b = rs(run_games(js(wide), 0, 6).unwrap());
+        let a = rs(run_games(
+            js(base),
+            JsValue::from(0),
+            JsValue::from(6),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
+        let b = rs(run_games(
+            js(wide),
+            JsValue::from(0),
+            JsValue::from(6),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
         assert_ne!(a, b, "a wider win set changes the games");
         // w weighs the terminal reward against the shaping term: it changes searches
         // whose playouts reach wins.
         let mut search = json!({"p1": "smcts-m", "p2": "mg", "games": 6, "seed": 1});
-        let plain = rs(run_games(js(search.clone()), 0, 6).unwrap());
+        let plain = rs(run_games(
+            js(search.clone()),
+            JsValue::from(0),
+            JsValue::from(6),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
         search["shaping"] = json!({"weight": 0.0});
-        let unshaped = rs(run_games(js(search.clone()), 0, 6).unwrap());
+        let unshaped = rs(run_games(
+            js(search.clone()),
+            JsValue::from(0),
+            JsValue::from(6),
+            JsValue::UNDEFINED,
+        )
+        .unwrap());
         assert_ne!(
             plain, unshaped,
             "the shaping weight reaches the study's tactics"
         );
         search["shaping"] = json!({"weight": 2.0});
-        assert!(err_text(run_games(js(search), 0, 6).unwrap_err()).contains("weight"));
+        assert!(
+            err_text(
+                run_games(
+                    js(search),
+                    JsValue::from(0),
+                    JsValue::from(6),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
+            )
+            .contains("weight")
+        );
         let mut bad = json!({"p1": "mg", "games": 2});
         bad["winSet"] = json!({"dMax": -1.0});
-        assert!(err_text(run_games(js(bad), 0, 2).unwrap_err()).contains("d_max"));
+        assert!(
+            err_text(
+                run_games(
+                    js(bad),
+                    JsValue::from(0),
+                    JsValue::from(2),
+                    JsValue::UNDEFINED
+                )
+                .unwrap_err()
+            )
+            .contains("d_max")
+        );
     }
 }

@@ -227,6 +227,23 @@ pub const MAX_NODES: u32 = 50_000_000;
 /// Largest iteration budget accepted.
 pub const MAX_ITERATIONS: u64 = 10_000_000_000;
 
+/// The default memory ceiling of one search tree, MiB: about 300,000 nodes of the
+/// dogfight (see [`super::Search::bytes_per_node`]). Sized so that a phone's pool of
+/// workers, each holding a tree per searching side, stays well inside its memory; a
+/// bigger tree is a native choice (`memory-mb`).
+pub const DEFAULT_MEMORY_MB: u32 = 128;
+
+/// Largest memory ceiling accepted, MiB: within wasm32's 4 GiB address space (with room
+/// for a second tree while it is reused and the rest of the instance) there, 64 GiB
+/// natively.
+#[cfg(target_arch = "wasm32")]
+pub const MAX_MEMORY_MB: u32 = 1024;
+/// Largest memory ceiling accepted, MiB: within wasm32's 4 GiB address space (with room
+/// for a second tree while it is reused and the rest of the instance) there, 64 GiB
+/// natively.
+#[cfg(not(target_arch = "wasm32"))]
+pub const MAX_MEMORY_MB: u32 = 65_536;
+
 /// When a search stops. Any combination; at least one must be set. The search stops
 /// when the iteration or time budget is spent; a node cap alone stops it when the tree
 /// has that many nodes below the root (the paper's `M_tree`), and combined with another
@@ -299,6 +316,9 @@ pub struct SearchConfig {
     pub discount: Discount,
     /// Keep the subtree of the joint action played as the next root.
     pub reuse: bool,
+    /// Memory ceiling of the tree, MiB: once reached the tree stops growing and
+    /// iterations go on without expanding, as under a node cap (the report says so).
+    pub memory_mb: u32,
 }
 
 impl SearchConfig {
@@ -311,6 +331,7 @@ impl SearchConfig {
         budget: Budget::PAPER,
         discount: Discount::PAPER,
         reuse: false,
+        memory_mb: DEFAULT_MEMORY_MB,
     };
 
     /// Checks every part; the error names the field.
@@ -320,6 +341,13 @@ impl SearchConfig {
         self.final_move.validate()?;
         self.budget.validate()?;
         self.discount.validate().map_err(|e| e.within("discount"))?;
+        if self.memory_mb == 0 || self.memory_mb > MAX_MEMORY_MB {
+            return Err(Error::range(
+                "memory_mb",
+                f64::from(self.memory_mb),
+                format!("must be an integer in [1, {MAX_MEMORY_MB}] (MiB)"),
+            ));
+        }
         Ok(())
     }
 }

@@ -17,6 +17,12 @@
 //!   iteration or time budget the cap only stops growth, and
 //!   iterations go on without expanding (a playout from the unexpanded joint action's
 //!   state is backed up through the path). Time is read from an injected [`Clock`].
+//! * **Memory ceiling** ([`SearchConfig::memory_mb`]): the tree's arenas never hold
+//!   more than the ceiling. It is turned into a node cap ([`Search::node_cap`], from
+//!   [`Search::bytes_per_node`]) that acts as the node budget does: with an iteration or
+//!   time budget iterations go on without expanding; a node budget alone stops there.
+//!   Arenas grow by doubling up to exactly the cap, and tree reuse compacts the kept
+//!   subtree in place, so no second copy of the tree is ever made.
 //! * **Anytime**: [`Search::run`] continues a search by at most `n` iterations and
 //!   reports progress; the best move and the report can be read at any point.
 //! * **Tree reuse**: [`Search::advance`] keeps the subtree of the joint action played.
@@ -29,7 +35,8 @@ pub mod policy;
 mod report;
 
 pub use config::{
-    Budget, FinalMove, MAX_ITERATIONS, MAX_NODES, PlayoutPolicy, SearchConfig, SelectionPolicy,
+    Budget, DEFAULT_MEMORY_MB, FinalMove, MAX_ITERATIONS, MAX_MEMORY_MB, MAX_NODES, PlayoutPolicy,
+    SearchConfig, SelectionPolicy,
 };
 pub use playout::Playout;
 pub use policy::Marginal;
@@ -47,6 +54,9 @@ pub trait Clock {
     fn is_real(&self) -> bool {
         true
     }
+    /// Called between chunks of long work (a search's iterations): lets a host that
+    /// watches for hung work see that this one is alive. Must be cheap.
+    fn tick(&self) {}
 }
 
 /// A clock that never advances: for searches without a time budget.
@@ -111,6 +121,8 @@ pub struct Progress {
     pub elapsed_ms: f64,
     /// True when the budget is spent (or nothing is left to search).
     pub done: bool,
+    /// True once the memory ceiling stopped the tree's growth.
+    pub ceiling_reached: bool,
 }
 
 /// An SMCTS search over a simultaneous-move game.
@@ -132,6 +144,12 @@ pub struct Search<G: SimultaneousGame> {
     stalled: u64,
     path: Vec<Step>,
     playout: Playout<G::State>,
+    /// Most nodes below the root that fit in the memory ceiling.
+    node_cap: u64,
+    /// Largest `n1 * n2` and `n1 + n2` the arenas' growth is planned for.
+    block: [usize; 2],
+    /// True once an expansion was refused for want of memory.
+    ceiling_reached: bool,
 }
 
 impl<G: SimultaneousGame + Clone> Search<G> {
@@ -153,9 +171,46 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             elapsed_ms: 0.0,
             stalled: 0,
             path: Vec::new(),
+            node_cap: 0,
+            block: [0, 0],
+            ceiling_reached: false,
         };
+        let (n1, n2) = s.action_counts(&root);
+        s.block = [(n1 * n2).max(1), n1 + n2];
+        s.node_cap = (u64::from(config.memory_mb) << 20) / s.bytes_per_node() as u64;
+        s.node_cap = s.node_cap.saturating_sub(1).max(1);
         s.add_node(root, 0, 0);
         Ok(s)
+    }
+
+    /// Bytes one node below the root costs in the arenas: the node with its state, its
+    /// joint-action child ids and both players' marginals (at the root's action counts;
+    /// about 460 bytes for the dogfight).
+    pub fn bytes_per_node(&self) -> usize {
+        core::mem::size_of::<Node<G::State>>()
+            + self.block[0] * core::mem::size_of::<u32>()
+            + self.block[1] * core::mem::size_of::<Marginal>()
+    }
+
+    /// Most nodes below the root under the memory ceiling.
+    pub fn node_cap(&self) -> u64 {
+        self.node_cap
+    }
+
+    /// True once the memory ceiling stopped the tree's growth.
+    pub fn ceiling_reached(&self) -> bool {
+        self.ceiling_reached
+    }
+
+    fn action_counts(&self, state: &G::State) -> (usize, usize) {
+        if self.game.is_terminal(state) {
+            (0, 0)
+        } else {
+            (
+                self.game.num_actions(state, Player::One).clamp(1, 9),
+                self.game.num_actions(state, Player::Two).clamp(1, 9),
+            )
+        }
     }
 
     /// The game searched.
@@ -209,16 +264,19 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         Ok(())
     }
 
+    /// Room for one more node in all three arenas, growing each by doubling but never
+    /// past what the node cap needs, so that capacity stays within the ceiling.
+    fn reserve_node(&mut self, n1: usize, n2: usize) {
+        let most = self.node_cap as usize + 1;
+        grow_within(&mut self.nodes, 1, most);
+        grow_within(&mut self.children, n1 * n2, most * self.block[0]);
+        grow_within(&mut self.marginals, n1 + n2, most * self.block[1]);
+    }
+
     fn add_node(&mut self, state: G::State, joint: u16, depth: u32) -> u32 {
         let terminal = self.game.is_terminal(&state);
-        let (n1, n2) = if terminal {
-            (0, 0)
-        } else {
-            (
-                self.game.num_actions(&state, Player::One).clamp(1, 9),
-                self.game.num_actions(&state, Player::Two).clamp(1, 9),
-            )
-        };
+        let (n1, n2) = self.action_counts(&state);
+        self.reserve_node(n1, n2);
         let id = self.nodes.len() as u32;
         let children = if terminal {
             NONE
@@ -263,6 +321,9 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         if nd.untried == 0 {
             self.open -= 1;
         }
+        if self.at_ceiling() {
+            self.ceiling_reached = true;
+        }
         child
     }
 
@@ -271,6 +332,17 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             .budget
             .nodes
             .is_none_or(|cap| self.nodes_below_root() < u64::from(cap))
+            && self.nodes_below_root() < self.node_cap
+    }
+
+    /// True when the memory ceiling, not the node budget, is what stops growth now.
+    fn at_ceiling(&self) -> bool {
+        self.nodes_below_root() >= self.node_cap
+            && self
+                .config
+                .budget
+                .nodes
+                .is_none_or(|cap| u64::from(cap) > self.node_cap)
     }
 
     /// Is the budget spent (before running another iteration)?
@@ -331,6 +403,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             nodes: self.nodes_below_root(),
             elapsed_ms: now - self.started_ms.unwrap_or(now) + self.elapsed_ms,
             done,
+            ceiling_reached: self.ceiling_reached,
         }
     }
 
@@ -344,11 +417,14 @@ impl<G: SimultaneousGame + Clone> Search<G> {
                 rule: "a time budget alone needs a clock (none was given)".into(),
             });
         }
+        // Small chunks with a real clock, so that its tick comes often.
+        let chunk = if clock.is_real() { 1 << 8 } else { 1 << 12 };
         loop {
-            let p = self.run(1 << 12, clock);
+            let p = self.run(chunk, clock);
             if p.done {
                 return Ok(p);
             }
+            clock.tick();
         }
     }
 
@@ -529,7 +605,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
 
     /// The full report of the root (marginals, root matrix, Nash strategy, line).
     pub fn report(&self) -> SearchReport {
-        SearchReport::new(
+        let mut r = SearchReport::new(
             &self.game,
             self.root_stats(),
             &self.config,
@@ -537,7 +613,9 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             self.nodes_below_root(),
             self.max_depth,
             self.principal_line(),
-        )
+        );
+        r.ceiling_reached = self.ceiling_reached;
+        r
     }
 
     /// Tree reuse: after the joint action `(a1, a2)` was played, the subtree below it
@@ -567,66 +645,101 @@ impl<G: SimultaneousGame + Clone> Search<G> {
 
     /// Drops the tree and starts from `state`.
     pub fn reset(&mut self, state: G::State) {
+        // Cleared, not dropped: the arenas' capacity (within the ceiling) serves the
+        // next tree.
         self.nodes.clear();
         self.children.clear();
         self.marginals.clear();
         self.open = 0;
         self.max_depth = 0;
+        self.ceiling_reached = false;
         self.add_node(state, 0, 0);
         self.restart_budget();
     }
 
-    /// Copies the subtree of `new_root` into fresh arenas (breadth first), keeping
-    /// every statistic.
+    /// Keeps only the subtree of `new_root`, compacted in place: nodes keep their
+    /// relative order (a child is always newer than its parent, so `new_root` becomes
+    /// node 0, and every node and block only moves down), so the kept tree needs no
+    /// second copy of the arenas, only a 4-byte remap per node.
     fn reroot(&mut self, new_root: u32) {
-        let old_nodes = core::mem::take(&mut self.nodes);
-        let old_children = core::mem::take(&mut self.children);
-        let old_marginals = core::mem::take(&mut self.marginals);
-        let base_depth = old_nodes[new_root as usize].depth;
-        self.open = 0;
-        self.max_depth = 0;
-        let mut queue = std::collections::VecDeque::from([(new_root, NONE)]);
-        while let Some((old, parent)) = queue.pop_front() {
-            let o = &old_nodes[old as usize];
-            let id = self.nodes.len() as u32;
+        let len = self.nodes.len();
+        let mut remap = vec![NONE; len];
+        // Mark the subtree; then number the kept nodes in id order.
+        let mut stack = vec![new_root];
+        remap[new_root as usize] = 0;
+        while let Some(id) = stack.pop() {
+            let o = &self.nodes[id as usize];
+            if o.terminal {
+                continue;
+            }
             let count = o.n[0] as usize * o.n[1] as usize;
-            let children = if o.terminal {
-                NONE
-            } else {
-                let off = self.children.len() as u32;
-                self.children.resize(self.children.len() + count, NONE);
-                off
-            };
-            let m = self.marginals.len() as u32;
-            let k = o.n[0] as usize + o.n[1] as usize;
-            self.marginals
-                .extend_from_slice(&old_marginals[o.marginals as usize..o.marginals as usize + k]);
-            if parent != NONE {
-                let p = &self.nodes[parent as usize];
-                self.children[p.children as usize + o.joint as usize] = id;
-            }
-            if !o.terminal && o.untried > 0 {
-                self.open += 1;
-            }
-            let depth = o.depth - base_depth;
-            self.max_depth = self.max_depth.max(depth);
-            self.nodes.push(Node {
-                state: o.state.clone(),
-                joint: if parent == NONE { 0 } else { o.joint },
-                depth,
-                children,
-                marginals: m,
-                ..o.clone()
-            });
-            if !o.terminal {
-                for j in 0..count {
-                    let c = old_children[o.children as usize + j];
-                    if c != NONE {
-                        queue.push_back((c, id));
-                    }
+            for &c in &self.children[o.children as usize..o.children as usize + count] {
+                if c != NONE {
+                    remap[c as usize] = 0;
+                    stack.push(c);
                 }
             }
         }
+        let mut next = 0u32;
+        for r in remap.iter_mut().skip(new_root as usize) {
+            if *r == 0 {
+                *r = next;
+                next += 1;
+            }
+        }
+        let base_depth = self.nodes[new_root as usize].depth;
+        let (mut child_off, mut marg_off) = (0usize, 0usize);
+        self.open = 0;
+        self.max_depth = 0;
+        for old in new_root as usize..len {
+            let new = remap[old];
+            if new == NONE {
+                continue;
+            }
+            self.nodes.swap(new as usize, old);
+            let nd = &mut self.nodes[new as usize];
+            let k = nd.n[0] as usize + nd.n[1] as usize;
+            self.marginals
+                .copy_within(nd.marginals as usize..nd.marginals as usize + k, marg_off);
+            nd.marginals = marg_off as u32;
+            marg_off += k;
+            if !nd.terminal {
+                let count = nd.n[0] as usize * nd.n[1] as usize;
+                let from = nd.children as usize;
+                self.children.copy_within(from..from + count, child_off);
+                for c in &mut self.children[child_off..child_off + count] {
+                    if *c != NONE {
+                        *c = remap[*c as usize];
+                    }
+                }
+                nd.children = child_off as u32;
+                child_off += count;
+                if nd.untried > 0 {
+                    self.open += 1;
+                }
+            }
+            nd.depth -= base_depth;
+            if new == 0 {
+                nd.joint = 0;
+            }
+            self.max_depth = self.max_depth.max(nd.depth);
+        }
+        self.nodes.truncate(next as usize);
+        self.children.truncate(child_off);
+        self.marginals.truncate(marg_off);
+        self.ceiling_reached = self.at_ceiling();
         self.restart_budget();
     }
+}
+
+/// Makes room for `extra` more items in `v`, doubling its capacity but never past
+/// `most` (unless `extra` alone needs more), so that an arena at the node cap holds no
+/// slack beyond the ceiling.
+fn grow_within<T>(v: &mut Vec<T>, extra: usize, most: usize) {
+    let need = v.len() + extra;
+    if need <= v.capacity() {
+        return;
+    }
+    let target = (v.capacity() * 2).max(need).max(16).min(most.max(need));
+    v.reserve_exact(target - v.len());
 }

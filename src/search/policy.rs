@@ -37,7 +37,7 @@ impl Marginal {
 
     /// Adds another search's statistics (root-parallel merge).
     pub fn merge(&mut self, o: &Marginal) {
-        self.visits += o.visits;
+        self.visits = self.visits.saturating_add(o.visits);
         self.sum += o.sum;
         self.sum_sq += o.sum_sq;
         self.score += o.score;

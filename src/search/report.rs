@@ -29,6 +29,79 @@ pub struct RootStats {
 }
 
 impl RootStats {
+    /// Checks statistics that came from outside (JS, a file): action counts in
+    /// `[0, 9]`, every list as long as they say, visits within 2^53 (so sums cannot
+    /// overflow) and finite sums.
+    pub fn validate(&self) -> Result<()> {
+        const MAX_VISITS: u64 = (1 << 53) - 1;
+        let [n1, n2] = self.actions;
+        for (p, &n) in self.actions.iter().enumerate() {
+            if n > MAX_ACTIONS {
+                return Err(Error::range(
+                    format!("actions[{p}]"),
+                    n as f64,
+                    format!("must be an integer in [0, {MAX_ACTIONS}]"),
+                ));
+            }
+            if self.marginals[p].len() != n {
+                return Err(Error::Inconsistent {
+                    field: format!("marginals[{p}]"),
+                    rule: format!("must have actions[{p}] = {n} entries"),
+                });
+            }
+        }
+        for (name, len) in [
+            ("jointVisits", self.joint_visits.len()),
+            ("jointValue", self.joint_value.len()),
+        ] {
+            if len != n1 * n2 {
+                return Err(Error::Inconsistent {
+                    field: name.into(),
+                    rule: format!("must have actions[0] x actions[1] = {} entries", n1 * n2),
+                });
+            }
+        }
+        let visits = core::iter::once(("visits".to_string(), self.visits))
+            .chain(
+                self.joint_visits
+                    .iter()
+                    .enumerate()
+                    .map(|(j, &v)| (format!("jointVisits[{j}]"), v)),
+            )
+            .chain(self.marginals.iter().enumerate().flat_map(|(p, m)| {
+                m.iter()
+                    .enumerate()
+                    .map(move |(a, x)| (format!("marginals[{p}][{a}].visits"), x.visits))
+            }));
+        for (field, v) in visits {
+            if v > MAX_VISITS {
+                return Err(Error::range(
+                    field,
+                    v as f64,
+                    "must be an integer in [0, 2^53 - 1]",
+                ));
+            }
+        }
+        let sums = self
+            .value
+            .iter()
+            .chain(self.joint_value.iter().flatten())
+            .chain(
+                self.marginals
+                    .iter()
+                    .flatten()
+                    .flat_map(|x| [&x.sum, &x.sum_sq, &x.score, &x.average]),
+            );
+        if let Some(x) = sums.into_iter().find(|x| !x.is_finite()) {
+            return Err(Error::range(
+                "value",
+                *x,
+                "every sum must be a finite number",
+            ));
+        }
+        Ok(())
+    }
+
     /// Adds another search's root statistics (same root, same action sets).
     pub fn merge(&mut self, other: &RootStats) -> Result<()> {
         if self.actions != other.actions
@@ -45,7 +118,7 @@ impl RootStats {
                 ),
             });
         }
-        self.visits += other.visits;
+        self.visits = self.visits.saturating_add(other.visits);
         self.value[0] += other.value[0];
         self.value[1] += other.value[1];
         for p in 0..2 {
@@ -54,7 +127,7 @@ impl RootStats {
             }
         }
         for (a, b) in self.joint_visits.iter_mut().zip(&other.joint_visits) {
-            *a += b;
+            *a = a.saturating_add(*b);
         }
         for (a, b) in self.joint_value.iter_mut().zip(&other.joint_value) {
             a[0] += b[0];
@@ -254,11 +327,33 @@ pub struct SearchReport {
     pub principal_line: Vec<[usize; 2]>,
     /// Whether robust-max's condition held for each player (always true for other rules).
     pub settled: [bool; 2],
+    /// True when the search's memory ceiling stopped its tree's growth (of any of the
+    /// merged searches).
+    #[serde(default)]
+    pub ceiling_reached: bool,
     /// The mergeable statistics everything above is computed from.
     pub stats: RootStats,
 }
 
 impl SearchReport {
+    /// Checks a report that came from outside (its statistics and that each player's
+    /// action names match them), as any other input.
+    pub fn validate(&self) -> Result<()> {
+        self.stats.validate().map_err(|e| e.within("stats"))?;
+        for p in 0..2 {
+            if self.players[p].actions.len() != self.stats.actions[p] {
+                return Err(Error::Inconsistent {
+                    field: format!("players[{p}].actions"),
+                    rule: format!(
+                        "must have stats.actions[{p}] = {} names",
+                        self.stats.actions[p]
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Builds the report views from root statistics.
     pub fn new<G: SimultaneousGame>(
         game: &G,
@@ -332,6 +427,7 @@ impl SearchReport {
             nash,
             principal_line,
             settled,
+            ceiling_reached: false,
             stats,
         }
     }
@@ -351,6 +447,7 @@ impl SearchReport {
             self.players[0].actions.clone(),
             self.players[1].actions.clone(),
         ];
+        let ceiling_reached = self.ceiling_reached || other.ceiling_reached;
         *self = Self::from_parts(
             names,
             stats,
@@ -360,6 +457,7 @@ impl SearchReport {
             self.max_depth.max(other.max_depth),
             line,
         );
+        self.ceiling_reached = ceiling_reached;
         Ok(())
     }
 }
