@@ -20,6 +20,13 @@ pub const GRAVITY: f64 = 9.81;
 /// make a single step take seconds, not a physical limit.
 pub const MAX_SUBSTEPS: u32 = 10_000;
 
+/// Slowest airspeed accepted, m/s: the turn rate `g / v tan(bank)` divides by it, and a
+/// millimetre per second is already far below anything that flies.
+pub const MIN_SPEED: f64 = 1.0e-3;
+
+/// Shortest integration step accepted, s: a microsecond, far below any use.
+pub const MIN_DT: f64 = 1.0e-6;
+
 /// One of the three basic maneuvers, held for one decision period.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -163,7 +170,12 @@ impl AircraftParams {
     pub fn validate(&self) -> Result<()> {
         // The upper limits are far beyond any aircraft; they keep positions and turn
         // rates finite whatever the input.
-        check_range("speed", self.speed, Bound::Open(0.0), Bound::Closed(1.0e4))?;
+        check_range(
+            "speed",
+            self.speed,
+            Bound::Closed(MIN_SPEED),
+            Bound::Closed(1.0e4),
+        )?;
         check_range(
             "roll_rate",
             self.roll_rate,
@@ -176,7 +188,7 @@ impl AircraftParams {
             Bound::Closed(0.0),
             Bound::Open(core::f64::consts::FRAC_PI_2),
         )?;
-        check_range("dt", self.dt, Bound::Open(0.0), Bound::Closed(10.0))?;
+        check_range("dt", self.dt, Bound::Closed(MIN_DT), Bound::Closed(10.0))?;
         if self.substeps == 0 || self.substeps > MAX_SUBSTEPS {
             return Err(crate::Error::range(
                 "substeps",

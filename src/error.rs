@@ -9,7 +9,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// A number outside its allowed range (or NaN / infinite).
-    #[error("{field} = {value} is not allowed: {rule}")]
+    #[error("{field} = {shown} is not allowed: {rule}", shown = short_number(*.value))]
     OutOfRange {
         /// Dotted path of the offending field, e.g. `aircraft1.speed`.
         field: String,
@@ -131,6 +131,17 @@ impl Error {
     }
 }
 
+/// A number as a user would write it: plain digits for ordinary magnitudes, else
+/// exponent form (`5e-324`, not 324 digits).
+pub fn short_number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e16).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Result alias used across the crate.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
 
@@ -140,36 +151,41 @@ pub(crate) fn check_range(field: &str, value: f64, lo: Bound, hi: Bound) -> Resu
     let ok_lo = match lo {
         Bound::Open(b) => value > b,
         Bound::Closed(b) => value >= b,
-        Bound::None => true,
     };
     let ok_hi = match hi {
         Bound::Open(b) => value < b,
         Bound::Closed(b) => value <= b,
-        Bound::None => true,
     };
     if value.is_finite() && ok_lo && ok_hi {
+        if value.is_subnormal() {
+            // Far below any physical scale, and a divisor or factor that turns lengths
+            // into infinities or zeros: refused whatever the interval.
+            return Err(Error::range(
+                field,
+                value,
+                format!(
+                    "must be 0 or a normal number (at least {:e} in magnitude)",
+                    f64::MIN_POSITIVE
+                ),
+            ));
+        }
         return Ok(value);
     }
-    let mut rule = String::from("must be a finite number");
-    match (lo, hi) {
-        (Bound::None, Bound::None) => {}
-        (lo, Bound::None) => rule.push_str(&format!(" {}", lo.text_lo())),
-        (Bound::None, hi) => rule.push_str(&format!(" {}", hi.text_hi())),
-        (lo, hi) => rule.push_str(&format!(" in {}", interval(lo, hi))),
-    }
-    Err(Error::range(field, value, rule))
+    Err(Error::range(
+        field,
+        value,
+        format!("must be a finite number in {}", interval(lo, hi)),
+    ))
 }
 
 fn interval(lo: Bound, hi: Bound) -> String {
     let (l, a) = match lo {
         Bound::Open(b) => ("(", b),
         Bound::Closed(b) => ("[", b),
-        Bound::None => ("(", f64::NEG_INFINITY),
     };
     let (h, b) = match hi {
         Bound::Open(b) => (")", b),
         Bound::Closed(b) => ("]", b),
-        Bound::None => (")", f64::INFINITY),
     };
     format!("{l}{}, {}{h}", fmt_num(a), fmt_num(b))
 }
@@ -188,22 +204,4 @@ fn fmt_num(x: f64) -> String {
 pub(crate) enum Bound {
     Open(f64),
     Closed(f64),
-    None,
-}
-
-impl Bound {
-    fn text_lo(self) -> String {
-        match self {
-            Bound::Open(b) => format!("> {}", fmt_num(b)),
-            Bound::Closed(b) => format!(">= {}", fmt_num(b)),
-            Bound::None => String::new(),
-        }
-    }
-    fn text_hi(self) -> String {
-        match self {
-            Bound::Open(b) => format!("< {}", fmt_num(b)),
-            Bound::Closed(b) => format!("<= {}", fmt_num(b)),
-            Bound::None => String::new(),
-        }
-    }
 }

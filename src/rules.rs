@@ -23,6 +23,14 @@ use crate::error::{Bound, Error, Result, check_range};
 use crate::game::Player;
 use crate::geometry::{Relative, RelativeCos};
 
+/// Largest distance accepted in a rule (win-set ranges, shaping), m: ten times the
+/// largest start position, so every rule still bites somewhere on the map.
+pub const MAX_DISTANCE: f64 = 1.0e7;
+
+/// Smallest shaping range scale `r_d` accepted, m: the shaping term divides a range by
+/// it.
+pub const MIN_RANGE_SCALE: f64 = 1.0e-6;
+
 /// Parameters of the win set `T_i`, shared by both aircraft.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
@@ -48,8 +56,18 @@ impl WinSet {
 
     /// Checks ranges and ordering; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        check_range("d_min", self.d_min, Bound::Closed(0.0), Bound::None)?;
-        check_range("d_max", self.d_max, Bound::Open(self.d_min), Bound::None)?;
+        check_range(
+            "d_min",
+            self.d_min,
+            Bound::Closed(0.0),
+            Bound::Closed(MAX_DISTANCE),
+        )?;
+        check_range(
+            "d_max",
+            self.d_max,
+            Bound::Open(self.d_min),
+            Bound::Closed(MAX_DISTANCE),
+        )?;
         check_range(
             "bearing_max",
             self.bearing_max,
@@ -165,8 +183,18 @@ impl Shaping {
             Bound::Closed(0.0),
             Bound::Closed(1.0),
         )?;
-        check_range("d_nom", self.d_nom, Bound::Closed(0.0), Bound::None)?;
-        check_range("r_d", self.r_d, Bound::Open(0.0), Bound::None)?;
+        check_range(
+            "d_nom",
+            self.d_nom,
+            Bound::Closed(0.0),
+            Bound::Closed(MAX_DISTANCE),
+        )?;
+        check_range(
+            "r_d",
+            self.r_d,
+            Bound::Closed(MIN_RANGE_SCALE),
+            Bound::Closed(MAX_DISTANCE),
+        )?;
         Ok(())
     }
 

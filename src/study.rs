@@ -437,40 +437,68 @@ pub struct Summary {
     pub decisions: u64,
 }
 
-/// Counts, proportions and intervals of a set of game results.
-pub fn summarize(results: &[GameResult]) -> Summary {
-    let n = results.len() as u64;
-    let mut wins = [0u64; 2];
-    let mut time = [0.0f64; 2];
-    let mut decisions = 0u64;
-    for r in results {
-        decisions += 2 * u64::from(r.maneuvers);
+/// A running count of game results: what a study keeps in memory however many games
+/// it plays (the rows themselves can be streamed to a file).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Tally {
+    games: u64,
+    wins: [u64; 2],
+    time: [f64; 2],
+    decisions: u64,
+}
+
+impl Tally {
+    /// Counts one game.
+    pub fn add(&mut self, r: &GameResult) {
+        self.games += 1;
+        self.decisions += 2 * u64::from(r.maneuvers);
         if let Outcome::Win(p) = r.outcome {
-            wins[p.index()] += 1;
-            time[p.index()] += r.win_time.unwrap_or(0.0);
+            self.wins[p.index()] += 1;
+            self.time[p.index()] += r.win_time.unwrap_or(0.0);
         }
     }
-    let draws = n - wins[0] - wins[1];
-    let frac = |k: u64| if n == 0 { 0.0 } else { k as f64 / n as f64 };
-    let mean = |t: f64, k: u64| (k > 0).then(|| t / k as f64);
-    Summary {
-        games: n,
-        wins1: wins[0],
-        wins2: wins[1],
-        draws,
-        p_w1: frac(wins[0]),
-        p_w2: frac(wins[1]),
-        p_d: frac(draws),
-        ci: Intervals {
-            p_w1: wilson(wins[0], n),
-            p_w2: wilson(wins[1], n),
-            p_d: wilson(draws, n),
-        },
-        mean_win_time1: mean(time[0], wins[0]),
-        mean_win_time2: mean(time[1], wins[1]),
-        mean_win_time: mean(time[0] + time[1], wins[0] + wins[1]),
-        decisions,
+
+    /// Games counted.
+    pub fn games(&self) -> u64 {
+        self.games
     }
+
+    /// Counts, proportions and intervals so far.
+    pub fn summary(&self) -> Summary {
+        let n = self.games;
+        let wins = self.wins;
+        let time = self.time;
+        let draws = n - wins[0] - wins[1];
+        let frac = |k: u64| if n == 0 { 0.0 } else { k as f64 / n as f64 };
+        let mean = |t: f64, k: u64| (k > 0).then(|| t / k as f64);
+        Summary {
+            games: n,
+            wins1: wins[0],
+            wins2: wins[1],
+            draws,
+            p_w1: frac(wins[0]),
+            p_w2: frac(wins[1]),
+            p_d: frac(draws),
+            ci: Intervals {
+                p_w1: wilson(wins[0], n),
+                p_w2: wilson(wins[1], n),
+                p_d: wilson(draws, n),
+            },
+            mean_win_time1: mean(time[0], wins[0]),
+            mean_win_time2: mean(time[1], wins[1]),
+            mean_win_time: mean(time[0] + time[1], wins[0] + wins[1]),
+            decisions: self.decisions,
+        }
+    }
+}
+
+/// Counts, proportions and intervals of a set of game results.
+pub fn summarize(results: &[GameResult]) -> Summary {
+    let mut t = Tally::default();
+    for r in results {
+        t.add(r);
+    }
+    t.summary()
 }
 
 /// A shard's (or a whole study's) results with the configuration that made them:
@@ -486,6 +514,46 @@ pub struct Partial {
     pub range: [u32; 2],
     /// One result per game, in index order.
     pub results: Vec<GameResult>,
+}
+
+impl GameResult {
+    /// Checks a result read from outside (a shard file) against its study: the index
+    /// in range with its draw and swap, the maneuvers within `K_game`, a win time for a
+    /// win only (finite, within the game), valid initial states.
+    pub fn validate(&self, cfg: &StudyConfig) -> Result<()> {
+        let bad = |rule: String| Error::Inconsistent {
+            field: format!("results[{}]", self.index),
+            rule,
+        };
+        if self.index >= cfg.games {
+            return Err(bad(format!("index must be below games ({})", cfg.games)));
+        }
+        if self.draw != self.index / 2 || self.swapped != (self.index % 2 == 1) {
+            return Err(bad("draw must be index / 2 and swapped index odd".into()));
+        }
+        if self.maneuvers > cfg.k_game {
+            return Err(bad(format!(
+                "maneuvers ({}) must be at most kGame ({})",
+                self.maneuvers, cfg.k_game
+            )));
+        }
+        let longest = f64::from(self.maneuvers) * cfg.aircraft[0].maneuver_time();
+        match (self.outcome, self.win_time) {
+            (Outcome::Win(_), Some(t))
+                if t.is_finite() && t > 0.0 && t <= longest * (1.0 + 1e-12) => {}
+            (Outcome::Draw, None) => {}
+            _ => {
+                return Err(bad(
+                    "a win needs a win time within the game, a draw none".into()
+                ));
+            }
+        }
+        for (i, s) in self.initial.iter().enumerate() {
+            s.validate(&cfg.aircraft[i])
+                .map_err(|e| e.within(&format!("results[{}].initial[{i}]", self.index)))?;
+        }
+        Ok(())
+    }
 }
 
 /// Combines partial results of one study exactly: same configuration, disjoint ranges,
@@ -570,28 +638,33 @@ pub fn to_csv(results: &[GameResult]) -> String {
     out.push_str(CSV_HEADER);
     out.push('\n');
     for r in results {
-        let [a, b] = &r.initial;
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-            r.index,
-            r.draw,
-            r.swapped,
-            r.outcome.code(),
-            r.win_time.map(|t| t.to_string()).unwrap_or_default(),
-            r.maneuvers,
-            a.x,
-            a.y,
-            a.v,
-            a.heading,
-            a.bank,
-            b.x,
-            b.y,
-            b.v,
-            b.heading,
-            b.bank
-        ));
+        out.push_str(&csv_row(r));
     }
     out
+}
+
+/// One game's CSV row, with its line end (the rows of [`to_csv`], for streaming).
+pub fn csv_row(r: &GameResult) -> String {
+    let [a, b] = &r.initial;
+    format!(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+        r.index,
+        r.draw,
+        r.swapped,
+        r.outcome.code(),
+        r.win_time.map(|t| t.to_string()).unwrap_or_default(),
+        r.maneuvers,
+        a.x,
+        a.y,
+        a.v,
+        a.heading,
+        a.bank,
+        b.x,
+        b.y,
+        b.v,
+        b.heading,
+        b.bank
+    )
 }
 
 /// Reads the CSV written by [`to_csv`].

@@ -29,9 +29,22 @@ fn aircraft_parameters() {
     let cases: Vec<(AircraftParams, &[&str])> = vec![
         (
             AircraftParams { speed: 0.0, ..P },
-            &["aircraft1.speed", "(0, 10000]"],
+            &["aircraft1.speed", "[0.001, 10000]"],
         ),
         (AircraftParams { speed: -1.0, ..P }, &["aircraft1.speed"]),
+        // Below any physical speed: the turn rate g / v tan(bank) would be infinite.
+        (
+            AircraftParams { speed: 5e-324, ..P },
+            &["aircraft1.speed = 5e-324", "[0.001, 10000]"],
+        ),
+        // Subnormal numbers are refused even where the interval holds them.
+        (
+            AircraftParams {
+                roll_rate: 1e-310,
+                ..P
+            },
+            &["aircraft1.roll_rate = 1e-310", "normal number"],
+        ),
         (
             AircraftParams {
                 speed: f64::NAN,
@@ -69,7 +82,7 @@ fn aircraft_parameters() {
         ),
         (
             AircraftParams { dt: 0.0, ..P },
-            &["aircraft1.dt", "(0, 10]"],
+            &["aircraft1.dt", "[0.000001, 10]"],
         ),
         (AircraftParams { dt: 11.0, ..P }, &["aircraft1.dt"]),
         (
@@ -139,11 +152,11 @@ fn rules() {
     let w = WinSet::PAPER;
     expect_err(
         bad_win(WinSet { d_min: -0.1, ..w }),
-        &["rules.win_set.d_min", ">= 0"],
+        &["rules.win_set.d_min", "[0, 10000000]"],
     );
     expect_err(
         bad_win(WinSet { d_max: 0.1, ..w }),
-        &["rules.win_set.d_max", "> 0.1"],
+        &["rules.win_set.d_max", "(0.1, 10000000]"],
     );
     expect_err(
         bad_win(WinSet {
@@ -202,7 +215,7 @@ fn rules() {
     );
     expect_err(
         bad_shaping(Shaping { r_d: 0.0, ..s }),
-        &["rules.shaping.r_d", "> 0"],
+        &["rules.shaping.r_d", "[0.000001, 10000000]"],
     );
     // Edge values that are allowed.
     bad_shaping(Shaping { weight: 0.0, ..s }).unwrap();

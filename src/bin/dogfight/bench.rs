@@ -66,7 +66,7 @@ fn iterations_per_s(
 }
 
 /// Wall time of the paper's four cases at M_s = 100 each on `threads` threads.
-fn cases_wall(threads: usize) -> Result<f64, Error> {
+fn cases_wall(threads: usize) -> crate::error::CliResult<f64> {
     use smcts_dogfight::rules::TerminalCheck;
     use smcts_dogfight::study::Case;
     let t0 = Instant::now();
@@ -79,13 +79,34 @@ fn cases_wall(threads: usize) -> Result<f64, Error> {
 
 /// Runs the benchmarks and formats the figures; with `cases`, also times the paper's
 /// four cases at M_s = 100 on all cores and on one.
-pub fn run(seconds: f64, as_json: bool, cases: bool) -> Result<String, Error> {
+/// Arguments of `dogfight bench`.
+#[derive(clap::Args, Debug)]
+pub struct BenchArgs {
+    /// Seconds to spend on each measurement.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub seconds: f64,
+    /// Also time the paper's four cases at M_s = 100 (all cores and one).
+    #[arg(long)]
+    pub cases: bool,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `dogfight bench`.
+pub fn run(a: BenchArgs, out: &mut dyn std::io::Write) -> crate::error::CliResult {
+    let text = figures(a.seconds, a.json, a.cases)?;
+    writeln!(out, "{text}").map_err(crate::error::CliError::stdout)
+}
+
+fn figures(seconds: f64, as_json: bool, cases: bool) -> crate::error::CliResult<String> {
     if !(seconds.is_finite() && seconds > 0.0 && seconds <= 600.0) {
         return Err(Error::OutOfRange {
             field: "seconds".into(),
             value: seconds,
             rule: "must be a finite number in (0, 600]".into(),
-        });
+        }
+        .into());
     }
     let game = Dogfight::paper();
     let pool = starts(&game, 512);

@@ -231,6 +231,20 @@ fn format_of(path: &Path) -> Result<Format, String> {
     }
 }
 
+/// Checks before a long run that a plot can go to `path`: a known extension and an
+/// existing folder.
+pub fn check_target(path: &Path) -> Result<(), String> {
+    format_of(path)?;
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(format!(
+            "cannot plot to {}: the folder {} does not exist",
+            show_path(path),
+            show_path(dir)
+        )),
+        _ => Ok(()),
+    }
+}
+
 const FONT_PATHS: [&str; 3] = [
     "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
     "/usr/share/fonts/TTF/DejaVuSans.ttf",
@@ -340,16 +354,23 @@ fn render<F: Figure>(path: &Path, format: Format, figure: &F) -> Result<(), Stri
                 figure.draw(&root, format)?;
                 root.present().map_err(draw_err)?;
             }
+            // The encoder's own errors carry Rust's debug text: find out first, with the
+            // operating system's words, whether the file can be written at all.
+            std::fs::File::create(path).map_err(|e| write_err(path, e))?;
             let mut file = BitMapBackend::new(path, (w, h));
             file.blit_bitmap((0, 0), (w, h), &pixels)
                 .map_err(draw_err)?;
-            file.present().map_err(|e| write_err(path, e))
+            file.present()
+                .map_err(|_| write_err(path, "the PNG encoder could not write it"))
         }
     }
 }
 
 fn draw_err<E: std::fmt::Display>(e: E) -> String {
-    one_line(&format!("drawing the plot failed: {e}"))
+    // plotters' errors print their inner error's debug form; keep only the first part.
+    let text = e.to_string();
+    let cut = text.find(['(', '{']).unwrap_or(text.len());
+    one_line(&format!("drawing the plot failed: {}", text[..cut].trim()))
 }
 
 fn write_err<E: std::fmt::Display>(path: &Path, e: E) -> String {

@@ -15,6 +15,7 @@ use smcts_dogfight::search::PlayoutPolicy;
 use smcts_dogfight::study::{self, Case, StudyConfig, Summary, summarize};
 use smcts_dogfight::{Error, Player, Tactic};
 
+use crate::error::{CliError, CliResult};
 use crate::plot;
 use crate::study::{bars, run_games};
 
@@ -57,7 +58,7 @@ impl Ctx {
         &self,
         label: &str,
         cfg: &StudyConfig,
-    ) -> Result<(Summary, Vec<study::GameResult>, f64), Error> {
+    ) -> CliResult<(Summary, Vec<study::GameResult>, f64)> {
         let (results, wall) = run_games(cfg, 0, cfg.games, self.threads)?;
         let s = summarize(&results);
         eprintln!(
@@ -131,13 +132,25 @@ fn custom(
 }
 
 /// `dogfight results`.
-pub fn run(a: ResultsArgs) -> Result<String, Error> {
+pub fn run(a: ResultsArgs, out: &mut dyn std::io::Write) -> CliResult {
+    let text = write_results(a)?;
+    writeln!(out, "{text}").map_err(CliError::stdout)
+}
+
+fn write_results(a: ResultsArgs) -> CliResult<String> {
     if !(a.scale.is_finite() && a.scale > 0.0 && a.scale <= 100.0) {
-        return Err(Error::range(
-            "scale",
-            a.scale,
-            "must be a finite number in (0, 100]",
-        ));
+        return Err(Error::range("scale", a.scale, "must be a finite number in (0, 100]").into());
+    }
+    // An hour of work must not end on a missing folder: check it first, create nothing.
+    if let Some(dir) = a.out.parent()
+        && !dir.as_os_str().is_empty()
+        && !dir.is_dir()
+    {
+        return Err(Error::Inconsistent {
+            field: "out".into(),
+            rule: format!("its folder {} does not exist", dir.display()),
+        }
+        .into());
     }
     let threads = a
         .threads
@@ -473,7 +486,7 @@ pub fn run(a: ResultsArgs) -> Result<String, Error> {
     ))
 }
 
-fn trajectory(cfg: &StudyConfig, index: u32, path: &std::path::Path) -> Result<(), Error> {
+fn trajectory(cfg: &StudyConfig, index: u32, path: &std::path::Path) -> CliResult {
     let title = format!(
         "Case II, game {index}{}",
         if index % 2 == 1 {
@@ -482,7 +495,7 @@ fn trajectory(cfg: &StudyConfig, index: u32, path: &std::path::Path) -> Result<(
             ""
         }
     );
-    crate::study::draw_game(cfg, index, path, &title, 10.0).map(|_| ())
+    crate::plot_game::draw_game(cfg, index, path, &title, 10.0).map(|_| ())
 }
 
 /// Puts the hand-written discussion (`results-discussion.md` beside the output, one

@@ -1,6 +1,8 @@
-//! `dogfight study`, `merge` and `plot-game`: Monte Carlo studies across threads and
-//! machines, and plots.
+//! `dogfight study`: a Monte Carlo study across threads, with per-game rows streamed
+//! to files so that any accepted number of games runs in bounded memory.
 
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -12,13 +14,12 @@ use serde_json::{Value, json};
 use smcts_dogfight::Error;
 use smcts_dogfight::aircraft::AircraftParams;
 use smcts_dogfight::rules::TerminalCheck;
-use smcts_dogfight::runner::Outcome;
-use smcts_dogfight::search::Clock;
 use smcts_dogfight::study::{
-    self, Case, GameResult, Partial, StudyConfig, Summary, play_game_with_clock, summarize,
+    self, Case, GameResult, StudyConfig, Summary, Tally, play_game_with_clock,
 };
 
-use crate::cli::{SearchOpts, WallClock};
+use crate::error::{CliError, CliResult};
+use crate::options::{SearchOpts, clock, parse_seed, threads};
 use crate::plot;
 
 /// What defines a study on the command line: a paper case or a custom setup.
@@ -55,7 +56,7 @@ pub struct StudySpec {
     #[arg(long, default_value_t = 100)]
     pub games: u32,
     /// Study seed.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = parse_seed, allow_hyphen_values = true)]
     pub seed: u64,
     /// When wins are checked: substep (default) or decision.
     #[arg(long, default_value = "substep")]
@@ -64,7 +65,7 @@ pub struct StudySpec {
     #[arg(long, default_value_t = smcts_dogfight::runner::K_GAME_PAPER)]
     pub k_game: u32,
     /// Half-width of the square the initial positions are drawn from, m.
-    #[arg(long, default_value_t = 2.5)]
+    #[arg(long, default_value_t = 2.5, allow_hyphen_values = true)]
     pub box_half_width: f64,
     #[command(flatten)]
     pub search: SearchOpts,
@@ -105,20 +106,13 @@ impl StudySpec {
             },
         ];
         for (i, field) in ["p1", "p2"].iter().enumerate() {
-            let t = match names[i] {
+            cfg.tactics[i] = match names[i] {
                 Some(text) => self.search.tactic(field, text)?,
-                None => {
-                    let mut t = cfg.tactics[i];
-                    if t.is_search() {
-                        for (k, v) in self.search.pairs() {
-                            t = t.with_option(k, &v).map_err(|e| e.within(field))?;
-                        }
-                    }
-                    t
-                }
+                None => self.search.apply(field, cfg.tactics[i])?,
             };
-            cfg.tactics[i] = t;
         }
+        // As in `play`: knobs that no player can use are a mistake, not a no-op.
+        self.search.check_used(&cfg.tactics)?;
         let set =
             |p: &mut AircraftParams, roll: Option<f64>, speed: Option<f64>, bank: Option<f64>| {
                 if let Some(r) = roll {
@@ -155,14 +149,14 @@ impl StudySpec {
 pub struct StudyArgs {
     #[command(flatten)]
     pub spec: StudySpec,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: all cores; at most 4 per core).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Run only the K-th of N disjoint slices (1-based), e.g. 3/8, and write a partial
-    /// result for `dogfight merge`.
+    /// Run only the K-th of N disjoint slices (1-based), e.g. 3/8, for `dogfight merge`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
-    /// Where to write the partial result of a shard (default: stdout).
+    /// Write the games' results for `dogfight merge` to this file (the whole study, or
+    /// the shard). A shard without it prints them on stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write per-game results as CSV.
@@ -171,47 +165,14 @@ pub struct StudyArgs {
     /// Draw the win/loss/draw bars with 95% intervals (.svg or .png).
     #[arg(long)]
     pub plot: Option<PathBuf>,
-    /// Print JSON.
+    /// Print the summary as JSON.
     #[arg(long)]
     pub json: bool,
 }
 
-/// Arguments of `dogfight merge`.
-#[derive(Args, Debug)]
-pub struct MergeArgs {
-    /// Partial results written by `dogfight study --shard K/N --out FILE`.
-    #[arg(required = true)]
-    pub files: Vec<PathBuf>,
-    /// Write per-game results as CSV.
-    #[arg(long)]
-    pub csv: Option<PathBuf>,
-    /// Draw the bars (.svg or .png).
-    #[arg(long)]
-    pub plot: Option<PathBuf>,
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// Arguments of `dogfight plot-game`.
-#[derive(Args, Debug)]
-pub struct PlotGameArgs {
-    #[command(flatten)]
-    pub spec: StudySpec,
-    /// Index of the game in the study (0-based; odd games are the swapped replays).
-    #[arg(long, default_value_t = 0)]
-    pub game: u32,
-    /// Output file (.svg or .png).
-    #[arg(long)]
-    pub out: PathBuf,
-    /// Time stamps every this many seconds.
-    #[arg(long, default_value_t = 5.0)]
-    pub stamp_every: f64,
-}
-
-fn clock() -> Box<dyn Clock + Send> {
-    Box::new(WallClock::new())
-}
+/// Games held in memory at once: one chunk is played in parallel, then handed on in
+/// index order (a few hundred kB however long the study).
+const CHUNK: u32 = 4096;
 
 fn parse_shard(text: &str) -> Result<(u32, u32), Error> {
     let bad = || Error::parse("shard", text, "K/N with integers 1 <= K <= N, e.g. 2/4");
@@ -222,13 +183,15 @@ fn parse_shard(text: &str) -> Result<(u32, u32), Error> {
     ))
 }
 
-/// Runs games `[from, to)` on `threads` threads with a progress bar on stderr.
-pub fn run_games(
+/// Plays games `[from, to)` on `threads` threads with a progress bar on stderr and hands
+/// each result to `each` in index order; returns the wall time, s.
+pub fn for_each_game(
     cfg: &StudyConfig,
     from: u32,
     to: u32,
     threads: usize,
-) -> Result<(Vec<GameResult>, f64), Error> {
+    each: &mut dyn FnMut(&GameResult) -> CliResult,
+) -> CliResult<f64> {
     let game = cfg.validate()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -243,21 +206,45 @@ pub fn run_games(
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let t0 = Instant::now();
-    let results: Result<Vec<GameResult>, Error> = pool.install(|| {
-        (from..to)
-            .into_par_iter()
-            .map(|g| {
-                let r = play_game_with_clock(cfg, &game, g, &clock);
-                bar.inc(1);
-                r
-            })
-            .collect()
-    });
+    let mut start = from;
+    while start < to {
+        let end = to.min(start.saturating_add(CHUNK));
+        let chunk: Result<Vec<GameResult>, Error> = pool.install(|| {
+            (start..end)
+                .into_par_iter()
+                .map(|g| {
+                    let r = play_game_with_clock(cfg, &game, g, &clock);
+                    bar.inc(1);
+                    r
+                })
+                .collect()
+        });
+        for r in &chunk? {
+            each(r)?;
+        }
+        start = end;
+    }
     bar.finish_and_clear();
-    Ok((results?, t0.elapsed().as_secs_f64()))
+    Ok(t0.elapsed().as_secs_f64())
 }
 
-fn summary_json(s: &Summary) -> Value {
+/// Every game's result in memory: for the bounded studies of `dogfight results`.
+pub fn run_games(
+    cfg: &StudyConfig,
+    from: u32,
+    to: u32,
+    threads: usize,
+) -> CliResult<(Vec<GameResult>, f64)> {
+    let mut all = Vec::with_capacity((to - from) as usize);
+    let wall = for_each_game(cfg, from, to, threads, &mut |r| {
+        all.push(r.clone());
+        Ok(())
+    })?;
+    Ok((all, wall))
+}
+
+/// The summary as JSON (the CLI's snake_case keys).
+pub fn summary_json(s: &Summary) -> Value {
     json!({
         "games": s.games,
         "wins1": s.wins1,
@@ -288,77 +275,6 @@ fn describe(cfg: &StudyConfig) -> String {
     )
 }
 
-fn report(
-    cfg: &StudyConfig,
-    results: &[GameResult],
-    wall: Option<(f64, usize)>,
-    csv: &Option<PathBuf>,
-    plot_path: &Option<PathBuf>,
-    as_json: bool,
-    label: &str,
-) -> Result<String, Error> {
-    let s = summarize(results);
-    if let Some(path) = csv {
-        std::fs::write(path, study::to_csv(results)).map_err(|e| io_error(path, e))?;
-    }
-    if let Some(path) = plot_path {
-        plot::outcome_bars(
-            path,
-            &format!("{label}: {}", describe_short(cfg)),
-            &[bars(label, &s)],
-        )
-        .map_err(|e| Error::Inconsistent {
-            field: "plot".into(),
-            rule: e,
-        })?;
-    }
-    if as_json {
-        let mut v = summary_json(&s);
-        v["config"] = serde_json::to_value(cfg).unwrap_or(Value::Null);
-        if let Some((wall_s, threads)) = wall {
-            v["wall_s"] = json!(wall_s);
-            v["threads"] = json!(threads);
-            v["games_per_s"] = json!(s.games as f64 / wall_s);
-            v["decisions_per_s"] = json!(s.decisions as f64 / wall_s);
-        }
-        return Ok(v.to_string());
-    }
-    let pct = |p: f64, ci: [f64; 2]| {
-        format!(
-            "{:5.1}%  [{:5.1}, {:5.1}]",
-            100.0 * p,
-            100.0 * ci[0],
-            100.0 * ci[1]
-        )
-    };
-    let t = |x: Option<f64>| x.map(|v| format!("{v:.2} s")).unwrap_or_else(|| "-".into());
-    let mut out = format!(
-        "{label}: {}\n{} games (M_s), seed {}\n\n             share   95% interval       games  mean time to win\n\
-         P_w1   {}   {:>5}  {}\n\
-         P_w2   {}   {:>5}  {}\n\
-         P_d    {}   {:>5}",
-        describe(cfg),
-        s.games,
-        cfg.seed,
-        pct(s.p_w1, s.ci.p_w1),
-        s.wins1,
-        t(s.mean_win_time1),
-        pct(s.p_w2, s.ci.p_w2),
-        s.wins2,
-        t(s.mean_win_time2),
-        pct(s.p_d, s.ci.p_d),
-        s.draws,
-    );
-    if let Some((wall_s, threads)) = wall {
-        out.push_str(&format!(
-            "\n\n{wall_s:.2} s on {threads} thread(s): {:.1} games/s, {:.0} decisions/s",
-            s.games as f64 / wall_s,
-            s.decisions as f64 / wall_s
-        ));
-    }
-    Ok(out)
-}
-
 fn describe_short(cfg: &StudyConfig) -> String {
     format!("{} vs {}", cfg.tactics[0].name(), cfg.tactics[1].name())
 }
@@ -377,14 +293,168 @@ pub fn bars(label: &str, s: &Summary) -> plot::OutcomeBars {
     }
 }
 
-fn io_error(path: &Path, e: std::io::Error) -> Error {
-    Error::Inconsistent {
-        field: path.display().to_string(),
-        rule: format!("could not be written or read: {e}"),
+/// Checks before a long run that each output can be written: plots by extension and
+/// folder, the other files by creating them.
+pub fn create(path: &Path) -> CliResult<BufWriter<File>> {
+    File::create(path)
+        .map(BufWriter::new)
+        .map_err(|e| CliError::io(path, e))
+}
+
+/// Streams per-game CSV rows.
+pub struct CsvOut {
+    path: PathBuf,
+    w: BufWriter<File>,
+}
+
+impl CsvOut {
+    /// Creates the file and writes the header.
+    pub fn create(path: &Path) -> CliResult<CsvOut> {
+        let mut w = create(path)?;
+        writeln!(w, "{}", study::CSV_HEADER).map_err(|e| CliError::io(path, e))?;
+        Ok(CsvOut {
+            path: path.to_path_buf(),
+            w,
+        })
+    }
+
+    /// One game's row.
+    pub fn row(&mut self, r: &GameResult) -> CliResult {
+        self.w
+            .write_all(study::csv_row(r).as_bytes())
+            .map_err(|e| CliError::io(&self.path, e))
+    }
+
+    /// Flushes the file.
+    pub fn finish(mut self) -> CliResult {
+        self.w.flush().map_err(|e| CliError::io(&self.path, e))
     }
 }
 
-fn label_of(spec: &StudySpec) -> String {
+/// Streams a partial result (`study::Partial`'s JSON form, row by row).
+struct PartialOut<'a> {
+    what: Option<PathBuf>,
+    w: Box<dyn Write + 'a>,
+    rows: u64,
+}
+
+impl<'a> PartialOut<'a> {
+    fn begin(
+        what: Option<PathBuf>,
+        mut w: Box<dyn Write + 'a>,
+        cfg: &StudyConfig,
+        range: [u32; 2],
+    ) -> CliResult<PartialOut<'a>> {
+        let fail = |e: std::io::Error| match &what {
+            Some(p) => CliError::io(p, e),
+            None => CliError::stdout(e),
+        };
+        let config = serde_json::to_string(cfg).map_err(|e| fail(e.into()))?;
+        write!(
+            w,
+            "{{\"version\":1,\"config\":{config},\"range\":[{},{}],\"results\":[",
+            range[0], range[1]
+        )
+        .map_err(fail)?;
+        Ok(PartialOut { what, w, rows: 0 })
+    }
+
+    fn fail(&self, e: std::io::Error) -> CliError {
+        match &self.what {
+            Some(p) => CliError::io(p, e),
+            None => CliError::stdout(e),
+        }
+    }
+
+    fn row(&mut self, r: &GameResult) -> CliResult {
+        if self.rows > 0 {
+            self.w.write_all(b",").map_err(|e| self.fail(e))?;
+        }
+        self.rows += 1;
+        serde_json::to_writer(&mut self.w, r).map_err(|e| self.fail(e.into()))
+    }
+
+    fn finish(mut self) -> CliResult {
+        let end = self.w.write_all(b"]}\n").and_then(|_| self.w.flush());
+        end.map_err(|e| self.fail(e))
+    }
+}
+
+/// Writes the summary (text or JSON) and the plot.
+#[allow(clippy::too_many_arguments)]
+pub fn report(
+    cfg: &StudyConfig,
+    s: &Summary,
+    wall: Option<(f64, usize)>,
+    plot_path: &Option<PathBuf>,
+    as_json: bool,
+    label: &str,
+    extra: Option<(String, Value)>,
+    out: &mut dyn Write,
+) -> CliResult {
+    if let Some(path) = plot_path {
+        plot::outcome_bars(
+            path,
+            &format!("{label}: {}", describe_short(cfg)),
+            &[bars(label, s)],
+        )
+        .map_err(CliError::Plot)?;
+    }
+    if as_json {
+        let mut v = summary_json(s);
+        v["config"] = serde_json::to_value(cfg).unwrap_or(Value::Null);
+        if let Some((wall_s, threads)) = wall {
+            v["wall_s"] = json!(wall_s);
+            v["threads"] = json!(threads);
+            v["games_per_s"] = json!(s.games as f64 / wall_s);
+            v["decisions_per_s"] = json!(s.decisions as f64 / wall_s);
+        }
+        if let Some((k, x)) = extra {
+            v[k] = x;
+        }
+        return writeln!(out, "{v}").map_err(CliError::stdout);
+    }
+    let pct = |p: f64, ci: [f64; 2]| {
+        format!(
+            "{:5.1}%  [{:5.1}, {:5.1}]",
+            100.0 * p,
+            100.0 * ci[0],
+            100.0 * ci[1]
+        )
+    };
+    let t = |x: Option<f64>| x.map(|v| format!("{v:.2} s")).unwrap_or_else(|| "-".into());
+    let mut text = format!(
+        "{label}: {}\n{} games (M_s), seed {}\n\n             share   95% interval       games  mean time to win\n\
+         P_w1   {}   {:>5}  {}\n\
+         P_w2   {}   {:>5}  {}\n\
+         P_d    {}   {:>5}",
+        describe(cfg),
+        s.games,
+        cfg.seed,
+        pct(s.p_w1, s.ci.p_w1),
+        s.wins1,
+        t(s.mean_win_time1),
+        pct(s.p_w2, s.ci.p_w2),
+        s.wins2,
+        t(s.mean_win_time2),
+        pct(s.p_d, s.ci.p_d),
+        s.draws,
+    );
+    if let Some((wall_s, threads)) = wall {
+        text.push_str(&format!(
+            "\n\n{wall_s:.2} s on {threads} thread(s): {:.1} games/s, {:.0} decisions/s",
+            s.games as f64 / wall_s,
+            s.decisions as f64 / wall_s
+        ));
+    }
+    if let Some((_, Value::String(note))) = extra {
+        text.push_str(&format!("\n{note}"));
+    }
+    writeln!(out, "{text}").map_err(CliError::stdout)
+}
+
+/// The label of a study in reports.
+pub fn label_of(spec: &StudySpec) -> String {
     match &spec.case {
         Some(c) => format!("Case {}", c.to_ascii_uppercase()),
         None => "Study".into(),
@@ -392,17 +462,9 @@ fn label_of(spec: &StudySpec) -> String {
 }
 
 /// `dogfight study`.
-pub fn study(a: StudyArgs) -> Result<String, Error> {
+pub fn run(a: StudyArgs, out: &mut dyn Write) -> CliResult {
     let cfg = a.spec.config()?;
-    let threads = match a.threads {
-        Some(0) => {
-            return Err(Error::range("threads", 0.0, "must be an integer >= 1"));
-        }
-        Some(t) => t,
-        None => std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1),
-    };
+    let threads = threads(a.threads)?;
     let (from, to) = match &a.shard {
         Some(text) => {
             let (k, n) = parse_shard(text)?;
@@ -410,131 +472,83 @@ pub fn study(a: StudyArgs) -> Result<String, Error> {
         }
         None => (0, cfg.games),
     };
-    let (results, wall) = run_games(&cfg, from, to, threads)?;
-    if a.shard.is_some() {
-        let part = Partial {
-            version: 1,
-            config: cfg,
-            range: [from, to],
-            results,
-        };
-        let text = serde_json::to_string(&part).map_err(|e| Error::Inconsistent {
-            field: "shard".into(),
-            rule: e.to_string(),
-        })?;
-        return match &a.out {
-            Some(path) => {
-                std::fs::write(path, &text).map_err(|e| io_error(path, e))?;
-                Ok(format!(
-                    "games [{from}, {to}) of {} written to {} ({wall:.2} s)",
-                    part.config.games,
-                    path.display()
-                ))
-            }
-            None => Ok(text),
-        };
+    // The partial result of a shard without --out takes stdout: a summary cannot share it.
+    let partial_on_stdout = a.shard.is_some() && a.out.is_none();
+    if partial_on_stdout && a.json {
+        return Err(Error::Inconsistent {
+            field: "json".into(),
+            rule: "a shard without --out prints its partial result on stdout; add --out FILE to also print the summary".into(),
+        }
+        .into());
     }
-    report(
-        &cfg,
-        &results,
-        Some((wall, threads)),
-        &a.csv,
-        &a.plot,
-        a.json,
-        &label_of(&a.spec),
-    )
-}
-
-/// `dogfight merge`.
-pub fn merge(a: MergeArgs) -> Result<String, Error> {
-    let mut parts = Vec::new();
-    for path in &a.files {
-        let text = std::fs::read_to_string(path).map_err(|e| io_error(path, e))?;
-        let part: Partial = serde_json::from_str(&text).map_err(|e| Error::Parse {
-            field: path.display().to_string(),
-            input: text.chars().take(60).collect(),
-            expected: format!(
-                "a partial result written by `dogfight study --shard K/N --out FILE` ({e})"
-            ),
-        })?;
-        parts.push(part);
+    // Every output is checked (and every file created) before the long run.
+    if let Some(p) = &a.plot {
+        plot::check_target(p).map_err(CliError::Plot)?;
     }
-    let (cfg, results) = study::merge(&parts)?;
-    report(
-        &cfg,
-        &results,
-        None,
-        &a.csv,
-        &a.plot,
-        a.json,
-        "Merged study",
-    )
-}
-
-/// Replays game `index` of the study and draws it like the paper's Figure 4; returns
-/// the outcome in words.
-pub fn draw_game(
-    cfg: &StudyConfig,
-    index: u32,
-    path: &Path,
-    title: &str,
-    stamp_every: f64,
-) -> Result<String, Error> {
-    let rec = study::replay_game(cfg, index, &clock)?;
-    let dt = cfg.aircraft[0].dt;
-    let sub = rec.substeps.as_deref().unwrap_or(&[]);
-    let track = |i: usize| -> Vec<plot::TrackPoint> {
-        sub.iter()
-            .enumerate()
-            .map(|(k, s)| plot::TrackPoint {
-                t: k as f64 * dt,
-                x: s[i].x,
-                y: s[i].y,
-                heading: s[i].heading,
-            })
-            .collect()
+    let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
+    let mut partial = match (&a.out, partial_on_stdout) {
+        (Some(path), _) => Some(PartialOut::begin(
+            Some(path.clone()),
+            Box::new(create(path)?),
+            &cfg,
+            [from, to],
+        )?),
+        (None, true) => Some(PartialOut::begin(
+            None,
+            Box::new(&mut *out),
+            &cfg,
+            [from, to],
+        )?),
+        (None, false) => None,
     };
-    let outcome = match rec.outcome {
-        Outcome::Win(p) => format!(
-            "aircraft {} wins at t = {:.2} s",
-            p.number(),
-            rec.win_time.unwrap_or(0.0)
-        ),
-        Outcome::Draw => format!("draw after {} s", rec.maneuvers.len()),
-    };
-    let ws = &cfg.rules.win_set;
-    let cone = plot::WinCone {
-        d_min: ws.d_min,
-        d_max: ws.d_max,
-        bearing_max: ws.bearing_max,
-    };
-    plot::trajectory(
-        path,
-        title,
-        &outcome,
-        &track(0),
-        &track(1),
-        &cone,
-        stamp_every,
-    )
-    .map_err(|e| Error::Inconsistent {
-        field: "plot".into(),
-        rule: e,
+    let mut tally = Tally::default();
+    let wall = for_each_game(&cfg, from, to, threads, &mut |r| {
+        tally.add(r);
+        if let Some(c) = csv.as_mut() {
+            c.row(r)?;
+        }
+        if let Some(p) = partial.as_mut() {
+            p.row(r)?;
+        }
+        Ok(())
     })?;
-    Ok(outcome)
-}
-
-/// `dogfight plot-game`.
-pub fn plot_game(a: PlotGameArgs) -> Result<String, Error> {
-    let cfg = a.spec.config()?;
-    let title = format!(
-        "{} game {}{}: {} (blue) vs {} (red)",
-        label_of(&a.spec),
-        a.game,
-        if a.game % 2 == 1 { " (swapped)" } else { "" },
-        cfg.tactics[0].name(),
-        cfg.tactics[1].name()
-    );
-    let outcome = draw_game(&cfg, a.game, &a.out, &title, a.stamp_every)?;
-    Ok(format!("{outcome}; plot written to {}", a.out.display()))
+    if let Some(c) = csv {
+        c.finish()?;
+    }
+    // Moved whatever it holds, so that its borrow of stdout ends here.
+    partial.map(PartialOut::finish).transpose()?;
+    if partial_on_stdout {
+        return Ok(());
+    }
+    let label = match &a.shard {
+        Some(text) => format!("{} shard {text}", label_of(&a.spec)),
+        None => label_of(&a.spec),
+    };
+    let extra = a.out.as_ref().map(|p| {
+        if a.json {
+            (
+                "out".to_string(),
+                json!({"file": p.display().to_string(), "range": [from, to]}),
+            )
+        } else {
+            (
+                "out".to_string(),
+                json!(format!(
+                    "games [{from}, {to}) of {} written to {}",
+                    cfg.games,
+                    p.display()
+                )),
+            )
+        }
+    });
+    report(
+        &cfg,
+        &tally.summary(),
+        Some((wall, threads)),
+        &a.plot,
+        a.json,
+        &label,
+        extra,
+        out,
+    )
 }

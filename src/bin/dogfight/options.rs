@@ -1,0 +1,266 @@
+//! What several commands share: the SMCTS knobs, aircraft options, start states, seeds,
+//! thread counts and the wall clock injected into the core's searches.
+
+use std::io::Write as _;
+
+use clap::Args;
+
+use smcts_dogfight::aircraft::{AircraftParams, AircraftState};
+use smcts_dogfight::search::Clock;
+use smcts_dogfight::{Error, Tactic};
+
+use crate::error::CliResult;
+
+/// Wall time from `std::time::Instant`, injected into the core's searches.
+pub struct WallClock(std::time::Instant);
+
+impl WallClock {
+    /// A clock starting now.
+    pub fn new() -> Self {
+        WallClock(std::time::Instant::now())
+    }
+}
+
+impl Clock for WallClock {
+    fn now_ms(&self) -> f64 {
+        self.0.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+/// A fresh wall clock for one pilot.
+pub fn clock() -> Box<dyn Clock + Send> {
+    Box::new(WallClock::new())
+}
+
+/// Reads a seed: a non-negative integer (clap shows this message after the value).
+pub fn parse_seed(text: &str) -> Result<u64, String> {
+    text.trim()
+        .parse::<u64>()
+        .map_err(|_| "the seed must be a non-negative integer below 2^64, e.g. 7".into())
+}
+
+/// Worker threads per core at most: more only add switching.
+const THREADS_PER_CORE: usize = 4;
+
+/// The thread count to use: all cores by default; at least 1; more than
+/// [`THREADS_PER_CORE`] per core is capped there (with a note on stderr).
+pub fn threads(requested: Option<usize>) -> CliResult<usize> {
+    let cores = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1);
+    match requested {
+        None => Ok(cores),
+        Some(0) => Err(Error::range("threads", 0.0, "must be an integer >= 1").into()),
+        Some(t) if t > THREADS_PER_CORE * cores => {
+            let cap = THREADS_PER_CORE * cores;
+            let _ = writeln!(
+                std::io::stderr(),
+                "note: --threads {t} capped at {cap} ({THREADS_PER_CORE} per core on {cores} cores)"
+            );
+            Ok(cap)
+        }
+        Some(t) => Ok(t),
+    }
+}
+
+/// SMCTS knobs shared by both players' search tactics (a tactic string such as
+/// `smcts-m:policy=rm,iterations=5000` sets them per player and wins over these).
+#[derive(Args, Debug, Clone, Default)]
+pub struct SearchOpts {
+    /// Selection policy: ucb1, thompson, ucb1-tuned, exp3, rm.
+    #[arg(long)]
+    policy: Option<String>,
+    /// Playout: random, epsilon-greedy, greedy, matrix.
+    #[arg(long)]
+    playout: Option<String>,
+    /// Final move: max, robust, robust-max, secure, mixed, nash.
+    #[arg(long = "final")]
+    final_move: Option<String>,
+    /// Tree-size budget M_tree (nodes below the root).
+    #[arg(long)]
+    nodes: Option<u64>,
+    /// Iteration budget.
+    #[arg(long)]
+    iterations: Option<u64>,
+    /// Time budget per decision, ms (wall clock).
+    #[arg(long, allow_hyphen_values = true)]
+    time_ms: Option<f64>,
+    /// Keep the subtree of the joint maneuver flown as the next root.
+    #[arg(long)]
+    reuse: bool,
+    /// UCB1 / UCB1-Tuned exploration constant c.
+    #[arg(long, allow_hyphen_values = true)]
+    c: Option<f64>,
+    /// Thompson prior c1.
+    #[arg(long, allow_hyphen_values = true)]
+    c1: Option<f64>,
+    /// Thompson prior c2.
+    #[arg(long, allow_hyphen_values = true)]
+    c2: Option<f64>,
+    /// EXP3 / regret-matching exploration gamma.
+    #[arg(long, allow_hyphen_values = true)]
+    explore: Option<f64>,
+    /// Epsilon of the epsilon-greedy playout.
+    #[arg(long, allow_hyphen_values = true)]
+    epsilon: Option<f64>,
+    /// Width a of the secure final move's bound.
+    #[arg(long, allow_hyphen_values = true)]
+    secure_a: Option<f64>,
+    /// Playout discount gamma.
+    #[arg(long, allow_hyphen_values = true)]
+    discount: Option<f64>,
+    /// Playout horizon K_sim, maneuvers.
+    #[arg(long)]
+    horizon: Option<u64>,
+    /// Memory ceiling of each search tree, MiB (default 128): the tree stops growing
+    /// there and the search goes on without expanding.
+    #[arg(long)]
+    memory_mb: Option<u64>,
+}
+
+impl SearchOpts {
+    /// The knobs given, as tactic options in the order they must be applied.
+    pub fn pairs(&self) -> Vec<(&'static str, String)> {
+        let mut o: Vec<(&'static str, String)> = Vec::new();
+        // Order matters: the policy before its parameters, the playout before epsilon.
+        if let Some(v) = &self.policy {
+            o.push(("policy", v.clone()));
+        }
+        if let Some(v) = &self.playout {
+            o.push(("playout", v.clone()));
+        }
+        if let Some(v) = &self.final_move {
+            o.push(("final", v.clone()));
+        }
+        let nums: [(&'static str, Option<f64>); 8] = [
+            ("c", self.c),
+            ("c1", self.c1),
+            ("c2", self.c2),
+            ("explore", self.explore),
+            ("epsilon", self.epsilon),
+            ("a", self.secure_a),
+            ("discount", self.discount),
+            ("time-ms", self.time_ms),
+        ];
+        for (k, v) in nums {
+            if let Some(v) = v {
+                o.push((k, v.to_string()));
+            }
+        }
+        let ints: [(&'static str, Option<u64>); 4] = [
+            ("nodes", self.nodes),
+            ("iterations", self.iterations),
+            ("horizon", self.horizon),
+            ("memory-mb", self.memory_mb),
+        ];
+        for (k, v) in ints {
+            if let Some(v) = v {
+                o.push((k, v.to_string()));
+            }
+        }
+        if self.reuse {
+            o.push(("reuse", "true".into()));
+        }
+        o
+    }
+
+    /// Applies the shared knobs to a search tactic, then the tactic's own options.
+    pub fn tactic(&self, field: &str, text: &str) -> Result<Tactic, Error> {
+        let (name, own) = text.split_once(':').unwrap_or((text, ""));
+        let t: Tactic = name.parse().map_err(|e: Error| e.within(field))?;
+        let mut t = self.apply(field, t)?;
+        for kv in own.split(',').filter(|x| !x.trim().is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            t = t.with_option(k, v).map_err(|e| e.within(field))?;
+        }
+        Ok(t)
+    }
+
+    /// Applies the shared knobs to `t` if it is a search tactic.
+    pub fn apply(&self, field: &str, mut t: Tactic) -> Result<Tactic, Error> {
+        if t.is_search() {
+            for (k, v) in self.pairs() {
+                t = t.with_option(k, &v).map_err(|e| e.within(field))?;
+            }
+        }
+        Ok(t)
+    }
+
+    /// Refuses knobs that no player can use (neither tactic searches).
+    pub fn check_used(&self, tactics: &[Tactic; 2]) -> Result<(), Error> {
+        if !tactics.iter().any(Tactic::is_search) && !self.pairs().is_empty() {
+            return Err(Error::Inconsistent {
+                field: "search options".into(),
+                rule:
+                    "apply to SMCTS tactics only (smcts, smcts-g, smcts-m), and neither player uses one"
+                        .into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Aircraft parameters; angles in degrees, the paper's Table 1 by default.
+#[derive(Args, Debug, Clone)]
+pub struct AircraftOpts {
+    /// Airspeed, m/s.
+    #[arg(long, default_value_t = 2.5, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// Roll rate, deg/s.
+    #[arg(long, default_value_t = 45.0, allow_hyphen_values = true)]
+    pub roll_rate: f64,
+    /// Bank limit, deg.
+    #[arg(long, default_value_t = 23.0, allow_hyphen_values = true)]
+    pub bank_max: f64,
+    /// Integration time step, s.
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    pub dt: f64,
+    /// Substeps per maneuver.
+    #[arg(long, default_value_t = 20)]
+    pub substeps: u32,
+}
+
+impl AircraftOpts {
+    /// The paper's aircraft.
+    pub fn paper() -> Self {
+        AircraftOpts {
+            speed: 2.5,
+            roll_rate: 45.0,
+            bank_max: 23.0,
+            dt: 0.05,
+            substeps: 20,
+        }
+    }
+
+    /// The parameters in SI units.
+    pub fn params(&self) -> AircraftParams {
+        AircraftParams {
+            speed: self.speed,
+            roll_rate: self.roll_rate.to_radians(),
+            bank_max: self.bank_max.to_radians(),
+            dt: self.dt,
+            substeps: self.substeps,
+        }
+    }
+}
+
+/// A start `X,Y,HEADING_DEG,BANK_DEG` (m, m, deg clockwise from north, deg).
+pub fn parse_init(
+    field: &str,
+    text: &str,
+    params: &AircraftParams,
+) -> Result<AircraftState, Error> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let expected = "four comma-separated numbers X,Y,HEADING_DEG,BANK_DEG, e.g. -3,2.5,-90,0";
+    let bad = || Error::parse(field, text, expected);
+    if parts.len() != 4 {
+        return Err(bad());
+    }
+    let mut v = [0.0; 4];
+    for (slot, part) in v.iter_mut().zip(&parts) {
+        *slot = part.parse::<f64>().map_err(|_| bad())?;
+    }
+    let s = AircraftState::new(v[0], v[1], v[2].to_radians(), v[3].to_radians(), params);
+    s.validate(params).map_err(|e| e.within(field))?;
+    Ok(s)
+}
