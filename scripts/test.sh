@@ -50,6 +50,9 @@ fi
 step "the npm package: build, npm pack, install into a fresh project, run from Node ESM, tsc"
 bash scripts/test-npm.sh
 
+step "every wasm entry point against hostile JS values (node --test tests/wasm/, on pkg/node)"
+node --test tests/wasm/
+
 step "the page's own modules under Node (node --test tests/www/)"
 node --test tests/www/
 

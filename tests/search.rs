@@ -930,3 +930,88 @@ fn a_node_cap_alone_stops_when_the_tree_stops_growing() {
     );
     assert!(s.iterations() < 100_000);
 }
+
+#[test]
+fn the_memory_ceiling_is_a_node_cap_from_the_bytes_a_node_costs() {
+    use smcts_dogfight::search::{DEFAULT_MEMORY_MB, MAX_MEMORY_MB};
+    let game = Dogfight::paper();
+    let start = game
+        .initial_state(
+            AircraftState::new(0.0, 0.0, 0.0, 0.0, &AircraftParams::PAPER),
+            AircraftState::new(-6.0, 1.0, 0.5, 0.0, &AircraftParams::PAPER),
+        )
+        .unwrap();
+    assert!(!start.status.is_terminal());
+    let s = Search::new(game.clone(), start, SearchConfig::PAPER_M, 1).unwrap();
+    let per_node = s.bytes_per_node();
+    assert!((380..=520).contains(&per_node), "{per_node} bytes per node");
+    assert_eq!(
+        s.node_cap(),
+        (u64::from(DEFAULT_MEMORY_MB) << 20) / per_node as u64 - 1
+    );
+    eprintln!(
+        "FIGURE: {per_node} bytes per node; default ceiling {DEFAULT_MEMORY_MB} MiB = {} nodes; largest {MAX_MEMORY_MB} MiB",
+        s.node_cap()
+    );
+    // With an iteration budget the search goes on at the cap without growing; with a
+    // node budget alone above the cap it stops there. Both say the ceiling was reached.
+    let small = |budget: Budget| SearchConfig {
+        playout: PlayoutPolicy::Random,
+        budget,
+        memory_mb: 1,
+        discount: smcts_dogfight::rules::Discount {
+            gamma: 0.8,
+            horizon: 1,
+        },
+        ..SearchConfig::PAPER_M
+    };
+    let cap = (1u64 << 20) / per_node as u64 - 1;
+    for budget in [
+        Budget {
+            iterations: Some(3 * cap),
+            ..Budget::default()
+        },
+        Budget {
+            nodes: Some(50_000_000),
+            ..Budget::default()
+        },
+    ] {
+        let mut s = Search::new(game.clone(), start, small(budget), 2).unwrap();
+        let p = s.complete(&NoClock).unwrap();
+        assert_eq!(p.nodes, cap, "{budget:?}");
+        assert!(p.ceiling_reached && s.report().ceiling_reached);
+        if budget.iterations.is_some() {
+            assert_eq!(p.iterations, 3 * cap, "iterations go on at the ceiling");
+        }
+    }
+    // A node budget below the ceiling is not the ceiling.
+    let mut s = Search::new(
+        game.clone(),
+        start,
+        small(Budget {
+            nodes: Some(100),
+            ..Budget::default()
+        }),
+        3,
+    )
+    .unwrap();
+    s.complete(&NoClock).unwrap();
+    assert!(!s.ceiling_reached());
+    // Tree reuse keeps the subtree within the same ceiling and says whether it is
+    // still full.
+    let mut s = Search::new(
+        game.clone(),
+        start,
+        small(Budget {
+            iterations: Some(2 * cap),
+            ..Budget::default()
+        }),
+        4,
+    )
+    .unwrap();
+    s.complete(&NoClock).unwrap();
+    let line = s.principal_line();
+    assert!(s.advance(line[0][0], line[0][1]));
+    assert!(s.nodes_below_root() < cap);
+    assert!(!s.ceiling_reached());
+}

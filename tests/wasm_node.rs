@@ -804,3 +804,278 @@ mod api_playground {
         );
     }
 }
+
+/// Issue 11: every accepted input fits in memory, every bad one is refused by name and
+/// leaves the instance usable.
+mod api_bounds {
+    use super::conv::{err_text, js, rs};
+    use serde_json::json;
+    use smcts_dogfight::wasm::{
+        Engagement, Search, choose_move, merge_reports, replay_game, run_games,
+    };
+    use wasm_bindgen::{JsCast, JsValue};
+    use wasm_bindgen_test::*;
+
+    /// The instance's linear memory, bytes (it only ever grows).
+    fn memory_bytes() -> f64 {
+        let m: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+        m.buffer()
+            .unchecked_into::<js_sys::ArrayBuffer>()
+            .byte_length() as f64
+    }
+
+    #[wasm_bindgen_test]
+    fn a_search_stops_growing_at_its_memory_ceiling_and_says_so() {
+        let mut e = Engagement::new(None).unwrap();
+        let before = memory_bytes();
+        // 60,000 iterations with a node per iteration would need ~27 MB; the ceiling
+        // is 2 MiB (about 4,500 nodes).
+        let tactic = js(json!({"kind": "smcts", "iterations": 60000, "horizon": 1, "memoryMb": 2}));
+        let d = rs(e
+            .decide(JsValue::from(1), tactic, JsValue::UNDEFINED)
+            .unwrap());
+        let report = &d["report"];
+        assert_eq!(
+            report["iterations"], 60000,
+            "iterations go on at the ceiling"
+        );
+        assert_eq!(report["ceilingReached"], true, "{report}");
+        let nodes = report["nodes"].as_u64().unwrap();
+        // A node costs 400 to 460 bytes (its state, nine child ids, six marginals).
+        assert!(
+            nodes > 4000 && nodes * 400 < 2 << 20,
+            "{nodes} nodes in 2 MiB"
+        );
+        let grown = memory_bytes() - before;
+        assert!(grown <= 4.0 * 1048576.0, "memory grew {grown} bytes");
+        // Below the ceiling the report says so too.
+        let small = js(json!({"kind": "smcts", "iterations": 50, "horizon": 1}));
+        let d = rs(e
+            .decide(JsValue::from(1), small, JsValue::UNDEFINED)
+            .unwrap());
+        assert_eq!(d["report"]["ceilingReached"], false);
+        // The engagement is not poisoned.
+        assert_eq!(rs(e.state().unwrap())["outcome"], "ongoing");
+        // The ceiling has limits of its own, named as typed.
+        let huge = js(json!({"kind": "smcts", "memoryMb": 1_000_000}));
+        let msg = err_text(
+            e.decide(JsValue::from(1), huge, JsValue::UNDEFINED)
+                .unwrap_err(),
+        );
+        assert!(msg.contains("memory-mb") && msg.contains("1024"), "{msg}");
+        // A Search's progress says it as it runs.
+        let t = js(json!({"kind": "smcts", "iterations": 20000, "horizon": 1, "memoryMb": 1}));
+        let mut s = Search::new(&e, JsValue::from(1), t, JsValue::from(3)).unwrap();
+        let p = rs(s.run(JsValue::from(20000)).unwrap());
+        assert_eq!(p["ceilingReached"], true, "{p}");
+    }
+
+    #[wasm_bindgen_test]
+    fn previews_and_replays_are_bounded() {
+        let e = Engagement::new(None).unwrap();
+        let long: Vec<[u32; 2]> = vec![[0, 2]; 1_000_000];
+        let msg = err_text(e.preview(js(json!(long))).unwrap_err());
+        assert!(msg.contains("line") && msg.contains("too long"), "{msg}");
+        let ok: Vec<[u32; 2]> = vec![[1, 1]; 10_000];
+        assert_eq!(
+            e.preview(js(json!(ok))).unwrap().length(),
+            (10_000 * 20 + 1) * 9
+        );
+        // A game of up to a million substeps is replayed thinned to 200,000 frames.
+        let study = json!({"p1": "hold", "p2": "hold", "games": 1, "kGame": 1000,
+                           "aircraft1": {"substeps": 1000, "dt": 0.001},
+                           "aircraft2": {"substeps": 1000, "dt": 0.001}});
+        let r = replay_game(js(study), JsValue::from(0), JsValue::UNDEFINED).unwrap();
+        let frames =
+            js_sys::Float64Array::from(js_sys::Reflect::get(&r, &"frames".into()).unwrap());
+        let stride = js_sys::Reflect::get(&r, &"frameStride".into())
+            .unwrap()
+            .as_f64()
+            .unwrap();
+        assert_eq!(stride, 5.0);
+        assert!(frames.length() <= 200_001 * 9, "{}", frames.length());
+        let v = frames.to_vec();
+        assert_eq!(
+            v[v.len() - 9],
+            1000.0 * 1000.0 * 0.001,
+            "the last frame is the end"
+        );
+        // runGames calls are bounded too.
+        let many = js(json!({"case": "I", "games": 1_000_000}));
+        let msg = err_text(
+            run_games(
+                many,
+                JsValue::from(0),
+                JsValue::from(1_000_000),
+                JsValue::UNDEFINED,
+            )
+            .unwrap_err(),
+        );
+        assert!(msg.contains("at most 100000"), "{msg}");
+    }
+
+    #[wasm_bindgen_test]
+    fn integers_are_refused_by_name_not_coerced() {
+        let study = || js(json!({"case": "I", "games": 4}));
+        for (from, to, word) in [
+            (
+                JsValue::from(0),
+                JsValue::from(2f64.powi(32) + 2.0),
+                "to = 4294967298",
+            ),
+            (JsValue::from(0.5), JsValue::from(2), "from = 0.5"),
+            (JsValue::from(-1), JsValue::from(2), "from = -1"),
+            (
+                JsValue::from("0"),
+                JsValue::from(2),
+                "from: must be a number (got string)",
+            ),
+            (
+                JsValue::from(0),
+                JsValue::UNDEFINED,
+                "to: must be a number (got undefined)",
+            ),
+            (JsValue::from(3), JsValue::from(2), "to = 2"),
+        ] {
+            let msg = err_text(run_games(study(), from, to, JsValue::UNDEFINED).unwrap_err());
+            assert!(msg.contains(word), "{msg}");
+        }
+        let msg =
+            err_text(replay_game(study(), JsValue::from(1.9), JsValue::UNDEFINED).unwrap_err());
+        assert!(msg.contains("index = 1.9"), "{msg}");
+        let msg = err_text(replay_game(study(), JsValue::from(0), JsValue::from(5)).unwrap_err());
+        assert!(msg.contains("heartbeat: must be a function"), "{msg}");
+        // A heartbeat is called while a long call works.
+        let count = std::rc::Rc::new(std::cell::Cell::new(0u32));
+        let c = count.clone();
+        let beat = wasm_bindgen::closure::Closure::<dyn FnMut()>::new(move || c.set(c.get() + 1));
+        let slow = js(json!({"p1": "smcts-m:iterations=4000", "p2": "mg", "games": 1}));
+        run_games(
+            slow,
+            JsValue::from(0),
+            JsValue::from(1),
+            beat.as_ref().clone(),
+        )
+        .unwrap();
+        assert!(count.get() >= 1, "beats: {}", count.get());
+    }
+
+    #[wasm_bindgen_test]
+    fn wrong_js_types_are_named_errors() {
+        let mut e = Engagement::new(None).unwrap();
+        for (a1, a2, word) in [
+            (
+                JsValue::from(5),
+                JsValue::from("hold"),
+                "a1: must be a string (got number)",
+            ),
+            (
+                JsValue::UNDEFINED,
+                JsValue::from("hold"),
+                "a1: must be a string (got undefined)",
+            ),
+            (
+                JsValue::from("left"),
+                JsValue::NULL,
+                "a2: must be a string (got null)",
+            ),
+            (JsValue::from("left"), JsValue::from("up"), "a2"),
+        ] {
+            let msg = err_text(e.step(a1, a2).unwrap_err());
+            assert!(msg.contains(word), "{msg}");
+        }
+        let msg = err_text(
+            e.decide(
+                js_sys::BigInt::from(1).into(),
+                JsValue::from("mg"),
+                JsValue::UNDEFINED,
+            )
+            .unwrap_err(),
+        );
+        assert!(
+            msg.contains("player: must be a number (got bigint)"),
+            "{msg}"
+        );
+        let mut s = Search::new(
+            &e,
+            JsValue::from(1),
+            JsValue::from("smcts-m"),
+            JsValue::from(1),
+        )
+        .unwrap();
+        let msg = err_text(
+            s.advance(JsValue::from(1), JsValue::from("hold"))
+                .unwrap_err(),
+        );
+        assert!(msg.contains("a1: must be a string"), "{msg}");
+        let msg = err_text(s.reseed(JsValue::symbol(Some("x"))).unwrap_err());
+        assert!(msg.contains("seed: must be a number (got symbol)"), "{msg}");
+        // Still usable after all of that.
+        assert_eq!(
+            e.step(JsValue::from("left"), JsValue::from("hold"))
+                .unwrap(),
+            "ongoing"
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn malformed_reports_are_refused_like_any_input() {
+        let e = Engagement::new(None).unwrap();
+        let mut s = Search::new(
+            &e,
+            JsValue::from(1),
+            JsValue::from("smcts-m"),
+            JsValue::from(1),
+        )
+        .unwrap();
+        s.run(JsValue::from(100)).unwrap();
+        let good = rs(s.report().unwrap());
+        let tactic = || JsValue::from("smcts-m");
+        type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+        let broken: Vec<(&str, Edit)> = vec![
+            (
+                "stats.jointVisits",
+                Box::new(|r| r["stats"]["jointVisits"] = json!([])),
+            ),
+            (
+                "stats.jointValue",
+                Box::new(|r| r["stats"]["jointValue"] = json!([[0, 0]])),
+            ),
+            (
+                "stats.marginals[0]",
+                Box::new(|r| r["stats"]["marginals"][0] = json!([])),
+            ),
+            (
+                "stats.actions[1]",
+                Box::new(|r| r["stats"]["actions"] = json!([3, 12])),
+            ),
+            (
+                "players[0].actions",
+                Box::new(|r| r["players"][0]["actions"] = json!(["left"])),
+            ),
+            (
+                "stats.visits",
+                Box::new(|r| r["stats"]["visits"] = json!(1e17)),
+            ),
+        ];
+        for (word, edit) in broken {
+            let mut r = good.clone();
+            edit(&mut r);
+            let msg = err_text(
+                choose_move(js(r.clone()), JsValue::from(1), tactic(), JsValue::from(5))
+                    .unwrap_err(),
+            );
+            assert!(msg.contains(word), "chooseMove: {word}: {msg}");
+            let msg = err_text(merge_reports(js(json!([good.clone(), r])), tactic()).unwrap_err());
+            assert!(
+                msg.contains(word) && msg.contains("reports[1]"),
+                "mergeReports: {word}: {msg}"
+            );
+        }
+        let both = merge_reports(js(json!([good.clone(), good.clone()])), tactic()).unwrap();
+        assert_eq!(
+            rs(both)["iterations"],
+            2 * good["iterations"].as_u64().unwrap()
+        );
+    }
+}

@@ -1,0 +1,144 @@
+// Every wasm entry point against hostile values of every JS type: numbers, strings,
+// objects, arrays, undefined, null, BigInt, symbols, functions, throwing proxies. Each
+// call must return or throw an `Error` (never a wasm trap, never a non-Error), and the
+// instance must still work afterwards. Runs on the Node build of the package
+// (`bash scripts/build-npm.sh` makes pkg/node).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import { existsSync } from 'node:fs';
+
+const require = createRequire(import.meta.url);
+const path = new URL('../../pkg/node/smcts_dogfight.js', import.meta.url).pathname;
+
+const hostile = () => {
+  const cyclic = {};
+  cyclic.self = cyclic;
+  const throwing = new Proxy({}, { get() { throw new Error('proxy get'); }, ownKeys() { throw new Error('proxy keys'); } });
+  return [
+    0, -0, 1, 2, 3, -1, 1.5, 1.9, NaN, Infinity, -Infinity, 2 ** 32 + 2, 2 ** 53, 2 ** 64, 1e308, 5e-324,
+    '', 'left', 'hold', 'right', 'x', 'smcts-m', 'mg', '\u0000', 'a'.repeat(100_000), '{"kind":"mg"}', '1',
+    {}, { kind: 'smcts' }, { kind: 'smcts-m', iterations: 50, horizon: 1, memoryMb: 1 }, { kind: 5 },
+    { games: 2, case: 'I' }, { games: -1 }, { games: 1e12 }, { aircraft1: { speed: 5e-324 } },
+    { toJSON() { throw new Error('toJSON'); } }, cyclic, throwing,
+    [], [[]], [[0, 1]], [[0, 9]], [[1, 1], [1]], new Array(1_000_000).fill([0, 0]), [{}], [[0, 1, 2]],
+    undefined, null, 1n, 2n ** 64n, -1n, Symbol('s'), () => 1, function named() {}, new Float64Array(3),
+    new Date(0), new Map([[1, 2]]), true, false,
+  ];
+};
+
+test('no hostile value traps the wasm or throws a non-Error', () => {
+  assert.ok(existsSync(path), 'pkg/node is not built: run bash scripts/build-npm.sh first');
+  const wasm = require(path);
+  const values = hostile();
+  let calls = 0;
+  const traps = [];
+  const oddThrows = [];
+  const healthy = () => {
+    const e = new wasm.Engagement();
+    e.step('left', 'hold');
+    e.free();
+  };
+  const attempt = (label, f) => {
+    calls += 1;
+    try {
+      const r = f();
+      // Free what was made, so the run's memory stays small.
+      if (r && typeof r.free === 'function') r.free();
+    } catch (err) {
+      if (err instanceof WebAssembly.RuntimeError) traps.push(`${label}: ${err.message}`);
+      else if (!(err instanceof Error)) oddThrows.push(`${label}: ${String(err)}`);
+    }
+    try {
+      healthy();
+    } catch (err) {
+      traps.push(`${label}: instance unusable afterwards: ${err?.message ?? err}`);
+      throw new Error(`poisoned after ${label}: ${traps.join('; ')}`);
+    }
+  };
+  const report = (() => {
+    const e = new wasm.Engagement();
+    const s = new wasm.Search(e, 1, 'smcts-m', 1);
+    s.run(200);
+    const r = s.report();
+    s.free();
+    e.free();
+    return r;
+  })();
+  const study = { case: 'I', games: 4 };
+  // Each entry point with the hostile value in each argument position in turn (the
+  // others valid), plus every argument hostile at once.
+  const entries = [
+    ['version', (a) => wasm.version(), []],
+    ['solveMatrixGame', (a) => wasm.solveMatrixGame(a[0]), [[[0, -1], [1, 0]]]],
+    ['new Engagement', (a) => new wasm.Engagement(a[0]), [{ seed: 1 }]],
+    ['checkTactic', (a) => wasm.checkTactic(a[0]), ['mg']],
+    ['snapshotStride', () => wasm.snapshotStride(), []],
+    ['paperPresets', () => wasm.paperPresets(), []],
+    ['mergeReports', (a) => wasm.mergeReports(a[0], a[1]), [[report, report], 'smcts-m']],
+    ['chooseMove', (a) => wasm.chooseMove(a[0], a[1], a[2], a[3]), [report, 1, 'smcts-m', 5]],
+    ['matrixSearch', (a) => wasm.matrixSearch(a[0], a[1]), [[[0, -1], [1, 0]], { iterations: 100 }]],
+    ['runGames', (a) => wasm.runGames(a[0], a[1], a[2], a[3]), [study, 0, 1, undefined]],
+    ['replayGame', (a) => wasm.replayGame(a[0], a[1], a[2]), [study, 0, undefined]],
+    ['summarize', (a) => wasm.summarize(a[0]), [[]]],
+  ];
+  const methods = [
+    ['state', (e, a) => e.state(), []],
+    ['outcome', (e, a) => e.outcome(), []],
+    ['step', (e, a) => e.step(a[0], a[1]), ['left', 'hold']],
+    ['snapshot', (e, a) => e.snapshot(), []],
+    ['preview', (e, a) => e.preview(a[0]), [[[0, 1]]]],
+    ['reset', (e, a) => e.reset(), []],
+    ['decide', (e, a) => e.decide(a[0], a[1], a[2]), [1, 'mg', undefined]],
+    ['new Search', (e, a) => new wasm.Search(a[0] === '__engagement' ? e : a[0], a[1], a[2], a[3]), ['__engagement', 1, 'smcts-m', 1]],
+  ];
+  const searchMethods = [
+    ['run', (s, a) => s.run(a[0]), [10]],
+    ['best', (s) => s.best(), []],
+    ['advance', (s, a) => s.advance(a[0], a[1]), ['hold', 'hold']],
+    ['reseed', (s, a) => s.reseed(a[0]), [3]],
+    ['report', (s) => s.report(), []],
+    ['merge', (s, a) => s.merge(a[0]), [report]],
+  ];
+  const variants = (good) => {
+    const out = [good];
+    for (let k = 0; k < Math.max(1, good.length); k++) {
+      for (const v of values) {
+        const args = good.slice();
+        args[k] = v;
+        out.push(args);
+      }
+    }
+    for (const v of values) out.push(good.map(() => v));
+    return out;
+  };
+  for (const [name, f, good] of entries) {
+    for (const args of variants(good)) attempt(name, () => f(args));
+  }
+  for (const [name, f, good] of methods) {
+    for (const args of variants(good)) {
+      const e = new wasm.Engagement({ seed: 2 });
+      attempt(`Engagement.${name}`, () => f(e, args));
+      e.free();
+    }
+  }
+  for (const [name, f, good] of searchMethods) {
+    for (const args of variants(good)) {
+      const e = new wasm.Engagement({ seed: 3 });
+      const s = new wasm.Search(e, 1, 'smcts-m', 1);
+      attempt(`Search.${name}`, () => f(s, args));
+      s.free();
+      e.free();
+    }
+  }
+  // Methods on freed objects and on objects of the wrong class.
+  const e = new wasm.Engagement();
+  e.free();
+  attempt('freed Engagement.step', () => e.step('left', 'hold'));
+  attempt('Search on a plain object', () => new wasm.Search({}, 1, 'smcts-m', 1));
+  attempt('Search on a freed Engagement', () => new wasm.Search(e, 1, 'smcts-m', 1));
+  console.log(`FIGURE: ${calls} hostile calls over ${entries.length + methods.length + searchMethods.length} entry points: ${traps.length} traps, ${oddThrows.length} non-Error throws`);
+  assert.deepEqual(traps, [], 'no traps');
+  assert.deepEqual(oddThrows, [], 'every throw is an Error');
+  assert.ok(calls > 2000, `${calls} calls`);
+});
