@@ -278,6 +278,24 @@ extern "C" {
     /// in the declarations (`config?: EngagementConfig | null`).
     #[wasm_bindgen(typescript_type = "EngagementConfig")]
     pub type EngagementConfigJs;
+
+    /// An optional number argument, typed `number` in the declarations (any JS value
+    /// is still accepted and checked by name).
+    #[wasm_bindgen(typescript_type = "number")]
+    pub type NumberArg;
+
+    /// An optional heartbeat, typed `() => void` in the declarations.
+    #[wasm_bindgen(typescript_type = "(() => void)")]
+    pub type HeartbeatArg;
+
+    /// Optional matrix-search options, typed in the declarations.
+    #[wasm_bindgen(typescript_type = "MatrixSearchOptions")]
+    pub type MatrixSearchOptionsArg;
+}
+
+/// An optional argument as the JS value it was (`undefined` when left out).
+fn given<T: Into<JsValue>>(v: Option<T>) -> JsValue {
+    v.map_or(JsValue::UNDEFINED, Into::into)
 }
 
 /// One engagement between two aircraft that JS steps maneuver by maneuver.
@@ -453,8 +471,9 @@ impl Engagement {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "number | undefined")] seed: JsValue,
+        seed: Option<NumberArg>,
     ) -> Result<JsValue, JsError> {
+        let seed = given(seed);
         let p = player_of(&player)?;
         let t = tactic_of(tactic)?;
         let mut pilot = t.pilot(Box::new(JsClock)).map_err(js_err)?;
@@ -645,8 +664,9 @@ pub fn paper_presets() -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = matrixSearch, unchecked_return_type = "MatrixSearchResult")]
 pub fn matrix_search(
     #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "MatrixSearchOptions | undefined")] options: JsValue,
+    options: Option<MatrixSearchOptionsArg>,
 ) -> Result<JsValue, JsError> {
+    let options = given(options);
     let (rows, config, seed) =
         api::matrix_search(&json_of("matrix", &matrix)?, &json_of("options", &options)?)
             .map_err(js_err)?;
@@ -774,8 +794,9 @@ pub fn run_games(
     #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] from: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] to: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "(() => void) | undefined")] heartbeat: JsValue,
+    heartbeat: Option<HeartbeatArg>,
 ) -> Result<JsValue, JsError> {
+    let heartbeat = given(heartbeat);
     let cfg = study_of(study)?;
     let games = u64::from(cfg.games);
     let from = integer_of("from", &from, 0, games)? as u32;
@@ -808,8 +829,9 @@ pub fn run_games(
 pub fn replay_game(
     #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] index: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "(() => void) | undefined")] heartbeat: JsValue,
+    heartbeat: Option<HeartbeatArg>,
 ) -> Result<JsValue, JsError> {
+    let heartbeat = given(heartbeat);
     let cfg = study_of(study)?;
     let index = integer_of("index", &index, 0, u64::from(cfg.games) - 1)? as u32;
     let _beat = Heartbeat::set("heartbeat", heartbeat)?;

@@ -94,6 +94,7 @@ mod api {
     use super::conv::{cfg, err_text, js, rs};
     use serde_json::{Value, json};
     use smcts_dogfight::wasm::{Engagement, matrix_search, paper_presets};
+    use wasm_bindgen::JsCast;
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::*;
 
@@ -184,34 +185,22 @@ mod api {
         );
         assert!(
             err_text(
-                e.decide(
-                    JsValue::from(3.0),
-                    JsValue::from_str("mg"),
-                    JsValue::UNDEFINED
-                )
-                .unwrap_err()
+                e.decide(JsValue::from(3.0), JsValue::from_str("mg"), None)
+                    .unwrap_err()
             )
             .contains("player")
         );
         assert!(
             err_text(
-                e.decide(
-                    JsValue::from(1.5),
-                    JsValue::from_str("mg"),
-                    JsValue::UNDEFINED
-                )
-                .unwrap_err()
+                e.decide(JsValue::from(1.5), JsValue::from_str("mg"), None)
+                    .unwrap_err()
             )
             .contains("player")
         );
         assert!(
             err_text(
-                e.decide(
-                    JsValue::from(1.0),
-                    JsValue::from_str("alphago"),
-                    JsValue::UNDEFINED
-                )
-                .unwrap_err()
+                e.decide(JsValue::from(1.0), JsValue::from_str("alphago"), None)
+                    .unwrap_err()
             )
             .contains("tactic")
         );
@@ -220,7 +209,7 @@ mod api {
                 e.decide(
                     JsValue::from(1.0),
                     js(json!({"kind": "smcts-m", "iterations": -1})),
-                    JsValue::UNDEFINED
+                    None
                 )
                 .unwrap_err()
             )
@@ -228,12 +217,8 @@ mod api {
         );
         assert!(
             err_text(
-                e.decide(
-                    JsValue::from(1.0),
-                    js(json!({"iterations": 5})),
-                    JsValue::UNDEFINED
-                )
-                .unwrap_err()
+                e.decide(JsValue::from(1.0), js(json!({"iterations": 5})), None)
+                    .unwrap_err()
             )
             .contains("kind")
         );
@@ -242,7 +227,7 @@ mod api {
                 e.decide(
                     JsValue::from(1.0),
                     js(json!({"kind": "mg", "nodes": 5})),
-                    JsValue::UNDEFINED
+                    None
                 )
                 .unwrap_err()
             )
@@ -250,12 +235,10 @@ mod api {
         );
         // Still works.
         assert_eq!(
-            rs(e.decide(
-                JsValue::from(2.0),
-                JsValue::from_str("hold"),
-                JsValue::UNDEFINED
-            )
-            .unwrap())["action"],
+            rs(
+                e.decide(JsValue::from(2.0), JsValue::from_str("hold"), None)
+                    .unwrap()
+            )["action"],
             "hold"
         );
         e.step(JsValue::from("left"), JsValue::from("right"))
@@ -269,7 +252,7 @@ mod api {
             "hold", "random", "greedy", "mg", "mg2", "smcts", "smcts-g", "smcts-m",
         ] {
             let d = rs(e
-                .decide(JsValue::from(1.0), JsValue::from_str(t), JsValue::UNDEFINED)
+                .decide(JsValue::from(1.0), JsValue::from_str(t), None)
                 .unwrap());
             assert!(
                 ["left", "hold", "right"].contains(&d["action"].as_str().unwrap()),
@@ -281,7 +264,7 @@ mod api {
             .decide(
                 JsValue::from(2.0),
                 js(json!({"kind": "smcts-m", "policy": "rm", "iterations": 300, "final": "mixed"})),
-                JsValue::UNDEFINED,
+                None,
             )
             .unwrap());
         assert_eq!(d["report"]["iterations"], 300);
@@ -290,7 +273,7 @@ mod api {
             .decide(
                 JsValue::from(1.0),
                 js(json!({"kind": "smcts", "timeMs": 5})),
-                JsValue::UNDEFINED,
+                None,
             )
             .unwrap());
         assert!(d["report"]["iterations"].as_u64().unwrap() >= 1);
@@ -299,11 +282,14 @@ mod api {
         assert_eq!(p["smctsM"]["budget"]["nodes"], 9);
         let r = rs(matrix_search(
             js(json!([[0, -1, 1], [1, 0, -1], [-1, 1, 0]])),
-            js(json!({"iterations": 50000, "seed": 2})),
+            Some(
+                js(json!({"iterations": 50000, "seed": 2}))
+                    .unchecked_into::<smcts_dogfight::wasm::MatrixSearchOptionsArg>(),
+            ),
         )
         .unwrap());
         assert!(r["exploitability"].as_f64().unwrap() < 0.05, "{r}");
-        assert!(matrix_search(js(json!([[1, 2], [3]])), JsValue::UNDEFINED).is_err());
+        assert!(matrix_search(js(json!([[1, 2], [3]])), None).is_err());
     }
 
     #[wasm_bindgen_test]
@@ -331,21 +317,13 @@ mod api {
             assert_eq!(got.join(" "), want.as_str().unwrap(), "state {k}");
             if k + 1 < states.len() {
                 let a1 = rs(e
-                    .decide(
-                        JsValue::from(1.0),
-                        JsValue::from_str("mg"),
-                        JsValue::UNDEFINED,
-                    )
+                    .decide(JsValue::from(1.0), JsValue::from_str("mg"), None)
                     .unwrap())["action"]
                     .as_str()
                     .unwrap()
                     .to_string();
                 let a2 = rs(e
-                    .decide(
-                        JsValue::from(2.0),
-                        JsValue::from_str("greedy"),
-                        JsValue::UNDEFINED,
-                    )
+                    .decide(JsValue::from(2.0), JsValue::from_str("greedy"), None)
                     .unwrap())["action"]
                     .as_str()
                     .unwrap()
@@ -415,27 +393,9 @@ mod api_search_study {
     #[wasm_bindgen_test]
     fn run_games_in_slices_and_summarize() {
         let study = || js(json!({"case": "II", "games": 12, "seed": 3}));
-        let whole = rs(run_games(
-            study(),
-            JsValue::from(0),
-            JsValue::from(12),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
-        let a = rs(run_games(
-            study(),
-            JsValue::from(0),
-            JsValue::from(5),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
-        let b = rs(run_games(
-            study(),
-            JsValue::from(5),
-            JsValue::from(12),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
+        let whole = rs(run_games(study(), JsValue::from(0), JsValue::from(12), None).unwrap());
+        let a = rs(run_games(study(), JsValue::from(0), JsValue::from(5), None).unwrap());
+        let b = rs(run_games(study(), JsValue::from(5), JsValue::from(12), None).unwrap());
         let mut joined = a.as_array().unwrap().clone();
         joined.extend(b.as_array().unwrap().iter().cloned());
         assert_eq!(
@@ -468,7 +428,7 @@ mod api_search_study {
             js(json!({"p1": "smcts:iterations=20", "p2": "greedy", "games": 2, "kGame": 5})),
             JsValue::from(0),
             JsValue::from(2),
-            JsValue::UNDEFINED,
+            None,
         )
         .unwrap());
         assert_eq!(custom.as_array().unwrap().len(), 2);
@@ -479,35 +439,14 @@ mod api_search_study {
             (json!({"p1": "alphago", "games": 2}), "p1"),
             (json!({"games": 2, "extra": true}), "extra"),
         ] {
-            let e: JsValue = run_games(
-                js(bad.clone()),
-                JsValue::from(0),
-                JsValue::from(1),
-                JsValue::UNDEFINED,
-            )
-            .unwrap_err()
-            .into();
+            let e: JsValue = run_games(js(bad.clone()), JsValue::from(0), JsValue::from(1), None)
+                .unwrap_err()
+                .into();
             let msg: String = js_sys::Error::from(e).message().into();
             assert!(msg.contains(word), "{bad}: {msg}");
         }
-        assert!(
-            run_games(
-                study(),
-                JsValue::from(5),
-                JsValue::from(3),
-                JsValue::UNDEFINED
-            )
-            .is_err()
-        );
-        assert!(
-            run_games(
-                study(),
-                JsValue::from(0),
-                JsValue::from(13),
-                JsValue::UNDEFINED
-            )
-            .is_err()
-        );
+        assert!(run_games(study(), JsValue::from(5), JsValue::from(3), None).is_err());
+        assert!(run_games(study(), JsValue::from(0), JsValue::from(13), None).is_err());
         assert!(summarize(js(json!([{"bad": 1}]))).is_err());
     }
 }
@@ -521,6 +460,7 @@ mod api_playground {
         Engagement, Search, check_tactic, choose_move, merge_reports, replay_game, run_games,
         snapshot_stride,
     };
+    use wasm_bindgen::JsCast;
     use wasm_bindgen::JsValue;
     use wasm_bindgen_test::*;
 
@@ -576,7 +516,7 @@ mod api_playground {
             rs(e.decide(
                 JsValue::from(1.0),
                 JsValue::from_str("random"),
-                JsValue::from(seed),
+                Some(JsValue::from(seed).unchecked_into::<smcts_dogfight::wasm::NumberArg>()),
             )
             .unwrap())["action"]
                 .as_str()
@@ -596,7 +536,7 @@ mod api_playground {
                 e.decide(
                     JsValue::from(1.0),
                     JsValue::from_str("mg"),
-                    JsValue::from(-1.0)
+                    Some(JsValue::from(-1.0).unchecked_into::<smcts_dogfight::wasm::NumberArg>())
                 )
                 .unwrap_err()
             )
@@ -698,15 +638,9 @@ mod api_playground {
     #[wasm_bindgen_test]
     fn a_study_game_replays_exactly() {
         let study = || js(json!({"case": "II", "games": 4, "seed": 8}));
-        let games = rs(run_games(
-            study(),
-            JsValue::from(0),
-            JsValue::from(4),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
+        let games = rs(run_games(study(), JsValue::from(0), JsValue::from(4), None).unwrap());
         for k in 0..4u32 {
-            let r = replay_game(study(), JsValue::from(k), JsValue::UNDEFINED).unwrap();
+            let r = replay_game(study(), JsValue::from(k), None).unwrap();
             let frames: Vec<f64> =
                 js_sys::Float64Array::from(js_sys::Reflect::get(&r, &"frames".into()).unwrap())
                     .to_vec();
@@ -728,7 +662,7 @@ mod api_playground {
             }
         }
         assert!(
-            err_text(replay_game(study(), JsValue::from(4), JsValue::UNDEFINED).unwrap_err())
+            err_text(replay_game(study(), JsValue::from(4), None).unwrap_err())
                 .contains("index = 4 is not allowed")
         );
     }
@@ -738,69 +672,31 @@ mod api_playground {
         let base = json!({"p1": "mg", "p2": "mg", "games": 6, "seed": 1});
         let mut wide = base.clone();
         wide["winSet"] = json!({"dMax": 6.0, "bearingMax": 1.2});
-        let a = rs(run_games(
-            js(base),
-            JsValue::from(0),
-            JsValue::from(6),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
-        let b = rs(run_games(
-            js(wide),
-            JsValue::from(0),
-            JsValue::from(6),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
+        let a = rs(run_games(js(base), JsValue::from(0), JsValue::from(6), None).unwrap());
+        let b = rs(run_games(js(wide), JsValue::from(0), JsValue::from(6), None).unwrap());
         assert_ne!(a, b, "a wider win set changes the games");
         // w weighs the terminal reward against the shaping term: it changes searches
         // whose playouts reach wins.
         let mut search = json!({"p1": "smcts-m", "p2": "mg", "games": 6, "seed": 1});
-        let plain = rs(run_games(
-            js(search.clone()),
-            JsValue::from(0),
-            JsValue::from(6),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
+        let plain =
+            rs(run_games(js(search.clone()), JsValue::from(0), JsValue::from(6), None).unwrap());
         search["shaping"] = json!({"weight": 0.0});
-        let unshaped = rs(run_games(
-            js(search.clone()),
-            JsValue::from(0),
-            JsValue::from(6),
-            JsValue::UNDEFINED,
-        )
-        .unwrap());
+        let unshaped =
+            rs(run_games(js(search.clone()), JsValue::from(0), JsValue::from(6), None).unwrap());
         assert_ne!(
             plain, unshaped,
             "the shaping weight reaches the study's tactics"
         );
         search["shaping"] = json!({"weight": 2.0});
         assert!(
-            err_text(
-                run_games(
-                    js(search),
-                    JsValue::from(0),
-                    JsValue::from(6),
-                    JsValue::UNDEFINED
-                )
-                .unwrap_err()
-            )
-            .contains("weight")
+            err_text(run_games(js(search), JsValue::from(0), JsValue::from(6), None).unwrap_err())
+                .contains("weight")
         );
         let mut bad = json!({"p1": "mg", "games": 2});
         bad["winSet"] = json!({"dMax": -1.0});
         assert!(
-            err_text(
-                run_games(
-                    js(bad),
-                    JsValue::from(0),
-                    JsValue::from(2),
-                    JsValue::UNDEFINED
-                )
-                .unwrap_err()
-            )
-            .contains("d_max")
+            err_text(run_games(js(bad), JsValue::from(0), JsValue::from(2), None).unwrap_err())
+                .contains("d_max")
         );
     }
 }
@@ -831,9 +727,7 @@ mod api_bounds {
         // 60,000 iterations with a node per iteration would need ~27 MB; the ceiling
         // is 2 MiB (about 4,500 nodes).
         let tactic = js(json!({"kind": "smcts", "iterations": 60000, "horizon": 1, "memoryMb": 2}));
-        let d = rs(e
-            .decide(JsValue::from(1), tactic, JsValue::UNDEFINED)
-            .unwrap());
+        let d = rs(e.decide(JsValue::from(1), tactic, None).unwrap());
         let report = &d["report"];
         assert_eq!(
             report["iterations"], 60000,
@@ -850,18 +744,13 @@ mod api_bounds {
         assert!(grown <= 4.0 * 1048576.0, "memory grew {grown} bytes");
         // Below the ceiling the report says so too.
         let small = js(json!({"kind": "smcts", "iterations": 50, "horizon": 1}));
-        let d = rs(e
-            .decide(JsValue::from(1), small, JsValue::UNDEFINED)
-            .unwrap());
+        let d = rs(e.decide(JsValue::from(1), small, None).unwrap());
         assert_eq!(d["report"]["ceilingReached"], false);
         // The engagement is not poisoned.
         assert_eq!(rs(e.state().unwrap())["outcome"], "ongoing");
         // The ceiling has limits of its own, named as typed.
         let huge = js(json!({"kind": "smcts", "memoryMb": 1_000_000}));
-        let msg = err_text(
-            e.decide(JsValue::from(1), huge, JsValue::UNDEFINED)
-                .unwrap_err(),
-        );
+        let msg = err_text(e.decide(JsValue::from(1), huge, None).unwrap_err());
         assert!(msg.contains("memory-mb") && msg.contains("1024"), "{msg}");
         // A Search's progress says it as it runs.
         let t = js(json!({"kind": "smcts", "iterations": 20000, "horizon": 1, "memoryMb": 1}));
@@ -885,7 +774,7 @@ mod api_bounds {
         let study = json!({"p1": "hold", "p2": "hold", "games": 1, "kGame": 1000,
                            "aircraft1": {"substeps": 1000, "dt": 0.001},
                            "aircraft2": {"substeps": 1000, "dt": 0.001}});
-        let r = replay_game(js(study), JsValue::from(0), JsValue::UNDEFINED).unwrap();
+        let r = replay_game(js(study), JsValue::from(0), None).unwrap();
         let frames =
             js_sys::Float64Array::from(js_sys::Reflect::get(&r, &"frames".into()).unwrap());
         let stride = js_sys::Reflect::get(&r, &"frameStride".into())
@@ -903,13 +792,7 @@ mod api_bounds {
         // runGames calls are bounded too.
         let many = js(json!({"case": "I", "games": 1_000_000}));
         let msg = err_text(
-            run_games(
-                many,
-                JsValue::from(0),
-                JsValue::from(1_000_000),
-                JsValue::UNDEFINED,
-            )
-            .unwrap_err(),
+            run_games(many, JsValue::from(0), JsValue::from(1_000_000), None).unwrap_err(),
         );
         assert!(msg.contains("at most 100000"), "{msg}");
     }
@@ -937,13 +820,19 @@ mod api_bounds {
             ),
             (JsValue::from(3), JsValue::from(2), "to = 2"),
         ] {
-            let msg = err_text(run_games(study(), from, to, JsValue::UNDEFINED).unwrap_err());
+            let msg = err_text(run_games(study(), from, to, None).unwrap_err());
             assert!(msg.contains(word), "{msg}");
         }
-        let msg =
-            err_text(replay_game(study(), JsValue::from(1.9), JsValue::UNDEFINED).unwrap_err());
+        let msg = err_text(replay_game(study(), JsValue::from(1.9), None).unwrap_err());
         assert!(msg.contains("index = 1.9"), "{msg}");
-        let msg = err_text(replay_game(study(), JsValue::from(0), JsValue::from(5)).unwrap_err());
+        let msg = err_text(
+            replay_game(
+                study(),
+                JsValue::from(0),
+                Some(JsValue::from(5).unchecked_into::<smcts_dogfight::wasm::HeartbeatArg>()),
+            )
+            .unwrap_err(),
+        );
         assert!(msg.contains("heartbeat: must be a function"), "{msg}");
         // A heartbeat is called while a long call works.
         let count = std::rc::Rc::new(std::cell::Cell::new(0u32));
@@ -954,7 +843,7 @@ mod api_bounds {
             slow,
             JsValue::from(0),
             JsValue::from(1),
-            beat.as_ref().clone(),
+            Some((beat.as_ref().clone()).unchecked_into::<smcts_dogfight::wasm::HeartbeatArg>()),
         )
         .unwrap();
         assert!(count.get() >= 1, "beats: {}", count.get());
@@ -985,12 +874,8 @@ mod api_bounds {
             assert!(msg.contains(word), "{msg}");
         }
         let msg = err_text(
-            e.decide(
-                js_sys::BigInt::from(1).into(),
-                JsValue::from("mg"),
-                JsValue::UNDEFINED,
-            )
-            .unwrap_err(),
+            e.decide(js_sys::BigInt::from(1).into(), JsValue::from("mg"), None)
+                .unwrap_err(),
         );
         assert!(
             msg.contains("player: must be a number (got bigint)"),
