@@ -4,13 +4,19 @@
 //! Srivastava & Surana, "Monte Carlo Tree Search Based Tactical Maneuvering", with the
 //! paper's one-step matrix-game (MG) player, natively and in WebAssembly.
 //!
-//! The crate root is the *pure core*: dynamics ([`aircraft`]), relative geometry
-//! ([`geometry`]), win sets and rewards ([`rules`]), a generic simultaneous-move game
-//! ([`game`]) with the engagement as one implementation ([`dogfight`]), an exact
-//! matrix-game solver ([`solver`]), the SMCTS engine ([`search`]), tactics
-//! ([`tactics`]) and the game runner ([`runner`]). It reads no clock and no OS entropy: seeds are passed in, and all
-//! transcendental math goes through `libm`, so a seeded engagement gives the same bits
-//! on x86_64 and wasm32.
+//! The crate is the *pure core*, in four parts:
+//!
+//! | folder | what | modules |
+//! |---|---|---|
+//! | [`model`] | the paper's engagement model | [`aircraft`] (Algorithm 2), [`geometry`], [`rules`] (win sets, rewards), `tables` (the fast path, internal), [`dogfight`] (the game) |
+//! | [`engine`] | the generic engine, blind to the dogfight | [`game`] (the simultaneous-move trait), [`solver`], [`rng`], [`search`] (SMCTS) |
+//! | [`play`] | playing games | [`tactics`], [`engagement`] (one game's state machine), [`runner`] (Algorithm 3), [`study`] |
+//! | [`boundary`] | JSON and JavaScript | [`api`] (decoding), `wasm` (the bindings, wasm32 only) |
+//!
+//! Every module keeps its path at the crate root (`smcts_dogfight::aircraft`). The core
+//! reads no clock and no OS entropy: seeds are passed in, and all transcendental math
+//! goes through `libm`, so a seeded engagement gives the same bits on x86_64 and
+//! wasm32.
 //!
 //! ```
 //! use smcts_dogfight::{Dogfight, AircraftState, Maneuver, Player, Tactic, runner, solver};
@@ -58,23 +64,19 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod aircraft;
-pub mod api;
-pub mod dogfight;
+pub mod boundary;
+pub mod engine;
 pub mod error;
-pub mod game;
-pub mod geometry;
-pub mod rng;
-pub mod rules;
-pub mod runner;
-pub mod search;
-pub mod solver;
-pub mod study;
-pub mod tables;
-pub mod tactics;
+pub mod model;
+pub mod play;
 
+// The public paths of every module, as before the grouping into folders.
+pub use boundary::decode as api;
 #[cfg(target_arch = "wasm32")]
-pub mod wasm;
+pub use boundary::wasm;
+pub use engine::{game, rng, search, solver};
+pub use model::{aircraft, dogfight, geometry, rules};
+pub use play::{engagement, runner, study, tactics};
 
 pub use aircraft::{AircraftParams, AircraftState, Maneuver};
 pub use dogfight::{Dogfight, DogfightState};

@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::discount::Discount;
 use crate::error::{Bound, Error, Result, check_range};
-use crate::rules::Discount;
 
 /// Per-player selection policy at a tree node (decoupled: each player on its own
 /// marginal statistics `n_ij`, `q_ij`).

@@ -16,7 +16,7 @@ use crate::dogfight::{Dogfight, DogfightState};
 use crate::error::{Error, Result};
 use crate::rng::Rng;
 use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
-use crate::runner::{InitialConditions, K_GAME_PAPER, MAX_K_GAME, streams};
+use crate::runner::{InitialConditions, K_GAME_PAPER, streams};
 use crate::search::{Budget, FinalMove, SearchConfig, SelectionPolicy};
 use crate::study::{Case, StudyConfig};
 use crate::tactics::Tactic;
@@ -121,13 +121,7 @@ pub fn engagement(json: &str) -> Result<EngagementSetup> {
     } else {
         decode("config", json)?
     };
-    if cfg.k_game == 0 || cfg.k_game > MAX_K_GAME {
-        return Err(Error::range(
-            "kGame",
-            f64::from(cfg.k_game),
-            format!("must be an integer in [1, {MAX_K_GAME}]"),
-        ));
-    }
+    crate::engagement::check_k_game("kGame", cfg.k_game)?;
     let game = Dogfight::new([cfg.aircraft1, cfg.aircraft2], cfg.rules)?;
     let seed = whole_number("seed", cfg.seed)?;
     let initial = match (cfg.start1, cfg.start2) {

@@ -3,15 +3,15 @@
 //! From the leaf's state `s(0)`, `K_sim - 1` joint actions are played by the playout
 //! policy and the per-state rewards `R^s_i(s(k))`, `k = 0..K_sim-1`, are summed with
 //! discount `gamma^k`. A terminal state is absorbing: it pays its reward for every
-//! remaining step (reading notes, item 9). The sum is normalised onto [0, 1] by the
+//! remaining step (docs/model.md, "Rewards"). The sum is normalised onto [0, 1] by the
 //! game's reward bounds (item 10), so the two players' values of a constant-sum game
 //! sum to 1.
 
 use super::config::PlayoutPolicy;
+use super::discount::{Discount, normalise_mean};
 use super::policy::sample;
 use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
 use crate::rng::Rng;
-use crate::rules::{Discount, normalise_mean};
 use crate::solver;
 
 /// Reusable buffers and precomputed weights of a playout (no allocation per playout).

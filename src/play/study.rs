@@ -76,7 +76,7 @@ impl Case {
         }
     }
 
-    /// What the paper reports for the case (reading notes, item 20).
+    /// What the paper reports for the case (docs/model.md, "Monte Carlo studies").
     pub fn paper_finding(self) -> &'static str {
         match self {
             Case::I => "similar win rates for both aircraft",
@@ -155,13 +155,7 @@ impl StudyConfig {
                 format!("must be an integer in [1, {MAX_GAMES}]"),
             ));
         }
-        if self.k_game == 0 || self.k_game > runner::MAX_K_GAME {
-            return Err(Error::range(
-                "k_game",
-                f64::from(self.k_game),
-                format!("must be an integer in [1, {}]", runner::MAX_K_GAME),
-            ));
-        }
+        crate::engagement::check_k_game("k_game", self.k_game)?;
         self.tactics[0].validate().map_err(|e| e.within("p1"))?;
         self.tactics[1].validate().map_err(|e| e.within("p2"))?;
         self.initial.validate().map_err(|e| e.within("initial"))?;

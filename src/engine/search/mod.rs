@@ -30,6 +30,7 @@
 //! * **Root-parallel merge**: [`RootStats`] of independent searches add up exactly.
 
 mod config;
+mod discount;
 pub mod matrix;
 mod playout;
 pub mod policy;
@@ -39,6 +40,7 @@ pub use config::{
     Budget, DEFAULT_MEMORY_MB, FinalMove, MAX_ITERATIONS, MAX_MEMORY_MB, MAX_NODES, PlayoutPolicy,
     SearchConfig, SelectionPolicy,
 };
+pub use discount::{Discount, normalise_mean};
 pub use playout::Playout;
 pub use policy::Marginal;
 pub use report::{PlayerReport, RootStats, SearchReport, choose};

@@ -10,10 +10,11 @@ use wasm_bindgen::prelude::*;
 
 use crate::aircraft::{AircraftParams, AircraftState, Maneuver};
 use crate::api;
-use crate::dogfight::{Dogfight, DogfightState};
+use crate::dogfight::Dogfight;
+use crate::engagement::Match;
 use crate::game::Player;
 use crate::rng::Rng;
-use crate::rules::{Rules, Status};
+use crate::rules::Rules;
 use crate::runner::{K_GAME_PAPER, streams};
 use crate::search::{Clock, SearchConfig};
 use crate::tactics::Tactic;
@@ -301,13 +302,7 @@ fn given<T: Into<JsValue>>(v: Option<T>) -> JsValue {
 /// One engagement between two aircraft that JS steps maneuver by maneuver.
 #[wasm_bindgen]
 pub struct Engagement {
-    game: Dogfight,
-    initial: DogfightState,
-    state: DogfightState,
-    k_game: u32,
-    maneuvers: u32,
-    seed: u64,
-    rngs: [Rng; 2],
+    m: Match,
     substeps: Vec<[AircraftState; 2]>,
 }
 
@@ -328,17 +323,8 @@ impl Engagement {
             seed,
         } = api::engagement(&json_of("config", &config)?).map_err(js_err)?;
         Ok(Engagement {
-            rngs: [
-                Rng::stream(seed, streams::PLAYER1),
-                Rng::stream(seed, streams::PLAYER2),
-            ],
             substeps: vec![initial.aircraft],
-            game,
-            initial,
-            state: initial,
-            k_game,
-            maneuvers: 0,
-            seed,
+            m: Match::new(game, initial, seed, k_game).map_err(js_err)?,
         })
     }
 
@@ -347,14 +333,11 @@ impl Engagement {
     #[wasm_bindgen(unchecked_return_type = "EngagementState")]
     pub fn state(&self) -> Result<JsValue, JsError> {
         to_js(&StateDto {
-            time: self.state.time,
-            maneuvers: self.maneuvers,
+            time: self.m.state().time,
+            maneuvers: self.m.maneuvers(),
             outcome: self.outcome_code(),
-            aircraft: self.state.aircraft,
-            relative: [
-                self.game.relative(&self.state, Player::One),
-                self.game.relative(&self.state, Player::Two),
-            ],
+            aircraft: self.m.state().aircraft,
+            relative: Player::BOTH.map(|p| self.m.game().relative(self.m.state(), p)),
         })
     }
 
@@ -367,12 +350,7 @@ impl Engagement {
 
 impl Engagement {
     fn outcome_code(&self) -> &'static str {
-        match self.state.status {
-            Status::Won(Player::One) => "win1",
-            Status::Won(Player::Two) => "win2",
-            Status::Ongoing if self.maneuvers >= self.k_game => "draw",
-            Status::Ongoing => "ongoing",
-        }
+        self.m.standing().code()
     }
 }
 
@@ -388,12 +366,7 @@ impl Engagement {
     ) -> Result<String, JsError> {
         let [m1, m2] = joint_of(&a1, &a2)?;
         self.substeps.clear();
-        if self.outcome_code() == "ongoing" {
-            self.state = self
-                .game
-                .step_recording(&self.state, [m1, m2], &mut self.substeps);
-            self.maneuvers += 1;
-        }
+        self.m.step([m1, m2], Some(&mut self.substeps));
         Ok(self.outcome_code().to_string())
     }
 
@@ -402,8 +375,13 @@ impl Engagement {
     /// x2, y2, heading2, bank2` (s, m, rad).
     pub fn snapshot(&self) -> js_sys::Float64Array {
         let n = self.substeps.len() as u32;
-        let first_tick = self.state.tick + 1 - n.min(self.state.tick + 1);
-        frames(&self.substeps, first_tick, self.game.params(Player::One).dt)
+        let tick = self.m.state().tick;
+        let first_tick = tick + 1 - n.min(tick + 1);
+        frames(
+            &self.substeps,
+            first_tick,
+            self.m.game().params(Player::One).dt,
+        )
     }
 
     /// The substeps (same layout as `snapshot`, starting with the current state) of
@@ -415,7 +393,8 @@ impl Engagement {
         #[wasm_bindgen(unchecked_param_type = "[number, number][]")] line: JsValue,
     ) -> Result<js_sys::Float64Array, JsError> {
         let line: Vec<[usize; 2]> = from_js("line", line)?;
-        let substeps = u64::from(self.game.params(Player::One).substeps);
+        let game = self.m.game();
+        let substeps = u64::from(game.params(Player::One).substeps);
         let most = crate::study::MAX_REPLAY_FRAMES / substeps;
         if line.len() as u64 > most {
             return Err(JsError::new(&format!(
@@ -425,8 +404,8 @@ impl Engagement {
                 crate::study::MAX_REPLAY_FRAMES
             )));
         }
-        let mut out = vec![self.state.aircraft];
-        let mut s = self.state;
+        let mut out = vec![self.m.state().aircraft];
+        let mut s = *self.m.state();
         for (k, [a1, a2]) in line.iter().enumerate() {
             let m = |a: usize| {
                 Maneuver::from_index(a).ok_or_else(|| {
@@ -439,24 +418,19 @@ impl Engagement {
             if s.status.is_terminal() {
                 break;
             }
-            s = self.game.step_recording(&s, joint, &mut out);
+            s = game.step_recording(&s, joint, &mut out);
         }
         Ok(frames(
             &out,
-            self.state.tick,
-            self.game.params(Player::One).dt,
+            self.m.state().tick,
+            game.params(Player::One).dt,
         ))
     }
 
     /// Back to the initial state (and the tactics' random streams to their start).
     pub fn reset(&mut self) {
-        self.state = self.initial;
-        self.maneuvers = 0;
-        self.rngs = [
-            Rng::stream(self.seed, streams::PLAYER1),
-            Rng::stream(self.seed, streams::PLAYER2),
-        ];
-        self.substeps = vec![self.initial.aircraft];
+        self.m.reset();
+        self.substeps = vec![self.m.initial().aircraft];
     }
 
     /// The maneuver `tactic` chooses for `player` (1 or 2) in the current state:
@@ -477,14 +451,13 @@ impl Engagement {
         let p = player_of(&player)?;
         let t = tactic_of(tactic)?;
         let mut pilot = t.pilot(Box::new(JsClock)).map_err(js_err)?;
-        let mut own;
-        let rng = if seed.is_undefined() || seed.is_null() {
-            &mut self.rngs[p.index()]
+        let m = if seed.is_undefined() || seed.is_null() {
+            self.m.decide(p, &mut *pilot)
         } else {
-            own = Rng::stream(seed_arg(&seed)?, 1 + p.index() as u64);
-            &mut own
+            // A worker that only sees this position: the player's stream of a fresh seed.
+            let mut own = Rng::stream(seed_arg(&seed)?, streams::player(p));
+            pilot.decide(self.m.game(), self.m.state(), p, &mut own)
         };
-        let m = pilot.decide(&self.game, &self.state, p, rng);
         #[derive(Serialize)]
         struct Decision<'a> {
             action: &'static str,
@@ -606,7 +579,7 @@ pub fn choose_move(
     let p = player_of(&player)?;
     let config = search_config_of(tactic)?;
     let report = report_of("report", report)?;
-    let mut rng = Rng::stream(seed_arg(&seed)?, 99);
+    let mut rng = Rng::stream(seed_arg(&seed)?, streams::FINAL_MOVE);
     Ok(final_move(&report.stats, p, &config, &mut rng))
 }
 
@@ -702,13 +675,17 @@ impl Search {
             ));
         };
         let seed = seed_arg(&seed)?;
-        let inner =
-            crate::search::Search::new(engagement.game.clone(), engagement.state, config, seed)
-                .map_err(js_err)?;
+        let inner = crate::search::Search::new(
+            engagement.m.game().clone(),
+            *engagement.m.state(),
+            config,
+            seed,
+        )
+        .map_err(js_err)?;
         Ok(Search {
             inner,
             player,
-            rng: Rng::stream(seed, 99),
+            rng: Rng::stream(seed, streams::FINAL_MOVE),
         })
     }
 
@@ -751,7 +728,7 @@ impl Search {
     ) -> Result<(), JsError> {
         let seed = seed_arg(&seed)?;
         self.inner.reseed(seed);
-        self.rng = Rng::stream(seed, 99);
+        self.rng = Rng::stream(seed, streams::FINAL_MOVE);
         Ok(())
     }
 

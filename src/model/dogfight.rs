@@ -8,17 +8,30 @@
 //! [`TerminalCheck::Decision`] they are checked only at the end of the maneuver, as in the
 //! paper's game states. Both aircraft must share `dt` and `substeps` so that their
 //! substeps line up in time.
+//!
+//! Four transition paths compute the same `T(s, a_1, a_2)`; which runs when, and what
+//! pins each to the reference:
+//!
+//! | path | runs when | pinned by |
+//! |---|---|---|
+//! | tabulated pair (`step_both`, via [`Dogfight::step`]) | both banks on the tabulated lattice (always from a wings-level start with the paper's aircraft) | `tests/fast_path.rs` `fast_path_agrees_with_reference_*`; the native/wasm fixture (`tests/determinism.rs`, `tests/wasm_node.rs`) |
+//! | shared tracks ([`Dogfight::successors`], the matrix players and playouts) | both lattices hit and at most 64 substeps a maneuver: 6 tracks placed once, paired 9 ways | `tests/fast_path.rs` `successors_are_the_nine_transitions` |
+//! | one moving ([`Dogfight::step_one_moving`], greedy look-ahead) | the mover's bank on its lattice; the other held still | `tests/fast_path.rs` `one_moving_fast_path_agrees_with_reference` |
+//! | reference integrator ([`Dogfight::step_reference`], Algorithm 2 substep by substep) | any bank off the lattice (a start banked at an odd angle), and as the oracle of the others | `tests/fast_path.rs` `off_lattice_banks_fall_back_to_the_reference`; `tests/dynamics.rs` (turn rate, radius, roll clamp); `tests/finite.rs` (every accepted parameter) |
+//!
+//! [`Dogfight::step_recording`] is the first or the last of these with every substep
+//! kept (`recorded_substeps_end_where_the_step_ends`).
 
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+use super::tables::{AircraftTables, ManeuverTable, SharedTables};
 use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep};
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
 use crate::geometry::{Relative, relative_cos_dirs};
 use crate::rules::{Rules, Status, TerminalCheck, WinTest, shaping_term, terminal_reward};
-use crate::tables::{AircraftTables, ManeuverTable, SharedTables};
 
 /// Longest maneuver (in substeps) whose tracks [`Dogfight::successors`] keeps on the
 /// stack; longer ones take the per-pair path.
@@ -586,7 +599,7 @@ impl Dogfight {
     }
 
     /// One maneuver of `mover` while the other aircraft is held where it is (not moved):
-    /// the one-step look-ahead of the greedy tactic and playout (reading notes, item 15).
+    /// the one-step look-ahead of the greedy tactic and playout (docs/model.md, "Tactics").
     pub fn step_one_moving(&self, s: &DogfightState, mover: Player, m: Maneuver) -> DogfightState {
         if s.status.is_terminal() {
             return *s;

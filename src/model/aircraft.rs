@@ -1,13 +1,13 @@
 //! The aircraft model: the paper's Algorithm 2 with Table 1's parameters.
 //!
 //! Frame: `x` north, `y` east, heading `theta` clockwise from north, so a positive bank
-//! turns right (reading notes, item 1). Angles are radians, lengths metres, times seconds.
+//! turns right (docs/model.md, "Frame and units"). Angles are radians, lengths metres, times seconds.
 //! Each maneuver is held for `substeps` integration steps of `dt` (20 x 0.05 s = 1 s in the
 //! paper; Algorithm 2's `k <= N_s` would run 21, read as a typo). Per substep, in the
 //! paper's order: the bank rolls toward the commanded side and is clamped to
 //! `+-bank_max`, the heading turns at the coordinated-turn rate `g/v tan(bank)`, then the
 //! position moves along the *new* heading (semi-implicit Euler, exactly as printed).
-//! "Hold" keeps the current bank (reading notes, item 3): it is not "fly straight".
+//! "Hold" keeps the current bank (docs/model.md, "Aircraft"): it is not "fly straight".
 
 use serde::{Deserialize, Serialize};
 

@@ -6,7 +6,7 @@
 //!   aircraft held where it is (not moved);
 //! * `mg` is the paper's one-step matrix game: the 3 x 3 payoff matrix of its own shaped
 //!   reward at the next state, solved exactly, and a maneuver sampled from the maxmin
-//!   mixed strategy (reading notes, item 16);
+//!   mixed strategy (docs/model.md, "Tactics");
 //! * `mg2`, `mg3` are MG-k, the k-step recursive matrix game of Austin et al.: the
 //!   value of a state `k` maneuvers deep is the shaped reward there, and each level
 //!   above takes the value of the matrix game of its children. MG-1 is MG;

@@ -5,7 +5,7 @@
 //! of the win.
 //!
 //! Algorithm 3 prints `while k <= K_game or s in T`, read as `while k < K_game and s not
-//! in T` (reading notes, item 17): at most `K_game` maneuvers (70 in the paper, 70 s);
+//! in T` (docs/model.md, "The game runner"): at most `K_game` maneuvers (70 in the paper, 70 s);
 //! no win by then is a draw. Each player draws from its own random stream of the game
 //! seed, so one player's randomness never shifts the other's.
 
@@ -13,10 +13,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::aircraft::{AircraftState, Maneuver};
 use crate::dogfight::{Dogfight, DogfightState};
+use crate::engagement::{Match, Standing};
 use crate::error::{Bound, Error, Result, check_range};
 use crate::game::Player;
 use crate::rng::Rng;
-use crate::rules::Status;
 use crate::search::SearchReport;
 use crate::tactics::Pilot;
 
@@ -26,14 +26,28 @@ pub const K_GAME_PAPER: u32 = 70;
 /// Largest `K_game` accepted.
 pub const MAX_K_GAME: u32 = 100_000;
 
-/// Random stream of a game seed used by each source of randomness.
+/// Random stream of a game seed used by each source of randomness: every stream id
+/// in one place.
 pub mod streams {
+    use crate::game::Player;
+
     /// The initial conditions.
     pub const INITIAL: u64 = 0;
     /// Player 1's tactic.
     pub const PLAYER1: u64 = 1;
     /// Player 2's tactic.
     pub const PLAYER2: u64 = 2;
+    /// The final-move draw of a search whose statistics were merged or reported (a
+    /// page's root-parallel decision), apart from the search's own stream.
+    pub const FINAL_MOVE: u64 = 99;
+
+    /// The stream of `player`'s tactic.
+    pub fn player(p: Player) -> u64 {
+        match p {
+            Player::One => PLAYER1,
+            Player::Two => PLAYER2,
+        }
+    }
 }
 
 /// How a game ended.
@@ -57,7 +71,7 @@ impl Outcome {
     }
 }
 
-/// The distribution initial conditions are drawn from (reading notes, item 18):
+/// The distribution initial conditions are drawn from (docs/model.md, "The game runner"):
 /// positions uniform in a square centred on the origin, headings uniform in
 /// [0, 2 pi), a fixed bank, redrawn while either aircraft starts inside a win set.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -189,52 +203,37 @@ pub fn play_observed(
     options: PlayOptions,
     observe: &mut dyn FnMut(Flown<'_>) -> Result<()>,
 ) -> Result<(Outcome, Option<f64>)> {
-    if options.k_game == 0 || options.k_game > MAX_K_GAME {
-        return Err(Error::range(
-            "k_game",
-            f64::from(options.k_game),
-            format!("must be an integer in [1, {MAX_K_GAME}]"),
-        ));
-    }
+    let mut m = Match::new(game.clone(), initial, seed, options.k_game)?;
     let [p1, p2] = pilots;
-    let mut rngs = [
-        Rng::stream(seed, streams::PLAYER1),
-        Rng::stream(seed, streams::PLAYER2),
-    ];
-    let mut s = initial;
     let mut substeps: Vec<[AircraftState; 2]> = Vec::new();
-    let mut k = 0;
-    while k < options.k_game && !s.status.is_terminal() {
+    while !m.is_over() {
         // Both decide on the same state before either maneuver is known: simultaneous.
-        let a1 = p1.decide(game, &s, Player::One, &mut rngs[0]);
-        let a2 = p2.decide(game, &s, Player::Two, &mut rngs[1]);
+        let a1 = m.decide(Player::One, p1);
+        let a2 = m.decide(Player::Two, p2);
         let joint = [a1, a2];
         p1.observe(joint);
         p2.observe(joint);
-        s = if options.record_substeps {
-            substeps.clear();
-            game.step_recording(&s, joint, &mut substeps)
-        } else {
-            game.step(&s, joint)
-        };
-        k += 1;
+        substeps.clear();
+        m.step(joint, options.record_substeps.then_some(&mut substeps));
         let reports = if options.record_reports {
             [p1.last_report(), p2.last_report()]
         } else {
             [None, None]
         };
         observe(Flown {
-            k,
+            k: m.maneuvers(),
             joint,
-            state: &s,
+            state: m.state(),
             substeps: &substeps,
             reports,
         })?;
     }
-    Ok(match s.status {
-        Status::Won(p) => (Outcome::Win(p), Some(s.time)),
-        Status::Ongoing => (Outcome::Draw, None),
-    })
+    // The loop ends only when the match is over.
+    let outcome = match m.standing() {
+        Standing::Over(o) => o,
+        Standing::Ongoing => Outcome::Draw,
+    };
+    Ok((outcome, m.win_time()))
 }
 
 /// Plays one game (Algorithm 3) from `initial`, each pilot seeded from its own stream

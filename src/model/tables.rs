@@ -114,11 +114,6 @@ impl ManeuverTable {
         self.substeps.len()
     }
 
-    /// True for a table without substeps (never built: a maneuver has at least one).
-    pub fn is_empty(&self) -> bool {
-        self.substeps.is_empty()
-    }
-
     /// The bank at the end of the maneuver.
     pub fn end_bank(&self) -> f64 {
         self.substeps[self.substeps.len() - 1].bank

@@ -1,0 +1,7 @@
+//! The boundary to JavaScript and JSON: decoding configurations into the core's types
+//! (pure, fuzzed natively) and the WebAssembly bindings (the one place of
+//! wasm-bindgen).
+
+pub mod decode;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;

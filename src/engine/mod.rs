@@ -1,0 +1,8 @@
+//! The generic engine: the simultaneous-move game trait, the exact matrix-game solver,
+//! the one pseudo-random generator and the SMCTS search. Nothing here knows the
+//! dogfight.
+
+pub mod game;
+pub mod rng;
+pub mod search;
+pub mod solver;

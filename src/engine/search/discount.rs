@@ -1,0 +1,90 @@
+//! The playout's discount and horizon (the paper's Eq. 10) and the normalisation of
+//! playout values onto [0, 1]: generic over games, so the engine needs nothing of the
+//! dogfight's rules.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Bound, Error, Result, check_range};
+
+/// Discount and horizon of the playout value (Eq. 10).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default, deny_unknown_fields)]
+pub struct Discount {
+    /// Discount factor `gamma`, in (0, 1].
+    pub gamma: f64,
+    /// Playout horizon `K_sim`, maneuvers (1 to 1000).
+    pub horizon: u32,
+}
+
+impl Discount {
+    /// Section 6: gamma = 0.8, K_sim = 10.
+    pub const PAPER: Discount = Discount {
+        gamma: 0.8,
+        horizon: 10,
+    };
+
+    /// Checks ranges; the error names the field.
+    pub fn validate(&self) -> Result<()> {
+        check_range("gamma", self.gamma, Bound::Open(0.0), Bound::Closed(1.0))?;
+        if self.horizon == 0 || self.horizon > 1000 {
+            return Err(Error::range(
+                "horizon",
+                f64::from(self.horizon),
+                "must be an integer in [1, 1000]",
+            ));
+        }
+        Ok(())
+    }
+
+    /// `sum_{k<K} gamma^k`, the largest weight a reward sequence can get.
+    pub fn total_weight(&self) -> f64 {
+        let mut w = 0.0;
+        let mut g = 1.0;
+        for _ in 0..self.horizon {
+            w += g;
+            g *= self.gamma;
+        }
+        w
+    }
+
+    /// Discounted value of the per-step rewards `r(s(0)), r(s(1)), ...`. Only the first
+    /// `horizon` are used; if the sequence is shorter (the playout hit a terminal
+    /// state), its last reward is repeated for the remaining steps: terminal states are
+    /// absorbing. An empty sequence is worth 0.
+    pub fn value(&self, rewards: &[f64]) -> f64 {
+        let Some(&last) = rewards.last() else {
+            return 0.0;
+        };
+        let mut v = 0.0;
+        let mut g = 1.0;
+        for k in 0..self.horizon as usize {
+            v += g * rewards.get(k).copied().unwrap_or(last);
+            g *= self.gamma;
+        }
+        v
+    }
+
+    /// Maps a discounted value of rewards in `[lo, hi]` onto [0, 1]: divide by the
+    /// total weight, then map `[lo, hi]` affinely (docs/model.md, "Rewards"). With the
+    /// shaped reward's `[-w, 1]` the two players' normalised values sum to 1.
+    pub fn normalise(&self, value: f64, lo: f64, hi: f64) -> f64 {
+        normalise_mean(value / self.total_weight(), lo, hi)
+    }
+}
+
+/// Maps a per-step mean reward in `[lo, hi]` affinely onto [0, 1] (0.5 for a
+/// degenerate range): the normalisation of [`Discount::normalise`] and of every playout.
+#[inline]
+pub fn normalise_mean(mean: f64, lo: f64, hi: f64) -> f64 {
+    if hi > lo {
+        (mean - lo) / (hi - lo)
+    } else {
+        0.5
+    }
+}
+
+impl Default for Discount {
+    fn default() -> Self {
+        Discount::PAPER
+    }
+}

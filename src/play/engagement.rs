@@ -1,0 +1,168 @@
+//! One engagement being played: the state machine behind [`crate::runner::play`], each
+//! game of a study, and the WebAssembly `Engagement` that a page steps maneuver by
+//! maneuver. It holds the state, the maneuver count, each player's random stream and
+//! the outcome, so that the rules of a game (when it ends, which stream a player draws
+//! from) are written once.
+
+use crate::aircraft::{AircraftState, Maneuver};
+use crate::dogfight::{Dogfight, DogfightState};
+use crate::error::{Error, Result};
+use crate::game::Player;
+use crate::rng::Rng;
+use crate::rules::Status;
+use crate::runner::{MAX_K_GAME, Outcome, streams};
+use crate::tactics::Pilot;
+
+/// Checks a game length `K_game` (maneuvers): the one place of the rule.
+pub fn check_k_game(field: &str, k_game: u32) -> Result<u32> {
+    if k_game == 0 || k_game > MAX_K_GAME {
+        return Err(Error::range(
+            field,
+            f64::from(k_game),
+            format!("must be an integer in [1, {MAX_K_GAME}]"),
+        ));
+    }
+    Ok(k_game)
+}
+
+/// Where a match stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Standing {
+    /// Neither has won and maneuvers are left.
+    Ongoing,
+    /// Over: a win, or a draw after `K_game` maneuvers.
+    Over(Outcome),
+}
+
+impl Standing {
+    /// `"ongoing"`, `"win1"`, `"win2"` or `"draw"`: the one encoding of an outcome.
+    pub fn code(self) -> &'static str {
+        match self {
+            Standing::Ongoing => "ongoing",
+            Standing::Over(o) => o.code(),
+        }
+    }
+}
+
+/// An engagement in play (the paper's Algorithm 3, one maneuver at a time).
+#[derive(Clone, Debug)]
+pub struct Match {
+    game: Dogfight,
+    initial: DogfightState,
+    state: DogfightState,
+    k_game: u32,
+    maneuvers: u32,
+    seed: u64,
+    rngs: [Rng; 2],
+}
+
+impl Match {
+    /// A match from `initial`, at most `k_game` maneuvers, each player drawing from its
+    /// own stream of `seed`.
+    pub fn new(game: Dogfight, initial: DogfightState, seed: u64, k_game: u32) -> Result<Match> {
+        check_k_game("k_game", k_game)?;
+        Ok(Match {
+            game,
+            initial,
+            state: initial,
+            k_game,
+            maneuvers: 0,
+            seed,
+            rngs: Self::streams(seed),
+        })
+    }
+
+    fn streams(seed: u64) -> [Rng; 2] {
+        Player::BOTH.map(|p| Rng::stream(seed, streams::player(p)))
+    }
+
+    /// The game.
+    pub fn game(&self) -> &Dogfight {
+        &self.game
+    }
+
+    /// The current state.
+    pub fn state(&self) -> &DogfightState {
+        &self.state
+    }
+
+    /// The initial state.
+    pub fn initial(&self) -> &DogfightState {
+        &self.initial
+    }
+
+    /// Maneuvers flown so far.
+    pub fn maneuvers(&self) -> u32 {
+        self.maneuvers
+    }
+
+    /// The game length `K_game`.
+    pub fn k_game(&self) -> u32 {
+        self.k_game
+    }
+
+    /// The seed of the players' streams.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Where it stands: a win as soon as a win set holds, a draw once `K_game`
+    /// maneuvers are flown without one.
+    pub fn standing(&self) -> Standing {
+        match self.state.status {
+            Status::Won(p) => Standing::Over(Outcome::Win(p)),
+            Status::Ongoing if self.maneuvers >= self.k_game => Standing::Over(Outcome::Draw),
+            Status::Ongoing => Standing::Ongoing,
+        }
+    }
+
+    /// True once the match is over.
+    pub fn is_over(&self) -> bool {
+        self.standing() != Standing::Ongoing
+    }
+
+    /// The time of the win, s, if someone has won.
+    pub fn win_time(&self) -> Option<f64> {
+        self.state.status.is_terminal().then_some(self.state.time)
+    }
+
+    /// `player`'s random stream (what its tactic draws from).
+    pub fn rng(&mut self, player: Player) -> &mut Rng {
+        &mut self.rngs[player.index()]
+    }
+
+    /// `player`'s decision by `pilot` in the current state, from its own stream.
+    pub fn decide(&mut self, player: Player, pilot: &mut dyn Pilot) -> Maneuver {
+        pilot.decide(
+            &self.game,
+            &self.state,
+            player,
+            &mut self.rngs[player.index()],
+        )
+    }
+
+    /// Flies one joint maneuver (both chosen simultaneously), appending every substep
+    /// to `record` if given. A match that is over does not move: returns false.
+    pub fn step(
+        &mut self,
+        joint: [Maneuver; 2],
+        record: Option<&mut Vec<[AircraftState; 2]>>,
+    ) -> bool {
+        if self.is_over() {
+            return false;
+        }
+        self.state = match record {
+            Some(out) => self.game.step_recording(&self.state, joint, out),
+            None => self.game.step(&self.state, joint),
+        };
+        self.maneuvers += 1;
+        true
+    }
+
+    /// Back to the initial state, the streams to their start.
+    pub fn reset(&mut self) {
+        self.state = self.initial;
+        self.maneuvers = 0;
+        self.rngs = Self::streams(self.seed);
+    }
+}

@@ -1,0 +1,7 @@
+//! Playing: the tactics (pilots), the game runner (Algorithm 3) and Monte Carlo
+//! studies.
+
+pub mod engagement;
+pub mod runner;
+pub mod study;
+pub mod tactics;
