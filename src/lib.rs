@@ -69,6 +69,8 @@ pub mod engine;
 pub mod error;
 pub mod model;
 pub mod play;
+#[cfg(all(feature = "plot", not(target_arch = "wasm32")))]
+pub mod plot;
 
 // The public paths of every module, as before the grouping into folders.
 pub use boundary::decode as api;

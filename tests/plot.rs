@@ -1,10 +1,7 @@
-#![cfg(not(target_arch = "wasm32"))]
-//! Tests of the CLI's plotting module. The module belongs to the `dogfight` binary, so it is
-//! compiled into this test crate straight from its file.
+#![cfg(all(not(target_arch = "wasm32"), feature = "plot"))]
+//! Tests of the plotting module (`smcts_dogfight::plot`, the `plot` feature).
 
-#[allow(dead_code)]
-#[path = "../src/bin/dogfight/plot.rs"]
-mod plot;
+use smcts_dogfight::plot;
 
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};

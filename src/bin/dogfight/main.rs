@@ -22,7 +22,6 @@ mod options;
 #[cfg(not(target_arch = "wasm32"))]
 mod play;
 #[cfg(not(target_arch = "wasm32"))]
-mod plot;
 #[cfg(not(target_arch = "wasm32"))]
 mod plot_game;
 #[cfg(not(target_arch = "wasm32"))]

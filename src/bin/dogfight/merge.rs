@@ -250,7 +250,7 @@ pub fn run(a: MergeArgs, out: &mut dyn Write) -> CliResult {
         .into());
     }
     if let Some(p) = &a.plot {
-        crate::plot::check_target(p).map_err(CliError::Plot)?;
+        smcts_dogfight::plot::check_target(p).map_err(CliError::Plot)?;
     }
     let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
     // Pass 2: rows in game order, each checked against the study.

@@ -10,8 +10,8 @@ use smcts_dogfight::study::{self, StudyConfig};
 
 use crate::error::{CliError, CliResult};
 use crate::options::clock;
-use crate::plot;
 use crate::study::{StudySpec, label_of};
+use smcts_dogfight::plot;
 
 /// Arguments of `dogfight plot-game`.
 #[derive(Args, Debug)]

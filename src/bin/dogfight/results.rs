@@ -16,8 +16,8 @@ use smcts_dogfight::study::{self, Case, StudyConfig, Summary, summarize};
 use smcts_dogfight::{Error, Player, Tactic};
 
 use crate::error::{CliError, CliResult};
-use crate::plot;
 use crate::study::{bars, run_games};
+use smcts_dogfight::plot;
 
 /// Arguments of `dogfight results`.
 #[derive(Args, Debug)]

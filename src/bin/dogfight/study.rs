@@ -20,7 +20,7 @@ use smcts_dogfight::study::{
 
 use crate::error::{CliError, CliResult};
 use crate::options::{SearchOpts, clock, parse_seed, threads};
-use crate::plot;
+use smcts_dogfight::plot;
 
 /// What defines a study on the command line: a paper case or a custom setup.
 #[derive(Args, Debug, Clone)]
