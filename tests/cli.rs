@@ -549,7 +549,7 @@ fn study_json_csv_plot_and_shards_merge_exactly() {
         (vec!["study", "--shard", "x"], "K/N"),
         (
             vec!["study", "--case", "II", "--p1", "greedy"],
-            "--case fixes both tactics",
+            "a case fixes both tactics",
         ),
         (vec!["study", "--threads", "0"], "threads"),
         (

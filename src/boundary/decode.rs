@@ -17,8 +17,8 @@ use crate::error::{Error, Result};
 use crate::rng::Rng;
 use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
 use crate::runner::{InitialConditions, K_GAME_PAPER, streams};
-use crate::search::{Budget, FinalMove, SearchConfig, SelectionPolicy};
-use crate::study::{Case, StudyConfig};
+use crate::search::SearchConfig;
+use crate::study::StudyConfig;
 use crate::tactics::Tactic;
 
 /// Decodes `json` into `T`; errors carry the path below `field`.
@@ -242,32 +242,13 @@ pub fn study(json: &str) -> Result<StudyConfig> {
         None => TerminalCheck::Substep,
     };
     let seed = whole_number("seed", d.seed)?;
-    let mut cfg = match &d.case {
-        Some(c) => {
-            if d.p1.is_some() || d.p2.is_some() {
-                return Err(Error::Inconsistent {
-                    field: "study".into(),
-                    rule: "a case fixes both tactics; leave out p1/p2 or case".into(),
-                });
-            }
-            c.parse::<Case>()?.config(d.games, seed, check)
-        }
-        None => StudyConfig::paper(
-            [
-                d.p1.as_deref()
-                    .unwrap_or("mg")
-                    .parse()
-                    .map_err(|e: Error| e.within("p1"))?,
-                d.p2.as_deref()
-                    .unwrap_or("mg")
-                    .parse()
-                    .map_err(|e: Error| e.within("p2"))?,
-            ],
-            d.games,
-            seed,
-            check,
-        ),
+    let named = |field: &str, t: &Option<String>| -> Result<Option<Tactic>> {
+        t.as_deref()
+            .map(|t| t.parse().map_err(|e: Error| e.within(field)))
+            .transpose()
     };
+    let tactics = [named("p1", &d.p1)?, named("p2", &d.p2)?];
+    let mut cfg = StudyConfig::named(d.case.as_deref(), tactics, d.games, seed, check)?;
     if let Some(a) = d.aircraft1 {
         cfg.aircraft[0] = a;
     }
@@ -323,15 +304,6 @@ pub fn matrix_search(matrix: &str, options: &str) -> Result<(Vec<Vec<f64>>, Sear
         decode("options", options)?
     };
     let iterations = whole_number("iterations", o.iterations)?;
-    let config = SearchConfig {
-        policy: SelectionPolicy::from_name(&o.policy)?,
-        final_move: FinalMove::from_name(&o.final_move)?,
-        budget: Budget {
-            iterations: Some(iterations),
-            ..Budget::default()
-        },
-        ..SearchConfig::PAPER_M
-    };
-    config.validate()?;
+    let config = crate::search::matrix::config(&o.policy, None, &o.final_move, iterations)?;
     Ok((rows, config, whole_number("seed", o.seed)?))
 }

@@ -146,6 +146,36 @@ impl StudyConfig {
         }
     }
 
+    /// A study's base from what a user names: a paper case (its tactics and aircraft),
+    /// or else a pair of tactics (MG where none is named) with the paper's aircraft. A
+    /// case fixes both tactics, so naming one as well is refused. The CLI's flags and the
+    /// JS decoder both start here.
+    pub fn named(
+        case: Option<&str>,
+        tactics: [Option<Tactic>; 2],
+        games: u32,
+        seed: u64,
+        check: TerminalCheck,
+    ) -> Result<StudyConfig> {
+        match case {
+            Some(c) => {
+                if tactics.iter().any(Option::is_some) {
+                    return Err(Error::Inconsistent {
+                        field: "p1/p2".into(),
+                        rule: "a case fixes both tactics; leave out p1/p2 or the case".into(),
+                    });
+                }
+                Ok(c.parse::<Case>()?.config(games, seed, check))
+            }
+            None => Ok(StudyConfig::paper(
+                tactics.map(|t| t.unwrap_or(Tactic::Mg)),
+                games,
+                seed,
+                check,
+            )),
+        }
+    }
+
     /// Checks every part and builds the engagement.
     pub fn validate(&self) -> Result<Dogfight> {
         if self.games == 0 || self.games > MAX_GAMES {

@@ -187,6 +187,17 @@ impl Tactic {
         Ok(t)
     }
 
+    /// Sets the options of a `key=value,key=value` list in order (what follows the `:`
+    /// of a tactic string), each as [`Tactic::with_option`].
+    pub fn with_options(self, list: &str) -> Result<Tactic> {
+        let mut t = self;
+        for kv in list.split(',').filter(|x| !x.trim().is_empty()) {
+            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            t = t.with_option(k, v)?;
+        }
+        Ok(t)
+    }
+
     /// Chooses a maneuver for `me` in `state` (a terminal state gets `Hold`).
     pub fn decide(
         &self,
@@ -329,12 +340,8 @@ impl FromStr for Tactic {
         let t = s.trim().to_ascii_lowercase();
         let unknown = || Error::parse("tactic", s, format!("one of {}", Tactic::NAMES.join(", ")));
         if let Some((name, opts)) = t.split_once(':') {
-            let mut tactic: Tactic = name.parse()?;
-            for kv in opts.split(',').filter(|x| !x.trim().is_empty()) {
-                let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
-                tactic = tactic.with_option(k, v)?;
-            }
-            return Ok(tactic);
+            let tactic: Tactic = name.parse()?;
+            return tactic.with_options(opts);
         }
         match t.as_str() {
             "smcts" => Ok(Tactic::smcts(PlayoutPolicy::Random)),

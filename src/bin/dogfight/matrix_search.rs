@@ -5,9 +5,7 @@ use std::io::Write;
 use clap::Args;
 use serde_json::json;
 
-use smcts_dogfight::Error;
-use smcts_dogfight::search::matrix::matrix_search;
-use smcts_dogfight::search::{Budget, FinalMove, SearchConfig, SelectionPolicy};
+use smcts_dogfight::search::matrix;
 
 use crate::error::{CliError, CliResult};
 use crate::options::parse_seed;
@@ -42,32 +40,9 @@ pub struct MatrixSearchArgs {
 /// Runs the search and writes each player's strategy next to the Nash strategy.
 pub fn run(a: MatrixSearchArgs, out: &mut dyn Write) -> CliResult {
     let rows = parse_matrix(&a.matrix)?;
-    let mut policy = SelectionPolicy::from_name(&a.policy)?;
-    if let Some(x) = a.explore {
-        match &mut policy {
-            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                *gamma = x
-            }
-            SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => *c = x,
-            SelectionPolicy::Thompson { .. } => {
-                return Err(Error::Inconsistent {
-                    field: "explore".into(),
-                    rule: "does not apply to policy thompson".into(),
-                }
-                .into());
-            }
-        }
-    }
-    let config = SearchConfig {
-        policy,
-        final_move: FinalMove::from_name(&a.final_move)?,
-        budget: Budget {
-            iterations: Some(a.iterations),
-            ..Budget::default()
-        },
-        ..SearchConfig::PAPER_M
-    };
-    let r = matrix_search(&rows, &config, a.seed)?;
+    let config = matrix::config(&a.policy, a.explore, &a.final_move, a.iterations)?;
+    let policy = config.policy;
+    let r = matrix::matrix_search(&rows, &config, a.seed)?;
     let text = if a.json {
         json!({
             "policy": policy.name(),

@@ -168,12 +168,10 @@ impl SearchOpts {
     pub fn tactic(&self, field: &str, text: &str) -> Result<Tactic, Error> {
         let (name, own) = text.split_once(':').unwrap_or((text, ""));
         let t: Tactic = name.parse().map_err(|e: Error| e.within(field))?;
-        let mut t = self.apply(field, t)?;
-        for kv in own.split(',').filter(|x| !x.trim().is_empty()) {
-            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
-            t = t.with_option(k, v).map_err(|e| e.within(field))?;
-        }
-        Ok(t)
+        // The shared knobs first, so that the tactic's own options win.
+        self.apply(field, t)?
+            .with_options(own)
+            .map_err(|e| e.within(field))
     }
 
     /// Applies the shared knobs to `t` if it is a search tactic.

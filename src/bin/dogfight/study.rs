@@ -14,9 +14,7 @@ use serde_json::{Value, json};
 use smcts_dogfight::Error;
 use smcts_dogfight::aircraft::AircraftParams;
 use smcts_dogfight::rules::TerminalCheck;
-use smcts_dogfight::study::{
-    self, Case, GameResult, StudyConfig, Summary, Tally, play_game_with_clock,
-};
+use smcts_dogfight::study::{self, GameResult, StudyConfig, Summary, Tally, play_game_with_clock};
 
 use crate::error::{CliError, CliResult};
 use crate::options::{SearchOpts, clock, parse_seed, threads};
@@ -28,12 +26,13 @@ pub struct StudySpec {
     /// One of the paper's cases (Table 3): I, II, III, IV. Without it: the custom setup.
     #[arg(long)]
     pub case: Option<String>,
-    /// Aircraft 1's tactic (custom setup; a search tactic also takes the search flags).
-    #[arg(long, default_value = "mg")]
-    pub p1: String,
-    /// Aircraft 2's tactic.
-    #[arg(long, default_value = "mg")]
-    pub p2: String,
+    /// Aircraft 1's tactic (custom setup, default mg; a search tactic also takes the
+    /// search flags).
+    #[arg(long)]
+    pub p1: Option<String>,
+    /// Aircraft 2's tactic (custom setup, default mg).
+    #[arg(long)]
+    pub p2: Option<String>,
     /// Aircraft 1's roll rate, deg/s (custom setup).
     #[arg(long, allow_hyphen_values = true)]
     pub p1_roll_rate: Option<f64>,
@@ -75,41 +74,19 @@ impl StudySpec {
     /// The study this describes.
     pub fn config(&self) -> Result<StudyConfig, Error> {
         let check: TerminalCheck = self.check.parse()?;
-        let mut cfg = match &self.case {
-            Some(c) => c.parse::<Case>()?.config(self.games, self.seed, check),
-            None => StudyConfig {
-                k_game: self.k_game,
-                ..StudyConfig::paper(
-                    [self.p1.parse()?, self.p2.parse()?],
-                    self.games,
-                    self.seed,
-                    check,
-                )
-            },
+        let named = |field: &str, t: &Option<String>| {
+            t.as_deref()
+                .map(|text| self.search.tactic(field, text))
+                .transpose()
         };
-        if self.case.is_some() && (self.p1 != "mg" || self.p2 != "mg") {
-            return Err(Error::Inconsistent {
-                field: "p1/p2".into(),
-                rule: "a --case fixes both tactics; use the search flags to change SMCTS-M's knobs, or leave out --case".into(),
-            });
-        }
-        let names = [
-            if self.case.is_some() {
-                None
-            } else {
-                Some(&self.p1)
-            },
-            if self.case.is_some() {
-                None
-            } else {
-                Some(&self.p2)
-            },
-        ];
-        for (i, field) in ["p1", "p2"].iter().enumerate() {
-            cfg.tactics[i] = match names[i] {
-                Some(text) => self.search.tactic(field, text)?,
-                None => self.search.apply(field, cfg.tactics[i])?,
-            };
+        let tactics = [named("p1", &self.p1)?, named("p2", &self.p2)?];
+        let mut cfg =
+            StudyConfig::named(self.case.as_deref(), tactics, self.games, self.seed, check)?;
+        // The search flags also reach a case's SMCTS-M (its only way to change knobs).
+        if self.case.is_some() {
+            for (i, field) in ["p1", "p2"].iter().enumerate() {
+                cfg.tactics[i] = self.search.apply(field, cfg.tactics[i])?;
+            }
         }
         // As in `play`: knobs that no player can use are a mistake, not a no-op.
         self.search.check_used(&cfg.tactics)?;
@@ -243,22 +220,9 @@ pub fn run_games(
     Ok((all, wall))
 }
 
-/// The summary as JSON (the CLI's snake_case keys).
+/// The summary as JSON: the core's own encoding, the same as the JS API's.
 pub fn summary_json(s: &Summary) -> Value {
-    json!({
-        "games": s.games,
-        "wins1": s.wins1,
-        "wins2": s.wins2,
-        "draws": s.draws,
-        "p_w1": s.p_w1,
-        "p_w2": s.p_w2,
-        "p_d": s.p_d,
-        "ci": {"p_w1": s.ci.p_w1, "p_w2": s.ci.p_w2, "p_d": s.ci.p_d},
-        "mean_win_time1": s.mean_win_time1,
-        "mean_win_time2": s.mean_win_time2,
-        "mean_win_time": s.mean_win_time,
-        "decisions": s.decisions,
-    })
+    serde_json::to_value(s).unwrap_or(Value::Null)
 }
 
 fn describe(cfg: &StudyConfig) -> String {

@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{NoClock, Search, SearchConfig};
-use crate::error::Result;
+use super::{Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy};
+use crate::error::{Error, Result};
 use crate::game::{MatrixGame, MatrixState, Player};
 use crate::solver;
 
@@ -37,6 +37,44 @@ pub struct MatrixSearchResult {
     pub nash_col: Vec<f64>,
     /// Iterations run.
     pub iterations: u64,
+}
+
+/// The search configuration of a matrix search: `policy` by name (with its
+/// exploration parameter `explore`, gamma for EXP3 / regret matching, c for UCB1 /
+/// UCB1-Tuned, if given), `iterations`, and the final-move rule whose distribution is
+/// reported, by name.
+pub fn config(
+    policy: &str,
+    explore: Option<f64>,
+    final_move: &str,
+    iterations: u64,
+) -> Result<SearchConfig> {
+    let mut policy = SelectionPolicy::from_name(policy)?;
+    if let Some(x) = explore {
+        match &mut policy {
+            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
+                *gamma = x
+            }
+            SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => *c = x,
+            SelectionPolicy::Thompson { .. } => {
+                return Err(Error::Inconsistent {
+                    field: "explore".into(),
+                    rule: "does not apply to policy thompson".into(),
+                });
+            }
+        }
+    }
+    let config = SearchConfig {
+        policy,
+        final_move: FinalMove::from_name(final_move)?,
+        budget: Budget {
+            iterations: Some(iterations),
+            ..Budget::default()
+        },
+        ..SearchConfig::PAPER_M
+    };
+    config.validate()?;
+    Ok(config)
 }
 
 /// Runs the SMCTS engine on the one-shot game `rows` and reports each player's final
