@@ -46,9 +46,11 @@ export class Pool extends EventTarget {
    *   so that the page compiles the wasm once
    * @param {(pool: Pool) => void} [o.onChange] called when workers start, die or are
    *   replaced (also dispatched as a `change` event)
+   * @param {boolean} [o.testHooks] lets `testHook` fault the workers on purpose (tests only)
    */
-  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange } = {}) {
+  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange, testHooks = false } = {}) {
     super();
+    this.testHooks = testHooks === true;
     this.wasm = wasm;
     this.wasmModule = wasmModule;
     this.size = Math.max(1, Math.min(64, size ?? (globalThis.navigator?.hardwareConcurrency || 2)));
@@ -73,9 +75,20 @@ export class Pool extends EventTarget {
     return this.slots.filter((s) => s.worker && s.ready).length;
   }
 
-  /** Makes worker `i` throw an uncaught error (as a real fault would). */
+  /**
+   * Sets off a fault in worker `i` (see worker.js's TEST_HOOKS): `crash` (an uncaught
+   * error), `close` (the worker ends itself silently), `hang` (a busy loop that never
+   * yields), `grow-memory` (the next large allocation traps). Throws unless the pool
+   * was created with `testHooks: true`.
+   */
+  testHook(i, hook) {
+    if (!this.testHooks) throw new Error('this pool was not created with testHooks');
+    this.slots[i % this.size].worker?.postMessage({ type: 'test-hook', hook });
+  }
+
+  /** Makes worker `i` throw an uncaught error (as a real fault would); tests only. */
   crash(i) {
-    this.slots[i % this.size].worker?.postMessage({ type: 'crash' });
+    this.testHook(i, 'crash');
   }
 
   /** Terminates worker `i` abruptly, as if it had died; it is replaced. */
@@ -131,7 +144,7 @@ export class Pool extends EventTarget {
         this.#died(slot, ev.message ?? 'error');
       };
       worker.onmessageerror = () => this.#died(slot, 'message error');
-      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule });
+      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule, testHooks: this.testHooks });
     });
   }
 

@@ -35,11 +35,24 @@ export function loadWasm() {
   return loading;
 }
 
+/** Pool options a test harness may set before the page loads, as
+ * `globalThis.smctsDogfightPoolOptions` (short timeouts, test hooks); nothing else is
+ * read from it. */
+const PAGE_POOL_OPTIONS = ['testHooks'];
+
+function poolOptionsFromPage() {
+  const given = globalThis.smctsDogfightPoolOptions;
+  const o = {};
+  if (!given || typeof given !== 'object') return o;
+  for (const k of PAGE_POOL_OPTIONS) if (Object.hasOwn(given, k)) o[k] = given[k];
+  return o;
+}
+
 /** The page's shared pool (started on first use); pair every call with releasePool. */
 export async function acquirePool() {
   const { module } = await loadWasm();
   users += 1;
-  pool ??= new Pool({ wasm, wasmModule: module, module: glueUrl });
+  pool ??= new Pool({ ...poolOptionsFromPage(), wasm, wasmModule: module, module: glueUrl });
   return pool;
 }
 

@@ -12,12 +12,15 @@
 //   replay { study, index }                -> result { replay } (one study game's frames)
 //   cancel { target }                      -> the running request `target` stops and
 //                                             replies error { cancelled: true }
-//   crash                                  -> throws an uncaught error (tests of the
-//                                             pool's recovery)
+//   test-hook { hook }                     -> a fault on purpose, for the tests of the
+//                                             pool's recovery; ignored unless init had
+//                                             `testHooks: true` (see TEST_HOOKS)
 // Work is cut into slices of about 10 ms with a macrotask yield between slices, so a
 // cancel message is seen promptly and progress flows.
 
 let wasm = null;
+let exports = null; // the instance's exports (its memory, for the grow-memory hook)
+let testHooks = false;
 const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
 const kept = new Map(); // key (config, player, tactic) -> { moves, search }: trees kept for reuse
@@ -164,14 +167,48 @@ async function matrixRuns(msg) {
   post({ type: 'result', id: msg.id, points });
 }
 
+/** Faults on purpose, one per way a worker can fail in the field. Only honoured when
+ * the pool was created with `testHooks`, so that no page message can set them off. */
+const TEST_HOOKS = {
+  /** An uncaught error: reaches the page as the worker's error event. */
+  crash() {
+    // Outside any promise so that it is uncaught.
+    setTimeout(() => {
+      throw new Error('worker crash requested');
+    });
+  },
+  /** The worker ends itself: no error event, no reply, ever. */
+  close() {
+    self.close();
+  },
+  /** A busy loop that never yields: the worker is alive but deaf. */
+  hang() {
+    for (;;);
+  },
+  /** Grows the wasm memory to (nearly) wasm32's 4 GiB, so that the next allocation the
+   * heap cannot serve from its free lists fails and traps, as a real out-of-memory
+   * would. memory.grow only reserves address space: the pages are never touched. */
+  'grow-memory'() {
+    const memory = exports.memory;
+    for (let pages = 65536; pages >= 1; ) {
+      try {
+        memory.grow(pages);
+      } catch {
+        pages = Math.floor(pages / 2);
+      }
+    }
+  },
+};
+
 async function handle(msg) {
   switch (msg.type) {
     case 'init': {
       const mod = await import(msg.module ?? './pkg/smcts_dogfight.js');
       // A compiled module from the page (compiled once per page), else the URL.
       const source = msg.wasmModule ?? msg.wasmUrl;
-      await mod.default(source ? { module_or_path: source } : undefined);
+      exports = await mod.default(source ? { module_or_path: source } : undefined);
       wasm = mod;
+      testHooks = msg.testHooks === true;
       post({ type: 'ready', id: msg.id, version: mod.version() });
       return;
     }
@@ -197,11 +234,8 @@ self.onmessage = (event) => {
     cancelled.add(msg.target);
     return;
   }
-  if (msg.type === 'crash') {
-    // Outside any promise so that it reaches the page as the worker's error event.
-    setTimeout(() => {
-      throw new Error('worker crash requested');
-    });
+  if (msg.type === 'test-hook') {
+    if (testHooks && Object.hasOwn(TEST_HOOKS, msg.hook)) TEST_HOOKS[msg.hook]();
     return;
   }
   // One request runs at a time per worker, so a cancel still pending is stale.

@@ -311,7 +311,10 @@ export function useBrowser({ root = process.env.E2E_WWW || path.join(REPO, 'www'
       return server;
     },
     /// A fresh context and page, navigated to `target` (see Session.goto) unless null.
-    async open(target = '', { viewport: vp = viewport } = {}) {
+    /// `poolOptions`: the worker pool options the page's runtime.js reads from
+    /// `window.smctsDogfightPoolOptions` (test hooks, short watchdog timeouts), set
+    /// before any of the page's scripts run.
+    async open(target = '', { viewport: vp = viewport, poolOptions = null } = {}) {
       if (!env.browser) throw new Error('useBrowser: the browser did not start (see the before hook error)');
       const context = await env.browser.newContext({ viewport: vp, serviceWorkers: 'block' });
       context.setDefaultTimeout(TIMEOUTS.action);
@@ -321,6 +324,9 @@ export function useBrowser({ root = process.env.E2E_WWW || path.join(REPO, 'www'
         (u) => !env.isOurs(u.href) && !u.protocol.startsWith('data') && !u.protocol.startsWith('blob'),
         (r) => r.abort('blockedbyclient'),
       );
+      if (poolOptions) {
+        await context.addInitScript((o) => { window.smctsDogfightPoolOptions = o; }, poolOptions);
+      }
       const page = await context.newPage();
       const session = new Session(context, page, env.url);
       env.sessions.add(session);

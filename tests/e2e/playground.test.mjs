@@ -25,9 +25,10 @@ const TACTIC_KINDS = ['hold', 'random', 'greedy', 'mg', 'mg2', 'mg3', 'smcts', '
 /// maneuvers, so a few steps are sure to leave the engagement ongoing.
 const FAR_STARTS = 's1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0';
 
-/// Opens the page with `hash` (without '#') and waits for dogfight.ready.
-async function openPage(hash = '') {
-  const s = await env.open(hash ? `#${hash}` : '');
+/// Opens the page with `hash` (without '#') and waits for dogfight.ready;
+/// `poolOptions` go to the page's worker pool (see harness.mjs, `open`).
+async function openPage(hash = '', { poolOptions } = {}) {
+  const s = await env.open(hash ? `#${hash}` : '', { poolOptions });
   await s.ready();
   return s;
 }
@@ -393,7 +394,7 @@ test('4b. a study row replays its game in the arena', { timeout: 120_000 }, asyn
 });
 
 test('5. a worker killed mid-study is replaced and the study completes with all games', { timeout: 180_000 }, async () => {
-  const s = await openPage();
+  const s = await openPage('', { poolOptions: { testHooks: true } });
   const spec = { caseName: 'II', games: 40, seed: 43 };
   await s.byTestId('study-case').selectOption(spec.caseName);
   await setNumber(s, 'study-games', spec.games);
