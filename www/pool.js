@@ -34,7 +34,29 @@ export class Cancelled extends Error {
 
 const MAX_ATTEMPTS = 3;
 
+/** Watchdog timings (ms), each overridable by the constructor's option of that name. */
+export const POOL_DEFAULTS = Object.freeze({
+  /** How often a busy worker beats (sent to the workers). */
+  heartbeatMs: 250,
+  /** A worker silent this long (no beat, progress, reply or pong) is dead or hung. */
+  watchdogMs: 5000,
+  /** An idle worker silent this long is pinged. */
+  pingMs: 1000,
+  /** A cancelled task still running this long after the cancel has its worker
+   * terminated: a worker inside one long wasm call cannot see the cancel. */
+  cancelGraceMs: 300,
+  /** A worker not ready this long after it was started did not start. */
+  startMs: 60_000,
+});
+
 export class Pool extends EventTarget {
+  /** The watchdog's interval, or null once destroyed. */
+  #watchTimer = null;
+  /** When the watchdog last ran (performance.now()). */
+  #lastWatch = 0;
+  /** One-shot timers (cancel graces), cleared by destroy(). */
+  #timers = new Set();
+
   /**
    * @param {object} o
    * @param {object} o.wasm the page's initialised wasm module (for merging reports)
@@ -47,8 +69,13 @@ export class Pool extends EventTarget {
    * @param {(pool: Pool) => void} [o.onChange] called when workers start, die or are
    *   replaced (also dispatched as a `change` event)
    * @param {boolean} [o.testHooks] lets `testHook` fault the workers on purpose (tests only)
+   * @param {number} [o.heartbeatMs] see POOL_DEFAULTS, like the four below
+   * @param {number} [o.watchdogMs]
+   * @param {number} [o.pingMs]
+   * @param {number} [o.cancelGraceMs]
+   * @param {number} [o.startMs]
    */
-  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange, testHooks = false } = {}) {
+  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange, testHooks = false, ...timing } = {}) {
     super();
     this.testHooks = testHooks === true;
     this.wasm = wasm;
@@ -57,17 +84,29 @@ export class Pool extends EventTarget {
     this.workerUrl = workerUrl ?? new URL('./worker.js', import.meta.url);
     this.module = module ?? new URL('./pkg/smcts_dogfight.js', import.meta.url).href;
     this.wasmUrl = wasmUrl;
+    /** The watchdog timings in use (POOL_DEFAULTS, overridden by the options given). */
+    this.timing = { ...POOL_DEFAULTS };
+    for (const k of Object.keys(POOL_DEFAULTS)) {
+      const v = timing[k];
+      if (Number.isFinite(v) && v > 0) this.timing[k] = v;
+    }
     this.onChange = (pool) => {
       onChange?.(pool);
       this.dispatchEvent(new Event('change'));
     };
     /** How many workers were replaced after a death. */
     this.replaced = 0;
+    /** The last death: `{ index, why }` (for the status line and tests), or null. */
+    this.lastDeath = null;
     this.queue = [];
     this.nextId = 1;
     this.destroyed = false;
-    this.slots = Array.from({ length: this.size }, (_, index) => ({ index, worker: null, ready: false, task: null }));
+    this.slots = Array.from({ length: this.size }, (_, index) => ({ index, worker: null, ready: false, task: null, heard: 0, pinged: false }));
     this.ready = Promise.all(this.slots.map((s) => this.#spawn(s)));
+    const { watchdogMs, pingMs } = this.timing;
+    this.tickMs = Math.max(10, Math.min(pingMs, watchdogMs / 4));
+    this.#lastWatch = performance.now();
+    this.#watchTimer = setInterval(() => this.#watch(), this.tickMs);
   }
 
   /** Live workers (started and not dead). */
@@ -96,17 +135,59 @@ export class Pool extends EventTarget {
     this.#died(this.slots[i % this.size], 'killed');
   }
 
-  /** Terminates every worker and rejects what is pending. */
+  /** Terminates every worker, rejects what is pending and stops every timer. */
   destroy() {
     this.destroyed = true;
+    clearInterval(this.#watchTimer);
+    this.#watchTimer = null;
+    for (const id of this.#timers) clearTimeout(id);
+    this.#timers.clear();
     for (const s of this.slots) {
       s.worker?.terminate();
       s.worker = null;
-      if (s.task) s.task.reject(new Cancelled());
+      if (s.task && !s.task.cancelled) s.task.reject(new Cancelled());
       s.task = null;
     }
     for (const t of this.queue) t.reject(new Cancelled());
     this.queue = [];
+  }
+
+  /** A one-shot timer that destroy() clears. */
+  #later(fn, ms) {
+    const id = setTimeout(() => {
+      this.#timers.delete(id);
+      fn();
+    }, ms);
+    this.#timers.add(id);
+  }
+
+  /** The watchdog: a worker silent for longer than `watchdogMs` (no beat, no progress,
+   * no reply, no pong) is dead or hung, whether busy or idle, and is replaced; idle
+   * workers are pinged so that they have something to say. */
+  #watch() {
+    if (this.destroyed) return;
+    const now = performance.now();
+    const { watchdogMs, pingMs, startMs } = this.timing;
+    // A main thread that was itself stalled (a long task, a throttled background tab)
+    // has not read what the workers sent meanwhile: their silence proves nothing yet.
+    const stalled = now - this.#lastWatch > 2 * this.tickMs + 100;
+    this.#lastWatch = now;
+    for (const slot of this.slots) {
+      if (!slot.worker) continue;
+      if (stalled) {
+        slot.heard = now;
+        continue;
+      }
+      const silent = now - slot.heard;
+      if (!slot.ready) {
+        if (silent > startMs) this.#died(slot, `did not start within ${startMs} ms`);
+      } else if (silent > watchdogMs) {
+        this.#died(slot, `silent for ${Math.round(silent)} ms`);
+      } else if (!slot.task && silent >= pingMs && !slot.pinged) {
+        slot.pinged = true;
+        slot.worker.postMessage({ type: 'ping', id: this.nextId++ });
+      }
+    }
   }
 
   /** A module worker from `workerUrl`, or, where the page's origin is opaque (a
@@ -133,23 +214,31 @@ export class Pool extends EventTarget {
     const worker = this.#newWorker(slot);
     slot.worker = worker;
     slot.ready = false;
+    slot.heard = performance.now();
+    slot.pinged = false;
     return new Promise((resolve, reject) => {
       const id = this.nextId++;
       slot.initId = id;
+      slot.rejectStart = reject;
       worker.onmessage = (ev) => this.#message(slot, worker, ev.data, resolve);
       worker.onerror = (ev) => {
         // Handled here: replacing the worker is the answer, not a console error.
         ev.preventDefault();
-        if (!slot.ready) reject(new Error(`worker ${slot.index} failed to start: ${ev.message ?? 'error'}`));
+        if (slot.worker !== worker) return;
         this.#died(slot, ev.message ?? 'error');
       };
-      worker.onmessageerror = () => this.#died(slot, 'message error');
-      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule, testHooks: this.testHooks });
+      worker.onmessageerror = () => {
+        if (slot.worker === worker) this.#died(slot, 'message error');
+      };
+      const { heartbeatMs } = this.timing;
+      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule, testHooks: this.testHooks, heartbeatMs });
     });
   }
 
   #message(slot, worker, msg, resolveReady) {
     if (slot.worker !== worker) return; // a reply from a worker already replaced
+    slot.heard = performance.now();
+    slot.pinged = false;
     if (msg.type === 'ready' && msg.id === slot.initId) {
       slot.ready = true;
       slot.failures = 0;
@@ -158,41 +247,54 @@ export class Pool extends EventTarget {
       this.#pump();
       return;
     }
+    if (msg.type === 'error' && msg.id === slot.initId && !slot.ready) {
+      this.#died(slot, msg.message);
+      return;
+    }
+    if (msg.type === 'fatal') {
+      // The instance trapped (maybe while idle, freeing something): replace it, and
+      // redo what it held.
+      this.#died(slot, msg.message);
+      return;
+    }
+    if (msg.type === 'pong' || msg.type === 'beat') return;
     const task = slot.task;
     if (!task || task.id !== msg.id) return;
     if (msg.type === 'progress') {
-      task.onProgress?.(msg);
+      if (!task.cancelled) task.onProgress?.(msg);
+      return;
+    }
+    if (msg.type === 'error' && msg.fatal) {
+      // The instance trapped: redo the task on a fresh one.
+      this.#died(slot, msg.message);
       return;
     }
     slot.task = null;
-    if (msg.type === 'result') task.resolve(msg);
-    else if (msg.type === 'error') {
-      if (msg.cancelled) task.reject(new Cancelled());
-      else if (msg.fatal) {
-        // The instance trapped: redo the task on a fresh one.
-        slot.task = task;
-        this.#died(slot, msg.message);
-        return;
-      } else task.reject(new Error(msg.message));
+    // A cancelled task was rejected when it was cancelled: its end only frees the slot.
+    if (!task.cancelled) {
+      if (msg.type === 'result') task.resolve(msg);
+      else if (msg.type === 'error') task.reject(msg.cancelled ? new Cancelled() : new Error(msg.message));
     }
     this.#pump();
   }
 
   #died(slot, why) {
-    if (this.destroyed) return;
+    if (this.destroyed || !slot.worker) return;
     const wasReady = slot.ready;
-    slot.worker?.terminate();
+    slot.worker.terminate();
     slot.worker = null;
     slot.ready = false;
+    if (!wasReady) slot.rejectStart?.(new Error(`worker ${slot.index} failed to start: ${why}`));
     const task = slot.task;
     slot.task = null;
-    if (task) {
+    if (task && !task.cancelled) {
       task.attempts += 1;
       task.onRestart?.();
       if (task.attempts >= MAX_ATTEMPTS) task.reject(new Error(`a worker died ${task.attempts} times on this task (${why})`));
       else this.queue.unshift(task);
     }
     this.replaced += 1;
+    this.lastDeath = { index: slot.index, why };
     this.onChange(this);
     // A worker that cannot even start (missing script or wasm) is not retried forever.
     slot.failures = wasReady ? 0 : (slot.failures ?? 0) + 1;
@@ -212,6 +314,8 @@ export class Pool extends EventTarget {
       const [task] = this.queue.splice(k, 1);
       task.id = this.nextId++;
       slot.task = task;
+      // The silence of an idle worker does not count against its new task.
+      slot.heard = performance.now();
       slot.worker.postMessage({ ...task.msg, id: task.id });
     }
   }
@@ -238,15 +342,25 @@ export class Pool extends EventTarget {
     return (await this.#run({ type: 'replay', study, index }, { group: 'replay' })).replay;
   }
 
-  /** Cancels every queued or running task of `group`. */
+  /** Cancels every queued or running task of `group`: each is rejected with Cancelled at
+   * once; a running one is told to stop, and if it is still running `cancelGraceMs`
+   * later (inside one long wasm call, where no message is read) its worker is
+   * terminated and replaced. A cancelled task is never redone. */
   cancel(group) {
     this.queue = this.queue.filter((t) => {
       if (t.group !== group) return true;
       t.reject(new Cancelled());
       return false;
     });
-    for (const s of this.slots) {
-      if (s.task && s.task.group === group) s.worker?.postMessage({ type: 'cancel', target: s.task.id });
+    for (const slot of this.slots) {
+      const task = slot.task;
+      if (!task || task.group !== group || task.cancelled) continue;
+      task.cancelled = true;
+      task.reject(new Cancelled());
+      slot.worker?.postMessage({ type: 'cancel', target: task.id });
+      this.#later(() => {
+        if (slot.task === task) this.#died(slot, 'still running after it was cancelled');
+      }, this.timing.cancelGraceMs);
     }
   }
 

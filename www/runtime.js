@@ -38,7 +38,7 @@ export function loadWasm() {
 /** Pool options a test harness may set before the page loads, as
  * `globalThis.smctsDogfightPoolOptions` (short timeouts, test hooks); nothing else is
  * read from it. */
-const PAGE_POOL_OPTIONS = ['testHooks'];
+const PAGE_POOL_OPTIONS = ['testHooks', 'heartbeatMs', 'watchdogMs', 'pingMs', 'cancelGraceMs', 'startMs'];
 
 function poolOptionsFromPage() {
   const given = globalThis.smctsDogfightPoolOptions;

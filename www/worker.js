@@ -1,7 +1,8 @@
 // A module Web Worker that owns one wasm instance and runs searches, decisions and
 // study slices for the page's pool (www/pool.js). Protocol: every request is
 // `{ type, id, ... }`; every reply carries the request's `id`:
-//   init                                   -> ready { version }
+//   init { heartbeatMs?, testHooks? }      -> ready { version }
+//   ping                                   -> pong (while idle; the pool's liveness check)
 //   decide { config, moves, player, tactic, seed, search }
 //                                          -> progress { iterations, nodes }* then
 //                                             result { decision } (non-search tactic) or
@@ -15,12 +16,21 @@
 //   test-hook { hook }                     -> a fault on purpose, for the tests of the
 //                                             pool's recovery; ignored unless init had
 //                                             `testHooks: true` (see TEST_HOOKS)
+// While a request runs the worker also sends beat { id } at least every `heartbeatMs`
+// (progress counts as a beat), from inside long wasm calls too (runGames and
+// replayGame call back), so that the pool can tell a long task from a dead or hung
+// worker. A worker whose wasm instance trapped is poisoned for good: it sends
+// fatal { message } once and answers every later request with error { fatal: true },
+// and the pool replaces it.
 // Work is cut into slices of about 10 ms with a macrotask yield between slices, so a
 // cancel message is seen promptly and progress flows.
 
 let wasm = null;
 let exports = null; // the instance's exports (its memory, for the grow-memory hook)
 let testHooks = false;
+let heartbeatMs = 250;
+/** Why this instance cannot be trusted any more (the first trap), or null. */
+let poisoned = null;
 const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
 const kept = new Map(); // key (config, player, tactic) -> { moves, search }: trees kept for reuse
@@ -42,6 +52,67 @@ function post(msg, transfer) {
   self.postMessage(msg, transfer ?? []);
 }
 
+/** True for a wasm trap, also when it is the cause of another error. */
+function isTrap(err) {
+  for (let e = err, depth = 0; e && depth < 8; e = e.cause, depth++) {
+    if (e instanceof WebAssembly.RuntimeError) return true;
+  }
+  return false;
+}
+
+/** Marks the instance unusable for good and tells the pool, once. */
+function poison(why) {
+  if (poisoned) return;
+  poisoned = why;
+  // Nothing of the old instance may be touched again, not even to free it.
+  engagement = null;
+  kept.clear();
+  post({ type: 'fatal', message: why });
+}
+
+/** Looks at an error that was not expected: a trap poisons the instance; anything else
+ * is followed by a cheap check that the instance still works (a failed call can leave
+ * a Rust value borrowed for good, or the allocator broken). */
+function suspect(err) {
+  if (poisoned) return;
+  if (isTrap(err)) {
+    poison(`the wasm instance trapped: ${err?.message ?? err}`);
+    return;
+  }
+  try {
+    const e = new wasm.Engagement(null);
+    e.state();
+    e.free();
+    wasm.checkTactic('smcts-m');
+  } catch (check) {
+    poison(`the wasm instance failed its health check (${check?.message ?? check}) after: ${err?.message ?? err}`);
+  }
+}
+
+/** Frees a wasm object; a failure is suspected, never thrown, so that it cannot hide
+ * the error that brought us here. */
+function release(obj) {
+  if (poisoned || !obj) return;
+  try {
+    obj.free();
+  } catch (err) {
+    suspect(err);
+  }
+}
+
+/** A heartbeat for request `id`: posts a beat at most every `heartbeatMs`. Passed to
+ * the long wasm calls, which call it from inside. */
+function beater(id) {
+  let last = performance.now();
+  return () => {
+    const now = performance.now();
+    if (now - last >= heartbeatMs) {
+      last = now;
+      post({ type: 'beat', id });
+    }
+  };
+}
+
 function movesEqualPrefix(prefix, moves) {
   if (prefix.length > moves.length) return false;
   for (let k = 0; k < prefix.length; k++) {
@@ -54,7 +125,9 @@ function movesEqualPrefix(prefix, moves) {
 function position(config, moves) {
   const key = JSON.stringify(config);
   if (!engagement || engagement.key !== key || !movesEqualPrefix(engagement.moves, moves)) {
-    engagement?.e.free();
+    const old = engagement;
+    engagement = null;
+    release(old?.e);
     engagement = { key, moves: [], e: new wasm.Engagement(config) };
   }
   for (let k = engagement.moves.length; k < moves.length; k++) {
@@ -93,14 +166,14 @@ function searchFor(msg, e) {
     return { search: tree.search, owned: false };
   }
   if (tree) {
-    tree.search.free();
     kept.delete(key);
+    release(tree.search);
   }
   // Trees of another engagement are of no further use.
   for (const [k, t] of kept) {
     if (!k.startsWith(`[${JSON.stringify(msg.config)},`)) {
-      t.search.free();
       kept.delete(k);
+      release(t.search);
     }
   }
   const search = new wasm.Search(e, msg.player, msg.tactic, msg.seed);
@@ -118,8 +191,10 @@ async function decide(msg) {
   }
   const { search, owned } = searchFor(msg, e);
   try {
-    let chunk = 64;
-    let lastPost = 0;
+    // From one iteration up: a first slice that is too long would keep a cancel (and
+    // the beats) waiting for as long as it runs.
+    let chunk = 1;
+    let lastPost = performance.now();
     for (;;) {
       const t0 = performance.now();
       const p = search.run(chunk);
@@ -128,24 +203,34 @@ async function decide(msg) {
         post({ type: 'result', id: msg.id, report: search.report(), progress: p });
         return;
       }
-      // Aim each slice at SLICE_MS: cheap playouts get bigger chunks.
-      chunk = Math.max(1, Math.min(1 << 20, Math.round(chunk * (dt > 0 ? SLICE_MS / dt : 4))));
+      // Aim each slice at SLICE_MS: cheap playouts get bigger chunks (at most 16 times
+      // bigger a slice, so that a coarse clock reading cannot blow a slice up).
+      const factor = dt > 0 ? Math.min(16, SLICE_MS / dt) : 4;
+      chunk = Math.max(1, Math.min(1 << 20, Math.round(chunk * factor)));
       if (t0 - lastPost > 50) {
-        post({ type: 'progress', id: msg.id, iterations: p.iterations, nodes: p.nodes });
+        post({ type: 'progress', id: msg.id, iterations: p.iterations, nodes: p.nodes, ceilingReached: p.ceilingReached });
         lastPost = t0;
       }
       await yieldNow();
       checkCancel(msg.id);
     }
+  } catch (err) {
+    // Before the cleanup below: after a trap the search is still marked as borrowed,
+    // and freeing it would throw an error of its own.
+    if (isTrap(err)) suspect(err);
+    // A search that failed half-way is no use to a later decision either.
+    for (const [k, t] of kept) if (t.search === search) kept.delete(k);
+    throw err;
   } finally {
-    if (owned) search.free();
+    if (owned || ![...kept.values()].some((t) => t.search === search)) release(search);
   }
 }
 
 async function games(msg) {
+  const beat = beater(msg.id);
   const results = [];
   for (let g = msg.from; g < msg.to; g++) {
-    results.push(...wasm.runGames(msg.study, g, g + 1));
+    results.push(...wasm.runGames(msg.study, g, g + 1, beat));
     post({ type: 'progress', id: msg.id, done: results.length });
     await yieldNow();
     checkCancel(msg.id);
@@ -209,6 +294,7 @@ async function handle(msg) {
       exports = await mod.default(source ? { module_or_path: source } : undefined);
       wasm = mod;
       testHooks = msg.testHooks === true;
+      if (Number.isFinite(msg.heartbeatMs) && msg.heartbeatMs > 0) heartbeatMs = msg.heartbeatMs;
       post({ type: 'ready', id: msg.id, version: mod.version() });
       return;
     }
@@ -219,7 +305,7 @@ async function handle(msg) {
     case 'matrix':
       return matrixRuns(msg);
     case 'replay': {
-      const replay = wasm.replayGame(msg.study, msg.index);
+      const replay = wasm.replayGame(msg.study, msg.index, beater(msg.id));
       post({ type: 'result', id: msg.id, replay }, [replay.frames.buffer]);
       return;
     }
@@ -238,19 +324,26 @@ self.onmessage = (event) => {
     if (testHooks && Object.hasOwn(TEST_HOOKS, msg.hook)) TEST_HOOKS[msg.hook]();
     return;
   }
+  if (msg.type === 'ping') {
+    post(poisoned ? { type: 'fatal', message: poisoned } : { type: 'pong', id: msg.id });
+    return;
+  }
+  if (poisoned) {
+    post({ type: 'error', id: msg.id, message: poisoned, cancelled: false, fatal: true });
+    return;
+  }
   // One request runs at a time per worker, so a cancel still pending is stale.
   cancelled.clear();
   handle(msg).catch((err) => {
     cancelled.delete(msg.id);
-    // A wasm trap (a panic or an out-of-bounds access) leaves the instance unusable:
-    // say so, so that the pool replaces this worker.
-    const fatal = err instanceof WebAssembly.RuntimeError;
+    const wasCancel = err?.cancelled === true;
+    if (!wasCancel) suspect(err);
     post({
       type: 'error',
       id: msg.id,
-      message: String(err?.message ?? err),
-      cancelled: err?.cancelled === true,
-      fatal,
+      message: poisoned ?? String(err?.message ?? err),
+      cancelled: wasCancel && !poisoned,
+      fatal: poisoned !== null,
     });
   });
 };

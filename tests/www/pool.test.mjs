@@ -1,12 +1,15 @@
 // The worker pool's bookkeeping (www/pool.js) with fake workers: tasks are queued and
 // handed to free workers, a dead worker's task is redone on its replacement, cancelled
-// groups stop, a worker that cannot start is not retried forever, and root-parallel
-// decisions merge one report per worker. The real workers are tested end to end in
-// tests/e2e/.
+// groups stop, a worker that cannot start is not retried forever, root-parallel
+// decisions merge one report per worker, silent deaths and hangs are caught by the
+// watchdog, and a task that does not stop when cancelled has its worker replaced. The
+// real workers are tested end to end in tests/e2e/.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-/** A scripted stand-in for a module Worker speaking worker.js's protocol. */
+/** A scripted stand-in for a module Worker speaking worker.js's protocol. A worker made
+ * `deaf` (a silent death or a hang, which look the same from outside) never answers
+ * again; `behaviour.onGames` / `onDecide` may take a request over (return true). */
 class FakeWorker {
   static all = [];
   static behaviour = {};
@@ -14,19 +17,43 @@ class FakeWorker {
     this.url = String(url);
     this.name = opts?.name;
     this.terminated = false;
+    this.deaf = false;
     this.received = [];
+    this.timers = new Set();
     FakeWorker.all.push(this);
+  }
+  /** Posts `data` to the pool unless this worker is dead or deaf. */
+  send(data) {
+    if (!this.terminated && !this.deaf) this.onmessage?.({ data });
+  }
+  /** A timer that dies with the worker. */
+  every(ms, fn) {
+    const id = setInterval(() => {
+      if (this.terminated || this.deaf) this.stopTimers();
+      else fn();
+    }, ms);
+    this.timers.add(id);
+    return id;
+  }
+  stopTimers() {
+    for (const id of this.timers) clearInterval(id);
+    this.timers.clear();
   }
   postMessage(msg) {
     if (this.terminated) return;
     this.received.push(msg);
     const b = FakeWorker.behaviour;
     setTimeout(() => {
-      if (this.terminated) return;
+      if (this.terminated || this.deaf) return;
       if (msg.type === 'init') {
         if (b.failStart) this.onerror?.({ message: 'no script', preventDefault() {} });
-        else this.onmessage?.({ data: { type: 'ready', id: msg.id, version: 'fake' } });
+        else this.send({ type: 'ready', id: msg.id, version: 'fake' });
+      } else if (msg.type === 'ping') {
+        this.send({ type: 'pong', id: msg.id });
+      } else if (msg.type === 'cancel') {
+        b.onCancel?.(this, msg);
       } else if (msg.type === 'games') {
+        if (b.onGames?.(this, msg)) return;
         if (b.dieOnGames && b.dieOnGames(this, msg)) {
           this.onerror?.({ message: 'boom', preventDefault() {} });
           return;
@@ -34,16 +61,18 @@ class FakeWorker {
         const results = [];
         for (let g = msg.from; g < msg.to; g++) {
           results.push({ index: g, by: this.name });
-          this.onmessage?.({ data: { type: 'progress', id: msg.id, done: results.length } });
+          this.send({ type: 'progress', id: msg.id, done: results.length });
         }
-        setTimeout(() => this.onmessage?.({ data: { type: 'result', id: msg.id, results } }), b.delay ?? 0);
+        setTimeout(() => this.send({ type: 'result', id: msg.id, results }), b.delay ?? 0);
       } else if (msg.type === 'decide') {
-        this.onmessage?.({ data: { type: 'result', id: msg.id, report: { seed: msg.seed, worker: this.name } } });
+        if (b.onDecide?.(this, msg)) return;
+        this.send({ type: 'result', id: msg.id, report: { seed: msg.seed, worker: this.name } });
       }
     }, 0);
   }
   terminate() {
     this.terminated = true;
+    this.stopTimers();
   }
 }
 
@@ -57,9 +86,36 @@ const fakeWasm = {
 };
 
 function fresh(behaviour = {}) {
+  for (const w of FakeWorker.all) w.terminate();
   FakeWorker.all = [];
   FakeWorker.behaviour = behaviour;
 }
+
+/** Watchdog timings short enough for unit tests (the defaults are seconds). */
+const FAST = { watchdogMs: 150, pingMs: 30, heartbeatMs: 20, cancelGraceMs: 60 };
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/** `promise`, or a rejection naming `what` after `ms` (a bound, not a speed test). */
+function within(promise, ms, what) {
+  let timer;
+  return Promise.race([
+    promise,
+    new Promise((_, reject) => { timer = setTimeout(() => reject(new Error(`${what}: not settled within ${ms} ms`)), ms); }),
+  ]).finally(() => clearTimeout(timer));
+}
+
+/** Waits until `cond()` holds, polling, for at most `ms`. */
+async function until(cond, ms, what) {
+  const t0 = Date.now();
+  while (!cond()) {
+    if (Date.now() - t0 > ms) throw new Error(`${what}: still false after ${ms} ms`);
+    await sleep(5);
+  }
+}
+
+const indices = (results) => results.map((r) => r.index);
+const range = (n) => [...Array(n).keys()];
 
 test('a study is spread over the workers and comes back in index order', async () => {
   fresh();
@@ -161,4 +217,190 @@ test('mixSeed is deterministic, 32-bit and sensitive to every part', () => {
   assert.equal(seen.size, 400, 'no collisions on a small grid');
   for (const x of seen) assert.ok(Number.isInteger(x) && x >= 0 && x < 2 ** 32);
   assert.notEqual(mixSeed(2 ** 40), mixSeed(2 ** 40 + 2 ** 33), 'high bits count');
+});
+
+// ------------------------------------------------------------------ the watchdog
+
+test('a worker that dies silently mid-study (no error event) is replaced and its slice redone', async () => {
+  let victim = null;
+  fresh({
+    onGames: (w, msg) => {
+      if (victim || msg.from !== 0) return false;
+      victim = w;
+      w.deaf = true; // self.close() or terminate() from outside: nothing more, ever
+      return true;
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST });
+  await pool.ready;
+  const results = await within(pool.study({ games: 12 }), 3000, 'the study');
+  assert.deepEqual(indices(results), range(12), 'nothing lost');
+  assert.equal(pool.replaced, 1);
+  assert.ok(victim.terminated, 'the silent worker was terminated');
+  await until(() => pool.alive() === 2, 1000, 'two workers up again');
+  pool.destroy();
+});
+
+test('a worker that hangs mid-decision is terminated and replaced, and the decision completes', async () => {
+  let hung = null;
+  fresh({
+    onDecide: (w) => {
+      if (hung) return false;
+      hung = w;
+      w.deaf = true; // a busy loop: alive but deaf
+      return true;
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST });
+  await pool.ready;
+  const d = await within(pool.decide({ config: {}, moves: [], player: 1, tactic: 'smcts-m', seed: 7 }), 3000, 'the decision');
+  assert.equal(d.report.merged.length, 2, 'both reports merged');
+  assert.equal(new Set(d.report.merged.map((r) => r.seed)).size, 2, 'each with its own seed');
+  assert.ok(hung.terminated, 'the hung worker was terminated');
+  assert.equal(pool.replaced, 1);
+  pool.destroy();
+});
+
+test('an idle worker that dies is noticed and replaced, so alive() tells the truth', async () => {
+  fresh();
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST });
+  await pool.ready;
+  const seen = [];
+  pool.addEventListener('change', () => seen.push(pool.alive()));
+  const victim = FakeWorker.all[0];
+  victim.deaf = true;
+  await until(() => pool.replaced === 1 && pool.alive() === 2, 2000, 'the idle death replaced');
+  assert.ok(seen.includes(1), `alive() went down while it was replaced (saw ${seen})`);
+  assert.ok(victim.terminated);
+  const results = await within(pool.study({ games: 4 }), 2000, 'a study afterwards');
+  assert.deepEqual(indices(results), range(4));
+  pool.destroy();
+});
+
+test('a long task that keeps beating is not mistaken for a hang', async () => {
+  const LONG = 6 * FAST.watchdogMs;
+  fresh({
+    onGames: (w, msg) => {
+      w.every(20, () => w.send({ type: 'beat', id: msg.id }));
+      setTimeout(() => {
+        w.stopTimers();
+        w.send({ type: 'result', id: msg.id, results: [{ index: msg.from, by: w.name }] });
+      }, LONG);
+      return true;
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 1, ...FAST });
+  await pool.ready;
+  const results = await within(pool.study({ games: 1 }), LONG + 2000, 'the long game');
+  assert.deepEqual(indices(results), [0]);
+  assert.equal(pool.replaced, 0, 'no worker was replaced');
+  assert.equal(FakeWorker.all.length, 1);
+  pool.destroy();
+});
+
+test('a main thread that was itself stalled does not blame the workers', async () => {
+  fresh();
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST });
+  await pool.ready;
+  // Block this thread well past the watchdog: the pongs the workers would have sent
+  // meanwhile are still queued behind this task.
+  const t0 = Date.now();
+  while (Date.now() - t0 < 3 * FAST.watchdogMs);
+  await sleep(2 * FAST.watchdogMs);
+  assert.equal(pool.replaced, 0);
+  pool.destroy();
+});
+
+test('destroy() leaves no timer behind', async () => {
+  const timers = () => process.getActiveResourcesInfo().filter((r) => r === 'Timeout').length;
+  fresh({
+    onGames: (w, msg) => {
+      w.every(10, () => w.send({ type: 'beat', id: msg.id }));
+      return true; // never finishes, ignores cancel
+    },
+  });
+  await sleep(20);
+  const before = timers();
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST });
+  await pool.ready;
+  const run = pool.study({ games: 4 }, { group: 'g' });
+  await sleep(20);
+  pool.cancel('g'); // a grace timer is pending now
+  await assert.rejects(within(run, 1000, 'the cancelled study'), (e) => e instanceof Cancelled);
+  pool.destroy();
+  await sleep(20); // the fake workers' own timeouts run out
+  assert.equal(timers(), before, 'timers left after destroy()');
+});
+
+// ------------------------------------------------------------------ cancelling
+
+test('a cancelled task whose worker does not stop is rejected at once, its worker replaced, and it is not redone', async () => {
+  fresh({
+    onGames: (w, msg) => {
+      if (!msg.study.stubborn) return false;
+      // A game that takes an hour inside one wasm call: beats, never sees the cancel.
+      w.every(10, () => w.send({ type: 'beat', id: msg.id }));
+      return true;
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 1, ...FAST, watchdogMs: 60_000 });
+  await pool.ready;
+  const run = pool.study({ games: 2, stubborn: true }, { group: 'g' });
+  await sleep(30);
+  const stubborn = FakeWorker.all[0];
+  pool.cancel('g');
+  await assert.rejects(within(run, 1000, 'the cancelled study'), (e) => e instanceof Cancelled);
+  await until(() => stubborn.terminated, 1000, 'the stubborn worker terminated');
+  const results = await within(pool.study({ games: 3 }), 2000, 'the next study');
+  assert.deepEqual(indices(results), range(3));
+  const stubbornRuns = FakeWorker.all.flatMap((w) => w.received).filter((m) => m.type === 'games' && m.study.stubborn);
+  assert.equal(stubbornRuns.length, 1, 'the cancelled slice was not redone');
+  assert.equal(pool.replaced, 1);
+  pool.destroy();
+});
+
+test('a worker that stops when cancelled is kept', async () => {
+  fresh({
+    onGames: (w, msg) => {
+      w.every(10, () => w.send({ type: 'beat', id: msg.id }));
+      return true;
+    },
+    onCancel: (w, msg) => {
+      w.stopTimers();
+      w.send({ type: 'error', id: msg.target, message: 'cancelled', cancelled: true });
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 1, ...FAST, watchdogMs: 60_000 });
+  await pool.ready;
+  const run = pool.study({ games: 2 }, { group: 'g' });
+  await sleep(30);
+  pool.cancel('g');
+  await assert.rejects(within(run, 1000, 'the cancelled study'), (e) => e instanceof Cancelled);
+  await sleep(3 * FAST.cancelGraceMs);
+  assert.equal(pool.replaced, 0, 'no replacement');
+  assert.equal(FakeWorker.all[0].terminated, false);
+  pool.destroy();
+});
+
+test('a decision cancelled while its workers hang (a reset) frees them within the grace; the next decision completes', async () => {
+  let hangs = 2;
+  fresh({
+    onDecide: (w) => {
+      if (hangs <= 0) return false;
+      hangs -= 1;
+      w.deaf = true;
+      return true;
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST, watchdogMs: 60_000 });
+  await pool.ready;
+  const req = { config: {}, moves: [], player: 1, tactic: 'smcts-m', seed: 3 };
+  const first = pool.decide(req, { group: 'game' });
+  await sleep(30);
+  pool.cancel('game');
+  await assert.rejects(within(first, 1000, 'the cancelled decision'), (e) => e instanceof Cancelled);
+  const next = await within(pool.decide(req, { group: 'game' }), 2000, 'the next decision');
+  assert.equal(next.report.merged.length, 2);
+  assert.equal(pool.replaced, 2);
+  pool.destroy();
 });

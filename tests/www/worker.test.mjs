@@ -1,0 +1,117 @@
+// The worker's own bookkeeping (www/worker.js) with the real wasm, in this thread: a
+// trap poisons the instance for good (the error reply names the trap, not what the
+// cleanup threw after it), every later request and ping answers fatal, and an ordinary
+// error (a refused tactic) leaves the instance in use. Needs the web package in
+// www/pkg (scripts/e2e.sh builds it); skipped without it.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const PKG = fileURLToPath(new URL('../../www/pkg/', import.meta.url));
+const GLUE = `${PKG}smcts_dogfight.js`;
+const WASM = `${PKG}smcts_dogfight_bg.wasm`;
+const skip = existsSync(GLUE) && existsSync(WASM) ? false : 'www/pkg is not built (scripts/e2e.sh builds it)';
+
+let fresh = 0;
+
+// worker.js yields through a MessageChannel; in node its open ports would keep this
+// process alive after the tests.
+const NativeChannel = globalThis.MessageChannel;
+globalThis.MessageChannel = class extends NativeChannel {
+  constructor() {
+    super();
+    for (const port of [this.port1, this.port2]) {
+      // Setting onmessage refs the port again: unref it after.
+      let handler = null;
+      Object.defineProperty(port, 'onmessage', {
+        get: () => handler,
+        set: (fn) => {
+          if (handler) port.removeEventListener('message', handler);
+          handler = fn;
+          if (fn) port.addEventListener('message', fn);
+          port.start();
+          port.unref();
+        },
+      });
+    }
+  }
+};
+
+/** A worker.js instance in this thread: `send(msg)` delivers a message, `replies`
+ * collects what it posts, `next(pred)` waits for a matching reply. */
+async function startWorker() {
+  const replies = [];
+  const waiters = [];
+  globalThis.self = globalThis;
+  globalThis.postMessage = (msg) => {
+    replies.push(msg);
+    for (const w of waiters.splice(0)) w();
+  };
+  await import(`../../www/worker.js?instance=${++fresh}`);
+  const onmessage = globalThis.onmessage;
+  const send = (msg) => onmessage({ data: msg });
+  const next = async (pred, what, ms = 20_000) => {
+    const t0 = Date.now();
+    for (;;) {
+      const hit = replies.find(pred);
+      if (hit) return hit;
+      if (Date.now() - t0 > ms) throw new Error(`no ${what} within ${ms} ms; got ${JSON.stringify(replies.map((r) => r.type))}`);
+      await new Promise((resolve) => {
+        waiters.push(resolve);
+        setTimeout(resolve, 50);
+      });
+    }
+  };
+  const module = await WebAssembly.compile(readFileSync(WASM));
+  // A glue module of its own (a query makes it a separate module): a real worker has one.
+  send({ type: 'init', id: 1, module: `${pathToFileURL(GLUE).href}?instance=${fresh}`, wasmModule: module, testHooks: true, heartbeatMs: 50 });
+  await next((r) => r.type === 'ready', 'ready');
+  return { send, next, replies };
+}
+
+const DECIDE = { type: 'decide', config: null, moves: [], player: 1, seed: 1 };
+
+test('a trap poisons the worker: the reply names the trap, and every later request is fatal', { skip }, async () => {
+  const w = await startWorker();
+  w.send({ type: 'test-hook', hook: 'grow-memory' });
+  // A tree of 20,000 nodes needs more memory than the heap has left: its allocation traps.
+  w.send({ ...DECIDE, id: 2, tactic: 'smcts-m:iterations=20000' });
+  const err = await w.next((r) => r.type === 'error' && r.id === 2, 'the error of the trapped decision');
+  assert.equal(err.fatal, true, `fatal: ${JSON.stringify(err)}`);
+  assert.match(err.message, /trapped/);
+  assert.doesNotMatch(err.message, /borrowed|ownership/, 'the cleanup error does not hide the trap');
+  assert.ok(w.replies.some((r) => r.type === 'fatal'), 'the pool is told at once');
+
+  w.send({ ...DECIDE, id: 3, tactic: 'mg' });
+  const later = await w.next((r) => r.id === 3, 'the reply to a later request');
+  assert.deepEqual([later.type, later.fatal], ['error', true], 'a later request is fatal too');
+  const before = w.replies.length;
+  w.send({ type: 'ping', id: 4 });
+  const pong = await w.next((r, k) => k >= before && (r.type === 'fatal' || r.type === 'pong'), 'the answer to a ping');
+  assert.equal(pong.type, 'fatal', 'a ping answers fatal, not pong');
+});
+
+test('an ordinary error is not fatal and the worker keeps working', { skip }, async () => {
+  const w = await startWorker();
+  w.send({ ...DECIDE, id: 2, tactic: 'smcts-m:iterations=0' });
+  const err = await w.next((r) => r.id === 2, 'the refusal');
+  assert.deepEqual([err.type, err.fatal], ['error', false]);
+  assert.match(err.message, /iterations/);
+  w.send({ ...DECIDE, id: 3, tactic: 'smcts-m:iterations=200' });
+  const ok = await w.next((r) => r.id === 3 && r.type !== 'progress', 'the next decision');
+  assert.equal(ok.type, 'result');
+  assert.equal(ok.report.iterations, 200);
+  assert.ok(!w.replies.some((r) => r.type === 'fatal'));
+});
+
+test('a long study game beats while it runs, from inside runGames', { skip }, async () => {
+  const w = await startWorker();
+  // One game of SMCTS-M with a big budget per decision: several seconds in one call.
+  const study = { p1: 'smcts-m:iterations=3000', p2: 'mg', games: 1, seed: 1, kGame: 3 };
+  w.send({ type: 'games', id: 2, study, from: 0, to: 1 });
+  const done = await w.next((r) => r.id === 2 && r.type === 'result', 'the game');
+  const beats = w.replies.filter((r) => r.type === 'beat' && r.id === 2).length;
+  assert.equal(done.results.length, 1);
+  assert.ok(beats >= 1, `beats during the game: ${beats}`);
+});
