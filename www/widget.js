@@ -8,7 +8,7 @@
 // string, e.g. "p1=mg3&p2=mg&seed=7&roll2=22.5"; `case`, `p1`, `p2`, `seed` override
 // it), `autoplay`, `controls` (none | minimal | full), `show` (comma list of arena,
 // insight, study, setup, about; default "arena"), `speed` (0.5-16), `width` / `height`
-// (CSS lengths; responsive by default), `mode` ("dogfight", or "matrix" for the
+// (positive CSS lengths up to a few screens, see MAX_LENGTH; responsive by default), `mode` ("dogfight", or "matrix" for the
 // matrix-game engine demo with `game` = rps | biased-rps | matching-pennies and
 // `policy`).
 // API: play(), pause(), reset(), runStudy(n) -> Promise<{ config, summary, results }>,
@@ -25,13 +25,19 @@ import { Playground } from './playground.js';
 const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css'].map((f) => new URL(f, import.meta.url).href);
 const PANELS = ['arena', 'insight', 'study', 'setup', 'about'];
 const CONTROLS = ['none', 'minimal', 'full'];
-const CSS_LENGTH = /^\d+(\.\d+)?(px|em|rem|%|vw|vh|ch)?$/;
+const CSS_LENGTH = /^(\d+(?:\.\d*)?|\.\d+)(px|em|rem|%|vw|vh|ch)?$/;
+/** The largest length of each unit: a widget is at most a few screens big, whatever
+ * an attribute says (about 4000 px: 250 em at 16 px). */
+const MAX_LENGTH = { px: 4000, em: 250, rem: 250, ch: 500, '%': 100, vw: 100, vh: 100 };
 
-/** A CSS length from an attribute (a bare number is pixels), or '' when absent or bad. */
+/** A CSS length from an attribute (a bare number is pixels): positive, at most
+ * MAX_LENGTH of its unit; '' (the responsive default) when absent, zero or bad. */
 function cssLength(v) {
-  const t = (v ?? '').trim();
-  if (!CSS_LENGTH.test(t)) return '';
-  return /\d$/.test(t) ? `${t}px` : t;
+  const m = CSS_LENGTH.exec((v ?? '').trim());
+  if (!m) return '';
+  const unit = m[2] ?? 'px';
+  const x = Math.min(Number(m[1]), MAX_LENGTH[unit]);
+  return x > 0 ? `${x}${unit}` : '';
 }
 
 /** The setup string a widget's attributes describe (the URL-hash syntax). */

@@ -541,6 +541,57 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   s.assertClean();
 });
 
+test('2b. hostile width and height: positive CSS lengths up to a maximum, anything else the default', { timeout: 90_000 }, async () => {
+  const s = await openInstrumented('one.html');
+  await widgetsReady(s, '#w');
+  /// attribute value -> the CSS length the widget uses ('' = the default, responsive).
+  const cases = [
+    ['500', '500px'],
+    ['300px', '300px'],
+    [' 40em ', '40em'],
+    ['.5em', '0.5em'],
+    ['50%', '50%'],
+    ['99999999999999px', '4000px'],
+    ['1'.repeat(400), '4000px'],
+    ['100000rem', '250rem'],
+    ['150%', '100%'],
+    ['120vw', '100vw'],
+    ['0', ''],
+    ['0px', ''],
+    ['-5px', ''],
+    ['1e309px', ''],
+    ['NaN', ''],
+    ['Infinity', ''],
+    ['calc(100% + 1px)', ''],
+    ['10px; color: red', ''],
+    ['12.5.5px', ''],
+    ['auto', ''],
+    ['', ''],
+  ];
+  const seen = await s.evaluate((cases) => {
+    const w = document.getElementById('w');
+    const wrap = w.shadowRoot.querySelector('.arena-wrap');
+    return cases.map(([value]) => {
+      w.setAttribute('width', value);
+      w.setAttribute('height', value);
+      const host = w.getBoundingClientRect();
+      const arena = wrap.getBoundingClientRect();
+      return { value, width: w.style.width, height: wrap.style.height, hostWidth: host.width, arenaHeight: arena.height };
+    });
+  }, cases);
+  const wrong = [];
+  for (const [k, [value, expected]] of cases.entries()) {
+    const got = seen[k];
+    const v = JSON.stringify(value.length > 30 ? `${value.slice(0, 30)}…` : value);
+    if (got.width !== expected) wrong.push(`width=${v}: style ${JSON.stringify(got.width)}, expected ${JSON.stringify(expected)}`);
+    if (got.height !== expected) wrong.push(`height=${v}: style ${JSON.stringify(got.height)}, expected ${JSON.stringify(expected)}`);
+    if (!(got.hostWidth <= 4000)) wrong.push(`width=${v}: the host is ${got.hostWidth} px wide`);
+    if (!(got.arenaHeight > 0 && got.arenaHeight <= 4000)) wrong.push(`height=${v}: the arena is ${got.arenaHeight} px high`);
+  }
+  assert.deepEqual(wrong, [], `hostile sizes:\n  ${wrong.join('\n  ')}`);
+  s.assertClean();
+});
+
 test('3. lifecycle: 20 add/remove cycles leave no worker, timer or frame behind', { timeout: 240_000 }, async () => {
   const s = await openInstrumented('blank.html');
   await s.waitFor(() => customElements.get('smcts-dogfight') !== undefined, undefined, { timeout: TIMEOUTS.ready, what: 'the element defined' });
