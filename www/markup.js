@@ -107,8 +107,16 @@ export const PLAYGROUND_HTML = `
         <button type="button" id="export-csv" data-testid="export-csv">Export CSV</button>
         <button type="button" id="export-png" data-testid="export-png">Chart as PNG</button>
       </div>
-      <details class="games-list">
-        <summary>Every game (click one to replay it in the arena)</summary>
+      <details class="games-list" id="study-games-list" data-testid="study-games-list">
+        <summary>Every game (click one, or press Enter on it, to replay it in the arena)</summary>
+        <nav class="games-pager" id="study-pager" data-testid="study-pager" aria-label="Pages of games" hidden>
+          <button type="button" id="study-page-first" data-testid="study-page-first" aria-label="First page">«</button>
+          <button type="button" id="study-page-prev" data-testid="study-page-prev" aria-label="Previous page">‹ Previous</button>
+          <span id="study-page" data-testid="study-page" aria-live="polite"></span>
+          <button type="button" id="study-page-next" data-testid="study-page-next" aria-label="Next page">Next ›</button>
+          <button type="button" id="study-page-last" data-testid="study-page-last" aria-label="Last page">»</button>
+          <label class="inline">Game <input id="study-goto" data-testid="study-goto" type="number" min="0" step="1" inputmode="numeric"></label>
+        </nav>
         <table class="games" id="study-games-table">
           <caption>Games of the study</caption>
           <thead><tr><th scope="col">#</th><th scope="col">start</th><th scope="col">swapped</th><th scope="col">outcome</th><th scope="col">win time</th><th scope="col">maneuvers</th></tr></thead>

@@ -22,6 +22,12 @@ const CLAIMS = {
   IV: 'The paper: aircraft 1 turns most of its losses into draws despite the slower roll.',
 };
 const HISTORY = 6; // studies kept side by side in the chart
+/** Rows of the games table at a time: a study of 100,000 games as rows would be
+ * 700,000 DOM nodes. */
+const PAGE_ROWS = 100;
+/** Least time between two redraws of the study's progress line, ms. */
+const PROGRESS_MS = 100;
+const count = (n) => n.toLocaleString('en');
 let instances = 0;
 
 /** Text of an outcome for the status line and the arena's banner. */
@@ -182,6 +188,8 @@ export class Playground {
   newEngagement() {
     this.token += 1;
     this.pool.cancel(this.groups.game);
+    // A replay still on its way would take the arena back from the new engagement.
+    this.pool.cancel(this.groups.replay);
     this.current = null;
     this.replayed = null;
     this.#load(this.setup);
@@ -570,25 +578,27 @@ export class Playground {
     this.$('study-run').disabled = true;
     this.$('study-cancel').disabled = false;
     const t0 = performance.now();
+    let shownAt = -Infinity;
     const run = (async () => {
       try {
         const results = await this.pool.study(config, {
           group: this.groups.study,
           onProgress: ({ done, games: total }) => {
+            const now = performance.now();
+            const el = (now - t0) / 1000;
+            this.emit('studyprogress', { done, games: total, elapsedMs: el * 1000 });
+            // The DOM at most every PROGRESS_MS (and at the end): a big study reports
+            // thousands of times a second.
+            if (now - shownAt < PROGRESS_MS && done < total) return;
+            shownAt = now;
             progress.value = done;
-            const el = (performance.now() - t0) / 1000;
             const left = done > 0 ? (el / done) * (total - done) : NaN;
             eta.textContent = `${caseOverride ? `Case ${caseOverride}: ` : ''}${done} / ${total} games · ${el.toFixed(1)} s${Number.isFinite(left) && done < total ? ` · about ${Math.ceil(left)} s left` : ''}`;
-            this.emit('studyprogress', { done, games: total, elapsedMs: el * 1000 });
           },
         });
         const wall = (performance.now() - t0) / 1000;
-        const summary = this.wasm.summarize(results);
-        this.lastStudy = { config, summary, results, wallSeconds: wall };
         eta.textContent = `${config.games} games in ${wall.toFixed(2)} s on ${this.pool.size} workers`;
-        this.#showStudy(this.lastStudy);
-        this.emit('studydone', { config, summary, wallSeconds: wall });
-        return this.lastStudy;
+        return await this.showStudyResults({ config, results, wallSeconds: wall });
       } catch (e) {
         if (e instanceof Cancelled) {
           eta.textContent = 'cancelled';
@@ -611,6 +621,22 @@ export class Playground {
 
   cancelStudy() {
     this.pool.cancel(this.groups.study);
+  }
+
+  /**
+   * Shows a study's results (`results` of `config`, in index order, as `runGames`
+   * returns them) in the study view, as at the end of a study: summary, chart and games
+   * table; becomes `lastStudy`. Also the seam through which tests show big studies
+   * without playing them.
+   * @param {{ config: object, results: object[], wallSeconds?: number }} study
+   */
+  async showStudyResults({ config, results, wallSeconds = NaN }) {
+    const summary = await this.pool.summarize(results, { group: this.groups.study });
+    if (this.destroyed) return null;
+    this.lastStudy = { config, summary, results, wallSeconds };
+    this.#showStudy(this.lastStudy);
+    this.emit('studydone', { config, summary, wallSeconds });
+    return this.lastStudy;
   }
 
   #showStudy({ config, summary, results }) {
@@ -641,24 +667,78 @@ export class Playground {
     this.$('study-summary').tBodies[0].replaceChildren(...rows.map(([name, n, p, ci, t]) => cellRow(
       [name, String(n), pct(p), `${pct(ci[0])} – ${pct(ci[1])}`, t == null ? '–' : `${t.toFixed(2)} s`],
     )));
-    this.$('study-games-table').tBodies[0].replaceChildren(...results.map((g) => {
+    this.#showGamesPage(0);
+  }
+
+  /** Shows page `page` of the last study's games table (PAGE_ROWS rows). */
+  #showGamesPage(page) {
+    const results = this.lastStudy?.results ?? [];
+    const pages = Math.max(1, Math.ceil(results.length / PAGE_ROWS));
+    const p = Math.max(0, Math.min(pages - 1, Math.floor(page) || 0));
+    this.gamesPage = p;
+    const from = p * PAGE_ROWS;
+    const to = Math.min(results.length, from + PAGE_ROWS);
+    const rows = [];
+    for (let k = from; k < to; k++) {
+      const g = results[k];
       const outcome = g.outcome === 'draw' ? 'draw' : g.outcome.win === '1' ? 'blue wins' : 'red wins';
-      const tr = cellRow([String(g.index), `draw ${g.draw}`, g.swapped ? 'yes' : 'no', outcome,
-        g.winTime == null ? '–' : `${g.winTime.toFixed(2)} s`, String(g.maneuvers)]);
+      const tr = document.createElement('tr');
+      for (const text of [String(g.index), `draw ${g.draw}`, g.swapped ? 'yes' : 'no', outcome,
+        g.winTime == null ? '–' : `${g.winTime.toFixed(2)} s`, String(g.maneuvers)]) {
+        const td = document.createElement('td');
+        td.textContent = text;
+        tr.append(td);
+      }
       tr.tabIndex = 0;
+      tr.dataset.index = String(g.index);
       tr.setAttribute('data-testid', `study-replay-${g.index}`);
       tr.title = 'Replay this game in the arena';
       if (g.outcome !== 'draw') tr.cells[3].className = `outcome-${g.outcome.win}`;
-      const go = () => this.replay(config, g.index);
-      tr.addEventListener('click', go);
-      tr.addEventListener('keydown', (ev) => {
-        if (ev.key === 'Enter' || ev.key === ' ') {
-          ev.preventDefault();
-          go();
-        }
-      });
-      return tr;
-    }));
+      rows.push(tr);
+    }
+    this.$('study-games-table').tBodies[0].replaceChildren(...rows);
+    this.$('study-pager').hidden = pages <= 1;
+    this.$('study-page').textContent = results.length
+      ? `games ${count(from + 1)}–${count(to)} of ${count(results.length)} (page ${count(p + 1)} of ${count(pages)})`
+      : '';
+    this.$('study-page-first').disabled = p === 0;
+    this.$('study-page-prev').disabled = p === 0;
+    this.$('study-page-next').disabled = p >= pages - 1;
+    this.$('study-page-last').disabled = p >= pages - 1;
+  }
+
+  /** The games table's row for game `index`, or null. */
+  #gameRow(index) {
+    return this.$('study-games-table').tBodies[0].querySelector(`tr[data-index="${Number(index)}"]`);
+  }
+
+  /** Shows the page that holds game `index` and puts the focus on its row. */
+  #goToGame(index) {
+    const results = this.lastStudy?.results;
+    if (!results?.length || !Number.isInteger(index)) return;
+    // Results come in index order, one per game.
+    const k = Math.max(0, Math.min(results.length - 1, index));
+    this.#showGamesPage(Math.floor(k / PAGE_ROWS));
+    this.#gameRow(results[k].index)?.focus();
+  }
+
+  /** Clicks and keys on the games table: one listener for every row of every page. */
+  #onGamesTable(ev) {
+    const tr = ev.target instanceof Element ? ev.target.closest('tr[data-index]') : null;
+    if (!tr || !this.lastStudy) return;
+    const index = Number(tr.dataset.index);
+    if (ev.type === 'click') {
+      this.replay(this.lastStudy.config, index);
+      return;
+    }
+    const moves = { ArrowDown: 1, ArrowUp: -1, PageDown: PAGE_ROWS, PageUp: -PAGE_ROWS };
+    if (ev.key === 'Enter' || ev.key === ' ') {
+      ev.preventDefault();
+      this.replay(this.lastStudy.config, index);
+    } else if (Object.hasOwn(moves, ev.key)) {
+      ev.preventDefault();
+      this.#goToGame(index + moves[ev.key]);
+    }
   }
 
   #drawChart() {
@@ -696,7 +776,8 @@ export class Playground {
       this.$('arena-section').scrollIntoView({ behavior: 'smooth', block: 'nearest' });
       this.#setPlaying(true);
     } catch (e) {
-      this.reportError(e);
+      // Cancelled by a reset or a new setup: nothing went wrong.
+      if (!(e instanceof Cancelled)) this.reportError(e);
     }
   }
 
@@ -779,6 +860,14 @@ export class Playground {
     on($('export-json'), 'click', () => this.#export('json'));
     on($('export-csv'), 'click', () => this.#export('csv'));
     on($('export-png'), 'click', () => this.#export('png'));
+    const table = $('study-games-table').tBodies[0];
+    on(table, 'click', (ev) => this.#onGamesTable(ev));
+    on(table, 'keydown', (ev) => this.#onGamesTable(ev));
+    on($('study-page-first'), 'click', () => this.#showGamesPage(0));
+    on($('study-page-prev'), 'click', () => this.#showGamesPage(this.gamesPage - 1));
+    on($('study-page-next'), 'click', () => this.#showGamesPage(this.gamesPage + 1));
+    on($('study-page-last'), 'click', () => this.#showGamesPage(Infinity));
+    on($('study-goto'), 'change', () => this.#goToGame(Number($('study-goto').value)));
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
     on(this.container, 'click', (ev) => {
       const a = ev.target instanceof Element ? ev.target.closest('a[href^="#"]') : null;

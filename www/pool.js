@@ -33,6 +33,12 @@ export class Cancelled extends Error {
 }
 
 const MAX_ATTEMPTS = 3;
+/** Items per message when a long list is streamed to a worker (`summarize`): copying
+ * one message blocks the main thread, so each stays a few milliseconds. */
+const STREAM_CHUNK = 4000;
+
+/** A macrotask: lets the page run between two chunks of a stream. */
+const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 /** Watchdog timings (ms), each overridable by the constructor's option of that name. */
 export const POOL_DEFAULTS = Object.freeze({
@@ -317,17 +323,31 @@ export class Pool extends EventTarget {
       // The silence of an idle worker does not count against its new task.
       slot.heard = performance.now();
       slot.worker.postMessage({ ...task.msg, id: task.id });
+      if (task.stream) this.#stream(slot, task);
     }
   }
 
-  /** Runs one request on a worker: resolves with its `result` message. */
-  #run(msg, { group, prefer, onProgress, onRestart } = {}) {
+  /** Sends a task's `stream` (a long list) after its request, in chunks with the page's
+   * own tasks in between; stops if the task ends, is cancelled or its worker goes. */
+  async #stream(slot, task) {
+    const { worker } = slot;
+    const items = task.stream;
+    for (let k = 0; k < items.length; k += STREAM_CHUNK) {
+      if (k > 0) await nextTask();
+      if (this.destroyed || task.cancelled || slot.task !== task || slot.worker !== worker) return;
+      worker.postMessage({ type: 'part', id: task.id, items: items.slice(k, k + STREAM_CHUNK) });
+    }
+  }
+
+  /** Runs one request on a worker: resolves with its `result` message. `stream`: a
+   * list sent after the request in `part` messages (see #stream). */
+  #run(msg, { group, prefer, onProgress, onRestart, stream } = {}) {
     return new Promise((resolve, reject) => {
       if (this.broken) {
         reject(new Error(this.broken));
         return;
       }
-      this.queue.push({ msg, group, prefer, onProgress, onRestart, resolve, reject, attempts: 0 });
+      this.queue.push({ msg, group, prefer, onProgress, onRestart, stream, resolve, reject, attempts: 0 });
       this.#pump();
     });
   }
@@ -335,6 +355,14 @@ export class Pool extends EventTarget {
   /** Runs one raw request (`{ type, ... }`, see worker.js) on the first free worker. */
   run(msg, opts) {
     return this.#run(msg, opts);
+  }
+
+  /** A study's summary (wasm `summarize`) computed in a worker: for 100,000 games it
+   * takes the best part of a second, which would freeze the page. The results are
+   * streamed to the worker in chunks, so that no single copy blocks the page either. */
+  async summarize(results, { group } = {}) {
+    const r = await this.#run({ type: 'summarize', count: results.length }, { group, stream: results });
+    return r.summary;
   }
 
   /** The full trajectory of one study game, replayed in a worker (`replayGame`). */
@@ -404,11 +432,16 @@ export class Pool extends EventTarget {
    */
   async study(config, { onProgress, group } = {}) {
     const games = config.games;
-    const slice = Math.max(1, Math.min(5, Math.ceil(games / (this.size * 6))));
+    // Small slices balance the load and lose little when a worker dies; big studies
+    // get bigger ones, so that the page is not flooded with messages.
+    const most = Math.max(5, Math.ceil(games / 2000));
+    const slice = Math.max(1, Math.min(most, Math.ceil(games / (this.size * 6))));
+    // A running total: summing every slice on each update would cost O(slices) each.
+    let done = 0;
     const doneBy = new Map();
-    const report = () => {
-      let done = 0;
-      for (const v of doneBy.values()) done += v;
+    const report = (from, n) => {
+      done += n - (doneBy.get(from) ?? 0);
+      doneBy.set(from, n);
       onProgress?.({ done, games });
     };
     const slices = [];
@@ -416,9 +449,9 @@ export class Pool extends EventTarget {
       const to = Math.min(games, from + slice);
       slices.push(this.#run({ type: 'games', study: config, from, to }, {
         group,
-        onProgress: (p) => { doneBy.set(from, p.done); report(); },
-        onRestart: () => { doneBy.set(from, 0); report(); },
-      }).then((r) => { doneBy.set(from, to - from); report(); return r.results; }));
+        onProgress: (p) => report(from, p.done),
+        onRestart: () => report(from, 0),
+      }).then((r) => { report(from, to - from); return r.results; }));
     }
     try {
       return (await Promise.all(slices)).flat();

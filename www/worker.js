@@ -11,6 +11,8 @@
 //   matrix { matrix, policy, schedule, final?, seed? }
 //                                          -> progress { points }* then result { points }
 //   replay { study, index }                -> result { replay } (one study game's frames)
+//   summarize { count } then part { items }* (until count items have come)
+//                                          -> result { summary } (wasm summarize)
 //   cancel { target }                      -> the running request `target` stops and
 //                                             replies error { cancelled: true }
 //   test-hook { hook }                     -> a fault on purpose, for the tests of the
@@ -34,6 +36,7 @@ let poisoned = null;
 const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
 const kept = new Map(); // key (config, player, tactic) -> { moves, search }: trees kept for reuse
+const streams = new Map(); // request id -> { items, need, done, fail }: lists coming in parts
 
 const SLICE_MS = 10;
 
@@ -229,13 +232,41 @@ async function decide(msg) {
 async function games(msg) {
   const beat = beater(msg.id);
   const results = [];
+  let lastPost = performance.now();
   for (let g = msg.from; g < msg.to; g++) {
     results.push(...wasm.runGames(msg.study, g, g + 1, beat));
-    post({ type: 'progress', id: msg.id, done: results.length });
+    // Fast games would flood the page with a message each: at most one every 50 ms.
+    const now = performance.now();
+    if (now - lastPost >= 50 && g + 1 < msg.to) {
+      post({ type: 'progress', id: msg.id, done: results.length });
+      lastPost = now;
+    }
     await yieldNow();
     checkCancel(msg.id);
   }
   post({ type: 'result', id: msg.id, results });
+}
+
+/** The `count` items of request `id`, as its part messages bring them. */
+function receive(id, count) {
+  return new Promise((resolve, reject) => {
+    const s = { items: [], need: count, done: () => { streams.delete(id); resolve(s.items); }, fail: (err) => { streams.delete(id); reject(err); } };
+    if (count <= 0) resolve(s.items);
+    else streams.set(id, s);
+  });
+}
+
+function onPart(msg) {
+  const s = streams.get(msg.id);
+  if (!s) return;
+  for (const item of msg.items) s.items.push(item);
+  post({ type: 'beat', id: msg.id });
+  if (s.items.length >= s.need) s.done();
+}
+
+async function summarize(msg) {
+  const results = await receive(msg.id, msg.count);
+  post({ type: 'result', id: msg.id, summary: wasm.summarize(results) });
 }
 
 /** The engine on a one-shot matrix game at growing budgets: a convergence curve. */
@@ -304,6 +335,8 @@ async function handle(msg) {
       return games(msg);
     case 'matrix':
       return matrixRuns(msg);
+    case 'summarize':
+      return summarize(msg);
     case 'replay': {
       const replay = wasm.replayGame(msg.study, msg.index, beater(msg.id));
       post({ type: 'result', id: msg.id, replay }, [replay.frames.buffer]);
@@ -318,6 +351,12 @@ self.onmessage = (event) => {
   const msg = event.data;
   if (msg.type === 'cancel') {
     cancelled.add(msg.target);
+    // A request waiting for its parts has no slice boundary to see the cancel at.
+    streams.get(msg.target)?.fail(Object.assign(new Error('cancelled'), { cancelled: true }));
+    return;
+  }
+  if (msg.type === 'part') {
+    onPart(msg);
     return;
   }
   if (msg.type === 'test-hook') {

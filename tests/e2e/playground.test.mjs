@@ -556,3 +556,77 @@ test('9. paper-preset SMCTS-M decision speed in the page', { timeout: 240_000 },
   assert.ok(mean(wall) < 100, `mean decision ${mean(wall)} ms (target < 5 ms)`);
   s.assertClean();
 });
+
+test('10. a 100,000-game study renders without a long task, its games table stays small, and rows replay their game', { timeout: 180_000 }, async () => {
+  const s = await openPage();
+  // Playing 100,000 Case I games takes about 45 s in the page (2 workers), too long
+  // here: 200 real games are played and repeated, re-indexed, to 100,000 results
+  // shown through the study view's seam (showStudyResults). Games 0-199 are the real
+  // ones, so their rows replay exactly.
+  const REAL = 200;
+  const N = 100_000;
+  const config = { case: 'I', games: N, seed: 9, check: 'substep' };
+  const real = await s.evaluate(async ({ REAL, config }) => {
+    const pg = window.dogfight.playground;
+    window.__real = await pg.pool.study({ ...config, games: REAL });
+    return window.__real.map((g) => ({ outcome: g.outcome === 'draw' ? 'draw' : `win${g.outcome.win}`, maneuvers: g.maneuvers }));
+  }, { REAL, config }, 60_000, `${REAL} real games`);
+  await s.startProbe();
+  const shown = await s.evaluate(async ({ N, config }) => {
+    const pg = window.dogfight.playground;
+    const base = window.__real;
+    const results = Array.from({ length: N }, (_, i) => ({ ...base[i % base.length], index: i, draw: i >> 1, swapped: i % 2 === 1 }));
+    // The test's own work above is one long task: let it end before the window opens.
+    await new Promise((r) => setTimeout(r, 100));
+    const t0 = performance.now();
+    await pg.showStudyResults({ config, results });
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    const t1 = performance.now();
+    await new Promise((r) => setTimeout(r, 300));
+    const box = document.querySelector('[data-testid="study-result"]');
+    return {
+      t0,
+      t1,
+      nodes: document.getElementsByTagName('*').length,
+      rows: document.querySelectorAll('[data-testid^="study-replay-"]').length,
+      games: box.dataset.games,
+      wins1: Number(box.dataset.wins1),
+    };
+  }, { N, config }, 60_000, 'showing 100,000 results');
+  const probe = await s.stopProbe(shown.t0, shown.t1 + 300);
+  const longest = Math.max(0, ...probe.longTasks.map((t) => t.duration));
+  figure('study_100000_render_ms', shown.t1 - shown.t0, 'ms');
+  figure('study_100000_longest_task_ms', longest, 'ms');
+  figure('study_100000_dom_nodes', shown.nodes);
+  assert.equal(probe.longTaskUnsupported, false);
+  assert.equal(shown.games, String(N));
+  assert.equal(shown.wins1, (N / REAL) * real.filter((g) => g.outcome === 'win1').length, 'the summary counts every game');
+  assert.ok(longest < 200, `a main-thread task of ${longest} ms while the results rendered: ${JSON.stringify(probe.longTasks)}`);
+  assert.ok(shown.nodes < 5000, `${shown.nodes} DOM nodes after showing 100,000 games`);
+  assert.ok(shown.rows > 0 && shown.rows <= 200, `${shown.rows} game rows in the DOM`);
+
+  // The second page of games, as a person gets there: open the list, press Next.
+  await s.byTestId('study-games-list').locator('summary').click();
+  await s.byTestId('study-page-next').click();
+  await s.byTestId('study-replay-150').waitFor({ timeout: 5000 });
+  assert.match(await s.byTestId('study-page').textContent(), /101\D+200\D+100[,\u202f\u00a0 ]?000/, 'the page label says which games are shown');
+  const replayed = async (index) => {
+    await s.waitFor(
+      (e) => {
+        const st = document.querySelector('[data-testid="status"]');
+        return st.textContent.includes(`study game ${e.index} `) && st.dataset.outcome === e.outcome && st.dataset.maneuvers === String(e.maneuvers);
+      },
+      { index, ...real[index] },
+      { what: `the replay of game ${index} (${JSON.stringify(real[index])})` },
+    );
+  };
+  await s.byTestId('study-replay-150').click();
+  await replayed(150);
+  // By keyboard: a row takes the focus and Enter replays it.
+  await s.byTestId('study-replay-151').focus();
+  await s.page.keyboard.press('Enter');
+  await replayed(151);
+  await s.byTestId('study-result').scrollIntoViewIfNeeded();
+  await s.screenshot('study-100000');
+  s.assertClean();
+});

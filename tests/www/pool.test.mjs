@@ -64,6 +64,17 @@ class FakeWorker {
           this.send({ type: 'progress', id: msg.id, done: results.length });
         }
         setTimeout(() => this.send({ type: 'result', id: msg.id, results }), b.delay ?? 0);
+      } else if (msg.type === 'summarize') {
+        this.stream = { id: msg.id, need: msg.count, items: [], parts: 0 };
+      } else if (msg.type === 'part') {
+        const st = this.stream;
+        if (b.dieOnPart?.(this, st)) {
+          this.onerror?.({ message: 'boom', preventDefault() {} });
+          return;
+        }
+        st.items.push(...msg.items);
+        st.parts += 1;
+        if (st.items.length >= st.need) this.send({ type: 'result', id: st.id, summary: { games: st.items.length, parts: st.parts, first: st.items[0], last: st.items.at(-1) } });
       } else if (msg.type === 'decide') {
         if (b.onDecide?.(this, msg)) return;
         this.send({ type: 'result', id: msg.id, report: { seed: msg.seed, worker: this.name } });
@@ -402,5 +413,21 @@ test('a decision cancelled while its workers hang (a reset) frees them within th
   const next = await within(pool.decide(req, { group: 'game' }), 2000, 'the next decision');
   assert.equal(next.report.merged.length, 2);
   assert.equal(pool.replaced, 2);
+  pool.destroy();
+});
+
+// ------------------------------------------------------------------ summaries
+
+test('a summary is computed in a worker from the results streamed in chunks, and redone if the worker dies', async () => {
+  let deaths = 0;
+  fresh({ dieOnPart: (w, st) => st.parts === 1 && deaths++ === 0 });
+  const pool = new Pool({ wasm: fakeWasm, size: 2, ...FAST });
+  await pool.ready;
+  const results = Array.from({ length: 10_000 }, (_, i) => ({ index: i }));
+  const summary = await within(pool.summarize(results), 3000, 'the summary');
+  assert.equal(summary.games, 10_000, 'every result reached the worker');
+  assert.ok(summary.parts > 1, `in ${summary.parts} parts`);
+  assert.deepEqual([summary.first.index, summary.last.index], [0, 9999], 'in order');
+  assert.equal(pool.replaced, 1, 'the worker that died mid-stream was replaced and the stream sent again');
   pool.destroy();
 });
