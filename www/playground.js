@@ -123,31 +123,32 @@ export class Playground {
     box.hidden = false;
   }
 
-  /** The core's own checks of a setup (after the page's): tactics, then the engagement. */
-  #coreErrors(setup) {
-    const errors = [];
-    for (const p of ['p1', 'p2']) {
-      try {
-        this.wasm.checkTactic(setup[p]);
-      } catch (e) {
-        errors.push({ key: p, value: setup[p], message: `${p}: ${e.message}` });
-        setup[p] = DEFAULT_SETUP[p];
-      }
-    }
+  /** The core's verdict on a whole setup, as everything that will use it asks: the
+   * tactics, the engagement and a study of it. Its refusal (a message naming the
+   * field), or null. */
+  #coreRefusal(setup) {
     try {
+      for (const p of ['p1', 'p2']) {
+        try {
+          this.wasm.checkTactic(setup[p]);
+        } catch (e) {
+          throw new Error(`${p}: ${e.message}`);
+        }
+      }
       new this.wasm.Engagement(toEngagementConfig(setup)).free();
+      this.wasm.runGames(toStudyConfig(setup, 1), 0, 0); // validates, plays nothing
+      return null;
     } catch (e) {
-      errors.push({ key: 'setup', value: '', message: e.message });
+      return String(e?.message ?? e);
     }
-    return errors;
   }
 
-  /** Applies a setup string (URL-hash syntax); bad parts are reported and skipped. */
+  /** Applies a setup string (URL-hash syntax); bad parts are reported and skipped,
+   * those the page reads and those the core refuses alike. */
   applySetupString(text) {
-    const { setup, errors } = decodeHash(text ?? '');
-    const more = this.#coreErrors(setup);
-    this.hashErrors = [...errors, ...more];
-    this.setup = more.some((e) => e.key === 'setup') ? cloneSetup(DEFAULT_SETUP) : setup;
+    const { setup, errors } = decodeHash(text ?? '', { check: (s) => this.#coreRefusal(s) });
+    this.hashErrors = errors;
+    this.setup = setup;
     this.#showErrors(this.hashErrors);
     this.controls.update(this.setup);
     this.#setupChanged();
@@ -162,9 +163,9 @@ export class Playground {
 
   /** Replaces the setup (from the form or a caller); a reset follows. */
   setSetup(setup) {
-    const errors = this.#coreErrors(setup);
-    if (errors.length) {
-      this.#showErrors(errors, 'This setup cannot be used:');
+    const why = this.#coreRefusal(setup);
+    if (why !== null) {
+      this.#showErrors([{ key: 'setup', value: '', message: why }], 'This setup cannot be used:');
       return false;
     }
     this.setup = setup;

@@ -927,9 +927,16 @@ export function encodeHash(setup) {
 /// bad value is reported in `errors` as `{ key, value, message }` and skipped; the
 /// message names the key and the rule. Starts go in pairs (s1 and s2, or neither).
 /// The result's `case` is the paper case its values are, if any. Never throws.
+///
+/// `check(setup)`, when given, is the core's verdict on a whole setup: its refusal (a
+/// message) or null. The page's ranges above are only a first reading; a setup the
+/// core refuses is taken apart: the given keys are applied one at a time (the starts
+/// as a pair), and each one the core refuses is reported, with the core's reason, and
+/// left at its default, so that what comes back always passes `check`.
 /// @param {string} hash
+/// @param {{ check?: (setup: object) => string | null }} [options]
 /// @returns {{ setup: object, errors: Array<{ key: string, value: string, message: string }> }}
-export function decodeHash(hash) {
+export function decodeHash(hash, { check } = {}) {
   const errors = [];
   let text = typeof hash === 'string' ? hash : '';
   if (text.startsWith('#')) text = text.slice(1);
@@ -1002,12 +1009,66 @@ export function decodeHash(hash) {
       if (!r1.rule && !r2.rule) {
         s.start1 = r1.value;
         s.start2 = r2.value;
+        applied.add('s1');
       }
     }
   }
-  s.case = matchCase(s);
-  return { setup: s, errors };
+  const checked = check ? coreChecked(s, base, applied, given, check, errors) : s;
+  checked.case = matchCase(checked);
+  return { setup: checked, errors };
 }
+
+/// `setup` if `check` accepts it; else `base` with the keys of `applied` set one at a
+/// time as in `setup`, each kept only if `check` still accepts the result. Every key
+/// dropped is added to `errors`.
+function coreChecked(setup, base, applied, given, check, errors) {
+  const verdict = (s) => {
+    try {
+      return check(s) ?? null;
+    } catch (e) {
+      return String(e?.message ?? e);
+    }
+  };
+  if (verdict(setup) === null) return setup;
+  let t = cloneSetup(base);
+  // A base the core refuses has nothing to fall back to: say so, keep the setup.
+  const baseWhy = verdict(t);
+  if (baseWhy !== null) {
+    errors.push(errorOf('setup', '', `the core refuses the setup: ${baseWhy}`));
+    return setup;
+  }
+  // Keys that only go together (d_min above the default d_max, say) are refused
+  // alone: each pass retries what the one before refused, until a pass adds nothing.
+  let pending = HASH_KEYS.filter((k) => applied.has(k));
+  const refused = new Map();
+  for (let progress = true; progress && pending.length;) {
+    progress = false;
+    const next = [];
+    for (const key of pending) {
+      const trial = cloneSetup(t);
+      for (const k of pairOf(key)) FIELDS.get(k).set(trial, FIELDS.get(k).get(setup));
+      const why = verdict(trial);
+      if (why === null) {
+        t = trial;
+        progress = true;
+        refused.delete(key);
+      } else {
+        refused.set(key, why);
+        next.push(key);
+      }
+    }
+    pending = next;
+  }
+  for (const [key, why] of refused) {
+    for (const k of pairOf(key)) {
+      errors.push(errorOf(k, given.get(k), notAllowed(k, given.get(k), `the core refuses it (${why})`)));
+    }
+  }
+  return t;
+}
+
+/// The keys set together with `key`: the starts go in pairs.
+const pairOf = (key) => (key === 's1' ? ['s1', 's2'] : [key]);
 
 // ---------------------------------------------------------------------------------
 // To the core

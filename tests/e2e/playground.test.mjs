@@ -447,6 +447,77 @@ test('7. a bad hash shows an error and nothing breaks', { timeout: 90_000 }, asy
   s.assertClean();
 });
 
+/// Loads `hash` into the page's playground and reports what the page made of it.
+function loadHash(s, hash) {
+  return s.evaluate((hash) => {
+    const pg = window.dogfight.playground;
+    pg.applySetupString(hash);
+    const box = document.querySelector('[data-testid="hash-error"]');
+    return {
+      keys: window.dogfight.hashErrors().map((e) => e.key),
+      shown: box.hidden ? '' : box.textContent,
+      speed1: pg.setup.aircraft1.speed,
+      speed2: pg.setup.aircraft2.speed,
+      seed: pg.setup.seed,
+      p2: pg.setup.p2,
+    };
+  }, hash);
+}
+
+/// Asserts that the page lists v1=5e-324 as refused, flies v1's default and keeps the
+/// rest of the hash, and that a step then flies.
+async function assertSubnormalRefused(s, what) {
+  const r = await loadHash(s, 'v1=5e-324&v2=3&seed=7&p2=mg3&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0');
+  assert.deepEqual(r.keys, ['v1'], `${what}: hashErrors() names v1 only`);
+  assert.match(r.shown, /\bv1\b.*5e-324/, `${what}: hash-error shows v1 and its value: "${r.shown}"`);
+  assert.deepEqual([r.speed1, r.speed2, r.seed, r.p2], [2.5, 3, 7, 'mg3'], `${what}: v1 back to 2.5, the rest kept`);
+  const m0 = await maneuvers(s);
+  await s.byTestId('step').click();
+  await waitManeuvers(s, m0 + 1);
+  const st = await state(s);
+  assert.ok(st.aircraft.every((a) => Number.isFinite(a.x) && Number.isFinite(a.y)), `${what}: the engagement flies (${JSON.stringify(st.aircraft)})`);
+}
+
+test('7b. a hash value the core refuses is listed like any bad value and replaced by its default (stand-in core)', { timeout: 90_000 }, async () => {
+  // The page's wiring, with a stand-in for the core change that refuses subnormal
+  // speeds (the Rust side of issue 11): the page asks the core, not its own ranges.
+  const s = await openPage();
+  await s.evaluate(() => {
+    const pg = window.dogfight.playground;
+    const Real = pg.wasm.Engagement;
+    const refuse = (a, name) => {
+      if (a && !(a.speed >= 1e-300)) throw new Error(`${name}.speed = ${a.speed} is not allowed: below the physical minimum (stand-in for the core)`);
+    };
+    pg.wasm = Object.assign(Object.create(null), pg.wasm, {
+      Engagement: function Engagement(config) {
+        refuse(config?.aircraft1, 'aircraft1');
+        refuse(config?.aircraft2, 'aircraft2');
+        return new Real(config);
+      },
+    });
+  });
+  await assertSubnormalRefused(s, 'with the stand-in core');
+  s.assertClean();
+});
+
+test('7c. #v1=5e-324 is refused by the real core and listed (needs the core change of issue 11)', { timeout: 90_000 }, async (t) => {
+  const s = await openPage();
+  const coreRefuses = await s.evaluate(() => {
+    try {
+      new window.dogfight.playground.wasm.Engagement({ aircraft1: { speed: 5e-324, rollRate: 0.7, bankMax: 0.4 } }).free();
+      return false;
+    } catch {
+      return true;
+    }
+  });
+  if (!coreRefuses) {
+    t.skip('the core accepts speed 5e-324 until the Rust change of issue 11 lands (7b tests the page with a stand-in)');
+    return;
+  }
+  await assertSubnormalRefused(s, 'with the real core');
+  s.assertClean();
+});
+
 test('8. human mode accepts keys', { timeout: 120_000 }, async () => {
   const s = await openPage(`${FAR_STARTS}&p2=hold`);
   await s.byTestId('human-side').selectOption('1');

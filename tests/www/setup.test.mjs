@@ -326,6 +326,55 @@ test('unknown and repeated keys are reported; "#" is optional', () => {
   assert.equal(decodeHash('#seed=3').setup.seed, 3);
 });
 
+test('decodeHash asks the core: a value it refuses is named and replaced by its default, the rest kept', () => {
+  // A stand-in for the core (the page passes the wasm's own checks): it refuses
+  // subnormal speeds and one start, as a core with a physical minimum would.
+  const asked = [];
+  const check = (setup) => {
+    asked.push(setup);
+    if (!(setup.aircraft1.speed >= 1e-300)) return 'aircraft1.speed = 5e-324 is not allowed: must be at least the physical minimum';
+    if (setup.start1?.x === 7) return 'aircraft1.state.x: refused';
+    return null;
+  };
+  const { setup, errors } = decodeHash('v1=5e-324&v2=3&seed=7&p2=mg3', { check });
+  assert.deepEqual(errors.map((e) => e.key), ['v1']);
+  assert.match(errors[0].message, /^v1 = "5e-324" is not allowed: .*aircraft1\.speed/);
+  assert.equal(setup.aircraft1.speed, DEFAULT_SETUP.aircraft1.speed, 'v1 back to its default');
+  assert.equal(setup.aircraft2.speed, 3, 'v2 kept');
+  assert.equal(setup.seed, 7, 'seed kept');
+  assert.equal(setup.p2, 'mg3', 'p2 kept');
+  assert.equal(check(setup), null, 'what comes out passes the core');
+
+  // Under a case, the default is the case's value.
+  const c = decodeHash('case=III&v1=5e-324', { check });
+  assert.deepEqual(c.errors.map((e) => e.key), ['v1']);
+  assert.equal(c.setup.aircraft1.speed, CASES.III.aircraft1.speed);
+  assert.equal(c.setup.case, 'III');
+
+  // The starts go in pairs: both are named and both dropped.
+  const st = decodeHash('s1=7,0,0,0&s2=1,1,0,0&seed=4', { check });
+  assert.deepEqual(st.errors.map((e) => e.key).sort(), ['s1', 's2']);
+  assert.equal(st.setup.start1, null);
+  assert.equal(st.setup.start2, null);
+  assert.equal(st.setup.seed, 4);
+
+  // Keys that the core accepts only together are kept together (d_min = 4 alone is
+  // above the default d_max).
+  const dCheck = (x) => check(x) ?? (x.winSet.dMax > x.winSet.dMin ? null : 'rules.win_set.d_max: must exceed d_min');
+  const d = decodeHash('dmin=4&dmax=6&v1=5e-324', { check: dCheck });
+  assert.deepEqual(d.errors.map((e) => e.key), ['v1']);
+  assert.deepEqual([d.setup.winSet.dMin, d.setup.winSet.dMax], [4, 6]);
+
+  // A setup the core accepts is asked about once, and unchanged.
+  asked.length = 0;
+  const fine = decodeHash('v1=3&seed=2', { check });
+  assert.deepEqual(fine.errors, []);
+  assert.equal(asked.length, 1);
+  assert.equal(fine.setup.aircraft1.speed, 3);
+  // Without a check, decodeHash stays the page's own reading.
+  assert.deepEqual(decodeHash('v1=5e-324').errors, []);
+});
+
 test('hostile input never throws and comes back as plain data', () => {
   const xss = '<img src=x onerror=alert(1)>';
   for (const hash of [
