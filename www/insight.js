@@ -104,7 +104,9 @@ export function statsRows(report, extra = {}) {
   const ips = iterationsPerSecond(report?.iterations, extra.elapsedMs);
   const rows = [
     ['Iterations', formatInteger(report?.iterations)],
-    ['Nodes (tree size)', formatInteger(report?.nodes)],
+    ['Nodes (tree size)', report?.ceilingReached === true
+      ? `${formatInteger(report?.nodes)} (memory ceiling reached: the tree stopped growing)`
+      : formatInteger(report?.nodes)],
     ['Max depth', formatInteger(report?.maxDepth)],
     ['Search time', Number.isFinite(extra.elapsedMs) ? `${formatValue(extra.elapsedMs, extra.elapsedMs < 10 ? 1 : 0)} ms` : '\u2013'],
     ['Iterations/s', Number.isFinite(ips) ? formatCount(ips) : '\u2013'],

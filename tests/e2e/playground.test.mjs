@@ -701,3 +701,67 @@ test('10. a 100,000-game study renders without a long task, its games table stay
   await s.screenshot('study-100000');
   s.assertClean();
 });
+
+test('11. a replay of a game too long for every substep (frameStride > 1) flies to its end', { timeout: 120_000 }, async () => {
+  // Hold against hold for 12,000 maneuvers: 240,000 substeps, more than a replay keeps,
+  // so its frames are thinned (each frame carries its own time).
+  const s = await openPage('p1=hold&p2=hold&k=12000&seed=2');
+  await s.byTestId('study-case').selectOption('current');
+  const r = await runStudy(s, { caseName: 'current', games: 2, seed: 2, timeout: 60_000 });
+  assert.equal(r.games, 2);
+  const game = await s.evaluate(() => window.dogfight.lastStudy().results[0]);
+  assert.deepEqual([game.outcome, game.maneuvers], ['draw', 12000], 'a draw after 12,000 maneuvers');
+  const stride = await s.evaluate(async () => {
+    const l = window.dogfight.lastStudy();
+    return (await window.dogfight.pool.replay(l.config, 0)).frameStride;
+  });
+  assert.ok(stride > 1, `frameStride ${stride}`);
+  await s.byTestId('study-games-list').locator('summary').click();
+  await s.byTestId('study-replay-0').click();
+  await s.waitFor(() => document.querySelector('[data-testid="status"]').textContent.includes('replay of study game 0 '), undefined, { what: 'the replay' });
+  const frames = await s.evaluate(() => {
+    const pg = window.dogfight.playground;
+    const f = pg.frames;
+    let increasing = true;
+    for (let i = 9; i < f.length; i += 9) if (!(f[i] > f[i - 9])) increasing = false;
+    return { count: f.length / 9, first: f[0], second: f[9], last: f[f.length - 9], duration: pg.arena.duration, increasing };
+  });
+  assert.equal(frames.increasing, true, 'frame times increase');
+  assert.equal(frames.last, 12000, 'the last frame is the end of the game');
+  assert.equal(frames.duration, 12000, 'the arena plays the whole game');
+  assert.ok(Math.abs(frames.second - frames.first - stride * 0.05) < 1e-9, `frames are ${stride} substeps apart: ${frames.second - frames.first} s`);
+  // To the end at once: the status and the banner say how the game ended.
+  await s.evaluate(() => { window.dogfight.playground.speed = 1000; });
+  await s.waitFor(
+    () => /t = 12000\.0 s · Draw: no win in 12000 maneuvers/.test(document.querySelector('[data-testid="status"]').textContent),
+    undefined,
+    { what: 'the replay at its end', timeout: 10_000 },
+  );
+  const status = await s.byTestId('status').evaluate((e) => ({ outcome: e.dataset.outcome, maneuvers: e.dataset.maneuvers }));
+  assert.deepEqual(status, { outcome: 'draw', maneuvers: '12000' });
+  await s.byTestId('arena').scrollIntoViewIfNeeded();
+  await s.screenshot('replay-thinned');
+  s.assertClean();
+});
+
+test('12. the insight panel says when a search hit its memory ceiling', { timeout: 90_000 }, async () => {
+  const s = await openPage(FAR_STARTS);
+  // 20,000 iterations with a 1 MiB ceiling: the tree stops at about 2,300 nodes. (The
+  // page's tactic menu does not offer memory-mb, so the decision is asked directly.)
+  const panel = await s.evaluate(async () => {
+    const pg = window.dogfight.playground;
+    const tactic = 'smcts-m:iterations=20000,memory-mb=1';
+    const full = await pg.pool.decide({ ...pg.request(1), tactic }, { group: pg.groups.game });
+    pg.insight.update(1, { ...full, tactic });
+    const small = await pg.pool.decide({ ...pg.request(2), tactic: 'smcts-m:iterations=300' }, { group: pg.groups.game });
+    pg.insight.update(2, { ...small, tactic: 'smcts-m:iterations=300' });
+    const sides = [...document.querySelectorAll('#insight .insight-side')].map((el) => el.textContent);
+    return { ceiling: full.report.ceilingReached, nodes: full.report.nodes, blue: sides[0], red: sides[1] };
+  }, undefined, 60_000, 'two decisions');
+  assert.equal(panel.ceiling, true, `the report says ceilingReached (${panel.nodes} nodes)`);
+  assert.match(panel.blue, /memory ceiling reached: the tree stopped growing/, 'blue\'s tree size carries the note');
+  assert.doesNotMatch(panel.red, /memory ceiling/, 'red\'s small tree does not');
+  await s.page.locator('#insight .insight-side').first().scrollIntoViewIfNeeded();
+  await s.screenshot('insight-ceiling');
+  s.assertClean();
+});
