@@ -752,7 +752,7 @@ export class Playground {
   /** Replays game `index` of a study in the arena, exactly as the study played it. */
   async replay(config, index) {
     try {
-      const r = await this.pool.replay(config, index);
+      const r = await this.pool.replay(config, index, { group: this.groups.replay });
       if (this.destroyed) return;
       this.#setPlaying(false);
       this.token += 1;

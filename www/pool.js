@@ -340,14 +340,18 @@ export class Pool extends EventTarget {
   }
 
   /** Runs one request on a worker: resolves with its `result` message. `stream`: a
-   * list sent after the request in `part` messages (see #stream). */
-  #run(msg, { group, prefer, onProgress, onRestart, stream } = {}) {
+   * list sent after the request in `part` messages (see #stream). `urgent`: someone is
+   * waiting for it (a decision, a replay), so it goes before the queued slices of a
+   * study. */
+  #run(msg, { group, prefer, onProgress, onRestart, stream, urgent = false } = {}) {
     return new Promise((resolve, reject) => {
       if (this.broken) {
         reject(new Error(this.broken));
         return;
       }
-      this.queue.push({ msg, group, prefer, onProgress, onRestart, stream, resolve, reject, attempts: 0 });
+      const task = { msg, group, prefer, onProgress, onRestart, stream, resolve, reject, attempts: 0 };
+      if (urgent) this.queue.unshift(task);
+      else this.queue.push(task);
       this.#pump();
     });
   }
@@ -366,8 +370,8 @@ export class Pool extends EventTarget {
   }
 
   /** The full trajectory of one study game, replayed in a worker (`replayGame`). */
-  async replay(study, index) {
-    return (await this.#run({ type: 'replay', study, index }, { group: 'replay' })).replay;
+  async replay(study, index, { group = 'replay' } = {}) {
+    return (await this.#run({ type: 'replay', study, index }, { group, urgent: true })).replay;
   }
 
   /** Cancels every queued or running task of `group`: each is rejected with Cancelled at
@@ -403,7 +407,7 @@ export class Pool extends EventTarget {
     const name = this.wasm.checkTactic(req.tactic);
     const base = { type: 'decide', config: req.config, moves: req.moves, player: req.player, tactic: req.tactic };
     if (!name.startsWith('smcts')) {
-      const r = await this.#run({ ...base, seed: req.seed }, { group });
+      const r = await this.#run({ ...base, seed: req.seed }, { group, urgent: true });
       return { ...r.decision, elapsedMs: performance.now() - t0, workers: 1 };
     }
     const n = Math.max(1, Math.min(this.size, req.workers ?? this.size));
@@ -412,6 +416,7 @@ export class Pool extends EventTarget {
       { ...base, seed: mixSeed(req.seed, i) },
       {
         group,
+        urgent: true,
         prefer: i, // the same worker each time, so that a reused tree is found again
         onProgress: (p) => {
           seen[i] = p.iterations;

@@ -431,3 +431,16 @@ test('a summary is computed in a worker from the results streamed in chunks, and
   assert.equal(pool.replaced, 1, 'the worker that died mid-stream was replaced and the stream sent again');
   pool.destroy();
 });
+
+test('a decision goes before the queued slices of a running study', async () => {
+  fresh({ delay: 20 });
+  const pool = new Pool({ wasm: fakeWasm, size: 1, ...FAST });
+  await pool.ready;
+  let studyDone = false;
+  const study = pool.study({ games: 60 }).then((r) => { studyDone = true; return r; });
+  await sleep(5);
+  await within(pool.decide({ config: {}, moves: [], player: 2, tactic: 'mg', seed: 1 }), 2000, 'the decision');
+  assert.equal(studyDone, false, 'the decision did not wait for the whole study');
+  assert.equal((await study).length, 60);
+  pool.destroy();
+});
