@@ -33,6 +33,10 @@ export class Cancelled extends Error {
 }
 
 const MAX_ATTEMPTS = 3;
+/** How much longer a task may stay silent on each attempt after one the watchdog
+ * ended: a dead worker is found as fast as ever, a call that is merely long (say 40 s)
+ * gets there on a later attempt. */
+const SILENCE_GROWTH = 8;
 /** Items per message when a long list is streamed to a worker (`summarize`): copying
  * one message blocks the main thread, so each stays a few milliseconds. */
 const STREAM_CHUNK = 4000;
@@ -187,7 +191,10 @@ export class Pool extends EventTarget {
       const silent = now - slot.heard;
       if (!slot.ready) {
         if (silent > startMs) this.#died(slot, `did not start within ${startMs} ms`);
-      } else if (silent > watchdogMs) {
+      } else if (silent > (slot.task?.silenceMs ?? watchdogMs)) {
+        // The same silence on the next attempt is more likely a long call than a hang
+        // (inside one game of non-search tactics nothing beats): give it longer.
+        if (slot.task) slot.task.silenceMs = SILENCE_GROWTH * (slot.task.silenceMs ?? watchdogMs);
         this.#died(slot, `silent for ${Math.round(silent)} ms`);
       } else if (!slot.task && silent >= pingMs && !slot.pinged) {
         slot.pinged = true;

@@ -444,3 +444,26 @@ test('a decision goes before the queued slices of a running study', async () => 
   assert.equal((await study).length, 60);
   pool.destroy();
 });
+
+test('a task silent for longer than the watchdog, every time, gets longer on each attempt; a hang still fails', async () => {
+  // One long call with no beat inside (a game of non-search tactics): 3 watchdogs long.
+  const LONG = 3 * FAST.watchdogMs;
+  fresh({
+    onGames: (w, msg) => {
+      setTimeout(() => w.send({ type: 'result', id: msg.id, results: [{ index: msg.from, by: w.name }] }), LONG);
+      return true;
+    },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 1, ...FAST });
+  await pool.ready;
+  const results = await within(pool.study({ games: 1 }), 20 * FAST.watchdogMs, 'the long game');
+  assert.deepEqual(indices(results), [0]);
+  assert.equal(pool.replaced, 1, 'one attempt was cut short, the next had time');
+  pool.destroy();
+
+  fresh({ onGames: (w) => { w.deaf = true; return true; } });
+  const hung = new Pool({ wasm: fakeWasm, size: 1, ...FAST, watchdogMs: 40 });
+  await hung.ready;
+  await assert.rejects(within(hung.study({ games: 1 }), 30_000, 'the hung game'), /died 3 times .*silent/);
+  hung.destroy();
+});
