@@ -6,6 +6,10 @@
 // worker is free. A worker that throws, traps or is terminated is replaced and the
 // task it held is queued again at the front, so nothing is lost; results do not
 // depend on which worker ran what (game seeds derive from the study seed and index).
+// Workers can also die without a word (closed, terminated from outside) or hang: a
+// watchdog replaces any worker silent for `watchdogMs` (busy workers beat, idle ones
+// are pinged). A cancelled task is rejected at once and, if its worker cannot stop
+// (one long wasm call), that worker is replaced after `cancelGraceMs`.
 
 /** A 32-bit mix of a few integers: decorrelated seeds for workers and decisions. */
 export function mixSeed(...parts) {
