@@ -6,6 +6,10 @@
 // worker is free. A worker that throws, traps or is terminated is replaced and the
 // task it held is queued again at the front, so nothing is lost; results do not
 // depend on which worker ran what (game seeds derive from the study seed and index).
+// Workers can also die without a word (closed, terminated from outside) or hang: a
+// watchdog replaces any worker silent for `watchdogMs` (busy workers beat, idle ones
+// are pinged). A cancelled task is rejected at once and, if its worker cannot stop
+// (one long wasm call), that worker is replaced after `cancelGraceMs`.
 
 /** A 32-bit mix of a few integers: decorrelated seeds for workers and decisions. */
 export function mixSeed(...parts) {
@@ -33,8 +37,40 @@ export class Cancelled extends Error {
 }
 
 const MAX_ATTEMPTS = 3;
+/** How much longer a task may stay silent on each attempt after one the watchdog
+ * ended: a dead worker is found as fast as ever, a call that is merely long (say 40 s)
+ * gets there on a later attempt. */
+const SILENCE_GROWTH = 8;
+/** Items per message when a long list is streamed to a worker (`summarize`): copying
+ * one message blocks the main thread, so each stays a few milliseconds. */
+const STREAM_CHUNK = 4000;
+
+/** A macrotask: lets the page run between two chunks of a stream. */
+const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
+
+/** Watchdog timings (ms), each overridable by the constructor's option of that name. */
+export const POOL_DEFAULTS = Object.freeze({
+  /** How often a busy worker beats (sent to the workers). */
+  heartbeatMs: 250,
+  /** A worker silent this long (no beat, progress, reply or pong) is dead or hung. */
+  watchdogMs: 5000,
+  /** An idle worker silent this long is pinged. */
+  pingMs: 1000,
+  /** A cancelled task still running this long after the cancel has its worker
+   * terminated: a worker inside one long wasm call cannot see the cancel. */
+  cancelGraceMs: 300,
+  /** A worker not ready this long after it was started did not start. */
+  startMs: 60_000,
+});
 
 export class Pool extends EventTarget {
+  /** The watchdog's interval, or null once destroyed. */
+  #watchTimer = null;
+  /** When the watchdog last ran (performance.now()). */
+  #lastWatch = 0;
+  /** One-shot timers (cancel graces), cleared by destroy(). */
+  #timers = new Set();
+
   /**
    * @param {object} o
    * @param {object} o.wasm the page's initialised wasm module (for merging reports)
@@ -46,26 +82,45 @@ export class Pool extends EventTarget {
    *   so that the page compiles the wasm once
    * @param {(pool: Pool) => void} [o.onChange] called when workers start, die or are
    *   replaced (also dispatched as a `change` event)
+   * @param {boolean} [o.testHooks] lets `testHook` fault the workers on purpose (tests only)
+   * @param {number} [o.heartbeatMs] see POOL_DEFAULTS, like the four below
+   * @param {number} [o.watchdogMs]
+   * @param {number} [o.pingMs]
+   * @param {number} [o.cancelGraceMs]
+   * @param {number} [o.startMs]
    */
-  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange } = {}) {
+  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange, testHooks = false, ...timing } = {}) {
     super();
+    this.testHooks = testHooks === true;
     this.wasm = wasm;
     this.wasmModule = wasmModule;
     this.size = Math.max(1, Math.min(64, size ?? (globalThis.navigator?.hardwareConcurrency || 2)));
     this.workerUrl = workerUrl ?? new URL('./worker.js', import.meta.url);
     this.module = module ?? new URL('./pkg/smcts_dogfight.js', import.meta.url).href;
     this.wasmUrl = wasmUrl;
+    /** The watchdog timings in use (POOL_DEFAULTS, overridden by the options given). */
+    this.timing = { ...POOL_DEFAULTS };
+    for (const k of Object.keys(POOL_DEFAULTS)) {
+      const v = timing[k];
+      if (Number.isFinite(v) && v > 0) this.timing[k] = v;
+    }
     this.onChange = (pool) => {
       onChange?.(pool);
       this.dispatchEvent(new Event('change'));
     };
     /** How many workers were replaced after a death. */
     this.replaced = 0;
+    /** The last death: `{ index, why }` (for the status line and tests), or null. */
+    this.lastDeath = null;
     this.queue = [];
     this.nextId = 1;
     this.destroyed = false;
-    this.slots = Array.from({ length: this.size }, (_, index) => ({ index, worker: null, ready: false, task: null }));
+    this.slots = Array.from({ length: this.size }, (_, index) => ({ index, worker: null, ready: false, task: null, heard: 0, pinged: false }));
     this.ready = Promise.all(this.slots.map((s) => this.#spawn(s)));
+    const { watchdogMs, pingMs } = this.timing;
+    this.tickMs = Math.max(10, Math.min(pingMs, watchdogMs / 4));
+    this.#lastWatch = performance.now();
+    this.#watchTimer = setInterval(() => this.#watch(), this.tickMs);
   }
 
   /** Live workers (started and not dead). */
@@ -73,9 +128,20 @@ export class Pool extends EventTarget {
     return this.slots.filter((s) => s.worker && s.ready).length;
   }
 
-  /** Makes worker `i` throw an uncaught error (as a real fault would). */
+  /**
+   * Sets off a fault in worker `i` (see worker.js's TEST_HOOKS): `crash` (an uncaught
+   * error), `close` (the worker ends itself silently), `hang` (a busy loop that never
+   * yields), `grow-memory` (the next large allocation traps). Throws unless the pool
+   * was created with `testHooks: true`.
+   */
+  testHook(i, hook) {
+    if (!this.testHooks) throw new Error('this pool was not created with testHooks');
+    this.slots[i % this.size].worker?.postMessage({ type: 'test-hook', hook });
+  }
+
+  /** Makes worker `i` throw an uncaught error (as a real fault would); tests only. */
   crash(i) {
-    this.slots[i % this.size].worker?.postMessage({ type: 'crash' });
+    this.testHook(i, 'crash');
   }
 
   /** Terminates worker `i` abruptly, as if it had died; it is replaced. */
@@ -83,17 +149,62 @@ export class Pool extends EventTarget {
     this.#died(this.slots[i % this.size], 'killed');
   }
 
-  /** Terminates every worker and rejects what is pending. */
+  /** Terminates every worker, rejects what is pending and stops every timer. */
   destroy() {
     this.destroyed = true;
+    clearInterval(this.#watchTimer);
+    this.#watchTimer = null;
+    for (const id of this.#timers) clearTimeout(id);
+    this.#timers.clear();
     for (const s of this.slots) {
       s.worker?.terminate();
       s.worker = null;
-      if (s.task) s.task.reject(new Cancelled());
+      if (s.task && !s.task.cancelled) s.task.reject(new Cancelled());
       s.task = null;
     }
     for (const t of this.queue) t.reject(new Cancelled());
     this.queue = [];
+  }
+
+  /** A one-shot timer that destroy() clears. */
+  #later(fn, ms) {
+    const id = setTimeout(() => {
+      this.#timers.delete(id);
+      fn();
+    }, ms);
+    this.#timers.add(id);
+  }
+
+  /** The watchdog: a worker silent for longer than `watchdogMs` (no beat, no progress,
+   * no reply, no pong) is dead or hung, whether busy or idle, and is replaced; idle
+   * workers are pinged so that they have something to say. */
+  #watch() {
+    if (this.destroyed) return;
+    const now = performance.now();
+    const { watchdogMs, pingMs, startMs } = this.timing;
+    // A main thread that was itself stalled (a long task, a throttled background tab)
+    // has not read what the workers sent meanwhile: their silence proves nothing yet.
+    const stalled = now - this.#lastWatch > 2 * this.tickMs + 100;
+    this.#lastWatch = now;
+    for (const slot of this.slots) {
+      if (!slot.worker) continue;
+      if (stalled) {
+        slot.heard = now;
+        continue;
+      }
+      const silent = now - slot.heard;
+      if (!slot.ready) {
+        if (silent > startMs) this.#died(slot, `did not start within ${startMs} ms`);
+      } else if (silent > (slot.task?.silenceMs ?? watchdogMs)) {
+        // The same silence on the next attempt is more likely a long call than a hang
+        // (inside one game of non-search tactics nothing beats): give it longer.
+        if (slot.task) slot.task.silenceMs = SILENCE_GROWTH * (slot.task.silenceMs ?? watchdogMs);
+        this.#died(slot, `silent for ${Math.round(silent)} ms`);
+      } else if (!slot.task && silent >= pingMs && !slot.pinged) {
+        slot.pinged = true;
+        slot.worker.postMessage({ type: 'ping', id: this.nextId++ });
+      }
+    }
   }
 
   /** A module worker from `workerUrl`, or, where the page's origin is opaque (a
@@ -120,23 +231,31 @@ export class Pool extends EventTarget {
     const worker = this.#newWorker(slot);
     slot.worker = worker;
     slot.ready = false;
+    slot.heard = performance.now();
+    slot.pinged = false;
     return new Promise((resolve, reject) => {
       const id = this.nextId++;
       slot.initId = id;
+      slot.rejectStart = reject;
       worker.onmessage = (ev) => this.#message(slot, worker, ev.data, resolve);
       worker.onerror = (ev) => {
         // Handled here: replacing the worker is the answer, not a console error.
         ev.preventDefault();
-        if (!slot.ready) reject(new Error(`worker ${slot.index} failed to start: ${ev.message ?? 'error'}`));
+        if (slot.worker !== worker) return;
         this.#died(slot, ev.message ?? 'error');
       };
-      worker.onmessageerror = () => this.#died(slot, 'message error');
-      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule });
+      worker.onmessageerror = () => {
+        if (slot.worker === worker) this.#died(slot, 'message error');
+      };
+      const { heartbeatMs } = this.timing;
+      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule, testHooks: this.testHooks, heartbeatMs });
     });
   }
 
   #message(slot, worker, msg, resolveReady) {
     if (slot.worker !== worker) return; // a reply from a worker already replaced
+    slot.heard = performance.now();
+    slot.pinged = false;
     if (msg.type === 'ready' && msg.id === slot.initId) {
       slot.ready = true;
       slot.failures = 0;
@@ -145,41 +264,54 @@ export class Pool extends EventTarget {
       this.#pump();
       return;
     }
+    if (msg.type === 'error' && msg.id === slot.initId && !slot.ready) {
+      this.#died(slot, msg.message);
+      return;
+    }
+    if (msg.type === 'fatal') {
+      // The instance trapped (maybe while idle, freeing something): replace it, and
+      // redo what it held.
+      this.#died(slot, msg.message);
+      return;
+    }
+    if (msg.type === 'pong' || msg.type === 'beat') return;
     const task = slot.task;
     if (!task || task.id !== msg.id) return;
     if (msg.type === 'progress') {
-      task.onProgress?.(msg);
+      if (!task.cancelled) task.onProgress?.(msg);
+      return;
+    }
+    if (msg.type === 'error' && msg.fatal) {
+      // The instance trapped: redo the task on a fresh one.
+      this.#died(slot, msg.message);
       return;
     }
     slot.task = null;
-    if (msg.type === 'result') task.resolve(msg);
-    else if (msg.type === 'error') {
-      if (msg.cancelled) task.reject(new Cancelled());
-      else if (msg.fatal) {
-        // The instance trapped: redo the task on a fresh one.
-        slot.task = task;
-        this.#died(slot, msg.message);
-        return;
-      } else task.reject(new Error(msg.message));
+    // A cancelled task was rejected when it was cancelled: its end only frees the slot.
+    if (!task.cancelled) {
+      if (msg.type === 'result') task.resolve(msg);
+      else if (msg.type === 'error') task.reject(msg.cancelled ? new Cancelled() : new Error(msg.message));
     }
     this.#pump();
   }
 
   #died(slot, why) {
-    if (this.destroyed) return;
+    if (this.destroyed || !slot.worker) return;
     const wasReady = slot.ready;
-    slot.worker?.terminate();
+    slot.worker.terminate();
     slot.worker = null;
     slot.ready = false;
+    if (!wasReady) slot.rejectStart?.(new Error(`worker ${slot.index} failed to start: ${why}`));
     const task = slot.task;
     slot.task = null;
-    if (task) {
+    if (task && !task.cancelled) {
       task.attempts += 1;
       task.onRestart?.();
       if (task.attempts >= MAX_ATTEMPTS) task.reject(new Error(`a worker died ${task.attempts} times on this task (${why})`));
       else this.queue.unshift(task);
     }
     this.replaced += 1;
+    this.lastDeath = { index: slot.index, why };
     this.onChange(this);
     // A worker that cannot even start (missing script or wasm) is not retried forever.
     slot.failures = wasReady ? 0 : (slot.failures ?? 0) + 1;
@@ -199,18 +331,38 @@ export class Pool extends EventTarget {
       const [task] = this.queue.splice(k, 1);
       task.id = this.nextId++;
       slot.task = task;
+      // The silence of an idle worker does not count against its new task.
+      slot.heard = performance.now();
       slot.worker.postMessage({ ...task.msg, id: task.id });
+      if (task.stream) this.#stream(slot, task);
     }
   }
 
-  /** Runs one request on a worker: resolves with its `result` message. */
-  #run(msg, { group, prefer, onProgress, onRestart } = {}) {
+  /** Sends a task's `stream` (a long list) after its request, in chunks with the page's
+   * own tasks in between; stops if the task ends, is cancelled or its worker goes. */
+  async #stream(slot, task) {
+    const { worker } = slot;
+    const items = task.stream;
+    for (let k = 0; k < items.length; k += STREAM_CHUNK) {
+      if (k > 0) await nextTask();
+      if (this.destroyed || task.cancelled || slot.task !== task || slot.worker !== worker) return;
+      worker.postMessage({ type: 'part', id: task.id, items: items.slice(k, k + STREAM_CHUNK) });
+    }
+  }
+
+  /** Runs one request on a worker: resolves with its `result` message. `stream`: a
+   * list sent after the request in `part` messages (see #stream). `urgent`: someone is
+   * waiting for it (a decision, a replay), so it goes before the queued slices of a
+   * study. */
+  #run(msg, { group, prefer, onProgress, onRestart, stream, urgent = false } = {}) {
     return new Promise((resolve, reject) => {
       if (this.broken) {
         reject(new Error(this.broken));
         return;
       }
-      this.queue.push({ msg, group, prefer, onProgress, onRestart, resolve, reject, attempts: 0 });
+      const task = { msg, group, prefer, onProgress, onRestart, stream, resolve, reject, attempts: 0 };
+      if (urgent) this.queue.unshift(task);
+      else this.queue.push(task);
       this.#pump();
     });
   }
@@ -220,20 +372,38 @@ export class Pool extends EventTarget {
     return this.#run(msg, opts);
   }
 
-  /** The full trajectory of one study game, replayed in a worker (`replayGame`). */
-  async replay(study, index) {
-    return (await this.#run({ type: 'replay', study, index }, { group: 'replay' })).replay;
+  /** A study's summary (wasm `summarize`) computed in a worker: for 100,000 games it
+   * takes the best part of a second, which would freeze the page. The results are
+   * streamed to the worker in chunks, so that no single copy blocks the page either. */
+  async summarize(results, { group } = {}) {
+    const r = await this.#run({ type: 'summarize', count: results.length }, { group, stream: results });
+    return r.summary;
   }
 
-  /** Cancels every queued or running task of `group`. */
+  /** The full trajectory of one study game, replayed in a worker (`replayGame`). */
+  async replay(study, index, { group = 'replay' } = {}) {
+    return (await this.#run({ type: 'replay', study, index }, { group, urgent: true })).replay;
+  }
+
+  /** Cancels every queued or running task of `group`: each is rejected with Cancelled at
+   * once; a running one is told to stop, and if it is still running `cancelGraceMs`
+   * later (inside one long wasm call, where no message is read) its worker is
+   * terminated and replaced. A cancelled task is never redone. */
   cancel(group) {
     this.queue = this.queue.filter((t) => {
       if (t.group !== group) return true;
       t.reject(new Cancelled());
       return false;
     });
-    for (const s of this.slots) {
-      if (s.task && s.task.group === group) s.worker?.postMessage({ type: 'cancel', target: s.task.id });
+    for (const slot of this.slots) {
+      const task = slot.task;
+      if (!task || task.group !== group || task.cancelled) continue;
+      task.cancelled = true;
+      task.reject(new Cancelled());
+      slot.worker?.postMessage({ type: 'cancel', target: task.id });
+      this.#later(() => {
+        if (slot.task === task) this.#died(slot, 'still running after it was cancelled');
+      }, this.timing.cancelGraceMs);
     }
   }
 
@@ -248,7 +418,7 @@ export class Pool extends EventTarget {
     const name = this.wasm.checkTactic(req.tactic);
     const base = { type: 'decide', config: req.config, moves: req.moves, player: req.player, tactic: req.tactic };
     if (!name.startsWith('smcts')) {
-      const r = await this.#run({ ...base, seed: req.seed }, { group });
+      const r = await this.#run({ ...base, seed: req.seed }, { group, urgent: true });
       return { ...r.decision, elapsedMs: performance.now() - t0, workers: 1 };
     }
     const n = Math.max(1, Math.min(this.size, req.workers ?? this.size));
@@ -257,6 +427,7 @@ export class Pool extends EventTarget {
       { ...base, seed: mixSeed(req.seed, i) },
       {
         group,
+        urgent: true,
         prefer: i, // the same worker each time, so that a reused tree is found again
         onProgress: (p) => {
           seen[i] = p.iterations;
@@ -277,11 +448,16 @@ export class Pool extends EventTarget {
    */
   async study(config, { onProgress, group } = {}) {
     const games = config.games;
-    const slice = Math.max(1, Math.min(5, Math.ceil(games / (this.size * 6))));
+    // Small slices balance the load and lose little when a worker dies; big studies
+    // get bigger ones, so that the page is not flooded with messages.
+    const most = Math.max(5, Math.ceil(games / 2000));
+    const slice = Math.max(1, Math.min(most, Math.ceil(games / (this.size * 6))));
+    // A running total: summing every slice on each update would cost O(slices) each.
+    let done = 0;
     const doneBy = new Map();
-    const report = () => {
-      let done = 0;
-      for (const v of doneBy.values()) done += v;
+    const report = (from, n) => {
+      done += n - (doneBy.get(from) ?? 0);
+      doneBy.set(from, n);
       onProgress?.({ done, games });
     };
     const slices = [];
@@ -289,9 +465,9 @@ export class Pool extends EventTarget {
       const to = Math.min(games, from + slice);
       slices.push(this.#run({ type: 'games', study: config, from, to }, {
         group,
-        onProgress: (p) => { doneBy.set(from, p.done); report(); },
-        onRestart: () => { doneBy.set(from, 0); report(); },
-      }).then((r) => { doneBy.set(from, to - from); report(); return r.results; }));
+        onProgress: (p) => report(from, p.done),
+        onRestart: () => report(from, 0),
+      }).then((r) => { report(from, to - from); return r.results; }));
     }
     try {
       return (await Promise.all(slices)).flat();

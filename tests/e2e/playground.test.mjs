@@ -5,9 +5,13 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { useBrowser, nativeStudy, figure, digest } from './harness.mjs';
+import { useBrowser, figure } from './harness.mjs';
+import {
+  pageHelpers, maneuvers, waitManeuvers, canvasDigest, state, setup, setNumber, runStudy, resultCounts, assertMatchesNative, assertLastStudy,
+} from './page.mjs';
 
 const env = useBrowser();
+const { openPage } = pageHelpers(env);
 
 const DEG = Math.PI / 180;
 
@@ -24,98 +28,6 @@ const TACTIC_KINDS = ['hold', 'random', 'greedy', 'mg', 'mg2', 'mg3', 'smcts', '
 /// Two starts 7 m apart, both flying north: no win set can be reached for several
 /// maneuvers, so a few steps are sure to leave the engagement ongoing.
 const FAR_STARTS = 's1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0';
-
-/// Opens the page with `hash` (without '#') and waits for dogfight.ready.
-async function openPage(hash = '') {
-  const s = await env.open(hash ? `#${hash}` : '');
-  await s.ready();
-  return s;
-}
-
-/// The status element's data-maneuvers as a number.
-async function maneuvers(s) {
-  return Number(await s.byTestId('status').getAttribute('data-maneuvers'));
-}
-
-/// Waits until data-maneuvers is at least `n`.
-function waitManeuvers(s, n, timeout = 20_000) {
-  return s.waitFor(
-    (n) => Number(document.querySelector('[data-testid="status"]')?.dataset.maneuvers) >= n,
-    n,
-    { timeout, what: `data-maneuvers >= ${n}` },
-  );
-}
-
-/// A digest of the arena canvas's pixels.
-async function canvasDigest(s) {
-  return digest(await s.evaluate(() => document.querySelector('[data-testid="arena"]').toDataURL('image/png')));
-}
-
-/// dogfight.state() / setup() from the page.
-const state = (s) => s.evaluate(() => window.dogfight.state());
-const setup = (s) => s.evaluate(() => window.dogfight.setup());
-
-/// Sets a number input the way a person does (fill fires input; blur fires change).
-async function setNumber(s, id, value) {
-  const input = s.byTestId(id);
-  await input.fill(String(value));
-  await input.dispatchEvent('change');
-}
-
-/// Runs a study from the study panel and waits for its result; returns the result's
-/// data-* counts, the wall time from the click and dogfight.lastStudy().
-async function runStudy(s, { caseName, games, seed, timeout }) {
-  await s.byTestId('study-case').selectOption(caseName);
-  await setNumber(s, 'study-games', games);
-  await setNumber(s, 'study-seed', seed);
-  const t0 = Date.now();
-  await s.byTestId('study-run').click();
-  await s.waitFor(
-    (games) => {
-      const r = document.querySelector('[data-testid="study-result"]');
-      return r && !r.hidden && r.getAttribute('data-games') === String(games) && r.checkVisibility();
-    },
-    games,
-    { timeout, what: `study-result visible with data-games=${games}`, polling: 50 },
-  );
-  const seconds = (Date.now() - t0) / 1000;
-  return { seconds, ...(await resultCounts(s)) };
-}
-
-/// The counts of the study-result element.
-async function resultCounts(s) {
-  return s.evaluate(() => {
-    const r = document.querySelector('[data-testid="study-result"]');
-    const n = (k) => Number(r.getAttribute(`data-${k}`));
-    return { games: n('games'), wins1: n('wins1'), wins2: n('wins2'), draws: n('draws') };
-  });
-}
-
-/// Asserts the page's counts equal the native CLI's for the same case, games and seed.
-async function assertMatchesNative(counts, { caseName, games, seed }) {
-  const native = await nativeStudy({ caseName, games, seed });
-  assert.deepEqual(
-    counts,
-    { games: native.games, wins1: native.wins1, wins2: native.wins2, draws: native.draws },
-    `case ${caseName}, ${games} games, seed ${seed}: page vs native CLI`,
-  );
-}
-
-/// Asserts that dogfight.lastStudy() holds exactly games 0..n-1 and the same counts.
-async function assertLastStudy(s, counts) {
-  const last = await s.evaluate(() => {
-    const l = window.dogfight.lastStudy();
-    return l && { summary: l.summary, indices: l.results.map((r) => r.index) };
-  });
-  assert.ok(last, 'dogfight.lastStudy() is null after a study');
-  const { games, wins1, wins2, draws } = last.summary;
-  assert.deepEqual({ games, wins1, wins2, draws }, counts, 'lastStudy().summary vs study-result');
-  assert.deepEqual(
-    [...last.indices].sort((a, b) => a - b),
-    Array.from({ length: counts.games }, (_, i) => i),
-    'every game index once',
-  );
-}
 
 /// Parses a tactic spec "kind:key=value,key=value" into { kind, options }.
 function parseTactic(text) {
@@ -393,7 +305,7 @@ test('4b. a study row replays its game in the arena', { timeout: 120_000 }, asyn
 });
 
 test('5. a worker killed mid-study is replaced and the study completes with all games', { timeout: 180_000 }, async () => {
-  const s = await openPage();
+  const s = await openPage('', { poolOptions: { testHooks: true } });
   const spec = { caseName: 'II', games: 40, seed: 43 };
   await s.byTestId('study-case').selectOption(spec.caseName);
   await setNumber(s, 'study-games', spec.games);
@@ -535,6 +447,77 @@ test('7. a bad hash shows an error and nothing breaks', { timeout: 90_000 }, asy
   s.assertClean();
 });
 
+/// Loads `hash` into the page's playground and reports what the page made of it.
+function loadHash(s, hash) {
+  return s.evaluate((hash) => {
+    const pg = window.dogfight.playground;
+    pg.applySetupString(hash);
+    const box = document.querySelector('[data-testid="hash-error"]');
+    return {
+      keys: window.dogfight.hashErrors().map((e) => e.key),
+      shown: box.hidden ? '' : box.textContent,
+      speed1: pg.setup.aircraft1.speed,
+      speed2: pg.setup.aircraft2.speed,
+      seed: pg.setup.seed,
+      p2: pg.setup.p2,
+    };
+  }, hash);
+}
+
+/// Asserts that the page lists v1=5e-324 as refused, flies v1's default and keeps the
+/// rest of the hash, and that a step then flies.
+async function assertSubnormalRefused(s, what) {
+  const r = await loadHash(s, 'v1=5e-324&v2=3&seed=7&p2=mg3&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0');
+  assert.deepEqual(r.keys, ['v1'], `${what}: hashErrors() names v1 only`);
+  assert.match(r.shown, /\bv1\b.*5e-324/, `${what}: hash-error shows v1 and its value: "${r.shown}"`);
+  assert.deepEqual([r.speed1, r.speed2, r.seed, r.p2], [2.5, 3, 7, 'mg3'], `${what}: v1 back to 2.5, the rest kept`);
+  const m0 = await maneuvers(s);
+  await s.byTestId('step').click();
+  await waitManeuvers(s, m0 + 1);
+  const st = await state(s);
+  assert.ok(st.aircraft.every((a) => Number.isFinite(a.x) && Number.isFinite(a.y)), `${what}: the engagement flies (${JSON.stringify(st.aircraft)})`);
+}
+
+test('7b. a hash value the core refuses is listed like any bad value and replaced by its default (stand-in core)', { timeout: 90_000 }, async () => {
+  // The page's wiring, with a stand-in for the core change that refuses subnormal
+  // speeds (the Rust side of issue 11): the page asks the core, not its own ranges.
+  const s = await openPage();
+  await s.evaluate(() => {
+    const pg = window.dogfight.playground;
+    const Real = pg.wasm.Engagement;
+    const refuse = (a, name) => {
+      if (a && !(a.speed >= 1e-300)) throw new Error(`${name}.speed = ${a.speed} is not allowed: below the physical minimum (stand-in for the core)`);
+    };
+    pg.wasm = Object.assign(Object.create(null), pg.wasm, {
+      Engagement: function Engagement(config) {
+        refuse(config?.aircraft1, 'aircraft1');
+        refuse(config?.aircraft2, 'aircraft2');
+        return new Real(config);
+      },
+    });
+  });
+  await assertSubnormalRefused(s, 'with the stand-in core');
+  s.assertClean();
+});
+
+test('7c. #v1=5e-324 is refused by the real core and listed (needs the core change of issue 11)', { timeout: 90_000 }, async (t) => {
+  const s = await openPage();
+  const coreRefuses = await s.evaluate(() => {
+    try {
+      new window.dogfight.playground.wasm.Engagement({ aircraft1: { speed: 5e-324, rollRate: 0.7, bankMax: 0.4 } }).free();
+      return false;
+    } catch {
+      return true;
+    }
+  });
+  if (!coreRefuses) {
+    t.skip('the core accepts speed 5e-324 until the Rust change of issue 11 lands (7b tests the page with a stand-in)');
+    return;
+  }
+  await assertSubnormalRefused(s, 'with the real core');
+  s.assertClean();
+});
+
 test('8. human mode accepts keys', { timeout: 120_000 }, async () => {
   const s = await openPage(`${FAR_STARTS}&p2=hold`);
   await s.byTestId('human-side').selectOption('1');
@@ -642,5 +625,143 @@ test('9. paper-preset SMCTS-M decision speed in the page', { timeout: 240_000 },
   if (inWorker.length) figure('decide_smcts_m_paper_worker_elapsed_mean_ms', mean(inWorker), 'ms');
   assert.equal(wall.length, N);
   assert.ok(mean(wall) < 100, `mean decision ${mean(wall)} ms (target < 5 ms)`);
+  s.assertClean();
+});
+
+test('10. a 100,000-game study renders without a long task, its games table stays small, and rows replay their game', { timeout: 180_000 }, async () => {
+  const s = await openPage();
+  // Playing 100,000 Case I games takes about 45 s in the page (2 workers), too long
+  // here: 200 real games are played and repeated, re-indexed, to 100,000 results
+  // shown through the study view's seam (showStudyResults). Games 0-199 are the real
+  // ones, so their rows replay exactly.
+  const REAL = 200;
+  const N = 100_000;
+  const config = { case: 'I', games: N, seed: 9, check: 'substep' };
+  const real = await s.evaluate(async ({ REAL, config }) => {
+    const pg = window.dogfight.playground;
+    window.__real = await pg.pool.study({ ...config, games: REAL });
+    return window.__real.map((g) => ({ outcome: g.outcome === 'draw' ? 'draw' : `win${g.outcome.win}`, maneuvers: g.maneuvers }));
+  }, { REAL, config }, 60_000, `${REAL} real games`);
+  await s.startProbe();
+  const shown = await s.evaluate(async ({ N, config }) => {
+    const pg = window.dogfight.playground;
+    const base = window.__real;
+    const results = Array.from({ length: N }, (_, i) => ({ ...base[i % base.length], index: i, draw: i >> 1, swapped: i % 2 === 1 }));
+    // The test's own work above is one long task: let it end before the window opens.
+    await new Promise((r) => setTimeout(r, 100));
+    const t0 = performance.now();
+    await pg.showStudyResults({ config, results });
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    const t1 = performance.now();
+    await new Promise((r) => setTimeout(r, 300));
+    const box = document.querySelector('[data-testid="study-result"]');
+    return {
+      t0,
+      t1,
+      nodes: document.getElementsByTagName('*').length,
+      rows: document.querySelectorAll('[data-testid^="study-replay-"]').length,
+      games: box.dataset.games,
+      wins1: Number(box.dataset.wins1),
+    };
+  }, { N, config }, 60_000, 'showing 100,000 results');
+  const probe = await s.stopProbe(shown.t0, shown.t1 + 300);
+  const longest = Math.max(0, ...probe.longTasks.map((t) => t.duration));
+  figure('study_100000_render_ms', shown.t1 - shown.t0, 'ms');
+  figure('study_100000_longest_task_ms', longest, 'ms');
+  figure('study_100000_dom_nodes', shown.nodes);
+  assert.equal(probe.longTaskUnsupported, false);
+  assert.equal(shown.games, String(N));
+  assert.equal(shown.wins1, (N / REAL) * real.filter((g) => g.outcome === 'win1').length, 'the summary counts every game');
+  assert.ok(longest < 200, `a main-thread task of ${longest} ms while the results rendered: ${JSON.stringify(probe.longTasks)}`);
+  assert.ok(shown.nodes < 5000, `${shown.nodes} DOM nodes after showing 100,000 games`);
+  assert.ok(shown.rows > 0 && shown.rows <= 200, `${shown.rows} game rows in the DOM`);
+
+  // The second page of games, as a person gets there: open the list, press Next.
+  await s.byTestId('study-games-list').locator('summary').click();
+  await s.byTestId('study-page-next').click();
+  await s.byTestId('study-replay-150').waitFor({ timeout: 5000 });
+  assert.match(await s.byTestId('study-page').textContent(), /101\D+200\D+100[,\u202f\u00a0 ]?000/, 'the page label says which games are shown');
+  const replayed = async (index) => {
+    await s.waitFor(
+      (e) => {
+        const st = document.querySelector('[data-testid="status"]');
+        return st.textContent.includes(`study game ${e.index} `) && st.dataset.outcome === e.outcome && st.dataset.maneuvers === String(e.maneuvers);
+      },
+      { index, ...real[index] },
+      { what: `the replay of game ${index} (${JSON.stringify(real[index])})` },
+    );
+  };
+  await s.byTestId('study-replay-150').click();
+  await replayed(150);
+  // By keyboard: a row takes the focus and Enter replays it.
+  await s.byTestId('study-replay-151').focus();
+  await s.page.keyboard.press('Enter');
+  await replayed(151);
+  await s.byTestId('study-result').scrollIntoViewIfNeeded();
+  await s.screenshot('study-100000');
+  s.assertClean();
+});
+
+test('11. a replay of a game too long for every substep (frameStride > 1) flies to its end', { timeout: 120_000 }, async () => {
+  // Hold against hold for 12,000 maneuvers: 240,000 substeps, more than a replay keeps,
+  // so its frames are thinned (each frame carries its own time).
+  const s = await openPage('p1=hold&p2=hold&k=12000&seed=2');
+  await s.byTestId('study-case').selectOption('current');
+  const r = await runStudy(s, { caseName: 'current', games: 2, seed: 2, timeout: 60_000 });
+  assert.equal(r.games, 2);
+  const game = await s.evaluate(() => window.dogfight.lastStudy().results[0]);
+  assert.deepEqual([game.outcome, game.maneuvers], ['draw', 12000], 'a draw after 12,000 maneuvers');
+  const stride = await s.evaluate(async () => {
+    const l = window.dogfight.lastStudy();
+    return (await window.dogfight.pool.replay(l.config, 0)).frameStride;
+  });
+  assert.ok(stride > 1, `frameStride ${stride}`);
+  await s.byTestId('study-games-list').locator('summary').click();
+  await s.byTestId('study-replay-0').click();
+  await s.waitFor(() => document.querySelector('[data-testid="status"]').textContent.includes('replay of study game 0 '), undefined, { what: 'the replay' });
+  const frames = await s.evaluate(() => {
+    const pg = window.dogfight.playground;
+    const f = pg.frames;
+    let increasing = true;
+    for (let i = 9; i < f.length; i += 9) if (!(f[i] > f[i - 9])) increasing = false;
+    return { count: f.length / 9, first: f[0], second: f[9], last: f[f.length - 9], duration: pg.arena.duration, increasing };
+  });
+  assert.equal(frames.increasing, true, 'frame times increase');
+  assert.equal(frames.last, 12000, 'the last frame is the end of the game');
+  assert.equal(frames.duration, 12000, 'the arena plays the whole game');
+  assert.ok(Math.abs(frames.second - frames.first - stride * 0.05) < 1e-9, `frames are ${stride} substeps apart: ${frames.second - frames.first} s`);
+  // To the end at once: the status and the banner say how the game ended.
+  await s.evaluate(() => { window.dogfight.playground.speed = 1000; });
+  await s.waitFor(
+    () => /t = 12000\.0 s · Draw: no win in 12000 maneuvers/.test(document.querySelector('[data-testid="status"]').textContent),
+    undefined,
+    { what: 'the replay at its end', timeout: 10_000 },
+  );
+  const status = await s.byTestId('status').evaluate((e) => ({ outcome: e.dataset.outcome, maneuvers: e.dataset.maneuvers }));
+  assert.deepEqual(status, { outcome: 'draw', maneuvers: '12000' });
+  await s.byTestId('arena').scrollIntoViewIfNeeded();
+  await s.screenshot('replay-thinned');
+  s.assertClean();
+});
+
+test('12. the insight panel says when a search hit its memory ceiling', { timeout: 90_000 }, async () => {
+  const s = await openPage(FAR_STARTS);
+  // 20,000 iterations with a 1 MiB ceiling: the tree stops at about 2,300 nodes. (The
+  // page's tactic menu does not offer memory-mb, so the decision is asked directly.)
+  const panel = await s.evaluate(async () => {
+    const pg = window.dogfight.playground;
+    const tactic = 'smcts-m:iterations=20000,memory-mb=1';
+    const full = await pg.pool.decide({ ...pg.request(1), tactic }, { group: pg.groups.game });
+    pg.insight.update(1, { ...full, tactic });
+    const small = await pg.pool.decide({ ...pg.request(2), tactic: 'smcts-m:iterations=300' }, { group: pg.groups.game });
+    pg.insight.update(2, { ...small, tactic: 'smcts-m:iterations=300' });
+    const sides = [...document.querySelectorAll('#insight .insight-side')].map((el) => el.textContent);
+    return { ceiling: full.report.ceilingReached, nodes: full.report.nodes, blue: sides[0], red: sides[1] };
+  }, undefined, 60_000, 'two decisions');
+  assert.equal(panel.ceiling, true, `the report says ceilingReached (${panel.nodes} nodes)`);
+  assert.match(panel.blue, /memory ceiling reached: the tree stopped growing/, 'blue\'s tree size carries the note');
+  assert.doesNotMatch(panel.red, /memory ceiling/, 'red\'s small tree does not');
+  await s.page.locator('#insight .insight-side').first().scrollIntoViewIfNeeded();
+  await s.screenshot('insight-ceiling');
   s.assertClean();
 });
