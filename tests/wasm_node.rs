@@ -847,6 +847,17 @@ mod api_bounds {
         )
         .unwrap();
         assert!(count.get() >= 1, "beats: {}", count.get());
+        // A long game of quick decisions beats between maneuvers too.
+        count.set(0);
+        let quick = js(json!({"p1": "mg3", "p2": "mg3", "games": 1, "kGame": 3000}));
+        run_games(
+            quick,
+            JsValue::from(0),
+            JsValue::from(1),
+            Some(beat.as_ref().clone().unchecked_into()),
+        )
+        .unwrap();
+        assert!(count.get() >= 2, "beats in an MG game: {}", count.get());
     }
 
     #[wasm_bindgen_test]

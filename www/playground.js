@@ -431,9 +431,11 @@ export class Playground {
     }
   }
 
-  /** Back to the start of the setup. */
+  /** Back to the start of the setup: a running study stops too (a setup change keeps
+   * it, since it plays its own saved setup). */
   reset() {
     this.#setPlaying(false);
+    if (this.studyRunning) this.cancelStudy();
     this.newEngagement();
   }
 

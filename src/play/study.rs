@@ -254,7 +254,11 @@ pub fn play_game_with_clock(
     let (start, seed) = setup(cfg, game, index)?;
     let mut p1 = cfg.tactics[0].pilot(clock()).map_err(|e| e.within("p1"))?;
     let mut p2 = cfg.tactics[1].pilot(clock()).map_err(|e| e.within("p2"))?;
-    let rec = runner::play(
+    // A tick per maneuver as well as the searches' own: a long game of quick decisions
+    // (MG, the paper's nine-node search) then still shows it is alive.
+    let ticker = clock();
+    let mut maneuvers = 0u32;
+    let (outcome, win_time) = runner::play_observed(
         game,
         start,
         [&mut *p1, &mut *p2],
@@ -264,14 +268,19 @@ pub fn play_game_with_clock(
             record_substeps: false,
             record_reports: false,
         },
+        &mut |f| {
+            maneuvers = f.k;
+            ticker.tick();
+            Ok(())
+        },
     )?;
     Ok(GameResult {
         index,
         draw: index / 2,
         swapped: index % 2 == 1,
-        outcome: rec.outcome,
-        win_time: rec.win_time,
-        maneuvers: rec.maneuvers.len() as u32,
+        outcome,
+        win_time,
+        maneuvers,
         initial: start.aircraft,
     })
 }
@@ -363,6 +372,7 @@ pub fn replay_frames(
     let mut p1 = cfg.tactics[0].pilot(clock())?;
     let mut p2 = cfg.tactics[1].pilot(clock())?;
     let stride = frame_stride(cfg.k_game, cfg.aircraft[0].substeps, MAX_REPLAY_FRAMES);
+    let ticker = clock();
     let mut frames = vec![(start.tick, start.aircraft)];
     let mut maneuvers = Vec::new();
     let (outcome, win_time) = runner::play_observed(
@@ -376,6 +386,7 @@ pub fn replay_frames(
             record_reports: false,
         },
         &mut |f| {
+            ticker.tick();
             maneuvers.push(f.joint);
             let first = f.state.tick + 1 - f.substeps.len() as u32;
             let last = f.substeps.len().saturating_sub(1);

@@ -288,6 +288,25 @@ test('R8. Reset during a long decision whose worker does not listen frees the wo
   s.assertClean();
 });
 
+test('R8b. Reset during a study whose games cannot finish stops the study within a second', { timeout: 120_000 }, async () => {
+  const s = await openPage('p1=smcts-m%3Aiterations%3D1000000000&p2=mg&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0', { poolOptions: SLOW_WATCHDOG });
+  await s.byTestId('study-case').selectOption('current');
+  await setNumber(s, 'study-games', 4);
+  await s.byTestId('study-run').click();
+  await s.waitFor(() => window.dogfight.pool.slots.every((slot) => slot.task), undefined, { what: 'both workers busy with the study' });
+  await new Promise((r) => setTimeout(r, 300));
+  const stopped = await latency(
+    s,
+    'document.querySelector(\'[data-testid="reset"]\').click();',
+    'return document.getElementById("study-eta").textContent === "cancelled" && !document.querySelector(\'[data-testid="study-run"]\').disabled;',
+  );
+  figure('reset_study_latency_ms', stopped, 'ms');
+  assert.ok(stopped < 1000, `the study stopped ${stopped} ms after Reset`);
+  const idle = await latency(s, '', ALL_IDLE);
+  assert.ok(idle < 2000, `the workers were free ${idle} ms after Reset`);
+  s.assertClean();
+});
+
 test('R9. a setup change during a long decision stops it within a second; the next step completes', { timeout: 120_000 }, async () => {
   const s = await openPage('p1=smcts-m%3Atime-ms%3D3600000&p2=mg&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0', { poolOptions: SLOW_WATCHDOG });
   await s.byTestId('step').click();
