@@ -16,10 +16,10 @@ for (const [kind, playout] of [['smcts', 'random'], ['smcts-g', 'greedy'], ['smc
     const d = engines[i % 64].decide(1, { kind, nodes: 9, iterations: 10000 });
     return d.report.iterations;
   });
-  console.log(`${playout}_playout_iterations_per_s ${(r.work / (r.ms / 1000)).toFixed(0)}`);
+  console.log(`${playout}PlayoutIterationsPerSecond ${(r.work / (r.ms / 1000)).toFixed(0)}`);
 }
 const r = time('paper', 2000, i => { engines[i % 64].decide(1, 'smcts-m'); return 1; });
-console.log(`paper_decision_ms ${r.per.toFixed(4)}`);
+console.log(`paperDecisionMs ${r.per.toFixed(4)}`);
 // The same decision without building the JS report object: the engine alone
 // (Search.run to the budget, then the final move), as `dogfight bench` measures it.
 const q = time('engine', 2000, i => {

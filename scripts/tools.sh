@@ -30,6 +30,20 @@ fi
 wasm_pack_build() {
   wasm-pack build --release --target "$1" --out-dir "$2" --out-name smcts_dogfight >/dev/null 2>&1 \
     || wasm-pack build --release --target "$1" --out-dir "$2" --out-name smcts_dogfight
+  if [ "$1" = nodejs ]; then snippets_to_commonjs "$2"; fi
+}
+
+# The nodejs build require()s the bindings' JS snippets (the DogfightError class), which
+# wasm-bindgen writes as ES modules: turn each `export class X` into CommonJS there.
+snippets_to_commonjs() {
+  local f
+  for f in $(find "$1/snippets" -name '*.js' 2>/dev/null); do
+    local names
+    names=$(sed -n 's/^export class \([A-Za-z_][A-Za-z0-9_]*\).*/\1/p' "$f" | paste -sd, -)
+    [ -n "$names" ] || continue
+    sed -i 's/^export class /class /' "$f"
+    printf '\nmodule.exports = { %s };\n' "$names" >> "$f"
+  done
 }
 
 # wasm-opt -O3 on a .wasm in place, when binaryen from npm is installed.

@@ -113,7 +113,7 @@ fn play_json_and_text() {
     assert!(states.len() <= 71);
     assert_eq!(v["maneuvers"][0].as_str().unwrap().len(), states.len() - 1);
     if outcome != "draw" {
-        let t = v["win_time"].as_f64().unwrap();
+        let t = v["winTime"].as_f64().unwrap();
         assert!(t > 0.0 && t <= 70.0);
     }
     // The same seed gives the same game; the initial states can be given.
@@ -402,10 +402,10 @@ fn matrix_search_reports_strategies_and_exploitability() {
 fn bench_json_has_the_documented_keys() {
     let v = json(&["bench", "--seconds", "0.05", "--json"]);
     for key in [
-        "random_playout_iterations_per_s",
-        "greedy_playout_iterations_per_s",
-        "matrix_playout_iterations_per_s",
-        "paper_decision_ms",
+        "randomPlayoutIterationsPerSecond",
+        "greedyPlayoutIterationsPerSecond",
+        "matrixPlayoutIterationsPerSecond",
+        "paperDecisionMs",
     ] {
         let x = v[key]
             .as_f64()
@@ -452,10 +452,10 @@ fn study_json_csv_plot_and_shards_merge_exactly() {
         full["draws"].as_u64().unwrap(),
     );
     assert_eq!(w1 + w2 + d, 24);
-    assert!((full["p_w1"].as_f64().unwrap() - w1 as f64 / 24.0).abs() < 1e-12);
-    let ci = full["ci"]["p_w1"].as_array().unwrap();
-    assert!(ci[0].as_f64().unwrap() <= full["p_w1"].as_f64().unwrap());
-    assert!(full["decisions_per_s"].as_f64().unwrap() > 0.0);
+    assert!((full["pW1"].as_f64().unwrap() - w1 as f64 / 24.0).abs() < 1e-12);
+    let ci = full["ci"]["pW1"].as_array().unwrap();
+    assert!(ci[0].as_f64().unwrap() <= full["pW1"].as_f64().unwrap());
+    assert!(full["decisionsPerSecond"].as_f64().unwrap() > 0.0);
     let rows = smcts_dogfight::study::from_csv(&std::fs::read_to_string(&csv).unwrap()).unwrap();
     assert_eq!(rows.len(), 24);
     let text = std::fs::read_to_string(&svg).unwrap();
@@ -476,7 +476,7 @@ fn study_json_csv_plot_and_shards_merge_exactly() {
         "1",
         "--json",
     ]);
-    for key in ["wins1", "wins2", "draws", "p_w1", "ci", "mean_win_time"] {
+    for key in ["wins1", "wins2", "draws", "pW1", "ci", "meanWinTime"] {
         assert_eq!(single[key], full[key], "{key}");
     }
     // Three shards, merged, give the same study.
@@ -510,11 +510,11 @@ fn study_json_csv_plot_and_shards_merge_exactly() {
         "wins1",
         "wins2",
         "draws",
-        "p_w1",
-        "p_w2",
-        "p_d",
+        "pW1",
+        "pW2",
+        "pD",
         "ci",
-        "mean_win_time",
+        "meanWinTime",
     ] {
         assert_eq!(merged[key], full[key], "{key}");
     }

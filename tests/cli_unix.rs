@@ -238,7 +238,7 @@ fn study_outputs_work_with_and_without_shards() {
     let (_, whole, _) = run(&["study", "--case", "II", "--games", "6", "--json"]);
     let m: serde_json::Value = serde_json::from_str(&merged).unwrap();
     let w: serde_json::Value = serde_json::from_str(&whole).unwrap();
-    for k in ["wins1", "wins2", "draws", "decisions", "mean_win_time"] {
+    for k in ["wins1", "wins2", "draws", "decisions", "meanWinTime"] {
         assert_eq!(m[k], w[k], "{k}");
     }
     // A shard with --out prints its summary (JSON with --json) and writes CSV and plot.

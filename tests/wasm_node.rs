@@ -84,9 +84,8 @@ mod conv {
         Some(js(v).unchecked_into())
     }
 
-    pub fn err_text(e: wasm_bindgen::JsError) -> String {
-        let v: JsValue = e.into();
-        js_sys::Error::from(v).message().into()
+    pub fn err_text(e: JsValue) -> String {
+        js_sys::Error::from(e).message().into()
     }
 }
 
@@ -143,12 +142,12 @@ mod api {
             (json!({"aircraft1": {"speed": -1.0}}), "aircraft1.speed"),
             (
                 json!({"aircraft2": {"rollRate": 1e9}}),
-                "aircraft2.roll_rate",
+                "aircraft2.rollRate",
             ),
-            (json!({"rules": {"winSet": {"dMax": 0.0}}}), "d_max"),
+            (json!({"rules": {"winSet": {"dMax": 0.0}}}), "dMax"),
             (
                 json!({"rules": {"check": "sometimes"}}),
-                "config.rules.check: unknown variant",
+                "rules.check: unknown variant",
             ),
             (json!({"seed": -3}), "seed"),
             (json!({"seed": 1.5}), "seed"),
@@ -156,10 +155,7 @@ mod api {
             (json!({"start1": {"x": 0.0}}), "both or neither"),
             (json!({"start1": {"x": 1e9}, "start2": {}}), "x"),
             (json!({"bogus": 1}), "bogus"),
-            (
-                json!({"aircraft1": {"speed": "fast"}}),
-                "config.aircraft1.speed",
-            ),
+            (json!({"aircraft1": {"speed": "fast"}}), "aircraft1.speed"),
             (json!(7), "config"),
         ] {
             let e = match Engagement::new(cfg(config.clone())) {
@@ -439,9 +435,8 @@ mod api_search_study {
             (json!({"p1": "alphago", "games": 2}), "p1"),
             (json!({"games": 2, "extra": true}), "extra"),
         ] {
-            let e: JsValue = run_games(js(bad.clone()), JsValue::from(0), JsValue::from(1), None)
-                .unwrap_err()
-                .into();
+            let e =
+                run_games(js(bad.clone()), JsValue::from(0), JsValue::from(1), None).unwrap_err();
             let msg: String = js_sys::Error::from(e).message().into();
             assert!(msg.contains(word), "{bad}: {msg}");
         }
@@ -696,7 +691,7 @@ mod api_playground {
         bad["winSet"] = json!({"dMax": -1.0});
         assert!(
             err_text(run_games(js(bad), JsValue::from(0), JsValue::from(2), None).unwrap_err())
-                .contains("d_max")
+                .contains("dMax")
         );
     }
 }
@@ -751,7 +746,7 @@ mod api_bounds {
         // The ceiling has limits of its own, named as typed.
         let huge = js(json!({"kind": "smcts", "memoryMb": 1_000_000}));
         let msg = err_text(e.decide(JsValue::from(1), huge, None).unwrap_err());
-        assert!(msg.contains("memory-mb") && msg.contains("1024"), "{msg}");
+        assert!(msg.contains("memoryMb") && msg.contains("1024"), "{msg}");
         // A Search's progress says it as it runs.
         let t = js(json!({"kind": "smcts", "iterations": 20000, "horizon": 1, "memoryMb": 1}));
         let mut s = Search::new(&e, JsValue::from(1), t, JsValue::from(3)).unwrap();
@@ -973,5 +968,181 @@ mod api_bounds {
             rs(both)["iterations"],
             2 * good["iterations"].as_u64().unwrap()
         );
+    }
+}
+
+/// Issue 12: one JS contract. Every key of every object the API returns is camelCase;
+/// an outcome has one encoding; errors carry the JS spelling of their field.
+mod api_contract {
+    use super::conv::{js, rs};
+    use serde_json::{Value, json};
+    use smcts_dogfight::wasm::{
+        Engagement, Search, check_tactic, is_dogfight_error, matrix_search, merge_reports,
+        paper_presets, replay_game, run_games, solve_matrix_game, summarize,
+    };
+    use wasm_bindgen::{JsCast, JsValue};
+    use wasm_bindgen_test::*;
+
+    /// Every key below `v` that is not camelCase, with its path.
+    fn bad_keys(v: &Value, at: &str, out: &mut Vec<String>) {
+        match v {
+            Value::Object(m) => {
+                for (k, x) in m {
+                    let camel = k
+                        .chars()
+                        .next()
+                        .is_some_and(|c| c.is_ascii_lowercase() || c.is_ascii_digit())
+                        && k.chars().all(|c| c.is_ascii_alphanumeric());
+                    if !camel {
+                        out.push(format!("{at}.{k}"));
+                    }
+                    bad_keys(x, &format!("{at}.{k}"), out);
+                }
+            }
+            Value::Array(a) => {
+                for (i, x) in a.iter().enumerate() {
+                    bad_keys(x, &format!("{at}[{i}]"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    #[wasm_bindgen_test]
+    fn every_key_of_every_result_is_camel_case() {
+        let mut e = Engagement::new(None).unwrap();
+        let mut results: Vec<(&str, Value)> = vec![("state", rs(e.state().unwrap()))];
+        let d = rs(e
+            .decide(
+                JsValue::from(1),
+                JsValue::from("smcts-m:iterations=200"),
+                None,
+            )
+            .unwrap());
+        results.push(("decide", d.clone()));
+        results.push((
+            "decide mg",
+            rs(e.decide(JsValue::from(2), JsValue::from("mg"), None)
+                .unwrap()),
+        ));
+        let mut s = Search::new(
+            &e,
+            JsValue::from(1),
+            JsValue::from("smcts-m"),
+            JsValue::from(3),
+        )
+        .unwrap();
+        results.push(("run", rs(s.run(JsValue::from(50)).unwrap())));
+        results.push(("report", rs(s.report().unwrap())));
+        let r = d["report"].clone();
+        results.push((
+            "mergeReports",
+            rs(merge_reports(js(json!([r, r])), JsValue::from("smcts-m")).unwrap()),
+        ));
+        let study = || js(json!({"case": "II", "games": 4, "seed": 2}));
+        let games = run_games(study(), JsValue::from(0), JsValue::from(4), None).unwrap();
+        results.push(("runGames", rs(games.clone())));
+        results.push(("summarize", rs(summarize(games).unwrap())));
+        let replay = replay_game(study(), JsValue::from(1), None).unwrap();
+        js_sys::Reflect::delete_property(&replay.clone().into(), &"frames".into()).unwrap();
+        results.push(("replayGame", rs(replay)));
+        results.push((
+            "matrixSearch",
+            rs(matrix_search(js(json!([[0, -1], [1, 0]])), None).unwrap()),
+        ));
+        results.push((
+            "solveMatrixGame",
+            rs(solve_matrix_game(js(json!([[0, -1], [1, 0]]))).unwrap()),
+        ));
+        results.push(("paperPresets", rs(paper_presets().unwrap())));
+        let mut bad = Vec::new();
+        for (name, v) in &results {
+            bad_keys(v, name, &mut bad);
+        }
+        assert!(bad.is_empty(), "keys that are not camelCase: {bad:?}");
+        // One encoding of an outcome: the words step() and outcome() return.
+        let outcomes: Vec<&str> = results[6]
+            .1
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|g| g["outcome"].as_str().unwrap())
+            .collect();
+        assert!(
+            outcomes
+                .iter()
+                .all(|o| ["win1", "win2", "draw"].contains(o)),
+            "{outcomes:?}"
+        );
+        assert!(["win1", "win2", "draw"].contains(&results[8].1["outcome"].as_str().unwrap()));
+        assert_eq!(check_tactic(JsValue::from("smcts-m")).unwrap(), "smcts-m");
+    }
+
+    #[wasm_bindgen_test]
+    fn errors_name_the_field_as_js_spells_it_and_the_rule() {
+        let get = |e: &JsValue, k: &str| {
+            js_sys::Reflect::get(e, &k.into())
+                .unwrap()
+                .as_string()
+                .unwrap_or_default()
+        };
+        let cases = [
+            (
+                json!({"aircraft1": {"rollRate": -0.1}}),
+                "aircraft1.rollRate",
+                "[0, 10000]",
+            ),
+            (
+                json!({"rules": {"winSet": {"dMax": 0.05}}}),
+                "rules.winSet.dMax",
+                "(0.1, 10000000]",
+            ),
+            (
+                json!({"rules": {"check": "sometimes"}}),
+                "rules.check",
+                "unknown variant",
+            ),
+            (json!({"kGame": 0}), "kGame", "[1, 100000]"),
+            (
+                json!({"aircraft2": {"speed": 5e-324}}),
+                "aircraft2.speed",
+                "[0.001, 10000]",
+            ),
+        ];
+        for (config, path, rule) in cases {
+            let e = Engagement::new(Some(super::conv::cfg(config.clone()).unwrap()))
+                .err()
+                .unwrap();
+            assert!(is_dogfight_error(e.clone()), "{config}");
+            assert!(e.is_instance_of::<js_sys::Error>());
+            assert_eq!(get(&e, "name"), "DogfightError");
+            assert_eq!(get(&e, "path"), path, "{config}");
+            assert!(
+                get(&e, "rule").contains(rule),
+                "{config}: {}",
+                get(&e, "rule")
+            );
+            assert!(get(&e, "message").contains(path), "{}", get(&e, "message"));
+        }
+        // A tactic's option, as an object key and in a tactic string.
+        let mut e = Engagement::new(None).unwrap();
+        let err = e
+            .decide(
+                JsValue::from(1),
+                js(json!({"kind": "smcts", "timeMs": -1})),
+                None,
+            )
+            .unwrap_err();
+        assert_eq!(get(&err, "path"), "timeMs");
+        let err = e
+            .decide(JsValue::from(1), JsValue::from("smcts:time-ms=-1"), None)
+            .unwrap_err();
+        assert_eq!(get(&err, "path"), "time-ms");
+        // Arguments are named too.
+        let err = e.step(JsValue::from(5), JsValue::from("hold")).unwrap_err();
+        assert_eq!(get(&err, "path"), "a1");
+        assert!(!is_dogfight_error(JsValue::from(js_sys::Error::new(
+            "other"
+        ))));
     }
 }

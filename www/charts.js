@@ -410,9 +410,9 @@ const clamp01 = (v) => Math.min(1, Math.max(0, v));
 // Outcome bars (the paper's Figures 2-3)
 
 const OUTCOMES = [
-  { key: 'p_w1', color: 'blue', label: 'Blue wins' },
-  { key: 'p_w2', color: 'red', label: 'Red wins' },
-  { key: 'p_d', color: 'draw', label: 'Draw' },
+  { key: 'pW1', color: 'blue', label: 'Blue wins' },
+  { key: 'pW2', color: 'red', label: 'Red wins' },
+  { key: 'pD', color: 'draw', label: 'Draw' },
 ];
 
 function groupHasData(g) {
@@ -421,7 +421,7 @@ function groupHasData(g) {
 
 /// A text description of outcome groups (the canvas's accessible name).
 /// @param {Array<object>} groups
-/// @param {{labels?: {p_w1?: string, p_w2?: string, p_d?: string}}} [opts]
+/// @param {{labels?: {pW1?: string, pW2?: string, pD?: string}}} [opts]
 /// @returns {string}
 export function describeOutcomes(groups, opts = {}) {
   if (!Array.isArray(groups) || !groups.some(groupHasData)) return 'Outcome chart: no data';
@@ -442,12 +442,12 @@ export function describeOutcomes(groups, opts = {}) {
 
 /// Grouped bars of P(aircraft 1 wins), P(aircraft 2 wins) and P(draw) with 95 %
 /// interval whiskers, one group per study (the paper's Figures 2-3).
-/// `groups`: `[{ label, games, p_w1, p_w2, p_d, ci: { p_w1: [lo, hi], ... }, paper?: { p_w1, p_w2, p_d } }]`
+/// `groups`: `[{ label, games, pW1, pW2, pD, ci: { pW1: [lo, hi], ... }, paper?: { pW1, pW2, pD } }]`
 /// (a wasm `summarize()` output plus a label); `paper` values are drawn as markers.
 /// A group with 0 games, or no groups, is drawn as "no data".
 /// @param {HTMLCanvasElement} canvas
-/// @param {Array<{label?: string, games: number, p_w1: number, p_w2: number, p_d: number, ci?: {p_w1?: number[], p_w2?: number[], p_d?: number[]}, paper?: {p_w1?: number, p_w2?: number, p_d?: number}}>} groups
-/// @param {{title?: string, labels?: {p_w1?: string, p_w2?: string, p_d?: string}, showValues?: boolean, width?: number, height?: number}} [opts]
+/// @param {Array<{label?: string, games: number, pW1: number, pW2: number, pD: number, ci?: {pW1?: number[], pW2?: number[], pD?: number[]}, paper?: {pW1?: number, pW2?: number, pD?: number}}>} groups
+/// @param {{title?: string, labels?: {pW1?: string, pW2?: string, pD?: string}, showValues?: boolean, width?: number, height?: number}} [opts]
 export function drawOutcomeBars(canvas, groups, opts = {}) {
   const b = begin(canvas, opts);
   if (!b) return;

@@ -654,9 +654,9 @@ export class Playground {
     this.#drawChart();
     this.$('study-claim').textContent = config.case ? CLAIMS[config.case] : `Custom setup: ${config.p1} vs ${config.p2}.`;
     const rows = [
-      ['Blue (1) wins', summary.wins1, summary.p_w1, summary.ci.p_w1, summary.mean_win_time1],
-      ['Red (2) wins', summary.wins2, summary.p_w2, summary.ci.p_w2, summary.mean_win_time2],
-      ['Draws', summary.draws, summary.p_d, summary.ci.p_d, null],
+      ['Blue (1) wins', summary.wins1, summary.pW1, summary.ci.pW1, summary.meanWinTime1],
+      ['Red (2) wins', summary.wins2, summary.pW2, summary.ci.pW2, summary.meanWinTime2],
+      ['Draws', summary.draws, summary.pD, summary.ci.pD, null],
     ];
     const cellRow = (texts) => {
       const tr = document.createElement('tr');
@@ -684,7 +684,7 @@ export class Playground {
     const rows = [];
     for (let k = from; k < to; k++) {
       const g = results[k];
-      const outcome = g.outcome === 'draw' ? 'draw' : g.outcome.win === '1' ? 'blue wins' : 'red wins';
+      const outcome = { win1: 'blue wins', win2: 'red wins', draw: 'draw' }[g.outcome];
       const tr = document.createElement('tr');
       for (const text of [String(g.index), `draw ${g.draw}`, g.swapped ? 'yes' : 'no', outcome,
         g.winTime == null ? '–' : `${g.winTime.toFixed(2)} s`, String(g.maneuvers)]) {
@@ -696,7 +696,7 @@ export class Playground {
       tr.dataset.index = String(g.index);
       tr.setAttribute('data-testid', `study-replay-${g.index}`);
       tr.title = 'Replay this game in the arena';
-      if (g.outcome !== 'draw') tr.cells[3].className = `outcome-${g.outcome.win}`;
+      if (g.outcome !== 'draw') tr.cells[3].className = `outcome-${g.outcome === 'win1' ? 1 : 2}`;
       rows.push(tr);
     }
     this.$('study-games-table').tBodies[0].replaceChildren(...rows);
@@ -761,7 +761,7 @@ export class Playground {
       this.pool.cancel(this.groups.game);
       this.current = null;
       this.#cancelHuman();
-      const outcome = r.outcome === 'draw' ? 'draw' : `win${r.outcome.win}`;
+      const outcome = r.outcome;
       const end = r.frames[r.frames.length - STRIDE];
       this.replayed = { index, outcome, maneuvers: r.maneuvers.length, text: outcomeText(outcome, r.winTime ?? end, config.kGame ?? this.setup.kGame) };
       this.frames = r.frames;
@@ -791,7 +791,8 @@ export class Playground {
     if (kind === 'json') {
       downloadBlob(new Blob([JSON.stringify({ config: s.config, summary: s.summary, results: s.results }, null, 2)], { type: 'application/json' }), `${name}-${s.config.games}.json`);
     } else if (kind === 'csv') {
-      downloadBlob(new Blob([studyCsv(s.results)], { type: 'text/csv' }), `${name}-${s.config.games}.csv`);
+      // The core writes the CSV: the same file as `dogfight study --csv`.
+      downloadBlob(new Blob([this.wasm.studyCsv(s.results)], { type: 'text/csv' }), `${name}-${s.config.games}.csv`);
     } else {
       canvasToPNG(this.$('study-chart')).then((blob) => downloadBlob(blob, `${name}-${s.config.games}.png`));
     }
@@ -907,13 +908,3 @@ export class Playground {
   }
 }
 
-/** A study's games as CSV (one row per game, initial states included). */
-export function studyCsv(results) {
-  const head = 'index,draw,swapped,outcome,win_time,maneuvers,x1,y1,heading1,bank1,x2,y2,heading2,bank2';
-  const lines = results.map((g) => {
-    const o = g.outcome === 'draw' ? 'draw' : `win${g.outcome.win}`;
-    const [a, b] = g.initial;
-    return [g.index, g.draw, g.swapped, o, g.winTime ?? '', g.maneuvers, a.x, a.y, a.heading, a.bank, b.x, b.y, b.heading, b.bank].join(',');
-  });
-  return `${head}\n${lines.join('\n')}\n`;
-}

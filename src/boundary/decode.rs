@@ -198,7 +198,10 @@ pub fn tactic(json: &str) -> Result<Tactic> {
                 key.push(c);
             }
         }
-        t = t.with_option(&key, &v.text())?;
+        // Errors name the key as JS wrote it (`timeMs`, not `time-ms`).
+        t = t
+            .with_option(&key, &v.text())
+            .map_err(|e| e.with_field(k))?;
     }
     Ok(t)
 }

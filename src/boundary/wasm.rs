@@ -82,14 +82,14 @@ export interface Progress { iterations: number; nodes: number; elapsedMs: number
 /** A study: a paper case or a custom setup. */
 export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; winSet?: WinSet; shaping?: Shaping; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
 /** One game of a study. */
-export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
+export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "win1" | "win2" | "draw"; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
 /** One study game replayed: its whole trajectory (layout of `Engagement.snapshot()`). */
-export interface GameReplay { frames: Float64Array; frameStride: number; maneuvers: [Maneuver, Maneuver][]; outcome: "draw" | { win: "1" | "2" }; winTime: number | null; initial: [AircraftState, AircraftState]; }
+export interface GameReplay { frames: Float64Array; frameStride: number; maneuvers: [Maneuver, Maneuver][]; outcome: "win1" | "win2" | "draw"; winTime: number | null; initial: [AircraftState, AircraftState]; }
 /** A study's counts and shares with Wilson 95% intervals. */
 export interface Summary {
-  games: number; wins1: number; wins2: number; draws: number; p_w1: number; p_w2: number; p_d: number;
-  ci: { p_w1: [number, number]; p_w2: [number, number]; p_d: [number, number] };
-  mean_win_time1: number | null; mean_win_time2: number | null; mean_win_time: number | null; decisions: number;
+  games: number; wins1: number; wins2: number; draws: number; pW1: number; pW2: number; pD: number;
+  ci: { pW1: [number, number]; pW2: [number, number]; pD: [number, number] };
+  meanWinTime1: number | null; meanWinTime2: number | null; meanWinTime: number | null; decisions: number;
 }
 /** A matrix game's solution. */
 export interface MatrixSolution { value: number; row: number[]; col: number[]; }
@@ -97,6 +97,9 @@ export interface MatrixSolution { value: number; row: number[]; col: number[]; }
 export interface MatrixSearchOptions { policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm"; iterations?: number; final?: "max" | "robust" | "robust-max" | "secure" | "mixed" | "nash"; seed?: number; }
 /** What a matrix search found. */
 export interface MatrixSearchResult { row: number[]; col: number[]; exploitability: number; value: number; nashRow: number[]; nashCol: number[]; iterations: number; }
+/** What every refused input throws: `path` is the field as JS spells it
+ * (`aircraft1.rollRate`, `rules.winSet.dMax`, an argument's name), `rule` what it must be. */
+export interface DogfightError extends Error { name: "DogfightError"; path: string; rule: string; }
 /** The paper's presets. */
 export interface PaperPresets { aircraft: Required<AircraftParams>; slowRoll: Required<AircraftParams>; rules: Rules; smctsM: unknown; kGame: number; }
 "#;
@@ -109,29 +112,135 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-fn js_err(e: impl core::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
+#[wasm_bindgen(inline_js = "export class DogfightError extends Error {
+  constructor(message, path, rule) {
+    super(message);
+    this.name = 'DogfightError';
+    this.path = path;
+    this.rule = rule;
+  }
+}")]
+extern "C" {
+    /// What every refused input throws: an `Error` with `path` (the field as JS spells
+    /// it, `aircraft1.rollRate`, `rules.winSet.dMax`; empty for an input as a whole),
+    /// `rule` (what the value must be) and `message` (both in a sentence).
+    #[wasm_bindgen(extends = js_sys::Error)]
+    type DogfightError;
+
+    #[wasm_bindgen(constructor)]
+    fn new(message: &str, path: &str, rule: &str) -> DogfightError;
 }
 
-fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+/// True when `error` is a [`DogfightError`], an input the engine refused (rather than
+/// a bug or a broken instance).
+#[wasm_bindgen(js_name = isDogfightError, unchecked_return_type = "error is DogfightError")]
+pub fn is_dogfight_error(error: JsValue) -> bool {
+    error.is_instance_of::<DogfightError>()
+}
+
+/// The names a function gives its arguments, which decoders put in front of paths
+/// (`config.rules.check`): a path is reported within its argument.
+const ARGUMENTS: [&str; 10] = [
+    "config", "study", "tactic", "options", "matrix", "report", "reports", "other", "line",
+    "results",
+];
+
+/// A core field path as JS spells it: each `snake_case` segment in camelCase, within
+/// its argument (`config.aircraft1.roll_rate` is `aircraft1.rollRate`). Tactic keys
+/// (`p1.time-ms`) keep the spelling of the tactic strings they come from.
+fn js_path(path: &str) -> String {
+    let inner = ARGUMENTS
+        .iter()
+        .find_map(|a| path.strip_prefix(a).and_then(|r| r.strip_prefix('.')))
+        .unwrap_or(path);
+    let mut out = String::with_capacity(inner.len());
+    let mut upper = false;
+    for c in inner.chars() {
+        if c == '_' {
+            upper = true;
+        } else if upper {
+            out.push(c.to_ascii_uppercase());
+            upper = false;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The thrown error of a core error, its path in JS spelling.
+fn js_err(e: impl Into<crate::Error>) -> JsValue {
+    use crate::Error as E;
+    use crate::error::short_number;
+    let (path, rule, message) = match e.into() {
+        E::OutOfRange { field, value, rule } => {
+            let path = js_path(&field);
+            let message = format!("{path} = {} is not allowed: {rule}", short_number(value));
+            (path, rule, message)
+        }
+        E::Inconsistent { field, rule } => {
+            let path = js_path(&field);
+            let message = format!("{path} is not allowed: {rule}");
+            (path, rule, message)
+        }
+        E::Parse {
+            field,
+            input,
+            expected,
+        } => {
+            let path = js_path(&field);
+            let message = format!("{path}: cannot read {input:?}: {expected}");
+            (path, expected, message)
+        }
+        E::Decode { path, message } => {
+            let path = js_path(&path);
+            let text = if path.is_empty() {
+                message.clone()
+            } else {
+                format!("{path}: {message}")
+            };
+            (path, message, text)
+        }
+        E::Solver(e) => ("matrix".to_string(), e.to_string(), format!("matrix: {e}")),
+    };
+    DogfightError::new(&message, &path, &rule).into()
+}
+
+/// A refused argument: `path` and the `rule` it breaks (message `path: rule`).
+fn fail(path: &str, rule: &str) -> JsValue {
+    DogfightError::new(&format!("{path}: {rule}"), path, rule).into()
+}
+
+/// A refused value: message `path = value is not allowed: rule`.
+fn fail_value(path: &str, value: impl core::fmt::Display, rule: &str) -> JsValue {
+    DogfightError::new(
+        &format!("{path} = {value} is not allowed: {rule}"),
+        path,
+        rule,
+    )
+    .into()
+}
+
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
+    // Only a value the core made is serialized: a failure is a bug, not an input.
     v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(js_err)
+        .map_err(|e| js_sys::Error::new(&format!("cannot build the result: {e}")).into())
 }
 
 /// The JSON text of a JS value (`undefined` is `null`), for the core's decoders, which
 /// refuse unknown fields and name the path of a bad one (serde-wasm-bindgen would
 /// silently ignore unknown keys). NaN and infinities become `null` and are refused.
-fn json_of(field: &str, v: &JsValue) -> Result<String, JsError> {
+fn json_of(field: &str, v: &JsValue) -> Result<String, JsValue> {
     if v.is_undefined() {
         return Ok("null".into());
     }
     js_sys::JSON::stringify(v)
         .ok()
         .and_then(|s| s.as_string())
-        .ok_or_else(|| JsError::new(&format!("{field}: not representable as JSON")))
+        .ok_or_else(|| fail(field, "not representable as JSON"))
 }
 
-fn from_js<T: serde::de::DeserializeOwned>(field: &str, v: JsValue) -> Result<T, JsError> {
+fn from_js<T: serde::de::DeserializeOwned>(field: &str, v: JsValue) -> Result<T, JsValue> {
     api::decode(field, &json_of(field, &v)?).map_err(js_err)
 }
 
@@ -186,13 +295,13 @@ fn beat() {
 struct Heartbeat;
 
 impl Heartbeat {
-    fn set(field: &str, f: JsValue) -> Result<Heartbeat, JsError> {
+    fn set(field: &str, f: JsValue) -> Result<Heartbeat, JsValue> {
         if f.is_undefined() || f.is_null() {
             return Ok(Heartbeat);
         }
         let f: js_sys::Function = f
             .dyn_into()
-            .map_err(|_| JsError::new(&format!("{field}: must be a function or undefined")))?;
+            .map_err(|_| fail(field, "must be a function or undefined"))?;
         HEARTBEAT.with(|h| *h.borrow_mut() = Some((f, js_sys::Date::now())));
         Ok(Heartbeat)
     }
@@ -206,27 +315,29 @@ impl Drop for Heartbeat {
 
 /// A number argument from any JS value: a named error for anything that is not a
 /// number (BigInt, string, symbol, object, undefined).
-fn number_of(field: &str, v: &JsValue) -> Result<f64, JsError> {
+fn number_of(field: &str, v: &JsValue) -> Result<f64, JsValue> {
     v.as_f64()
-        .ok_or_else(|| JsError::new(&format!("{field}: must be a number (got {})", type_name(v))))
+        .ok_or_else(|| fail(field, &format!("must be a number (got {})", type_name(v))))
 }
 
 /// An integer argument in `[lo, hi]` from any JS value, refused by name otherwise.
-fn integer_of(field: &str, v: &JsValue, lo: u64, hi: u64) -> Result<u64, JsError> {
+fn integer_of(field: &str, v: &JsValue, lo: u64, hi: u64) -> Result<u64, JsValue> {
     let x = number_of(field, v)?;
     if x.is_finite() && x.fract() == 0.0 && x >= lo as f64 && x <= hi as f64 {
         Ok(x as u64)
     } else {
-        Err(JsError::new(&format!(
-            "{field} = {x} is not allowed: must be an integer in [{lo}, {hi}]"
-        )))
+        Err(fail_value(
+            field,
+            crate::error::short_number(x),
+            &format!("must be an integer in [{lo}, {hi}]"),
+        ))
     }
 }
 
 /// A string argument from any JS value, refused by name otherwise.
-fn string_of(field: &str, v: &JsValue) -> Result<String, JsError> {
+fn string_of(field: &str, v: &JsValue) -> Result<String, JsValue> {
     v.as_string()
-        .ok_or_else(|| JsError::new(&format!("{field}: must be a string (got {})", type_name(v))))
+        .ok_or_else(|| fail(field, &format!("must be a string (got {})", type_name(v))))
 }
 
 /// `typeof v`, with `null` and arrays told apart.
@@ -253,7 +364,7 @@ struct SolutionDto {
 #[wasm_bindgen(js_name = solveMatrixGame, unchecked_return_type = "MatrixSolution")]
 pub fn solve_matrix_game(
     #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
     let sol = crate::solver::solve_rows(&rows).map_err(js_err)?;
     to_js(&SolutionDto {
@@ -314,7 +425,7 @@ impl Engagement {
     /// from `seed` when absent), `seed`, `initialConditions` (`{ halfWidth, bank }`),
     /// `kGame`.
     #[wasm_bindgen(constructor)]
-    pub fn new(config: Option<EngagementConfigJs>) -> Result<Engagement, JsError> {
+    pub fn new(config: Option<EngagementConfigJs>) -> Result<Engagement, JsValue> {
         let config: JsValue = config.map_or(JsValue::UNDEFINED, Into::into);
         let api::EngagementSetup {
             game,
@@ -331,7 +442,7 @@ impl Engagement {
     /// The current state: `{ time, maneuvers, outcome, aircraft: [{ x, y, v, heading,
     /// bank }, ...], relative: [{ bearing, angleOff, range }, ...] }`.
     #[wasm_bindgen(unchecked_return_type = "EngagementState")]
-    pub fn state(&self) -> Result<JsValue, JsError> {
+    pub fn state(&self) -> Result<JsValue, JsValue> {
         to_js(&StateDto {
             time: self.m.state().time,
             maneuvers: self.m.maneuvers(),
@@ -363,7 +474,7 @@ impl Engagement {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: JsValue,
-    ) -> Result<String, JsError> {
+    ) -> Result<String, JsValue> {
         let [m1, m2] = joint_of(&a1, &a2)?;
         self.substeps.clear();
         self.m.step([m1, m2], Some(&mut self.substeps));
@@ -391,27 +502,32 @@ impl Engagement {
     pub fn preview(
         &self,
         #[wasm_bindgen(unchecked_param_type = "[number, number][]")] line: JsValue,
-    ) -> Result<js_sys::Float64Array, JsError> {
+    ) -> Result<js_sys::Float64Array, JsValue> {
         let line: Vec<[usize; 2]> = from_js("line", line)?;
         let game = self.m.game();
         let substeps = u64::from(game.params(Player::One).substeps);
         let most = crate::study::MAX_REPLAY_FRAMES / substeps;
         if line.len() as u64 > most {
-            return Err(JsError::new(&format!(
-                "line: {} maneuvers is too long: at most {most} at {substeps} substeps each \
-                 (a preview holds at most {} substeps)",
-                line.len(),
-                crate::study::MAX_REPLAY_FRAMES
-            )));
+            return Err(fail(
+                "line",
+                &format!(
+                    "{} maneuvers is too long: at most {most} at {substeps} substeps each \
+                     (a preview holds at most {} substeps)",
+                    line.len(),
+                    crate::study::MAX_REPLAY_FRAMES
+                ),
+            ));
         }
         let mut out = vec![self.m.state().aircraft];
         let mut s = *self.m.state();
         for (k, [a1, a2]) in line.iter().enumerate() {
             let m = |a: usize| {
                 Maneuver::from_index(a).ok_or_else(|| {
-                    JsError::new(&format!(
-                        "line[{k}] = [{a1}, {a2}] is not allowed: maneuver indices are 0, 1 or 2"
-                    ))
+                    fail_value(
+                        &format!("line[{k}]"),
+                        format!("[{a1}, {a2}]"),
+                        "maneuver indices are 0, 1 or 2",
+                    )
                 })
             };
             let joint = [m(*a1)?, m(*a2)?];
@@ -446,7 +562,7 @@ impl Engagement {
         #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
         seed: Option<NumberArg>,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, JsValue> {
         let seed = given(seed);
         let p = player_of(&player)?;
         let t = tactic_of(tactic)?;
@@ -471,7 +587,7 @@ impl Engagement {
 }
 
 /// A joint maneuver from the two JS names (`"left" | "hold" | "right"`).
-fn joint_of(a1: &JsValue, a2: &JsValue) -> Result<[Maneuver; 2], JsError> {
+fn joint_of(a1: &JsValue, a2: &JsValue) -> Result<[Maneuver; 2], JsValue> {
     let m = |field: &str, a: &JsValue| {
         string_of(field, a)?
             .parse::<Maneuver>()
@@ -481,18 +597,16 @@ fn joint_of(a1: &JsValue, a2: &JsValue) -> Result<[Maneuver; 2], JsError> {
 }
 
 /// Player 1 or 2 from a JS value.
-fn player_of(player: &JsValue) -> Result<Player, JsError> {
+fn player_of(player: &JsValue) -> Result<Player, JsValue> {
     let x = number_of("player", player)?;
     if x != 1.0 && x != 2.0 {
-        return Err(JsError::new(&format!(
-            "player = {x} is not allowed: must be 1 or 2"
-        )));
+        return Err(fail_value("player", x, "must be 1 or 2"));
     }
     Player::from_number(x as i64).map_err(js_err)
 }
 
 /// A seed from a JS value: an integer in [0, 2^53 - 1].
-fn seed_arg(v: &JsValue) -> Result<u64, JsError> {
+fn seed_arg(v: &JsValue) -> Result<u64, JsValue> {
     integer_of("seed", v, 0, MAX_SAFE_INTEGER)
 }
 
@@ -527,16 +641,17 @@ pub fn snapshot_stride() -> u32 {
 #[wasm_bindgen(js_name = checkTactic)]
 pub fn check_tactic(
     #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
-) -> Result<String, JsError> {
+) -> Result<String, JsValue> {
     Ok(tactic_of(tactic)?.name())
 }
 
 /// The SMCTS configuration of a search tactic (an error for other tactics).
-fn search_config_of(tactic: JsValue) -> Result<SearchConfig, JsError> {
+fn search_config_of(tactic: JsValue) -> Result<SearchConfig, JsValue> {
     match tactic_of(tactic)? {
         Tactic::Smcts(config) => Ok(config),
-        _ => Err(JsError::new(
-            "tactic: needs an SMCTS tactic (smcts, smcts-g, smcts-m, smcts-eg)",
+        _ => Err(fail(
+            "tactic",
+            "needs an SMCTS tactic (smcts, smcts-g, smcts-m, smcts-eg)",
         )),
     }
 }
@@ -548,7 +663,7 @@ fn search_config_of(tactic: JsValue) -> Result<SearchConfig, JsError> {
 pub fn merge_reports(
     #[wasm_bindgen(unchecked_param_type = "SearchReport[]")] reports: JsValue,
     #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let config = search_config_of(tactic)?;
     let reports: Vec<crate::search::SearchReport> = from_js("reports", reports)?;
     for (k, r) in reports.iter().enumerate() {
@@ -558,7 +673,7 @@ pub fn merge_reports(
     let mut it = reports.into_iter();
     let mut merged = it
         .next()
-        .ok_or_else(|| JsError::new("reports: needs at least one report"))?;
+        .ok_or_else(|| fail("reports", "needs at least one report"))?;
     for (k, r) in it.enumerate() {
         merged
             .merge(&r, &config)
@@ -575,7 +690,7 @@ pub fn choose_move(
     #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
     #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-) -> Result<String, JsError> {
+) -> Result<String, JsValue> {
     let p = player_of(&player)?;
     let config = search_config_of(tactic)?;
     let report = report_of("report", report)?;
@@ -598,20 +713,20 @@ fn final_move(
 }
 
 /// A search report from JS, decoded and checked (its shapes and counts) like any input.
-fn report_of(field: &str, v: JsValue) -> Result<crate::search::SearchReport, JsError> {
+fn report_of(field: &str, v: JsValue) -> Result<crate::search::SearchReport, JsValue> {
     let r: crate::search::SearchReport = from_js(field, v)?;
     r.validate().map_err(|e| js_err(e.within(field)))?;
     Ok(r)
 }
 
 /// A tactic from a JS name or `{ kind, ...options }` object.
-fn tactic_of(v: JsValue) -> Result<Tactic, JsError> {
+fn tactic_of(v: JsValue) -> Result<Tactic, JsValue> {
     api::tactic(&json_of("tactic", &v)?).map_err(js_err)
 }
 
 /// The paper's presets: `{ aircraft, slowRoll, rules, smctsM, kGame }`.
 #[wasm_bindgen(js_name = paperPresets, unchecked_return_type = "PaperPresets")]
-pub fn paper_presets() -> Result<JsValue, JsError> {
+pub fn paper_presets() -> Result<JsValue, JsValue> {
     #[derive(Serialize)]
     #[serde(rename_all = "camelCase")]
     struct Presets {
@@ -638,7 +753,7 @@ pub fn paper_presets() -> Result<JsValue, JsError> {
 pub fn matrix_search(
     #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
     options: Option<MatrixSearchOptionsArg>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let options = given(options);
     let (rows, config, seed) =
         api::matrix_search(&json_of("matrix", &matrix)?, &json_of("options", &options)?)
@@ -667,11 +782,12 @@ impl Search {
         #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-    ) -> Result<Search, JsError> {
+    ) -> Result<Search, JsValue> {
         let player = player_of(&player)?;
         let Tactic::Smcts(config) = tactic_of(tactic)? else {
-            return Err(JsError::new(
-                "tactic: a Search needs an SMCTS tactic (smcts, smcts-g, smcts-m)",
+            return Err(fail(
+                "tactic",
+                "a Search needs an SMCTS tactic (smcts, smcts-g, smcts-m)",
             ));
         };
         let seed = seed_arg(&seed)?;
@@ -695,7 +811,7 @@ impl Search {
     pub fn run(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] iterations: JsValue,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, JsValue> {
         let n = integer_of("iterations", &iterations, 0, MAX_SAFE_INTEGER)?;
         to_js(&self.inner.run(n, &JsClock))
     }
@@ -715,7 +831,7 @@ impl Search {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a1: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Maneuver")] a2: JsValue,
-    ) -> Result<bool, JsError> {
+    ) -> Result<bool, JsValue> {
         let [m1, m2] = joint_of(&a1, &a2)?;
         Ok(self.inner.advance(m1.index(), m2.index()))
     }
@@ -725,7 +841,7 @@ impl Search {
     pub fn reseed(
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-    ) -> Result<(), JsError> {
+    ) -> Result<(), JsValue> {
         let seed = seed_arg(&seed)?;
         self.inner.reseed(seed);
         self.rng = Rng::stream(seed, streams::FINAL_MOVE);
@@ -734,7 +850,7 @@ impl Search {
 
     /// The search report (marginals, root value matrix, Nash strategy, principal line).
     #[wasm_bindgen(unchecked_return_type = "SearchReport")]
-    pub fn report(&self) -> Result<JsValue, JsError> {
+    pub fn report(&self) -> Result<JsValue, JsValue> {
         to_js(&self.inner.report())
     }
 
@@ -744,7 +860,7 @@ impl Search {
     pub fn merge(
         &self,
         #[wasm_bindgen(unchecked_param_type = "SearchReport")] other: JsValue,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, JsValue> {
         let other = report_of("other", other)?;
         let mut mine = self.inner.report();
         mine.merge(&other, self.inner.config()).map_err(js_err)?;
@@ -752,7 +868,7 @@ impl Search {
     }
 }
 
-fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsError> {
+fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsValue> {
     api::study(&json_of("study", &v)?).map_err(js_err)
 }
 
@@ -772,17 +888,18 @@ pub fn run_games(
     #[wasm_bindgen(unchecked_param_type = "number")] from: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] to: JsValue,
     heartbeat: Option<HeartbeatArg>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let heartbeat = given(heartbeat);
     let cfg = study_of(study)?;
     let games = u64::from(cfg.games);
     let from = integer_of("from", &from, 0, games)? as u32;
     let to = integer_of("to", &to, u64::from(from), games)? as u32;
     if to - from > MAX_GAMES_PER_CALL {
-        return Err(JsError::new(&format!(
-            "to - from = {} is not allowed: at most {MAX_GAMES_PER_CALL} games a call",
-            to - from
-        )));
+        return Err(fail_value(
+            "to - from",
+            to - from,
+            &format!("at most {MAX_GAMES_PER_CALL} games a call"),
+        ));
     }
     let _beat = Heartbeat::set("heartbeat", heartbeat)?;
     let game = cfg.validate().map_err(js_err)?;
@@ -807,7 +924,7 @@ pub fn replay_game(
     #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] index: JsValue,
     heartbeat: Option<HeartbeatArg>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let heartbeat = given(heartbeat);
     let cfg = study_of(study)?;
     let index = integer_of("index", &index, 0, u64::from(cfg.games) - 1)? as u32;
@@ -846,8 +963,18 @@ pub fn replay_game(
         &"frames".into(),
         &js_sys::Float64Array::from(&flat[..]),
     )
-    .map_err(|_| JsError::new("replay: cannot build the result"))?;
+    .map_err(|_| js_sys::Error::new("replay: cannot build the result"))?;
     Ok(out)
+}
+
+/// Game results (the concatenated outputs of `runGames`) as CSV: one row per game with
+/// the initial states, the same file `dogfight study --csv` writes.
+#[wasm_bindgen(js_name = studyCsv)]
+pub fn study_csv(
+    #[wasm_bindgen(unchecked_param_type = "GameResult[]")] results: JsValue,
+) -> Result<String, JsValue> {
+    let r: Vec<crate::study::GameResult> = from_js("results", results)?;
+    Ok(crate::study::to_csv(&r))
 }
 
 /// Counts, shares with Wilson 95% intervals and mean times to win of game results (the
@@ -855,7 +982,7 @@ pub fn replay_game(
 #[wasm_bindgen(unchecked_return_type = "Summary")]
 pub fn summarize(
     #[wasm_bindgen(unchecked_param_type = "GameResult[]")] results: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     let r: Vec<crate::study::GameResult> = from_js("results", results)?;
     to_js(&crate::study::summarize(&r))
 }

@@ -50,14 +50,43 @@ pub mod streams {
     }
 }
 
-/// How a game ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+/// How a game ended. Encoded everywhere (JSON, JS, CSV) as its [`Outcome::code`]:
+/// `"win1"`, `"win2"` or `"draw"`, the words `Engagement.step` and `outcome()` use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Outcome {
     /// That aircraft reached its win set first.
     Win(Player),
     /// Nobody won within `K_game` maneuvers.
     Draw,
+}
+
+impl Serialize for Outcome {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> core::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.code())
+    }
+}
+
+impl<'de> Deserialize<'de> for Outcome {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> core::result::Result<Outcome, D::Error> {
+        /// The code, or the `{"win": "1"}` of shard files written before version 2.
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Form {
+            Code(String),
+            Legacy { win: Player },
+        }
+        match Form::deserialize(d)? {
+            Form::Legacy { win } => Ok(Outcome::Win(win)),
+            Form::Code(c) => match c.as_str() {
+                "win1" => Ok(Outcome::Win(Player::One)),
+                "win2" => Ok(Outcome::Win(Player::Two)),
+                "draw" => Ok(Outcome::Draw),
+                _ => Err(serde::de::Error::custom(format!(
+                    "unknown outcome {c:?}, expected win1, win2 or draw"
+                ))),
+            },
+        }
+    }
 }
 
 impl Outcome {

@@ -434,6 +434,7 @@ pub fn wilson(k: u64, n: u64) -> [f64; 2] {
 
 /// The 95% intervals of the three proportions.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
 pub struct Intervals {
     /// Of `P_w1`.
     pub p_w1: [f64; 2],
@@ -445,6 +446,7 @@ pub struct Intervals {
 
 /// What a study found.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
 pub struct Summary {
     /// Games played.
     pub games: u64,
@@ -541,7 +543,8 @@ pub fn summarize(results: &[GameResult]) -> Summary {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Partial {
-    /// Format version.
+    /// Format version: 2 ([`PARTIAL_VERSION`]); version 1 files (outcomes as
+    /// `{"win": "1"}`) still read.
     pub version: u32,
     /// The study.
     pub config: StudyConfig,
@@ -590,6 +593,9 @@ impl GameResult {
         Ok(())
     }
 }
+
+/// The format version of partial results written now.
+pub const PARTIAL_VERSION: u32 = 2;
 
 /// Combines partial results of one study exactly: same configuration, disjoint ranges,
 /// together covering every game. Returns the results in game order.

@@ -100,6 +100,19 @@ export function run(file, args, { timeout = 120_000, cwd = REPO } = {}) {
 }
 
 /// The native CLI's study summary (`dogfight study ... --json`), parsed.
+/// The native CLI's per-game CSV of the same study (`dogfight study --csv`).
+export async function nativeStudyCsv({ caseName = 'II', games, seed }) {
+  const bin = path.join(REPO, 'target', 'release', 'dogfight');
+  const { mkdtemp, readFile, rm } = await import('node:fs/promises');
+  const { tmpdir } = await import('node:os');
+  const dir = await mkdtemp(path.join(tmpdir(), 'dogfight-csv-'));
+  const file = path.join(dir, 'games.csv');
+  await run(bin, ['study', '--case', caseName, '--games', String(games), '--seed', String(seed), '--csv', file]);
+  const text = await readFile(file, 'utf8');
+  await rm(dir, { recursive: true, force: true });
+  return text;
+}
+
 export async function nativeStudy({ caseName = 'II', games, seed }) {
   const bin = path.join(REPO, 'target', 'release', 'dogfight');
   if (!existsSync(bin)) throw new Error(`${bin} is missing: cargo build --release --bin dogfight`);

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { useBrowser, figure } from './harness.mjs';
+import { useBrowser, figure, nativeStudyCsv } from './harness.mjs';
 import {
   pageHelpers, maneuvers, waitManeuvers, canvasDigest, state, setup, setNumber, runStudy, resultCounts, assertMatchesNative, assertLastStudy,
 } from './page.mjs';
@@ -248,6 +248,11 @@ test('4. a 20-game study matches the native CLI; a 100-game study is timed', { t
   await s.byTestId('study-result').scrollIntoViewIfNeeded();
   await s.screenshot('study');
   figure('study_case2_20_games_s', r.seconds, 's');
+  // The CSV export is the core's file: byte for byte what `dogfight study --csv` writes.
+  const [download] = await Promise.all([s.page.waitForEvent('download'), s.byTestId('export-csv').click()]);
+  const { readFile } = await import('node:fs/promises');
+  const pageCsv = await readFile(await download.path(), 'utf8');
+  assert.equal(pageCsv, await nativeStudyCsv(spec), 'the page\'s CSV equals the CLI\'s');
 
   const big = { caseName: 'II', games: 100, seed: 42 };
   const r100 = await runStudy(s, { ...big, timeout: 120_000 });
@@ -290,7 +295,7 @@ test('4b. a study row replays its game in the arena', { timeout: 120_000 }, asyn
   if ((await details.count()) > 0 && !(await details.evaluate((d) => d.open))) await details.locator('summary').first().click();
   await row.click();
   // The arena shows that game: the status carries its outcome and length.
-  const expected = { outcome: game.outcome === 'draw' ? 'draw' : `win${game.outcome.win}`, maneuvers: String(game.maneuvers) };
+  const expected = { outcome: game.outcome, maneuvers: String(game.maneuvers) };
   await s.waitFor(
     (e) => {
       const st = document.querySelector('[data-testid="status"]');
@@ -640,7 +645,7 @@ test('10. a 100,000-game study renders without a long task, its games table stay
   const real = await s.evaluate(async ({ REAL, config }) => {
     const pg = window.dogfight.playground;
     window.__real = await pg.pool.study({ ...config, games: REAL });
-    return window.__real.map((g) => ({ outcome: g.outcome === 'draw' ? 'draw' : `win${g.outcome.win}`, maneuvers: g.maneuvers }));
+    return window.__real.map((g) => ({ outcome: g.outcome, maneuvers: g.maneuvers }));
   }, { REAL, config }, 60_000, `${REAL} real games`);
   await s.startProbe();
   const shown = await s.evaluate(async ({ N, config }) => {

@@ -13,5 +13,5 @@ export async function lesson(): Promise<number> {
   const study: WidgetStudy | null = await w.runStudy(20);
   // @ts-expect-error: a study needs a number of games, not a string
   await w.runStudy("20");
-  return (study?.summary.p_w1 ?? 0) + w.setup.length;
+  return (study?.summary.pW1 ?? 0) + w.setup.length;
 }

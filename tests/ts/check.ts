@@ -55,5 +55,5 @@ export async function demo(): Promise<number> {
   runGames({ case: "I" }, 0, 1);
   // @ts-expect-error: the check mode is one of two
   new Engagement({ rules: { check: "sometimes" } });
-  return s.time + xs.length + (best ?? 0) + Number(done) + merged.iterations + sum.p_w1 + v + r.exploitability + k + stride + bad.length;
+  return s.time + xs.length + (best ?? 0) + Number(done) + merged.iterations + sum.pW1 + v + r.exploitability + k + stride + bad.length;
 }

@@ -105,10 +105,10 @@ function group(label, w1, w2, games) {
   return {
     label,
     games,
-    p_w1: w1 / games,
-    p_w2: w2 / games,
-    p_d: d / games,
-    ci: { p_w1: [w1 / games - 0.05, w1 / games + 0.05], p_w2: [0, 0.1], p_d: [d / games - 0.1, d / games + 0.08] },
+    pW1: w1 / games,
+    pW2: w2 / games,
+    pD: d / games,
+    ci: { pW1: [w1 / games - 0.05, w1 / games + 0.05], pW2: [0, 0.1], pD: [d / games - 0.1, d / games + 0.08] },
   };
 }
 
@@ -331,7 +331,7 @@ test('fitCanvas sizes the backing store by devicePixelRatio and scales the conte
 
 test('drawOutcomeBars draws bars, value labels, legend and paper markers', () => {
   const { canvas, calls, texts, attrs } = stubCanvas({ clientWidth: 800, clientHeight: 300 });
-  const g = [group('Case I', 12, 12, 100), { ...group('Case II', 54, 5, 100), paper: { p_w1: 0.54, p_w2: 0.05, p_d: 0.41 } }];
+  const g = [group('Case I', 12, 12, 100), { ...group('Case II', 54, 5, 100), paper: { pW1: 0.54, pW2: 0.05, pD: 0.41 } }];
   drawOutcomeBars(canvas, g, { title: 'Outcomes' });
   const t = texts();
   for (const s of ['Outcomes', 'Blue wins', 'Red wins', 'Draw', 'Paper', 'Case I', 'Case II', 'n = 100', '54%', '5%', '41%', '76%', '0%', '100%']) {
@@ -363,7 +363,7 @@ test('drawOutcomeBars: the bar heights are proportional to the shares', () => {
 });
 
 test('drawOutcomeBars: empty and degenerate data draw "no data" without throwing', () => {
-  for (const data of [[], null, undefined, [{ label: 'x', games: 0, p_w1: NaN, p_w2: NaN, p_d: NaN, ci: {} }], [{}], [null]]) {
+  for (const data of [[], null, undefined, [{ label: 'x', games: 0, pW1: NaN, pW2: NaN, pD: NaN, ci: {} }], [{}], [null]]) {
     const { canvas, texts } = stubCanvas();
     drawOutcomeBars(canvas, data);
     assert.ok(texts().some((s) => /no data/i.test(s)), `no "no data" for ${JSON.stringify(data)}`);

@@ -154,21 +154,21 @@ fn figures(seconds: f64, as_json: bool, cases: bool) -> crate::error::CliResult<
     };
     if as_json {
         let mut v = json!({
-            "random_playout_iterations_per_s": random,
-            "greedy_playout_iterations_per_s": greedy,
-            "matrix_playout_iterations_per_s": matrix,
-            "paper_decision_ms": paper_decision_ms,
-            "mg_decision_ms": mg_decision_ms,
-            "joint_maneuver_ns": maneuver_ns,
-            "solver_3x3_random_ns": solver_ns,
+            "randomPlayoutIterationsPerSecond": random,
+            "greedyPlayoutIterationsPerSecond": greedy,
+            "matrixPlayoutIterationsPerSecond": matrix,
+            "paperDecisionMs": paper_decision_ms,
+            "mgDecisionMs": mg_decision_ms,
+            "jointManeuverNs": maneuver_ns,
+            "solver3x3RandomNs": solver_ns,
             "threads": 1,
-            "seconds_per_measurement": seconds,
+            "secondsPerMeasurement": seconds,
         });
         if let Some((all, one)) = cases_timing {
-            v["paper_cases_m100_wall_s"] = json!(all);
-            v["paper_cases_m100_threads"] = json!(cores);
-            v["paper_cases_m100_wall_s_1_thread"] = json!(one);
-            v["paper_cases_speedup"] = json!(one / all);
+            v["paperCasesM100WallSeconds"] = json!(all);
+            v["paperCasesM100Threads"] = json!(cores);
+            v["paperCasesM100WallSeconds1Thread"] = json!(one);
+            v["paperCasesSpeedup"] = json!(one / all);
         }
         return Ok(v.to_string());
     }

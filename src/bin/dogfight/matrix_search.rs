@@ -51,8 +51,8 @@ pub fn run(a: MatrixSearchArgs, out: &mut dyn Write) -> CliResult {
             "col": r.col,
             "exploitability": r.exploitability,
             "value": r.value,
-            "nash_row": r.nash_row,
-            "nash_col": r.nash_col,
+            "nashRow": r.nash_row,
+            "nashCol": r.nash_col,
         })
         .to_string()
     } else {

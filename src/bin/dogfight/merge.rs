@@ -16,7 +16,7 @@ use clap::Args;
 use serde::de::{self, DeserializeSeed, IgnoredAny, MapAccess, SeqAccess, Visitor};
 
 use smcts_dogfight::Error;
-use smcts_dogfight::study::{GameResult, StudyConfig, Tally};
+use smcts_dogfight::study::{self, GameResult, StudyConfig, Tally};
 
 use crate::error::{CliError, CliResult};
 use crate::study::{CsvOut, report};
@@ -194,10 +194,14 @@ pub fn run(a: MergeArgs, out: &mut dyn Write) -> CliResult {
         let head: Head =
             serde::Deserialize::deserialize(&mut de).map_err(|e| not_a_shard(path, e))?;
         de.end().map_err(|e| not_a_shard(path, e))?;
-        if head.version != 1 {
+        if head.version == 0 || head.version > study::PARTIAL_VERSION {
             return Err(not_a_shard(
                 path,
-                format!("format version {} (this is 1)", head.version),
+                format!(
+                    "format version {} (this dogfight reads 1 to {})",
+                    head.version,
+                    study::PARTIAL_VERSION
+                ),
             ));
         }
         head.config

@@ -266,7 +266,7 @@ pub fn run(a: PlayArgs, out: &mut dyn Write) -> CliResult {
         let tail = json!({
             "outcome": outcome.code(),
             "winner": match outcome { Outcome::Win(p) => json!(p.number()), Outcome::Draw => Value::Null },
-            "win_time": win_time,
+            "winTime": win_time,
             "time": end_time,
             "decisions": states.len() - 1,
             "maneuvers": letters,

@@ -316,8 +316,10 @@ impl<'a> PartialOut<'a> {
         let config = serde_json::to_string(cfg).map_err(|e| fail(e.into()))?;
         write!(
             w,
-            "{{\"version\":1,\"config\":{config},\"range\":[{},{}],\"results\":[",
-            range[0], range[1]
+            "{{\"version\":{},\"config\":{config},\"range\":[{},{}],\"results\":[",
+            study::PARTIAL_VERSION,
+            range[0],
+            range[1]
         )
         .map_err(fail)?;
         Ok(PartialOut { what, w, rows: 0 })
@@ -368,10 +370,10 @@ pub fn report(
         let mut v = summary_json(s);
         v["config"] = serde_json::to_value(cfg).unwrap_or(Value::Null);
         if let Some((wall_s, threads)) = wall {
-            v["wall_s"] = json!(wall_s);
+            v["wallSeconds"] = json!(wall_s);
             v["threads"] = json!(threads);
-            v["games_per_s"] = json!(s.games as f64 / wall_s);
-            v["decisions_per_s"] = json!(s.decisions as f64 / wall_s);
+            v["gamesPerSecond"] = json!(s.games as f64 / wall_s);
+            v["decisionsPerSecond"] = json!(s.decisions as f64 / wall_s);
         }
         if let Some((k, x)) = extra {
             v[k] = x;
