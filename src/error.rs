@@ -145,21 +145,111 @@ pub fn short_number(x: f64) -> String {
 /// Result alias used across the crate.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
 
-/// Checks that `value` is finite and in `lo < value` (open) or `lo <= value` (closed)
-/// and likewise at the top; the rule text is written from the bounds.
-pub(crate) fn check_range(field: &str, value: f64, lo: Bound, hi: Bound) -> Result<f64> {
-    let ok_lo = match lo {
-        Bound::Open(b) => value > b,
-        Bound::Closed(b) => value >= b,
-    };
-    let ok_hi = match hi {
-        Bound::Open(b) => value < b,
-        Bound::Closed(b) => value <= b,
-    };
-    if value.is_finite() && ok_lo && ok_hi {
+/// An allowed interval of a number: the one statement of a rule that validation
+/// checks and that the description given to JavaScript (`describe()`) shows, so a form
+/// and the core can never disagree.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Range {
+    /// Lower end.
+    pub min: f64,
+    /// Upper end.
+    pub max: f64,
+    /// The lower end itself is excluded.
+    pub min_open: bool,
+    /// The upper end itself is excluded.
+    pub max_open: bool,
+    /// Only whole numbers.
+    pub integer: bool,
+}
+
+impl Range {
+    /// `[min, max]`.
+    pub const fn closed(min: f64, max: f64) -> Range {
+        Range {
+            min,
+            max,
+            min_open: false,
+            max_open: false,
+            integer: false,
+        }
+    }
+
+    /// `(min, max]`.
+    pub const fn open_closed(min: f64, max: f64) -> Range {
+        Range {
+            min_open: true,
+            ..Range::closed(min, max)
+        }
+    }
+
+    /// `[min, max)`.
+    pub const fn closed_open(min: f64, max: f64) -> Range {
+        Range {
+            max_open: true,
+            ..Range::closed(min, max)
+        }
+    }
+
+    /// The integers in `[min, max]`.
+    pub const fn integers(min: u64, max: u64) -> Range {
+        Range {
+            integer: true,
+            ..Range::closed(min as f64, max as f64)
+        }
+    }
+
+    /// The same interval with another lower end, open (`d_max > d_min`).
+    pub const fn above(self, min: f64) -> Range {
+        Range {
+            min,
+            min_open: true,
+            ..self
+        }
+    }
+
+    /// Is `value` allowed (finite, inside, whole if need be)?
+    pub fn contains(&self, value: f64) -> bool {
+        let lo = if self.min_open {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        let hi = if self.max_open {
+            value < self.max
+        } else {
+            value <= self.max
+        };
+        value.is_finite() && lo && hi && (!self.integer || value.fract() == 0.0)
+    }
+
+    /// The rule in words: `must be a finite number in [0.001, 10000]`.
+    pub fn rule(&self) -> String {
+        let (l, h) = (
+            if self.min_open { "(" } else { "[" },
+            if self.max_open { ")" } else { "]" },
+        );
+        let what = if self.integer {
+            "an integer"
+        } else {
+            "a finite number"
+        };
+        format!(
+            "must be {what} in {l}{}, {}{h}",
+            fmt_num(self.min),
+            fmt_num(self.max)
+        )
+    }
+
+    /// `value` if allowed, else the error naming `field` and the rule. A subnormal
+    /// number is refused even inside the interval: it is no physical quantity and
+    /// turns lengths into infinities or zeros.
+    pub fn check(&self, field: &str, value: f64) -> Result<f64> {
+        if !self.contains(value) {
+            return Err(Error::range(field, value, self.rule()));
+        }
         if value.is_subnormal() {
-            // Far below any physical scale, and a divisor or factor that turns lengths
-            // into infinities or zeros: refused whatever the interval.
             return Err(Error::range(
                 field,
                 value,
@@ -169,39 +259,22 @@ pub(crate) fn check_range(field: &str, value: f64, lo: Bound, hi: Bound) -> Resu
                 ),
             ));
         }
-        return Ok(value);
+        Ok(value)
     }
-    Err(Error::range(
-        field,
-        value,
-        format!("must be a finite number in {}", interval(lo, hi)),
-    ))
-}
 
-fn interval(lo: Bound, hi: Bound) -> String {
-    let (l, a) = match lo {
-        Bound::Open(b) => ("(", b),
-        Bound::Closed(b) => ("[", b),
-    };
-    let (h, b) = match hi {
-        Bound::Open(b) => (")", b),
-        Bound::Closed(b) => ("]", b),
-    };
-    format!("{l}{}, {}{h}", fmt_num(a), fmt_num(b))
+    /// [`Range::check`] of an integer field.
+    pub fn check_int(&self, field: &str, value: u64) -> Result<u64> {
+        self.check(field, value as f64).map(|_| value)
+    }
 }
 
 fn fmt_num(x: f64) -> String {
     // Show pi-multiples and friends briefly; the exact digits are not the point here.
     if (x - core::f64::consts::PI).abs() < 1e-15 {
         "pi".into()
+    } else if (x - core::f64::consts::FRAC_PI_2).abs() < 1e-15 {
+        "pi/2".into()
     } else {
         format!("{x}")
     }
-}
-
-/// One end of an allowed interval.
-#[derive(Clone, Copy, Debug)]
-pub(crate) enum Bound {
-    Open(f64),
-    Closed(f64),
 }

@@ -794,6 +794,9 @@ fn tactic_strings_round_trip() {
         "smcts-m:policy=rm,explore=0.05,final=mixed,iterations=1000",
         "smcts:policy=thompson,c1=2,c2=3,playout=greedy,nodes=50,time-ms=20,reuse=true",
         "smcts-m:epsilon=0.2,a=0.5,discount=0.9,horizon=5",
+        // M_tree = 9 with another budget: written after it, so that it reads back.
+        "smcts-m:iterations=100,nodes=9",
+        "smcts:memory-mb=64,reuse=true",
     ] {
         let t: Tactic = text.parse().unwrap();
         let back: Tactic = t.name().parse().unwrap();

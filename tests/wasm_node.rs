@@ -1055,6 +1055,14 @@ mod api_contract {
             rs(solve_matrix_game(js(json!([[0, -1], [1, 0]]))).unwrap()),
         ));
         results.push(("paperPresets", rs(paper_presets().unwrap())));
+        let described = rs(smcts_dogfight::wasm::describe().unwrap());
+        assert_eq!(described["snapshotStride"], 9);
+        assert_eq!(described["searchOptions"].as_array().unwrap().len(), 16);
+        results.push(("describe", described));
+        let parsed =
+            rs(smcts_dogfight::wasm::parse_tactic(JsValue::from("smcts-m:time-ms=5")).unwrap());
+        assert_eq!(parsed["options"]["timeMs"], 5.0);
+        results.push(("parseTactic", parsed));
         let mut bad = Vec::new();
         for (name, v) in &results {
             bad_keys(v, name, &mut bad);

@@ -18,7 +18,6 @@ use crate::rng::Rng;
 use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
 use crate::runner::{InitialConditions, K_GAME_PAPER, streams};
 use crate::search::SearchConfig;
-use crate::study::StudyConfig;
 use crate::tactics::Tactic;
 
 /// Decodes `json` into `T`; errors carry the path below `field`.
@@ -37,20 +36,17 @@ pub fn decode<T: DeserializeOwned>(field: &str, json: &str) -> Result<T> {
     })
 }
 
+/// Allowed seeds (and other integers given as JS numbers): whole, in `[0, 2^53 - 1]`,
+/// where JS numbers are exact.
+pub const SEED: crate::error::Range = crate::error::Range::integers(0, (1 << 53) - 1);
+
 /// An integer given as a JS number: finite, whole, in `[0, 2^53 - 1]`.
 pub fn whole_number(field: &str, x: f64) -> Result<u64> {
-    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x <= 9_007_199_254_740_991.0 {
-        Ok(x as u64)
-    } else {
-        Err(Error::range(
-            field,
-            x,
-            "must be an integer in [0, 2^53 - 1]",
-        ))
-    }
+    SEED.check(field, x).map(|x| x as u64)
 }
 
 /// Where an aircraft starts: position (m), heading and bank (rad).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, Default, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct Start {
@@ -65,6 +61,7 @@ pub struct Start {
 }
 
 /// An engagement's configuration; every field is optional and defaults to the paper.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct EngagementConfig {
@@ -207,10 +204,15 @@ pub fn tactic(json: &str) -> Result<Tactic> {
 }
 
 /// A study as JS gives it: a paper case or a custom setup.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct StudyDto {
+pub struct StudyConfig {
     #[serde(default)]
+    #[cfg_attr(
+        target_arch = "wasm32",
+        tsify(type = "\"I\" | \"II\" | \"III\" | \"IV\"")
+    )]
     case: Option<String>,
     #[serde(default)]
     p1: Option<String>,
@@ -225,6 +227,7 @@ struct StudyDto {
     #[serde(default)]
     shaping: Option<Shaping>,
     #[serde(default)]
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "TerminalCheck"))]
     check: Option<String>,
     #[serde(default)]
     initial_conditions: Option<InitialConditions>,
@@ -238,8 +241,8 @@ struct StudyDto {
 /// Decodes and validates a study: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?,
 /// aircraft1?, aircraft2?, winSet?, shaping?, check?, initialConditions?, kGame?, games,
 /// seed? }`.
-pub fn study(json: &str) -> Result<StudyConfig> {
-    let d: StudyDto = decode("study", json)?;
+pub fn study(json: &str) -> Result<crate::study::StudyConfig> {
+    let d: StudyConfig = decode("study", json)?;
     let check: TerminalCheck = match &d.check {
         Some(c) => c.parse()?,
         None => TerminalCheck::Substep,
@@ -251,7 +254,8 @@ pub fn study(json: &str) -> Result<StudyConfig> {
             .transpose()
     };
     let tactics = [named("p1", &d.p1)?, named("p2", &d.p2)?];
-    let mut cfg = StudyConfig::named(d.case.as_deref(), tactics, d.games, seed, check)?;
+    let mut cfg =
+        crate::study::StudyConfig::named(d.case.as_deref(), tactics, d.games, seed, check)?;
     if let Some(a) = d.aircraft1 {
         cfg.aircraft[0] = a;
     }
@@ -276,6 +280,7 @@ pub fn study(json: &str) -> Result<StudyConfig> {
 
 /// Options of a matrix search: `{ policy?, iterations?, final?, seed? }` (regret
 /// matching, 100,000 iterations, mixed final move, seed 0 by default).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 struct MatrixSearchOptions {

@@ -3,5 +3,6 @@
 //! wasm-bindgen).
 
 pub mod decode;
+pub mod describe;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

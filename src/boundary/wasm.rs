@@ -8,100 +8,37 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use crate::aircraft::{AircraftParams, AircraftState, Maneuver};
+use crate::aircraft::{AircraftState, Maneuver};
 use crate::api;
 use crate::dogfight::Dogfight;
 use crate::engagement::Match;
 use crate::game::Player;
 use crate::rng::Rng;
-use crate::rules::Rules;
-use crate::runner::{K_GAME_PAPER, streams};
+use crate::runner::streams;
 use crate::search::{Clock, SearchConfig};
 use crate::tactics::Tactic;
 
-/// TypeScript types of the configurations and results that cross the boundary as
-/// plain JS objects (the functions below refer to them by name).
+/// The TypeScript types that no Rust type stands for; every other type of the
+/// declarations is generated from the Rust types (tsify derives on the core's types).
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
-/** A maneuver, held for one decision period (1 s in the paper). */
-export type Maneuver = "left" | "hold" | "right";
-/** Where an engagement stands. */
-export type Outcome = "ongoing" | "win1" | "win2" | "draw";
-/** Per-aircraft parameters (SI units, radians); omitted fields are the paper's Table 1. */
-export interface AircraftParams { speed?: number; rollRate?: number; bankMax?: number; dt?: number; substeps?: number; }
-/** The win set (m, rad). */
-export interface WinSet { dMin?: number; dMax?: number; bearingMax?: number; angleOffMax?: number; }
-/** Reward shaping (Eqs. 8-9). */
-export interface Shaping { weight?: number; dNom?: number; rD?: number; }
-/** Rules: win set, when it is checked, shaping. */
-export interface Rules { winSet?: WinSet; check?: "substep" | "decision"; shaping?: Shaping; }
-/** A start: position (m), heading and bank (rad). */
-export interface Start { x?: number; y?: number; heading?: number; bank?: number; }
-/** The distribution of drawn starts. */
-export interface InitialConditions { halfWidth?: number; bank?: number; }
-/** An engagement's configuration; everything is optional. */
-export interface EngagementConfig { aircraft1?: AircraftParams; aircraft2?: AircraftParams; rules?: Rules; start1?: Start; start2?: Start; seed?: number; initialConditions?: InitialConditions; kGame?: number; }
-/** One aircraft's state. */
-export interface AircraftState { x: number; y: number; v: number; heading: number; bank: number; }
-/** Bearing, angle-off (rad) and range (m) of one aircraft relative to the other. */
-export interface Relative { bearing: number; angleOff: number; range: number; }
-/** The state of an engagement. */
-export interface EngagementState { time: number; maneuvers: number; outcome: Outcome; aircraft: [AircraftState, AircraftState]; relative: [Relative, Relative]; }
+/** Where an engagement stands: `step`, `outcome()` and `state()`. */
+export type Outcome = "ongoing" | FinalOutcome;
+/** How a game ended: study results, replays, CSV. */
+export type FinalOutcome = "win1" | "win2" | "draw";
 /** A tactic's name, optionally with options: "smcts-m:policy=rm,iterations=500". */
-export type TacticName = "hold" | "random" | "greedy" | "mg" | "mg2" | "mg3" | "smcts" | "smcts-g" | "smcts-m" | (string & {});
-/** A tactic as an object: its kind and SMCTS options. */
-export interface TacticOptions {
-  kind: TacticName;
-  policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm";
-  c?: number; c1?: number; c2?: number; explore?: number;
-  playout?: "random" | "epsilon-greedy" | "greedy" | "matrix"; epsilon?: number;
-  final?: "max" | "robust" | "robust-max" | "secure" | "mixed" | "nash"; a?: number;
-  nodes?: number; iterations?: number; timeMs?: number;
-  discount?: number; horizon?: number; reuse?: boolean;
-  /** The tree's memory ceiling, MiB (default 128, at most 1024 in wasm). */
-  memoryMb?: number;
-}
+export type TacticName = "hold" | "random" | "greedy" | "mg" | "mg2" | "mg3" | "smcts" | "smcts-g" | "smcts-m" | "smcts-eg" | (string & {});
 /** A tactic: a name or an options object. */
 export type TacticSpec = TacticName | TacticOptions;
-/** One player's view of a search's root. */
-export interface PlayerReport { actions: string[]; visits: number[]; mean: number[]; probabilities: number[]; }
-/** What a search found; `stats` is the mergeable raw form. */
-export interface SearchReport {
-  iterations: number; nodes: number; maxDepth: number; policy: string; finalMove: string;
-  players: [PlayerReport, PlayerReport]; rootMatrix: number[][]; rootVisits: number[][];
-  nash: { value: number; row: number[]; col: number[] } | null;
-  principalLine: [number, number][]; settled: [boolean, boolean];
-  /** True when the memory ceiling stopped the tree's growth. */
-  ceilingReached: boolean;
-  stats: unknown;
-}
-/** A decision: the maneuver and, for search tactics, the report. */
-export interface Decision { action: Maneuver; report: SearchReport | null; }
-/** How far a search has got. */
-export interface Progress { iterations: number; nodes: number; elapsedMs: number; done: boolean; ceilingReached: boolean; }
-/** A study: a paper case or a custom setup. */
-export interface StudyConfig { case?: "I" | "II" | "III" | "IV"; p1?: string; p2?: string; aircraft1?: AircraftParams; aircraft2?: AircraftParams; winSet?: WinSet; shaping?: Shaping; check?: "substep" | "decision"; initialConditions?: InitialConditions; kGame?: number; games: number; seed?: number; }
-/** One game of a study. */
-export interface GameResult { index: number; draw: number; swapped: boolean; outcome: "win1" | "win2" | "draw"; winTime: number | null; maneuvers: number; initial: [AircraftState, AircraftState]; }
-/** One study game replayed: its whole trajectory (layout of `Engagement.snapshot()`). */
-export interface GameReplay { frames: Float64Array; frameStride: number; maneuvers: [Maneuver, Maneuver][]; outcome: "win1" | "win2" | "draw"; winTime: number | null; initial: [AircraftState, AircraftState]; }
-/** A study's counts and shares with Wilson 95% intervals. */
-export interface Summary {
-  games: number; wins1: number; wins2: number; draws: number; pW1: number; pW2: number; pD: number;
-  ci: { pW1: [number, number]; pW2: [number, number]; pD: [number, number] };
-  meanWinTime1: number | null; meanWinTime2: number | null; meanWinTime: number | null; decisions: number;
-}
-/** A matrix game's solution. */
-export interface MatrixSolution { value: number; row: number[]; col: number[]; }
-/** Options of a matrix search. */
-export interface MatrixSearchOptions { policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm"; iterations?: number; final?: "max" | "robust" | "robust-max" | "secure" | "mixed" | "nash"; seed?: number; }
-/** What a matrix search found. */
-export interface MatrixSearchResult { row: number[]; col: number[]; exploitability: number; value: number; nashRow: number[]; nashCol: number[]; iterations: number; }
+/** One option's value in a description or a parsed tactic. */
+export type OptionValue = number | string | boolean | null;
+/** One study game replayed: its frames (layout of `Engagement.snapshot()`) and the rest. */
+export type GameReplay = GameReplayData & { frames: Float64Array };
 /** What every refused input throws: `path` is the field as JS spells it
  * (`aircraft1.rollRate`, `rules.winSet.dMax`, an argument's name), `rule` what it must be. */
 export interface DogfightError extends Error { name: "DogfightError"; path: string; rule: string; }
-/** The paper's presets. */
-export interface PaperPresets { aircraft: Required<AircraftParams>; slowRoll: Required<AircraftParams>; rules: Rules; smctsM: unknown; kGame: number; }
+/** The paper's presets (as `describe().presets`). */
+export type PaperPresets = Presets;
 "#;
 
 /// Installs the panic hook (when the `console_error_panic_hook` feature is on) once,
@@ -351,8 +288,9 @@ fn type_name(v: &JsValue) -> String {
     }
 }
 
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Serialize)]
-struct SolutionDto {
+struct MatrixSolution {
     value: f64,
     row: Vec<f64>,
     col: Vec<f64>,
@@ -367,18 +305,20 @@ pub fn solve_matrix_game(
 ) -> Result<JsValue, JsValue> {
     let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
     let sol = crate::solver::solve_rows(&rows).map_err(js_err)?;
-    to_js(&SolutionDto {
+    to_js(&MatrixSolution {
         value: sol.value,
         row: sol.row.as_slice().to_vec(),
         col: sol.col.as_slice().to_vec(),
     })
 }
 
-#[derive(Serialize)]
+/// The state of an engagement.
+#[derive(Serialize, tsify::Tsify)]
 #[serde(rename_all = "camelCase")]
-struct StateDto {
+struct EngagementState {
     time: f64,
     maneuvers: u32,
+    #[tsify(type = "Outcome")]
     outcome: &'static str,
     aircraft: [AircraftState; 2],
     relative: [crate::geometry::Relative; 2],
@@ -443,7 +383,7 @@ impl Engagement {
     /// bank }, ...], relative: [{ bearing, angleOff, range }, ...] }`.
     #[wasm_bindgen(unchecked_return_type = "EngagementState")]
     pub fn state(&self) -> Result<JsValue, JsValue> {
-        to_js(&StateDto {
+        to_js(&EngagementState {
             time: self.m.state().time,
             maneuvers: self.m.maneuvers(),
             outcome: self.outcome_code(),
@@ -574,16 +514,19 @@ impl Engagement {
             let mut own = Rng::stream(seed_arg(&seed)?, streams::player(p));
             pilot.decide(self.m.game(), self.m.state(), p, &mut own)
         };
-        #[derive(Serialize)]
-        struct Decision<'a> {
-            action: &'static str,
-            report: Option<&'a crate::search::SearchReport>,
-        }
         to_js(&Decision {
             action: m.name(),
             report: pilot.last_report(),
         })
     }
+}
+
+/// A decision: the maneuver and, for search tactics, the report.
+#[derive(Serialize, tsify::Tsify)]
+struct Decision<'a> {
+    #[tsify(type = "Maneuver")]
+    action: &'static str,
+    report: Option<&'a crate::search::SearchReport>,
 }
 
 /// A joint maneuver from the two JS names (`"left" | "hold" | "right"`).
@@ -626,9 +569,7 @@ fn frames(substeps: &[[AircraftState; 2]], first_tick: u32, dt: f64) -> js_sys::
     js_sys::Float64Array::from(&out[..])
 }
 
-/// Numbers per substep in `snapshot()` and `preview()`: `t, x1, y1, heading1, bank1, x2,
-/// y2, heading2, bank2`.
-pub const SNAPSHOT_STRIDE: usize = 9;
+pub use super::describe::SNAPSHOT_STRIDE;
 
 /// Numbers per substep in `Engagement.snapshot()` and `Engagement.preview()` (9).
 #[wasm_bindgen(js_name = snapshotStride)]
@@ -643,6 +584,29 @@ pub fn check_tactic(
     #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
 ) -> Result<String, JsValue> {
     Ok(tactic_of(tactic)?.name())
+}
+
+/// Everything a page needs to know, from the engine itself: every tactic and SMCTS
+/// option (aliases, defaults, ranges, help), every field of an engagement and a study
+/// (ranges, units, help), the presets and the paper's cases. Forms built from it
+/// cannot disagree with the core's validation, which uses the same ranges.
+#[wasm_bindgen(unchecked_return_type = "Description")]
+pub fn describe() -> Result<JsValue, JsValue> {
+    // The description is constant: kept as the JSON that `describe::describe()` makes
+    // (tests/describe.rs holds the file to it), it costs the module 15 kB of text
+    // instead of 50 kB of serialisers.
+    js_sys::JSON::parse(super::describe::DESCRIPTION_JSON)
+}
+
+/// A tactic in its canonical parsed form: `{ name, kind, search, options }` where
+/// `options` holds every SMCTS option's value by its object key (`timeMs`), `null`
+/// where not set; or the error naming what is wrong with it. Pages read this rather
+/// than parse tactic strings themselves.
+#[wasm_bindgen(js_name = parseTactic, unchecked_return_type = "ParsedTactic")]
+pub fn parse_tactic(
+    #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+) -> Result<JsValue, JsValue> {
+    to_js(&super::describe::parse_tactic(&tactic_of(tactic)?))
 }
 
 /// The SMCTS configuration of a search tactic (an error for other tactics).
@@ -727,22 +691,7 @@ fn tactic_of(v: JsValue) -> Result<Tactic, JsValue> {
 /// The paper's presets: `{ aircraft, slowRoll, rules, smctsM, kGame }`.
 #[wasm_bindgen(js_name = paperPresets, unchecked_return_type = "PaperPresets")]
 pub fn paper_presets() -> Result<JsValue, JsValue> {
-    #[derive(Serialize)]
-    #[serde(rename_all = "camelCase")]
-    struct Presets {
-        aircraft: AircraftParams,
-        slow_roll: AircraftParams,
-        rules: Rules,
-        smcts_m: SearchConfig,
-        k_game: u32,
-    }
-    to_js(&Presets {
-        aircraft: AircraftParams::PAPER,
-        slow_roll: AircraftParams::PAPER_SLOW_ROLL,
-        rules: Rules::PAPER,
-        smcts_m: SearchConfig::PAPER_M,
-        k_game: K_GAME_PAPER,
-    })
+    js_sys::Reflect::get(&describe()?, &"presets".into())
 }
 
 /// Runs the SMCTS engine on a one-shot matrix game (teaching demo): `options` is
@@ -930,16 +879,19 @@ pub fn replay_game(
     let index = integer_of("index", &index, 0, u64::from(cfg.games) - 1)? as u32;
     let _beat = Heartbeat::set("heartbeat", heartbeat)?;
     let rec = crate::study::replay_frames(&cfg, index, &|| Box::new(JsClock)).map_err(js_err)?;
-    #[derive(Serialize)]
+    /// A replay without its frames (added as a `Float64Array`).
+    #[derive(Serialize, tsify::Tsify)]
     #[serde(rename_all = "camelCase")]
-    struct Replay {
+    struct GameReplayData {
+        #[tsify(type = "[Maneuver, Maneuver][]")]
         maneuvers: Vec<[&'static str; 2]>,
+        #[tsify(type = "FinalOutcome")]
         outcome: crate::runner::Outcome,
         win_time: Option<f64>,
         initial: [AircraftState; 2],
         frame_stride: u32,
     }
-    let out = to_js(&Replay {
+    let out = to_js(&GameReplayData {
         maneuvers: rec
             .maneuvers
             .iter()

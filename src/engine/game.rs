@@ -16,6 +16,7 @@ use crate::solver::MAX_ACTIONS as SOLVER_MAX;
 pub const MAX_ACTIONS: usize = SOLVER_MAX;
 
 /// A player: aircraft 1 (blue) or aircraft 2 (red), as in the paper.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Player {
     /// Player (aircraft) 1.

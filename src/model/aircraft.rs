@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Bound, Result, check_range};
+use crate::error::{Range, Result};
 
 /// Standard gravity used by the coordinated-turn rate, m/s^2 (the paper's g = 9.81).
 pub const GRAVITY: f64 = 9.81;
@@ -28,6 +28,7 @@ pub const MIN_SPEED: f64 = 1.0e-3;
 pub const MIN_DT: f64 = 1.0e-6;
 
 /// One of the three basic maneuvers, held for one decision period.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum Maneuver {
@@ -124,6 +125,7 @@ impl core::str::FromStr for Maneuver {
 }
 
 /// Per-aircraft parameters `p = (v, roll rate, bank_max, dt, N_s)` of Table 1.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct AircraftParams {
@@ -166,41 +168,32 @@ impl AircraftParams {
         self.dt * f64::from(self.substeps)
     }
 
+    // The upper limits are far beyond any aircraft; they keep positions and turn rates
+    // finite whatever the input.
+    /// Allowed airspeeds, m/s.
+    pub const SPEED: Range = Range::closed(MIN_SPEED, 1.0e4);
+    /// Allowed roll rates, rad/s.
+    pub const ROLL_RATE: Range = Range::closed(0.0, 1.0e4);
+    /// Allowed bank limits, rad (a bank of pi/2 would turn infinitely fast).
+    pub const BANK_MAX: Range = Range::closed_open(0.0, core::f64::consts::FRAC_PI_2);
+    /// Allowed integration steps, s.
+    pub const DT: Range = Range::closed(MIN_DT, 10.0);
+    /// Allowed substep counts per maneuver.
+    pub const SUBSTEPS: Range = Range::integers(1, MAX_SUBSTEPS as u64);
+
     /// Checks every field; the error names the field and its allowed range.
     pub fn validate(&self) -> Result<()> {
-        // The upper limits are far beyond any aircraft; they keep positions and turn
-        // rates finite whatever the input.
-        check_range(
-            "speed",
-            self.speed,
-            Bound::Closed(MIN_SPEED),
-            Bound::Closed(1.0e4),
-        )?;
-        check_range(
-            "roll_rate",
-            self.roll_rate,
-            Bound::Closed(0.0),
-            Bound::Closed(1.0e4),
-        )?;
-        check_range(
-            "bank_max",
-            self.bank_max,
-            Bound::Closed(0.0),
-            Bound::Open(core::f64::consts::FRAC_PI_2),
-        )?;
-        check_range("dt", self.dt, Bound::Closed(MIN_DT), Bound::Closed(10.0))?;
-        if self.substeps == 0 || self.substeps > MAX_SUBSTEPS {
-            return Err(crate::Error::range(
-                "substeps",
-                f64::from(self.substeps),
-                format!("must be an integer in [1, {MAX_SUBSTEPS}]"),
-            ));
-        }
+        Self::SPEED.check("speed", self.speed)?;
+        Self::ROLL_RATE.check("roll_rate", self.roll_rate)?;
+        Self::BANK_MAX.check("bank_max", self.bank_max)?;
+        Self::DT.check("dt", self.dt)?;
+        Self::SUBSTEPS.check_int("substeps", u64::from(self.substeps))?;
         Ok(())
     }
 }
 
 /// Kinematic state `x = (x, y, v, theta, bank)` of one aircraft.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct AircraftState {
@@ -232,23 +225,22 @@ impl AircraftState {
         }
     }
 
+    /// Allowed positions (north and east), m.
+    pub const POSITION: Range = Range::closed(-MAX_POSITION, MAX_POSITION);
+    /// Allowed headings, rad (wrapped into (-pi, pi] when read).
+    pub const HEADING: Range = Range::closed(-1.0e3, 1.0e3);
+
+    /// Allowed banks of an aircraft with bank limit `bank_max`, rad.
+    pub const fn bank_range(bank_max: f64) -> Range {
+        Range::closed(-bank_max, bank_max)
+    }
+
     /// Checks that the state is finite, in range and within the aircraft's bank limit.
     pub fn validate(&self, params: &AircraftParams) -> Result<()> {
-        let pos = Bound::Closed(MAX_POSITION);
-        check_range("x", self.x, Bound::Closed(-MAX_POSITION), pos)?;
-        check_range("y", self.y, Bound::Closed(-MAX_POSITION), pos)?;
-        check_range(
-            "heading",
-            self.heading,
-            Bound::Closed(-1.0e3),
-            Bound::Closed(1.0e3),
-        )?;
-        check_range(
-            "bank",
-            self.bank,
-            Bound::Closed(-params.bank_max),
-            Bound::Closed(params.bank_max),
-        )?;
+        Self::POSITION.check("x", self.x)?;
+        Self::POSITION.check("y", self.y)?;
+        Self::HEADING.check("heading", self.heading)?;
+        Self::bank_range(params.bank_max).check("bank", self.bank)?;
         Ok(())
     }
 

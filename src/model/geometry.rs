@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 use crate::aircraft::AircraftState;
 
 /// Bearing, angle-off and range of one aircraft relative to the other.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Relative {

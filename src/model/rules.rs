@@ -19,7 +19,7 @@ use core::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Bound, Error, Result, check_range};
+use crate::error::{Error, Range, Result};
 // The playout discount is the generic engine's; its public path stays here too.
 use crate::game::Player;
 use crate::geometry::{Relative, RelativeCos};
@@ -34,6 +34,7 @@ pub const MAX_DISTANCE: f64 = 1.0e7;
 pub const MIN_RANGE_SCALE: f64 = 1.0e-6;
 
 /// Parameters of the win set `T_i`, shared by both aircraft.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct WinSet {
@@ -56,32 +57,19 @@ impl WinSet {
         angle_off_max: 60f64.to_radians(),
     };
 
+    /// Allowed range limits `d_min` (and, above `d_min`, `d_max`), m.
+    pub const DISTANCE: Range = Range::closed(0.0, MAX_DISTANCE);
+    /// Allowed angle limits `psi_max`, `phi_max`, rad (together at most pi).
+    pub const ANGLE: Range = Range::open_closed(0.0, PI);
+
     /// Checks ranges and ordering; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        check_range(
-            "d_min",
-            self.d_min,
-            Bound::Closed(0.0),
-            Bound::Closed(MAX_DISTANCE),
-        )?;
-        check_range(
-            "d_max",
-            self.d_max,
-            Bound::Open(self.d_min),
-            Bound::Closed(MAX_DISTANCE),
-        )?;
-        check_range(
-            "bearing_max",
-            self.bearing_max,
-            Bound::Open(0.0),
-            Bound::Closed(PI),
-        )?;
-        check_range(
-            "angle_off_max",
-            self.angle_off_max,
-            Bound::Open(0.0),
-            Bound::Closed(PI),
-        )?;
+        Self::DISTANCE.check("d_min", self.d_min)?;
+        Self::DISTANCE
+            .above(self.d_min)
+            .check("d_max", self.d_max)?;
+        Self::ANGLE.check("bearing_max", self.bearing_max)?;
+        Self::ANGLE.check("angle_off_max", self.angle_off_max)?;
         if libm::cos(self.bearing_max) + libm::cos(self.angle_off_max) < 0.0 {
             return Err(Error::Inconsistent {
                 field: "bearing_max + angle_off_max".into(),
@@ -136,6 +124,7 @@ impl WinTest {
 }
 
 /// When the win sets are checked.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub enum TerminalCheck {
@@ -158,6 +147,7 @@ impl core::str::FromStr for TerminalCheck {
 }
 
 /// Reward-shaping parameters of Eqs. 8-9 (McGrew et al.'s shaping).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct Shaping {
@@ -177,26 +167,18 @@ impl Shaping {
         r_d: 18.0,
     };
 
+    /// Allowed terminal-reward weights `w`.
+    pub const WEIGHT: Range = Range::closed(0.0, 1.0);
+    /// Allowed nominal ranges `d_nom`, m.
+    pub const D_NOM: Range = Range::closed(0.0, MAX_DISTANCE);
+    /// Allowed range scales `r_d`, m.
+    pub const R_D: Range = Range::closed(MIN_RANGE_SCALE, MAX_DISTANCE);
+
     /// Checks ranges; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        check_range(
-            "weight",
-            self.weight,
-            Bound::Closed(0.0),
-            Bound::Closed(1.0),
-        )?;
-        check_range(
-            "d_nom",
-            self.d_nom,
-            Bound::Closed(0.0),
-            Bound::Closed(MAX_DISTANCE),
-        )?;
-        check_range(
-            "r_d",
-            self.r_d,
-            Bound::Closed(MIN_RANGE_SCALE),
-            Bound::Closed(MAX_DISTANCE),
-        )?;
+        Self::WEIGHT.check("weight", self.weight)?;
+        Self::D_NOM.check("d_nom", self.d_nom)?;
+        Self::R_D.check("r_d", self.r_d)?;
         Ok(())
     }
 
@@ -213,6 +195,7 @@ impl Default for Shaping {
 }
 
 /// Everything about the engagement that is not an aircraft: win set, check mode, shaping.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct Rules {

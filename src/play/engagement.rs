@@ -6,23 +6,19 @@
 
 use crate::aircraft::{AircraftState, Maneuver};
 use crate::dogfight::{Dogfight, DogfightState};
-use crate::error::{Error, Result};
+use crate::error::{Range, Result};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::rules::Status;
 use crate::runner::{MAX_K_GAME, Outcome, streams};
 use crate::tactics::Pilot;
 
+/// Allowed game lengths `K_game`, maneuvers.
+pub const K_GAME: Range = Range::integers(1, MAX_K_GAME as u64);
+
 /// Checks a game length `K_game` (maneuvers): the one place of the rule.
 pub fn check_k_game(field: &str, k_game: u32) -> Result<u32> {
-    if k_game == 0 || k_game > MAX_K_GAME {
-        return Err(Error::range(
-            field,
-            f64::from(k_game),
-            format!("must be an integer in [1, {MAX_K_GAME}]"),
-        ));
-    }
-    Ok(k_game)
+    K_GAME.check_int(field, u64::from(k_game)).map(|_| k_game)
 }
 
 /// Where a match stands.

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::aircraft::{AircraftState, Maneuver};
 use crate::dogfight::{Dogfight, DogfightState};
 use crate::engagement::{Match, Standing};
-use crate::error::{Bound, Error, Result, check_range};
+use crate::error::{Error, Range, Result};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::search::SearchReport;
@@ -103,6 +103,7 @@ impl Outcome {
 /// The distribution initial conditions are drawn from (docs/model.md, "The game runner"):
 /// positions uniform in a square centred on the origin, headings uniform in
 /// [0, 2 pi), a fixed bank, redrawn while either aircraft starts inside a win set.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct InitialConditions {
@@ -119,15 +120,15 @@ impl InitialConditions {
         bank: 0.0,
     };
 
+    /// Allowed half-widths of the start square, m.
+    pub const HALF_WIDTH: Range = Range::open_closed(0.0, crate::aircraft::MAX_POSITION);
+    /// Allowed start banks, rad.
+    pub const BANK: Range = Range::closed(-1.5, 1.5);
+
     /// Checks ranges; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        check_range(
-            "half_width",
-            self.half_width,
-            Bound::Open(0.0),
-            Bound::Closed(crate::aircraft::MAX_POSITION),
-        )?;
-        check_range("bank", self.bank, Bound::Closed(-1.5), Bound::Closed(1.5))?;
+        Self::HALF_WIDTH.check("half_width", self.half_width)?;
+        Self::BANK.check("bank", self.bank)?;
         Ok(())
     }
 

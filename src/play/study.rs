@@ -23,6 +23,9 @@ use crate::tactics::Tactic;
 /// Largest number of games in one study.
 pub const MAX_GAMES: u32 = 100_000_000;
 
+/// Allowed numbers of games `M_s`.
+pub const GAMES: crate::error::Range = crate::error::Range::integers(1, MAX_GAMES as u64);
+
 /// Everything that defines a study.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -178,13 +181,7 @@ impl StudyConfig {
 
     /// Checks every part and builds the engagement.
     pub fn validate(&self) -> Result<Dogfight> {
-        if self.games == 0 || self.games > MAX_GAMES {
-            return Err(Error::range(
-                "games",
-                f64::from(self.games),
-                format!("must be an integer in [1, {MAX_GAMES}]"),
-            ));
-        }
+        GAMES.check_int("games", u64::from(self.games))?;
         crate::engagement::check_k_game("k_game", self.k_game)?;
         self.tactics[0].validate().map_err(|e| e.within("p1"))?;
         self.tactics[1].validate().map_err(|e| e.within("p2"))?;
@@ -209,6 +206,7 @@ impl StudyConfig {
 }
 
 /// One game of a study.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct GameResult {
@@ -219,6 +217,7 @@ pub struct GameResult {
     /// True for the replay with the aircraft's starting states swapped.
     pub swapped: bool,
     /// Win of an aircraft, or draw.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "FinalOutcome"))]
     pub outcome: Outcome,
     /// Time of the win, s.
     pub win_time: Option<f64>,
@@ -433,6 +432,7 @@ pub fn wilson(k: u64, n: u64) -> [f64; 2] {
 }
 
 /// The 95% intervals of the three proportions.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Intervals {
@@ -445,6 +445,7 @@ pub struct Intervals {
 }
 
 /// What a study found.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Summary {

@@ -33,6 +33,28 @@ use crate::search::{
 };
 use crate::solver::{Strategy, solve_3x3};
 
+/// Every SMCTS option key [`Tactic::with_option`] reads, in the canonical order of
+/// [`Tactic::name`], with the other names it is read by: one table for the parser and
+/// the description JavaScript reads.
+pub const OPTION_KEYS: [(&str, &[&str]); 16] = [
+    ("policy", &[]),
+    ("c", &[]),
+    ("c1", &[]),
+    ("c2", &[]),
+    ("explore", &["exploration"]),
+    ("playout", &[]),
+    ("epsilon", &[]),
+    ("final", &["final-move"]),
+    ("a", &[]),
+    ("iterations", &[]),
+    ("time-ms", &[]),
+    ("nodes", &[]),
+    ("discount", &["gamma"]),
+    ("horizon", &["k-sim"]),
+    ("reuse", &[]),
+    ("memory-mb", &["memory"]),
+];
+
 /// Deepest MG-k recursion accepted (9^k leaf evaluations per decision).
 pub const MAX_MG_DEPTH: u8 = 3;
 
@@ -112,8 +134,12 @@ impl Tactic {
                 .parse::<u64>()
                 .map_err(|_| Error::parse(key, v, "a non-negative integer"))
         };
-        let key_norm = key.trim().to_ascii_lowercase().replace('_', "-");
-        match key_norm.as_str() {
+        let typed = key.trim().to_ascii_lowercase().replace('_', "-");
+        let key_norm = OPTION_KEYS
+            .iter()
+            .find(|(k, aliases)| *k == typed || aliases.contains(&typed.as_str()))
+            .map_or(typed.as_str(), |(k, _)| *k);
+        match key_norm {
             "policy" => {
                 c.policy = SelectionPolicy::from_name(value)?;
             }
@@ -128,7 +154,7 @@ impl Tactic {
                 }
                 _ => return Err(wrong_policy(key, &c.policy)),
             },
-            "explore" | "exploration" => match &mut c.policy {
+            "explore" => match &mut c.policy {
                 SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
                     *gamma = num(value)?
                 }
@@ -140,13 +166,13 @@ impl Tactic {
                     epsilon: num(value)?,
                 }
             }
-            "final" | "final-move" => c.final_move = FinalMove::from_name(value)?,
+            "final" => c.final_move = FinalMove::from_name(value)?,
             "a" => c.final_move = FinalMove::Secure { a: num(value)? },
             "nodes" | "iterations" | "time-ms" => {
                 if c.budget == Budget::PAPER {
                     c.budget = Budget::default();
                 }
-                match key_norm.as_str() {
+                match key_norm {
                     "nodes" => {
                         let n = int(value)?;
                         c.budget.nodes = Some(u32::try_from(n).unwrap_or(u32::MAX));
@@ -155,12 +181,12 @@ impl Tactic {
                     _ => c.budget.time_ms = Some(num(value)?),
                 }
             }
-            "discount" | "gamma" => c.discount.gamma = num(value)?,
-            "horizon" | "k-sim" => {
+            "discount" => c.discount.gamma = num(value)?,
+            "horizon" => {
                 let n = int(value)?;
                 c.discount.horizon = u32::try_from(n).unwrap_or(u32::MAX);
             }
-            "memory-mb" | "memory" => {
+            "memory-mb" => {
                 let n = int(value)?;
                 c.memory_mb = u32::try_from(n).unwrap_or(u32::MAX);
             }
@@ -172,11 +198,11 @@ impl Tactic {
                 }
             }
             _ => {
+                let keys: Vec<&str> = OPTION_KEYS.iter().map(|(k, _)| *k).collect();
                 return Err(Error::parse(
                     "smcts option",
                     key,
-                    "one of policy, c, c1, c2, explore, playout, epsilon, final, a, nodes, \
-                     iterations, time-ms, discount, horizon, reuse, memory-mb",
+                    format!("one of {}", keys.join(", ")),
                 ));
             }
         }
@@ -308,14 +334,16 @@ fn options_text(c: &SearchConfig) -> String {
         FinalMove::Secure { a } => o.push(format!("a={a}")),
         f => o.push(format!("final={}", f.name())),
     }
-    if let Some(n) = c.budget.nodes {
-        o.push(format!("nodes={n}"));
-    }
+    // Nodes last: the first budget key read replaces the paper's nodes = 9, and a
+    // leading `nodes=9` would be that budget and so be undone by the next key.
     if let Some(n) = c.budget.iterations {
         o.push(format!("iterations={n}"));
     }
     if let Some(t) = c.budget.time_ms {
         o.push(format!("time-ms={t}"));
+    }
+    if let Some(n) = c.budget.nodes {
+        o.push(format!("nodes={n}"));
     }
     o.push(format!("discount={}", c.discount.gamma));
     o.push(format!("horizon={}", c.discount.horizon));

@@ -12,11 +12,39 @@ import init, {
   chooseMove,
   checkTactic,
   snapshotStride,
+  describe,
+  parseTactic,
+  isDogfightError,
+  studyCsv,
   type Decision,
   type EngagementState,
   type GameResult,
   type Summary,
 } from "../../target/pkg-web/smcts_dogfight.js";
+
+/** The description, the parsed tactic and errors are typed: no `unknown` where the shape is known. */
+export function typed(results: GameResult[]): number {
+  const d = describe();
+  const speed = d.aircraft.find((f) => f.key === "speed");
+  const lo: number = speed?.range.min ?? 0;
+  const opt = d.searchOptions[0];
+  const kind: "choice" | "number" | "integer" | "boolean" = opt.kind;
+  const p = parseTactic("smcts-m:iterations=100");
+  const it = p.options.iterations;
+  const presets = paperPresets();
+  const c: number = presets.smctsM.memoryMb + presets.aircraft.speed + (presets.smctsM.discount.gamma ?? 0);
+  const e = new Engagement();
+  const r = e.decide(1, "smcts-m").report;
+  const visits: number = r ? r.stats.jointVisits[0] + r.stats.marginals[0][0].visits : 0;
+  try {
+    new Engagement({ kGame: 0 });
+  } catch (err) {
+    if (isDogfightError(err)) return err.path.length + err.rule.length;
+  }
+  // @ts-expect-error: an outcome of a finished game is one of three words
+  const o: GameResult["outcome"] = "ongoing";
+  return lo + kind.length + Number(it) + c + visits + studyCsv(results).length + o.length;
+}
 
 export async function demo(): Promise<number> {
   await init();

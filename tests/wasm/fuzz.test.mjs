@@ -81,6 +81,10 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['runGames', (a) => wasm.runGames(a[0], a[1], a[2], a[3]), [study, 0, 1, undefined]],
     ['replayGame', (a) => wasm.replayGame(a[0], a[1], a[2]), [study, 0, undefined]],
     ['summarize', (a) => wasm.summarize(a[0]), [[]]],
+    ['studyCsv', (a) => wasm.studyCsv(a[0]), [[]]],
+    ['describe', () => wasm.describe(), []],
+    ['parseTactic', (a) => wasm.parseTactic(a[0]), ['smcts-m']],
+    ['isDogfightError', (a) => wasm.isDogfightError(a[0]), [new Error('x')]],
   ];
   const methods = [
     ['state', (e, a) => e.state(), []],

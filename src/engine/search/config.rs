@@ -3,10 +3,11 @@
 use serde::{Deserialize, Serialize};
 
 use super::discount::Discount;
-use crate::error::{Bound, Error, Result, check_range};
+use crate::error::{Error, Range, Result};
 
 /// Per-player selection policy at a tree node (decoupled: each player on its own
 /// marginal statistics `n_ij`, `q_ij`).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields)]
 pub enum SelectionPolicy {
@@ -51,21 +52,37 @@ impl SelectionPolicy {
     /// The paper's UCB1 with c = 0.2.
     pub const PAPER: SelectionPolicy = SelectionPolicy::Ucb1 { c: 0.2 };
 
-    /// The policy of a short name (`ucb1`, `thompson`, `ucb1-tuned`, `exp3`, `rm`) with
-    /// its default parameters.
+    /// Every policy with its default parameters, by name, and the other names it is
+    /// read by: what [`SelectionPolicy::from_name`] reads and the JS description lists.
+    pub const ALL: [(SelectionPolicy, &'static [&'static str]); 5] = [
+        (SelectionPolicy::Ucb1 { c: 0.2 }, &["ucb", "duct"]),
+        (SelectionPolicy::Thompson { c1: 1.0, c2: 1.0 }, &["ts"]),
+        (
+            SelectionPolicy::Ucb1Tuned { c: 1.0 },
+            &["ucb1tuned", "tuned"],
+        ),
+        (SelectionPolicy::Exp3 { gamma: 0.007 }, &[]),
+        (
+            SelectionPolicy::RegretMatching { gamma: 0.02 },
+            &["regret-matching"],
+        ),
+    ];
+
+    /// The policy of a short name (`ucb1`, `thompson`, `ucb1-tuned`, `exp3`, `rm`, or an
+    /// alias) with its default parameters.
     pub fn from_name(name: &str) -> Result<SelectionPolicy> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "ucb1" | "ucb" | "duct" => Ok(SelectionPolicy::Ucb1 { c: 0.2 }),
-            "thompson" | "ts" => Ok(SelectionPolicy::Thompson { c1: 1.0, c2: 1.0 }),
-            "ucb1-tuned" | "ucb1tuned" | "tuned" => Ok(SelectionPolicy::Ucb1Tuned { c: 1.0 }),
-            "exp3" => Ok(SelectionPolicy::Exp3 { gamma: 0.007 }),
-            "rm" | "regret-matching" => Ok(SelectionPolicy::RegretMatching { gamma: 0.02 }),
-            _ => Err(Error::parse(
-                "policy",
-                name,
-                "one of ucb1, thompson, ucb1-tuned, exp3, rm",
-            )),
-        }
+        let n = name.trim().to_ascii_lowercase();
+        Self::ALL
+            .iter()
+            .find(|(p, aliases)| p.name() == n || aliases.contains(&n.as_str()))
+            .map(|(p, _)| *p)
+            .ok_or_else(|| {
+                Error::parse(
+                    "policy",
+                    name,
+                    "one of ucb1, thompson, ucb1-tuned, exp3, rm",
+                )
+            })
     }
 
     /// Short name.
@@ -79,18 +96,25 @@ impl SelectionPolicy {
         }
     }
 
+    /// Allowed exploration constants `c` of UCB1 and UCB1-Tuned.
+    pub const C: Range = Range::closed(0.0, 1e6);
+    /// Allowed Thompson priors `c1`, `c2`.
+    pub const PRIOR: Range = Range::open_closed(0.0, 1e6);
+    /// Allowed explorations `gamma` of EXP3 and regret matching.
+    pub const EXPLORE: Range = Range::open_closed(0.0, 1.0);
+
     /// Checks the parameters; the error names the field.
     pub fn validate(&self) -> Result<()> {
         match *self {
             SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => {
-                check_range("policy.c", c, Bound::Closed(0.0), Bound::Closed(1e6))?;
+                Self::C.check("policy.c", c)?;
             }
             SelectionPolicy::Thompson { c1, c2 } => {
-                check_range("policy.c1", c1, Bound::Open(0.0), Bound::Closed(1e6))?;
-                check_range("policy.c2", c2, Bound::Open(0.0), Bound::Closed(1e6))?;
+                Self::PRIOR.check("policy.c1", c1)?;
+                Self::PRIOR.check("policy.c2", c2)?;
             }
             SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                check_range("policy.gamma", gamma, Bound::Open(0.0), Bound::Closed(1.0))?;
+                Self::EXPLORE.check("policy.gamma", gamma)?;
             }
         }
         Ok(())
@@ -98,6 +122,7 @@ impl SelectionPolicy {
 }
 
 /// How a playout picks the joint action at each step.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields)]
 pub enum PlayoutPolicy {
@@ -117,21 +142,32 @@ pub enum PlayoutPolicy {
 }
 
 impl PlayoutPolicy {
-    /// The playout of a short name (`random`, `epsilon-greedy`, `greedy`, `matrix`).
+    /// Every playout with its default parameters and its other names.
+    pub const ALL: [(PlayoutPolicy, &'static [&'static str]); 4] = [
+        (PlayoutPolicy::Random, &[]),
+        (
+            PlayoutPolicy::EpsilonGreedy { epsilon: 0.1 },
+            &["eps-greedy", "egreedy"],
+        ),
+        (PlayoutPolicy::Greedy, &[]),
+        (PlayoutPolicy::Matrix, &["mg"]),
+    ];
+
+    /// The playout of a short name (`random`, `epsilon-greedy`, `greedy`, `matrix`, or
+    /// an alias).
     pub fn from_name(name: &str) -> Result<PlayoutPolicy> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "random" => Ok(PlayoutPolicy::Random),
-            "epsilon-greedy" | "eps-greedy" | "egreedy" => {
-                Ok(PlayoutPolicy::EpsilonGreedy { epsilon: 0.1 })
-            }
-            "greedy" => Ok(PlayoutPolicy::Greedy),
-            "matrix" | "mg" => Ok(PlayoutPolicy::Matrix),
-            _ => Err(Error::parse(
-                "playout",
-                name,
-                "one of random, epsilon-greedy, greedy, matrix",
-            )),
-        }
+        let n = name.trim().to_ascii_lowercase();
+        Self::ALL
+            .iter()
+            .find(|(p, aliases)| p.name() == n || aliases.contains(&n.as_str()))
+            .map(|(p, _)| *p)
+            .ok_or_else(|| {
+                Error::parse(
+                    "playout",
+                    name,
+                    "one of random, epsilon-greedy, greedy, matrix",
+                )
+            })
     }
 
     /// Short name.
@@ -144,15 +180,13 @@ impl PlayoutPolicy {
         }
     }
 
+    /// Allowed epsilons of the epsilon-greedy playout.
+    pub const EPSILON: Range = Range::closed(0.0, 1.0);
+
     /// Checks the parameters.
     pub fn validate(&self) -> Result<()> {
         if let PlayoutPolicy::EpsilonGreedy { epsilon } = *self {
-            check_range(
-                "playout.epsilon",
-                epsilon,
-                Bound::Closed(0.0),
-                Bound::Closed(1.0),
-            )?;
+            Self::EPSILON.check("playout.epsilon", epsilon)?;
         }
         Ok(())
     }
@@ -160,6 +194,7 @@ impl PlayoutPolicy {
 
 /// How the root's statistics become a move (paper Section 2, plus two for
 /// simultaneous games).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields)]
 pub enum FinalMove {
@@ -184,21 +219,31 @@ pub enum FinalMove {
 }
 
 impl FinalMove {
-    /// The rule of a short name (`max`, `robust`, `robust-max`, `secure`, `mixed`, `nash`).
+    /// Every rule with its default parameters and its other names.
+    pub const ALL: [(FinalMove, &'static [&'static str]); 6] = [
+        (FinalMove::Max, &[]),
+        (FinalMove::Robust, &[]),
+        (FinalMove::RobustMax, &["robustmax"]),
+        (FinalMove::Secure { a: 1.0 }, &[]),
+        (FinalMove::Mixed, &[]),
+        (FinalMove::Nash, &[]),
+    ];
+
+    /// The rule of a short name (`max`, `robust`, `robust-max`, `secure`, `mixed`,
+    /// `nash`, or an alias).
     pub fn from_name(name: &str) -> Result<FinalMove> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "max" => Ok(FinalMove::Max),
-            "robust" => Ok(FinalMove::Robust),
-            "robust-max" | "robustmax" => Ok(FinalMove::RobustMax),
-            "secure" => Ok(FinalMove::Secure { a: 1.0 }),
-            "mixed" => Ok(FinalMove::Mixed),
-            "nash" => Ok(FinalMove::Nash),
-            _ => Err(Error::parse(
-                "final",
-                name,
-                "one of max, robust, robust-max, secure, mixed, nash",
-            )),
-        }
+        let n = name.trim().to_ascii_lowercase();
+        Self::ALL
+            .iter()
+            .find(|(f, aliases)| f.name() == n || aliases.contains(&n.as_str()))
+            .map(|(f, _)| *f)
+            .ok_or_else(|| {
+                Error::parse(
+                    "final",
+                    name,
+                    "one of max, robust, robust-max, secure, mixed, nash",
+                )
+            })
     }
 
     /// Short name.
@@ -213,10 +258,13 @@ impl FinalMove {
         }
     }
 
+    /// Allowed widths `a` of the secure child's bound.
+    pub const SECURE_A: Range = Range::closed(0.0, 1e6);
+
     /// Checks the parameters.
     pub fn validate(&self) -> Result<()> {
         if let FinalMove::Secure { a } = *self {
-            check_range("final.a", a, Bound::Closed(0.0), Bound::Closed(1e6))?;
+            Self::SECURE_A.check("final.a", a)?;
         }
         Ok(())
     }
@@ -248,6 +296,7 @@ pub const MAX_MEMORY_MB: u32 = 65_536;
 /// when the iteration or time budget is spent; a node cap alone stops it when the tree
 /// has that many nodes below the root (the paper's `M_tree`), and combined with another
 /// budget it only stops growth: iterations go on without expanding.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct Budget {
@@ -267,6 +316,13 @@ impl Budget {
         time_ms: None,
     };
 
+    /// Allowed tree-size budgets `M_tree`.
+    pub const NODES: Range = Range::integers(1, MAX_NODES as u64);
+    /// Allowed iteration budgets.
+    pub const ITERATIONS: Range = Range::integers(1, MAX_ITERATIONS);
+    /// Allowed time budgets, ms (an hour at most).
+    pub const TIME_MS: Range = Range::open_closed(0.0, 3.6e6);
+
     /// Checks ranges and that something is set.
     pub fn validate(&self) -> Result<()> {
         if self.nodes.is_none() && self.iterations.is_none() && self.time_ms.is_none() {
@@ -275,32 +331,21 @@ impl Budget {
                 rule: "set at least one of nodes, iterations, time_ms".into(),
             });
         }
-        if let Some(n) = self.nodes
-            && (n == 0 || n > MAX_NODES)
-        {
-            return Err(Error::range(
-                "budget.nodes",
-                f64::from(n),
-                format!("must be an integer in [1, {MAX_NODES}]"),
-            ));
+        if let Some(n) = self.nodes {
+            Self::NODES.check_int("budget.nodes", u64::from(n))?;
         }
-        if let Some(n) = self.iterations
-            && (n == 0 || n > MAX_ITERATIONS)
-        {
-            return Err(Error::range(
-                "budget.iterations",
-                n as f64,
-                format!("must be an integer in [1, {MAX_ITERATIONS}]"),
-            ));
+        if let Some(n) = self.iterations {
+            Self::ITERATIONS.check_int("budget.iterations", n)?;
         }
         if let Some(t) = self.time_ms {
-            check_range("budget.time_ms", t, Bound::Open(0.0), Bound::Closed(3.6e6))?;
+            Self::TIME_MS.check("budget.time_ms", t)?;
         }
         Ok(())
     }
 }
 
 /// Everything that defines one search.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct SearchConfig {
@@ -334,6 +379,9 @@ impl SearchConfig {
         memory_mb: DEFAULT_MEMORY_MB,
     };
 
+    /// Allowed memory ceilings of a tree, MiB.
+    pub const MEMORY_MB: Range = Range::integers(1, MAX_MEMORY_MB as u64);
+
     /// Checks every part; the error names the field.
     pub fn validate(&self) -> Result<()> {
         self.policy.validate()?;
@@ -341,13 +389,7 @@ impl SearchConfig {
         self.final_move.validate()?;
         self.budget.validate()?;
         self.discount.validate().map_err(|e| e.within("discount"))?;
-        if self.memory_mb == 0 || self.memory_mb > MAX_MEMORY_MB {
-            return Err(Error::range(
-                "memory_mb",
-                f64::from(self.memory_mb),
-                format!("must be an integer in [1, {MAX_MEMORY_MB}] (MiB)"),
-            ));
-        }
+        Self::MEMORY_MB.check_int("memory_mb", u64::from(self.memory_mb))?;
         Ok(())
     }
 }

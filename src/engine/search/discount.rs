@@ -4,9 +4,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Bound, Error, Result, check_range};
+use crate::error::{Range, Result};
 
 /// Discount and horizon of the playout value (Eq. 10).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default, deny_unknown_fields)]
 pub struct Discount {
@@ -23,16 +24,15 @@ impl Discount {
         horizon: 10,
     };
 
+    /// Allowed discounts `gamma`.
+    pub const GAMMA: Range = Range::open_closed(0.0, 1.0);
+    /// Allowed horizons `K_sim`, maneuvers.
+    pub const HORIZON: Range = Range::integers(1, 1000);
+
     /// Checks ranges; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        check_range("gamma", self.gamma, Bound::Open(0.0), Bound::Closed(1.0))?;
-        if self.horizon == 0 || self.horizon > 1000 {
-            return Err(Error::range(
-                "horizon",
-                f64::from(self.horizon),
-                "must be an integer in [1, 1000]",
-            ));
-        }
+        Self::GAMMA.check("gamma", self.gamma)?;
+        Self::HORIZON.check_int("horizon", u64::from(self.horizon))?;
         Ok(())
     }
 

@@ -20,6 +20,7 @@ pub fn exploitability(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &[f64])
 }
 
 /// What [`matrix_search`] found.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct MatrixSearchResult {

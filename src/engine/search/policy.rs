@@ -8,6 +8,7 @@ use crate::rng::Rng;
 
 /// One player's statistics of one action at one node: the paper's `n_ij` and
 /// `q_ij = sum / n_ij`, plus what UCB1-Tuned, EXP3 and regret matching keep.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Marginal {

@@ -11,6 +11,7 @@ use crate::solver;
 
 /// The root's statistics: what final move selection needs, and what independent
 /// searches (root parallelism) merge by adding.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RootStats {
@@ -275,6 +276,7 @@ pub fn choose(stats: &RootStats, player: Player, config: &SearchConfig, rng: &mu
 }
 
 /// One player's view of the root.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PlayerReport {
@@ -289,6 +291,7 @@ pub struct PlayerReport {
 }
 
 /// The Nash solution of the root value matrix.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct NashReport {
@@ -302,6 +305,7 @@ pub struct NashReport {
 
 /// What a search found: per-player marginals, the root value matrix and its Nash
 /// strategy, and the search's size.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SearchReport {

@@ -1,0 +1,268 @@
+//! The description JavaScript reads (`describe()`) states exactly what validation
+//! checks: every range's ends are accepted and the numbers just outside refused, every
+//! choice and alias is read, every default is what the core uses.
+#![cfg(not(target_arch = "wasm32"))]
+
+use smcts_dogfight::aircraft::{AircraftParams, AircraftState};
+use smcts_dogfight::boundary::describe::{FieldInfo, describe, parse_tactic};
+use smcts_dogfight::error::Range;
+use smcts_dogfight::rules::{Rules, Shaping, WinSet};
+use smcts_dogfight::runner::InitialConditions;
+use smcts_dogfight::search::SearchConfig;
+use smcts_dogfight::{Dogfight, Tactic};
+
+/// The ends of a range and the numbers just outside it.
+fn probes(r: &Range) -> (Vec<f64>, Vec<f64>) {
+    let step = |x: f64, up: bool| {
+        if r.integer {
+            if up { x + 1.0 } else { x - 1.0 }
+        } else if up {
+            x.next_up()
+        } else {
+            x.next_down()
+        }
+    };
+    let mut inside = Vec::new();
+    let mut outside = vec![step(r.min, false), step(r.max, true)];
+    if r.min_open {
+        inside.push(step(r.min, true));
+        outside.push(r.min);
+    } else {
+        inside.push(r.min);
+    }
+    if r.max_open {
+        inside.push(step(r.max, false));
+        outside.push(r.max);
+    } else {
+        inside.push(r.max);
+    }
+    // Subnormal ends are refused by every range; keep the probes meaningful.
+    inside.retain(|x| !x.is_subnormal());
+    (inside, outside)
+}
+
+/// The option's value text for a tactic string.
+fn text(x: f64, integer: bool) -> String {
+    if integer {
+        format!("{}", x as i64)
+    } else {
+        format!("{x:e}")
+    }
+}
+
+#[test]
+fn every_search_option_range_is_what_the_parser_checks() {
+    let d = describe();
+    let keys: Vec<&str> = d.search_options.iter().map(|o| o.key).collect();
+    assert_eq!(keys.len(), 16, "{keys:?}");
+    for o in &d.search_options {
+        let Some(r) = o.range else { continue };
+        // Put the option where it applies (its policy, playout or final move).
+        let mut prefix = String::from("smcts-m:");
+        for (dep, values) in &o.when {
+            prefix.push_str(&format!("{dep}={},", values[0]));
+        }
+        let (inside, outside) = probes(&r);
+        for x in inside {
+            let s = format!("{prefix}{}={}", o.key, text(x, r.integer));
+            assert!(
+                s.parse::<Tactic>().is_ok(),
+                "{s} refused, but the description allows it"
+            );
+        }
+        for x in outside {
+            if r.integer && x < 0.0 {
+                continue; // not even an integer option's syntax
+            }
+            let s = format!("{prefix}{}={}", o.key, text(x, r.integer));
+            assert!(
+                s.parse::<Tactic>().is_err(),
+                "{s} accepted, but the description refuses it"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_choice_and_alias_is_read_and_every_default_is_the_cores() {
+    let d = describe();
+    for o in d.search_options.iter().filter(|o| o.kind == "choice") {
+        for c in &o.choices {
+            for name in std::iter::once(&c.value).chain(c.aliases.iter()) {
+                let s = format!("smcts-m:{}={name}", o.key);
+                let t: Tactic = s.parse().unwrap_or_else(|e| panic!("{s}: {e}"));
+                assert_eq!(parse_tactic(&t).options[&o.js_key], c.value, "{s}");
+            }
+        }
+        for alias in o.aliases {
+            let s = format!("smcts-m:{alias}={}", o.choices[0].value);
+            assert!(s.parse::<Tactic>().is_ok(), "{s}");
+        }
+    }
+    // Defaults: the paper's SMCTS-M (under the first value of what the option needs),
+    // read back through the parsed form.
+    for o in &d.search_options {
+        let context = o
+            .when
+            .iter()
+            .next()
+            .map(|(dep, values)| format!(":{dep}={}", values[0]))
+            .unwrap_or_default();
+        let t: Tactic = format!("smcts-m{context}").parse().unwrap();
+        let preset = &parse_tactic(&t).options[&o.js_key];
+        if o.key == "nodes" {
+            // Not an option's default: the paper's M_tree = 9 holds while no budget is set.
+            assert_eq!(*preset, 9);
+            assert!(o.default.is_null());
+            continue;
+        }
+        assert_eq!(*preset, o.default, "default of {}", o.key);
+        for d in &o.defaults {
+            let t: Tactic = format!("smcts-m:{}={}", d.option, d.value).parse().unwrap();
+            assert_eq!(
+                parse_tactic(&t).options[&o.js_key],
+                d.default,
+                "{} under {}={}",
+                o.key,
+                d.option,
+                d.value
+            );
+        }
+    }
+    assert_eq!(d.presets.smcts_m, SearchConfig::PAPER_M);
+    // Every tactic named parses, and search tactics name their playout.
+    for t in &d.tactics {
+        let parsed: Tactic = t.name.parse().unwrap();
+        assert_eq!(parsed.is_search(), t.search, "{}", t.name);
+    }
+}
+
+fn check_fields(fields: &[FieldInfo], accepts: impl Fn(&str, f64) -> bool) {
+    for f in fields {
+        let (inside, outside) = probes(&f.range);
+        for x in inside {
+            assert!(
+                accepts(f.key, x),
+                "{} = {x} refused, but the description allows it",
+                f.key
+            );
+        }
+        for x in outside {
+            assert!(
+                !accepts(f.key, x),
+                "{} = {x} accepted, but the description refuses it",
+                f.key
+            );
+        }
+        assert!(accepts(f.key, f.default), "the default of {}", f.key);
+    }
+}
+
+#[test]
+fn every_field_range_is_what_validation_checks() {
+    let d = describe();
+    check_fields(&d.aircraft, |k, x| {
+        let mut p = AircraftParams::PAPER;
+        match k {
+            "speed" => p.speed = x,
+            "rollRate" => p.roll_rate = x,
+            "bankMax" => p.bank_max = x,
+            "dt" => p.dt = x,
+            "substeps" => {
+                if x < 0.0 || x > f64::from(u32::MAX) {
+                    return false;
+                }
+                p.substeps = x as u32
+            }
+            _ => panic!("{k}"),
+        }
+        p.validate().is_ok()
+    });
+    check_fields(&d.win_set, |k, x| {
+        let mut w = WinSet {
+            d_min: 0.0,
+            ..WinSet::PAPER
+        };
+        match k {
+            "dMin" => w.d_min = x,
+            "dMax" => w.d_max = x,
+            // One limit at a time, the other small so that the sum stays within pi.
+            "bearingMax" => (w.bearing_max, w.angle_off_max) = (x, 1e-300),
+            "angleOffMax" => (w.angle_off_max, w.bearing_max) = (x, 1e-300),
+            _ => panic!("{k}"),
+        }
+        if k == "dMin" {
+            w.d_max = 1.0e7;
+        }
+        if k == "dMin" && x >= 1.0e7 {
+            return x <= 1.0e7 && w.validate().is_err() && x == 1.0e7; // d_max must exceed it
+        }
+        w.validate().is_ok()
+    });
+    check_fields(&d.shaping, |k, x| {
+        let mut s = Shaping::PAPER;
+        match k {
+            "weight" => s.weight = x,
+            "dNom" => s.d_nom = x,
+            "rD" => s.r_d = x,
+            _ => panic!("{k}"),
+        }
+        s.validate().is_ok()
+    });
+    check_fields(&d.initial_conditions, |k, x| {
+        let mut i = InitialConditions::DEFAULT;
+        match k {
+            "halfWidth" => i.half_width = x,
+            "bank" => i.bank = x,
+            _ => panic!("{k}"),
+        }
+        i.validate().is_ok()
+    });
+    let p = AircraftParams::PAPER;
+    check_fields(&d.start, |k, x| {
+        let mut s = AircraftState::new(0.0, 0.0, 0.0, 0.0, &p);
+        match k {
+            "x" => s.x = x,
+            "y" => s.y = x,
+            "heading" => s.heading = x,
+            "bank" => s.bank = x,
+            _ => panic!("{k}"),
+        }
+        s.validate(&p).is_ok()
+    });
+    let game = Dogfight::new([p; 2], Rules::PAPER);
+    assert!(game.is_ok());
+    assert_eq!(d.snapshot_stride, 9);
+    assert_eq!(d.cases.len(), 4);
+}
+
+#[test]
+fn the_tactic_object_type_has_exactly_the_option_keys() {
+    use smcts_dogfight::boundary::describe::{TacticOptions, js_key};
+    use smcts_dogfight::tactics::OPTION_KEYS;
+    let v = serde_json::to_value(TacticOptions::default()).unwrap();
+    let mut fields: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+    fields.retain(|k| k != "kind");
+    fields.sort();
+    let mut keys: Vec<String> = OPTION_KEYS.iter().map(|(k, _)| js_key(k)).collect();
+    keys.sort();
+    assert_eq!(
+        fields, keys,
+        "TacticOptions (the TypeScript type) against the parser's keys"
+    );
+}
+
+#[test]
+fn the_description_file_the_wasm_returns_is_current() {
+    use smcts_dogfight::boundary::describe::DESCRIPTION_JSON;
+    let now = serde_json::to_string_pretty(&describe()).unwrap() + "\n";
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/boundary/description.json");
+    if std::env::var("DOGFIGHT_BLESS").is_ok() {
+        std::fs::write(path, &now).unwrap();
+        return;
+    }
+    assert!(
+        now == DESCRIPTION_JSON,
+        "src/boundary/description.json is stale: run DOGFIGHT_BLESS=1 cargo test --test describe"
+    );
+}
