@@ -1087,6 +1087,25 @@ mod api_contract {
     }
 
     #[wasm_bindgen_test]
+    fn fresh_seeds_come_from_entropy_and_time_budgets_from_the_monotonic_clock() {
+        let seeds: Vec<f64> = (0..8)
+            .map(|_| smcts_dogfight::wasm::random_seed().unwrap())
+            .collect();
+        for s in &seeds {
+            assert!(s.fract() == 0.0 && *s >= 0.0 && *s < 2f64.powi(53), "{s}");
+        }
+        let mut distinct = seeds.clone();
+        distinct.dedup();
+        assert!(distinct.len() > 1, "{seeds:?}");
+        // A 30 ms time budget reads performance.now(): it runs and stops.
+        let mut e = Engagement::new(None).unwrap();
+        let d = rs(e
+            .decide(JsValue::from(1), JsValue::from("smcts:time-ms=30"), None)
+            .unwrap());
+        assert!(d["report"]["iterations"].as_u64().unwrap() > 10, "{d}");
+    }
+
+    #[wasm_bindgen_test]
     fn errors_name_the_field_as_js_spells_it_and_the_rule() {
         let get = |e: &JsValue, k: &str| {
             js_sys::Reflect::get(e, &k.into())

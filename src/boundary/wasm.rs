@@ -181,14 +181,25 @@ fn from_js<T: serde::de::DeserializeOwned>(field: &str, v: JsValue) -> Result<T,
     api::decode(field, &json_of(field, &v)?).map_err(js_err)
 }
 
+/// A fresh random seed from the platform's entropy (`crypto.getRandomValues`): an
+/// integer in [0, 2^53 - 1], exact as a JS number. The engine is seeded, never random
+/// by itself; this is for a page's "new seed" button.
+#[wasm_bindgen(js_name = randomSeed)]
+pub fn random_seed() -> Result<f64, JsValue> {
+    let mut bytes = [0u8; 8];
+    getrandom::fill(&mut bytes)
+        .map_err(|e| js_sys::Error::new(&format!("no entropy source: {e}")))?;
+    Ok((u64::from_le_bytes(bytes) >> 11) as f64)
+}
+
 /// The crate version.
 #[wasm_bindgen]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-/// Wall time from `Date.now()` (available in browsers, workers and Node); its tick
-/// calls the heartbeat of the running call, if it was given one.
+/// Time from `performance.now()` (in browsers, workers and Node); its tick calls the
+/// heartbeat of the running call, if it was given one.
 struct JsClock;
 
 /// Least time between two heartbeats, ms.
@@ -201,9 +212,23 @@ thread_local! {
         const { core::cell::RefCell::new(None) };
 }
 
+thread_local! {
+    /// `performance` of the global scope (a page's window, a worker, Node): monotonic
+    /// and sub-millisecond, unlike `Date.now()`, which can jump with the system clock.
+    static PERFORMANCE: Option<web_sys::Performance> =
+        js_sys::Reflect::get(&js_sys::global(), &"performance".into())
+            .ok()
+            .and_then(|p| p.dyn_into().ok());
+}
+
+/// Milliseconds on the monotonic clock (`Date.now()` where there is none).
+fn now_ms() -> f64 {
+    PERFORMANCE.with(|p| p.as_ref().map_or_else(js_sys::Date::now, |p| p.now()))
+}
+
 impl Clock for JsClock {
     fn now_ms(&self) -> f64 {
-        js_sys::Date::now()
+        now_ms()
     }
     fn tick(&self) {
         beat();
@@ -215,7 +240,7 @@ fn beat() {
     let due = HEARTBEAT.with(|h| {
         let mut h = h.borrow_mut();
         let (f, last) = h.as_mut()?;
-        let now = js_sys::Date::now();
+        let now = now_ms();
         (now - *last >= HEARTBEAT_MS).then(|| {
             *last = now;
             f.clone()
@@ -239,7 +264,7 @@ impl Heartbeat {
         let f: js_sys::Function = f
             .dyn_into()
             .map_err(|_| fail(field, "must be a function or undefined"))?;
-        HEARTBEAT.with(|h| *h.borrow_mut() = Some((f, js_sys::Date::now())));
+        HEARTBEAT.with(|h| *h.borrow_mut() = Some((f, now_ms())));
         Ok(Heartbeat)
     }
 }

@@ -83,6 +83,7 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['summarize', (a) => wasm.summarize(a[0]), [[]]],
     ['studyCsv', (a) => wasm.studyCsv(a[0]), [[]]],
     ['describe', () => wasm.describe(), []],
+    ['randomSeed', () => wasm.randomSeed(), []],
     ['parseTactic', (a) => wasm.parseTactic(a[0]), ['smcts-m']],
     ['isDogfightError', (a) => wasm.isDogfightError(a[0]), [new Error('x')]],
   ];
