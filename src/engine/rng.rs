@@ -1,11 +1,15 @@
 //! The one seeded random number generator used everywhere.
 //!
-//! Xoshiro256++ (from `rand_xoshiro`) behind a small newtype. Every draw goes through
-//! 64-bit integer arithmetic and never through `usize`, so wasm32 and x86_64 draw the
-//! same numbers from the same seed. Independent streams (one per player, one per game of
-//! a study) come from hashing `(seed, stream)` with SplitMix64, so that results never
-//! depend on the order in which games or threads run.
+//! Xoshiro256++ (from `rand_xoshiro`) behind a small newtype, drawn through `rand`'s
+//! algorithms, every one of which is portable (value-stable across platforms: none
+//! goes through `usize`): integers in a range by Canon's method on `u32`, floats from
+//! 53 bits of a `u64`, ranges of floats by `rand`'s `UniformFloat`, coin flips by its
+//! `Bernoulli`. So wasm32 and x86_64 draw the same numbers from the same seed (the
+//! fixture test holds them to it). Independent streams (one per player, one per game
+//! of a study) come from hashing `(seed, stream)` with SplitMix64, so that results
+//! never depend on the order in which games or threads run.
 
+use rand::RngExt as _;
 use rand_core::{Rng as _, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
@@ -46,37 +50,41 @@ impl Rng {
         self.0.next_u64()
     }
 
-    /// A uniform integer in `0..n` (`n >= 1`), unbiased (Lemire's method on 32 bits).
+    /// A uniform integer in `0..n` (`n >= 1`; 0 for `n = 0`).
     #[inline]
     pub fn below(&mut self, n: u32) -> u32 {
-        debug_assert!(n > 0);
-        let n = n.max(1);
-        loop {
-            let x = (self.next_u64() >> 32) as u32;
-            let m = u64::from(x) * u64::from(n);
-            let low = m as u32;
-            if low >= n || low >= n.wrapping_neg() % n {
-                return (m >> 32) as u32;
-            }
+        if n <= 1 {
+            return 0;
         }
+        self.0.random_range(0..n)
     }
 
     /// A uniform float in `[0, 1)` with 53 random bits.
     #[inline]
     pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+        self.0.random::<f64>()
     }
 
-    /// A uniform float in `[lo, hi)`.
+    /// A uniform float in `[lo, hi)` (`lo` itself when the range is empty).
     #[inline]
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
+        if lo < hi && (hi - lo).is_finite() {
+            self.0.random_range(lo..hi)
+        } else {
+            lo
+        }
     }
 
-    /// True with probability `p`.
+    /// True with probability `p` (clamped to [0, 1]; false for NaN).
     #[inline]
     pub fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
+        if !(p > 0.0) {
+            false
+        } else if p >= 1.0 {
+            true
+        } else {
+            self.0.random_bool(p)
+        }
     }
 
     /// The index of a maximum of `values`, ties broken uniformly at random
