@@ -1,22 +1,24 @@
-/// The canvas arena of the playground: draws an engagement (trails, win cones,
-/// aircraft, range, readout) and handles zoom, pan and editing of the initial state.
-///
-/// The module is split in two halves:
-/// - pure math helpers (exported, no DOM access) that the node tests exercise:
-///   world <-> screen transforms, zoom/fit, interpolation of the track, relative
-///   geometry and cone geometry;
-/// - `class Arena`, which only draws and wires events, and touches the DOM only when
-///   it is constructed (so importing this module in node is safe).
-///
-/// Frame of the world: x north, y east, heading clockwise from north, velocity
-/// direction (cos h, sin h). On the canvas world x goes right and world y goes down
-/// with no flip, so a heading is also the canvas rotation angle and a right turn
-/// (positive bank) looks like a right turn.
+/**
+ * The canvas arena of the playground: draws an engagement (trails, win cones,
+ * aircraft, range, readout) and handles zoom, pan and editing of the initial state.
+ *
+ * The module is split in two halves:
+ * - pure math helpers (exported, no DOM access) that the node tests exercise:
+ *   world <-> screen transforms, zoom/fit, interpolation of the track, relative
+ *   geometry and cone geometry;
+ * - `class Arena`, which only draws and wires events, and touches the DOM only when
+ *   it is constructed (so importing this module in node is safe).
+ *
+ * Frame of the world: x north, y east, heading clockwise from north, velocity
+ * direction (cos h, sin h). On the canvas world x goes right and world y goes down
+ * with no flip, so a heading is also the canvas rotation angle and a right turn
+ * (positive bank) looks like a right turn.
+ */
 
-/// Numbers per substep in a track: `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`.
+/** Numbers per substep in a track: `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`. */
 export const STRIDE = 9;
 
-/// The paper's win set (m, rad): 0.1 m < d < 3 m, bearing < 30 deg, angle-off < 60 deg.
+/** The paper's win set (m, rad): 0.1 m < d < 3 m, bearing < 30 deg, angle-off < 60 deg. */
 export const PAPER_RULES = Object.freeze({
   dMin: 0.1,
   dMax: 3,
@@ -24,44 +26,54 @@ export const PAPER_RULES = Object.freeze({
   angleOffMax: Math.PI / 3,
 });
 
-/// Zoom limits, CSS pixels per metre: a 70 s game at 2.5 m/s spans < 200 m, and
-/// zooming in past a few mm per pixel shows nothing useful.
+/**
+ * Zoom limits, CSS pixels per metre: a 70 s game at 2.5 m/s spans < 200 m, and
+ * zooming in past a few mm per pixel shows nothing useful.
+ */
 export const MIN_SCALE = 0.2;
-/// See `MIN_SCALE`.
+/** See `MIN_SCALE`. */
 export const MAX_SCALE = 20000;
 
 const TAU = 2 * Math.PI;
 
-/// Wraps an angle to (-pi, pi] (the core's convention for headings).
-/// @param {number} a angle, rad
-/// @returns {number}
+/**
+ * Wraps an angle to (-pi, pi] (the core's convention for headings).
+ * @param {number} a angle, rad
+ * @returns {number}
+ */
 export function wrapAngle(a) {
   if (a > -Math.PI && a <= Math.PI) return a;
   return a - TAU * Math.ceil((a - Math.PI) / TAU);
 }
 
-/// Interpolates between two angles along the shorter arc (so a heading going from
-/// 179 deg to -179 deg passes through 180 deg, not through 0).
-/// @param {number} a angle at u = 0, rad
-/// @param {number} b angle at u = 1, rad
-/// @param {number} u fraction in [0, 1]
-/// @returns {number} angle in (-pi, pi]
+/**
+ * Interpolates between two angles along the shorter arc (so a heading going from
+ * 179 deg to -179 deg passes through 180 deg, not through 0).
+ * @param {number} a angle at u = 0, rad
+ * @param {number} b angle at u = 1, rad
+ * @param {number} u fraction in [0, 1]
+ * @returns {number} angle in (-pi, pi]
+ */
 export function lerpAngle(a, b, u) {
   return wrapAngle(a + wrapAngle(b - a) * u);
 }
 
-/// Number of whole frames in a stride-9 track.
-/// @param {ArrayLike<number>|null|undefined} frames
-/// @returns {number}
+/**
+ * Number of whole frames in a stride-9 track.
+ * @param {ArrayLike<number>|null|undefined} frames
+ * @returns {number}
+ */
 export function frameCount(frames) {
   return frames ? Math.floor(frames.length / STRIDE) : 0;
 }
 
-/// Index of the last frame whose time is <= t, clamped to [0, n - 1]; -1 for an empty
-/// track. Binary search: tracks hold thousands of frames and this runs every draw.
-/// @param {ArrayLike<number>} frames stride-9 track, times non-decreasing
-/// @param {number} t time, s
-/// @returns {number}
+/**
+ * Index of the last frame whose time is <= t, clamped to [0, n - 1]; -1 for an empty
+ * track. Binary search: tracks hold thousands of frames and this runs every draw.
+ * @param {ArrayLike<number>} frames stride-9 track, times non-decreasing
+ * @param {number} t time, s
+ * @returns {number}
+ */
 export function frameIndexAt(frames, t) {
   const n = frameCount(frames);
   if (n === 0) return -1;
@@ -76,22 +88,26 @@ export function frameIndexAt(frames, t) {
   return lo;
 }
 
-/// One aircraft of a frame.
-/// @param {ArrayLike<number>} frames
-/// @param {number} i frame index
-/// @param {1|2} player
-/// @returns {{x: number, y: number, heading: number, bank: number}}
+/**
+ * One aircraft of a frame.
+ * @param {ArrayLike<number>} frames
+ * @param {number} i frame index
+ * @param {1|2} player
+ * @returns {{x: number, y: number, heading: number, bank: number}}
+ */
 export function aircraftAtFrame(frames, i, player) {
   const o = i * STRIDE + (player === 1 ? 1 : 5);
   return { x: frames[o], y: frames[o + 1], heading: frames[o + 2], bank: frames[o + 3] };
 }
 
-/// The state at time t: linear interpolation between the two surrounding substeps
-/// (heading along the shorter arc), clamped to the first and last frames.
-/// @param {ArrayLike<number>} frames stride-9 track
-/// @param {number} t time, s
-/// @returns {{t: number, index: number, aircraft: [{x:number,y:number,heading:number,bank:number}, {x:number,y:number,heading:number,bank:number}]} | null}
-///   `index` is the frame at or before t; null for an empty track.
+/**
+ * The state at time t: linear interpolation between the two surrounding substeps
+ * (heading along the shorter arc), clamped to the first and last frames.
+ * @param {ArrayLike<number>} frames stride-9 track
+ * @param {number} t time, s
+ * @returns {{t: number, index: number, aircraft: [{x:number,y:number,heading:number,bank:number}, {x:number,y:number,heading:number,bank:number}]} | null}
+ *   `index` is the frame at or before t; null for an empty track.
+ */
 export function stateAt(frames, t) {
   const n = frameCount(frames);
   if (n === 0) return null;
@@ -119,13 +135,15 @@ export function stateAt(frames, t) {
   return { t, index: i, aircraft: [lerp(1), lerp(2)] };
 }
 
-/// Bearing psi, angle-off phi (rad, in [0, pi], clamped arccos) and range d (m) of
-/// `own` relative to `other`, as in the core: the line of sight goes from own to
-/// other; psi is its angle to own's velocity, phi its angle to other's velocity. At
-/// d = 0 both angles are pi/2 (the core's neutral value).
-/// @param {{x:number,y:number,heading:number}} own
-/// @param {{x:number,y:number,heading:number}} other
-/// @returns {{bearing: number, angleOff: number, range: number}}
+/**
+ * Bearing psi, angle-off phi (rad, in [0, pi], clamped arccos) and range d (m) of
+ * `own` relative to `other`, as in the core: the line of sight goes from own to
+ * other; psi is its angle to own's velocity, phi its angle to other's velocity. At
+ * d = 0 both angles are pi/2 (the core's neutral value).
+ * @param {{x:number,y:number,heading:number}} own
+ * @param {{x:number,y:number,heading:number}} other
+ * @returns {{bearing: number, angleOff: number, range: number}}
+ */
 export function relativeGeometry(own, other) {
   const dx = other.x - own.x;
   const dy = other.y - own.y;
@@ -137,12 +155,14 @@ export function relativeGeometry(own, other) {
   return { bearing: Math.acos(clamp(cb)), angleOff: Math.acos(clamp(ca)), range };
 }
 
-/// Whether `own` is in its win set against `other`: dMin < d < dMax, psi < bearingMax
-/// and phi < angleOffMax (strict, as in the core).
-/// @param {{x:number,y:number,heading:number}} own
-/// @param {{x:number,y:number,heading:number}} other
-/// @param {{dMin:number,dMax:number,bearingMax:number,angleOffMax:number}} rules
-/// @returns {boolean}
+/**
+ * Whether `own` is in its win set against `other`: dMin < d < dMax, psi < bearingMax
+ * and phi < angleOffMax (strict, as in the core).
+ * @param {{x:number,y:number,heading:number}} own
+ * @param {{x:number,y:number,heading:number}} other
+ * @param {{dMin:number,dMax:number,bearingMax:number,angleOffMax:number}} rules
+ * @returns {boolean}
+ */
 export function isWinning(own, other, rules) {
   const r = relativeGeometry(own, other);
   return (
@@ -153,12 +173,14 @@ export function isWinning(own, other, rules) {
   );
 }
 
-/// The win cone of an aircraft: the annular sector in front of it between radii dMin
-/// and dMax within +-bearingMax of its heading. `start`/`end` are canvas arc angles
-/// (no flip between world and canvas, so they equal world headings).
-/// @param {{x:number,y:number,heading:number}} ac
-/// @param {{dMin:number,dMax:number,bearingMax:number}} rules
-/// @returns {{x:number,y:number,rMin:number,rMax:number,heading:number,half:number,start:number,end:number}}
+/**
+ * The win cone of an aircraft: the annular sector in front of it between radii dMin
+ * and dMax within +-bearingMax of its heading. `start`/`end` are canvas arc angles
+ * (no flip between world and canvas, so they equal world headings).
+ * @param {{x:number,y:number,heading:number}} ac
+ * @param {{dMin:number,dMax:number,bearingMax:number}} rules
+ * @returns {{x:number,y:number,rMin:number,rMax:number,heading:number,half:number,start:number,end:number}}
+ */
 export function coneGeometry(ac, rules) {
   const half = Math.min(Math.PI, Math.max(0, rules.bearingMax));
   return {
@@ -173,12 +195,14 @@ export function coneGeometry(ac, rules) {
   };
 }
 
-/// Whether a world point lies strictly inside a cone (the position half of the win
-/// test: rMin < d < rMax and off-nose angle < half).
-/// @param {ReturnType<typeof coneGeometry>} cone
-/// @param {number} px world x, m
-/// @param {number} py world y, m
-/// @returns {boolean}
+/**
+ * Whether a world point lies strictly inside a cone (the position half of the win
+ * test: rMin < d < rMax and off-nose angle < half).
+ * @param {ReturnType<typeof coneGeometry>} cone
+ * @param {number} px world x, m
+ * @param {number} py world y, m
+ * @returns {boolean}
+ */
 export function pointInCone(cone, px, py) {
   const dx = px - cone.x;
   const dy = py - cone.y;
@@ -188,10 +212,12 @@ export function pointInCone(cone, px, py) {
   return Math.acos(Math.min(1, Math.max(-1, c))) < cone.half;
 }
 
-/// The axis-aligned bounding box of a cone: the arc end points at both radii plus the
-/// outer arc's extreme points at the axis directions the sector spans.
-/// @param {ReturnType<typeof coneGeometry>} cone
-/// @returns {{minX:number,minY:number,maxX:number,maxY:number}}
+/**
+ * The axis-aligned bounding box of a cone: the arc end points at both radii plus the
+ * outer arc's extreme points at the axis directions the sector spans.
+ * @param {ReturnType<typeof coneGeometry>} cone
+ * @returns {{minX:number,minY:number,maxX:number,maxY:number}}
+ */
 export function coneBounds(cone) {
   const b = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
   const add = (r, a) => extendBounds(b, cone.x + r * Math.cos(a), cone.y + r * Math.sin(a));
@@ -206,10 +232,12 @@ export function coneBounds(cone) {
   return b;
 }
 
-/// Grows a bounding box (in place) to include a point; returns it.
-/// @param {{minX:number,minY:number,maxX:number,maxY:number}} b
-/// @param {number} x
-/// @param {number} y
+/**
+ * Grows a bounding box (in place) to include a point; returns it.
+ * @param {{minX:number,minY:number,maxX:number,maxY:number}} b
+ * @param {number} x
+ * @param {number} y
+ */
 export function extendBounds(b, x, y) {
   if (x < b.minX) b.minX = x;
   if (x > b.maxX) b.maxX = x;
@@ -218,11 +246,13 @@ export function extendBounds(b, x, y) {
   return b;
 }
 
-/// Bounding box of both aircraft's positions over a track, merged into `into` when
-/// given; null when both are empty.
-/// @param {ArrayLike<number>} frames stride-9 track
-/// @param {{minX:number,minY:number,maxX:number,maxY:number}|null} [into]
-/// @returns {{minX:number,minY:number,maxX:number,maxY:number}|null}
+/**
+ * Bounding box of both aircraft's positions over a track, merged into `into` when
+ * given; null when both are empty.
+ * @param {ArrayLike<number>} frames stride-9 track
+ * @param {{minX:number,minY:number,maxX:number,maxY:number}|null} [into]
+ * @returns {{minX:number,minY:number,maxX:number,maxY:number}|null}
+ */
 export function trackBounds(frames, into = null) {
   const n = frameCount(frames);
   if (n === 0) return into;
@@ -234,50 +264,60 @@ export function trackBounds(frames, into = null) {
   return b;
 }
 
-/// A view maps world metres to CSS pixels: `sx = ox + x * scale`, `sy = oy + y * scale`
-/// (world x right, world y down, no flip).
-/// @typedef {{scale: number, ox: number, oy: number}} View
+/**
+ * A view maps world metres to CSS pixels: `sx = ox + x * scale`, `sy = oy + y * scale`
+ * (world x right, world y down, no flip).
+ * @typedef {{scale: number, ox: number, oy: number}} View
+ */
 
-/// World point to CSS pixels.
-/// @param {View} view
-/// @param {number} x world x (north), m
-/// @param {number} y world y (east), m
-/// @returns {[number, number]} [sx, sy]
+/**
+ * World point to CSS pixels.
+ * @param {View} view
+ * @param {number} x world x (north), m
+ * @param {number} y world y (east), m
+ * @returns {[number, number]} [sx, sy]
+ */
 export function worldToScreen(view, x, y) {
   return [view.ox + x * view.scale, view.oy + y * view.scale];
 }
 
-/// CSS pixels to world point (inverse of `worldToScreen`).
-/// @param {View} view
-/// @param {number} sx
-/// @param {number} sy
-/// @returns {[number, number]} [x, y] in metres
+/**
+ * CSS pixels to world point (inverse of `worldToScreen`).
+ * @param {View} view
+ * @param {number} sx
+ * @param {number} sy
+ * @returns {[number, number]} [x, y] in metres
+ */
 export function screenToWorld(view, sx, sy) {
   return [(sx - view.ox) / view.scale, (sy - view.oy) / view.scale];
 }
 
-/// Zooms by `factor` keeping the world point under (sx, sy) fixed on screen; the
-/// scale is clamped to [minScale, maxScale].
-/// @param {View} view
-/// @param {number} sx anchor, CSS px
-/// @param {number} sy anchor, CSS px
-/// @param {number} factor > 1 zooms in
-/// @param {number} [minScale]
-/// @param {number} [maxScale]
-/// @returns {View} a new view
+/**
+ * Zooms by `factor` keeping the world point under (sx, sy) fixed on screen; the
+ * scale is clamped to [minScale, maxScale].
+ * @param {View} view
+ * @param {number} sx anchor, CSS px
+ * @param {number} sy anchor, CSS px
+ * @param {number} factor > 1 zooms in
+ * @param {number} [minScale]
+ * @param {number} [maxScale]
+ * @returns {View} a new view
+ */
 export function zoomAt(view, sx, sy, factor, minScale = MIN_SCALE, maxScale = MAX_SCALE) {
   const [wx, wy] = screenToWorld(view, sx, sy);
   const scale = Math.min(maxScale, Math.max(minScale, view.scale * factor));
   return { scale, ox: sx - wx * scale, oy: sy - wy * scale };
 }
 
-/// The view that shows `bounds` as large as possible, centred in the free area of a
-/// width x height canvas minus the margins.
-/// @param {{minX:number,minY:number,maxX:number,maxY:number}} bounds world box, m
-/// @param {number} width CSS px
-/// @param {number} height CSS px
-/// @param {number|{top:number,right:number,bottom:number,left:number}} [margin] CSS px
-/// @returns {View}
+/**
+ * The view that shows `bounds` as large as possible, centred in the free area of a
+ * width x height canvas minus the margins.
+ * @param {{minX:number,minY:number,maxX:number,maxY:number}} bounds world box, m
+ * @param {number} width CSS px
+ * @param {number} height CSS px
+ * @param {number|{top:number,right:number,bottom:number,left:number}} [margin] CSS px
+ * @returns {View}
+ */
 export function fitView(bounds, width, height, margin = 0) {
   const m = typeof margin === 'number'
     ? { top: margin, right: margin, bottom: margin, left: margin }
@@ -298,9 +338,11 @@ export function fitView(bounds, width, height, margin = 0) {
   return { scale, ox: left + availW / 2 - cx * scale, oy: top + availH / 2 - cy * scale };
 }
 
-/// The smallest 1-2-5 x 10^k value >= min (grid spacing, scale bar length).
-/// @param {number} min > 0
-/// @returns {number}
+/**
+ * The smallest 1-2-5 x 10^k value >= min (grid spacing, scale bar length).
+ * @param {number} min > 0
+ * @returns {number}
+ */
 export function niceStep(min) {
   if (!(min > 0) || !Number.isFinite(min)) return 1;
   const e = Math.floor(Math.log10(min));
@@ -312,20 +354,24 @@ export function niceStep(min) {
   return 10 ** (e + 1);
 }
 
-/// Seconds between time stamps on the trails: the smallest of 1, 2, 5, 10, 20 s...
-/// whose labels are at least `minPx` apart along a straight track.
-/// @param {number} pxPerSecond aircraft speed (m/s) x view scale (px/m)
-/// @param {number} [minPx]
-/// @returns {number} seconds, >= 1
+/**
+ * Seconds between time stamps on the trails: the smallest of 1, 2, 5, 10, 20 s...
+ * whose labels are at least `minPx` apart along a straight track.
+ * @param {number} pxPerSecond aircraft speed (m/s) x view scale (px/m)
+ * @param {number} [minPx]
+ * @returns {number} seconds, >= 1
+ */
 export function timeStampStep(pxPerSecond, minPx = 44) {
   if (!(pxPerSecond > 0)) return 1;
   return Math.max(1, niceStep(minPx / pxPerSecond));
 }
 
-/// Relative lengths (1 = level) of the right and left wings of the glyph at a bank:
-/// the lowered wing shrinks, the raised one grows.
-/// @param {number} bank rad, positive = right wing down
-/// @returns {[number, number]} [right, left]
+/**
+ * Relative lengths (1 = level) of the right and left wings of the glyph at a bank:
+ * the lowered wing shrinks, the raised one grows.
+ * @param {number} bank rad, positive = right wing down
+ * @returns {[number, number]} [right, left]
+ */
 export function wingSpans(bank) {
   const s = Math.sin(bank);
   const down = 1.4;
@@ -333,9 +379,11 @@ export function wingSpans(bank) {
   return [1 - down * Math.max(s, 0) + up * Math.max(-s, 0), 1 - down * Math.max(-s, 0) + up * Math.max(s, 0)];
 }
 
-/// "R23°" / "L23°" for a bank, '' when level (under half a degree).
-/// @param {number} bank rad
-/// @returns {string}
+/**
+ * "R23°" / "L23°" for a bank, '' when level (under half a degree).
+ * @param {number} bank rad
+ * @returns {string}
+ */
 export function bankTag(bank) {
   const b = (bank * 180) / Math.PI;
   if (!(Math.abs(b) >= 0.5)) return '';
@@ -352,24 +400,26 @@ const FALLBACK = {
   bg: '#ffffff',
   grid: '#e4e4e4',
 };
-/// Distance (CSS px) of the heading handle from the aircraft, and hit radii.
+/** Distance (CSS px) of the heading handle from the aircraft, and hit radii. */
 const HANDLE_PX = 34;
 const HANDLE_HIT = 10;
 const BODY_HIT = 15;
 const FONT = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
 const MONO = '12px ui-monospace, "SF Mono", Menlo, Consolas, monospace';
-/// Cap on each side of the backing store: guards memory if the canvas is huge.
+/** Cap on each side of the backing store: guards memory if the canvas is huge. */
 const MAX_BACKING = 8192;
 
 const deg = (r) => (r * 180) / Math.PI;
 
-/// Formats a length for a scale bar or label: "0.5 m", "20 m".
+/** Formats a length for a scale bar or label: "0.5 m", "20 m". */
 function formatMetres(m) {
   return `${Number(m.toPrecision(3))} m`;
 }
 
-/// The arena widget. Construct it on a `<canvas>` sized by CSS (e.g. `width: 100%;
-/// height: 100%; display: block`); it sets the backing store itself.
+/**
+ * The arena widget. Construct it on a `<canvas>` sized by CSS (e.g. `width: 100%;
+ * height: 100%; display: block`); it sets the backing store itself.
+ */
 export class Arena {
   #canvas;
   #ctx;
@@ -381,30 +431,36 @@ export class Arena {
   #ghosts = [];
   #editable = false;
   #highlight = null;
-  /// @type {View}
+  /** @type {View} */
   #view = { scale: 40, ox: 0, oy: 0 };
   #cssW = 0;
   #cssH = 0;
   #dpr = 1;
-  /// While true (initially, and after fit()) setFrames and resizes refit the view;
-  /// the user zooming, panning or editing clears it, so their view is kept.
+  /**
+   * While true (initially, and after fit()) setFrames and resizes refit the view;
+   * the user zooming, panning or editing clears it, so their view is kept.
+   */
   #autoFit = true;
   #raf = 0;
   #destroyed = false;
   #abort = new AbortController();
   #resizeObserver = null;
-  /// Active pointers (id -> position, CSS px): one pans or drags, two pinch.
+  /** Active pointers (id -> position, CSS px): one pans or drags, two pinch. */
   #pointers = new Map();
   #gesture = null;
-  /// Start states being edited (index 0/1 for player 1/2), shown until the next
-  /// setFrames after the drag so the aircraft do not snap back while the caller
-  /// recomputes the track.
+  /**
+   * Start states being edited (index 0/1 for player 1/2), shown until the next
+   * setFrames after the drag so the aircraft do not snap back while the caller
+   * recomputes the track.
+   */
   #override = [null, null];
   #pendingStart = null;
   #savedStyle;
 
-  /// @param {HTMLCanvasElement} canvas the canvas to draw on (sized by CSS)
-  /// @param {{onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} [options]
+  /**
+   * @param {HTMLCanvasElement} canvas the canvas to draw on (sized by CSS)
+   * @param {{onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} [options]
+   */
   constructor(canvas, options = {}) {
     this.#canvas = canvas;
     this.#ctx = canvas.getContext('2d');
@@ -447,8 +503,10 @@ export class Arena {
     this.#requestDraw();
   }
 
-  /// Sets the win set used for the cones (m, rad); missing fields keep their value.
-  /// @param {{dMin?: number, dMax?: number, bearingMax?: number, angleOffMax?: number}} rules
+  /**
+   * Sets the win set used for the cones (m, rad); missing fields keep their value.
+   * @param {{dMin?: number, dMax?: number, bearingMax?: number, angleOffMax?: number}} rules
+   */
   setRules(rules) {
     for (const k of ['dMin', 'dMax', 'bearingMax', 'angleOffMax']) {
       const v = rules?.[k];
@@ -457,9 +515,11 @@ export class Arena {
     this.#requestDraw();
   }
 
-  /// Replaces the whole history. The arena keeps a reference: call it again after
-  /// changing the array. Throws a RangeError when the length is not a multiple of 9.
-  /// @param {Float64Array|ArrayLike<number>} frames stride-9 track (see `STRIDE`)
+  /**
+   * Replaces the whole history. The arena keeps a reference: call it again after
+   * changing the array. Throws a RangeError when the length is not a multiple of 9.
+   * @param {Float64Array|ArrayLike<number>} frames stride-9 track (see `STRIDE`)
+   */
   setFrames(frames) {
     const f = frames instanceof Float64Array ? frames : Float64Array.from(frames ?? []);
     if (f.length % STRIDE !== 0) {
@@ -472,9 +532,11 @@ export class Arena {
     this.#requestDraw();
   }
 
-  /// Shows the state at time t (s), interpolated between substeps; trails are drawn up
-  /// to t. Cheap: call it from requestAnimationFrame, draws are coalesced.
-  /// @param {number} t
+  /**
+   * Shows the state at time t (s), interpolated between substeps; trails are drawn up
+   * to t. Cheap: call it from requestAnimationFrame, draws are coalesced.
+   * @param {number} t
+   */
   setTime(t) {
     const v = Number.isFinite(t) ? t : 0;
     if (v !== this.#time) {
@@ -483,23 +545,29 @@ export class Arena {
     }
   }
 
-  /// Time (s) of the last frame, 0 when there is none.
-  /// @returns {number}
+  /**
+   * Time (s) of the last frame, 0 when there is none.
+   * @returns {number}
+   */
   get duration() {
     const n = frameCount(this.#frames);
     return n ? this.#frames[(n - 1) * STRIDE] : 0;
   }
 
-  /// Predicted tracks from the current state (stride 9, same layout), drawn dashed and
-  /// faint in each aircraft's colour; [] clears them.
-  /// @param {Array<Float64Array>} list
+  /**
+   * Predicted tracks from the current state (stride 9, same layout), drawn dashed and
+   * faint in each aircraft's colour; [] clears them.
+   * @param {Array<Float64Array>} list
+   */
   setGhosts(list) {
     this.#ghosts = Array.isArray(list) ? list.filter((g) => frameCount(g) > 0) : [];
     this.#requestDraw();
   }
 
-  /// Enables dragging the aircraft's start (body = position, nose handle = heading).
-  /// @param {boolean} editable
+  /**
+   * Enables dragging the aircraft's start (body = position, nose handle = heading).
+   * @param {boolean} editable
+   */
   setEditable(editable) {
     const v = Boolean(editable);
     if (v === this.#editable) return;
@@ -513,8 +581,10 @@ export class Arena {
     this.#requestDraw();
   }
 
-  /// A banner drawn at the top of the arena; null (or '') removes it.
-  /// @param {string|null} text
+  /**
+   * A banner drawn at the top of the arena; null (or '') removes it.
+   * @param {string|null} text
+   */
   setHighlight(text) {
     const v = text ? String(text) : null;
     if (v === this.#highlight) return;
@@ -522,8 +592,10 @@ export class Arena {
     this.#requestDraw();
   }
 
-  /// Zooms and pans so that the whole track, ghosts and win cones are visible; later
-  /// setFrames and resizes keep fitting until the user zooms, pans or edits.
+  /**
+   * Zooms and pans so that the whole track, ghosts and win cones are visible; later
+   * setFrames and resizes keep fitting until the user zooms, pans or edits.
+   */
   fit() {
     if (this.#destroyed) return;
     this.#autoFit = true;
@@ -532,16 +604,20 @@ export class Arena {
     this.#requestDraw();
   }
 
-  /// Re-reads the canvas's CSS size and the device pixel ratio (also done
-  /// automatically through a ResizeObserver).
+  /**
+   * Re-reads the canvas's CSS size and the device pixel ratio (also done
+   * automatically through a ResizeObserver).
+   */
   resize() {
     if (this.#destroyed) return;
     this.#syncSize();
     this.#requestDraw();
   }
 
-  /// Removes every listener, observer and animation frame the arena owns and restores
-  /// the canvas's style; the arena is inert afterwards.
+  /**
+   * Removes every listener, observer and animation frame the arena owns and restores
+   * the canvas's style; the arena is inert afterwards.
+   */
   destroy() {
     if (this.#destroyed) return;
     this.#destroyed = true;
@@ -562,8 +638,10 @@ export class Arena {
     if (!s.hadTabIndex) this.#canvas.removeAttribute('tabindex');
   }
 
-  /// The current picture as a PNG (drawn now, at the device pixel ratio).
-  /// @returns {Promise<Blob>}
+  /**
+   * The current picture as a PNG (drawn now, at the device pixel ratio).
+   * @returns {Promise<Blob>}
+   */
   toPNG() {
     if (this.#destroyed) return Promise.reject(new Error('arena.toPNG: arena destroyed'));
     this.#syncSize();
@@ -586,7 +664,7 @@ export class Arena {
     });
   }
 
-  /// Emits a pending (throttled) start change, then draws.
+  /** Emits a pending (throttled) start change, then draws. */
   #renderNow() {
     if (this.#destroyed) return;
     if (this.#raf) {
@@ -609,7 +687,7 @@ export class Arena {
     this.#onStartChange?.(player, { ...start });
   }
 
-  /// Re-reads size and DPR; returns true when anything changed.
+  /** Re-reads size and DPR; returns true when anything changed. */
   #syncSize() {
     const c = this.#canvas;
     const w = c.clientWidth;
@@ -634,8 +712,10 @@ export class Arena {
     return true;
   }
 
-  /// DPR changes (moving the window to another screen, browser zoom) do not always
-  /// resize the canvas in CSS pixels, so watch the resolution media query too.
+  /**
+   * DPR changes (moving the window to another screen, browser zoom) do not always
+   * resize the canvas in CSS pixels, so watch the resolution media query too.
+   */
   #watchDpr() {
     if (typeof matchMedia !== 'function' || this.#destroyed) return;
     const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
@@ -653,9 +733,11 @@ export class Arena {
     this.#view = fitView(b, this.#cssW, this.#cssH, { top, right: 30, bottom: 36, left: 30 });
   }
 
-  /// Track, ghosts, edited starts and the cones at the start, at the end and at the
-  /// shown time (the cones at every frame would leave the track small in a corner of
-  /// the view). Without frames: the paper's 5 m start square.
+  /**
+   * Track, ghosts, edited starts and the cones at the start, at the end and at the
+   * shown time (the cones at every frame would leave the track small in a corner of
+   * the view). Without frames: the paper's 5 m start square.
+   */
   #contentBounds() {
     const b = emptyBounds();
     trackBounds(this.#frames, b);
@@ -677,15 +759,17 @@ export class Arena {
 
   // --- state helpers ------------------------------------------------------------
 
-  /// The start (frame 0) with edits applied, or null with no frames.
+  /** The start (frame 0) with edits applied, or null with no frames. */
   #startState() {
     if (frameCount(this.#frames) === 0) return null;
     const s = [aircraftAtFrame(this.#frames, 0, 1), aircraftAtFrame(this.#frames, 0, 2)];
     return s.map((a, k) => this.#override[k] ?? a);
   }
 
-  /// The state shown at the current time; edits replace the aircraft while the shown
-  /// time is still the start.
+  /**
+   * The state shown at the current time; edits replace the aircraft while the shown
+   * time is still the start.
+   */
   #currentState() {
     const s = stateAt(this.#frames, this.#time);
     if (!s) return null;
@@ -706,8 +790,10 @@ export class Arena {
     return [e.clientX - r.left - this.#canvas.clientLeft, e.clientY - r.top - this.#canvas.clientTop];
   }
 
-  /// Which edit handle is under a point: the nearest of both aircraft's nose handles
-  /// (within HANDLE_HIT) and bodies (within BODY_HIT).
+  /**
+   * Which edit handle is under a point: the nearest of both aircraft's nose handles
+   * (within HANDLE_HIT) and bodies (within BODY_HIT).
+   */
   #hit(sx, sy) {
     if (!this.#editable) return null;
     const start = this.#startState();
@@ -842,7 +928,7 @@ export class Arena {
     if (!this.#gesture) this.#canvas.style.cursor = 'grab';
   }
 
-  /// Ends an edit drag: the final start is reported now, not at the next frame.
+  /** Ends an edit drag: the final start is reported now, not at the next frame. */
   #finishEdit() {
     const g = this.#gesture;
     this.#gesture = null;
@@ -939,7 +1025,7 @@ export class Arena {
     if (this.#highlight) this.#drawBanner(col);
   }
 
-  /// Grid lines snapped to device pixels so they stay one pixel wide and crisp.
+  /** Grid lines snapped to device pixels so they stay one pixel wide and crisp. */
   #drawGrid(col) {
     const ctx = this.#ctx;
     const v = this.#view;
@@ -992,8 +1078,10 @@ export class Arena {
     ctx.globalAlpha = 1;
   }
 
-  /// Builds one aircraft's polyline through frames 0..lastIndex, then to `end` (the
-  /// interpolated point at time t) when given. One path per trail keeps it fast.
+  /**
+   * Builds one aircraft's polyline through frames 0..lastIndex, then to `end` (the
+   * interpolated point at time t) when given. One path per trail keeps it fast.
+   */
   #tracePath(frames, player, lastIndex, end) {
     const ctx = this.#ctx;
     const v = this.#view;
@@ -1031,8 +1119,10 @@ export class Arena {
     ctx.globalAlpha = 1;
   }
 
-  /// Screen boxes that time-stamp labels must not cover: the glyphs, their bank tags
-  /// and the range label (all drawn later, on top).
+  /**
+   * Screen boxes that time-stamp labels must not cover: the glyphs, their bank tags
+   * and the range label (all drawn later, on top).
+   */
   #labelObstacles(cur) {
     const ctx = this.#ctx;
     ctx.font = FONT;
@@ -1128,9 +1218,11 @@ export class Arena {
     ctx.textAlign = 'start';
   }
 
-  /// The glyph points along the heading (canvas rotation = heading). Bank is shown by
-  /// foreshortening the lowered wing and stretching the raised one (exaggerated so
-  /// 23 deg is obvious at a glance), plus a small "R23°"/"L23°" tag behind the tail.
+  /**
+   * The glyph points along the heading (canvas rotation = heading). Bank is shown by
+   * foreshortening the lowered wing and stretching the raised one (exaggerated so
+   * 23 deg is obvious at a glance), plus a small "R23°"/"L23°" tag behind the tail.
+   */
   #drawAircraft(a, colour, col) {
     const ctx = this.#ctx;
     const [sx, sy] = worldToScreen(this.#view, a.x, a.y);
@@ -1178,8 +1270,10 @@ export class Arena {
     }
   }
 
-  /// Edit affordances: a dashed ring around the body ("drag me") and, on a solid stem
-  /// from the nose, a filled diamond for the heading (unlike the hollow start ring).
+  /**
+   * Edit affordances: a dashed ring around the body ("drag me") and, on a solid stem
+   * from the nose, a filled diamond for the heading (unlike the hollow start ring).
+   */
   #drawHandle(a, colour, col) {
     const ctx = this.#ctx;
     const [sx, sy] = worldToScreen(this.#view, a.x, a.y);
@@ -1280,7 +1374,7 @@ export class Arena {
     ctx.textAlign = 'start';
   }
 
-  /// Discreet frame legend in the bottom-right corner: x (north) right, y (east) down.
+  /** Discreet frame legend in the bottom-right corner: x (north) right, y (east) down. */
   #drawAxes(col) {
     const ctx = this.#ctx;
     const ox = this.#cssW - 92;
@@ -1330,8 +1424,10 @@ function emptyBounds() {
   return { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
 }
 
-/// Mean ground speed over the track (path length / duration), the larger of the two
-/// aircraft; used to space the time stamps. 2.5 m/s (the paper's) without motion.
+/**
+ * Mean ground speed over the track (path length / duration), the larger of the two
+ * aircraft; used to space the time stamps. 2.5 m/s (the paper's) without motion.
+ */
 function estimateSpeed(frames) {
   const n = frameCount(frames);
   if (n < 2) return 2.5;
@@ -1385,8 +1481,10 @@ function bankTagPos(sx, sy, heading) {
   return [sx - 26 * Math.cos(heading), sy - 26 * Math.sin(heading)];
 }
 
-/// Beside the range line's midpoint, off the line (perpendicular), so the label does
-/// not sit on the dashes.
+/**
+ * Beside the range line's midpoint, off the line (perpendicular), so the label does
+ * not sit on the dashes.
+ */
 function rangeLabelPos([x1, y1], [x2, y2]) {
   const len = Math.hypot(x2 - x1, y2 - y1) || 1;
   return [(x1 + x2) / 2 - ((y2 - y1) / len) * 12, (y1 + y2) / 2 + ((x2 - x1) / len) * 12];

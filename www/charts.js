@@ -1,19 +1,21 @@
-/// Small, dependency-free canvas charts for the playground.
-///
-/// Every draw function sizes the canvas backing store to its CSS box times
-/// `devicePixelRatio` (crisp on high-DPI screens), reads its colours from CSS custom
-/// properties on the canvas at each call (so a theme switch only needs a redraw), and
-/// draws a "no data" state instead of throwing on empty or degenerate input. Call the
-/// draw function again after the canvas is resized.
-///
-/// Give each canvas a CSS width and height (e.g. `width: 100%; height: 220px`): the
-/// backing store is derived from the CSS box, so a canvas sized only by its `width` /
-/// `height` attributes is pinned to that size once (see `fitCanvas`).
-///
-/// The pure helpers (colour scale, ticks, formatting) are exported for tests and for
-/// the other modules of the page.
+/**
+ * Small, dependency-free canvas charts for the playground.
+ *
+ * Every draw function sizes the canvas backing store to its CSS box times
+ * `devicePixelRatio` (crisp on high-DPI screens), reads its colours from CSS custom
+ * properties on the canvas at each call (so a theme switch only needs a redraw), and
+ * draws a "no data" state instead of throwing on empty or degenerate input. Call the
+ * draw function again after the canvas is resized.
+ *
+ * Give each canvas a CSS width and height (e.g. `width: 100%; height: 220px`): the
+ * backing store is derived from the CSS box, so a canvas sized only by its `width` /
+ * `height` attributes is pinned to that size once (see `fitCanvas`).
+ *
+ * The pure helpers (colour scale, ticks, formatting) are exported for tests and for
+ * the other modules of the page.
+ */
 
-/// Light-theme colours used when a CSS custom property is missing or unreadable.
+/** Light-theme colours used when a CSS custom property is missing or unreadable. */
 export const FALLBACK_THEME = Object.freeze({
   fg: '#1b1f24',
   bg: '#ffffff',
@@ -27,11 +29,13 @@ export const FALLBACK_THEME = Object.freeze({
 
 const THEME_KEYS = Object.keys(FALLBACK_THEME);
 
-/// The chart colours `{ fg, bg, muted, grid, blue, red, draw, accent }` from the CSS
-/// custom properties `--fg`, `--bg`, ... as computed on `el`, each falling back to
-/// `FALLBACK_THEME` when absent (or when there is no DOM, as in Node).
-/// @param {Element | null | undefined} el
-/// @returns {{fg: string, bg: string, muted: string, grid: string, blue: string, red: string, draw: string, accent: string, font: string}}
+/**
+ * The chart colours `{ fg, bg, muted, grid, blue, red, draw, accent }` from the CSS
+ * custom properties `--fg`, `--bg`, ... as computed on `el`, each falling back to
+ * `FALLBACK_THEME` when absent (or when there is no DOM, as in Node).
+ * @param {Element | null | undefined} el
+ * @returns {{fg: string, bg: string, muted: string, grid: string, blue: string, red: string, draw: string, accent: string, font: string}}
+ */
 export function readTheme(el) {
   const theme = { ...FALLBACK_THEME, font: 'system-ui, -apple-system, "Segoe UI", sans-serif' };
   const gcs = globalThis.getComputedStyle;
@@ -53,11 +57,13 @@ export function readTheme(el) {
 // ---------------------------------------------------------------------------------
 // Colours
 
-/// Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, `rgb(r, g, b)` and `rgba(r, g, b, a)` (also the
-/// space-separated CSS 4 form) into `{ r, g, b, a }` (0-255, alpha 0-1); `null` for
-/// anything else (named colours, `oklch()`, ...), so callers can fall back.
-/// @param {string} s
-/// @returns {{r: number, g: number, b: number, a: number} | null}
+/**
+ * Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, `rgb(r, g, b)` and `rgba(r, g, b, a)` (also the
+ * space-separated CSS 4 form) into `{ r, g, b, a }` (0-255, alpha 0-1); `null` for
+ * anything else (named colours, `oklch()`, ...), so callers can fall back.
+ * @param {string} s
+ * @returns {{r: number, g: number, b: number, a: number} | null}
+ */
 export function parseColor(s) {
   if (typeof s !== 'string') return null;
   const t = s.trim().toLowerCase();
@@ -88,11 +94,13 @@ export function parseColor(s) {
   return null;
 }
 
-/// `a + (b - a) * t` per channel, `t` clamped to [0, 1].
-/// @param {{r: number, g: number, b: number}} a
-/// @param {{r: number, g: number, b: number}} b
-/// @param {number} t
-/// @returns {{r: number, g: number, b: number, a: number}}
+/**
+ * `a + (b - a) * t` per channel, `t` clamped to [0, 1].
+ * @param {{r: number, g: number, b: number}} a
+ * @param {{r: number, g: number, b: number}} b
+ * @param {number} t
+ * @returns {{r: number, g: number, b: number, a: number}}
+ */
 export function mixColor(a, b, t) {
   const u = Math.min(1, Math.max(0, Number.isFinite(t) ? t : 0));
   return {
@@ -103,9 +111,11 @@ export function mixColor(a, b, t) {
   };
 }
 
-/// A colour as `rgb(r, g, b)` (channels rounded), or `rgba(...)` when translucent.
-/// @param {{r: number, g: number, b: number, a?: number}} c
-/// @returns {string}
+/**
+ * A colour as `rgb(r, g, b)` (channels rounded), or `rgba(...)` when translucent.
+ * @param {{r: number, g: number, b: number, a?: number}} c
+ * @returns {string}
+ */
 export function colorToCss(c) {
   const r = Math.round(c.r);
   const g = Math.round(c.g);
@@ -114,9 +124,11 @@ export function colorToCss(c) {
   return a >= 1 ? `rgb(${r}, ${g}, ${b})` : `rgba(${r}, ${g}, ${b}, ${+a.toFixed(3)})`;
 }
 
-/// WCAG relative luminance of a colour (0 black to 1 white).
-/// @param {{r: number, g: number, b: number}} c
-/// @returns {number}
+/**
+ * WCAG relative luminance of a colour (0 black to 1 white).
+ * @param {{r: number, g: number, b: number}} c
+ * @returns {number}
+ */
 export function luminance(c) {
   const lin = (x) => {
     const s = x / 255;
@@ -125,20 +137,24 @@ export function luminance(c) {
   return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
 }
 
-/// WCAG contrast ratio of two colours (1 to 21).
-/// @param {{r: number, g: number, b: number}} a
-/// @param {{r: number, g: number, b: number}} b
-/// @returns {number}
+/**
+ * WCAG contrast ratio of two colours (1 to 21).
+ * @param {{r: number, g: number, b: number}} a
+ * @param {{r: number, g: number, b: number}} b
+ * @returns {number}
+ */
 export function contrastRatio(a, b) {
   const la = luminance(a);
   const lb = luminance(b);
   return (Math.max(la, lb) + 0.05) / (Math.min(la, lb) + 0.05);
 }
 
-/// The more legible of the theme's `fg` and `bg` on a background colour (CSS string).
-/// @param {string} background
-/// @param {{fg: string, bg: string}} [theme]
-/// @returns {string}
+/**
+ * The more legible of the theme's `fg` and `bg` on a background colour (CSS string).
+ * @param {string} background
+ * @param {{fg: string, bg: string}} [theme]
+ * @returns {string}
+ */
 export function textColorOn(background, theme = FALLBACK_THEME) {
   const bgc = parseColor(background);
   const fg = parseColor(theme.fg) ?? parseColor(FALLBACK_THEME.fg);
@@ -151,15 +167,17 @@ function colorOr(s, fallback) {
   return parseColor(s) ?? parseColor(fallback);
 }
 
-/// The heat-map colour of a value in [0, 1] (player 1's normalised value), diverging
-/// around 0.5: red-ish below (good for player 2), blue-ish above (good for player 1),
-/// a neutral between the theme's background and foreground at 0.5. Values outside
-/// [0, 1] are clamped; a non-finite value gets the neutral colour with no hue (the
-/// caller prints a dash in it). Saturation grows as sqrt(|v - 0.5|) so the small
-/// differences typical of a root matrix (0.45 vs 0.55) are still visible.
-/// @param {number} value
-/// @param {{fg: string, bg: string, blue: string, red: string}} [theme]
-/// @returns {string}
+/**
+ * The heat-map colour of a value in [0, 1] (player 1's normalised value), diverging
+ * around 0.5: red-ish below (good for player 2), blue-ish above (good for player 1),
+ * a neutral between the theme's background and foreground at 0.5. Values outside
+ * [0, 1] are clamped; a non-finite value gets the neutral colour with no hue (the
+ * caller prints a dash in it). Saturation grows as sqrt(|v - 0.5|) so the small
+ * differences typical of a root matrix (0.45 vs 0.55) are still visible.
+ * @param {number} value
+ * @param {{fg: string, bg: string, blue: string, red: string}} [theme]
+ * @returns {string}
+ */
 export function divergingColor(value, theme = FALLBACK_THEME) {
   const fg = colorOr(theme.fg, FALLBACK_THEME.fg);
   const bg = colorOr(theme.bg, FALLBACK_THEME.bg);
@@ -174,15 +192,17 @@ export function divergingColor(value, theme = FALLBACK_THEME) {
 // ---------------------------------------------------------------------------------
 // Numbers and labels
 
-/// "Nice" axis ticks (steps of 1, 2, 2.5 or 5 times a power of ten) inside [min, max]:
-/// the largest such step giving about `count` intervals at most, made finer when that
-/// would leave fewer than two ticks (so an axis always has two labels). Both ends are
-/// included when they are multiples of the step. Degenerate input gives `[min]`
-/// (min == max) or `[]` (non-finite).
-/// @param {number} min
-/// @param {number} max
-/// @param {number} [count]
-/// @returns {number[]}
+/**
+ * "Nice" axis ticks (steps of 1, 2, 2.5 or 5 times a power of ten) inside [min, max]:
+ * the largest such step giving about `count` intervals at most, made finer when that
+ * would leave fewer than two ticks (so an axis always has two labels). Both ends are
+ * included when they are multiples of the step. Degenerate input gives `[min]`
+ * (min == max) or `[]` (non-finite).
+ * @param {number} min
+ * @param {number} max
+ * @param {number} [count]
+ * @returns {number[]}
+ */
 export function niceTicks(min, max, count = 5) {
   if (!Number.isFinite(min) || !Number.isFinite(max)) return [];
   if (min > max) [min, max] = [max, min];
@@ -218,30 +238,36 @@ export function niceTicks(min, max, count = 5) {
 
 const DASH = '\u2013'; // en dash: "no value"
 
-/// A share in [0, 1] as a percentage: `formatPercent(0.543)` is "54%",
-/// `formatPercent(0.543, 1)` "54.3%"; non-finite or missing is an en dash.
-/// @param {number | null | undefined} p
-/// @param {number} [digits]
-/// @returns {string}
+/**
+ * A share in [0, 1] as a percentage: `formatPercent(0.543)` is "54%",
+ * `formatPercent(0.543, 1)` "54.3%"; non-finite or missing is an en dash.
+ * @param {number | null | undefined} p
+ * @param {number} [digits]
+ * @returns {string}
+ */
 export function formatPercent(p, digits = 0) {
   if (typeof p !== 'number' || !Number.isFinite(p)) return DASH;
   const s = (p * 100).toFixed(digits);
   return `${Object.is(+s, -0) ? (0).toFixed(digits) : s}%`;
 }
 
-/// A value with fixed decimals ("0.573"); non-finite or missing is an en dash.
-/// @param {number | null | undefined} v
-/// @param {number} [digits]
-/// @returns {string}
+/**
+ * A value with fixed decimals ("0.573"); non-finite or missing is an en dash.
+ * @param {number | null | undefined} v
+ * @param {number} [digits]
+ * @returns {string}
+ */
 export function formatValue(v, digits = 2) {
   if (typeof v !== 'number' || !Number.isFinite(v)) return DASH;
   const s = v.toFixed(digits);
   return Object.is(+s, -0) ? (0).toFixed(digits) : s;
 }
 
-/// A count, compact: 950, "12.3k", "4.56M", "1.2G"; non-finite or missing is an en dash.
-/// @param {number | null | undefined} n
-/// @returns {string}
+/**
+ * A count, compact: 950, "12.3k", "4.56M", "1.2G"; non-finite or missing is an en dash.
+ * @param {number | null | undefined} n
+ * @returns {string}
+ */
 export function formatCount(n) {
   if (typeof n !== 'number' || !Number.isFinite(n)) return DASH;
   const a = Math.abs(n);
@@ -256,9 +282,11 @@ export function formatCount(n) {
   return sign + String(a); // unreachable
 }
 
-/// A whole number with thousands separators ("12,345"), en dash when not finite.
-/// @param {number | null | undefined} n
-/// @returns {string}
+/**
+ * A whole number with thousands separators ("12,345"), en dash when not finite.
+ * @param {number | null | undefined} n
+ * @returns {string}
+ */
 export function formatInteger(n) {
   if (typeof n !== 'number' || !Number.isFinite(n)) return DASH;
   return Math.round(n).toLocaleString('en-US');
@@ -266,10 +294,12 @@ export function formatInteger(n) {
 
 const ABBREV = { left: 'L', hold: 'H', right: 'R' };
 
-/// A maneuver's one-letter abbreviation: left "L", hold "H", right "R"; any other name
-/// its first character upper-cased, a missing one "?".
-/// @param {string | null | undefined} name
-/// @returns {string}
+/**
+ * A maneuver's one-letter abbreviation: left "L", hold "H", right "R"; any other name
+ * its first character upper-cased, a missing one "?".
+ * @param {string | null | undefined} name
+ * @returns {string}
+ */
 export function maneuverAbbrev(name) {
   if (typeof name !== 'string' || name.length === 0) return '?';
   const k = name.toLowerCase();
@@ -278,16 +308,18 @@ export function maneuverAbbrev(name) {
 
 const DEFAULT_ACTIONS = ['left', 'hold', 'right'];
 
-/// The principal line (joint actions `[a1, a2]` from the root down, as in
-/// `SearchReport.principalLine`) as text, player 1's maneuver first: "L/H, H/R, R/R".
-/// `names1` / `names2` are the players' action names (default left/hold/right); an
-/// index without a name is "?". At most `max` steps are shown, then an ellipsis.
-/// An empty or missing line is an en dash.
-/// @param {Array<[number, number]> | null | undefined} line
-/// @param {string[]} [names1]
-/// @param {string[]} [names2]
-/// @param {{max?: number}} [opts]
-/// @returns {string}
+/**
+ * The principal line (joint actions `[a1, a2]` from the root down, as in
+ * `SearchReport.principalLine`) as text, player 1's maneuver first: "L/H, H/R, R/R".
+ * `names1` / `names2` are the players' action names (default left/hold/right); an
+ * index without a name is "?". At most `max` steps are shown, then an ellipsis.
+ * An empty or missing line is an en dash.
+ * @param {Array<[number, number]> | null | undefined} line
+ * @param {string[]} [names1]
+ * @param {string[]} [names2]
+ * @param {{max?: number}} [opts]
+ * @returns {string}
+ */
 export function formatPrincipalLine(line, names1 = DEFAULT_ACTIONS, names2 = DEFAULT_ACTIONS, opts = {}) {
   if (!Array.isArray(line) || line.length === 0) return DASH;
   const max = Number.isFinite(opts.max) && opts.max > 0 ? Math.floor(opts.max) : Infinity;
@@ -304,16 +336,18 @@ export function formatPrincipalLine(line, names1 = DEFAULT_ACTIONS, names2 = DEF
 
 const pinned = new WeakMap();
 
-/// Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` and returns
-/// its 2D context scaled so that drawing is in CSS pixels, with the CSS size. The CSS
-/// size is `opts.width` / `opts.height` when given, else the canvas's client size; a
-/// canvas without layout (detached, hidden, or a stub in Node) keeps its last size (or
-/// its attributes). A canvas whose CSS box is just its attributes (no CSS size) would
-/// grow by the pixel ratio at each call, so its style size is pinned once, to the
-/// attribute size. Returns `null` when there is no 2D context.
-/// @param {HTMLCanvasElement} canvas
-/// @param {{width?: number, height?: number}} [opts]
-/// @returns {{ctx: CanvasRenderingContext2D, width: number, height: number, dpr: number} | null}
+/**
+ * Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` and returns
+ * its 2D context scaled so that drawing is in CSS pixels, with the CSS size. The CSS
+ * size is `opts.width` / `opts.height` when given, else the canvas's client size; a
+ * canvas without layout (detached, hidden, or a stub in Node) keeps its last size (or
+ * its attributes). A canvas whose CSS box is just its attributes (no CSS size) would
+ * grow by the pixel ratio at each call, so its style size is pinned once, to the
+ * attribute size. Returns `null` when there is no 2D context.
+ * @param {HTMLCanvasElement} canvas
+ * @param {{width?: number, height?: number}} [opts]
+ * @returns {{ctx: CanvasRenderingContext2D, width: number, height: number, dpr: number} | null}
+ */
 export function fitCanvas(canvas, opts = {}) {
   if (!canvas || typeof canvas.getContext !== 'function') return null;
   const dprRaw = Number(globalThis.devicePixelRatio);
@@ -350,7 +384,7 @@ function textWidth(ctx, s) {
   return m && Number.isFinite(m.width) ? m.width : s.length * 6;
 }
 
-/// Shortens `s` with an ellipsis to fit `max` CSS pixels in the current font.
+/** Shortens `s` with an ellipsis to fit `max` CSS pixels in the current font. */
 function fitText(ctx, s, max) {
   if (textWidth(ctx, s) <= max) return s;
   let lo = 0;
@@ -369,8 +403,10 @@ function setLabel(canvas, text) {
   canvas.setAttribute('aria-label', text);
 }
 
-/// Prepares a draw: fits the canvas, reads the theme, paints the background (so an
-/// exported PNG has the page's background, not transparency).
+/**
+ * Prepares a draw: fits the canvas, reads the theme, paints the background (so an
+ * exported PNG has the page's background, not transparency).
+ */
 function begin(canvas, opts) {
   const fit = fitCanvas(canvas, opts);
   if (!fit) return null;
@@ -419,10 +455,12 @@ function groupHasData(g) {
   return g && finite(g.games) && g.games > 0 && OUTCOMES.some((o) => finite(g[o.key]));
 }
 
-/// A text description of outcome groups (the canvas's accessible name).
-/// @param {Array<object>} groups
-/// @param {{labels?: {pW1?: string, pW2?: string, pD?: string}}} [opts]
-/// @returns {string}
+/**
+ * A text description of outcome groups (the canvas's accessible name).
+ * @param {Array<object>} groups
+ * @param {{labels?: {pW1?: string, pW2?: string, pD?: string}}} [opts]
+ * @returns {string}
+ */
 export function describeOutcomes(groups, opts = {}) {
   if (!Array.isArray(groups) || !groups.some(groupHasData)) return 'Outcome chart: no data';
   return groups
@@ -440,14 +478,16 @@ export function describeOutcomes(groups, opts = {}) {
     .join('; ');
 }
 
-/// Grouped bars of P(aircraft 1 wins), P(aircraft 2 wins) and P(draw) with 95 %
-/// interval whiskers, one group per study (the paper's Figures 2-3).
-/// `groups`: `[{ label, games, pW1, pW2, pD, ci: { pW1: [lo, hi], ... }, paper?: { pW1, pW2, pD } }]`
-/// (a wasm `summarize()` output plus a label); `paper` values are drawn as markers.
-/// A group with 0 games, or no groups, is drawn as "no data".
-/// @param {HTMLCanvasElement} canvas
-/// @param {Array<{label?: string, games: number, pW1: number, pW2: number, pD: number, ci?: {pW1?: number[], pW2?: number[], pD?: number[]}, paper?: {pW1?: number, pW2?: number, pD?: number}}>} groups
-/// @param {{title?: string, labels?: {pW1?: string, pW2?: string, pD?: string}, showValues?: boolean, width?: number, height?: number}} [opts]
+/**
+ * Grouped bars of P(aircraft 1 wins), P(aircraft 2 wins) and P(draw) with 95 %
+ * interval whiskers, one group per study (the paper's Figures 2-3).
+ * `groups`: `[{ label, games, pW1, pW2, pD, ci: { pW1: [lo, hi], ... }, paper?: { pW1, pW2, pD } }]`
+ * (a wasm `summarize()` output plus a label); `paper` values are drawn as markers.
+ * A group with 0 games, or no groups, is drawn as "no data".
+ * @param {HTMLCanvasElement} canvas
+ * @param {Array<{label?: string, games: number, pW1: number, pW2: number, pD: number, ci?: {pW1?: number[], pW2?: number[], pD?: number[]}, paper?: {pW1?: number, pW2?: number, pD?: number}}>} groups
+ * @param {{title?: string, labels?: {pW1?: string, pW2?: string, pD?: string}, showValues?: boolean, width?: number, height?: number}} [opts]
+ */
 export function drawOutcomeBars(canvas, groups, opts = {}) {
   const b = begin(canvas, opts);
   if (!b) return;
@@ -595,8 +635,10 @@ export function drawOutcomeBars(canvas, groups, opts = {}) {
 // ---------------------------------------------------------------------------------
 // Heat map
 
-/// The matrix as rows of numbers (`NaN` for bad entries) and its shape, or `null` when
-/// there is nothing to draw.
+/**
+ * The matrix as rows of numbers (`NaN` for bad entries) and its shape, or `null` when
+ * there is nothing to draw.
+ */
 function normaliseMatrix(matrix) {
   if (!Array.isArray(matrix) || matrix.length === 0) return null;
   const cols = Math.max(0, ...matrix.map((r) => (Array.isArray(r) ? r.length : 0)));
@@ -610,10 +652,12 @@ function validStrategy(s, len) {
   return Array.isArray(s) && s.length === len && s.every(finite);
 }
 
-/// A text description of a heat map (the canvas's accessible name).
-/// @param {number[][]} matrix
-/// @param {{rowLabels?: string[], colLabels?: string[], rowTitle?: string, colTitle?: string, rowStrategy?: number[] | null, colStrategy?: number[] | null}} [opts]
-/// @returns {string}
+/**
+ * A text description of a heat map (the canvas's accessible name).
+ * @param {number[][]} matrix
+ * @param {{rowLabels?: string[], colLabels?: string[], rowTitle?: string, colTitle?: string, rowStrategy?: number[] | null, colStrategy?: number[] | null}} [opts]
+ * @returns {string}
+ */
 export function describeHeatmap(matrix, opts = {}) {
   const mm = normaliseMatrix(matrix);
   if (!mm) return 'Heat map: no data';
@@ -626,16 +670,18 @@ export function describeHeatmap(matrix, opts = {}) {
   return s;
 }
 
-/// An n x m value matrix as a heat map (colour from `divergingColor`: blue-ish above
-/// 0.5 is good for player 1, red-ish below good for player 2), its value printed in
-/// each cell with the visit count below when `opts.visits` is given, and the Nash
-/// mixed strategies as bars with percentages along the right edge (rows, `rowStrategy`)
-/// and the bottom (columns, `colStrategy`). Passing a strategy as `null` (no Nash
-/// solution) shows "n/a" there; leaving both out hides the strips. Non-finite cells
-/// are printed as a dash; an empty matrix draws "no data".
-/// @param {HTMLCanvasElement} canvas
-/// @param {number[][]} matrix
-/// @param {{rowLabels?: string[], colLabels?: string[], rowTitle?: string, colTitle?: string, rowStrategy?: number[] | null, colStrategy?: number[] | null, visits?: number[][], title?: string, value?: number | null, rowColor?: string, colColor?: string, width?: number, height?: number}} [opts]
+/**
+ * An n x m value matrix as a heat map (colour from `divergingColor`: blue-ish above
+ * 0.5 is good for player 1, red-ish below good for player 2), its value printed in
+ * each cell with the visit count below when `opts.visits` is given, and the Nash
+ * mixed strategies as bars with percentages along the right edge (rows, `rowStrategy`)
+ * and the bottom (columns, `colStrategy`). Passing a strategy as `null` (no Nash
+ * solution) shows "n/a" there; leaving both out hides the strips. Non-finite cells
+ * are printed as a dash; an empty matrix draws "no data".
+ * @param {HTMLCanvasElement} canvas
+ * @param {number[][]} matrix
+ * @param {{rowLabels?: string[], colLabels?: string[], rowTitle?: string, colTitle?: string, rowStrategy?: number[] | null, colStrategy?: number[] | null, visits?: number[][], title?: string, value?: number | null, rowColor?: string, colColor?: string, width?: number, height?: number}} [opts]
+ */
 export function drawHeatmap(canvas, matrix, opts = {}) {
   const b = begin(canvas, opts);
   if (!b) return;
@@ -803,11 +849,13 @@ function chosenIndex(report, chosen) {
   return -1;
 }
 
-/// A text description of one player's root marginals (the canvas's accessible name).
-/// @param {1 | 2} player
-/// @param {{actions: string[], visits: number[], mean: number[], probabilities: number[]} | null} report
-/// @param {{chosen?: number | string}} [opts]
-/// @returns {string}
+/**
+ * A text description of one player's root marginals (the canvas's accessible name).
+ * @param {1 | 2} player
+ * @param {{actions: string[], visits: number[], mean: number[], probabilities: number[]} | null} report
+ * @param {{chosen?: number | string}} [opts]
+ * @returns {string}
+ */
 export function describeActions(player, report, opts = {}) {
   const who = player === 2 ? 'Aircraft 2 (red)' : 'Aircraft 1 (blue)';
   if (!report || !Array.isArray(report.actions) || report.actions.length === 0) return `${who}: no data`;
@@ -818,14 +866,16 @@ export function describeActions(player, report, opts = {}) {
   }).join('; ')}`;
 }
 
-/// One player's root marginals (a `PlayerReport`): per maneuver a bar of its
-/// probability under the final-move rule, with the visit count `n` and mean value `q`
-/// (a dash when unvisited: a mean of an unvisited action means nothing, whatever the
-/// report holds). `opts.chosen` (index or action name) highlights the maneuver flown.
-/// @param {HTMLCanvasElement} canvas
-/// @param {1 | 2} player
-/// @param {{actions: string[], visits: number[], mean: Array<number | null>, probabilities: number[]} | null} report
-/// @param {{chosen?: number | string, title?: string, width?: number, height?: number}} [opts]
+/**
+ * One player's root marginals (a `PlayerReport`): per maneuver a bar of its
+ * probability under the final-move rule, with the visit count `n` and mean value `q`
+ * (a dash when unvisited: a mean of an unvisited action means nothing, whatever the
+ * report holds). `opts.chosen` (index or action name) highlights the maneuver flown.
+ * @param {HTMLCanvasElement} canvas
+ * @param {1 | 2} player
+ * @param {{actions: string[], visits: number[], mean: Array<number | null>, probabilities: number[]} | null} report
+ * @param {{chosen?: number | string, title?: string, width?: number, height?: number}} [opts]
+ */
 export function drawActionBars(canvas, player, report, opts = {}) {
   const b = begin(canvas, opts);
   if (!b) return;
@@ -903,9 +953,11 @@ export function drawActionBars(canvas, player, report, opts = {}) {
 // ---------------------------------------------------------------------------------
 // Export
 
-/// The canvas as a PNG blob (rejects when the browser cannot encode it).
-/// @param {HTMLCanvasElement} canvas
-/// @returns {Promise<Blob>}
+/**
+ * The canvas as a PNG blob (rejects when the browser cannot encode it).
+ * @param {HTMLCanvasElement} canvas
+ * @returns {Promise<Blob>}
+ */
 export function canvasToPNG(canvas) {
   return new Promise((resolve, reject) => {
     if (!canvas || typeof canvas.toBlob !== 'function') {
@@ -916,10 +968,12 @@ export function canvasToPNG(canvas) {
   });
 }
 
-/// Saves a blob as `filename` through a temporary `<a download>`; the object URL is
-/// revoked once the click has started the download.
-/// @param {Blob} blob
-/// @param {string} filename
+/**
+ * Saves a blob as `filename` through a temporary `<a download>`; the object URL is
+ * revoked once the click has started the download.
+ * @param {Blob} blob
+ * @param {string} filename
+ */
 export function downloadBlob(blob, filename) {
   const url = URL.createObjectURL(blob);
   const a = document.createElement('a');

@@ -1,35 +1,37 @@
-/// The playground's setup form: tactics and their search options, both aircraft, the
-/// rules, the seed and starts, and the paper's case presets.
-///
-/// ```js
-/// import { renderControls } from './controls.js';
-/// const ui = renderControls(container, setup, { onChange(newSetup, errors) {} });
-/// ui.update(setup);  // show a setup changed elsewhere, without calling onChange
-/// ui.destroy();
-/// ```
-///
-/// Every field is checked by `setup.js` (the same rules as the URL hash, which mirror
-/// the core). A valid change calls `onChange(newSetup, errors)` with a fresh setup
-/// (`case` reset to null; a preset button gives that case) and the errors of the
-/// fields that are still invalid; an invalid value is shown next to its field
-/// (`aria-invalid`, a `role="alert"` message linked by `aria-describedby`) and does not
-/// call `onChange`. After a valid change the form shows the new setup itself, so the
-/// caller need not call `update` back.
-///
-/// The DOM is built once with `createElement` and `textContent` only (no markup from
-/// data, no inline styles or handlers, so a strict CSP is fine); showing and hiding
-/// uses the `hidden` attribute. Style it with `controls.css` or the classes in
-/// `CONTROLS_CSS_CLASSES`. Test hooks: `data-testid` = `p1-tactic`, `p2-tactic`,
-/// `p1-opt-<option>` (e.g. `p1-opt-policy`, `p2-opt-time-ms`), `field-<hash key>` (e.g.
-/// `field-roll1`, `field-dmax`, `field-k`, `field-seed`), `case-I` ... `case-IV`,
-/// `new-seed`, `draw-from-seed`, `start-mode`.
+/**
+ * The playground's setup form: tactics and their search options, both aircraft, the
+ * rules, the seed and starts, and the paper's case presets.
+ *
+ * ```js
+ * import { renderControls } from './controls.js';
+ * const ui = renderControls(container, setup, { onChange(newSetup, errors) {} });
+ * ui.update(setup);  // show a setup changed elsewhere, without calling onChange
+ * ui.destroy();
+ * ```
+ *
+ * Every field is checked by `setup.js` (the same rules as the URL hash, which mirror
+ * the core). A valid change calls `onChange(newSetup, errors)` with a fresh setup
+ * (`case` reset to null; a preset button gives that case) and the errors of the
+ * fields that are still invalid; an invalid value is shown next to its field
+ * (`aria-invalid`, a `role="alert"` message linked by `aria-describedby`) and does not
+ * call `onChange`. After a valid change the form shows the new setup itself, so the
+ * caller need not call `update` back.
+ *
+ * The DOM is built once with `createElement` and `textContent` only (no markup from
+ * data, no inline styles or handlers, so a strict CSP is fine); showing and hiding
+ * uses the `hidden` attribute. Style it with `controls.css` or the classes in
+ * `CONTROLS_CSS_CLASSES`. Test hooks: `data-testid` = `p1-tactic`, `p2-tactic`,
+ * `p1-opt-<option>` (e.g. `p1-opt-policy`, `p2-opt-time-ms`), `field-<hash key>` (e.g.
+ * `field-roll1`, `field-dmax`, `field-k`, `field-seed`), `case-I` ... `case-IV`,
+ * `new-seed`, `draw-from-seed`, `start-mode`.
+ */
 
 import {
   SMCTS_OPTIONS, TACTIC_KINDS, TACTIC_INFO, SETUP_FIELDS, CASES,
   cloneSetup, presetSetup, parseTactic, formatTactic, setField, fieldText, matchCase,
 } from './setup.js';
 
-/// The CSS classes the form uses, by role (all prefixed `sc-`).
+/** The CSS classes the form uses, by role (all prefixed `sc-`). */
 export const CONTROLS_CSS_CLASSES = Object.freeze({
   root: 'sc-form',
   cases: 'sc-cases',
@@ -56,7 +58,7 @@ export const CONTROLS_CSS_CLASSES = Object.freeze({
 });
 const C = CONTROLS_CSS_CLASSES;
 
-/// What each preset is, for its tooltip and its accessible description.
+/** What each preset is, for its tooltip and its accessible description. */
 const CASE_HELP = {
   I: "Case I: MG (blue) vs MG (red), both aircraft as in the paper's Table 1.",
   II: 'Case II: SMCTS-M (blue) vs MG (red), both aircraft as in the paper.',
@@ -64,17 +66,17 @@ const CASE_HELP = {
   IV: "Case IV: SMCTS-M (blue) vs MG (red); blue's roll rate halved to 22.5 deg/s.",
 };
 
-/// The check modes as a menu shows them.
+/** The check modes as a menu shows them. */
 const CHECK_LABELS = { substep: 'after every substep', decision: 'between maneuvers (paper)' };
 
 const FIELD_INFO = new Map(SETUP_FIELDS.map((f) => [f.key, f]));
 const SMCTS = new Set(['smcts', 'smcts-g', 'smcts-m', 'smcts-eg']);
 const KIND_PLAYOUT = SMCTS_OPTIONS.find((o) => o.key === 'playout').defaults;
 
-/// Distinct ids per form, so that two forms on a page keep their labels apart.
+/** Distinct ids per form, so that two forms on a page keep their labels apart. */
 let formCount = 0;
 
-/// A new element with a class, attributes and text (never markup).
+/** A new element with a class, attributes and text (never markup). */
 function h(tag, { cls, text, attrs } = {}, ...children) {
   const el = document.createElement(tag);
   if (cls) el.className = cls;
@@ -90,32 +92,34 @@ function whenHolds(when, enums) {
   return !when || Object.entries(when).every(([k, allowed]) => allowed.includes(enums[k]));
 }
 
-/// A position or angle for the read-only start display.
+/** A position or angle for the read-only start display. */
 function short(x, digits = 2) {
   return Number.isFinite(x) ? x.toFixed(digits).replace(/\.?0+$/, '') || '0' : String(x);
 }
 
-/// A random seed; crypto when there is one (for variety, not security).
+/** A random seed; crypto when there is one (for variety, not security). */
 function randomSeed() {
   const c = globalThis.crypto;
   if (c && typeof c.getRandomValues === 'function') return c.getRandomValues(new Uint32Array(1))[0];
   return Math.floor(Math.random() * 2 ** 32);
 }
 
-/// Builds the setup form inside `container` (which it appends to) and returns
-/// `{ update(setup), destroy(), getSetup() }`.
-/// @param {Element} container where the form goes
-/// @param {object} setup the setup to show (see setup.js)
-/// @param {{ onChange?: (setup: object, errors: Array<{key: string, value: string, message: string}>) => void }} [options]
-/// @returns {{ update(setup: object): void, destroy(): void, getSetup(): object }}
+/**
+ * Builds the setup form inside `container` (which it appends to) and returns
+ * `{ update(setup), destroy(), getSetup() }`.
+ * @param {Element} container where the form goes
+ * @param {object} setup the setup to show (see setup.js)
+ * @param {{ onChange?: (setup: object, errors: Array<{key: string, value: string, message: string}>) => void }} [options]
+ * @returns {{ update(setup: object): void, destroy(): void, getSetup(): object }}
+ */
 export function renderControls(container, setup, { onChange } = {}) {
   const idp = `sc${++formCount}`;
   const abort = new AbortController();
   const on = (el, type, fn) => el.addEventListener(type, fn, { signal: abort.signal });
   let current = cloneSetup(setup);
-  /// Fields whose shown text is invalid: key -> { key, value, message }.
+  /** Fields whose shown text is invalid: key -> { key, value, message }. */
   const pending = new Map();
-  /// The setup's own fields (not tactics): { key, input, err }.
+  /** The setup's own fields (not tactics): { key, input, err }. */
   const fields = [];
 
   const root = h('div', { cls: C.root });
@@ -174,7 +178,7 @@ export function renderControls(container, setup, { onChange } = {}) {
     if (typeof onChange === 'function') onChange(cloneSetup(current), [...pending.values()]);
   }
 
-  /// Takes a new valid setup: show it, then tell the caller.
+  /** Takes a new valid setup: show it, then tell the caller. */
   function commit(next) {
     const prev = current;
     current = next;
@@ -285,7 +289,7 @@ export function renderControls(container, setup, { onChange } = {}) {
     for (const [key, c] of pl.opts) clearError(`p${p}.${key}`, c.input, c.err);
   }
 
-  /// Reads player p's tactic controls into a tactic string; shows the first problem.
+  /** Reads player p's tactic controls into a tactic string; shows the first problem. */
   function tacticChanged(p, kindChanged) {
     const pl = players[p];
     const kind = pl.kindSel.value;
@@ -335,7 +339,7 @@ export function renderControls(container, setup, { onChange } = {}) {
     commit(r.setup);
   }
 
-  /// Shows player p's tactic (from `current`).
+  /** Shows player p's tactic (from `current`). */
   function refreshPlayer(p) {
     const pl = players[p];
     let parsed;
@@ -426,8 +430,10 @@ export function renderControls(container, setup, { onChange } = {}) {
     for (const [name, b] of Object.entries(caseButtons)) b.setAttribute('aria-pressed', String(c === name));
   }
 
-  /// Shows `current`; a field whose text is invalid keeps it (and its message) when the
-  /// setup's value of that field did not change, so typing is never thrown away.
+  /**
+   * Shows `current`; a field whose text is invalid keeps it (and its message) when the
+   * setup's value of that field did not change, so typing is never thrown away.
+   */
   function refresh(prev) {
     for (const f of fields) {
       const text = fieldText(current, f.key);
@@ -457,19 +463,19 @@ export function renderControls(container, setup, { onChange } = {}) {
   container.append(root);
 
   return {
-    /// Shows `setup` (changed elsewhere: a drag, a preset, the hash) without calling onChange.
+    /** Shows `setup` (changed elsewhere: a drag, a preset, the hash) without calling onChange. */
     update(next) {
       const prev = current;
       current = cloneSetup(next);
       refresh(prev);
     },
-    /// Removes the form and its listeners.
+    /** Removes the form and its listeners. */
     destroy() {
       abort.abort();
       root.remove();
       pending.clear();
     },
-    /// A copy of the setup the form shows.
+    /** A copy of the setup the form shows. */
     getSetup() {
       return cloneSetup(current);
     },

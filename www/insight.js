@@ -1,18 +1,20 @@
-/// The "search insight" panel: what each side's last decision was based on.
-///
-/// ```js
-/// import { renderInsight } from './insight.js';
-/// const panel = renderInsight(container);
-/// panel.update(1, { action, report, tactic, elapsedMs, workers });
-/// panel.clear();
-/// panel.destroy();
-/// ```
-///
-/// The DOM is built once (no inline styles or handlers, text through `textContent`
-/// only); `update` fills one side. The charts redraw themselves when their canvases
-/// change size (a ResizeObserver, drawing in the next animation frame so that the
-/// observer never sees its own layout changes) and can be redrawn with `redraw()`,
-/// e.g. after a theme switch. Layout lives in `insight.css`.
+/**
+ * The "search insight" panel: what each side's last decision was based on.
+ *
+ * ```js
+ * import { renderInsight } from './insight.js';
+ * const panel = renderInsight(container);
+ * panel.update(1, { action, report, tactic, elapsedMs, workers });
+ * panel.clear();
+ * panel.destroy();
+ * ```
+ *
+ * The DOM is built once (no inline styles or handlers, text through `textContent`
+ * only); `update` fills one side. The charts redraw themselves when their canvases
+ * change size (a ResizeObserver, drawing in the next animation frame so that the
+ * observer never sees its own layout changes) and can be redrawn with `redraw()`,
+ * e.g. after a theme switch. Layout lives in `insight.css`.
+ */
 
 import {
   drawActionBars,
@@ -34,19 +36,23 @@ const MANEUVER_TEXT = {
   right: 'Right (roll right)',
 };
 
-/// A maneuver name for display: "left" is "Left (roll left)", "hold" "Hold (keep the
-/// current bank)"; other strings unchanged; missing an en dash.
-/// @param {string | null | undefined} action
-/// @returns {string}
+/**
+ * A maneuver name for display: "left" is "Left (roll left)", "hold" "Hold (keep the
+ * current bank)"; other strings unchanged; missing an en dash.
+ * @param {string | null | undefined} action
+ * @returns {string}
+ */
 export function maneuverText(action) {
   if (typeof action !== 'string' || action === '') return '\u2013';
   return MANEUVER_TEXT[action] ?? action;
 }
 
-/// A tactic spec (`"smcts-m:policy=rm"` or `{ kind, ...options }`) as one line of text:
-/// strings as given, objects as `kind (key=value, ...)`, keys in the given order.
-/// @param {string | {kind: string, [key: string]: unknown} | null | undefined} tactic
-/// @returns {string}
+/**
+ * A tactic spec (`"smcts-m:policy=rm"` or `{ kind, ...options }`) as one line of text:
+ * strings as given, objects as `kind (key=value, ...)`, keys in the given order.
+ * @param {string | {kind: string, [key: string]: unknown} | null | undefined} tactic
+ * @returns {string}
+ */
 export function formatTactic(tactic) {
   if (typeof tactic === 'string') return tactic;
   if (!tactic || typeof tactic !== 'object') return '\u2013';
@@ -58,10 +64,12 @@ export function formatTactic(tactic) {
   return opts.length ? `${k} (${opts.join(', ')})` : k;
 }
 
-/// The kind of a tactic spec: `"mg"` for `"mg"`, `"smcts-m"` for
-/// `"smcts-m:iterations=500"` or `{ kind: "smcts-m" }`; `""` when unknown.
-/// @param {string | {kind?: string} | null | undefined} tactic
-/// @returns {string}
+/**
+ * The kind of a tactic spec: `"mg"` for `"mg"`, `"smcts-m"` for
+ * `"smcts-m:iterations=500"` or `{ kind: "smcts-m" }`; `""` when unknown.
+ * @param {string | {kind?: string} | null | undefined} tactic
+ * @returns {string}
+ */
 export function tacticKind(tactic) {
   const s = typeof tactic === 'string' ? tactic : typeof tactic?.kind === 'string' ? tactic.kind : '';
   return s.split(':')[0].trim().toLowerCase();
@@ -76,9 +84,11 @@ const NOTES = {
   mg3: 'MG-3: three-step recursive matrix game; no search tree, no visit statistics.',
 };
 
-/// What to say instead of search statistics for a tactic that has no report.
-/// @param {string | {kind?: string} | null | undefined} tactic
-/// @returns {string}
+/**
+ * What to say instead of search statistics for a tactic that has no report.
+ * @param {string | {kind?: string} | null | undefined} tactic
+ * @returns {string}
+ */
 export function noReportNote(tactic) {
   const k = tacticKind(tactic);
   return NOTES[k] ?? (k.startsWith('smcts')
@@ -86,20 +96,24 @@ export function noReportNote(tactic) {
     : 'This tactic does not search: no tree statistics to show.');
 }
 
-/// Iterations per second from an iteration count and the elapsed wall time (ms);
-/// `NaN` when either is missing, negative or the time is zero.
-/// @param {number} iterations
-/// @param {number} elapsedMs
-/// @returns {number}
+/**
+ * Iterations per second from an iteration count and the elapsed wall time (ms);
+ * `NaN` when either is missing, negative or the time is zero.
+ * @param {number} iterations
+ * @param {number} elapsedMs
+ * @returns {number}
+ */
 export function iterationsPerSecond(iterations, elapsedMs) {
   if (!Number.isFinite(iterations) || !Number.isFinite(elapsedMs) || iterations < 0 || elapsedMs <= 0) return NaN;
   return iterations / (elapsedMs / 1000);
 }
 
-/// The table rows `[label, value]` of a search report's statistics (display strings).
-/// @param {object} report a SearchReport
-/// @param {{elapsedMs?: number, workers?: number, player?: 1 | 2}} [extra]
-/// @returns {Array<[string, string]>}
+/**
+ * The table rows `[label, value]` of a search report's statistics (display strings).
+ * @param {object} report a SearchReport
+ * @param {{elapsedMs?: number, workers?: number, player?: 1 | 2}} [extra]
+ * @returns {Array<[string, string]>}
+ */
 export function statsRows(report, extra = {}) {
   const ips = iterationsPerSecond(report?.iterations, extra.elapsedMs);
   const rows = [
@@ -212,15 +226,17 @@ function drawSide(s) {
   for (const c of [s.bars, s.heat]) s.drawn.set(c, `${c.clientWidth}x${c.clientHeight}`);
 }
 
-/// Builds the insight panel inside `container` (two columns, blue and red, and a
-/// "what am I looking at?" explanation) and returns its controls:
-/// `update(player, decision)` shows a decision of player 1 or 2, where `decision` is
-/// `{ action, report, tactic, elapsedMs, workers }` (`report` a wasm `SearchReport`, or
-/// `null` for tactics that do not search; `null` as the decision empties that side);
-/// `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
-/// `destroy()` removes the panel and stops observing resizes. `element` is the root.
-/// @param {HTMLElement} container
-/// @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+/**
+ * Builds the insight panel inside `container` (two columns, blue and red, and a
+ * "what am I looking at?" explanation) and returns its controls:
+ * `update(player, decision)` shows a decision of player 1 or 2, where `decision` is
+ * `{ action, report, tactic, elapsedMs, workers }` (`report` a wasm `SearchReport`, or
+ * `null` for tactics that do not search; `null` as the decision empties that side);
+ * `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
+ * `destroy()` removes the panel and stops observing resizes. `element` is the root.
+ * @param {HTMLElement} container
+ * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+ */
 export function renderInsight(container) {
   if (!container || typeof container.append !== 'function') throw new TypeError('renderInsight: container must be an element');
   const uid = ++instances;

@@ -1,32 +1,38 @@
-/// A teaching view of the SMCTS engine on a one-shot zero-sum matrix game: pick a game
-/// and a selection policy, press Run, and watch the exploitability of the engine's
-/// final mixed strategy fall (or not) as the iteration budget grows, and the row
-/// player's strategy settle on the exact Nash strategy.
-///
-/// The view does not run searches itself: `onRun` hands the integrator the matrix, the
-/// policy and a log-spaced schedule of budgets; the integrator runs one
-/// `matrixSearch(matrix, { policy, iterations, final: "mixed", seed })` per budget
-/// (in a worker) and feeds the results back with `showProgress` / `showResult`.
-///
-/// DOM is built with `createElement` + `textContent` only and carries no inline styles
-/// or handlers, so the view works under a strict Content-Security-Policy; the layout
-/// is `matrix-view.css` (which also gives the canvases their CSS size: it is required).
-/// Chart colours are read from the CSS custom properties `--fg --bg --muted --grid
-/// --accent --blue --red` at every draw, with light-theme fallbacks.
-///
-/// The pure helpers (schedule, log-scale ticks, formatting, point normalisation) are
-/// exported for the tests and for the integrator.
+/**
+ * A teaching view of the SMCTS engine on a one-shot zero-sum matrix game: pick a game
+ * and a selection policy, press Run, and watch the exploitability of the engine's
+ * final mixed strategy fall (or not) as the iteration budget grows, and the row
+ * player's strategy settle on the exact Nash strategy.
+ *
+ * The view does not run searches itself: `onRun` hands the integrator the matrix, the
+ * policy and a log-spaced schedule of budgets; the integrator runs one
+ * `matrixSearch(matrix, { policy, iterations, final: "mixed", seed })` per budget
+ * (in a worker) and feeds the results back with `showProgress` / `showResult`.
+ *
+ * DOM is built with `createElement` + `textContent` only and carries no inline styles
+ * or handlers, so the view works under a strict Content-Security-Policy; the layout
+ * is `matrix-view.css` (which also gives the canvases their CSS size: it is required).
+ * Chart colours are read from the CSS custom properties `--fg --bg --muted --grid
+ * --accent --blue --red` at every draw, with light-theme fallbacks.
+ *
+ * The pure helpers (schedule, log-scale ticks, formatting, point normalisation) are
+ * exported for the tests and for the integrator.
+ */
 
 const DASH = '\u2013'; // en dash: "no value"
 
-/// Exploitability is drawn on a log scale; zero (an exact equilibrium), tiny negative
-/// float noise and anything below this are drawn at this floor.
+/**
+ * Exploitability is drawn on a log scale; zero (an exact equilibrium), tiny negative
+ * float noise and anything below this are drawn at this floor.
+ */
 import { FALLBACK_THEME, readTheme, fitCanvas as fitChartCanvas } from './charts.js';
 
 export const LOG_FLOOR = 1e-6;
 
-/// The selection policies of `matrixSearch`, in the order of the picker (regret
-/// matching first: it is the one that provably converges to a Nash equilibrium).
+/**
+ * The selection policies of `matrixSearch`, in the order of the picker (regret
+ * matching first: it is the one that provably converges to a Nash equilibrium).
+ */
 export const MATRIX_POLICIES = Object.freeze([
   Object.freeze({ value: 'rm', label: 'Regret matching (RM)', short: 'RM' }),
   Object.freeze({ value: 'exp3', label: 'Exp3', short: 'Exp3' }),
@@ -35,7 +41,7 @@ export const MATRIX_POLICIES = Object.freeze([
   Object.freeze({ value: 'ucb1-tuned', label: 'UCB1-Tuned', short: 'UCB1-Tuned' }),
 ]);
 
-/// The iteration budgets of the picker; the default is the last (1e5).
+/** The iteration budgets of the picker; the default is the last (1e5). */
 export const MATRIX_ITERATIONS = Object.freeze([1000, 10000, 100000]);
 
 function deepFreeze(o) {
@@ -46,10 +52,12 @@ function deepFreeze(o) {
   return o;
 }
 
-/// The games of the picker. Every one is zero-sum: `matrix` holds the row player's
-/// payoffs and the column player receives their negative (the prisoner's dilemma is
-/// not zero-sum, so it has no place here). `note` is a one-line explanation for the
-/// panel; the exact Nash strategies come from the solver with each result.
+/**
+ * The games of the picker. Every one is zero-sum: `matrix` holds the row player's
+ * payoffs and the column player receives their negative (the prisoner's dilemma is
+ * not zero-sum, so it has no place here). `note` is a one-line explanation for the
+ * panel; the exact Nash strategies come from the solver with each result.
+ */
 export const MATRIX_PRESETS = deepFreeze({
   rps: {
     label: 'Rock-paper-scissors',
@@ -108,20 +116,22 @@ export const MATRIX_PRESETS = deepFreeze({
   },
 });
 
-/// The default game key.
+/** The default game key. */
 export const DEFAULT_PRESET = 'rps';
 
 // ---------------------------------------------------------------------------------
 // Pure helpers
 
-/// Log-spaced iteration budgets for a convergence curve: the 1-2-5 sequence
-/// `10, 20, 50, 100, 200, 500, ...` from `start` up to `maxIterations`, always ending
-/// with `maxIterations` itself (so the last point is the requested budget). Integers,
-/// strictly increasing. A budget below `start` gives `[maxIterations]`.
-/// @param {number} maxIterations  a whole number >= 1 (fractions are floored)
-/// @param {{ start?: number }} [opts]  smallest budget, default 10
-/// @returns {number[]}
-/// @throws {RangeError} when `maxIterations` is not a finite number >= 1
+/**
+ * Log-spaced iteration budgets for a convergence curve: the 1-2-5 sequence
+ * `10, 20, 50, 100, 200, 500, ...` from `start` up to `maxIterations`, always ending
+ * with `maxIterations` itself (so the last point is the requested budget). Integers,
+ * strictly increasing. A budget below `start` gives `[maxIterations]`.
+ * @param {number} maxIterations  a whole number >= 1 (fractions are floored)
+ * @param {{ start?: number }} [opts]  smallest budget, default 10
+ * @returns {number[]}
+ * @throws {RangeError} when `maxIterations` is not a finite number >= 1
+ */
 export function convergenceSchedule(maxIterations, { start = 10 } = {}) {
   const max = Math.floor(Number(maxIterations));
   if (typeof maxIterations !== 'number' || !Number.isFinite(max) || max < 1) {
@@ -140,24 +150,28 @@ export function convergenceSchedule(maxIterations, { start = 10 } = {}) {
   return out;
 }
 
-/// `v` for a log axis: finite values are clamped below at `floor` (zero and float
-/// noise such as -1e-17 become the floor); `NaN` for anything non-finite or missing.
-/// @param {unknown} v
-/// @param {number} [floor]
-/// @returns {number}
+/**
+ * `v` for a log axis: finite values are clamped below at `floor` (zero and float
+ * noise such as -1e-17 become the floor); `NaN` for anything non-finite or missing.
+ * @param {unknown} v
+ * @param {number} [floor]
+ * @returns {number}
+ */
 export function clampLog(v, floor = LOG_FLOOR) {
   if (typeof v !== 'number' || !Number.isFinite(v)) return NaN;
   return Math.max(v, floor);
 }
 
-/// A log-scale axis covering `[min, max]`: the domain `[lo, hi]` widened to whole
-/// decades, and the decade ticks inside it (every decade, or every 2nd, 3rd, ...
-/// decade when there would be more than `maxTicks`). A single value (`min == max`) is
-/// centred in a two-decade domain. Non-positive or non-finite input gives `null`.
-/// @param {number} min
-/// @param {number} max
-/// @param {number} [maxTicks]
-/// @returns {{ lo: number, hi: number, ticks: number[] } | null}
+/**
+ * A log-scale axis covering `[min, max]`: the domain `[lo, hi]` widened to whole
+ * decades, and the decade ticks inside it (every decade, or every 2nd, 3rd, ...
+ * decade when there would be more than `maxTicks`). A single value (`min == max`) is
+ * centred in a two-decade domain. Non-positive or non-finite input gives `null`.
+ * @param {number} min
+ * @param {number} max
+ * @param {number} [maxTicks]
+ * @returns {{ lo: number, hi: number, ticks: number[] } | null}
+ */
 export function logTicks(min, max, maxTicks = 8) {
   if (!(Number.isFinite(min) && Number.isFinite(max) && min > 0 && max > 0)) return null;
   if (min > max) [min, max] = [max, min];
@@ -175,26 +189,30 @@ export function logTicks(min, max, maxTicks = 8) {
   return { lo: decade(e0), hi: decade(e1), ticks };
 }
 
-/// 10^e without the float error of `10 ** -3` (0.0010000000000000002).
+/** 10^e without the float error of `10 ** -3` (0.0010000000000000002). */
 function decade(e) {
   return e >= 0 ? 10 ** e : Number(`1e${e}`);
 }
 
-/// Position of `v` in `[lo, hi]` on a log scale: 0 at `lo`, 1 at `hi` (outside that
-/// range below 0 or above 1); `NaN` for non-positive input.
-/// @param {number} v
-/// @param {number} lo
-/// @param {number} hi
-/// @returns {number}
+/**
+ * Position of `v` in `[lo, hi]` on a log scale: 0 at `lo`, 1 at `hi` (outside that
+ * range below 0 or above 1); `NaN` for non-positive input.
+ * @param {number} v
+ * @param {number} lo
+ * @param {number} hi
+ * @returns {number}
+ */
 export function logFraction(v, lo, hi) {
   if (!(v > 0 && lo > 0 && hi > lo)) return NaN;
   return (Math.log10(v) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo));
 }
 
-/// An iteration count for an axis or a label: 10, 200, "1k", "20k", "100k", "1M",
-/// "2.5M"; en dash when not finite.
-/// @param {number} n
-/// @returns {string}
+/**
+ * An iteration count for an axis or a label: 10, 200, "1k", "20k", "100k", "1M",
+ * "2.5M"; en dash when not finite.
+ * @param {number} n
+ * @returns {string}
+ */
 export function formatIterations(n) {
   if (typeof n !== 'number' || !Number.isFinite(n)) return DASH;
   const a = Math.abs(n);
@@ -206,10 +224,12 @@ export function formatIterations(n) {
   return sign + String(Math.round(a));
 }
 
-/// A decade tick of the exploitability axis: "1", "0.1", "0.01", "0.001" and, further
-/// out, "1e-4", "1e-6", "1e4"; any other value gets 2 significant digits.
-/// @param {number} v
-/// @returns {string}
+/**
+ * A decade tick of the exploitability axis: "1", "0.1", "0.01", "0.001" and, further
+ * out, "1e-4", "1e-6", "1e4"; any other value gets 2 significant digits.
+ * @param {number} v
+ * @returns {string}
+ */
 export function formatLogTick(v) {
   if (typeof v !== 'number' || !Number.isFinite(v) || v <= 0) return DASH;
   const e = Math.log10(v);
@@ -221,11 +241,13 @@ export function formatLogTick(v) {
   return String(+v.toPrecision(2));
 }
 
-/// An exploitability (payoff units) for the result line: 3 significant digits
-/// ("0.0147", "0.92", "1.23e-5"), "0" for an exact 0 (or float noise below 1e-12), en
-/// dash when not a finite number.
-/// @param {unknown} e
-/// @returns {string}
+/**
+ * An exploitability (payoff units) for the result line: 3 significant digits
+ * ("0.0147", "0.92", "1.23e-5"), "0" for an exact 0 (or float noise below 1e-12), en
+ * dash when not a finite number.
+ * @param {unknown} e
+ * @returns {string}
+ */
 export function formatExploitability(e) {
   if (typeof e !== 'number' || !Number.isFinite(e)) return DASH;
   if (Math.abs(e) < 1e-12) return '0';
@@ -236,48 +258,58 @@ export function formatExploitability(e) {
   return String(+e.toPrecision(3));
 }
 
-/// A probability as a percentage with one decimal ("33.3%"); en dash when not finite.
-/// @param {unknown} p
-/// @returns {string}
+/**
+ * A probability as a percentage with one decimal ("33.3%"); en dash when not finite.
+ * @param {unknown} p
+ * @returns {string}
+ */
 export function formatPercent(p) {
   if (typeof p !== 'number' || !Number.isFinite(p)) return DASH;
   const s = (p * 100).toFixed(1);
   return `${Object.is(+s, -0) ? '0.0' : s}%`;
 }
 
-/// A mixed strategy as "rock 33.4% · paper 33.2% · scissors 33.4%" (names default to
-/// 1, 2, ...); en dash for a missing strategy.
-/// @param {number[] | null | undefined} probs
-/// @param {string[]} [names]
-/// @returns {string}
+/**
+ * A mixed strategy as "rock 33.4% · paper 33.2% · scissors 33.4%" (names default to
+ * 1, 2, ...); en dash for a missing strategy.
+ * @param {number[] | null | undefined} probs
+ * @param {string[]} [names]
+ * @returns {string}
+ */
 export function formatStrategy(probs, names = []) {
   if (!Array.isArray(probs) || probs.length === 0) return DASH;
   return probs.map((p, i) => `${names[i] ?? String(i + 1)} ${formatPercent(p)}`).join(' \u00b7 ');
 }
 
-/// The payoff of a table cell: integers as is, other values with up to 3 decimals
-/// ("0.5", "-1", "0.333"); en dash for a bad entry.
-/// @param {unknown} v
-/// @returns {string}
+/**
+ * The payoff of a table cell: integers as is, other values with up to 3 decimals
+ * ("0.5", "-1", "0.333"); en dash for a bad entry.
+ * @param {unknown} v
+ * @returns {string}
+ */
 export function formatPayoff(v) {
   if (typeof v !== 'number' || !Number.isFinite(v)) return DASH;
   const s = String(+v.toFixed(3));
   return s === '-0' ? '0' : s.replace('-', '\u2212'); // a real minus sign reads better
 }
 
-/// The label of a policy value ("rm" -> "RM"); the value itself when unknown.
-/// @param {string} policy
-/// @returns {string}
+/**
+ * The label of a policy value ("rm" -> "RM"); the value itself when unknown.
+ * @param {string} policy
+ * @returns {string}
+ */
 export function policyLabel(policy) {
   return MATRIX_POLICIES.find((p) => p.value === policy)?.short ?? String(policy ?? '');
 }
 
-/// Checks a payoff matrix the way the wasm does (1 to 9 rows of equal length 1 to 9,
-/// finite numbers) and returns a copy, so that a bad preset fails here with a clear
-/// message rather than later inside a worker.
-/// @param {unknown} matrix
-/// @returns {number[][]}
-/// @throws {TypeError}
+/**
+ * Checks a payoff matrix the way the wasm does (1 to 9 rows of equal length 1 to 9,
+ * finite numbers) and returns a copy, so that a bad preset fails here with a clear
+ * message rather than later inside a worker.
+ * @param {unknown} matrix
+ * @returns {number[][]}
+ * @throws {TypeError}
+ */
 export function checkMatrix(matrix) {
   if (!Array.isArray(matrix) || matrix.length < 1 || matrix.length > 9) {
     throw new TypeError('matrix: expected 1 to 9 rows');
@@ -301,12 +333,14 @@ function numberArray(a) {
   return Array.isArray(a) ? a.map((v) => (typeof v === 'number' ? v : NaN)) : null;
 }
 
-/// Cleans the points the integrator passes: keeps objects with a finite positive
-/// `iterations`, sorts them by it (searches may finish out of order in a pool) and
-/// turns a missing or non-numeric field into `NaN` / `null`, so the charts and the
-/// result line never see `undefined`.
-/// @param {unknown} points
-/// @returns {{iterations: number, exploitability: number, row: number[] | null, col: number[] | null, value: number, nashRow: number[] | null, nashCol: number[] | null}[]}
+/**
+ * Cleans the points the integrator passes: keeps objects with a finite positive
+ * `iterations`, sorts them by it (searches may finish out of order in a pool) and
+ * turns a missing or non-numeric field into `NaN` / `null`, so the charts and the
+ * result line never see `undefined`.
+ * @param {unknown} points
+ * @returns {{iterations: number, exploitability: number, row: number[] | null, col: number[] | null, value: number, nashRow: number[] | null, nashCol: number[] | null}[]}
+ */
 export function normalizePoints(points) {
   if (!Array.isArray(points)) return [];
   return points
@@ -324,12 +358,14 @@ export function normalizePoints(points) {
     .sort((a, b) => a.iterations - b.iterations);
 }
 
-/// The log x domain of the charts: the iterations of the points and of the expected
-/// schedule (so the axis does not jump while progress arrives); `null` when there is
-/// nothing to show.
-/// @param {{iterations: number}[]} points  normalised points
-/// @param {number[]} [schedule]
-/// @returns {{ lo: number, hi: number, ticks: number[] } | null}
+/**
+ * The log x domain of the charts: the iterations of the points and of the expected
+ * schedule (so the axis does not jump while progress arrives); `null` when there is
+ * nothing to show.
+ * @param {{iterations: number}[]} points  normalised points
+ * @param {number[]} [schedule]
+ * @returns {{ lo: number, hi: number, ticks: number[] } | null}
+ */
 export function iterationDomain(points, schedule = []) {
   const xs = [...points.map((p) => p.iterations), ...(Array.isArray(schedule) ? schedule : [])]
     .filter((x) => Number.isFinite(x) && x > 0);
@@ -337,22 +373,26 @@ export function iterationDomain(points, schedule = []) {
   return logTicks(Math.min(...xs), Math.max(...xs));
 }
 
-/// The log y domain of the exploitability chart over the points' clamped
-/// exploitabilities; `null` when none is finite.
-/// @param {{exploitability: number}[]} points  normalised points
-/// @returns {{ lo: number, hi: number, ticks: number[] } | null}
+/**
+ * The log y domain of the exploitability chart over the points' clamped
+ * exploitabilities; `null` when none is finite.
+ * @param {{exploitability: number}[]} points  normalised points
+ * @returns {{ lo: number, hi: number, ticks: number[] } | null}
+ */
 export function exploitabilityDomain(points) {
   const ys = points.map((p) => clampLog(p.exploitability)).filter(Number.isFinite);
   if (ys.length === 0) return null;
   return logTicks(Math.min(...ys), Math.max(...ys), 6);
 }
 
-/// The result line: the row (and column) player's final strategy against the exact
-/// Nash strategy, the exploitability and the game's value, for the last (largest
-/// budget) of `points`. `running` marks an unfinished run.
-/// @param {unknown} points
-/// @param {{ rows?: string[], cols?: string[], policy?: string, running?: boolean }} [opts]
-/// @returns {string}
+/**
+ * The result line: the row (and column) player's final strategy against the exact
+ * Nash strategy, the exploitability and the game's value, for the last (largest
+ * budget) of `points`. `running` marks an unfinished run.
+ * @param {unknown} points
+ * @param {{ rows?: string[], cols?: string[], policy?: string, running?: boolean }} [opts]
+ * @returns {string}
+ */
 export function formatResult(points, { rows = [], cols = [], policy = '', running = false } = {}) {
   const pts = normalizePoints(points);
   if (pts.length === 0) return running ? 'Running\u2026' : 'Press Run to watch the search converge.';
@@ -368,9 +408,11 @@ export function formatResult(points, { rows = [], cols = [], policy = '', runnin
   return parts.join('; ');
 }
 
-/// A one-sentence text alternative of the exploitability chart.
-/// @param {unknown} points
-/// @returns {string}
+/**
+ * A one-sentence text alternative of the exploitability chart.
+ * @param {unknown} points
+ * @returns {string}
+ */
 export function describeConvergence(points) {
   const pts = normalizePoints(points);
   if (pts.length === 0) return 'Exploitability against iterations: no data yet.';
@@ -384,10 +426,12 @@ export function describeConvergence(points) {
     + `${formatIterations(b.iterations)} iterations.`;
 }
 
-/// A one-sentence text alternative of the strategy chart.
-/// @param {unknown} points
-/// @param {string[]} [rows]
-/// @returns {string}
+/**
+ * A one-sentence text alternative of the strategy chart.
+ * @param {unknown} points
+ * @param {string[]} [rows]
+ * @returns {string}
+ */
 export function describeStrategy(points, rows = []) {
   const pts = normalizePoints(points);
   if (pts.length === 0) return 'Row player strategy against iterations: no data yet.';
@@ -399,31 +443,37 @@ export function describeStrategy(points, rows = []) {
 // ---------------------------------------------------------------------------------
 // Theme and canvas
 
-/// Light-theme colours used when a CSS custom property is missing (the charts').
+/** Light-theme colours used when a CSS custom property is missing (the charts'). */
 export const FALLBACK_COLORS = FALLBACK_THEME;
 
-/// The chart colours from the CSS custom properties `--fg`, `--bg`, ... computed on
-/// `el`, with the charts' fallbacks (also without a DOM, as in Node) and its font.
-/// @param {Element | null | undefined} el
+/**
+ * The chart colours from the CSS custom properties `--fg`, `--bg`, ... computed on
+ * `el`, with the charts' fallbacks (also without a DOM, as in Node) and its font.
+ * @param {Element | null | undefined} el
+ */
 export function readColors(el) {
   return readTheme(el);
 }
 
-/// The colour of action `i` of the row player: blue, red, accent, then the text
-/// colours (the presets have at most 5 actions; beyond that the colours repeat and the
-/// legend tells them apart).
-/// @param {ReturnType<typeof readColors>} theme
-/// @param {number} i
-/// @returns {string}
+/**
+ * The colour of action `i` of the row player: blue, red, accent, then the text
+ * colours (the presets have at most 5 actions; beyond that the colours repeat and the
+ * legend tells them apart).
+ * @param {ReturnType<typeof readColors>} theme
+ * @param {number} i
+ * @returns {string}
+ */
 export function actionColor(theme, i) {
   const palette = [theme.blue, theme.red, theme.accent, theme.fg, theme.muted];
   return palette[((i % palette.length) + palette.length) % palette.length];
 }
 
-/// Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` (crisp on
-/// high-DPI screens) and returns the 2D context scaled to CSS pixels, or `null` when
-/// the canvas is not laid out (hidden, zero-sized) or has no 2D context.
-/// @param {HTMLCanvasElement} canvas
+/**
+ * Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` (crisp on
+ * high-DPI screens) and returns the 2D context scaled to CSS pixels, or `null` when
+ * the canvas is not laid out (hidden, zero-sized) or has no 2D context.
+ * @param {HTMLCanvasElement} canvas
+ */
 export function fitCanvas(canvas) {
   if (!canvas || !(canvas.clientWidth > 0 && canvas.clientHeight > 0)) return null;
   const fit = fitChartCanvas(canvas);
@@ -454,7 +504,7 @@ function emptyMessage(ctx, theme, width, height, text) {
   ctx.fillText(text, width / 2, height / 2);
 }
 
-/// Draws a chart title at the top left and returns where it ends (CSS px).
+/** Draws a chart title at the top left and returns where it ends (CSS px). */
 function title(ctx, theme, text, x) {
   setFont(ctx, theme, 12, '600');
   ctx.fillStyle = theme.fg;
@@ -467,16 +517,18 @@ function title(ctx, theme, text, x) {
 const LEGEND_ROW = 15; // CSS px per legend row
 const SWATCH = 20; // swatch line + gap before the text
 
-/// Places legend entries right-aligned: on the title's line when they all fit to the
-/// right of it, else on as many rows under the title as the width needs (a narrow
-/// screen or many actions). Returns each entry's `{ x, y }` (swatch start, text
-/// middle) and the y where the plot may start.
-/// @param {number[]} widths  text widths of the entries (CSS px)
-/// @param {number} titleEnd  x where the title ends
-/// @param {number} left  leftmost x the legend may use
-/// @param {number} right  rightmost x
-/// @param {number} plotTop  the plot's top when the legend shares the title's line
-/// @returns {{ positions: {x: number, y: number}[], top: number }}
+/**
+ * Places legend entries right-aligned: on the title's line when they all fit to the
+ * right of it, else on as many rows under the title as the width needs (a narrow
+ * screen or many actions). Returns each entry's `{ x, y }` (swatch start, text
+ * middle) and the y where the plot may start.
+ * @param {number[]} widths  text widths of the entries (CSS px)
+ * @param {number} titleEnd  x where the title ends
+ * @param {number} left  leftmost x the legend may use
+ * @param {number} right  rightmost x
+ * @param {number} plotTop  the plot's top when the legend shares the title's line
+ * @returns {{ positions: {x: number, y: number}[], top: number }}
+ */
 export function legendLayout(widths, titleEnd, left, right, plotTop) {
   const gap = 10;
   const sizes = widths.map((w) => SWATCH + (Number.isFinite(w) ? w : 0));
@@ -562,16 +614,18 @@ function frame(ctx, theme, plot) {
   ctx.stroke();
 }
 
-/// Draws the convergence chart on `canvas`: exploitability against iterations, both on
-/// log scales, as a line with a marker per point (a hollow marker where the value was
-/// clamped at `LOG_FLOOR`), with a dotted `1/sqrt(n)` guide from the first point for
-/// the rate regret matching is known to achieve. `schedule` fixes the x range while a
-/// run is in progress. Returns what was drawn, for the tests: `null` when the canvas
-/// is not laid out, else `{ markers, domain }`.
-/// @param {HTMLCanvasElement} canvas
-/// @param {unknown} points
-/// @param {{ schedule?: number[], title?: string }} [opts]
-/// @returns {{ markers: {x: number, y: number, clamped: boolean}[], domain: {x: object, y: object} | null } | null}
+/**
+ * Draws the convergence chart on `canvas`: exploitability against iterations, both on
+ * log scales, as a line with a marker per point (a hollow marker where the value was
+ * clamped at `LOG_FLOOR`), with a dotted `1/sqrt(n)` guide from the first point for
+ * the rate regret matching is known to achieve. `schedule` fixes the x range while a
+ * run is in progress. Returns what was drawn, for the tests: `null` when the canvas
+ * is not laid out, else `{ markers, domain }`.
+ * @param {HTMLCanvasElement} canvas
+ * @param {unknown} points
+ * @param {{ schedule?: number[], title?: string }} [opts]
+ * @returns {{ markers: {x: number, y: number, clamped: boolean}[], domain: {x: object, y: object} | null } | null}
+ */
 export function drawConvergence(canvas, points, opts = {}) {
   const fit = fitCanvas(canvas);
   if (!fit) return null;
@@ -689,15 +743,17 @@ function legendSwatch(ctx, item, x, y, theme) {
   ctx.fillText(item.text, x + 20, y);
 }
 
-/// Draws the row player's strategy against iterations (log x, probability 0..1): one
-/// solid line per action and, in the same colour, a dashed horizontal line at its
-/// exact Nash probability (from the last point's `nashRow`). Returns `null` when the
-/// canvas is not laid out, else `{ lines, nash }` (pixel polylines per action and the
-/// Nash line heights), for the tests.
-/// @param {HTMLCanvasElement} canvas
-/// @param {unknown} points
-/// @param {{ rows?: string[], schedule?: number[], title?: string }} [opts]
-/// @returns {{ lines: {x: number, y: number}[][], nash: number[] } | null}
+/**
+ * Draws the row player's strategy against iterations (log x, probability 0..1): one
+ * solid line per action and, in the same colour, a dashed horizontal line at its
+ * exact Nash probability (from the last point's `nashRow`). Returns `null` when the
+ * canvas is not laid out, else `{ lines, nash }` (pixel polylines per action and the
+ * Nash line heights), for the tests.
+ * @param {HTMLCanvasElement} canvas
+ * @param {unknown} points
+ * @param {{ rows?: string[], schedule?: number[], title?: string }} [opts]
+ * @returns {{ lines: {x: number, y: number}[][], nash: number[] } | null}
+ */
 export function drawStrategy(canvas, points, opts = {}) {
   const fit = fitCanvas(canvas);
   if (!fit) return null;
@@ -824,23 +880,25 @@ function resolvePreset(preset) {
   };
 }
 
-/// Builds the matrix-game panel in `container` (appended; `destroy()` removes it):
-/// game, policy and iteration pickers with a Run button, the payoff table, the
-/// exploitability chart (`data-testid="matrix-chart"`), the strategy chart
-/// (`data-testid="matrix-strategy"`) and the result line (`data-testid="matrix-result"`,
-/// whose `data-exploitability` is the last point's exploitability and `data-state` is
-/// `idle`, `running` or `done`).
-///
-/// Run calls `onRun({ matrix, policy, iterations, schedule, presetKey })` (a fresh
-/// copy of the matrix; `schedule = convergenceSchedule(iterations)`). The view does not
-/// set itself busy: the integrator calls `setBusy(true)` when it starts the searches
-/// and `setBusy(false)` when they end (busy disables the pickers and Run, so the game
-/// cannot change under a run). A sync throw or a rejected promise from `onRun` is
-/// shown in the result line (`data-state="error"`).
-///
-/// @param {HTMLElement} container
-/// @param {{ onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
-/// @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
+/**
+ * Builds the matrix-game panel in `container` (appended; `destroy()` removes it):
+ * game, policy and iteration pickers with a Run button, the payoff table, the
+ * exploitability chart (`data-testid="matrix-chart"`), the strategy chart
+ * (`data-testid="matrix-strategy"`) and the result line (`data-testid="matrix-result"`,
+ * whose `data-exploitability` is the last point's exploitability and `data-state` is
+ * `idle`, `running` or `done`).
+ *
+ * Run calls `onRun({ matrix, policy, iterations, schedule, presetKey })` (a fresh
+ * copy of the matrix; `schedule = convergenceSchedule(iterations)`). The view does not
+ * set itself busy: the integrator calls `setBusy(true)` when it starts the searches
+ * and `setBusy(false)` when they end (busy disables the pickers and Run, so the game
+ * cannot change under a run). A sync throw or a rejected promise from `onRun` is
+ * shown in the result line (`data-state="error"`).
+ *
+ * @param {HTMLElement} container
+ * @param {{ onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
+ * @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
+ */
 export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, policy = 'rm', iterations = 100000 } = {}) {
   if (!container || typeof container.appendChild !== 'function') {
     throw new TypeError('renderMatrixView: container must be an element');

@@ -1,57 +1,67 @@
-/// The playground's setup model and its URL-hash codec.
-///
-/// The whole setup of the page is one plain object (see `DEFAULT_SETUP`); the URL hash
-/// carries it so that a link reproduces the engagement. This module is pure (no DOM):
-/// it runs in the page, in workers and under plain `node`.
-///
-/// Units inside a setup are the core's: metres, m/s, radians, rad/s. The hash and the
-/// form show angles in degrees because people read degrees.
-///
-/// Every range below mirrors the core's validation (`src/aircraft.rs`,
-/// `src/rules.rs`, `src/runner.rs`, `src/api.rs`, `src/search/config.rs`,
-/// `src/tactics.rs`). The core validates again; these checks exist so that the page
-/// can name a bad field of a link or of the form before anything reaches the wasm.
+/**
+ * The playground's setup model and its URL-hash codec.
+ *
+ * The whole setup of the page is one plain object (see `DEFAULT_SETUP`); the URL hash
+ * carries it so that a link reproduces the engagement. This module is pure (no DOM):
+ * it runs in the page, in workers and under plain `node`.
+ *
+ * Units inside a setup are the core's: metres, m/s, radians, rad/s. The hash and the
+ * form show angles in degrees because people read degrees.
+ *
+ * Every range below mirrors the core's validation (`src/aircraft.rs`,
+ * `src/rules.rs`, `src/runner.rs`, `src/api.rs`, `src/search/config.rs`,
+ * `src/tactics.rs`). The core validates again; these checks exist so that the page
+ * can name a bad field of a link or of the form before anything reaches the wasm.
+ */
 
 // ---------------------------------------------------------------------------------
 // Units and number text
 
-/// Degrees to radians exactly as Rust's `f64::to_radians` computes it
-/// (`x * (PI / 180)`), so that 45 deg here is bit for bit the core's 45 deg.
+/**
+ * Degrees to radians exactly as Rust's `f64::to_radians` computes it
+ * (`x * (PI / 180)`), so that 45 deg here is bit for bit the core's 45 deg.
+ */
 const toRad = (deg) => deg * (Math.PI / 180);
-/// Radians to degrees as Rust's `f64::to_degrees` does (`x * (180 / PI)`).
+/** Radians to degrees as Rust's `f64::to_degrees` does (`x * (180 / PI)`). */
 const toDeg = (rad) => rad * (180 / Math.PI);
 
-/// Longest value (and tactic string) accepted, in characters.
+/** Longest value (and tactic string) accepted, in characters. */
 const MAX_VALUE_LENGTH = 200;
-/// Most hash entries read; the setup has 18 keys, so anything far beyond is junk.
+/** Most hash entries read; the setup has 18 keys, so anything far beyond is junk. */
 const MAX_ENTRIES = 64;
-/// Largest seed: JS numbers are exact integers up to 2^53 - 1 (the core's whole_number).
+/** Largest seed: JS numbers are exact integers up to 2^53 - 1 (the core's whole_number). */
 const MAX_SEED = Number.MAX_SAFE_INTEGER;
-/// The core's `MAX_K_GAME`.
+/** The core's `MAX_K_GAME`. */
 const MAX_K_GAME = 100000;
-/// The core's `MAX_POSITION` (m).
+/** The core's `MAX_POSITION` (m). */
 const MAX_POSITION = 1e6;
-/// Largest |heading| of a custom start, deg. The core wraps any finite heading, but
-/// wrapping loses all precision on huge values; a million degrees is ample.
+/**
+ * Largest |heading| of a custom start, deg. The core wraps any finite heading, but
+ * wrapping loses all precision on huge values; a million degrees is ample.
+ */
 const MAX_HEADING_DEG = 1e6;
 
-/// A decimal number as Rust's `f64::from_str` reads it (without inf / NaN, which the
-/// core refuses anyway): optional sign, digits with an optional point, exponent.
+/**
+ * A decimal number as Rust's `f64::from_str` reads it (without inf / NaN, which the
+ * core refuses anyway): optional sign, digits with an optional point, exponent.
+ */
 const NUMBER_RE = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
-/// An unsigned integer as Rust's `u64::from_str` reads it.
+/** An unsigned integer as Rust's `u64::from_str` reads it. */
 const INTEGER_RE = /^\+?\d+$/;
-/// A seed or game length in a link: plain digits.
+/** A seed or game length in a link: plain digits. */
 const DIGITS_RE = /^\d+$/;
 
-/// The shortest text that reads back as `x` (JS's own shortest round trip); -0 is 0.
+/** The shortest text that reads back as `x` (JS's own shortest round trip); -0 is 0. */
 function numText(x) {
   return Object.is(x, -0) ? '0' : String(x);
 }
 
-/// An angle (rad) as degrees for the hash and the form: at most 6 significant digits
-/// when that reads back within 1e-9 relative (so 45 deg stays "45", not
-/// "45.00000000000001"), else the shortest text that reads back exactly, else full
-/// precision.
+/**
+ * An angle (rad) as degrees for the hash and the form: at most 6 significant digits
+ * when that reads back within 1e-9 relative (so 45 deg stays "45", not
+ * "45.00000000000001"), else the shortest text that reads back exactly, else full
+ * precision.
+ */
 function angleText(rad) {
   if (typeof rad !== 'number' || !Number.isFinite(rad)) return String(rad);
   if (rad === 0) return '0';
@@ -74,7 +84,7 @@ function angleText(rad) {
   return numText(deg);
 }
 
-/// The double `n` ulps above (n > 0) or below `x` (x finite, non-zero).
+/** The double `n` ulps above (n > 0) or below `x` (x finite, non-zero). */
 function nextUlp(x, n) {
   const f = new Float64Array([x]);
   const b = new BigInt64Array(f.buffer);
@@ -84,17 +94,17 @@ function nextUlp(x, n) {
   return f[0];
 }
 
-/// A bound for a message: few digits, as people read it.
+/** A bound for a message: few digits, as people read it. */
 function boundText(x) {
   return numText(Number(x.toPrecision(7)));
 }
 
-/// An angle (rad) in degrees for a message (a bound, a limit): 7 significant digits.
+/** An angle (rad) in degrees for a message (a bound, a limit): 7 significant digits. */
 function degText(rad) {
   return Number.isFinite(rad) ? boundText(toDeg(rad)) : String(rad);
 }
 
-/// "[0, 1]", "(0, 10000]", ">= 0" ... from the bounds (null = unbounded).
+/** "[0, 1]", "(0, 10000]", ">= 0" ... from the bounds (null = unbounded). */
 function intervalText(lo, hi, loOpen, hiOpen) {
   if (hi === null) return `${loOpen ? '>' : '>='} ${boundText(lo)}`;
   if (lo === null) return `${hiOpen ? '<' : '<='} ${boundText(hi)}`;
@@ -108,20 +118,22 @@ function inRange(v, lo, hi, loOpen, hiOpen) {
   return true;
 }
 
-/// A value for a message: quoted, control characters escaped, long values cut.
+/** A value for a message: quoted, control characters escaped, long values cut. */
 function shown(value) {
   const s = typeof value === 'string' ? value : String(value);
   const cut = s.length > 60 ? `${s.slice(0, 60)}…` : s;
   return JSON.stringify(cut);
 }
 
-/// `key = "value" is not allowed: rule`, the core's wording.
+/** `key = "value" is not allowed: rule`, the core's wording. */
 function notAllowed(key, value, rule) {
   return `${key} = ${shown(value)} is not allowed: ${rule}`;
 }
 
-/// An error thrown by the tactic parser; `key` is the option (or "kind") at fault, so
-/// that a form can put the message next to the right field.
+/**
+ * An error thrown by the tactic parser; `key` is the option (or "kind") at fault, so
+ * that a form can put the message next to the right field.
+ */
 function tacticError(key, message) {
   const e = new Error(message);
   e.key = key;
@@ -139,13 +151,15 @@ function deepFreeze(o) {
 // ---------------------------------------------------------------------------------
 // Tactics
 
-/// Every tactic kind the page offers, in menu order (the core's `Tactic::NAMES` plus
-/// `smcts-eg`, which the core also reads).
+/**
+ * Every tactic kind the page offers, in menu order (the core's `Tactic::NAMES` plus
+ * `smcts-eg`, which the core also reads).
+ */
 export const TACTIC_KINDS = Object.freeze([
   'hold', 'random', 'greedy', 'mg', 'mg2', 'mg3', 'smcts', 'smcts-g', 'smcts-m', 'smcts-eg',
 ]);
 
-/// A short label and one-line help per tactic kind, for menus and descriptions.
+/** A short label and one-line help per tactic kind, for menus and descriptions. */
 export const TACTIC_INFO = deepFreeze({
   hold: { label: 'Hold', help: 'Never rolls: keeps its bank (a fixed turn or a straight line).' },
   random: { label: 'Random', help: 'Picks left, hold or right uniformly at random.' },
@@ -160,11 +174,11 @@ export const TACTIC_INFO = deepFreeze({
 });
 
 const SMCTS_KINDS = new Set(['smcts', 'smcts-g', 'smcts-m', 'smcts-eg']);
-/// The playout each SMCTS kind names (the core derives the name from the playout).
+/** The playout each SMCTS kind names (the core derives the name from the playout). */
 const KIND_PLAYOUT = { smcts: 'random', 'smcts-g': 'greedy', 'smcts-m': 'matrix', 'smcts-eg': 'epsilon-greedy' };
 const PLAYOUT_KIND = { random: 'smcts', greedy: 'smcts-g', matrix: 'smcts-m', 'epsilon-greedy': 'smcts-eg' };
 
-/// Each selection policy's parameters and their defaults (`SelectionPolicy::from_name`).
+/** Each selection policy's parameters and their defaults (`SelectionPolicy::from_name`). */
 const POLICY_PARAMS = {
   ucb1: { c: 0.2 },
   thompson: { c1: 1, c2: 1 },
@@ -185,25 +199,27 @@ const FINAL_ALIASES = {
   max: 'max', robust: 'robust', 'robust-max': 'robust-max', robustmax: 'robust-max',
   secure: 'secure', mixed: 'mixed', nash: 'nash',
 };
-/// Alternative option names the core reads (`Tactic::with_option`).
+/** Alternative option names the core reads (`Tactic::with_option`). */
 const OPTION_ALIASES = {
   exploration: 'explore', 'final-move': 'final', gamma: 'discount', 'k-sim': 'horizon',
 };
 const DEFAULT_EPSILON = 0.1;
 const DEFAULT_SECURE_A = 1;
 
-/// The SMCTS options, in canonical order: the form is generated from this table and
-/// `formatTactic` writes keys in this order. Each entry: `key` (the core's option
-/// name), `type` ("enum" | "number" | "integer" | "boolean"), `values` (enums),
-/// `min`/`max` with `minOpen`/`maxOpen` (numbers; null = unbounded), `default` (null =
-/// not set), `defaults` (per-policy or per-kind defaults where they differ), `when`
-/// (the option applies only while these enum options have one of these values),
-/// `group` (for layout), `label`, `unit`, `help`.
-///
-/// The budget keys come as iterations, time-ms, nodes: the core resets the paper
-/// budget (nodes = 9) when the first budget key is set, so writing nodes last is the
-/// only order in which every budget reads back as written (`nodes=9` first would be
-/// undone by a following `iterations=...`).
+/**
+ * The SMCTS options, in canonical order: the form is generated from this table and
+ * `formatTactic` writes keys in this order. Each entry: `key` (the core's option
+ * name), `type` ("enum" | "number" | "integer" | "boolean"), `values` (enums),
+ * `min`/`max` with `minOpen`/`maxOpen` (numbers; null = unbounded), `default` (null =
+ * not set), `defaults` (per-policy or per-kind defaults where they differ), `when`
+ * (the option applies only while these enum options have one of these values),
+ * `group` (for layout), `label`, `unit`, `help`.
+ *
+ * The budget keys come as iterations, time-ms, nodes: the core resets the paper
+ * budget (nodes = 9) when the first budget key is set, so writing nodes last is the
+ * only order in which every budget reads back as written (`nodes=9` first would be
+ * undone by a following `iterations=...`).
+ */
 export const SMCTS_OPTIONS = deepFreeze([
   {
     key: 'policy', type: 'enum', values: ['ucb1', 'thompson', 'ucb1-tuned', 'exp3', 'rm'],
@@ -289,8 +305,10 @@ export const SMCTS_OPTIONS = deepFreeze([
 const OPTION_BY_KEY = new Map(SMCTS_OPTIONS.map((o) => [o.key, o]));
 const OPTION_KEYS_TEXT = SMCTS_OPTIONS.map((o) => o.key).join(', ');
 
-/// The full configuration of an SMCTS kind's paper preset (`SearchConfig::PAPER_M`
-/// with the kind's playout).
+/**
+ * The full configuration of an SMCTS kind's paper preset (`SearchConfig::PAPER_M`
+ * with the kind's playout).
+ */
 function kindConfig(kind) {
   const playout = KIND_PLAYOUT[kind];
   return {
@@ -311,7 +329,7 @@ function budgetIsPaper(b) {
   return b.nodes === 9 && b.iterations === null && b.timeMs === null;
 }
 
-/// A kind name (`mg-2`, `MG2`, ...) to its canonical kind, or throws.
+/** A kind name (`mg-2`, `MG2`, ...) to its canonical kind, or throws. */
 function kindOf(name) {
   const t = name.trim();
   if (TACTIC_KINDS.includes(t)) return t;
@@ -333,7 +351,7 @@ function enumValue(key, value, aliases, values) {
   throw tacticError(key, notAllowed(key, value, `must be one of ${values.join(', ')}`));
 }
 
-/// A number option from text (read like the core's `f64` parse) or from a JS number.
+/** A number option from text (read like the core's `f64` parse) or from a JS number. */
 function numberValue(spec, value) {
   let v;
   if (typeof value === 'number') v = value;
@@ -362,10 +380,12 @@ function boolValue(key, value) {
   throw tacticError(key, notAllowed(key, value, 'must be true or false'));
 }
 
-/// Applies one option to a configuration, in place, exactly as the core's
-/// `Tactic::with_option` does (so the order of options matters as it does there:
-/// `policy=` resets the policy's parameters, `epsilon=` switches to epsilon-greedy
-/// playouts, `a=` to the secure final move, the first budget key drops the paper budget).
+/**
+ * Applies one option to a configuration, in place, exactly as the core's
+ * `Tactic::with_option` does (so the order of options matters as it does there:
+ * `policy=` resets the policy's parameters, `epsilon=` switches to epsilon-greedy
+ * playouts, `a=` to the secure final move, the first budget key drops the paper budget).
+ */
 function applyOption(cfg, rawKey, value) {
   let key = String(rawKey).trim().toLowerCase().replaceAll('_', '-');
   if (Object.hasOwn(OPTION_ALIASES, key)) key = OPTION_ALIASES[key];
@@ -421,7 +441,7 @@ function applyOption(cfg, rawKey, value) {
   }
 }
 
-/// The options of a configuration that differ from its kind's preset, in table order.
+/** The options of a configuration that differ from its kind's preset, in table order. */
 function configOptions(cfg) {
   const o = {};
   if (cfg.policy !== 'ucb1') o.policy = cfg.policy;
@@ -449,16 +469,18 @@ function optionsText(options) {
     .join(',');
 }
 
-/// Reads a tactic in the core's syntax (`smcts-m:policy=rm,iterations=500`, any case,
-/// spaces allowed around names and values) into `{ kind, options }`, the canonical
-/// form: `kind` is one of `TACTIC_KINDS` (for SMCTS it follows the playout, as the
-/// core names it: `smcts-m:playout=random` is `smcts`), `options` holds only the SMCTS
-/// options that differ from the kind's paper preset, keyed as in `SMCTS_OPTIONS`
-/// (`"time-ms"`), numbers as numbers, `reuse` as a boolean.
-/// Throws an `Error` naming the problem (its `key` property is the option at fault, or
-/// "kind"); options are applied left to right, with the core's rules.
-/// @param {string} text
-/// @returns {{ kind: string, options: Record<string, string | number | boolean> }}
+/**
+ * Reads a tactic in the core's syntax (`smcts-m:policy=rm,iterations=500`, any case,
+ * spaces allowed around names and values) into `{ kind, options }`, the canonical
+ * form: `kind` is one of `TACTIC_KINDS` (for SMCTS it follows the playout, as the
+ * core names it: `smcts-m:playout=random` is `smcts`), `options` holds only the SMCTS
+ * options that differ from the kind's paper preset, keyed as in `SMCTS_OPTIONS`
+ * (`"time-ms"`), numbers as numbers, `reuse` as a boolean.
+ * Throws an `Error` naming the problem (its `key` property is the option at fault, or
+ * "kind"); options are applied left to right, with the core's rules.
+ * @param {string} text
+ * @returns {{ kind: string, options: Record<string, string | number | boolean> }}
+ */
 export function parseTactic(text) {
   if (typeof text !== 'string') throw tacticError('kind', 'a tactic must be a string');
   if (text.length > MAX_VALUE_LENGTH) {
@@ -484,14 +506,16 @@ export function parseTactic(text) {
   return { kind: PLAYOUT_KIND[cfg.playout], options: configOptions(cfg) };
 }
 
-/// The canonical string of a tactic: `kind` alone when no option differs from the
-/// kind's preset, else `kind:key=value,...` with keys in `SMCTS_OPTIONS` order.
-/// `options` may hold typed values or text (as a form gives them); `null`,
-/// `undefined` and "" mean "not set". The options are applied in table order with
-/// the core's rules, so an option that does not apply (e.g. `c` with policy
-/// thompson, any option on a non-SMCTS kind) throws, like `parseTactic`.
-/// @param {{ kind: string, options?: Record<string, unknown> }} tactic
-/// @returns {string}
+/**
+ * The canonical string of a tactic: `kind` alone when no option differs from the
+ * kind's preset, else `kind:key=value,...` with keys in `SMCTS_OPTIONS` order.
+ * `options` may hold typed values or text (as a form gives them); `null`,
+ * `undefined` and "" mean "not set". The options are applied in table order with
+ * the core's rules, so an option that does not apply (e.g. `c` with policy
+ * thompson, any option on a non-SMCTS kind) throws, like `parseTactic`.
+ * @param {{ kind: string, options?: Record<string, unknown> }} tactic
+ * @returns {string}
+ */
 export function formatTactic({ kind, options = {} } = {}) {
   if (typeof kind !== 'string') throw tacticError('kind', 'a tactic needs a string kind');
   const k = kindOf(kind.toLowerCase());
@@ -520,7 +544,7 @@ export function formatTactic({ kind, options = {} } = {}) {
   return text === '' ? name : `${name}:${text}`;
 }
 
-/// The canonical text of a tactic string, or the string itself if it does not parse.
+/** The canonical text of a tactic string, or the string itself if it does not parse. */
 function canonicalTactic(text) {
   try {
     return formatTactic(parseTactic(text));
@@ -553,9 +577,11 @@ function caseSetup(name, p1, aircraft1, aircraft2) {
   };
 }
 
-/// The paper's cases (Table 3), each with seed 1: I MG vs MG; II SMCTS-M vs MG;
-/// III the same with aircraft 2's roll rate halved (22.5 deg/s); IV with aircraft
-/// 1's halved. Paper win set, checks after every substep, K_game = 70.
+/**
+ * The paper's cases (Table 3), each with seed 1: I MG vs MG; II SMCTS-M vs MG;
+ * III the same with aircraft 2's roll rate halved (22.5 deg/s); IV with aircraft
+ * 1's halved. Paper win set, checks after every substep, K_game = 70.
+ */
 export const CASES = deepFreeze({
   I: caseSetup('I', 'mg', PAPER_AIRCRAFT(), PAPER_AIRCRAFT()),
   II: caseSetup('II', 'smcts-m', PAPER_AIRCRAFT(), PAPER_AIRCRAFT()),
@@ -564,11 +590,13 @@ export const CASES = deepFreeze({
 });
 const CASE_NAMES = Object.freeze(['I', 'II', 'III', 'IV']);
 
-/// The page's default: case II with seed 1.
+/** The page's default: case II with seed 1. */
 export const DEFAULT_SETUP = CASES.II;
 
-/// A deep copy of a setup (only the setup's own fields; frozen input gives a mutable copy).
-/// @param {object} s
+/**
+ * A deep copy of a setup (only the setup's own fields; frozen input gives a mutable copy).
+ * @param {object} s
+ */
 export function cloneSetup(s) {
   const air = (a) => ({ speed: a?.speed, rollRate: a?.rollRate, bankMax: a?.bankMax });
   const start = (t) => (t ? { x: t.x, y: t.y, heading: t.heading, bank: t.bank } : null);
@@ -597,10 +625,12 @@ function isSeed(x) {
   return Number.isInteger(x) && x >= 0 && x <= MAX_SEED;
 }
 
-/// A fresh setup of a paper case ("I", "II", "III" or "IV") with the given seed
-/// (default 1). Throws a `RangeError` on an unknown case or a bad seed.
-/// @param {string} caseName
-/// @param {number} [seed]
+/**
+ * A fresh setup of a paper case ("I", "II", "III" or "IV") with the given seed
+ * (default 1). Throws a `RangeError` on an unknown case or a bad seed.
+ * @param {string} caseName
+ * @param {number} [seed]
+ */
 export function presetSetup(caseName, seed = 1) {
   const name = typeof caseName === 'string' ? caseName.trim().toUpperCase() : '';
   if (!CASE_NAMES.includes(name)) {
@@ -617,9 +647,11 @@ function startText(t) {
   return `${numText(t.x)},${numText(t.y)},${angleText(t.heading)},${angleText(t.bank)}`;
 }
 
-/// A number field of the setup: hash key, where it lives, its unit in the hash and the
-/// form, and the core's range (in the core's units, so angles are checked in radians
-/// after conversion, exactly as the core would see them).
+/**
+ * A number field of the setup: hash key, where it lives, its unit in the hash and the
+ * form, and the core's range (in the core's units, so angles are checked in radians
+ * after conversion, exactly as the core would see them).
+ */
 function numberField(key, label, unit, get, set, range, extra = {}) {
   return { key, label, unit, type: extra.angle ? 'angle' : 'number', get, set, ...range, ...extra };
 }
@@ -658,13 +690,15 @@ const FIELD_LIST = [
     RANGE(0, 1, false, false), { help: "Weight of the range term in the shaped reward that playouts and MG score (Eqs. 8-9; the paper's 0.5)." }),
 ];
 const FIELDS = new Map(FIELD_LIST.map((f) => [f.key, f]));
-/// The hash keys in their stable order.
+/** The hash keys in their stable order. */
 const HASH_KEYS = FIELD_LIST.map((f) => f.key);
 
-/// The setup's fields, in hash order, for forms and docs: `key` (the hash key),
-/// `label`, `unit` (as in the hash and the form: degrees for angles), `type`
-/// ("tactic" | "number" | "angle" | "integer" | "enum" | "start"), `values` (enums),
-/// `min`/`max`/`minOpen`/`maxOpen` (in the form's units; null = unbounded), `help`.
+/**
+ * The setup's fields, in hash order, for forms and docs: `key` (the hash key),
+ * `label`, `unit` (as in the hash and the form: degrees for angles), `type`
+ * ("tactic" | "number" | "angle" | "integer" | "enum" | "start"), `values` (enums),
+ * `min`/`max`/`minOpen`/`maxOpen` (in the form's units; null = unbounded), `help`.
+ */
 export const SETUP_FIELDS = deepFreeze(FIELD_LIST.map((f) => {
   const d = { key: f.key, label: f.label, unit: f.unit, type: f.type, help: f.help ?? '' };
   if (f.values) d.values = [...f.values];
@@ -683,10 +717,12 @@ function rangeRule(f) {
   return f.unit && f.type !== 'integer' ? `${r} ${f.unit}` : r;
 }
 
-/// The text of one field as the hash and the form write it ("" for no start / no case).
-/// @param {object} setup
-/// @param {string} key a hash key (see `SETUP_FIELDS`)
-/// @returns {string}
+/**
+ * The text of one field as the hash and the form write it ("" for no start / no case).
+ * @param {object} setup
+ * @param {string} key a hash key (see `SETUP_FIELDS`)
+ * @returns {string}
+ */
 export function fieldText(setup, key) {
   const f = FIELDS.get(key);
   if (!f) throw new RangeError(`${shown(String(key))} is not a setup key`);
@@ -705,7 +741,7 @@ export function fieldText(setup, key) {
   }
 }
 
-/// Reads one field's text into the core's units, or returns `{ rule }`.
+/** Reads one field's text into the core's units, or returns `{ rule }`. */
 function parseField(f, text, setup) {
   const t = text.trim();
   switch (f.type) {
@@ -750,7 +786,7 @@ function parseField(f, text, setup) {
   }
 }
 
-/// The cross-field rule a setup breaks, for the keys it involves, or null.
+/** The cross-field rule a setup breaks, for the keys it involves, or null. */
 function crossRule(s, key) {
   const w = s.winSet;
   if ((key === 'dmin' || key === 'dmax') && !(w.dMax > w.dMin)) {
@@ -781,10 +817,12 @@ function errorOf(key, value, message) {
   };
 }
 
-/// Which paper case a setup is, whatever its seed (compared field by field as the
-/// hash writes them), or null. A custom start is never a case.
-/// @param {object} setup
-/// @returns {"I" | "II" | "III" | "IV" | null}
+/**
+ * Which paper case a setup is, whatever its seed (compared field by field as the
+ * hash writes them), or null. A custom start is never a case.
+ * @param {object} setup
+ * @returns {"I" | "II" | "III" | "IV" | null}
+ */
 export function matchCase(setup) {
   for (const name of CASE_NAMES) {
     if (HASH_KEYS.every((k) => k === 'case' || k === 'seed' || fieldText(setup, k) === fieldText(CASES[name], k))) {
@@ -794,16 +832,18 @@ export function matchCase(setup) {
   return null;
 }
 
-/// Sets one field from its text in the form's units (degrees for angles) and returns
-/// `{ setup, error }`: a new setup with the field set and `case` reset to null, or the
-/// setup unchanged (a copy) with `error = { key, value, message }`. The field is
-/// checked alone and against the rest of the setup (d_max > d_min, bearing + angle-off,
-/// a custom start's bank). `s1`/`s2` take "x,y,headingDeg,bankDeg" and need the other
-/// start set already; "" for either clears both (starts drawn from the seed).
-/// @param {object} setup
-/// @param {string} key
-/// @param {string} text
-/// @returns {{ setup: object, error: null | { key: string, value: string, message: string } }}
+/**
+ * Sets one field from its text in the form's units (degrees for angles) and returns
+ * `{ setup, error }`: a new setup with the field set and `case` reset to null, or the
+ * setup unchanged (a copy) with `error = { key, value, message }`. The field is
+ * checked alone and against the rest of the setup (d_max > d_min, bearing + angle-off,
+ * a custom start's bank). `s1`/`s2` take "x,y,headingDeg,bankDeg" and need the other
+ * start set already; "" for either clears both (starts drawn from the seed).
+ * @param {object} setup
+ * @param {string} key
+ * @param {string} text
+ * @returns {{ setup: object, error: null | { key: string, value: string, message: string } }}
+ */
 export function setField(setup, key, text) {
   const s = cloneSetup(setup);
   const f = FIELDS.get(key);
@@ -831,9 +871,11 @@ export function setField(setup, key, text) {
   return { setup: next, error: null };
 }
 
-/// Checks a whole setup the way the core will, and returns every problem as
-/// `{ key, value, message }` (empty when the setup is valid). Never throws.
-/// @param {object} setup
+/**
+ * Checks a whole setup the way the core will, and returns every problem as
+ * `{ key, value, message }` (empty when the setup is valid). Never throws.
+ * @param {object} setup
+ */
 export function validateSetup(setup) {
   const errors = [];
   if (!setup || typeof setup !== 'object') return [errorOf('', '', 'the setup must be an object')];
@@ -897,14 +939,16 @@ export function validateSetup(setup) {
 // ---------------------------------------------------------------------------------
 // The hash codec
 
-/// The setup as a URL hash (without '#'): URLSearchParams syntax, only the fields that
-/// differ from the default (or, when the setup is a paper case with another seed, from
-/// that case, which `case=` then names), keys in the stable order
-/// `case, p1, p2, v1, roll1, bank1, v2, roll2, bank2, dmin, dmax, psi, phi, check, s1,
-/// s2, seed, k`. Angles are in degrees; `s1`/`s2` are `x,y,headingDeg,bankDeg`. The
-/// setup's own `case` field is ignored: the hash names the case the values are.
-/// @param {object} setup
-/// @returns {string}
+/**
+ * The setup as a URL hash (without '#'): URLSearchParams syntax, only the fields that
+ * differ from the default (or, when the setup is a paper case with another seed, from
+ * that case, which `case=` then names), keys in the stable order
+ * `case, p1, p2, v1, roll1, bank1, v2, roll2, bank2, dmin, dmax, psi, phi, check, s1,
+ * s2, seed, k`. Angles are in degrees; `s1`/`s2` are `x,y,headingDeg,bankDeg`. The
+ * setup's own `case` field is ignored: the hash names the case the values are.
+ * @param {object} setup
+ * @returns {string}
+ */
 export function encodeHash(setup) {
   const c = matchCase(setup);
   const isDefault = c === DEFAULT_SETUP.case && fieldText(setup, 'seed') === fieldText(DEFAULT_SETUP, 'seed');
@@ -921,21 +965,23 @@ export function encodeHash(setup) {
   return new URLSearchParams(pairs).toString();
 }
 
-/// Reads a URL hash (with or without the leading '#') into `{ setup, errors }`. Starts
-/// from the preset of `case=` if given, else from `DEFAULT_SETUP`, then applies the
-/// other keys. Every unknown key, repeated key, over-long value (> 200 characters) or
-/// bad value is reported in `errors` as `{ key, value, message }` and skipped; the
-/// message names the key and the rule. Starts go in pairs (s1 and s2, or neither).
-/// The result's `case` is the paper case its values are, if any. Never throws.
-///
-/// `check(setup)`, when given, is the core's verdict on a whole setup: its refusal (a
-/// message) or null. The page's ranges above are only a first reading; a setup the
-/// core refuses is taken apart: the given keys are applied one at a time (the starts
-/// as a pair), and each one the core refuses is reported, with the core's reason, and
-/// left at its default, so that what comes back always passes `check`.
-/// @param {string} hash
-/// @param {{ check?: (setup: object) => string | null }} [options]
-/// @returns {{ setup: object, errors: Array<{ key: string, value: string, message: string }> }}
+/**
+ * Reads a URL hash (with or without the leading '#') into `{ setup, errors }`. Starts
+ * from the preset of `case=` if given, else from `DEFAULT_SETUP`, then applies the
+ * other keys. Every unknown key, repeated key, over-long value (> 200 characters) or
+ * bad value is reported in `errors` as `{ key, value, message }` and skipped; the
+ * message names the key and the rule. Starts go in pairs (s1 and s2, or neither).
+ * The result's `case` is the paper case its values are, if any. Never throws.
+ *
+ * `check(setup)`, when given, is the core's verdict on a whole setup: its refusal (a
+ * message) or null. The page's ranges above are only a first reading; a setup the
+ * core refuses is taken apart: the given keys are applied one at a time (the starts
+ * as a pair), and each one the core refuses is reported, with the core's reason, and
+ * left at its default, so that what comes back always passes `check`.
+ * @param {string} hash
+ * @param {{ check?: (setup: object) => string | null }} [options]
+ * @returns {{ setup: object, errors: Array<{ key: string, value: string, message: string }> }}
+ */
 export function decodeHash(hash, { check } = {}) {
   const errors = [];
   let text = typeof hash === 'string' ? hash : '';
@@ -1018,9 +1064,11 @@ export function decodeHash(hash, { check } = {}) {
   return { setup: checked, errors };
 }
 
-/// `setup` if `check` accepts it; else `base` with the keys of `applied` set one at a
-/// time as in `setup`, each kept only if `check` still accepts the result. Every key
-/// dropped is added to `errors`.
+/**
+ * `setup` if `check` accepts it; else `base` with the keys of `applied` set one at a
+ * time as in `setup`, each kept only if `check` still accepts the result. Every key
+ * dropped is added to `errors`.
+ */
 function coreChecked(setup, base, applied, given, check, errors) {
   const verdict = (s) => {
     try {
@@ -1067,7 +1115,7 @@ function coreChecked(setup, base, applied, given, check, errors) {
   return t;
 }
 
-/// The keys set together with `key`: the starts go in pairs.
+/** The keys set together with `key`: the starts go in pairs. */
 const pairOf = (key) => (key === 's1' ? ['s1', 's2'] : [key]);
 
 // ---------------------------------------------------------------------------------
@@ -1076,9 +1124,11 @@ const pairOf = (key) => (key === 's1' ? ['s1', 's2'] : [key]);
 const aircraftConfig = (a) => ({ speed: a.speed, rollRate: a.rollRate, bankMax: a.bankMax });
 const winSetConfig = (w) => ({ dMin: w.dMin, dMax: w.dMax, bearingMax: w.bearingMax, angleOffMax: w.angleOffMax });
 
-/// The wasm `EngagementConfig` of a setup: `{ aircraft1, aircraft2, rules: { winSet,
-/// check }, start1?, start2?, seed, kGame }` (starts only when both are set).
-/// @param {object} setup
+/**
+ * The wasm `EngagementConfig` of a setup: `{ aircraft1, aircraft2, rules: { winSet,
+ * check }, start1?, start2?, seed, kGame }` (starts only when both are set).
+ * @param {object} setup
+ */
 export function toEngagementConfig(setup) {
   const c = {
     aircraft1: aircraftConfig(setup.aircraft1),
@@ -1094,10 +1144,12 @@ export function toEngagementConfig(setup) {
   return c;
 }
 
-/// The wasm `StudyConfig` of a setup for `games` games: `{ p1, p2, aircraft1,
-/// aircraft2, winSet, check, kGame, games, seed }` (a study draws its own starts).
-/// @param {object} setup
-/// @param {number} games
+/**
+ * The wasm `StudyConfig` of a setup for `games` games: `{ p1, p2, aircraft1,
+ * aircraft2, winSet, check, kGame, games, seed }` (a study draws its own starts).
+ * @param {object} setup
+ * @param {number} games
+ */
 export function toStudyConfig(setup, games) {
   return {
     p1: canonicalTactic(setup.p1),
@@ -1118,10 +1170,12 @@ function tacticLabel(text) {
   return Object.hasOwn(TACTIC_INFO, canon) ? TACTIC_INFO[canon].label : canon;
 }
 
-/// A short label: "Case II: SMCTS-M vs MG, seed 3" for a paper case, else
-/// "custom: smcts-m:policy=rm vs mg3".
-/// @param {object} setup
-/// @returns {string}
+/**
+ * A short label: "Case II: SMCTS-M vs MG, seed 3" for a paper case, else
+ * "custom: smcts-m:policy=rm vs mg3".
+ * @param {object} setup
+ * @returns {string}
+ */
 export function describeSetup(setup) {
   const c = matchCase(setup);
   if (c) return `Case ${c}: ${tacticLabel(setup.p1)} vs ${tacticLabel(setup.p2)}, seed ${fieldText(setup, 'seed')}`;
