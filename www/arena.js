@@ -15,6 +15,8 @@
  * (positive bank) looks like a right turn.
  */
 
+import { readTheme, pixelRatio } from './canvas.js';
+
 /** Numbers per substep in a track: `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`. */
 export const STRIDE = 9;
 
@@ -692,7 +694,7 @@ export class Arena {
     const c = this.#canvas;
     const w = c.clientWidth;
     const h = c.clientHeight;
-    const dpr = (typeof devicePixelRatio === 'number' && devicePixelRatio > 0) ? devicePixelRatio : 1;
+    const dpr = pixelRatio();
     if (w === this.#cssW && h === this.#cssH && dpr === this.#dpr) return false;
     const bw = Math.max(1, Math.min(MAX_BACKING, Math.round(w * dpr)));
     const bh = Math.max(1, Math.min(MAX_BACKING, Math.round(h * dpr)));
@@ -718,8 +720,7 @@ export class Arena {
    */
   #watchDpr() {
     if (typeof matchMedia !== 'function' || this.#destroyed) return;
-    const dpr = typeof devicePixelRatio === 'number' ? devicePixelRatio : 1;
-    const mq = matchMedia(`(resolution: ${dpr}dppx)`);
+    const mq = matchMedia(`(resolution: ${pixelRatio()}dppx)`);
     mq.addEventListener('change', () => {
       this.#watchDpr();
       this.resize();
@@ -984,9 +985,7 @@ export class Arena {
   // --- drawing ----------------------------------------------------------------------
 
   #colours() {
-    const cs = typeof getComputedStyle === 'function' ? getComputedStyle(this.#canvas) : null;
-    const get = (name) => (cs?.getPropertyValue(`--${name}`).trim() || FALLBACK[name]);
-    return { blue: get('blue'), red: get('red'), fg: get('fg'), bg: get('bg'), grid: get('grid') };
+    return readTheme(this.#canvas, FALLBACK);
   }
 
   #render() {

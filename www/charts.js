@@ -11,48 +11,12 @@
  * backing store is derived from the CSS box, so a canvas sized only by its `width` /
  * `height` attributes is pinned to that size once (see `fitCanvas`).
  *
- * The pure helpers (colour scale, ticks, formatting) are exported for tests and for
- * the other modules of the page.
+ * The pure helpers (colour scale, ticks, labels) are exported for tests and for the
+ * other modules of the page; the canvas plumbing is canvas.js, number formats format.js.
  */
 
-/** Light-theme colours used when a CSS custom property is missing or unreadable. */
-export const FALLBACK_THEME = Object.freeze({
-  fg: '#1b1f24',
-  bg: '#ffffff',
-  muted: '#636c76',
-  grid: '#d8dee4',
-  blue: '#1f6feb',
-  red: '#cf222e',
-  draw: '#8c959f',
-  accent: '#bf8700',
-});
-
-const THEME_KEYS = Object.keys(FALLBACK_THEME);
-
-/**
- * The chart colours `{ fg, bg, muted, grid, blue, red, draw, accent }` from the CSS
- * custom properties `--fg`, `--bg`, ... as computed on `el`, each falling back to
- * `FALLBACK_THEME` when absent (or when there is no DOM, as in Node).
- * @param {Element | null | undefined} el
- * @returns {{fg: string, bg: string, muted: string, grid: string, blue: string, red: string, draw: string, accent: string, font: string}}
- */
-export function readTheme(el) {
-  const theme = { ...FALLBACK_THEME, font: 'system-ui, -apple-system, "Segoe UI", sans-serif' };
-  const gcs = globalThis.getComputedStyle;
-  if (!el || typeof gcs !== 'function') return theme;
-  let style;
-  try {
-    style = gcs.call(globalThis, el);
-  } catch {
-    return theme; // not an Element (e.g. a stub canvas): keep the fallbacks
-  }
-  for (const k of THEME_KEYS) {
-    const v = String(style.getPropertyValue(`--${k}`) || '').trim();
-    if (v) theme[k] = v;
-  }
-  if (style.fontFamily) theme.font = style.fontFamily;
-  return theme;
-}
+import { FALLBACK_THEME, readTheme, fitCanvas } from './canvas.js';
+import { DASH, formatCount, formatInteger, formatPercent, formatValue } from './format.js';
 
 // ---------------------------------------------------------------------------------
 // Colours
@@ -236,62 +200,6 @@ export function niceTicks(min, max, count = 5) {
   return [];
 }
 
-const DASH = '\u2013'; // en dash: "no value"
-
-/**
- * A share in [0, 1] as a percentage: `formatPercent(0.543)` is "54%",
- * `formatPercent(0.543, 1)` "54.3%"; non-finite or missing is an en dash.
- * @param {number | null | undefined} p
- * @param {number} [digits]
- * @returns {string}
- */
-export function formatPercent(p, digits = 0) {
-  if (typeof p !== 'number' || !Number.isFinite(p)) return DASH;
-  const s = (p * 100).toFixed(digits);
-  return `${Object.is(+s, -0) ? (0).toFixed(digits) : s}%`;
-}
-
-/**
- * A value with fixed decimals ("0.573"); non-finite or missing is an en dash.
- * @param {number | null | undefined} v
- * @param {number} [digits]
- * @returns {string}
- */
-export function formatValue(v, digits = 2) {
-  if (typeof v !== 'number' || !Number.isFinite(v)) return DASH;
-  const s = v.toFixed(digits);
-  return Object.is(+s, -0) ? (0).toFixed(digits) : s;
-}
-
-/**
- * A count, compact: 950, "12.3k", "4.56M", "1.2G"; non-finite or missing is an en dash.
- * @param {number | null | undefined} n
- * @returns {string}
- */
-export function formatCount(n) {
-  if (typeof n !== 'number' || !Number.isFinite(n)) return DASH;
-  const a = Math.abs(n);
-  const sign = n < 0 && Math.round(a) !== 0 ? '-' : '';
-  if (Math.round(a) < 1000) return sign + String(Math.round(a));
-  for (const [unit, div] of [['k', 1e3], ['M', 1e6], ['G', 1e9]]) {
-    const x = a / div;
-    const s = x < 10 ? x.toFixed(2) : x < 100 ? x.toFixed(1) : x.toFixed(0);
-    // 999.6k rounds to "1000k": move on to the next unit instead.
-    if (+s < 1000 || unit === 'G') return sign + s.replace(/\.?0+$/, '') + unit;
-  }
-  return sign + String(a); // unreachable
-}
-
-/**
- * A whole number with thousands separators ("12,345"), en dash when not finite.
- * @param {number | null | undefined} n
- * @returns {string}
- */
-export function formatInteger(n) {
-  if (typeof n !== 'number' || !Number.isFinite(n)) return DASH;
-  return Math.round(n).toLocaleString('en-US');
-}
-
 const ABBREV = { left: 'L', hold: 'H', right: 'R' };
 
 /**
@@ -333,47 +241,6 @@ export function formatPrincipalLine(line, names1 = DEFAULT_ACTIONS, names2 = DEF
 
 // ---------------------------------------------------------------------------------
 // Canvas plumbing
-
-const pinned = new WeakMap();
-
-/**
- * Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` and returns
- * its 2D context scaled so that drawing is in CSS pixels, with the CSS size. The CSS
- * size is `opts.width` / `opts.height` when given, else the canvas's client size; a
- * canvas without layout (detached, hidden, or a stub in Node) keeps its last size (or
- * its attributes). A canvas whose CSS box is just its attributes (no CSS size) would
- * grow by the pixel ratio at each call, so its style size is pinned once, to the
- * attribute size. Returns `null` when there is no 2D context.
- * @param {HTMLCanvasElement} canvas
- * @param {{width?: number, height?: number}} [opts]
- * @returns {{ctx: CanvasRenderingContext2D, width: number, height: number, dpr: number} | null}
- */
-export function fitCanvas(canvas, opts = {}) {
-  if (!canvas || typeof canvas.getContext !== 'function') return null;
-  const dprRaw = Number(globalThis.devicePixelRatio);
-  const dpr = Number.isFinite(dprRaw) && dprRaw > 0 ? Math.min(dprRaw, 4) : 1;
-  const last = pinned.get(canvas);
-  let w = Number(opts.width) || canvas.clientWidth || 0;
-  let h = Number(opts.height) || canvas.clientHeight || 0;
-  if (!(w > 0 && h > 0)) {
-    w = last?.w || canvas.width || 300;
-    h = last?.h || canvas.height || 150;
-  } else if (!last && !opts.width && dpr !== 1 && w === canvas.width && h === canvas.height && canvas.style
-             && !canvas.style.width && !canvas.style.height) {
-    // Laid out at exactly its attribute size: most likely no CSS size at all.
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${h}px`;
-  }
-  const bw = Math.max(1, Math.round(w * dpr));
-  const bh = Math.max(1, Math.round(h * dpr));
-  if (canvas.width !== bw) canvas.width = bw;
-  if (canvas.height !== bh) canvas.height = bh;
-  pinned.set(canvas, { w, h });
-  const ctx = canvas.getContext('2d');
-  if (!ctx) return null;
-  ctx.setTransform(bw / w, 0, 0, bh / h, 0, 0);
-  return { ctx, width: w, height: h, dpr };
-}
 
 function font(theme, size, weight = 'normal') {
   return `${weight} ${Math.max(7, Math.round(size))}px ${theme.font}`;
@@ -948,42 +815,4 @@ export function drawActionBars(canvas, player, report, opts = {}) {
     ctx.textAlign = 'right';
     ctx.fillText(fitText(ctx, stats[i], statsW), width - 8, cy);
   });
-}
-
-// ---------------------------------------------------------------------------------
-// Export
-
-/**
- * The canvas as a PNG blob (rejects when the browser cannot encode it).
- * @param {HTMLCanvasElement} canvas
- * @returns {Promise<Blob>}
- */
-export function canvasToPNG(canvas) {
-  return new Promise((resolve, reject) => {
-    if (!canvas || typeof canvas.toBlob !== 'function') {
-      reject(new TypeError('canvasToPNG: not a canvas'));
-      return;
-    }
-    canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('canvasToPNG: the canvas could not be encoded'))), 'image/png');
-  });
-}
-
-/**
- * Saves a blob as `filename` through a temporary `<a download>`; the object URL is
- * revoked once the click has started the download.
- * @param {Blob} blob
- * @param {string} filename
- */
-export function downloadBlob(blob, filename) {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = filename;
-  a.rel = 'noopener';
-  a.hidden = true;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  // Revoking synchronously can cancel the download in some browsers: wait a moment.
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
 }

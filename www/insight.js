@@ -16,14 +16,8 @@
  * e.g. after a theme switch. Layout lives in `insight.css`.
  */
 
-import {
-  drawActionBars,
-  drawHeatmap,
-  formatCount,
-  formatInteger,
-  formatPrincipalLine,
-  formatValue,
-} from './charts.js';
+import { drawActionBars, drawHeatmap, formatPrincipalLine } from './charts.js';
+import { DASH, formatCount, formatInteger, formatValue } from './format.js';
 
 const SIDES = [
   { player: 1, name: 'Aircraft 1', colour: 'blue', Colour: 'Blue' },
@@ -43,7 +37,7 @@ const MANEUVER_TEXT = {
  * @returns {string}
  */
 export function maneuverText(action) {
-  if (typeof action !== 'string' || action === '') return '\u2013';
+  if (typeof action !== 'string' || action === '') return DASH;
   return MANEUVER_TEXT[action] ?? action;
 }
 
@@ -55,7 +49,7 @@ export function maneuverText(action) {
  */
 export function formatTactic(tactic) {
   if (typeof tactic === 'string') return tactic;
-  if (!tactic || typeof tactic !== 'object') return '\u2013';
+  if (!tactic || typeof tactic !== 'object') return DASH;
   const { kind, ...rest } = tactic;
   const opts = Object.entries(rest)
     .filter(([, v]) => v !== undefined)
@@ -122,11 +116,11 @@ export function statsRows(report, extra = {}) {
       ? `${formatInteger(report?.nodes)} (memory ceiling reached: the tree stopped growing)`
       : formatInteger(report?.nodes)],
     ['Max depth', formatInteger(report?.maxDepth)],
-    ['Search time', Number.isFinite(extra.elapsedMs) ? `${formatValue(extra.elapsedMs, extra.elapsedMs < 10 ? 1 : 0)} ms` : '\u2013'],
-    ['Iterations/s', Number.isFinite(ips) ? formatCount(ips) : '\u2013'],
+    ['Search time', Number.isFinite(extra.elapsedMs) ? `${formatValue(extra.elapsedMs, extra.elapsedMs < 10 ? 1 : 0)} ms` : DASH],
+    ['Iterations/s', Number.isFinite(ips) ? formatCount(ips) : DASH],
     ['Workers merged', formatInteger(Number.isFinite(extra.workers) ? extra.workers : 1)],
-    ['Selection policy', typeof report?.policy === 'string' ? report.policy : '\u2013'],
-    ['Final move', typeof report?.finalMove === 'string' ? report.finalMove : '\u2013'],
+    ['Selection policy', typeof report?.policy === 'string' ? report.policy : DASH],
+    ['Final move', typeof report?.finalMove === 'string' ? report.finalMove : DASH],
   ];
   const p = extra.player === 2 ? 1 : 0;
   if (report?.finalMove === 'robust-max' && Array.isArray(report.settled)) {
@@ -152,7 +146,7 @@ function buildSide(side, uid) {
   h.id = `${id}-h`;
   const chosen = el('p', 'insight-chosen');
   const chosenLabel = el('span', 'insight-label', 'Chosen maneuver: ');
-  const chosenValue = el('strong', 'insight-chosen-value', '\u2013');
+  const chosenValue = el('strong', 'insight-chosen-value', DASH);
   chosen.append(chosenLabel, chosenValue);
   const tactic = el('p', 'insight-tactic');
   const tacticValue = el('code', 'insight-tactic-value', '');
@@ -185,7 +179,7 @@ function buildSide(side, uid) {
   table.append(tbody);
 
   const line = el('p', 'insight-line');
-  const lineValue = el('span', 'insight-line-value', '\u2013');
+  const lineValue = el('span', 'insight-line-value', DASH);
   line.append(el('span', 'insight-label', 'Principal line (blue/red, most visited first): '), lineValue);
 
   body.append(figBars, figHeat, table, line);
@@ -285,7 +279,7 @@ export function renderInsight(container) {
     s.decision = decision ?? null;
     s.drawn.clear();
     if (!decision) {
-      s.chosenValue.textContent = '\u2013';
+      s.chosenValue.textContent = DASH;
       s.tacticValue.textContent = '';
       s.note.textContent = 'No decision yet.';
       s.note.hidden = false;

@@ -19,14 +19,13 @@
  * exported for the tests and for the integrator.
  */
 
-const DASH = '\u2013'; // en dash: "no value"
+import { readTheme, fitCanvas } from './canvas.js';
+import { DASH, formatPercent } from './format.js';
 
 /**
  * Exploitability is drawn on a log scale; zero (an exact equilibrium), tiny negative
  * float noise and anything below this are drawn at this floor.
  */
-import { FALLBACK_THEME, readTheme, fitCanvas as fitChartCanvas } from './charts.js';
-
 export const LOG_FLOOR = 1e-6;
 
 /**
@@ -259,17 +258,6 @@ export function formatExploitability(e) {
 }
 
 /**
- * A probability as a percentage with one decimal ("33.3%"); en dash when not finite.
- * @param {unknown} p
- * @returns {string}
- */
-export function formatPercent(p) {
-  if (typeof p !== 'number' || !Number.isFinite(p)) return DASH;
-  const s = (p * 100).toFixed(1);
-  return `${Object.is(+s, -0) ? '0.0' : s}%`;
-}
-
-/**
  * A mixed strategy as "rock 33.4% · paper 33.2% · scissors 33.4%" (names default to
  * 1, 2, ...); en dash for a missing strategy.
  * @param {number[] | null | undefined} probs
@@ -278,7 +266,7 @@ export function formatPercent(p) {
  */
 export function formatStrategy(probs, names = []) {
   if (!Array.isArray(probs) || probs.length === 0) return DASH;
-  return probs.map((p, i) => `${names[i] ?? String(i + 1)} ${formatPercent(p)}`).join(' \u00b7 ');
+  return probs.map((p, i) => `${names[i] ?? String(i + 1)} ${formatPercent(p, 1)}`).join(' \u00b7 ');
 }
 
 /**
@@ -441,43 +429,19 @@ export function describeStrategy(points, rows = []) {
 }
 
 // ---------------------------------------------------------------------------------
-// Theme and canvas
-
-/** Light-theme colours used when a CSS custom property is missing (the charts'). */
-export const FALLBACK_COLORS = FALLBACK_THEME;
-
-/**
- * The chart colours from the CSS custom properties `--fg`, `--bg`, ... computed on
- * `el`, with the charts' fallbacks (also without a DOM, as in Node) and its font.
- * @param {Element | null | undefined} el
- */
-export function readColors(el) {
-  return readTheme(el);
-}
+// Colours
 
 /**
  * The colour of action `i` of the row player: blue, red, accent, then the text
  * colours (the presets have at most 5 actions; beyond that the colours repeat and the
  * legend tells them apart).
- * @param {ReturnType<typeof readColors>} theme
+ * @param {ReturnType<typeof readTheme>} theme
  * @param {number} i
  * @returns {string}
  */
 export function actionColor(theme, i) {
   const palette = [theme.blue, theme.red, theme.accent, theme.fg, theme.muted];
   return palette[((i % palette.length) + palette.length) % palette.length];
-}
-
-/**
- * Sizes `canvas`'s backing store to its CSS box times `devicePixelRatio` (crisp on
- * high-DPI screens) and returns the 2D context scaled to CSS pixels, or `null` when
- * the canvas is not laid out (hidden, zero-sized) or has no 2D context.
- * @param {HTMLCanvasElement} canvas
- */
-export function fitCanvas(canvas) {
-  if (!canvas || !(canvas.clientWidth > 0 && canvas.clientHeight > 0)) return null;
-  const fit = fitChartCanvas(canvas);
-  return fit && { ctx: fit.ctx, width: fit.width, height: fit.height };
 }
 
 function setFont(ctx, theme, size, weight = 'normal') {
@@ -627,10 +591,10 @@ function frame(ctx, theme, plot) {
  * @returns {{ markers: {x: number, y: number, clamped: boolean}[], domain: {x: object, y: object} | null } | null}
  */
 export function drawConvergence(canvas, points, opts = {}) {
-  const fit = fitCanvas(canvas);
+  const fit = fitCanvas(canvas, { laidOut: true });
   if (!fit) return null;
   const { ctx, width, height } = fit;
-  const theme = readColors(canvas);
+  const theme = readTheme(canvas);
   const pts = normalizePoints(points);
   clear(ctx, theme, width, height);
   const titleEnd = title(ctx, theme, opts.title ?? 'Exploitability of the final strategies', MARGIN.left);
@@ -755,10 +719,10 @@ function legendSwatch(ctx, item, x, y, theme) {
  * @returns {{ lines: {x: number, y: number}[][], nash: number[] } | null}
  */
 export function drawStrategy(canvas, points, opts = {}) {
-  const fit = fitCanvas(canvas);
+  const fit = fitCanvas(canvas, { laidOut: true });
   if (!fit) return null;
   const { ctx, width, height } = fit;
-  const theme = readColors(canvas);
+  const theme = readTheme(canvas);
   const pts = normalizePoints(points);
   const names = Array.isArray(opts.rows) ? opts.rows : [];
   clear(ctx, theme, width, height);
@@ -1006,8 +970,8 @@ export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, po
 
   function fillNash() {
     const last = points[points.length - 1];
-    nashCells.rows.forEach((c, i) => { c.textContent = formatPercent(last?.nashRow?.[i]); });
-    nashCells.cols.forEach((c, j) => { c.textContent = formatPercent(last?.nashCol?.[j]); });
+    nashCells.rows.forEach((c, i) => { c.textContent = formatPercent(last?.nashRow?.[i], 1); });
+    nashCells.cols.forEach((c, j) => { c.textContent = formatPercent(last?.nashCol?.[j], 1); });
   }
 
   function redraw() {

@@ -10,7 +10,9 @@ import { Arena } from './arena.js';
 import { decodeHash, encodeHash, toEngagementConfig, toStudyConfig, cloneSetup, describeSetup, DEFAULT_SETUP } from './setup.js';
 import { renderControls } from './controls.js';
 import { renderInsight } from './insight.js';
-import { drawOutcomeBars, canvasToPNG, downloadBlob } from './charts.js';
+import { drawOutcomeBars } from './charts.js';
+import { canvasToPNG } from './canvas.js';
+import { downloadBlob } from './download.js';
 import { playgroundFragment } from './markup.js';
 
 const MANEUVERS = ['left', 'hold', 'right'];

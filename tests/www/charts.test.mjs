@@ -1,11 +1,11 @@
-// Tests of the pure helpers of www/charts.js and www/insight.js, and of the draw
+// Tests of the pure helpers of www/charts.js and www/insight.js (the canvas plumbing
+// is tested in canvas.test.mjs, the number formats in format.test.mjs), and of the draw
 // functions on a stub 2D context (no DOM): `node --test tests/www/`.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import {
-  FALLBACK_THEME,
   colorToCss,
   contrastRatio,
   describeActions,
@@ -15,20 +15,16 @@ import {
   drawActionBars,
   drawHeatmap,
   drawOutcomeBars,
-  fitCanvas,
-  formatCount,
-  formatInteger,
-  formatPercent,
   formatPrincipalLine,
-  formatValue,
   luminance,
   maneuverAbbrev,
   mixColor,
   niceTicks,
   parseColor,
-  readTheme,
   textColorOn,
 } from '../../www/charts.js';
+import { FALLBACK_THEME } from '../../www/canvas.js';
+import { formatCount } from '../../www/format.js';
 import {
   formatTactic,
   iterationsPerSecond,
@@ -186,12 +182,6 @@ test('divergingColor: neutral at 0.5, red below, blue above, monotone, clamped',
   assert.match(divergingColor(0.9, { ...t, blue: 'oklch(0.6 0.2 250)' }), /^rgb\(\d+, \d+, \d+\)$/);
 });
 
-test('readTheme without a DOM is the fallback theme', () => {
-  const th = readTheme(null);
-  for (const k of Object.keys(FALLBACK_THEME)) assert.equal(th[k], FALLBACK_THEME[k]);
-  assert.ok(th.font.length > 0);
-});
-
 // ----------------------------------------------------------------------------
 // Numbers and labels
 
@@ -237,30 +227,6 @@ test('niceTicks: properties over many ranges', () => {
   }
 });
 
-test('formatPercent, formatValue, formatCount, formatInteger', () => {
-  assert.equal(formatPercent(0.543), '54%');
-  assert.equal(formatPercent(0.5436, 1), '54.4%');
-  assert.equal(formatPercent(1), '100%');
-  assert.equal(formatPercent(-0.001), '0%');
-  assert.equal(formatPercent(NaN), '\u2013');
-  assert.equal(formatPercent(null), '\u2013');
-  assert.equal(formatValue(0.57349, 3), '0.573');
-  assert.equal(formatValue(-0.0001), '0.00');
-  assert.equal(formatValue(undefined), '\u2013');
-  assert.equal(formatCount(950), '950');
-  assert.equal(formatCount(999.6), '1k');
-  assert.equal(formatCount(1000), '1k');
-  assert.equal(formatCount(12345), '12.3k');
-  assert.equal(formatCount(2210), '2.21k');
-  assert.equal(formatCount(999999), '1M');
-  assert.equal(formatCount(4.56e6), '4.56M');
-  assert.equal(formatCount(-12345), '-12.3k');
-  assert.equal(formatCount(-0.2), '0');
-  assert.equal(formatCount(Infinity), '\u2013');
-  assert.equal(formatInteger(12345), '12,345');
-  assert.equal(formatInteger(null), '\u2013');
-});
-
 test('maneuverAbbrev and formatPrincipalLine', () => {
   assert.equal(maneuverAbbrev('left'), 'L');
   assert.equal(maneuverAbbrev('hold'), 'H');
@@ -294,40 +260,6 @@ test('describe* give the data as text', () => {
 
 // ----------------------------------------------------------------------------
 // Drawing on a stub context
-
-test('fitCanvas sizes the backing store by devicePixelRatio and scales the context', () => {
-  const old = globalThis.devicePixelRatio;
-  globalThis.devicePixelRatio = 2;
-  try {
-    const { canvas, calls } = stubCanvas({ clientWidth: 400, clientHeight: 240 });
-    const fit = fitCanvas(canvas);
-    assert.equal(fit.width, 400);
-    assert.equal(fit.height, 240);
-    assert.equal(canvas.width, 800);
-    assert.equal(canvas.height, 480);
-    assert.deepEqual(calls.find((c) => c[0] === 'setTransform'), ['setTransform', 2, 0, 0, 2, 0, 0]);
-    // Redrawing does not grow the canvas.
-    fitCanvas(canvas);
-    assert.equal(canvas.width, 800);
-    // A resize follows the CSS box.
-    canvas.clientWidth = 200;
-    fitCanvas(canvas);
-    assert.equal(canvas.width, 400);
-    // Without layout, the last size is kept.
-    canvas.clientWidth = 0;
-    canvas.clientHeight = 0;
-    assert.equal(fitCanvas(canvas).width, 200);
-    // A canvas laid out at its attribute size (no CSS size) is pinned, not grown.
-    const bare = stubCanvas({ clientWidth: 300, clientHeight: 150, width: 300, height: 150 }).canvas;
-    fitCanvas(bare);
-    assert.equal(bare.style.width, '300px');
-    assert.equal(bare.width, 600);
-  } finally {
-    globalThis.devicePixelRatio = old;
-  }
-  assert.equal(fitCanvas({}), null);
-  assert.equal(fitCanvas({ getContext: () => null, clientWidth: 10, clientHeight: 10, width: 1, height: 1 }), null);
-});
 
 test('drawOutcomeBars draws bars, value labels, legend and paper markers', () => {
   const { canvas, calls, texts, attrs } = stubCanvas({ clientWidth: 800, clientHeight: 300 });

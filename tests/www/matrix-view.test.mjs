@@ -26,7 +26,6 @@ import {
   formatIterations,
   formatLogTick,
   formatPayoff,
-  formatPercent,
   formatResult,
   formatStrategy,
   iterationDomain,
@@ -35,9 +34,9 @@ import {
   logTicks,
   normalizePoints,
   policyLabel,
-  readColors,
   renderMatrixView,
 } from '../../www/matrix-view.js';
+import { readTheme } from '../../www/canvas.js';
 
 const near = (a, b, eps = 1e-9) => Math.abs(a - b) <= eps;
 
@@ -151,11 +150,6 @@ test('formatting helpers', () => {
   assert.equal(formatExploitability(NaN), '\u2013');
   assert.equal(formatExploitability(undefined), '\u2013');
 
-  assert.equal(formatPercent(1 / 3), '33.3%');
-  assert.equal(formatPercent(1), '100.0%');
-  assert.equal(formatPercent(-1e-12), '0.0%');
-  assert.equal(formatPercent(null), '\u2013');
-
   assert.equal(formatStrategy([0.5, 0.25, 0.25], ['a', 'b', 'c']), 'a 50.0% \u00b7 b 25.0% \u00b7 c 25.0%');
   assert.equal(formatStrategy([1, 0]), '1 100.0% \u00b7 2 0.0%');
   assert.equal(formatStrategy(null), '\u2013');
@@ -252,8 +246,8 @@ test('legendLayout: on the title line when it fits, wrapped rows when not', () =
   assert.deepEqual(legendLayout([], 0, 0, 100, 24), { positions: [], top: 24 });
 });
 
-test('readColors and actionColor: fallbacks without a DOM', () => {
-  const c = readColors(null);
+test('actionColor: the palette of the fallback theme without a DOM', () => {
+  const c = readTheme(null);
   for (const k of ['fg', 'bg', 'muted', 'grid', 'accent', 'blue', 'red']) assert.match(c[k], /^#[0-9a-f]{6}$/, k);
   assert.equal(actionColor(c, 0), c.blue);
   assert.equal(actionColor(c, 1), c.red);
