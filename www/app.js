@@ -1,40 +1,42 @@
+// @ts-check
 // The playground page: one Playground in <main>, its setup mirrored in the URL hash
 // (a link reproduces it), keyboard shortcuts page-wide, and `window.dogfight`, the
 // page's scripting and test hooks (see tests/e2e).
 
 import { loadWasm, acquirePool } from './runtime.js';
 import { Playground } from './playground.js';
-
-const $ = (id) => document.getElementById(id);
+import { byId } from './dom.js';
 
 async function main() {
   const { wasm } = await loadWasm();
   const pool = await acquirePool();
-  $('version').textContent = `smcts-dogfight ${wasm.version()}`;
+  byId(document, 'version').textContent = `smcts-dogfight ${wasm.version()}`;
   const info = () => {
-    $('pool-info').textContent = `${pool.alive()} of ${pool.size} workers up${pool.replaced ? `, ${pool.replaced} replaced` : ''}`;
+    byId(document, 'pool-info').textContent = `${pool.alive()} of ${pool.size} workers up${pool.replaced ? `, ${pool.replaced} replaced` : ''}`;
   };
   pool.addEventListener('change', info);
   info();
-  const pg = new Playground($('playground'), {
+  const pg = new Playground(byId(document, 'playground'), {
     wasm,
     pool,
     setup: location.hash,
     globalKeys: true,
     keyTarget: window,
-    emit: (type, detail) => {
-      if (type !== 'setupchange') return;
-      const url = `${location.pathname}${location.search}${detail.text ? `#${detail.text}` : ''}`;
-      // replaceState fires no hashchange, so this does not loop back.
-      if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
+    on: {
+      setupchange: (detail) => {
+        const url = `${location.pathname}${location.search}${detail.text ? `#${detail.text}` : ''}`;
+        // replaceState fires no hashchange, so this does not loop back.
+        if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
+      },
     },
   });
-  window.addEventListener('hashchange', () => pg.applySetupString(location.hash));
+  window.addEventListener('hashchange', () => pg.session.applySetupString(location.hash));
   await pool.ready;
   return pg;
 }
 
 const ready = main();
+/** @type {Playground | null} */
 let pg = null;
 ready.then((p) => { pg = p; }, (err) => {
   const box = document.createElement('p');
@@ -44,14 +46,18 @@ ready.then((p) => { pg = p; }, (err) => {
   document.body.prepend(box);
 });
 
-window.dogfight = {
+/** The page's session, once it is up. */
+const session = () => /** @type {Playground} */ (pg).session;
+
+/** @type {any} */ (window).dogfight = {
   ready: ready.then(() => undefined),
-  setup: () => pg.setup && JSON.parse(JSON.stringify(pg.setup)),
-  state: () => pg.engagement.state(),
-  decide: (player) => pg.decide(player),
-  lastDecision: (player) => pg.lastDecision[player - 1],
-  get pool() { return pg?.pool; },
+  setup: () => session().setup && JSON.parse(JSON.stringify(session().setup)),
+  state: () => session().engagement?.state(),
+  decide: (/** @type {1 | 2} */ player) => session().decide(player),
+  lastDecision: (/** @type {1 | 2} */ player) => session().lastDecision[player - 1],
+  get pool() { return pg?.session.pool; },
+  get session() { return pg?.session; },
   get playground() { return pg; },
-  lastStudy: () => pg.lastStudy,
-  hashErrors: () => pg.hashErrors.slice(),
+  lastStudy: () => session().study.lastStudy,
+  hashErrors: () => session().hashErrors.slice(),
 };

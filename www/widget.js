@@ -20,11 +20,12 @@
 // pool are shared by every widget on the page (runtime.js).
 
 import { loadWasm, acquirePool, releasePool } from './runtime.js';
-import { Playground } from './playground.js';
+import { Playground, PANELS } from './playground.js';
 
 const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css'].map((f) => new URL(f, import.meta.url).href);
-const PANELS = ['arena', 'insight', 'study', 'setup', 'about'];
 const CONTROLS = ['none', 'minimal', 'full'];
+/** The session's events a page hears from the element. */
+const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
 const CSS_LENGTH = /^(\d+(?:\.\d*)?|\.\d+)(px|em|rem|%|vw|vh|ch)?$/;
 /** The largest length of each unit: a widget is at most a few screens big, whatever
  * an attribute says (about 4000 px: 250 em at 16 px). */
@@ -120,15 +121,13 @@ export class SmctsDogfightElement extends HTMLElement {
       pool,
       setup: setupFromAttributes((k) => this.getAttribute(k)),
       keyTarget: this,
-      emit: (type, detail) => {
-        if (['outcome', 'decision', 'studyprogress', 'studydone', 'error'].includes(type)) {
-          this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
-        }
-      },
+      on: Object.fromEntries(EVENTS.map((type) => [type, (detail) => {
+        this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
+      }])),
     });
     this.#layout();
     this.#speed();
-    if (this.hasAttribute('autoplay')) this.#pg.play();
+    if (this.hasAttribute('autoplay')) this.#pg.session.play();
   }
 
   #stop() {
@@ -160,14 +159,15 @@ export class SmctsDogfightElement extends HTMLElement {
     if (!this.#pg) return;
     switch (name) {
       case 'case': case 'p1': case 'p2': case 'seed': case 'setup': {
-        const playing = this.#pg.isPlaying;
-        this.#pg.applySetupString(setupFromAttributes((k) => this.getAttribute(k)));
-        if (playing || this.hasAttribute('autoplay')) this.#pg.play();
+        const session = this.#pg.session;
+        const playing = session.isPlaying;
+        session.applySetupString(setupFromAttributes((k) => this.getAttribute(k)));
+        if (playing || this.hasAttribute('autoplay')) session.play();
         break;
       }
       case 'autoplay':
-        if (value !== null) this.#pg.play();
-        else this.#pg.pause();
+        if (value !== null) this.#pg.session.play();
+        else this.#pg.session.pause();
         break;
       case 'speed':
         this.#speed();
@@ -184,35 +184,19 @@ export class SmctsDogfightElement extends HTMLElement {
   }
 
   #layout() {
+    if (!this.#pg) return;
     const { controls, show } = layoutFromAttributes((k) => this.getAttribute(k));
-    const part = (name) => this.body.querySelector(`[data-part="${name}"]`);
-    for (const name of PANELS) {
-      const el = part(name);
-      if (el) el.hidden = !show.has(name);
-    }
-    part('toolbar').hidden = controls === 'none';
-    part('human').hidden = controls !== 'full';
-    for (const id of ['search-workers', 'fit']) {
-      const el = this.body.querySelector(`#${id}`);
-      (el.closest('label') ?? el).hidden = controls !== 'full';
-    }
+    this.#pg.layout({ controls, show, arenaHeight: cssLength(this.getAttribute('height')) });
     this.body.dataset.controls = controls;
     this.body.dataset.show = [...show].join(' ');
     // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
     this.style.width = cssLength(this.getAttribute('width'));
-    const wrap = this.body.querySelector('.arena-wrap');
-    if (wrap) {
-      wrap.style.height = cssLength(this.getAttribute('height'));
-      wrap.style.aspectRatio = wrap.style.height ? 'auto' : '';
-    }
   }
 
   #speed() {
+    if (!this.#pg) return;
     const v = Number(this.getAttribute('speed'));
-    const speed = Number.isFinite(v) && v > 0 ? Math.min(16, Math.max(0.25, v)) : 1;
-    this.#pg.speed = speed;
-    const sel = this.body.querySelector('#speed');
-    if ([...sel.options].some((o) => Number(o.value) === speed)) sel.value = String(speed);
+    this.#pg.session.speed = Number.isFinite(v) && v > 0 ? Math.min(16, Math.max(0.25, v)) : 1;
   }
 
   /** Resolves when the widget is up (wasm loaded, workers started). */
@@ -221,26 +205,31 @@ export class SmctsDogfightElement extends HTMLElement {
   }
 
   /** Starts (or resumes) the engagement. */
-  play() { this.#pg?.play(); }
+  play() { this.#pg?.session.play(); }
 
   /** Pauses it. */
-  pause() { this.#pg?.pause(); }
+  pause() { this.#pg?.session.pause(); }
 
   /** Back to the start. */
-  reset() { this.#pg?.reset(); }
+  reset() { this.#pg?.session.reset(); }
 
   /** Runs a study of `n` games of the widget's setup (or its study panel's choice). */
   async runStudy(n) {
     await this.ready;
-    return this.#pg ? this.#pg.runStudy(n) : null;
+    return this.#pg ? this.#pg.session.study.run(n) : null;
   }
 
   /** The current setup as a setup string (the playground's URL-hash syntax). */
   get setup() {
-    return this.#pg?.setupString() ?? setupFromAttributes((k) => this.getAttribute(k));
+    return this.#pg?.session.setupString() ?? setupFromAttributes((k) => this.getAttribute(k));
   }
 
-  /** The playground inside (for scripts and tests). */
+  /** The session inside (session.js: the engagement, studies, replays; for scripts and tests). */
+  get session() {
+    return this.#pg?.session ?? null;
+  }
+
+  /** The playground inside (its views; for scripts and tests). */
   get playground() {
     return this.#pg;
   }

@@ -270,8 +270,8 @@ test('4c. "Cases I-IV" runs the four paper cases into one chart, each equal to n
   await setNumber(s, 'study-games', 12);
   await setNumber(s, 'study-seed', 5);
   const groups = await s.evaluate(async () => {
-    await window.dogfight.playground.runStudy();
-    return window.dogfight.playground.history.map((g) => ({ label: g.label, games: g.games, wins1: g.wins1, wins2: g.wins2, draws: g.draws }));
+    await window.dogfight.session.study.run();
+    return window.dogfight.session.study.history.map((g) => ({ label: g.label, games: g.games, wins1: g.wins1, wins2: g.wins2, draws: g.draws }));
   }, undefined, 180_000, 'four case studies');
   assert.deepEqual(groups.map((g) => g.label), ['Case I', 'Case II', 'Case III', 'Case IV']);
   for (const g of groups) {
@@ -455,7 +455,7 @@ test('7. a bad hash shows an error and nothing breaks', { timeout: 90_000 }, asy
 /// Loads `hash` into the page's playground and reports what the page made of it.
 function loadHash(s, hash) {
   return s.evaluate((hash) => {
-    const pg = window.dogfight.playground;
+    const pg = window.dogfight.session;
     pg.applySetupString(hash);
     const box = document.querySelector('[data-testid="hash-error"]');
     return {
@@ -488,7 +488,7 @@ test('7b. a hash value the core refuses is listed like any bad value and replace
   // speeds (the Rust side of issue 11): the page asks the core, not its own ranges.
   const s = await openPage();
   await s.evaluate(() => {
-    const pg = window.dogfight.playground;
+    const pg = window.dogfight.session;
     const Real = pg.wasm.Engagement;
     const refuse = (a, name) => {
       if (a && !(a.speed >= 1e-300)) throw new Error(`${name}.speed = ${a.speed} is not allowed: below the physical minimum (stand-in for the core)`);
@@ -509,7 +509,7 @@ test('7c. #v1=5e-324 is refused by the real core and listed (needs the core chan
   const s = await openPage();
   const coreRefuses = await s.evaluate(() => {
     try {
-      new window.dogfight.playground.wasm.Engagement({ aircraft1: { speed: 5e-324, rollRate: 0.7, bankMax: 0.4 } }).free();
+      new window.dogfight.session.wasm.Engagement({ aircraft1: { speed: 5e-324, rollRate: 0.7, bankMax: 0.4 } }).free();
       return false;
     } catch {
       return true;
@@ -643,19 +643,19 @@ test('10. a 100,000-game study renders without a long task, its games table stay
   const N = 100_000;
   const config = { case: 'I', games: N, seed: 9, check: 'substep' };
   const real = await s.evaluate(async ({ REAL, config }) => {
-    const pg = window.dogfight.playground;
+    const pg = window.dogfight.session;
     window.__real = await pg.pool.study({ ...config, games: REAL });
     return window.__real.map((g) => ({ outcome: g.outcome, maneuvers: g.maneuvers }));
   }, { REAL, config }, 60_000, `${REAL} real games`);
   await s.startProbe();
   const shown = await s.evaluate(async ({ N, config }) => {
-    const pg = window.dogfight.playground;
+    const pg = window.dogfight.session;
     const base = window.__real;
     const results = Array.from({ length: N }, (_, i) => ({ ...base[i % base.length], index: i, draw: i >> 1, swapped: i % 2 === 1 }));
     // The test's own work above is one long task: let it end before the window opens.
     await new Promise((r) => setTimeout(r, 100));
     const t0 = performance.now();
-    await pg.showStudyResults({ config, results });
+    await pg.study.show({ config, results });
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
     const t1 = performance.now();
     await new Promise((r) => setTimeout(r, 300));
@@ -726,7 +726,7 @@ test('11. a replay of a game too long for every substep (frameStride > 1) flies 
   await s.waitFor(() => document.querySelector('[data-testid="status"]').textContent.includes('replay of study game 0 '), undefined, { what: 'the replay' });
   const frames = await s.evaluate(() => {
     const pg = window.dogfight.playground;
-    const f = pg.frames;
+    const f = pg.session.frames;
     let increasing = true;
     for (let i = 9; i < f.length; i += 9) if (!(f[i] > f[i - 9])) increasing = false;
     return { count: f.length / 9, first: f[0], second: f[9], last: f[f.length - 9], duration: pg.arena.duration, increasing };
@@ -736,7 +736,7 @@ test('11. a replay of a game too long for every substep (frameStride > 1) flies 
   assert.equal(frames.duration, 12000, 'the arena plays the whole game');
   assert.ok(Math.abs(frames.second - frames.first - stride * 0.05) < 1e-9, `frames are ${stride} substeps apart: ${frames.second - frames.first} s`);
   // To the end at once: the status and the banner say how the game ended.
-  await s.evaluate(() => { window.dogfight.playground.speed = 1000; });
+  await s.evaluate(() => { window.dogfight.session.speed = 1000; });
   await s.waitFor(
     () => /t = 12000\.0 s · Draw: no win in 12000 maneuvers/.test(document.querySelector('[data-testid="status"]').textContent),
     undefined,
@@ -754,12 +754,13 @@ test('12. the insight panel says when a search hit its memory ceiling', { timeou
   // 20,000 iterations with a 1 MiB ceiling: the tree stops at about 2,300 nodes. (The
   // page's tactic menu does not offer memory-mb, so the decision is asked directly.)
   const panel = await s.evaluate(async () => {
-    const pg = window.dogfight.playground;
+    const pg = window.dogfight.session;
+    const { insight } = window.dogfight.playground;
     const tactic = 'smcts-m:iterations=20000,memory-mb=1';
     const full = await pg.pool.decide({ ...pg.request(1), tactic }, { group: pg.groups.game });
-    pg.insight.update(1, { ...full, tactic });
+    insight.update(1, { ...full, tactic });
     const small = await pg.pool.decide({ ...pg.request(2), tactic: 'smcts-m:iterations=300' }, { group: pg.groups.game });
-    pg.insight.update(2, { ...small, tactic: 'smcts-m:iterations=300' });
+    insight.update(2, { ...small, tactic: 'smcts-m:iterations=300' });
     const sides = [...document.querySelectorAll('#insight .insight-side')].map((el) => el.textContent);
     return { ceiling: full.report.ceilingReached, nodes: full.report.nodes, blue: sides[0], red: sides[1] };
   }, undefined, 60_000, 'two decisions');

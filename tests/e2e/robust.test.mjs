@@ -183,7 +183,7 @@ test('R5. a worker that hangs mid-decision is terminated and replaced; the decis
   const s = await openPage('p1=smcts-m%3Aiterations%3D20000&p2=mg', { poolOptions: FAST });
   await watchWorker(s, 0);
   const hung = await s.evaluate(async () => {
-    const pg = window.dogfight.playground;
+    const pg = window.dogfight.session;
     const pool = pg.pool;
     let hooked = false;
     const d = await pool.decide(pg.request(1), {

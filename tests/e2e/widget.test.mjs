@@ -301,26 +301,26 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   const pg = (fn, arg) => s.evaluate(fn, arg);
 
   // seed: a new start, and the same seed gives the same start again.
-  const start = () => pg(() => document.getElementById('w').playground.engagement.state().aircraft);
+  const start = () => pg(() => document.getElementById('w').session.engagement.state().aircraft);
   const a1 = await start();
   await pg(() => document.getElementById('w').setAttribute('seed', '2'));
   const a2 = await start();
   assert.notDeepEqual(a2, a1, 'seed=2 draws another start than seed=1');
-  assert.equal(await pg(() => document.getElementById('w').playground.setup.seed), 2);
+  assert.equal(await pg(() => document.getElementById('w').session.setup.seed), 2);
   assert.match(await pg(() => document.getElementById('w').setup), /(^|&)seed=2(&|$)/, 'the setup string has seed=2');
   await pg(() => document.getElementById('w').setAttribute('seed', '1'));
   assert.deepEqual(await start(), a1, 'back to seed=1: the first start again');
 
   // case IV: aircraft 1 rolls at half the paper's rate.
   await pg(() => document.getElementById('w').setAttribute('case', 'IV'));
-  const su = await pg(() => document.getElementById('w').playground.setup);
+  const su = await pg(() => document.getElementById('w').session.setup);
   assert.equal(su.case, 'IV');
   assert.ok(Math.abs(su.aircraft1.rollRate - (22.5 * Math.PI) / 180) < 1e-9, `case IV aircraft1.rollRate ${su.aircraft1.rollRate}`);
   assert.ok(Math.abs(su.aircraft2.rollRate - (45 * Math.PI) / 180) < 1e-9, `case IV aircraft2.rollRate ${su.aircraft2.rollRate}`);
 
   // p2: a tactic by name.
   await pg(() => document.getElementById('w').setAttribute('p2', 'greedy'));
-  assert.match(String(await pg(() => document.getElementById('w').playground.setup.p2)), /^greedy\b/);
+  assert.match(String(await pg(() => document.getElementById('w').session.setup.p2)), /^greedy\b/);
   assert.match(await pg(() => document.getElementById('w').setup), /(^|&)p2=greedy/);
 
   // controls: which parts are visible in the shadow root.
@@ -377,7 +377,7 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   await pg(() => document.getElementById('w').setAttribute('speed', '4'));
   const speed = await pg(() => {
     const w = document.getElementById('w');
-    return { speed: w.playground.speed, select: w.shadowRoot.querySelector('[data-testid="speed"]').value };
+    return { speed: w.session.speed, select: w.shadowRoot.querySelector('[data-testid="speed"]').value };
   });
   assert.deepEqual(speed, { speed: 4, select: '4' }, 'speed="4"');
 
@@ -394,11 +394,11 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   // autoplay: added, it plays; removed, it pauses.
   await pg(() => document.getElementById('w').reset());
   await pg(() => document.getElementById('w').setAttribute('autoplay', ''));
-  assert.equal(await pg(() => document.getElementById('w').playground.isPlaying), true, 'autoplay added: playing');
+  assert.equal(await pg(() => document.getElementById('w').session.isPlaying), true, 'autoplay added: playing');
   assert.equal(await s.page.locator('#w [data-testid="play"]').getAttribute('aria-pressed'), 'true');
   await waitManeuvers(s, 1);
   await pg(() => document.getElementById('w').removeAttribute('autoplay'));
-  assert.equal(await pg(() => document.getElementById('w').playground.isPlaying), false, 'autoplay removed: paused');
+  assert.equal(await pg(() => document.getElementById('w').session.isPlaying), false, 'autoplay removed: paused');
   const paused = (await status(s)).maneuvers;
   await sleep(1500);
   assert.ok((await status(s)).maneuvers <= paused + 1, 'paused: at most the maneuver in flight completes');
@@ -413,7 +413,7 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   assert.equal(err.visible, true, 'hash-error is visible');
   assert.match(err.text, /\bp1\b/, `hash-error names p1: "${err.text}"`);
   assert.match(err.text, /nope/, `hash-error quotes the bad value: "${err.text}"`);
-  assert.match(String(await pg(() => document.getElementById('w').playground.setup.p1)), /^smcts-m\b/, 'the default tactic is used instead');
+  assert.match(String(await pg(() => document.getElementById('w').session.setup.p1)), /^smcts-m\b/, 'the default tactic is used instead');
   await pg(() => document.getElementById('w').reset());
   await s.page.locator('#w [data-testid="step"]').click();
   await waitManeuvers(s, 1);
@@ -444,11 +444,11 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   const fromSetup = await pg(() => {
     const w = document.getElementById('w');
     return {
-      p1: String(w.playground.setup.p1),
-      seed: w.playground.setup.seed,
+      p1: String(w.session.setup.p1),
+      seed: w.session.setup.seed,
       text: w.setup,
       errorHidden: w.shadowRoot.querySelector('[data-testid="hash-error"]').hidden,
-      start: w.playground.engagement.state().aircraft,
+      start: w.session.engagement.state().aircraft,
     };
   });
   assert.match(fromSetup.p1, /^mg3\b/, `setup p1=mg3: ${fromSetup.p1}`);
@@ -460,13 +460,13 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
 
   // The JS API: play(), pause(), reset().
   await pg(() => document.getElementById('w').play());
-  assert.equal(await pg(() => document.getElementById('w').playground.isPlaying), true, 'play()');
+  assert.equal(await pg(() => document.getElementById('w').session.isPlaying), true, 'play()');
   await waitManeuvers(s, 1);
   await pg(() => document.getElementById('w').pause());
-  assert.equal(await pg(() => document.getElementById('w').playground.isPlaying), false, 'pause()');
+  assert.equal(await pg(() => document.getElementById('w').session.isPlaying), false, 'pause()');
   await pg(() => document.getElementById('w').reset());
   assert.equal((await status(s)).maneuvers, 0, 'reset(): back to maneuver 0');
-  assert.equal(await pg(() => document.getElementById('w').playground.engagement.state().maneuvers), 0);
+  assert.equal(await pg(() => document.getElementById('w').session.engagement.state().maneuvers), 0);
 
   // Events: decision and outcome (k=3: the game ends within three maneuvers), on the
   // element and, bubbling and composed, on the document.
@@ -699,7 +699,7 @@ test('3. lifecycle: 20 add/remove cycles leave no worker, timer or frame behind'
   assert.equal(one.live, hwc, 'the pool lives on while a widget uses it');
   const mb = (await status(s, '#b')).maneuvers;
   await waitManeuvers(s, mb + 2, { selector: '#b' });
-  assert.equal(await s.evaluate(() => document.getElementById('b').playground.isPlaying), true, 'the other widget still plays');
+  assert.equal(await s.evaluate(() => document.getElementById('b').session.isPlaying), true, 'the other widget still plays');
   await removeAll();
   const last = await settle('nothing left after both widgets went');
   assert.equal(last.live, 0, 'no live worker after both widgets went');

@@ -1,0 +1,33 @@
+// @ts-check
+/**
+ * The arena canvas (arena.js) showing a session: its frames, the shown time, the
+ * win set's cones, the ghost tracks of the principal lines, the outcome banner; a drag
+ * of a start goes back to the session.
+ */
+
+import { Arena } from './arena.js';
+
+/**
+ * @param {HTMLCanvasElement} canvas
+ * @param {import('./session.js').Session} session
+ * @returns {{ arena: Arena, destroy(): void }}
+ */
+export function bindArena(canvas, session) {
+  const arena = new Arena(canvas, { onStartChange: (player, start) => session.setStart(player, start) });
+  const offs = [
+    session.on('frames', ({ frames }) => arena.setFrames(frames)),
+    session.on('time', ({ t }) => arena.setTime(t)),
+    session.on('rules', ({ winSet }) => arena.setRules(winSet)),
+    session.on('ghosts', ({ ghosts }) => arena.setGhosts(ghosts)),
+    session.on('highlight', ({ text }) => arena.setHighlight(text)),
+    session.on('editable', ({ editable }) => arena.setEditable(editable)),
+    session.on('fit', () => arena.fit()),
+  ];
+  return {
+    arena,
+    destroy() {
+      for (const off of offs) off();
+      arena.destroy();
+    },
+  };
+}

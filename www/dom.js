@@ -1,0 +1,40 @@
+// @ts-check
+/** Finding the playground's elements in its markup (markup.js), typed. */
+
+/**
+ * The element `#id` inside `root`, which must be a `type` (default HTMLElement).
+ * Throws when it is missing: the markup and the views are out of step.
+ * @template {Element} [T=HTMLElement]
+ * @param {ParentNode} root
+ * @param {string} id
+ * @param {{ new (): T, prototype: T }} [type]
+ * @returns {T}
+ */
+export function byId(root, id, type) {
+  const el = root.querySelector(`#${id}`);
+  const want = type ?? /** @type {{ new (): T, prototype: T }} */ (/** @type {unknown} */ (HTMLElement));
+  if (!(el instanceof want)) throw new Error(`the playground's markup has no ${want.name} #${id}`);
+  return el;
+}
+
+/**
+ * The element `[data-part="name"]` inside `root` (a panel or bar the widget shows or
+ * hides), or null.
+ * @param {ParentNode} root
+ * @param {string} name
+ * @returns {HTMLElement | null}
+ */
+export function partOf(root, name) {
+  const el = root.querySelector(`[data-part="${name}"]`);
+  return el instanceof HTMLElement ? el : null;
+}
+
+/**
+ * `on(el, type, fn, opts)`: addEventListener with `signal`, so that one abort removes
+ * every listener a view added.
+ * @param {AbortSignal} signal
+ * @returns {(el: EventTarget, type: string, fn: (ev: any) => void, opts?: AddEventListenerOptions) => void}
+ */
+export function listener(signal) {
+  return (el, type, fn, opts) => el.addEventListener(type, fn, { ...opts, signal });
+}
