@@ -1,0 +1,155 @@
+// Stand-ins for the page's session tests: a clock the test drives, a pool that
+// answers in-process (the real wasm for studies and replays, decisions as the test
+// says), and the Node build of the wasm when it is built (`bash scripts/build-npm.sh`).
+
+import { createRequire } from 'node:module';
+import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+import { Cancelled } from '../../www/pool.js';
+
+const PKG = fileURLToPath(new URL('../../pkg/node/smcts_dogfight.js', import.meta.url));
+
+/** The Node build of the wasm, or null when pkg/node is not built. */
+export function nodeWasm() {
+  if (!existsSync(PKG)) return null;
+  return createRequire(import.meta.url)(PKG);
+}
+
+/** Why a test that needs the wasm is skipped, or false. */
+export const NEEDS_WASM = existsSync(PKG) ? false : 'pkg/node not built (bash scripts/build-npm.sh)';
+
+/**
+ * A clock that moves only when told: `tick(ms)` advances the time and runs the
+ * animation frames that were pending (one frame each call); `advance(ms)` runs the
+ * timeouts that fall due.
+ */
+export class FakeClock {
+  t = 0;
+  #next = 1;
+  #frames = new Map();
+  #timeouts = new Map();
+
+  now() { return this.t; }
+
+  frame(fn) {
+    const id = this.#next++;
+    this.#frames.set(id, fn);
+    return id;
+  }
+
+  cancelFrame(id) { this.#frames.delete(id); }
+
+  timeout(fn, ms) {
+    const id = this.#next++;
+    this.#timeouts.set(id, { fn, at: this.t + ms });
+    return id;
+  }
+
+  cancelTimeout(id) { this.#timeouts.delete(id); }
+
+  get pendingFrames() { return this.#frames.size; }
+
+  get pendingTimeouts() { return this.#timeouts.size; }
+
+  /** One animation frame, `ms` after the last. */
+  tick(ms = 16) {
+    this.t += ms;
+    const due = [...this.#frames.values()];
+    this.#frames.clear();
+    for (const fn of due) fn(this.t);
+  }
+
+  /** Runs the timeouts due within `ms`, in time order. */
+  advance(ms) {
+    const until = this.t + ms;
+    for (;;) {
+      const due = [...this.#timeouts.entries()].filter(([, x]) => x.at <= until).sort((a, b) => a[1].at - b[1].at)[0];
+      if (!due) break;
+      this.#timeouts.delete(due[0]);
+      this.t = due[1].at;
+      due[1].fn();
+    }
+    this.t = until;
+  }
+}
+
+/** Lets every queued promise reaction run. */
+export const settle = () => new Promise((resolve) => setImmediate(resolve));
+
+/**
+ * A pool answering in-process. `decisions` are answered by `choose(req)` (default:
+ * hold, no report) at once, or held until `release()` when `hold` is set; studies,
+ * summaries and replays run the real wasm. `cancel(group)` rejects what is pending in
+ * the group with Cancelled, as the real pool does.
+ */
+export class FakePool {
+  size = 2;
+  calls = [];
+  cancelled = [];
+  hold = false;
+  #pending = [];
+
+  constructor(wasm, { choose } = {}) {
+    this.wasm = wasm;
+    this.choose = choose ?? (() => ({ action: 'hold', report: null }));
+  }
+
+  #task(group, work) {
+    return new Promise((resolve, reject) => {
+      const task = { group, resolve, reject, work };
+      if (this.hold) this.#pending.push(task);
+      else Promise.resolve().then(() => this.#finish(task));
+    });
+  }
+
+  #finish(task) {
+    try {
+      task.resolve(task.work());
+    } catch (e) {
+      task.reject(e);
+    }
+  }
+
+  /** Answers the decisions held so far. */
+  release() {
+    const now = this.#pending;
+    this.#pending = [];
+    for (const t of now) this.#finish(t);
+  }
+
+  get held() { return this.#pending.length; }
+
+  decide(req, { group } = {}) {
+    this.calls.push({ type: 'decide', req, group });
+    return this.#task(group, () => ({ ...this.choose(req), elapsedMs: 1, workers: 1 }));
+  }
+
+  study(config, { group, onProgress } = {}) {
+    this.calls.push({ type: 'study', config, group });
+    return this.#task(group, () => {
+      const results = this.wasm.runGames(config, 0, config.games);
+      onProgress?.({ done: config.games, games: config.games });
+      return results;
+    });
+  }
+
+  summarize(results, { group } = {}) {
+    return Promise.resolve(this.wasm.summarize(results));
+  }
+
+  replay(config, index, { group } = {}) {
+    this.calls.push({ type: 'replay', config, index, group });
+    return this.#task(group, () => this.wasm.replayGame(config, index));
+  }
+
+  cancel(group) {
+    this.cancelled.push(group);
+    const keep = [];
+    for (const t of this.#pending) {
+      if (t.group === group) t.reject(new Cancelled());
+      else keep.push(t);
+    }
+    this.#pending = keep;
+  }
+}

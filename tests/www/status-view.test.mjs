@@ -1,0 +1,34 @@
+// Tests of the text of www/status-view.js and www/study-view.js (their DOM is tested
+// end to end): `node --test tests/www/`.
+
+import test from 'node:test';
+import assert from 'node:assert/strict';
+
+import { statusText } from '../../www/status-view.js';
+import { progressText, gamesPage, PAGE_ROWS } from '../../www/study-view.js';
+
+const info = (o) => ({ outcome: 'ongoing', maneuvers: 0, shown: 0, time: 0, deciding: false, kGame: 70, replay: null, ...o });
+
+test('the status line: time shown, maneuvers, and the outcome only once it is shown', () => {
+  assert.equal(statusText(info({})), 't = 0.0 s · 0 maneuvers · ongoing');
+  assert.equal(statusText(info({ maneuvers: 1, time: 1, shown: 0.42, deciding: true })), 't = 0.4 s · 1 maneuver · deciding…');
+  assert.equal(statusText(info({ outcome: 'win2', maneuvers: 5, time: 4.35, shown: 4 })), 't = 4.0 s · 5 maneuvers · ongoing', 'not yet shown');
+  assert.equal(statusText(info({ outcome: 'win2', maneuvers: 5, time: 4.35, shown: 4.35 })), 't = 4.3 s · 5 maneuvers · Red wins at 4.35 s');
+  assert.equal(statusText(info({ shown: 9, time: 2 })), 't = 2.0 s · 0 maneuvers · ongoing', 'never past the flown time');
+  assert.equal(statusText(info({ shown: 1.25, replay: { index: 7, outcome: 'draw', maneuvers: 3, text: 'Draw: no win in 3 maneuvers' } })),
+    'replay of study game 7 · t = 1.3 s · Draw: no win in 3 maneuvers');
+});
+
+test('the study progress line', () => {
+  assert.equal(progressText({ done: 0, games: 10, elapsedMs: 0, caseName: null }), '0 / 10 games · 0.0 s');
+  assert.equal(progressText({ done: 4, games: 10, elapsedMs: 2000, caseName: 'III' }), 'Case III: 4 / 10 games · 2.0 s · about 3 s left');
+  assert.equal(progressText({ done: 10, games: 10, elapsedMs: 5000, caseName: null }), '10 / 10 games · 5.0 s');
+});
+
+test('pages of the games table are clamped and hold PAGE_ROWS games', () => {
+  assert.deepEqual(gamesPage(0, 3), { page: 0, pages: 1, from: 0, to: 0 });
+  assert.deepEqual(gamesPage(250, 1), { page: 1, pages: 3, from: PAGE_ROWS, to: 2 * PAGE_ROWS });
+  assert.deepEqual(gamesPage(250, Infinity), { page: 2, pages: 3, from: 200, to: 250 });
+  assert.deepEqual(gamesPage(250, -4), { page: 0, pages: 3, from: 0, to: 100 });
+  assert.deepEqual(gamesPage(250, NaN), gamesPage(250, 0));
+});

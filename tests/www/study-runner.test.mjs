@@ -1,0 +1,119 @@
+// Tests of www/study-runner.js, a Monte Carlo study across the pool, on a fake core
+// and a fake pool (no wasm needed): `node --test tests/www/`.
+
+import test from 'node:test';
+import assert from 'node:assert/strict';
+
+import { StudyRunner, HISTORY } from '../../www/study-runner.js';
+import { cloneSetup, presetSetup, toStudyConfig, DEFAULT_SETUP } from '../../www/setup.js';
+import { FakeClock, FakePool } from './fakes.mjs';
+
+const OUTCOMES = ['win1', 'win2', 'draw'];
+
+/** A core that plays nothing: game i ends as OUTCOMES[i % 3]; it refuses seed 13. */
+const fakeCore = {
+  runGames(config, from, to) {
+    if (config.seed === 13) throw new Error('seed: 13 is refused (fake core)');
+    return Array.from({ length: to - from }, (_, k) => ({ index: from + k, draw: (from + k) >> 1, swapped: (from + k) % 2 === 1, outcome: OUTCOMES[(from + k) % 3], winTime: 1, maneuvers: 2 }));
+  },
+  summarize(results) {
+    const n = (o) => results.filter((r) => r.outcome === o).length;
+    return { games: results.length, wins1: n('win1'), wins2: n('win2'), draws: n('draw'), pW1: 0, pW2: 0, pD: 0, ci: { pW1: [0, 0], pW2: [0, 0], pD: [0, 0] } };
+  },
+  studyCsv: (results) => `csv of ${results.length}`,
+};
+
+function runner({ setup = cloneSetup(DEFAULT_SETUP) } = {}) {
+  const clock = new FakeClock();
+  const pool = new FakePool(fakeCore);
+  const r = new StudyRunner({ pool, group: 'g:study', clock, wasm: () => fakeCore, setup: () => setup });
+  const heard = [];
+  for (const type of ['studychoice', 'studystart', 'studyprogress', 'studyfinished', 'studyresults', 'studydone', 'studycancelled', 'studyfailed', 'studyidle']) {
+    r.on(type, (d) => heard.push([type, d]));
+  }
+  return { r, pool, clock, heard, setup };
+}
+
+test('a study of a paper case: its config, its events in order, the last study and history', async () => {
+  const { r, pool, heard } = runner();
+  r.setChoice({ which: 'II', games: '6', seed: 3 });
+  const study = await r.run();
+  assert.deepEqual(pool.calls.map((c) => [c.type, c.group]), [['study', 'g:study']]);
+  assert.deepEqual(pool.calls[0].config, { case: 'II', games: 6, seed: 3, check: DEFAULT_SETUP.check });
+  assert.deepEqual(heard.map(([t]) => t), ['studychoice', 'studystart', 'studyprogress', 'studyfinished', 'studyresults', 'studydone', 'studyidle']);
+  assert.deepEqual(heard[1][1].caseName, null);
+  assert.deepEqual(heard[2][1], { done: 6, games: 6, elapsedMs: 0 });
+  assert.deepEqual(heard[3][1], { games: 6, wallSeconds: 0, workers: 2 });
+  assert.equal(study.summary.games, 6);
+  assert.equal(r.lastStudy, study);
+  assert.deepEqual(r.history.map((h) => [h.label, h.games]), [['Case II', 6]]);
+  assert.equal(r.running, null);
+});
+
+test('"the current setup" studies the setup itself, with the chosen seed', async () => {
+  const { r, pool, setup } = runner({ setup: presetSetup('III', 8) });
+  r.setChoice({ which: 'current', games: 4, seed: 21 });
+  await r.run();
+  assert.deepEqual(pool.calls[0].config, { ...toStudyConfig(setup, 4), seed: 21 });
+  assert.equal(r.history[0].label, `${pool.calls[0].config.p1} vs ${pool.calls[0].config.p2}`);
+});
+
+test('a refused choice plays nothing: the runner\'s own check, then the core\'s', async () => {
+  const { r, pool, heard } = runner();
+  r.setChoice({ games: '0' });
+  assert.equal(await r.run(), null);
+  r.setChoice({ games: '5', seed: '-1' });
+  assert.equal(await r.run(), null);
+  r.setChoice({ seed: '13' });
+  assert.equal(await r.run(), null);
+  assert.deepEqual(heard.filter(([t]) => t === 'studyfailed').map(([, d]) => d.message), [
+    'games = 0 is not allowed: must be a whole number in [1, 100000]',
+    'seed = -1 is not allowed: must be a whole number >= 0',
+    'seed: 13 is refused (fake core)',
+  ]);
+  assert.equal(pool.calls.length, 0);
+  assert.equal(heard.some(([t]) => t === 'studystart'), false);
+});
+
+test('cancel: the run resolves null, says so and is idle again; a second run waits for none', async () => {
+  const { r, pool, heard } = runner();
+  pool.hold = true;
+  const run = r.run(3);
+  assert.equal(r.run(3), r.running, 'a run while one runs is that run');
+  r.cancel();
+  assert.equal(await run, null);
+  assert.deepEqual(heard.slice(-2).map(([t]) => t), ['studycancelled', 'studyidle']);
+  assert.equal(r.running, null);
+  assert.equal(r.lastStudy, null);
+  pool.hold = false;
+  assert.equal((await r.run(3)).summary.games, 3, '`games` overrides the choice');
+});
+
+test('"Cases I-IV" plays the four cases into one history, the choice kept while it runs', async () => {
+  const { r, pool } = runner();
+  r.setChoice({ which: 'all', games: 6 });
+  const run = r.run();
+  r.follow(presetSetup('I'));
+  assert.equal(r.choice.which, 'all', 'the choice does not follow the setup during a study');
+  const last = await run;
+  assert.deepEqual(pool.calls.map((c) => c.config.case), ['I', 'II', 'III', 'IV']);
+  assert.deepEqual(r.history.map((h) => h.label), ['Case I', 'Case II', 'Case III', 'Case IV']);
+  assert.equal(last.config.case, 'IV');
+  assert.equal(r.running, null);
+  r.follow(presetSetup('I'));
+  assert.equal(r.choice.which, 'I', 'idle, it follows the setup\'s case');
+  r.follow({ ...presetSetup('I'), case: null });
+  assert.equal(r.choice.which, 'current');
+});
+
+test('history keeps the last studies; files are the last study\'s', async () => {
+  const { r } = runner();
+  assert.equal(r.file('json'), null);
+  for (let i = 1; i <= HISTORY + 2; i++) await r.run(i);
+  assert.equal(r.history.length, HISTORY);
+  assert.deepEqual(r.history.map((h) => h.games), Array.from({ length: HISTORY }, (_, i) => i + 3));
+  const json = r.file('json');
+  assert.equal(json.name, `case-II-${HISTORY + 2}.json`);
+  assert.deepEqual(Object.keys(JSON.parse(json.text)), ['config', 'summary', 'results']);
+  assert.deepEqual(r.file('csv'), { name: `case-II-${HISTORY + 2}.csv`, type: 'text/csv', text: `csv of ${HISTORY + 2}` });
+});
