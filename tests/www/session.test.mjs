@@ -117,7 +117,7 @@ test('play flies to the outcome, shows it, says it and stops', opts, async () =>
 });
 
 test('a reset drops the decisions in flight, even one answered after it', opts, async () => {
-  const { s, pool } = open();
+  const { s, pool, of } = open();
   pool.hold = true;
   const step = s.step();
   assert.equal(pool.held, 2);
@@ -135,6 +135,8 @@ test('a reset drops the decisions in flight, even one answered after it', opts, 
   assert.equal(await late, false);
   assert.deepEqual(s.moves, []);
   assert.equal(s.engagement.state().maneuvers, 0);
+  assert.deepEqual(of('decision'), [], 'nothing decided for an engagement that is gone');
+  assert.deepEqual(of('error'), [], 'and nothing went wrong');
 });
 
 test('a failing decision is reported, not thrown', opts, async () => {
