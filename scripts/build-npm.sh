@@ -15,7 +15,8 @@ for d in www/pkg node; do
   rm -f pkg/$d/package.json pkg/$d/README.md pkg/$d/.gitignore
   optimize_wasm pkg/$d/smcts_dogfight_bg.wasm
 done
-# The playground and the widget: every module and stylesheet of www/ except demos.
+# The playground and the widget: every module and stylesheet of www/ (the single-module
+# demos live in examples/, outside the package).
 for f in www/*.js www/*.d.ts www/*.css www/index.html www/course-example.html; do
   cp "$f" pkg/www/
 done

@@ -1,8 +1,9 @@
 #!/usr/bin/env node
 /// A dependency-free static file server for the playground (Node 20+).
 ///
-/// CLI: `node scripts/serve.mjs [--root www] [--port 8000] [--host 127.0.0.1]`
-/// prints the URL and serves until killed. Library: `startServer({ root, port, host,
+/// CLI: `node scripts/serve.mjs [--root www] [--port 8000] [--host 127.0.0.1]
+/// [--mount /prefix/=dir ...]` prints the URL and serves until killed (each `--mount`
+/// serves `dir` under `/prefix/`, as `mounts` below). Library: `startServer({ root, port, host,
 /// mounts, headers })`, used by the end-to-end tests with port 0 (any free port).
 ///
 /// It serves files only: GET and HEAD, no directory listings, no-store caching (so a
@@ -202,14 +203,19 @@ export async function startServer({ root, port = 0, host = '127.0.0.1', mounts =
   };
 }
 
-/// Parses `--root DIR --port N --host H` (also `--name=value`).
-function parseArgs(argv) {
-  const opts = { root: 'www', port: 8000, host: '127.0.0.1' };
+/// Parses `--root DIR --port N --host H --mount PREFIX=DIR` (also `--name=value`).
+export function parseArgs(argv) {
+  const opts = { root: 'www', port: 8000, host: '127.0.0.1', mounts: {} };
   for (let i = 0; i < argv.length; i++) {
     let [key, value] = argv[i].split(/=(.*)/s, 2);
-    if (value === undefined && ['--root', '--port', '--host'].includes(key)) value = argv[++i];
+    if (value === undefined && ['--root', '--port', '--host', '--mount'].includes(key)) value = argv[++i];
     if (value === undefined) throw new Error(`unknown or incomplete argument: ${argv[i]}`);
     if (key === '--root') opts.root = value;
+    else if (key === '--mount') {
+      const [prefix, dir] = value.split(/=(.*)/s, 2);
+      if (!prefix || !dir) throw new Error(`--mount: not PREFIX=DIR: ${value}`);
+      opts.mounts[prefix] = dir;
+    }
     else if (key === '--host') opts.host = value;
     else if (key === '--port') {
       const n = Number(value);
@@ -225,7 +231,8 @@ if (isMain) {
   try {
     const opts = parseArgs(process.argv.slice(2));
     const root = path.resolve(process.cwd(), opts.root);
-    const { url, close } = await startServer({ ...opts, root });
+    const mounts = Object.fromEntries(Object.entries(opts.mounts).map(([p, d]) => [p, path.resolve(process.cwd(), d)]));
+    const { url, close } = await startServer({ ...opts, root, mounts });
     console.log(url);
     const stop = () => close().then(() => process.exit(0));
     process.on('SIGINT', stop);

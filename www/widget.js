@@ -12,8 +12,10 @@
 // matrix-game engine demo with `game` = rps | biased-rps | matching-pennies and
 // `policy`).
 // API: play(), pause(), reset(), runStudy(n) -> Promise<{ config, summary, results }>,
-// `setup` (getter: the setup string); events `outcome`, `decision`, `studyprogress`
-// (CustomEvents with `detail`, bubbling out of the shadow root).
+// `setup` (getter: the setup string), `session` (the playground's session.js, for
+// scripts); events `outcome`, `decision`, `studyprogress`, `studydone`, `error`
+// (CustomEvents with `detail`, bubbling out of the shadow root). The element is a thin
+// shell: attributes become session calls and Playground.layout, never DOM access.
 //
 // Everything lives in a shadow root; attribute text only ever reaches the page as
 // parsed values or textContent, never as markup or code. The wasm and the worker

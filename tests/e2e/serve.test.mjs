@@ -232,7 +232,7 @@ test('binds only to the host given (127.0.0.2 is refused)', async () => {
 
 test('CLI: prints the URL and serves until killed', async () => {
   const root = path.join(tmp, 'www');
-  const child = spawn(process.execPath, [path.join(REPO, 'scripts/serve.mjs'), '--root', root, '--port', '0'], {
+  const child = spawn(process.execPath, [path.join(REPO, 'scripts/serve.mjs'), '--root', root, '--port', '0', '--mount', `/also/=${root}`], {
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   try {
@@ -254,12 +254,17 @@ test('CLI: prints the URL and serves until killed', async () => {
     const r = await raw(port, '/data.json');
     assert.equal(r.status, 200);
     assert.equal(r.body.toString(), '{"a":1}');
+    const mounted = await raw(port, '/also/data.json');
+    assert.equal(mounted.status, 200, '--mount serves the directory under its prefix');
+    assert.equal(mounted.body.toString(), '{"a":1}');
   } finally {
     child.kill('SIGTERM');
     await new Promise((resolve) => (child.exitCode !== null ? resolve() : child.once('exit', resolve)));
   }
   // A bad argument is an error with a non-zero exit code.
-  const bad = spawn(process.execPath, [path.join(REPO, 'scripts/serve.mjs'), '--port', 'x'], { stdio: 'ignore' });
-  const code = await new Promise((resolve) => bad.once('exit', resolve));
-  assert.notEqual(code, 0);
+  for (const args of [['--port', 'x'], ['--mount', 'no-equals-sign']]) {
+    const bad = spawn(process.execPath, [path.join(REPO, 'scripts/serve.mjs'), ...args], { stdio: 'ignore' });
+    const code = await new Promise((resolve) => bad.once('exit', resolve));
+    assert.notEqual(code, 0, args.join(' '));
+  }
 });
