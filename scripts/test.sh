@@ -47,6 +47,11 @@ if [ ! -x "$TSC" ] || [ "$("$TSC" --version)" != "Version 5.9.3" ]; then
 fi
 "$TSC" -p tests/ts/tsconfig.json
 
+step "the page's modules type-check (tsc --checkJs on www/ against the wasm declarations)"
+build_www_pkg
+"$TSC" -p www/jsconfig.json
+"$TSC" -p www/jsconfig.worker.json
+
 step "the npm package: build, npm pack, install into a fresh project, run from Node ESM, tsc"
 bash scripts/test-npm.sh
 

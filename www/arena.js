@@ -1,3 +1,4 @@
+// @ts-check
 /**
  * The canvas arena of the playground: draws an engagement (trails, win cones,
  * aircraft, range, readout) and handles zoom, pan and editing of the initial state.
@@ -37,6 +38,7 @@ export const MIN_SCALE = 0.2;
 export const MAX_SCALE = 20000;
 
 const TAU = 2 * Math.PI;
+const PLAYERS = /** @type {const} */ ([1, 2]);
 
 /**
  * Wraps an angle to (-pi, pi] (the core's convention for headings).
@@ -266,6 +268,13 @@ export function trackBounds(frames, into = null) {
   return b;
 }
 
+/** An aircraft's start as the arena edits it. @typedef {{ x: number, y: number, heading: number, bank: number }} Start */
+/**
+ * What a pointer is doing: moving a start or turning its heading, panning, pinching.
+ * @typedef {{ kind: 'move' | 'heading', id: number, player: 1 | 2, original: Start, offset: [number, number], moved: boolean }
+ *   | { kind: 'pan', id: number, last: [number, number] }
+ *   | { kind: 'pinch', ids: [number, number], last: [[number, number], [number, number]] }} Gesture
+ */
 /**
  * A view maps world metres to CSS pixels: `sx = ox + x * scale`, `sy = oy + y * scale`
  * (world x right, world y down, no flip).
@@ -423,15 +432,25 @@ function formatMetres(m) {
  * height: 100%; display: block`); it sets the backing store itself.
  */
 export class Arena {
+  /** @type {HTMLCanvasElement} */
   #canvas;
+  /**
+   * Null only for a canvas that already has another kind of context: then nothing is
+   * drawn (`#render` checks), the rest still works.
+   * @type {CanvasRenderingContext2D | null}
+   */
   #ctx;
+  /** @type {((player: 1 | 2, start: Start) => void) | null} */
   #onStartChange;
   #rules = { ...PAPER_RULES };
+  /** @type {Float64Array} */
   #frames = new Float64Array(0);
   #speed = 2.5;
   #time = 0;
+  /** @type {Float64Array[]} */
   #ghosts = [];
   #editable = false;
+  /** @type {string | null} */
   #highlight = null;
   /** @type {View} */
   #view = { scale: 40, ox: 0, oy: 0 };
@@ -446,16 +465,21 @@ export class Arena {
   #raf = 0;
   #destroyed = false;
   #abort = new AbortController();
+  /** @type {ResizeObserver | null} */
   #resizeObserver = null;
   /** Active pointers (id -> position, CSS px): one pans or drags, two pinch. */
+  /** @type {Map<number, [number, number]>} */
   #pointers = new Map();
+  /** @type {Gesture | null} */
   #gesture = null;
   /**
    * Start states being edited (index 0/1 for player 1/2), shown until the next
    * setFrames after the drag so the aircraft do not snap back while the caller
    * recomputes the track.
    */
+  /** @type {[Start | null, Start | null]} */
   #override = [null, null];
+  /** @type {{ player: 1 | 2, start: Start } | null} */
   #pendingStart = null;
   #savedStyle;
 
@@ -490,12 +514,13 @@ export class Arena {
     on(canvas, 'keydown', (e) => this.#onKey(e));
 
     if (typeof ResizeObserver === 'function') {
-      this.#resizeObserver = new ResizeObserver(() => {
+      const observer = new ResizeObserver(() => {
         // Drawing right here (before paint) avoids one stretched frame on resize;
         // the canvas is CSS-sized, so changing its backing store does not loop.
         if (this.#syncSize()) this.#renderNow();
       });
-      this.#resizeObserver.observe(canvas);
+      observer.observe(canvas);
+      this.#resizeObserver = observer;
     }
     this.#watchDpr();
     if (typeof matchMedia === 'function') {
@@ -745,9 +770,9 @@ export class Arena {
     for (const g of this.#ghosts) trackBounds(g, b);
     const n = frameCount(this.#frames);
     if (n > 0) {
-      const cur = this.#currentState();
-      const states = [this.#startState(), cur.aircraft, [aircraftAtFrame(this.#frames, n - 1, 1), aircraftAtFrame(this.#frames, n - 1, 2)]];
+      const states = [this.#startState(), this.#currentState()?.aircraft, [aircraftAtFrame(this.#frames, n - 1, 1), aircraftAtFrame(this.#frames, n - 1, 2)]];
       for (const pair of states) {
+        if (!pair) continue;
         for (const a of pair) {
           extendBounds(b, a.x, a.y);
           mergeBounds(b, coneBounds(coneGeometry(a, this.#rules)));
@@ -760,11 +785,13 @@ export class Arena {
 
   // --- state helpers ------------------------------------------------------------
 
-  /** The start (frame 0) with edits applied, or null with no frames. */
+  /**
+   * The start (frame 0) with edits applied, or null with no frames.
+   * @returns {[Start, Start] | null}
+   */
   #startState() {
     if (frameCount(this.#frames) === 0) return null;
-    const s = [aircraftAtFrame(this.#frames, 0, 1), aircraftAtFrame(this.#frames, 0, 2)];
-    return s.map((a, k) => this.#override[k] ?? a);
+    return [this.#override[0] ?? aircraftAtFrame(this.#frames, 0, 1), this.#override[1] ?? aircraftAtFrame(this.#frames, 0, 2)];
   }
 
   /**
@@ -775,7 +802,7 @@ export class Arena {
     const s = stateAt(this.#frames, this.#time);
     if (!s) return null;
     if (this.#time <= this.#frames[0]) {
-      s.aircraft = s.aircraft.map((a, k) => this.#override[k] ?? a);
+      s.aircraft = [this.#override[0] ?? s.aircraft[0], this.#override[1] ?? s.aircraft[1]];
     }
     return s;
   }
@@ -786,6 +813,10 @@ export class Arena {
 
   // --- input ----------------------------------------------------------------------
 
+  /**
+   * @param {PointerEvent | WheelEvent} e
+   * @returns {[number, number]} CSS px in the canvas
+   */
   #pos(e) {
     const r = this.#canvas.getBoundingClientRect();
     return [e.clientX - r.left - this.#canvas.clientLeft, e.clientY - r.top - this.#canvas.clientTop];
@@ -795,20 +826,27 @@ export class Arena {
    * Which edit handle is under a point: the nearest of both aircraft's nose handles
    * (within HANDLE_HIT) and bodies (within BODY_HIT).
    */
+  /**
+   * @param {number} sx
+   * @param {number} sy
+   * @returns {{ player: 1 | 2, part: 'heading' | 'body', d: number } | null}
+   */
   #hit(sx, sy) {
     if (!this.#editable) return null;
     const start = this.#startState();
     if (!start) return null;
+    /** @type {{ player: 1 | 2, part: 'heading' | 'body', d: number } | null} */
     let best = null;
     start.forEach((a, k) => {
+      const player = /** @type {1 | 2} */ (k + 1);
       const [bx, by] = worldToScreen(this.#view, a.x, a.y);
       const hx = bx + HANDLE_PX * Math.cos(a.heading);
       const hy = by + HANDLE_PX * Math.sin(a.heading);
       const dh = Math.hypot(sx - hx, sy - hy);
       const db = Math.hypot(sx - bx, sy - by);
       // Handles win ties with bodies: they are smaller and harder to grab.
-      if (dh < HANDLE_HIT && (!best || dh - 2 < best.d)) best = { player: k + 1, part: 'heading', d: dh - 2 };
-      if (db < BODY_HIT && (!best || db < best.d)) best = { player: k + 1, part: 'body', d: db };
+      if (dh < HANDLE_HIT && (!best || dh - 2 < best.d)) best = { player, part: 'heading', d: dh - 2 };
+      if (db < BODY_HIT && (!best || db < best.d)) best = { player, part: 'body', d: db };
     });
     return best;
   }
@@ -834,8 +872,9 @@ export class Arena {
     // focus (for the keyboard) is given explicitly above.
     e.preventDefault();
     const h = this.#hit(p[0], p[1]);
-    if (h) {
-      const start = this.#startState()[h.player - 1];
+    const starts = this.#startState();
+    if (h && starts) {
+      const start = starts[h.player - 1];
       const [wx, wy] = screenToWorld(this.#view, p[0], p[1]);
       this.#autoFit = false;
       this.#gesture = {
@@ -893,7 +932,9 @@ export class Arena {
       this.#requestDraw();
     } else if ((g.kind === 'move' || g.kind === 'heading') && g.id === e.pointerId) {
       e.preventDefault();
-      const cur = this.#startState()[g.player - 1];
+      const starts = this.#startState();
+      if (!starts) return;
+      const cur = starts[g.player - 1];
       const [wx, wy] = screenToWorld(this.#view, p[0], p[1]);
       let next;
       if (g.kind === 'move') {
@@ -934,7 +975,10 @@ export class Arena {
     const g = this.#gesture;
     this.#gesture = null;
     this.#pendingStart = null;
-    if (g?.moved) this.#emit(g.player, this.#override[g.player - 1]);
+    if (g && (g.kind === 'move' || g.kind === 'heading') && g.moved) {
+      const start = this.#override[g.player - 1];
+      if (start) this.#emit(g.player, start);
+    }
     this.#requestDraw();
   }
 
@@ -966,9 +1010,9 @@ export class Arena {
       case 'ArrowUp': this.#view = { ...v, oy: v.oy + panY }; break;
       case 'ArrowDown': this.#view = { ...v, oy: v.oy - panY }; break;
       case 'Escape':
-        if (this.#isEditing()) {
+        const g = this.#gesture;
+        if (g && (g.kind === 'move' || g.kind === 'heading')) {
           // Put the aircraft back where the drag started.
-          const g = this.#gesture;
           this.#override[g.player - 1] = g.original;
           g.moved = true;
           this.#finishEdit();
@@ -986,6 +1030,11 @@ export class Arena {
 
   #colours() {
     return readTheme(this.#canvas, FALLBACK);
+  }
+
+  /** The context of a draw: the draw methods run from #render, which has checked it. */
+  get #context() {
+    return /** @type {CanvasRenderingContext2D} */ (this.#ctx);
   }
 
   #render() {
@@ -1013,7 +1062,7 @@ export class Arena {
       const start = this.#startState();
       for (let k = 0; k < 2; k++) {
         this.#drawAircraft(cur.aircraft[k], colour[k], col);
-        if (this.#editable) this.#drawHandle(start[k], colour[k], col);
+        if (this.#editable && start) this.#drawHandle(start[k], colour[k], col);
       }
       this.#drawReadout(cur, winning, colour, col);
     } else {
@@ -1026,7 +1075,7 @@ export class Arena {
 
   /** Grid lines snapped to device pixels so they stay one pixel wide and crisp. */
   #drawGrid(col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const v = this.#view;
     const step = niceStep(48 / v.scale);
     const [x0, y0] = screenToWorld(v, 0, 0);
@@ -1058,7 +1107,7 @@ export class Arena {
   }
 
   #drawCone(ac, colour, winning) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const c = coneGeometry(ac, this.#rules);
     const [sx, sy] = worldToScreen(this.#view, c.x, c.y);
     const r0 = c.rMin * this.#view.scale;
@@ -1082,7 +1131,7 @@ export class Arena {
    * interpolated point at time t) when given. One path per trail keeps it fast.
    */
   #tracePath(frames, player, lastIndex, end) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const v = this.#view;
     const o = player === 1 ? 1 : 5;
     ctx.beginPath();
@@ -1095,13 +1144,13 @@ export class Arena {
 
   #drawGhosts(colour) {
     if (!this.#ghosts.length) return;
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     ctx.lineWidth = 1.5;
     ctx.setLineDash([5, 4]);
     ctx.globalAlpha = 0.55;
     for (const g of this.#ghosts) {
       const n = frameCount(g);
-      for (const player of [1, 2]) {
+      for (const player of PLAYERS) {
         ctx.strokeStyle = colour[player - 1];
         this.#tracePath(g, player, n - 1, null);
         ctx.stroke();
@@ -1123,7 +1172,7 @@ export class Arena {
    * and the range label (all drawn later, on top).
    */
   #labelObstacles(cur) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     ctx.font = FONT;
     const boxes = [];
     const pts = cur.aircraft.map((a) => worldToScreen(this.#view, a.x, a.y));
@@ -1143,14 +1192,15 @@ export class Arena {
   }
 
   #drawTrails(cur, colour, col, placed) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const frames = this.#frames;
     const start = this.#startState();
+    if (!start) return;
     // At the start there is no trail yet, and the start may be being edited.
     const atStart = this.#time <= frames[0];
     ctx.lineWidth = 1.6;
     ctx.lineJoin = 'round';
-    for (const player of [1, 2]) {
+    for (const player of PLAYERS) {
       if (!atStart) {
         ctx.strokeStyle = colour[player - 1];
         this.#tracePath(frames, player, cur.index, cur.aircraft[player - 1]);
@@ -1177,7 +1227,8 @@ export class Arena {
     for (let k = 1; k <= max; k++) {
       const ts = k * step;
       const s = stateAt(frames, ts);
-      for (const player of [1, 2]) {
+      if (!s) break;
+      for (const player of PLAYERS) {
         const a = s.aircraft[player - 1];
         const [sx, sy] = worldToScreen(this.#view, a.x, a.y);
         ctx.fillStyle = colour[player - 1];
@@ -1195,7 +1246,7 @@ export class Arena {
   }
 
   #drawRange(a1, a2, col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const [x1, y1] = worldToScreen(this.#view, a1.x, a1.y);
     const [x2, y2] = worldToScreen(this.#view, a2.x, a2.y);
     ctx.strokeStyle = col.fg;
@@ -1223,7 +1274,7 @@ export class Arena {
    * 23 deg is obvious at a glance), plus a small "R23°"/"L23°" tag behind the tail.
    */
   #drawAircraft(a, colour, col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const [sx, sy] = worldToScreen(this.#view, a.x, a.y);
     const [right, left] = wingSpans(a.bank);
     ctx.save();
@@ -1274,7 +1325,7 @@ export class Arena {
    * from the nose, a filled diamond for the heading (unlike the hollow start ring).
    */
   #drawHandle(a, colour, col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const [sx, sy] = worldToScreen(this.#view, a.x, a.y);
     const c = Math.cos(a.heading);
     const s = Math.sin(a.heading);
@@ -1308,7 +1359,7 @@ export class Arena {
 
 
   #drawReadout(cur, winning, colour, col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const [a1, a2] = cur.aircraft;
     const r = [relativeGeometry(a1, a2), relativeGeometry(a2, a1)];
     const f = (x, w) => x.toFixed(1).padStart(w);
@@ -1353,7 +1404,7 @@ export class Arena {
   }
 
   #drawScaleBar(col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const len = niceStep(80 / this.#view.scale);
     const px = len * this.#view.scale;
     const x = 12;
@@ -1375,7 +1426,7 @@ export class Arena {
 
   /** Discreet frame legend in the bottom-right corner: x (north) right, y (east) down. */
   #drawAxes(col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const ox = this.#cssW - 92;
     const oy = this.#cssH - 44;
     ctx.globalAlpha = 0.65;
@@ -1392,12 +1443,12 @@ export class Arena {
   }
 
   #bannerWidth() {
-    this.#ctx.font = `bold ${FONT}`;
-    return this.#ctx.measureText(this.#highlight).width + 28;
+    this.#context.font = `bold ${FONT}`;
+    return this.#context.measureText(this.#highlight ?? '').width + 28;
   }
 
   #drawBanner(col) {
-    const ctx = this.#ctx;
+    const ctx = this.#context;
     const w = this.#bannerWidth();
     const x = (this.#cssW - w) / 2;
     ctx.fillStyle = col.fg;
@@ -1409,7 +1460,7 @@ export class Arena {
     ctx.font = `bold ${FONT}`;
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
-    ctx.fillText(this.#highlight, this.#cssW / 2, 22);
+    ctx.fillText(this.#highlight ?? '', this.#cssW / 2, 22);
     ctx.textAlign = 'start';
   }
 }

@@ -30,7 +30,9 @@ export const FALLBACK_THEME = Object.freeze({
  * @returns {T & {font: string}}
  */
 export function readTheme(el, fallback = /** @type {T} */ (/** @type {unknown} */ (FALLBACK_THEME))) {
-  const theme = { ...fallback, font: 'system-ui, -apple-system, "Segoe UI", sans-serif' };
+  /** @type {Record<string, string>} */
+  const all = { ...fallback, font: 'system-ui, -apple-system, "Segoe UI", sans-serif' };
+  const theme = /** @type {T & {font: string}} */ (all);
   const gcs = globalThis.getComputedStyle;
   if (!el || typeof gcs !== 'function') return theme;
   let style;
@@ -41,9 +43,9 @@ export function readTheme(el, fallback = /** @type {T} */ (/** @type {unknown} *
   }
   for (const k of Object.keys(fallback)) {
     const v = String(style.getPropertyValue(`--${k}`) || '').trim();
-    if (v) theme[k] = v;
+    if (v) all[k] = v;
   }
-  if (style.fontFamily) theme.font = style.fontFamily;
+  if (style.fontFamily) all.font = style.fontFamily;
   return theme;
 }
 

@@ -1,3 +1,4 @@
+// @ts-check
 /**
  * Small, dependency-free canvas charts for the playground.
  *
@@ -121,14 +122,20 @@ export function contrastRatio(a, b) {
  */
 export function textColorOn(background, theme = FALLBACK_THEME) {
   const bgc = parseColor(background);
-  const fg = parseColor(theme.fg) ?? parseColor(FALLBACK_THEME.fg);
-  const bg = parseColor(theme.bg) ?? parseColor(FALLBACK_THEME.bg);
+  const fg = colorOr(theme.fg, FALLBACK_THEME.fg);
+  const bg = colorOr(theme.bg, FALLBACK_THEME.bg);
   if (!bgc) return theme.fg;
   return contrastRatio(bgc, fg) >= contrastRatio(bgc, bg) ? theme.fg : theme.bg;
 }
 
+/**
+ * `s` parsed, or else `fallback` (one of the page's own colours, which always parse).
+ * @param {string} s
+ * @param {string} fallback
+ * @returns {{r: number, g: number, b: number, a: number}}
+ */
 function colorOr(s, fallback) {
-  return parseColor(s) ?? parseColor(fallback);
+  return parseColor(s) ?? /** @type {{r: number, g: number, b: number, a: number}} */ (parseColor(fallback));
 }
 
 /**
@@ -230,7 +237,8 @@ const DEFAULT_ACTIONS = ['left', 'hold', 'right'];
  */
 export function formatPrincipalLine(line, names1 = DEFAULT_ACTIONS, names2 = DEFAULT_ACTIONS, opts = {}) {
   if (!Array.isArray(line) || line.length === 0) return DASH;
-  const max = Number.isFinite(opts.max) && opts.max > 0 ? Math.floor(opts.max) : Infinity;
+  const m = opts.max;
+  const max = m !== undefined && Number.isFinite(m) && m > 0 ? Math.floor(m) : Infinity;
   const name = (names, i) => (Array.isArray(names) && Number.isInteger(i) ? names[i] : undefined);
   const steps = line.slice(0, max).map((pair) => {
     const [a, b] = Array.isArray(pair) ? pair : [];
@@ -306,6 +314,7 @@ function drawNoData(ctx, theme, x, y, w, h, message = 'No data') {
   ctx.fillText(fitText(ctx, message, Math.max(0, w - 8)), x + w / 2, y + h / 2);
 }
 
+/** @type {(v: unknown) => v is number} */
 const finite = (v) => typeof v === 'number' && Number.isFinite(v);
 const clamp01 = (v) => Math.min(1, Math.max(0, v));
 
@@ -364,7 +373,7 @@ export function drawOutcomeBars(canvas, groups, opts = {}) {
   let top = drawTitle(ctx, theme, opts.title, width) + 4;
 
   // Legend: one row of swatches, then the whisker note.
-  const hasPaper = list.some((g) => groupHasData(g) && g.paper && OUTCOMES.some((o) => finite(g.paper[o.key])));
+  const hasPaper = list.some((g) => groupHasData(g) && OUTCOMES.some((o) => finite(g.paper?.[o.key])));
   const items = OUTCOMES.map((o) => ({ label: opts.labels?.[o.key] ?? o.label, color: theme[o.color], kind: 'box' }));
   if (hasPaper) items.push({ label: 'Paper', color: theme.accent, kind: 'mark' });
   ctx.font = font(theme, 11);
@@ -515,6 +524,11 @@ function normaliseMatrix(matrix) {
   return { rows, n: rows.length, m: cols };
 }
 
+/**
+ * @param {unknown} s
+ * @param {number} len
+ * @returns {s is number[]}
+ */
 function validStrategy(s, len) {
   return Array.isArray(s) && s.length === len && s.every(finite);
 }
@@ -632,7 +646,7 @@ export function drawHeatmap(canvas, matrix, opts = {}) {
       const cy = yy + ch / 2 - (showVisits ? visitSize * 0.6 : 0);
       ctx.fillText(formatValue(v), x + cw / 2, cy);
       if (showVisits) {
-        const visits = opts.visits[i]?.[j];
+        const visits = opts.visits?.[i]?.[j];
         ctx.font = font(theme, visitSize);
         ctx.fillText(fitText(ctx, `n ${formatCount(visits)}`, cw - 4), x + cw / 2, cy + valueSize * 0.6 + visitSize * 0.7);
       }
@@ -719,7 +733,7 @@ function chosenIndex(report, chosen) {
 /**
  * A text description of one player's root marginals (the canvas's accessible name).
  * @param {1 | 2} player
- * @param {{actions: string[], visits: number[], mean: number[], probabilities: number[]} | null} report
+ * @param {{actions: string[], visits: number[], mean: Array<number | null>, probabilities: number[]} | null} report
  * @param {{chosen?: number | string}} [opts]
  * @returns {string}
  */
@@ -750,11 +764,11 @@ export function drawActionBars(canvas, player, report, opts = {}) {
   setLabel(canvas, describeActions(player, report, opts));
   const color = player === 2 ? theme.red : theme.blue;
   const top = drawTitle(ctx, theme, opts.title, width) + 4;
-  const actions = Array.isArray(report?.actions) ? report.actions : [];
-  if (actions.length === 0) {
+  if (!report || !Array.isArray(report.actions) || report.actions.length === 0) {
     drawNoData(ctx, theme, 0, top, width, height - top);
     return;
   }
+  const actions = report.actions;
   const k = actions.length;
   const rowH = (height - top - 6) / k;
   if (rowH < 10 || width < 120) {

@@ -1,3 +1,4 @@
+// @ts-check
 /**
  * The playground's setup form: tactics and their search options, both aircraft, the
  * rules, the seed and starts, and the paper's case presets.
@@ -76,7 +77,14 @@ const KIND_PLAYOUT = SMCTS_OPTIONS.find((o) => o.key === 'playout').defaults;
 /** Distinct ids per form, so that two forms on a page keep their labels apart. */
 let formCount = 0;
 
-/** A new element with a class, attributes and text (never markup). */
+/**
+ * A new element with a class, attributes and text (never markup).
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {{ cls?: string, text?: string, attrs?: Record<string, unknown> }} [o]
+ * @param {...(Node | string)} children
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function h(tag, { cls, text, attrs } = {}, ...children) {
   const el = document.createElement(tag);
   if (cls) el.className = cls;
@@ -187,6 +195,11 @@ export function renderControls(container, setup, { onChange } = {}) {
   }
 
   // ---- a setup field edited through setField (aircraft, rules, seed)
+  /**
+   * @param {string} key
+   * @param {Element} parent
+   * @param {{ label?: string }} [o]
+   */
   function setupField(key, parent, { label } = {}) {
     const info = FIELD_INFO.get(key);
     const input = info.type === 'enum'
@@ -262,6 +275,7 @@ export function renderControls(container, setup, { onChange } = {}) {
       else if (spec.type === 'boolean') input = h('input', { attrs: { type: 'checkbox', 'data-testid': testid } });
       else input = numberInput(testid, spec.type === 'integer');
       const r = row(`p${p}-${spec.key}`, spec.label, input, { unit: spec.unit === 'maneuvers' ? '' : spec.unit, help: spec.help, checkbox: spec.type === 'boolean' });
+      /** @type {HTMLElement} */
       let parent = details;
       if (spec.group === 'budget') {
         if (!budget) {
@@ -293,6 +307,7 @@ export function renderControls(container, setup, { onChange } = {}) {
   function tacticChanged(p, kindChanged) {
     const pl = players[p];
     const kind = pl.kindSel.value;
+    /** @type {Record<string, unknown>} */
     const options = {};
     if (SMCTS.has(kind)) {
       const enums = {};
@@ -355,7 +370,8 @@ export function renderControls(container, setup, { onChange } = {}) {
     pl.kindNote.textContent = TACTIC_INFO[kind].help;
     const search = SMCTS.has(kind);
     pl.details.hidden = !search;
-    const enums = { policy: o.policy ?? 'ucb1', playout: KIND_PLAYOUT[kind] ?? 'matrix', final: o.final ?? 'max' };
+    /** @type {Record<string, string>} */
+    const enums = { policy: String(o.policy ?? 'ucb1'), playout: KIND_PLAYOUT[kind] ?? 'matrix', final: String(o.final ?? 'max') };
     const budgetSet = ['nodes', 'iterations', 'time-ms'].some((k) => o[k] !== undefined);
     for (const [key, c] of pl.opts) {
       const { spec } = c;
@@ -382,7 +398,7 @@ export function renderControls(container, setup, { onChange } = {}) {
   const start = h('fieldset', { cls: `${C.fieldset} ${C.start}` }, h('legend', { text: 'Start' }));
   const seedField = setupField('seed', start);
   const newSeed = h('button', { cls: C.button, text: 'New seed', attrs: { type: 'button', 'data-testid': 'new-seed' } });
-  seedField.input.closest(`.${C.control}`).append(newSeed);
+  seedField.input.closest(`.${C.control}`)?.append(newSeed);
   const mode = h('p', { cls: C.startMode, attrs: { 'data-testid': 'start-mode', 'aria-live': 'polite' } });
   const readouts = {};
   const custom = h('div', { cls: C.readonly });
@@ -418,7 +434,7 @@ export function renderControls(container, setup, { onChange } = {}) {
       : 'Starts drawn from the seed (drag an aircraft on the canvas to set custom starts).';
     custom.hidden = !isCustom;
     drawBtn.disabled = !isCustom;
-    for (const [p, s] of [[1, s1], [2, s2]]) {
+    for (const [p, s] of /** @type {const} */ ([[1, s1], [2, s2]])) {
       readouts[p].textContent = s
         ? `x ${short(s.x)} m, y ${short(s.y)} m, heading ${short(s.heading * (180 / Math.PI), 1)}°, bank ${short(s.bank * (180 / Math.PI), 1)}°`
         : '';

@@ -42,7 +42,7 @@ export function formatCount(n) {
   const a = Math.abs(n);
   const sign = n < 0 && Math.round(a) !== 0 ? '-' : '';
   if (Math.round(a) < 1000) return sign + String(Math.round(a));
-  for (const [unit, div] of [['k', 1e3], ['M', 1e6], ['G', 1e9]]) {
+  for (const [unit, div] of /** @type {const} */ ([['k', 1e3], ['M', 1e6], ['G', 1e9]])) {
     const x = a / div;
     const s = x < 10 ? x.toFixed(2) : x < 100 ? x.toFixed(1) : x.toFixed(0);
     // 999.6k rounds to "1000k": move on to the next unit instead.

@@ -1,3 +1,4 @@
+// @ts-check
 /**
  * The "search insight" panel: what each side's last decision was based on.
  *
@@ -109,14 +110,16 @@ export function iterationsPerSecond(iterations, elapsedMs) {
  * @returns {Array<[string, string]>}
  */
 export function statsRows(report, extra = {}) {
-  const ips = iterationsPerSecond(report?.iterations, extra.elapsedMs);
+  const ms = extra.elapsedMs ?? NaN;
+  const ips = iterationsPerSecond(report?.iterations, ms);
+  /** @type {Array<[string, string]>} */
   const rows = [
     ['Iterations', formatInteger(report?.iterations)],
     ['Nodes (tree size)', report?.ceilingReached === true
       ? `${formatInteger(report?.nodes)} (memory ceiling reached: the tree stopped growing)`
       : formatInteger(report?.nodes)],
     ['Max depth', formatInteger(report?.maxDepth)],
-    ['Search time', Number.isFinite(extra.elapsedMs) ? `${formatValue(extra.elapsedMs, extra.elapsedMs < 10 ? 1 : 0)} ms` : DASH],
+    ['Search time', Number.isFinite(ms) ? `${formatValue(ms, ms < 10 ? 1 : 0)} ms` : DASH],
     ['Iterations/s', Number.isFinite(ips) ? formatCount(ips) : DASH],
     ['Workers merged', formatInteger(Number.isFinite(extra.workers) ? extra.workers : 1)],
     ['Selection policy', typeof report?.policy === 'string' ? report.policy : DASH],

@@ -1,3 +1,4 @@
+// @ts-check
 // The playground's markup, shared by the page (index.html) and the widget
 // (widget.js): one static template, no data in it (everything dynamic is set through
 // textContent and attributes by playground.js), so it is safe to parse.

@@ -1,3 +1,4 @@
+// @ts-check
 /**
  * A teaching view of the SMCTS engine on a one-shot zero-sum matrix game: pick a game
  * and a selection policy, press Run, and watch the exploitability of the engine's
@@ -606,6 +607,7 @@ export function drawConvergence(canvas, points, opts = {}) {
   }
   // The 1/sqrt(n) guide starts at the first finite point (and needs a second one).
   const anchor = pts.length > 1 ? pts.find((p) => Number.isFinite(clampLog(p.exploitability))) : undefined;
+  /** @type {Array<{ text: string, color: string, dash: number[] }>} */
   const items = [{ text: 'exploitability', color: theme.accent, dash: [] }];
   if (anchor) items.push({ text: '\u221d 1/\u221an', color: theme.muted, dash: [2, 4] });
   const top = drawLegend(ctx, theme, items, titleEnd, MARGIN.left, width - MARGIN.right, MARGIN.top);
@@ -728,7 +730,7 @@ export function drawStrategy(canvas, points, opts = {}) {
   clear(ctx, theme, width, height);
   const titleEnd = title(ctx, theme, opts.title ?? 'Row player\u2019s strategy (dashed: Nash)', MARGIN.left);
   const xd = iterationDomain(pts, opts.schedule);
-  const withRow = pts.filter((p) => Array.isArray(p.row) && p.row.length > 0);
+  const withRow = /** @type {Array<(typeof pts)[number] & { row: number[] }>} */ (pts.filter((p) => Array.isArray(p.row) && p.row.length > 0));
   if (!xd || withRow.length === 0) {
     emptyMessage(ctx, theme, width, height, 'Press Run to see the strategy');
     return { lines: [], nash: [] };
@@ -926,6 +928,7 @@ export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, po
   let runPolicy = policySelect.value;
   let busy = false;
   let destroyed = false;
+  /** @type {{ rows: HTMLElement[], cols: HTMLElement[] }} */
   let nashCells = { rows: [], cols: [] };
 
   function buildTable() {
@@ -1058,7 +1061,9 @@ export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, po
     };
     try {
       const r = onRun(run);
-      if (r && typeof r.then === 'function') r.then(undefined, showError);
+      // An async onRun: its failure is shown like a thrown one.
+      const thenable = /** @type {any} */ (r);
+      if (thenable && typeof thenable.then === 'function') thenable.then(undefined, showError);
     } catch (e) {
       showError(e);
     }

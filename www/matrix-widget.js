@@ -1,3 +1,4 @@
+// @ts-check
 // The widget's matrix mode (<smcts-dogfight mode="matrix" game="rps" policy="rm">): the
 // SMCTS engine on a one-shot matrix game at growing budgets, run in the shared worker
 // pool, drawn by matrix-view.js as a convergence curve.
@@ -20,29 +21,31 @@ export class MatrixWidget {
     const known = MATRIX_POLICIES.some((p) => p.value === policy);
     this.box = document.createElement('div');
     container.replaceChildren(this.box);
+    /** @type {ReturnType<typeof renderMatrixView> | null} */
     this.view = renderMatrixView(this.box, {
       preset,
       policy: known ? policy : 'rm',
       onRun: (req) => this.run(req),
     });
     if (game && !Object.hasOwn(MATRIX_PRESETS, game)) {
-      this.view.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(MATRIX_PRESETS).join(', ')}`));
+      this.view?.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(MATRIX_PRESETS).join(', ')}`));
     } else if (policy && !known) {
-      this.view.showError(new Error(`policy = "${policy}" is not allowed: must be one of ${MATRIX_POLICIES.map((p) => p.value).join(', ')}`));
+      this.view?.showError(new Error(`policy = "${policy}" is not allowed: must be one of ${MATRIX_POLICIES.map((p) => p.value).join(', ')}`));
     }
   }
 
   async run({ matrix, policy, schedule }) {
     this.pool.cancel(this.group);
-    this.view.setBusy(true);
+    this.view?.setBusy(true);
     try {
       const r = await this.pool.run({ type: 'matrix', matrix, policy, schedule, final: 'mixed', seed: 1 }, {
         group: this.group,
-        onProgress: (p) => this.view.showProgress(p.points),
+        // A destroyed widget (view null) ignores what its last run still reports.
+        onProgress: (p) => this.view?.showProgress(p.points),
       });
-      this.view.showResult(r.points);
+      this.view?.showResult(r.points);
     } catch (err) {
-      if (!err?.cancelled) this.view.showError(err);
+      if (!err?.cancelled) this.view?.showError(err);
     } finally {
       this.view?.setBusy(false);
     }
@@ -50,7 +53,7 @@ export class MatrixWidget {
 
   destroy() {
     this.pool.cancel(this.group);
-    this.view.destroy();
+    this.view?.destroy();
     this.view = null;
   }
 }

@@ -1,3 +1,4 @@
+// @ts-check
 // The page's pool of module Web Workers (www/worker.js), one wasm instance each.
 //
 // Searches are root-parallel: every worker searches the same position from its own
@@ -63,9 +64,41 @@ export const POOL_DEFAULTS = Object.freeze({
   startMs: 60_000,
 });
 
+/**
+ * Options of one request.
+ * @typedef {object} RunOptions
+ * @property {string} [group] cancelled together by `cancel(group)`
+ * @property {number} [prefer] the slot to run on (a reused tree is found again there)
+ * @property {(progress: any) => void} [onProgress]
+ * @property {() => void} [onRestart] the request starts again on another worker
+ * @property {unknown[]} [stream] a long list sent after the request, in parts
+ * @property {boolean} [urgent] someone waits for it: before the queued study slices
+ */
+/**
+ * A request in the queue or on a worker.
+ * @typedef {object} Task
+ * @property {Record<string, unknown>} msg
+ * @property {string | undefined} group
+ * @property {number | undefined} prefer
+ * @property {((progress: any) => void) | undefined} onProgress
+ * @property {(() => void) | undefined} onRestart
+ * @property {unknown[] | undefined} stream
+ * @property {(value: any) => void} resolve
+ * @property {(reason: unknown) => void} reject
+ * @property {number} attempts
+ * @property {number} [id]
+ * @property {boolean} [cancelled]
+ * @property {number} [silenceMs] how long it may stay silent on this attempt
+ */
+/**
+ * One worker's place in the pool (a dead worker is replaced in its slot).
+ * @typedef {{ index: number, worker: Worker | null, ready: boolean, task: Task | null, heard: number, pinged: boolean }} Slot
+ */
+
 export class Pool extends EventTarget {
-  /** The watchdog's interval, or null once destroyed. */
-  #watchTimer = null;
+  /** The watchdog's interval, or undefined once destroyed. */
+  /** @type {ReturnType<typeof setInterval> | undefined} */
+  #watchTimer = undefined;
   /** When the watchdog last ran (performance.now()). */
   #lastWatch = 0;
   /** One-shot timers (cancel graces), cleared by destroy(). */
@@ -89,7 +122,7 @@ export class Pool extends EventTarget {
    * @param {number} [o.cancelGraceMs]
    * @param {number} [o.startMs]
    */
-  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange, testHooks = false, ...timing } = {}) {
+  constructor({ wasm, size, workerUrl, module, wasmUrl, wasmModule, onChange, testHooks = false, ...timing } = /** @type {any} */ ({})) {
     super();
     this.testHooks = testHooks === true;
     this.wasm = wasm;
@@ -112,9 +145,11 @@ export class Pool extends EventTarget {
     this.replaced = 0;
     /** The last death: `{ index, why }` (for the status line and tests), or null. */
     this.lastDeath = null;
+    /** @type {Task[]} */
     this.queue = [];
     this.nextId = 1;
     this.destroyed = false;
+    /** @type {Slot[]} */
     this.slots = Array.from({ length: this.size }, (_, index) => ({ index, worker: null, ready: false, task: null, heard: 0, pinged: false }));
     this.ready = Promise.all(this.slots.map((s) => this.#spawn(s)));
     const { watchdogMs, pingMs } = this.timing;
@@ -153,7 +188,7 @@ export class Pool extends EventTarget {
   destroy() {
     this.destroyed = true;
     clearInterval(this.#watchTimer);
-    this.#watchTimer = null;
+    this.#watchTimer = undefined;
     for (const id of this.#timers) clearTimeout(id);
     this.#timers.clear();
     for (const s of this.slots) {
@@ -333,7 +368,7 @@ export class Pool extends EventTarget {
       slot.task = task;
       // The silence of an idle worker does not count against its new task.
       slot.heard = performance.now();
-      slot.worker.postMessage({ ...task.msg, id: task.id });
+      slot.worker?.postMessage({ ...task.msg, id: task.id });
       if (task.stream) this.#stream(slot, task);
     }
   }
@@ -354,6 +389,11 @@ export class Pool extends EventTarget {
    * list sent after the request in `part` messages (see #stream). `urgent`: someone is
    * waiting for it (a decision, a replay), so it goes before the queued slices of a
    * study. */
+  /**
+   * @param {Record<string, unknown>} msg
+   * @param {RunOptions} [opts]
+   * @returns {Promise<any>}
+   */
   #run(msg, { group, prefer, onProgress, onRestart, stream, urgent = false } = {}) {
     return new Promise((resolve, reject) => {
       if (this.broken) {
@@ -368,6 +408,10 @@ export class Pool extends EventTarget {
   }
 
   /** Runs one raw request (`{ type, ... }`, see worker.js) on the first free worker. */
+  /**
+   * @param {Record<string, unknown>} msg
+   * @param {RunOptions} [opts]
+   */
   run(msg, opts) {
     return this.#run(msg, opts);
   }
@@ -375,12 +419,23 @@ export class Pool extends EventTarget {
   /** A study's summary (wasm `summarize`) computed in a worker: for 100,000 games it
    * takes the best part of a second, which would freeze the page. The results are
    * streamed to the worker in chunks, so that no single copy blocks the page either. */
+  /**
+   * @param {import('./pkg/smcts_dogfight.js').GameResult[]} results
+   * @param {{ group?: string }} [opts]
+   * @returns {Promise<import('./pkg/smcts_dogfight.js').Summary>}
+   */
   async summarize(results, { group } = {}) {
     const r = await this.#run({ type: 'summarize', count: results.length }, { group, stream: results });
     return r.summary;
   }
 
   /** The full trajectory of one study game, replayed in a worker (`replayGame`). */
+  /**
+   * @param {import('./pkg/smcts_dogfight.js').StudyConfig} study
+   * @param {number} index
+   * @param {{ group?: string }} [opts]
+   * @returns {Promise<import('./pkg/smcts_dogfight.js').GameReplay>}
+   */
   async replay(study, index, { group = 'replay' } = {}) {
     return (await this.#run({ type: 'replay', study, index }, { group, urgent: true })).replay;
   }
@@ -412,6 +467,11 @@ export class Pool extends EventTarget {
    * the joint maneuvers flown so far). A search tactic runs on `workers` workers (all
    * by default) from seeds derived from `seed`, and their reports are merged.
    * Resolves with `{ action, report, elapsedMs, workers }`.
+   */
+  /**
+   * @param {{ config: unknown, moves: unknown, player: 1 | 2, tactic: string, seed: number, workers?: number }} req
+   * @param {{ onProgress?: (p: { iterations: number }) => void, group?: string }} [opts]
+   * @returns {Promise<{ action: import('./pkg/smcts_dogfight.js').Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, elapsedMs: number, workers: number }>}
    */
   async decide(req, { onProgress, group } = {}) {
     const t0 = performance.now();
@@ -445,6 +505,11 @@ export class Pool extends EventTarget {
   /**
    * A Monte Carlo study across the pool: resolves with every game's result in index
    * order. `onProgress({ done, games })` after each game.
+   */
+  /**
+   * @param {import('./pkg/smcts_dogfight.js').StudyConfig} config
+   * @param {{ onProgress?: (p: { done: number, games: number }) => void, group?: string }} [opts]
+   * @returns {Promise<import('./pkg/smcts_dogfight.js').GameResult[]>}
    */
   async study(config, { onProgress, group } = {}) {
     const games = config.games;

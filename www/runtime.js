@@ -1,3 +1,4 @@
+// @ts-check
 // What every playground on a page shares: the wasm (fetched and compiled once, then
 // instantiated on the main thread and handed as a compiled module to each worker)
 // and one worker pool, reference-counted: the first playground starts it, the last

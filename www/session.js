@@ -78,7 +78,7 @@ export class Session extends Emitter {
   engagement = null;
   /** @type {import('./pkg/smcts_dogfight.js').EngagementConfig | null} */
   config = null;
-  /** The flown trajectory (STRIDE numbers a frame), or the replayed game's. */
+  /** The flown trajectory (STRIDE numbers a frame), or the replayed game's. @type {Float64Array<ArrayBufferLike>} */
   frames = new Float64Array(0);
   /** @type {Array<[Maneuver, Maneuver]>} */
   moves = [];

@@ -1,3 +1,4 @@
+// @ts-check
 /**
  * The playground's setup model and its URL-hash codec.
  *
@@ -135,7 +136,7 @@ function notAllowed(key, value, rule) {
  * that a form can put the message next to the right field.
  */
 function tacticError(key, message) {
-  const e = new Error(message);
+  const e = /** @type {Error & { key: string }} */ (new Error(message));
   e.key = key;
   return e;
 }
@@ -441,8 +442,12 @@ function applyOption(cfg, rawKey, value) {
   }
 }
 
-/** The options of a configuration that differ from its kind's preset, in table order. */
+/**
+ * The options of a configuration that differ from its kind's preset, in table order.
+ * @returns {Record<string, string | number | boolean>}
+ */
 function configOptions(cfg) {
+  /** @type {Record<string, string | number | boolean>} */
   const o = {};
   if (cfg.policy !== 'ucb1') o.policy = cfg.policy;
   const defaults = POLICY_PARAMS[cfg.policy];
@@ -513,7 +518,7 @@ export function parseTactic(text) {
  * `undefined` and "" mean "not set". The options are applied in table order with
  * the core's rules, so an option that does not apply (e.g. `c` with policy
  * thompson, any option on a non-SMCTS kind) throws, like `parseTactic`.
- * @param {{ kind: string, options?: Record<string, unknown> }} tactic
+ * @param {{ kind?: unknown, options?: Record<string, unknown> | null }} [tactic]
  * @returns {string}
  */
 export function formatTactic({ kind, options = {} } = {}) {
@@ -588,6 +593,7 @@ export const CASES = deepFreeze({
   III: caseSetup('III', 'smcts-m', PAPER_AIRCRAFT(), SLOW_ROLL_AIRCRAFT()),
   IV: caseSetup('IV', 'smcts-m', SLOW_ROLL_AIRCRAFT(), PAPER_AIRCRAFT()),
 });
+/** @type {ReadonlyArray<'I' | 'II' | 'III' | 'IV'>} */
 const CASE_NAMES = Object.freeze(['I', 'II', 'III', 'IV']);
 
 /** The page's default: case II with seed 1. */
@@ -596,6 +602,29 @@ export const DEFAULT_SETUP = CASES.II;
 /**
  * A deep copy of a setup (only the setup's own fields; frozen input gives a mutable copy).
  * @param {object} s
+ */
+/**
+ * A setup: everything an engagement and a study of it are made from, as the setup
+ * form edits it and the URL hash writes it (angles in radians).
+ * @typedef {object} Setup
+ * @property {'I' | 'II' | 'III' | 'IV' | null} case the paper case it is, if any
+ * @property {string} p1 aircraft 1's tactic (the core's tactic syntax)
+ * @property {string} p2
+ * @property {{ speed: number, rollRate: number, bankMax: number }} aircraft1
+ * @property {{ speed: number, rollRate: number, bankMax: number }} aircraft2
+ * @property {{ dMin: number, dMax: number, bearingMax: number, angleOffMax: number }} winSet
+ * @property {'substep' | 'decision'} check when wins are checked
+ * @property {{ x: number, y: number, heading: number, bank: number } | null} start1 null: drawn from the seed
+ * @property {{ x: number, y: number, heading: number, bank: number } | null} start2
+ * @property {number} seed
+ * @property {number} kGame maneuvers before a draw
+ * @property {{ weight: number }} shaping
+ */
+
+/**
+ * A deep copy of a setup.
+ * @param {Setup} s
+ * @returns {Setup}
  */
 export function cloneSetup(s) {
   const air = (a) => ({ speed: a?.speed, rollRate: a?.rollRate, bankMax: a?.bankMax });
@@ -633,7 +662,7 @@ function isSeed(x) {
  */
 export function presetSetup(caseName, seed = 1) {
   const name = typeof caseName === 'string' ? caseName.trim().toUpperCase() : '';
-  if (!CASE_NAMES.includes(name)) {
+  if (!(/** @type {ReadonlyArray<string>} */ (CASE_NAMES)).includes(name)) {
     throw new RangeError(`case ${shown(String(caseName))} is not a paper case: use one of ${CASE_NAMES.join(', ')}`);
   }
   if (!isSeed(seed)) throw new RangeError(`seed ${shown(String(seed))} must be an integer in [0, 2^53 - 1]`);

@@ -97,7 +97,9 @@ export class StudyRunner extends Emitter {
   run(games) {
     if (this.running) return this.running;
     if (this.choice.which !== 'all') return this.#runOne(games);
-    const all = (async () => {
+    /** @type {Promise<Study | null>} */
+    let all;
+    const cases = async () => {
       this.history = [];
       /** @type {Study | null} */
       let last = null;
@@ -107,7 +109,8 @@ export class StudyRunner extends Emitter {
         this.running = all;
       }
       return last;
-    })();
+    };
+    all = cases();
     this.running = all;
     return all.finally(() => { if (this.running === all) this.running = null; });
   }

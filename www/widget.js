@@ -1,3 +1,4 @@
+// @ts-check
 // <smcts-dogfight>: a live engagement for course pages, one script tag and one element.
 //
 //   <script type="module" src="https://…/www/widget.js"></script>
@@ -15,7 +16,8 @@
 // `setup` (getter: the setup string), `session` (the playground's session.js, for
 // scripts); events `outcome`, `decision`, `studyprogress`, `studydone`, `error`
 // (CustomEvents with `detail`, bubbling out of the shadow root). The element is a thin
-// shell: attributes become session calls and Playground.layout, never DOM access.
+// shell: attributes become session calls and Playground.layout; it never reaches into
+// the playground's markup.
 //
 // Everything lives in a shadow root; attribute text only ever reaches the page as
 // parsed values or textContent, never as markup or code. The wasm and the worker
@@ -71,10 +73,14 @@ export function layoutFromAttributes(get) {
 export class SmctsDogfightElement extends HTMLElement {
   static observedAttributes = ['case', 'p1', 'p2', 'seed', 'setup', 'autoplay', 'controls', 'show', 'speed', 'width', 'height', 'mode', 'game', 'policy'];
 
+  /** @type {Playground | null} */
   #pg = null;
+  /** @type {import('./matrix-widget.js').MatrixWidget | null} */
   #matrix = null;
+  /** @type {Promise<void> | null} */
   #starting = null;
   #generation = 0;
+  /** @type {import('./pool.js').Pool | null} */
   #pool = null;
 
   constructor() {

@@ -1,3 +1,4 @@
+// @ts-check
 // A module Web Worker that owns one wasm instance and runs searches, decisions and
 // study slices for the page's pool (www/pool.js). Protocol: every request is
 // `{ type, id, ... }`; every reply carries the request's `id`:
@@ -148,7 +149,7 @@ function isSearch(tactic) {
 function checkCancel(id) {
   if (cancelled.has(id)) {
     cancelled.delete(id);
-    const err = new Error('cancelled');
+    const err = /** @type {Error & { cancelled: boolean }} */ (new Error('cancelled'));
     err.cancelled = true;
     throw err;
   }
