@@ -1,35 +1,38 @@
-/// The playground's setup form: tactics and their search options, both aircraft, the
-/// rules, the seed and starts, and the paper's case presets.
-///
-/// ```js
-/// import { renderControls } from './controls.js';
-/// const ui = renderControls(container, setup, { onChange(newSetup, errors) {} });
-/// ui.update(setup);  // show a setup changed elsewhere, without calling onChange
-/// ui.destroy();
-/// ```
-///
-/// Every field is checked by `setup.js` (the same rules as the URL hash, which mirror
-/// the core). A valid change calls `onChange(newSetup, errors)` with a fresh setup
-/// (`case` reset to null; a preset button gives that case) and the errors of the
-/// fields that are still invalid; an invalid value is shown next to its field
-/// (`aria-invalid`, a `role="alert"` message linked by `aria-describedby`) and does not
-/// call `onChange`. After a valid change the form shows the new setup itself, so the
-/// caller need not call `update` back.
-///
-/// The DOM is built once with `createElement` and `textContent` only (no markup from
-/// data, no inline styles or handlers, so a strict CSP is fine); showing and hiding
-/// uses the `hidden` attribute. Style it with `controls.css` or the classes in
-/// `CONTROLS_CSS_CLASSES`. Test hooks: `data-testid` = `p1-tactic`, `p2-tactic`,
-/// `p1-opt-<option>` (e.g. `p1-opt-policy`, `p2-opt-time-ms`), `field-<hash key>` (e.g.
-/// `field-roll1`, `field-dmax`, `field-k`, `field-seed`), `case-I` ... `case-IV`,
-/// `new-seed`, `draw-from-seed`, `start-mode`.
+// @ts-check
+/**
+ * The playground's setup form: tactics and their search options, both aircraft, the
+ * rules, the seed and starts, and the paper's case presets.
+ *
+ * ```js
+ * import { renderControls } from './controls.js';
+ * const ui = renderControls(container, setup, { onChange(newSetup, errors) {} });
+ * ui.update(setup);  // show a setup changed elsewhere, without calling onChange
+ * ui.destroy();
+ * ```
+ *
+ * Every field is checked by `setup.js` (the same rules as the URL hash, which mirror
+ * the core). A valid change calls `onChange(newSetup, errors)` with a fresh setup
+ * (`case` reset to null; a preset button gives that case) and the errors of the
+ * fields that are still invalid; an invalid value is shown next to its field
+ * (`aria-invalid`, a `role="alert"` message linked by `aria-describedby`) and does not
+ * call `onChange`. After a valid change the form shows the new setup itself, so the
+ * caller need not call `update` back.
+ *
+ * The DOM is built once with `createElement` and `textContent` only (no markup from
+ * data, no inline styles or handlers, so a strict CSP is fine); showing and hiding
+ * uses the `hidden` attribute. Style it with `controls.css` or the classes in
+ * `CONTROLS_CSS_CLASSES`. Test hooks: `data-testid` = `p1-tactic`, `p2-tactic`,
+ * `p1-opt-<option>` (e.g. `p1-opt-policy`, `p2-opt-time-ms`), `field-<hash key>` (e.g.
+ * `field-roll1`, `field-dmax`, `field-k`, `field-seed`), `case-I` ... `case-IV`,
+ * `new-seed`, `draw-from-seed`, `start-mode`.
+ */
 
 import {
   SMCTS_OPTIONS, TACTIC_KINDS, TACTIC_INFO, SETUP_FIELDS, CASES,
   cloneSetup, presetSetup, parseTactic, formatTactic, setField, fieldText, matchCase,
 } from './setup.js';
 
-/// The CSS classes the form uses, by role (all prefixed `sc-`).
+/** The CSS classes the form uses, by role (all prefixed `sc-`). */
 export const CONTROLS_CSS_CLASSES = Object.freeze({
   root: 'sc-form',
   cases: 'sc-cases',
@@ -56,7 +59,7 @@ export const CONTROLS_CSS_CLASSES = Object.freeze({
 });
 const C = CONTROLS_CSS_CLASSES;
 
-/// What each preset is, for its tooltip and its accessible description.
+/** What each preset is, for its tooltip and its accessible description. */
 const CASE_HELP = {
   I: "Case I: MG (blue) vs MG (red), both aircraft as in the paper's Table 1.",
   II: 'Case II: SMCTS-M (blue) vs MG (red), both aircraft as in the paper.',
@@ -64,17 +67,24 @@ const CASE_HELP = {
   IV: "Case IV: SMCTS-M (blue) vs MG (red); blue's roll rate halved to 22.5 deg/s.",
 };
 
-/// The check modes as a menu shows them.
+/** The check modes as a menu shows them. */
 const CHECK_LABELS = { substep: 'after every substep', decision: 'between maneuvers (paper)' };
 
 const FIELD_INFO = new Map(SETUP_FIELDS.map((f) => [f.key, f]));
 const SMCTS = new Set(['smcts', 'smcts-g', 'smcts-m', 'smcts-eg']);
 const KIND_PLAYOUT = SMCTS_OPTIONS.find((o) => o.key === 'playout').defaults;
 
-/// Distinct ids per form, so that two forms on a page keep their labels apart.
+/** Distinct ids per form, so that two forms on a page keep their labels apart. */
 let formCount = 0;
 
-/// A new element with a class, attributes and text (never markup).
+/**
+ * A new element with a class, attributes and text (never markup).
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {{ cls?: string, text?: string, attrs?: Record<string, unknown> }} [o]
+ * @param {...(Node | string)} children
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function h(tag, { cls, text, attrs } = {}, ...children) {
   const el = document.createElement(tag);
   if (cls) el.className = cls;
@@ -90,32 +100,34 @@ function whenHolds(when, enums) {
   return !when || Object.entries(when).every(([k, allowed]) => allowed.includes(enums[k]));
 }
 
-/// A position or angle for the read-only start display.
+/** A position or angle for the read-only start display. */
 function short(x, digits = 2) {
   return Number.isFinite(x) ? x.toFixed(digits).replace(/\.?0+$/, '') || '0' : String(x);
 }
 
-/// A random seed; crypto when there is one (for variety, not security).
+/** A random seed; crypto when there is one (for variety, not security). */
 function randomSeed() {
   const c = globalThis.crypto;
   if (c && typeof c.getRandomValues === 'function') return c.getRandomValues(new Uint32Array(1))[0];
   return Math.floor(Math.random() * 2 ** 32);
 }
 
-/// Builds the setup form inside `container` (which it appends to) and returns
-/// `{ update(setup), destroy(), getSetup() }`.
-/// @param {Element} container where the form goes
-/// @param {object} setup the setup to show (see setup.js)
-/// @param {{ onChange?: (setup: object, errors: Array<{key: string, value: string, message: string}>) => void }} [options]
-/// @returns {{ update(setup: object): void, destroy(): void, getSetup(): object }}
+/**
+ * Builds the setup form inside `container` (which it appends to) and returns
+ * `{ update(setup), destroy(), getSetup() }`.
+ * @param {Element} container where the form goes
+ * @param {object} setup the setup to show (see setup.js)
+ * @param {{ onChange?: (setup: object, errors: Array<{key: string, value: string, message: string}>) => void }} [options]
+ * @returns {{ update(setup: object): void, destroy(): void, getSetup(): object }}
+ */
 export function renderControls(container, setup, { onChange } = {}) {
   const idp = `sc${++formCount}`;
   const abort = new AbortController();
   const on = (el, type, fn) => el.addEventListener(type, fn, { signal: abort.signal });
   let current = cloneSetup(setup);
-  /// Fields whose shown text is invalid: key -> { key, value, message }.
+  /** Fields whose shown text is invalid: key -> { key, value, message }. */
   const pending = new Map();
-  /// The setup's own fields (not tactics): { key, input, err }.
+  /** The setup's own fields (not tactics): { key, input, err }. */
   const fields = [];
 
   const root = h('div', { cls: C.root });
@@ -174,7 +186,7 @@ export function renderControls(container, setup, { onChange } = {}) {
     if (typeof onChange === 'function') onChange(cloneSetup(current), [...pending.values()]);
   }
 
-  /// Takes a new valid setup: show it, then tell the caller.
+  /** Takes a new valid setup: show it, then tell the caller. */
   function commit(next) {
     const prev = current;
     current = next;
@@ -183,6 +195,11 @@ export function renderControls(container, setup, { onChange } = {}) {
   }
 
   // ---- a setup field edited through setField (aircraft, rules, seed)
+  /**
+   * @param {string} key
+   * @param {Element} parent
+   * @param {{ label?: string }} [o]
+   */
   function setupField(key, parent, { label } = {}) {
     const info = FIELD_INFO.get(key);
     const input = info.type === 'enum'
@@ -258,6 +275,7 @@ export function renderControls(container, setup, { onChange } = {}) {
       else if (spec.type === 'boolean') input = h('input', { attrs: { type: 'checkbox', 'data-testid': testid } });
       else input = numberInput(testid, spec.type === 'integer');
       const r = row(`p${p}-${spec.key}`, spec.label, input, { unit: spec.unit === 'maneuvers' ? '' : spec.unit, help: spec.help, checkbox: spec.type === 'boolean' });
+      /** @type {HTMLElement} */
       let parent = details;
       if (spec.group === 'budget') {
         if (!budget) {
@@ -285,10 +303,11 @@ export function renderControls(container, setup, { onChange } = {}) {
     for (const [key, c] of pl.opts) clearError(`p${p}.${key}`, c.input, c.err);
   }
 
-  /// Reads player p's tactic controls into a tactic string; shows the first problem.
+  /** Reads player p's tactic controls into a tactic string; shows the first problem. */
   function tacticChanged(p, kindChanged) {
     const pl = players[p];
     const kind = pl.kindSel.value;
+    /** @type {Record<string, unknown>} */
     const options = {};
     if (SMCTS.has(kind)) {
       const enums = {};
@@ -335,7 +354,7 @@ export function renderControls(container, setup, { onChange } = {}) {
     commit(r.setup);
   }
 
-  /// Shows player p's tactic (from `current`).
+  /** Shows player p's tactic (from `current`). */
   function refreshPlayer(p) {
     const pl = players[p];
     let parsed;
@@ -351,7 +370,8 @@ export function renderControls(container, setup, { onChange } = {}) {
     pl.kindNote.textContent = TACTIC_INFO[kind].help;
     const search = SMCTS.has(kind);
     pl.details.hidden = !search;
-    const enums = { policy: o.policy ?? 'ucb1', playout: KIND_PLAYOUT[kind] ?? 'matrix', final: o.final ?? 'max' };
+    /** @type {Record<string, string>} */
+    const enums = { policy: String(o.policy ?? 'ucb1'), playout: KIND_PLAYOUT[kind] ?? 'matrix', final: String(o.final ?? 'max') };
     const budgetSet = ['nodes', 'iterations', 'time-ms'].some((k) => o[k] !== undefined);
     for (const [key, c] of pl.opts) {
       const { spec } = c;
@@ -378,7 +398,7 @@ export function renderControls(container, setup, { onChange } = {}) {
   const start = h('fieldset', { cls: `${C.fieldset} ${C.start}` }, h('legend', { text: 'Start' }));
   const seedField = setupField('seed', start);
   const newSeed = h('button', { cls: C.button, text: 'New seed', attrs: { type: 'button', 'data-testid': 'new-seed' } });
-  seedField.input.closest(`.${C.control}`).append(newSeed);
+  seedField.input.closest(`.${C.control}`)?.append(newSeed);
   const mode = h('p', { cls: C.startMode, attrs: { 'data-testid': 'start-mode', 'aria-live': 'polite' } });
   const readouts = {};
   const custom = h('div', { cls: C.readonly });
@@ -414,7 +434,7 @@ export function renderControls(container, setup, { onChange } = {}) {
       : 'Starts drawn from the seed (drag an aircraft on the canvas to set custom starts).';
     custom.hidden = !isCustom;
     drawBtn.disabled = !isCustom;
-    for (const [p, s] of [[1, s1], [2, s2]]) {
+    for (const [p, s] of /** @type {const} */ ([[1, s1], [2, s2]])) {
       readouts[p].textContent = s
         ? `x ${short(s.x)} m, y ${short(s.y)} m, heading ${short(s.heading * (180 / Math.PI), 1)}°, bank ${short(s.bank * (180 / Math.PI), 1)}°`
         : '';
@@ -426,8 +446,10 @@ export function renderControls(container, setup, { onChange } = {}) {
     for (const [name, b] of Object.entries(caseButtons)) b.setAttribute('aria-pressed', String(c === name));
   }
 
-  /// Shows `current`; a field whose text is invalid keeps it (and its message) when the
-  /// setup's value of that field did not change, so typing is never thrown away.
+  /**
+   * Shows `current`; a field whose text is invalid keeps it (and its message) when the
+   * setup's value of that field did not change, so typing is never thrown away.
+   */
   function refresh(prev) {
     for (const f of fields) {
       const text = fieldText(current, f.key);
@@ -457,19 +479,19 @@ export function renderControls(container, setup, { onChange } = {}) {
   container.append(root);
 
   return {
-    /// Shows `setup` (changed elsewhere: a drag, a preset, the hash) without calling onChange.
+    /** Shows `setup` (changed elsewhere: a drag, a preset, the hash) without calling onChange. */
     update(next) {
       const prev = current;
       current = cloneSetup(next);
       refresh(prev);
     },
-    /// Removes the form and its listeners.
+    /** Removes the form and its listeners. */
     destroy() {
       abort.abort();
       root.remove();
       pending.clear();
     },
-    /// A copy of the setup the form shows.
+    /** A copy of the setup the form shows. */
     getSetup() {
       return cloneSetup(current);
     },

@@ -1,27 +1,24 @@
-/// The "search insight" panel: what each side's last decision was based on.
-///
-/// ```js
-/// import { renderInsight } from './insight.js';
-/// const panel = renderInsight(container);
-/// panel.update(1, { action, report, tactic, elapsedMs, workers });
-/// panel.clear();
-/// panel.destroy();
-/// ```
-///
-/// The DOM is built once (no inline styles or handlers, text through `textContent`
-/// only); `update` fills one side. The charts redraw themselves when their canvases
-/// change size (a ResizeObserver, drawing in the next animation frame so that the
-/// observer never sees its own layout changes) and can be redrawn with `redraw()`,
-/// e.g. after a theme switch. Layout lives in `insight.css`.
+// @ts-check
+/**
+ * The "search insight" panel: what each side's last decision was based on.
+ *
+ * ```js
+ * import { renderInsight } from './insight.js';
+ * const panel = renderInsight(container);
+ * panel.update(1, { action, report, tactic, elapsedMs, workers });
+ * panel.clear();
+ * panel.destroy();
+ * ```
+ *
+ * The DOM is built once (no inline styles or handlers, text through `textContent`
+ * only); `update` fills one side. The charts redraw themselves when their canvases
+ * change size (a ResizeObserver, drawing in the next animation frame so that the
+ * observer never sees its own layout changes) and can be redrawn with `redraw()`,
+ * e.g. after a theme switch. Layout lives in `insight.css`.
+ */
 
-import {
-  drawActionBars,
-  drawHeatmap,
-  formatCount,
-  formatInteger,
-  formatPrincipalLine,
-  formatValue,
-} from './charts.js';
+import { drawActionBars, drawHeatmap, formatPrincipalLine } from './charts.js';
+import { DASH, formatCount, formatInteger, formatValue } from './format.js';
 
 const SIDES = [
   { player: 1, name: 'Aircraft 1', colour: 'blue', Colour: 'Blue' },
@@ -34,22 +31,26 @@ const MANEUVER_TEXT = {
   right: 'Right (roll right)',
 };
 
-/// A maneuver name for display: "left" is "Left (roll left)", "hold" "Hold (keep the
-/// current bank)"; other strings unchanged; missing an en dash.
-/// @param {string | null | undefined} action
-/// @returns {string}
+/**
+ * A maneuver name for display: "left" is "Left (roll left)", "hold" "Hold (keep the
+ * current bank)"; other strings unchanged; missing an en dash.
+ * @param {string | null | undefined} action
+ * @returns {string}
+ */
 export function maneuverText(action) {
-  if (typeof action !== 'string' || action === '') return '\u2013';
+  if (typeof action !== 'string' || action === '') return DASH;
   return MANEUVER_TEXT[action] ?? action;
 }
 
-/// A tactic spec (`"smcts-m:policy=rm"` or `{ kind, ...options }`) as one line of text:
-/// strings as given, objects as `kind (key=value, ...)`, keys in the given order.
-/// @param {string | {kind: string, [key: string]: unknown} | null | undefined} tactic
-/// @returns {string}
+/**
+ * A tactic spec (`"smcts-m:policy=rm"` or `{ kind, ...options }`) as one line of text:
+ * strings as given, objects as `kind (key=value, ...)`, keys in the given order.
+ * @param {string | {kind: string, [key: string]: unknown} | null | undefined} tactic
+ * @returns {string}
+ */
 export function formatTactic(tactic) {
   if (typeof tactic === 'string') return tactic;
-  if (!tactic || typeof tactic !== 'object') return '\u2013';
+  if (!tactic || typeof tactic !== 'object') return DASH;
   const { kind, ...rest } = tactic;
   const opts = Object.entries(rest)
     .filter(([, v]) => v !== undefined)
@@ -58,10 +59,12 @@ export function formatTactic(tactic) {
   return opts.length ? `${k} (${opts.join(', ')})` : k;
 }
 
-/// The kind of a tactic spec: `"mg"` for `"mg"`, `"smcts-m"` for
-/// `"smcts-m:iterations=500"` or `{ kind: "smcts-m" }`; `""` when unknown.
-/// @param {string | {kind?: string} | null | undefined} tactic
-/// @returns {string}
+/**
+ * The kind of a tactic spec: `"mg"` for `"mg"`, `"smcts-m"` for
+ * `"smcts-m:iterations=500"` or `{ kind: "smcts-m" }`; `""` when unknown.
+ * @param {string | {kind?: string} | null | undefined} tactic
+ * @returns {string}
+ */
 export function tacticKind(tactic) {
   const s = typeof tactic === 'string' ? tactic : typeof tactic?.kind === 'string' ? tactic.kind : '';
   return s.split(':')[0].trim().toLowerCase();
@@ -76,9 +79,11 @@ const NOTES = {
   mg3: 'MG-3: three-step recursive matrix game; no search tree, no visit statistics.',
 };
 
-/// What to say instead of search statistics for a tactic that has no report.
-/// @param {string | {kind?: string} | null | undefined} tactic
-/// @returns {string}
+/**
+ * What to say instead of search statistics for a tactic that has no report.
+ * @param {string | {kind?: string} | null | undefined} tactic
+ * @returns {string}
+ */
 export function noReportNote(tactic) {
   const k = tacticKind(tactic);
   return NOTES[k] ?? (k.startsWith('smcts')
@@ -86,33 +91,39 @@ export function noReportNote(tactic) {
     : 'This tactic does not search: no tree statistics to show.');
 }
 
-/// Iterations per second from an iteration count and the elapsed wall time (ms);
-/// `NaN` when either is missing, negative or the time is zero.
-/// @param {number} iterations
-/// @param {number} elapsedMs
-/// @returns {number}
+/**
+ * Iterations per second from an iteration count and the elapsed wall time (ms);
+ * `NaN` when either is missing, negative or the time is zero.
+ * @param {number} iterations
+ * @param {number} elapsedMs
+ * @returns {number}
+ */
 export function iterationsPerSecond(iterations, elapsedMs) {
   if (!Number.isFinite(iterations) || !Number.isFinite(elapsedMs) || iterations < 0 || elapsedMs <= 0) return NaN;
   return iterations / (elapsedMs / 1000);
 }
 
-/// The table rows `[label, value]` of a search report's statistics (display strings).
-/// @param {object} report a SearchReport
-/// @param {{elapsedMs?: number, workers?: number, player?: 1 | 2}} [extra]
-/// @returns {Array<[string, string]>}
+/**
+ * The table rows `[label, value]` of a search report's statistics (display strings).
+ * @param {object} report a SearchReport
+ * @param {{elapsedMs?: number, workers?: number, player?: 1 | 2}} [extra]
+ * @returns {Array<[string, string]>}
+ */
 export function statsRows(report, extra = {}) {
-  const ips = iterationsPerSecond(report?.iterations, extra.elapsedMs);
+  const ms = extra.elapsedMs ?? NaN;
+  const ips = iterationsPerSecond(report?.iterations, ms);
+  /** @type {Array<[string, string]>} */
   const rows = [
     ['Iterations', formatInteger(report?.iterations)],
     ['Nodes (tree size)', report?.ceilingReached === true
       ? `${formatInteger(report?.nodes)} (memory ceiling reached: the tree stopped growing)`
       : formatInteger(report?.nodes)],
     ['Max depth', formatInteger(report?.maxDepth)],
-    ['Search time', Number.isFinite(extra.elapsedMs) ? `${formatValue(extra.elapsedMs, extra.elapsedMs < 10 ? 1 : 0)} ms` : '\u2013'],
-    ['Iterations/s', Number.isFinite(ips) ? formatCount(ips) : '\u2013'],
+    ['Search time', Number.isFinite(ms) ? `${formatValue(ms, ms < 10 ? 1 : 0)} ms` : DASH],
+    ['Iterations/s', Number.isFinite(ips) ? formatCount(ips) : DASH],
     ['Workers merged', formatInteger(Number.isFinite(extra.workers) ? extra.workers : 1)],
-    ['Selection policy', typeof report?.policy === 'string' ? report.policy : '\u2013'],
-    ['Final move', typeof report?.finalMove === 'string' ? report.finalMove : '\u2013'],
+    ['Selection policy', typeof report?.policy === 'string' ? report.policy : DASH],
+    ['Final move', typeof report?.finalMove === 'string' ? report.finalMove : DASH],
   ];
   const p = extra.player === 2 ? 1 : 0;
   if (report?.finalMove === 'robust-max' && Array.isArray(report.settled)) {
@@ -138,7 +149,7 @@ function buildSide(side, uid) {
   h.id = `${id}-h`;
   const chosen = el('p', 'insight-chosen');
   const chosenLabel = el('span', 'insight-label', 'Chosen maneuver: ');
-  const chosenValue = el('strong', 'insight-chosen-value', '\u2013');
+  const chosenValue = el('strong', 'insight-chosen-value', DASH);
   chosen.append(chosenLabel, chosenValue);
   const tactic = el('p', 'insight-tactic');
   const tacticValue = el('code', 'insight-tactic-value', '');
@@ -171,7 +182,7 @@ function buildSide(side, uid) {
   table.append(tbody);
 
   const line = el('p', 'insight-line');
-  const lineValue = el('span', 'insight-line-value', '\u2013');
+  const lineValue = el('span', 'insight-line-value', DASH);
   line.append(el('span', 'insight-label', 'Principal line (blue/red, most visited first): '), lineValue);
 
   body.append(figBars, figHeat, table, line);
@@ -212,15 +223,17 @@ function drawSide(s) {
   for (const c of [s.bars, s.heat]) s.drawn.set(c, `${c.clientWidth}x${c.clientHeight}`);
 }
 
-/// Builds the insight panel inside `container` (two columns, blue and red, and a
-/// "what am I looking at?" explanation) and returns its controls:
-/// `update(player, decision)` shows a decision of player 1 or 2, where `decision` is
-/// `{ action, report, tactic, elapsedMs, workers }` (`report` a wasm `SearchReport`, or
-/// `null` for tactics that do not search; `null` as the decision empties that side);
-/// `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
-/// `destroy()` removes the panel and stops observing resizes. `element` is the root.
-/// @param {HTMLElement} container
-/// @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+/**
+ * Builds the insight panel inside `container` (two columns, blue and red, and a
+ * "what am I looking at?" explanation) and returns its controls:
+ * `update(player, decision)` shows a decision of player 1 or 2, where `decision` is
+ * `{ action, report, tactic, elapsedMs, workers }` (`report` a wasm `SearchReport`, or
+ * `null` for tactics that do not search; `null` as the decision empties that side);
+ * `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
+ * `destroy()` removes the panel and stops observing resizes. `element` is the root.
+ * @param {HTMLElement} container
+ * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+ */
 export function renderInsight(container) {
   if (!container || typeof container.append !== 'function') throw new TypeError('renderInsight: container must be an element');
   const uid = ++instances;
@@ -269,7 +282,7 @@ export function renderInsight(container) {
     s.decision = decision ?? null;
     s.drawn.clear();
     if (!decision) {
-      s.chosenValue.textContent = '\u2013';
+      s.chosenValue.textContent = DASH;
       s.tacticValue.textContent = '';
       s.note.textContent = 'No decision yet.';
       s.note.hidden = false;
