@@ -78,7 +78,7 @@ impl Rng {
     /// True with probability `p` (clamped to [0, 1]; false for NaN).
     #[inline]
     pub fn chance(&mut self, p: f64) -> bool {
-        if !(p > 0.0) {
+        if p.is_nan() || p <= 0.0 {
             false
         } else if p >= 1.0 {
             true
