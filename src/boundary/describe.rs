@@ -231,12 +231,13 @@ fn field(
     }
 }
 
-/// The tactic-object key of a tactic-string key: `time-ms` is `timeMs`.
-pub fn js_key(key: &str) -> String {
-    let mut out = String::with_capacity(key.len());
+/// `text` in camelCase: each of `separators` dropped and the letter after it upper
+/// case (`roll_rate` is `rollRate`).
+pub fn camel_case(text: &str, separators: &[char]) -> String {
+    let mut out = String::with_capacity(text.len());
     let mut upper = false;
-    for c in key.chars() {
-        if c == '-' || c == '_' {
+    for c in text.chars() {
+        if separators.contains(&c) {
             upper = true;
         } else if upper {
             out.push(c.to_ascii_uppercase());
@@ -246,6 +247,11 @@ pub fn js_key(key: &str) -> String {
         }
     }
     out
+}
+
+/// The tactic-object key of a tactic-string key: `time-ms` is `timeMs`.
+pub fn js_key(key: &str) -> String {
+    camel_case(key, &['-', '_'])
 }
 
 const TACTICS: [(&str, &str, &str); 10] = [

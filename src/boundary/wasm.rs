@@ -90,19 +90,7 @@ fn js_path(path: &str) -> String {
         .iter()
         .find_map(|a| path.strip_prefix(a).and_then(|r| r.strip_prefix('.')))
         .unwrap_or(path);
-    let mut out = String::with_capacity(inner.len());
-    let mut upper = false;
-    for c in inner.chars() {
-        if c == '_' {
-            upper = true;
-        } else if upper {
-            out.push(c.to_ascii_uppercase());
-            upper = false;
-        } else {
-            out.push(c);
-        }
-    }
-    out
+    super::describe::camel_case(inner, &['_'])
 }
 
 /// The thrown error of a core error, its path in JS spelling.

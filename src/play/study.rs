@@ -289,37 +289,6 @@ pub fn play_game(cfg: &StudyConfig, game: &Dogfight, index: u32) -> Result<GameR
     play_game_with_clock(cfg, game, index, &|| Box::new(NoClock))
 }
 
-/// The full record of game `index` (trajectory with every substep), for replaying or
-/// plotting one game of a study.
-pub fn replay_game(
-    cfg: &StudyConfig,
-    index: u32,
-    clock: &dyn Fn() -> Box<dyn Clock + Send>,
-) -> Result<runner::GameRecord> {
-    let game = cfg.validate()?;
-    if index >= cfg.games {
-        return Err(Error::range(
-            "game",
-            f64::from(index),
-            format!("must be a game index in [0, {})", cfg.games),
-        ));
-    }
-    let (start, seed) = setup(cfg, &game, index)?;
-    let mut p1 = cfg.tactics[0].pilot(clock())?;
-    let mut p2 = cfg.tactics[1].pilot(clock())?;
-    runner::play(
-        &game,
-        start,
-        [&mut *p1, &mut *p2],
-        seed,
-        PlayOptions {
-            k_game: cfg.k_game,
-            record_substeps: true,
-            record_reports: false,
-        },
-    )
-}
-
 /// Most frames a [`Replay`] holds (about 17 MB): the paper's 70-maneuver game has
 /// 1,400 substeps, all kept; a longer one is thinned to every `stride`-th substep.
 pub const MAX_REPLAY_FRAMES: u64 = 200_000;
@@ -368,8 +337,8 @@ pub fn replay_frames(
         ));
     }
     let (start, seed) = setup(cfg, &game, index)?;
-    let mut p1 = cfg.tactics[0].pilot(clock())?;
-    let mut p2 = cfg.tactics[1].pilot(clock())?;
+    let mut p1 = cfg.tactics[0].pilot(clock()).map_err(|e| e.within("p1"))?;
+    let mut p2 = cfg.tactics[1].pilot(clock()).map_err(|e| e.within("p2"))?;
     let stride = frame_stride(cfg.k_game, cfg.aircraft[0].substeps, MAX_REPLAY_FRAMES);
     let ticker = clock();
     let mut frames = vec![(start.tick, start.aircraft)];

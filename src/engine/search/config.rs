@@ -5,6 +5,25 @@ use serde::{Deserialize, Serialize};
 use super::discount::Discount;
 use crate::error::{Error, Range, Result};
 
+/// The entry of `table` whose name (by `name_of`) or one of whose aliases is `text`
+/// (any case); the error names `field` and lists the names.
+fn by_name<T: Copy>(
+    table: &[(T, &'static [&'static str])],
+    name_of: fn(&T) -> &'static str,
+    field: &str,
+    text: &str,
+) -> Result<T> {
+    let n = text.trim().to_ascii_lowercase();
+    table
+        .iter()
+        .find(|(t, aliases)| name_of(t) == n || aliases.contains(&n.as_str()))
+        .map(|(t, _)| *t)
+        .ok_or_else(|| {
+            let names: Vec<&str> = table.iter().map(|(t, _)| name_of(t)).collect();
+            Error::parse(field, text, format!("one of {}", names.join(", ")))
+        })
+}
+
 /// Per-player selection policy at a tree node (decoupled: each player on its own
 /// marginal statistics `n_ij`, `q_ij`).
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -71,18 +90,7 @@ impl SelectionPolicy {
     /// The policy of a short name (`ucb1`, `thompson`, `ucb1-tuned`, `exp3`, `rm`, or an
     /// alias) with its default parameters.
     pub fn from_name(name: &str) -> Result<SelectionPolicy> {
-        let n = name.trim().to_ascii_lowercase();
-        Self::ALL
-            .iter()
-            .find(|(p, aliases)| p.name() == n || aliases.contains(&n.as_str()))
-            .map(|(p, _)| *p)
-            .ok_or_else(|| {
-                Error::parse(
-                    "policy",
-                    name,
-                    "one of ucb1, thompson, ucb1-tuned, exp3, rm",
-                )
-            })
+        by_name(&Self::ALL, Self::name, "policy", name)
     }
 
     /// Short name.
@@ -156,18 +164,7 @@ impl PlayoutPolicy {
     /// The playout of a short name (`random`, `epsilon-greedy`, `greedy`, `matrix`, or
     /// an alias).
     pub fn from_name(name: &str) -> Result<PlayoutPolicy> {
-        let n = name.trim().to_ascii_lowercase();
-        Self::ALL
-            .iter()
-            .find(|(p, aliases)| p.name() == n || aliases.contains(&n.as_str()))
-            .map(|(p, _)| *p)
-            .ok_or_else(|| {
-                Error::parse(
-                    "playout",
-                    name,
-                    "one of random, epsilon-greedy, greedy, matrix",
-                )
-            })
+        by_name(&Self::ALL, Self::name, "playout", name)
     }
 
     /// Short name.
@@ -232,18 +229,7 @@ impl FinalMove {
     /// The rule of a short name (`max`, `robust`, `robust-max`, `secure`, `mixed`,
     /// `nash`, or an alias).
     pub fn from_name(name: &str) -> Result<FinalMove> {
-        let n = name.trim().to_ascii_lowercase();
-        Self::ALL
-            .iter()
-            .find(|(f, aliases)| f.name() == n || aliases.contains(&n.as_str()))
-            .map(|(f, _)| *f)
-            .ok_or_else(|| {
-                Error::parse(
-                    "final",
-                    name,
-                    "one of max, robust, robust-max, secure, mixed, nash",
-                )
-            })
+        by_name(&Self::ALL, Self::name, "final", name)
     }
 
     /// Short name.
