@@ -46,29 +46,6 @@ fn compare(game: &Dogfight, seed: u64, games: usize, len: usize) -> (usize, usiz
 }
 
 #[test]
-fn paper_aircraft_lattice_is_small_and_closed() {
-    let game = Dogfight::paper();
-    let banks: Vec<f64> = game
-        .tabulated_banks(Player::One)
-        .iter()
-        .map(|b| b.to_degrees())
-        .collect();
-    assert_eq!(banks.len(), 5, "{banks:?}");
-    for want in [0.0, 22.0, -22.0, 23.0, -23.0] {
-        assert!(
-            banks.iter().any(|b| (b - want).abs() < 1e-9),
-            "{banks:?} lacks {want}"
-        );
-    }
-    let slow = Dogfight::new(
-        [AircraftParams::PAPER, AircraftParams::PAPER_SLOW_ROLL],
-        Rules::PAPER,
-    )
-    .unwrap();
-    assert!(slow.tabulated_banks(Player::Two).len() < 64);
-}
-
-#[test]
 fn fast_path_agrees_with_reference_substep_checks() {
     let (wins, steps) = compare(&Dogfight::paper(), 1, 3000, 70);
     assert!(

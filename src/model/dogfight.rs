@@ -211,7 +211,8 @@ impl Dogfight {
     }
 
     /// The tabulated banks of each aircraft (the decision-point bank lattice).
-    pub fn tabulated_banks(&self, p: Player) -> &[f64] {
+    #[cfg(test)]
+    pub(crate) fn tabulated_banks(&self, p: Player) -> &[f64] {
         self.tables[p.index()].banks()
     }
 
@@ -721,5 +722,33 @@ impl SimultaneousGame for Dogfight {
         action: usize,
     ) -> Option<DogfightState> {
         Some(self.step_one_moving(state, mover, Maneuver::from_index(action)?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_aircraft_lattice_is_small_and_closed() {
+        let game = Dogfight::paper();
+        let banks: Vec<f64> = game
+            .tabulated_banks(Player::One)
+            .iter()
+            .map(|b| b.to_degrees())
+            .collect();
+        assert_eq!(banks.len(), 5, "{banks:?}");
+        for want in [0.0, 22.0, -22.0, 23.0, -23.0] {
+            assert!(
+                banks.iter().any(|b| (b - want).abs() < 1e-9),
+                "{banks:?} lacks {want}"
+            );
+        }
+        let slow = Dogfight::new(
+            [AircraftParams::PAPER, AircraftParams::PAPER_SLOW_ROLL],
+            Rules::PAPER,
+        )
+        .unwrap();
+        assert!(slow.tabulated_banks(Player::Two).len() < 64);
     }
 }

@@ -166,6 +166,7 @@ impl AircraftTables {
     }
 
     /// The tabulated banks.
+    #[cfg(test)]
     pub fn banks(&self) -> &[f64] {
         &self.banks
     }
