@@ -5,18 +5,22 @@
  *
  * ```js
  * import { renderControls } from './controls.js';
- * const ui = renderControls(container, setup, { onChange(newSetup, errors) {} });
+ * const ui = renderControls(container, setup, { model, check, onChange(newSetup, errors) {} });
  * ui.update(setup);  // show a setup changed elsewhere, without calling onChange
  * ui.destroy();
  * ```
  *
- * Every field is checked by `setup.js` (the same rules as the URL hash, which mirror
- * the core). A valid change calls `onChange(newSetup, errors)` with a fresh setup
- * (`case` reset to null; a preset button gives that case) and the errors of the
- * fields that are still invalid; an invalid value is shown next to its field
- * (`aria-invalid`, a `role="alert"` message linked by `aria-describedby`) and does not
- * call `onChange`. After a valid change the form shows the new setup itself, so the
- * caller need not call `update` back.
+ * The form is generated from the setup model (`createSetupModel` in setup.js, made
+ * from the engine's description): its tactics, search options (choices, ranges,
+ * defaults, units, help) and fields, so an option added to the engine shows up here
+ * with no edit. A field is read and checked against its range by the model; a change
+ * it accepts is then put to `check(setup)`, the core's verdict, whose refusal is shown
+ * next to the field its path names. A change both accept calls `onChange(newSetup,
+ * errors)` with a fresh setup (`case` reset to null; a preset button gives that case)
+ * and the errors of the fields that are still invalid; an invalid value is shown next
+ * to its field (`aria-invalid`, a `role="alert"` message linked by `aria-describedby`)
+ * and does not call `onChange`. After a valid change the form shows the new setup
+ * itself, so the caller need not call `update` back.
  *
  * The DOM is built once with `createElement` and `textContent` only (no markup from
  * data, no inline styles or handlers, so a strict CSP is fine); showing and hiding
@@ -27,10 +31,7 @@
  * `new-seed`, `draw-from-seed`, `start-mode`.
  */
 
-import {
-  SMCTS_OPTIONS, TACTIC_KINDS, TACTIC_INFO, SETUP_FIELDS, CASES,
-  cloneSetup, presetSetup, parseTactic, formatTactic, setField, fieldText, matchCase,
-} from './setup.js';
+import { cloneSetup } from './setup.js';
 
 /** The CSS classes the form uses, by role (all prefixed `sc-`). */
 export const CONTROLS_CSS_CLASSES = Object.freeze({
@@ -58,21 +59,6 @@ export const CONTROLS_CSS_CLASSES = Object.freeze({
   note: 'sc-note',
 });
 const C = CONTROLS_CSS_CLASSES;
-
-/** What each preset is, for its tooltip and its accessible description. */
-const CASE_HELP = {
-  I: "Case I: MG (blue) vs MG (red), both aircraft as in the paper's Table 1.",
-  II: 'Case II: SMCTS-M (blue) vs MG (red), both aircraft as in the paper.',
-  III: "Case III: SMCTS-M (blue) vs MG (red); red's roll rate halved to 22.5 deg/s.",
-  IV: "Case IV: SMCTS-M (blue) vs MG (red); blue's roll rate halved to 22.5 deg/s.",
-};
-
-/** The check modes as a menu shows them. */
-const CHECK_LABELS = { substep: 'after every substep', decision: 'between maneuvers (paper)' };
-
-const FIELD_INFO = new Map(SETUP_FIELDS.map((f) => [f.key, f]));
-const SMCTS = new Set(['smcts', 'smcts-g', 'smcts-m', 'smcts-eg']);
-const KIND_PLAYOUT = SMCTS_OPTIONS.find((o) => o.key === 'playout').defaults;
 
 /** Distinct ids per form, so that two forms on a page keep their labels apart. */
 let formCount = 0;
@@ -105,30 +91,50 @@ function short(x, digits = 2) {
   return Number.isFinite(x) ? x.toFixed(digits).replace(/\.?0+$/, '') || '0' : String(x);
 }
 
-/** A random seed; crypto when there is one (for variety, not security). */
-function randomSeed() {
-  const c = globalThis.crypto;
-  if (c && typeof c.getRandomValues === 'function') return c.getRandomValues(new Uint32Array(1))[0];
-  return Math.floor(Math.random() * 2 ** 32);
+/** An angle (rad) in degrees for a description, as people read it. */
+const degrees = (rad) => String(Number((rad * (180 / Math.PI)).toPrecision(6)));
+
+/**
+ * What a paper case is, for its button's tooltip: its tactics, both aircraft's roll
+ * rates and what the paper found, all from the description.
+ * @param {import('./setup.js').SetupModel} model
+ * @param {string} name
+ */
+function caseHelp(model, name) {
+  const c = model.description.cases.find((x) => x.name === name);
+  if (!c) return `Case ${name}`;
+  const label = (t) => model.form.tactics.find((x) => x.name === t)?.label ?? t;
+  const [a1, a2] = c.aircraft;
+  return `Case ${name}: ${label(c.tactics[0])} (blue) vs ${label(c.tactics[1])} (red); roll rates ${degrees(a1.rollRate)} and `
+    + `${degrees(a2.rollRate)} deg/s. The paper: ${c.finding}.`;
 }
 
 /**
  * Builds the setup form inside `container` (which it appends to) and returns
  * `{ update(setup), destroy(), getSetup() }`.
  * @param {Element} container where the form goes
- * @param {object} setup the setup to show (see setup.js)
- * @param {{ onChange?: (setup: object, errors: Array<{key: string, value: string, message: string}>) => void }} [options]
- * @returns {{ update(setup: object): void, destroy(): void, getSetup(): object }}
+ * @param {import('./setup.js').Setup} setup the setup to show
+ * @param {object} o
+ * @param {import('./setup.js').SetupModel} o.model what the form shows and how it reads it
+ * @param {(setup: import('./setup.js').Setup) => ({ key: string, option?: string | null, message: string } | null)} [o.check]
+ *   the core's verdict on a changed setup: its refusal placed on a field (a hash key,
+ *   and for a tactic the option), or null
+ * @param {(setup: import('./setup.js').Setup, errors: Array<{key: string, value: string, message: string}>) => void} [o.onChange]
+ * @returns {{ update(setup: import('./setup.js').Setup): void, destroy(): void, getSetup(): import('./setup.js').Setup }}
  */
-export function renderControls(container, setup, { onChange } = {}) {
+export function renderControls(container, setup, { model, check, onChange }) {
   const idp = `sc${++formCount}`;
   const abort = new AbortController();
   const on = (el, type, fn) => el.addEventListener(type, fn, { signal: abort.signal });
   let current = cloneSetup(setup);
   /** Fields whose shown text is invalid: key -> { key, value, message }. */
   const pending = new Map();
+  /** The keys of `pending` that hold a refusal of the core (gone at the next change). */
+  const fromCore = new Set();
   /** The setup's own fields (not tactics): { key, input, err }. */
   const fields = [];
+  const fieldInfo = new Map(model.form.fields.map((f) => [f.key, f]));
+  const tacticInfo = new Map(model.form.tactics.map((t) => [t.name, t]));
 
   const root = h('div', { cls: C.root });
 
@@ -164,9 +170,13 @@ export function renderControls(container, setup, { onChange } = {}) {
     });
   }
 
-  function select(testid, values, labels = {}) {
+  /**
+   * @param {string} testid
+   * @param {ReadonlyArray<{ value: string, label: string }>} choices
+   */
+  function select(testid, choices) {
     const s = h('select', { attrs: { 'data-testid': testid } });
-    for (const v of values) s.append(h('option', { text: labels[v] ?? v, attrs: { value: v } }));
+    for (const c of choices) s.append(h('option', { text: c.label, attrs: { value: c.value } }));
     return s;
   }
 
@@ -180,14 +190,61 @@ export function renderControls(container, setup, { onChange } = {}) {
     input.removeAttribute('aria-invalid');
     err.textContent = '';
     pending.delete(key);
+    fromCore.delete(key);
   }
 
   function emit() {
     if (typeof onChange === 'function') onChange(cloneSetup(current), [...pending.values()]);
   }
 
-  /** Takes a new valid setup: show it, then tell the caller. */
-  function commit(next) {
+  /** The control of a pending key: a field (`roll1`), a tactic (`p1`) or an option (`p1.c`). */
+  function controlOf(key) {
+    const f = fields.find((x) => x.key === key);
+    if (f) return f;
+    const m = /^p([12])(?:\.(.+))?$/.exec(key);
+    if (!m) return null;
+    const pl = players[Number(m[1])];
+    if (!m[2]) return { key, input: pl.kindSel, err: pl.kindRow.err };
+    const c = pl.opts.get(m[2]);
+    return c && !c.row.hidden ? { key, input: c.input, err: c.err } : { key: `p${m[1]}`, input: pl.kindSel, err: pl.kindRow.err };
+  }
+
+  function clearCoreErrors() {
+    for (const key of [...fromCore]) {
+      const c = controlOf(key);
+      if (c) clearError(key, c.input, c.err);
+      else {
+        pending.delete(key);
+        fromCore.delete(key);
+      }
+    }
+  }
+
+  /**
+   * Takes a new setup the model accepted, if the core accepts it too: show it, then tell
+   * the caller. A refusal goes next to the field its path names (else next to
+   * `edited`, the control that was changed); the setup stays as it was.
+   * @param {import('./setup.js').Setup} next
+   * @param {string} edited the key of the control that was changed
+   * @param {string} value its text
+   */
+  function commit(next, edited, value) {
+    const why = check?.(next) ?? null;
+    clearCoreErrors();
+    if (why) {
+      const at = controlOf(why.option ? `${why.key}.${why.option}` : why.key) ?? controlOf(edited);
+      if (at) {
+        showError(at.key, at.input, at.err, why.message, at.key === edited ? value : '');
+        fromCore.add(at.key);
+      }
+      // The edited control holds a value that was not taken: say so there too.
+      const own = controlOf(edited);
+      if (own && own.key !== at?.key) {
+        showError(own.key, own.input, own.err, why.message, value);
+        fromCore.add(own.key);
+      }
+      return;
+    }
     const prev = current;
     current = next;
     refresh(prev);
@@ -198,16 +255,17 @@ export function renderControls(container, setup, { onChange } = {}) {
   /**
    * @param {string} key
    * @param {Element} parent
-   * @param {{ label?: string }} [o]
    */
-  function setupField(key, parent, { label } = {}) {
-    const info = FIELD_INFO.get(key);
-    const input = info.type === 'enum'
-      ? select(`field-${key}`, info.values, key === 'check' ? CHECK_LABELS : {})
-      : numberInput(`field-${key}`, info.type === 'integer');
-    if (info.type === 'integer') input.setAttribute('min', String(info.min));
-    const unit = info.unit === 'maneuvers' ? '' : info.unit;
-    const { el, err } = row(key, label ?? (info.unit === 'maneuvers' ? `${info.label} (maneuvers)` : info.label), input, { unit, help: info.help });
+  function setupField(key, parent) {
+    const info = fieldInfo.get(key);
+    const integer = info.type === 'integer';
+    const input = info.type === 'choice'
+      ? select(`field-${key}`, info.choices ?? [])
+      : numberInput(`field-${key}`, integer);
+    if (integer && info.shownRange) input.setAttribute('min', String(info.shownRange.min));
+    // A count of maneuvers reads better in the label than as a unit after the box.
+    const counted = info.unit === 'maneuvers';
+    const { el, err } = row(key, counted ? `${info.label} (maneuvers)` : info.label, input, { unit: counted ? '' : info.unit, help: info.help });
     parent.append(el);
     const f = { key, input, err };
     fields.push(f);
@@ -216,17 +274,17 @@ export function renderControls(container, setup, { onChange } = {}) {
         showError(key, input, err, `${key} is not allowed: must be a number`, '');
         return;
       }
-      const r = setField(current, key, input.value);
+      const r = model.setField(current, key, input.value);
       if (r.error) {
         showError(key, input, err, r.error.message, input.value);
         return;
       }
       clearError(key, input, err);
-      if (fieldText(r.setup, key) === fieldText(current, key)) {
-        input.value = fieldText(current, key); // same value, other spelling: show ours
+      if (model.fieldText(r.setup, key) === model.fieldText(current, key)) {
+        input.value = model.fieldText(current, key); // same value, other spelling: show ours
         return;
       }
-      commit(r.setup);
+      commit(r.setup, key, input.value);
     });
     return f;
   }
@@ -236,20 +294,21 @@ export function renderControls(container, setup, { onChange } = {}) {
   const cases = h('div', { cls: C.cases, attrs: { role: 'group', 'aria-labelledby': casesId } },
     h('span', { cls: C.label, text: 'Paper case', attrs: { id: casesId } }));
   const caseButtons = {};
-  for (const name of Object.keys(CASES)) {
+  for (const name of model.caseNames) {
     const descId = `${idp}-case-${name}-desc`;
+    const help = caseHelp(model, name);
     const b = h('button', {
       cls: C.caseButton, text: name,
-      attrs: { type: 'button', 'data-testid': `case-${name}`, title: CASE_HELP[name], 'aria-describedby': descId, 'aria-pressed': 'false' },
+      attrs: { type: 'button', 'data-testid': `case-${name}`, title: help, 'aria-describedby': descId, 'aria-pressed': 'false' },
     });
-    cases.append(b, h('span', { cls: C.help, text: CASE_HELP[name], attrs: { id: descId } }));
+    cases.append(b, h('span', { cls: C.help, text: help, attrs: { id: descId } }));
     caseButtons[name] = b;
     on(b, 'click', () => {
-      const next = presetSetup(name, current.seed);
+      const next = model.presetSetup(name, current.seed);
       // A preset replaces every field, so no pending error is left standing.
       for (const f of fields) clearError(f.key, f.input, f.err);
       for (const p of [1, 2]) clearTacticErrors(p);
-      commit(next);
+      commit(next, 'case', name);
     });
   }
   root.append(cases);
@@ -259,8 +318,8 @@ export function renderControls(container, setup, { onChange } = {}) {
   for (const p of [1, 2]) {
     const fs = h('fieldset', { cls: `${C.fieldset} ${C.aircraft} ${p === 1 ? C.aircraft1 : C.aircraft2}` },
       h('legend', { text: p === 1 ? 'Blue (1)' : 'Red (2)' }));
-    const kindSel = select(`p${p}-tactic`, TACTIC_KINDS, Object.fromEntries(TACTIC_KINDS.map((k) => [k, TACTIC_INFO[k].label])));
-    for (const o of kindSel.options) o.title = TACTIC_INFO[o.value].help;
+    const kindSel = select(`p${p}-tactic`, model.form.tactics.map((t) => ({ value: t.name, label: t.label })));
+    for (const o of kindSel.options) o.title = tacticInfo.get(o.value)?.help ?? '';
     const kindRow = row(`p${p}`, 'Tactic', kindSel, { help: 'How this aircraft chooses its maneuver each second.' });
     const kindNote = h('p', { cls: C.note, attrs: { 'aria-live': 'polite' } });
     fs.append(kindRow.el, kindNote);
@@ -268,25 +327,24 @@ export function renderControls(container, setup, { onChange } = {}) {
     const details = h('details', { cls: C.search }, h('summary', { text: 'Search options' }));
     const opts = new Map();
     let budget = null;
-    for (const spec of SMCTS_OPTIONS) {
-      const testid = `p${p}-opt-${spec.key}`;
+    for (const o of model.form.options) {
+      const testid = `p${p}-opt-${o.key}`;
       let input;
-      if (spec.type === 'enum') input = select(testid, spec.values, spec.valueLabels);
-      else if (spec.type === 'boolean') input = h('input', { attrs: { type: 'checkbox', 'data-testid': testid } });
-      else input = numberInput(testid, spec.type === 'integer');
-      const r = row(`p${p}-${spec.key}`, spec.label, input, { unit: spec.unit === 'maneuvers' ? '' : spec.unit, help: spec.help, checkbox: spec.type === 'boolean' });
+      if (o.kind === 'choice') input = select(testid, o.choices);
+      else if (o.kind === 'boolean') input = h('input', { attrs: { type: 'checkbox', 'data-testid': testid } });
+      else input = numberInput(testid, o.kind === 'integer');
+      const r = row(`p${p}-${o.key}`, o.label, input, { unit: o.unit === 'maneuvers' ? '' : o.unit, help: o.help, checkbox: o.kind === 'boolean' });
       /** @type {HTMLElement} */
       let parent = details;
-      if (spec.group === 'budget') {
+      if (o.group === 'budget') {
         if (!budget) {
-          budget = h('fieldset', { cls: `${C.fieldset} ${C.group}` }, h('legend', { text: 'Budget per decision' }),
-            h('p', { cls: C.note, text: "All empty: the paper's M_tree = 9 nodes. Any value replaces that; values set together combine." }));
+          budget = h('fieldset', { cls: `${C.fieldset} ${C.group}` }, h('legend', { text: 'Budget per decision' }));
           details.append(budget);
         }
         parent = budget;
       }
       parent.append(r.el);
-      opts.set(spec.key, { spec, input, row: r.el, err: r.err });
+      opts.set(o.key, { o, input, row: r.el, err: r.err });
     }
     fs.append(details);
     const aircraftFields = [`v${p}`, `roll${p}`, `bank${p}`].map((k) => setupField(k, fs));
@@ -303,88 +361,94 @@ export function renderControls(container, setup, { onChange } = {}) {
     for (const [key, c] of pl.opts) clearError(`p${p}.${key}`, c.input, c.err);
   }
 
-  /** Reads player p's tactic controls into a tactic string; shows the first problem. */
+  /**
+   * Reads player p's tactic controls into a tactic string (options in the
+   * description's order, as the core applies them); shows the first problem.
+   */
   function tacticChanged(p, kindChanged) {
     const pl = players[p];
     const kind = pl.kindSel.value;
-    /** @type {Record<string, unknown>} */
-    const options = {};
-    if (SMCTS.has(kind)) {
-      const enums = {};
-      for (const spec of SMCTS_OPTIONS) {
-        const c = pl.opts.get(spec.key);
-        if (spec.type === 'enum') {
+    const info = tacticInfo.get(kind);
+    /** @type {Array<[string, string]>} */
+    const pairs = [];
+    if (info?.search) {
+      /** @type {Record<string, string>} */
+      const chosen = {};
+      for (const o of model.form.options) {
+        const c = pl.opts.get(o.key);
+        if (o.kind === 'choice') {
           // A new kind brings its own playout (the playout select still shows the old one).
-          enums[spec.key] = spec.key === 'playout' && kindChanged ? KIND_PLAYOUT[kind] : c.input.value;
+          chosen[o.key] = o.key === 'playout' && kindChanged && info.playout ? info.playout : c.input.value;
         }
-        if (!whenHolds(spec.when, enums)) continue;
-        if (spec.type === 'enum') options[spec.key] = enums[spec.key];
-        else if (spec.type === 'boolean') options[spec.key] = c.input.checked;
+        if (!whenHolds(o.when, chosen)) continue;
+        if (o.kind === 'choice') pairs.push([o.key, chosen[o.key]]);
+        else if (o.kind === 'boolean') pairs.push([o.key, String(c.input.checked)]);
         else {
           if (c.input.validity && c.input.validity.badInput) {
             clearTacticErrors(p);
-            showError(`p${p}.${spec.key}`, c.input, c.err, `${spec.key} is not allowed: must be a number`, '');
+            showError(`p${p}.${o.key}`, c.input, c.err, `${o.key} is not allowed: must be a number`, '');
             return;
           }
           const v = c.input.value.trim();
-          if (v !== '') options[spec.key] = v;
+          if (v !== '') pairs.push([o.key, v]);
         }
       }
     }
-    let text;
-    try {
-      text = formatTactic({ kind, options });
-    } catch (e) {
-      clearTacticErrors(p);
-      const c = pl.opts.get(e.key);
-      if (c && !c.row.hidden) showError(`p${p}.${e.key}`, c.input, c.err, e.message, c.input.value);
-      else showError(`p${p}`, pl.kindSel, pl.kindRow.err, e.message, kind);
-      return;
-    }
+    const text = pairs.length ? `${kind}:${pairs.map(([k, v]) => `${k}=${v}`).join(',')}` : kind;
     clearTacticErrors(p);
-    const r = setField(current, `p${p}`, text);
+    const r = model.setField(current, `p${p}`, text);
     if (r.error) {
-      showError(`p${p}`, pl.kindSel, pl.kindRow.err, r.error.message, text);
+      let message = r.error.message;
+      let option = null;
+      try {
+        model.readTactic(text);
+      } catch (e) {
+        // The option the core names (its path) gets the message.
+        option = model.optionOf(e.path)?.key ?? null;
+        message = e.message;
+      }
+      const c = option ? pl.opts.get(option) : null;
+      if (c && !c.row.hidden) showError(`p${p}.${option}`, c.input, c.err, message, c.input.value);
+      else showError(`p${p}`, pl.kindSel, pl.kindRow.err, message, kind);
       return;
     }
     if (r.setup[`p${p}`] === current[`p${p}`]) {
       refreshPlayer(p); // e.g. a value equal to the default: show it as the default
       return;
     }
-    commit(r.setup);
+    commit(r.setup, `p${p}`, text);
   }
 
-  /** Shows player p's tactic (from `current`). */
+  /** Shows player p's tactic (from `current`): set options as values, the rest as placeholders. */
   function refreshPlayer(p) {
     const pl = players[p];
-    let parsed;
+    /** @type {import('./setup.js').ReadTactic | null} */
+    let read = null;
     try {
-      parsed = parseTactic(current[`p${p}`]);
+      read = model.readTactic(current[`p${p}`]);
     } catch (e) {
-      parsed = null;
       showError(`p${p}`, pl.kindSel, pl.kindRow.err, e.message, current[`p${p}`]);
     }
-    const kind = parsed?.kind ?? 'mg';
-    const o = parsed?.options ?? {};
+    const kind = read?.parsed.kind ?? model.defaultSetup.p2;
+    const values = read?.parsed.options ?? {};
+    const set = new Map(read?.pairs ?? []);
     pl.kindSel.value = kind;
-    pl.kindNote.textContent = TACTIC_INFO[kind].help;
-    const search = SMCTS.has(kind);
-    pl.details.hidden = !search;
+    pl.kindNote.textContent = tacticInfo.get(kind)?.help ?? '';
+    pl.details.hidden = !read?.parsed.search;
     /** @type {Record<string, string>} */
-    const enums = { policy: String(o.policy ?? 'ucb1'), playout: KIND_PLAYOUT[kind] ?? 'matrix', final: String(o.final ?? 'max') };
-    const budgetSet = ['nodes', 'iterations', 'time-ms'].some((k) => o[k] !== undefined);
+    const chosen = {};
+    for (const { o } of pl.opts.values()) {
+      if (o.kind === 'choice') chosen[o.key] = String(values[o.jsKey] ?? o.default);
+    }
     for (const [key, c] of pl.opts) {
-      const { spec } = c;
-      c.row.hidden = !whenHolds(spec.when, enums);
-      if (spec.type === 'enum') c.input.value = enums[key];
-      else if (spec.type === 'boolean') c.input.checked = o[key] === true;
+      const { o } = c;
+      const v = values[o.jsKey];
+      c.row.hidden = !whenHolds(o.when, chosen);
+      if (o.kind === 'choice') c.input.value = chosen[key];
+      else if (o.kind === 'boolean') c.input.checked = (v ?? o.default) === true;
       else {
-        c.input.value = o[key] === undefined ? '' : String(o[key]);
-        let ph = spec.default;
-        if (spec.defaults && enums.policy in spec.defaults) ph = spec.defaults[enums.policy];
-        if (key === 'nodes') ph = budgetSet ? 'no cap' : `${spec.paperDefault} (paper)`;
-        else if (ph === null) ph = 'not set';
-        c.input.placeholder = String(ph);
+        c.input.value = set.get(key) ?? '';
+        c.input.placeholder = v === null || v === undefined ? 'not set' : String(v);
       }
     }
   }
@@ -414,15 +478,16 @@ export function renderControls(container, setup, { onChange } = {}) {
   root.append(start);
 
   on(newSeed, 'click', () => {
-    let seed = randomSeed();
-    if (seed === current.seed) seed = (seed + 1) % 2 ** 32;
-    const r = setField(current, 'seed', String(seed));
+    let seed = model.randomSeed();
+    // A fresh seed should look fresh: one more draw on the (rare) same value.
+    if (seed === current.seed) seed = model.randomSeed();
+    const r = model.setField(current, 'seed', String(seed));
     clearError('seed', seedField.input, seedField.err);
-    if (!r.error) commit(r.setup);
+    if (!r.error) commit(r.setup, 'seed', String(seed));
   });
   on(drawBtn, 'click', () => {
-    const r = setField(current, 's1', '');
-    if (!r.error) commit(r.setup);
+    const r = model.setField(current, 's1', '');
+    if (!r.error) commit(r.setup, 's1', '');
   });
 
   function refreshStart() {
@@ -442,7 +507,7 @@ export function renderControls(container, setup, { onChange } = {}) {
   }
 
   function refreshCases() {
-    const c = matchCase(current);
+    const c = model.matchCase(current);
     for (const [name, b] of Object.entries(caseButtons)) b.setAttribute('aria-pressed', String(c === name));
   }
 
@@ -452,10 +517,10 @@ export function renderControls(container, setup, { onChange } = {}) {
    */
   function refresh(prev) {
     for (const f of fields) {
-      const text = fieldText(current, f.key);
-      if (pending.has(f.key) && prev && fieldText(prev, f.key) === text) continue;
+      const text = model.fieldText(current, f.key);
+      if (pending.has(f.key) && prev && model.fieldText(prev, f.key) === text) continue;
       clearError(f.key, f.input, f.err);
-      const bad = setField(current, f.key, text).error;
+      const bad = model.setField(current, f.key, text).error;
       // A number input refuses (and the browser warns about) text that is not a number:
       // show such a value, from a setup given by the caller, as an error instead.
       if (bad && f.input.type === 'number' && !Number.isFinite(Number(text))) {
@@ -483,6 +548,7 @@ export function renderControls(container, setup, { onChange } = {}) {
     update(next) {
       const prev = current;
       current = cloneSetup(next);
+      clearCoreErrors();
       refresh(prev);
     },
     /** Removes the form and its listeners. */

@@ -59,17 +59,6 @@ export function formatTactic(tactic) {
   return opts.length ? `${k} (${opts.join(', ')})` : k;
 }
 
-/**
- * The kind of a tactic spec: `"mg"` for `"mg"`, `"smcts-m"` for
- * `"smcts-m:iterations=500"` or `{ kind: "smcts-m" }`; `""` when unknown.
- * @param {string | {kind?: string} | null | undefined} tactic
- * @returns {string}
- */
-export function tacticKind(tactic) {
-  const s = typeof tactic === 'string' ? tactic : typeof tactic?.kind === 'string' ? tactic.kind : '';
-  return s.split(':')[0].trim().toLowerCase();
-}
-
 const NOTES = {
   hold: 'Hold: keeps its bank every maneuver; no search, no tree.',
   random: 'Random: a uniformly random maneuver; no search, no tree.',
@@ -80,13 +69,14 @@ const NOTES = {
 };
 
 /**
- * What to say instead of search statistics for a tactic that has no report.
- * @param {string | {kind?: string} | null | undefined} tactic
+ * What to say instead of search statistics for a tactic that has no report, from the
+ * core's reading of it (`parseTactic`: its `kind` and whether it searches).
+ * @param {{ kind?: string, search?: boolean } | null | undefined} parsed
  * @returns {string}
  */
-export function noReportNote(tactic) {
-  const k = tacticKind(tactic);
-  return NOTES[k] ?? (k.startsWith('smcts')
+export function noReportNote(parsed) {
+  const k = typeof parsed?.kind === 'string' ? parsed.kind : '';
+  return NOTES[k] ?? (parsed?.search
     ? 'No search report for this decision (the state was terminal or the search did not run).'
     : 'This tactic does not search: no tree statistics to show.');
 }
@@ -227,12 +217,12 @@ function drawSide(s) {
  * Builds the insight panel inside `container` (two columns, blue and red, and a
  * "what am I looking at?" explanation) and returns its controls:
  * `update(player, decision)` shows a decision of player 1 or 2, where `decision` is
- * `{ action, report, tactic, elapsedMs, workers }` (`report` a wasm `SearchReport`, or
- * `null` for tactics that do not search; `null` as the decision empties that side);
+ * `{ action, report, tactic, parsed, elapsedMs, workers }` (`report` a wasm `SearchReport`,
+ * or `null` for tactics that do not search; `parsed` the tactic as the core reads it; `null` as the decision empties that side);
  * `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
  * `destroy()` removes the panel and stops observing resizes. `element` is the root.
  * @param {HTMLElement} container
- * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+ * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, parsed?: { kind?: string, search?: boolean }, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
  */
 export function renderInsight(container) {
   if (!container || typeof container.append !== 'function') throw new TypeError('renderInsight: container must be an element');
@@ -295,7 +285,7 @@ export function renderInsight(container) {
     const report = decision.report;
     if (!report || typeof report !== 'object') {
       const ms = Number.isFinite(decision.elapsedMs) ? ` Decided in ${formatValue(decision.elapsedMs, 1)} ms.` : '';
-      s.note.textContent = noReportNote(decision.tactic) + ms;
+      s.note.textContent = noReportNote(decision.parsed) + ms;
       s.note.hidden = false;
       s.body.hidden = true;
       s.section.classList.remove('insight-side--search');

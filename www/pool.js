@@ -466,20 +466,21 @@ export class Pool extends EventTarget {
    * One decision. `req`: `{ config, moves, player, tactic, seed, workers? }` (moves =
    * the joint maneuvers flown so far). A search tactic runs on `workers` workers (all
    * by default) from seeds derived from `seed`, and their reports are merged.
-   * Resolves with `{ action, report, elapsedMs, workers }`.
+   * Resolves with `{ action, report, parsed, elapsedMs, workers }` (`parsed`: the
+   * tactic as the core reads it, `parseTactic`).
    */
   /**
    * @param {{ config: unknown, moves: unknown, player: 1 | 2, tactic: string, seed: number, workers?: number }} req
    * @param {{ onProgress?: (p: { iterations: number }) => void, group?: string }} [opts]
-   * @returns {Promise<{ action: import('./pkg/smcts_dogfight.js').Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, elapsedMs: number, workers: number }>}
+   * @returns {Promise<{ action: import('./pkg/smcts_dogfight.js').Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, parsed: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number }>}
    */
   async decide(req, { onProgress, group } = {}) {
     const t0 = performance.now();
-    const name = this.wasm.checkTactic(req.tactic);
+    const parsed = this.wasm.parseTactic(req.tactic);
     const base = { type: 'decide', config: req.config, moves: req.moves, player: req.player, tactic: req.tactic };
-    if (!name.startsWith('smcts')) {
+    if (!parsed.search) {
       const r = await this.#run({ ...base, seed: req.seed }, { group, urgent: true });
-      return { ...r.decision, elapsedMs: performance.now() - t0, workers: 1 };
+      return { ...r.decision, parsed, elapsedMs: performance.now() - t0, workers: 1 };
     }
     const n = Math.max(1, Math.min(this.size, req.workers ?? this.size));
     const seen = new Array(n).fill(0);
@@ -499,7 +500,7 @@ export class Pool extends EventTarget {
     const reports = parts.map((p) => p.report);
     const report = n > 1 ? this.wasm.mergeReports(reports, req.tactic) : reports[0];
     const action = this.wasm.chooseMove(report, req.player, req.tactic, mixSeed(req.seed, 0xfeed));
-    return { action, report, elapsedMs: performance.now() - t0, workers: n };
+    return { action, report, parsed, elapsedMs: performance.now() - t0, workers: n };
   }
 
   /**

@@ -24,7 +24,7 @@
  */
 
 import { Cancelled, mixSeed } from './pool.js';
-import { decodeHash, encodeHash, toEngagementConfig, toStudyConfig, cloneSetup, DEFAULT_SETUP } from './setup.js';
+import { createSetupModel, toEngagementConfig, toStudyConfig, cloneSetup } from './setup.js';
 import { Emitter } from './emitter.js';
 import { browserClock, tracked } from './clock.js';
 import { PlayLoop } from './play-loop.js';
@@ -35,10 +35,29 @@ import { StudyRunner } from './study-runner.js';
 const STRIDE = 9;
 let instances = 0;
 
+/** The setup model of each core, built once from its description (one per page). */
+const models = new WeakMap();
+
+/**
+ * The setup model of a core (`createSetupModel(wasm.describe(), wasm)`), made on
+ * first use and shared by every session of the page.
+ * @param {typeof import('./pkg/smcts_dogfight.js')} wasm
+ * @returns {import('./setup.js').SetupModel}
+ */
+export function setupModelOf(wasm) {
+  let m = models.get(wasm);
+  if (!m) {
+    m = createSetupModel(wasm.describe(), wasm);
+    models.set(wasm, m);
+  }
+  return m;
+}
+
 /** @typedef {import('./pkg/smcts_dogfight.js').Maneuver} Maneuver */
 /**
- * A decision as the session keeps it: the pool's (or a person's) with its tactic.
- * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, elapsedMs: number, workers: number }} Decision
+ * A decision as the session keeps it: the pool's (or a person's) with its tactic and,
+ * from the pool, the tactic's parsed form.
+ * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, parsed?: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number }} Decision
  */
 /** A study game shown in the arena. @typedef {{ index: number, outcome: 'win1' | 'win2' | 'draw', maneuvers: number, text: string }} Replayed */
 /**
@@ -71,7 +90,7 @@ export function outcomeText(outcome, time, kGame) {
 
 export class Session extends Emitter {
   /** @type {import('./setup.js').Setup} */
-  setup = cloneSetup(DEFAULT_SETUP);
+  setup;
   /** The parts of the last setup string that could not be used. @type {Array<{ key: string, value: string, message: string }>} */
   hashErrors = [];
   /** @type {InstanceType<typeof import('./pkg/smcts_dogfight.js').Engagement> | null} */
@@ -105,6 +124,9 @@ export class Session extends Emitter {
     super();
     /** The core: replaceable (tests stand in for a core change). */
     this.wasm = wasm;
+    /** The setup, its hash and its form as the core describes them. */
+    this.model = setupModelOf(wasm);
+    this.setup = cloneSetup(this.model.defaultSetup);
     this.pool = pool;
     const uid = `pg${++instances}`;
     this.groups = { game: `${uid}:game`, study: `${uid}:study`, replay: `${uid}:replay` };
@@ -134,10 +156,10 @@ export class Session extends Emitter {
 
   /**
    * The core's verdict on a whole setup, as everything that will use it asks: the
-   * tactics, the engagement and a study of it. Its refusal (a message naming the
-   * field), or null.
+   * tactics, the engagement and a study of it. Its refusal (`path` the field in JS
+   * spelling, `p1.time-ms` for a tactic's option; `message` naming it), or null.
    * @param {import('./setup.js').Setup} setup
-   * @returns {string | null}
+   * @returns {{ path: string, message: string } | null}
    */
   #coreRefusal(setup) {
     try {
@@ -145,15 +167,29 @@ export class Session extends Emitter {
         try {
           this.wasm.checkTactic(setup[p]);
         } catch (e) {
-          throw new Error(`${p}: ${e.message}`);
+          const inner = String(e?.path ?? '');
+          return { path: inner && inner !== 'tactic' ? `${p}.${inner}` : p, message: `${p}: ${e?.message ?? e}` };
         }
       }
       new this.wasm.Engagement(toEngagementConfig(setup)).free();
       this.wasm.runGames(toStudyConfig(setup, 1), 0, 0); // validates, plays nothing
       return null;
     } catch (e) {
-      return String(e?.message ?? e);
+      return { path: String(e?.path ?? ''), message: String(e?.message ?? e) };
     }
+  }
+
+  /**
+   * The core's verdict on a setup, placed on the form: the field (hash key) its path
+   * names and, for a tactic, the option; `key` is "setup" when no field holds it.
+   * @param {import('./setup.js').Setup} setup
+   * @returns {{ key: string, option: string | null, value: string, message: string } | null}
+   */
+  verdict(setup) {
+    const why = this.#coreRefusal(setup);
+    if (why === null) return null;
+    const at = this.model.fieldOfPath(why.path);
+    return { key: at?.key ?? 'setup', option: at?.option ?? null, value: '', message: why.message };
   }
 
   /**
@@ -162,7 +198,7 @@ export class Session extends Emitter {
    * @param {string | null | undefined} text
    */
   applySetupString(text) {
-    const { setup, errors } = decodeHash(text ?? '', { check: (s) => this.#coreRefusal(s) });
+    const { setup, errors } = this.model.decodeHash(text ?? '', { check: (s) => this.#coreRefusal(s) });
     this.hashErrors = errors;
     this.setup = setup;
     this.emit('setuperrors', { errors: this.hashErrors, title: null });
@@ -173,7 +209,7 @@ export class Session extends Emitter {
 
   /** The current setup as a setup string. */
   setupString() {
-    return encodeHash(this.setup);
+    return this.model.encodeHash(this.setup);
   }
 
   /**
@@ -182,9 +218,9 @@ export class Session extends Emitter {
    * @param {import('./setup.js').Setup} setup
    */
   setSetup(setup) {
-    const why = this.#coreRefusal(setup);
+    const why = this.verdict(setup);
     if (why !== null) {
-      this.emit('setuperrors', { errors: [{ key: 'setup', value: '', message: why }], title: 'This setup cannot be used:' });
+      this.emit('setuperrors', { errors: [why], title: 'This setup cannot be used:' });
       return false;
     }
     this.setup = setup;

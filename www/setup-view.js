@@ -1,12 +1,12 @@
 // @ts-check
 /**
- * The setup as the page shows it: the setup form (controls.js), the one-line label
- * under the arena, and the alert box that lists what could not be used (bad parts of
- * a setup string, a setup the core refuses, an error while flying).
+ * The setup as the page shows it: the setup form (controls.js, which shows the core's
+ * refusal of a change next to its field), the one-line label under the arena, and the
+ * alert box that lists what could not be used (bad parts of a setup string, a setup
+ * the core refuses, an error while flying).
  */
 
 import { renderControls } from './controls.js';
-import { describeSetup } from './setup.js';
 import { byId } from './dom.js';
 
 const SKIPPED = 'Some of the setup could not be used (defaults kept for these):';
@@ -22,6 +22,10 @@ export function bindSetup(root, session) {
   // A change the form made is already shown by the form: updating it would be a loop.
   let fromForm = false;
   const controls = renderControls(byId(root, 'controls'), session.setup, {
+    model: session.model,
+    // The core's verdict before a change is taken, so that a refusal is shown next to
+    // its field rather than in the alert box.
+    check: (setup) => session.verdict(setup),
     onChange: (setup) => {
       fromForm = true;
       try {
@@ -58,7 +62,7 @@ export function bindSetup(root, session) {
   const offs = [
     session.on('setupchange', ({ setup }) => {
       if (!fromForm) controls.update(setup);
-      label.textContent = describeSetup(setup);
+      label.textContent = session.model.describeSetup(setup);
     }),
     session.on('setuperrors', ({ errors, title }) => showErrors(errors, title ?? SKIPPED)),
     session.on('error', ({ message }) => {

@@ -16,6 +16,18 @@ export const HISTORY = 6;
 const PAPER_CASES = /** @type {const} */ (['I', 'II', 'III', 'IV']);
 
 /**
+ * A choice's text as the core reads it: a number where it is one (the core then
+ * says which numbers it takes), else the text itself (refused, and quoted, by the core).
+ * @param {string} text
+ * @returns {any}
+ */
+function numberOrText(text) {
+  const t = String(text).trim();
+  const n = Number(t);
+  return t !== '' && Number.isFinite(n) ? n : t;
+}
+
+/**
  * Which study: a paper case, `current` (the setup itself) or `all` (the four cases one
  * after the other); games and seed as the form holds them (text or numbers).
  * @typedef {{ which: string, games: string, seed: string }} StudyChoice
@@ -127,10 +139,10 @@ export class StudyRunner extends Emitter {
    */
   #config(gamesOverride, caseName) {
     const which = caseName ?? this.choice.which;
-    const games = gamesOverride ?? Number(this.choice.games);
-    const seed = Number(this.choice.seed);
-    if (!Number.isInteger(games) || games < 1 || games > 100000) throw new Error(`games = ${games} is not allowed: must be a whole number in [1, 100000]`);
-    if (!Number.isSafeInteger(seed) || seed < 0) throw new Error(`seed = ${this.choice.seed} is not allowed: must be a whole number >= 0`);
+    // The core judges games and seed (and names the one at fault); text that is not a
+    // number goes as text, so that its refusal quotes what was typed.
+    const games = gamesOverride ?? numberOrText(this.choice.games);
+    const seed = numberOrText(this.choice.seed);
     const setup = this.#setup();
     if (which === 'current') return { ...toStudyConfig(setup, games), seed };
     return { case: /** @type {'I' | 'II' | 'III' | 'IV'} */ (which), games, seed, check: setup.check };

@@ -141,11 +141,6 @@ function position(config, moves) {
   return engagement.e;
 }
 
-function isSearch(tactic) {
-  const name = wasm.checkTactic(tactic);
-  return name.startsWith('smcts');
-}
-
 function checkCancel(id) {
   if (cancelled.has(id)) {
     cancelled.delete(id);
@@ -156,11 +151,10 @@ function checkCancel(id) {
 }
 
 /** A search for this request: the kept tree when reuse is on and it fits. Returns
- * `{ search, owned }`; an owned search is freed after the decision. */
-function searchFor(msg, e) {
+ * `{ search, owned }`; an owned search is freed after the decision.
+ * @param {boolean} reuse the tactic's own `reuse`, as the core parsed it */
+function searchFor(msg, e, reuse) {
   const key = JSON.stringify([msg.config, msg.player, msg.tactic]);
-  const reuse = /(^|[:,])reuse(=(true|yes|1|on))?($|,)/.test(String(msg.tactic))
-    || (typeof msg.tactic === 'object' && msg.tactic.reuse === true);
   const tree = kept.get(key);
   if (tree && reuse && tree.moves.length + 1 === msg.moves.length && movesEqualPrefix(tree.moves, msg.moves)) {
     const [a1, a2] = msg.moves[msg.moves.length - 1];
@@ -188,12 +182,14 @@ function searchFor(msg, e) {
 
 async function decide(msg) {
   const e = position(msg.config, msg.moves);
-  if (!isSearch(msg.tactic)) {
+  // The core's reading of the tactic: whether it searches and keeps its tree.
+  const tactic = wasm.parseTactic(msg.tactic);
+  if (!tactic.search) {
     const decision = e.decide(msg.player, msg.tactic, msg.seed);
     post({ type: 'result', id: msg.id, decision });
     return;
   }
-  const { search, owned } = searchFor(msg, e);
+  const { search, owned } = searchFor(msg, e, tactic.options.reuse === true);
   try {
     // From one iteration up: a first slice that is too long would keep a cancel (and
     // the beats) waiting for as long as it runs.

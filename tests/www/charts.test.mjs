@@ -31,7 +31,6 @@ import {
   maneuverText,
   noReportNote,
   statsRows,
-  tacticKind,
 } from '../../www/insight.js';
 
 // ----------------------------------------------------------------------------
@@ -396,13 +395,14 @@ test('insight: tactic and maneuver text', () => {
   assert.equal(formatTactic({ kind: 'smcts-m', policy: 'rm', iterations: 500 }), 'smcts-m (policy=rm, iterations=500)');
   assert.equal(formatTactic({ kind: 'mg' }), 'mg');
   assert.equal(formatTactic(null), '\u2013');
-  assert.equal(tacticKind('smcts-m:iterations=5'), 'smcts-m');
-  assert.equal(tacticKind({ kind: 'MG' }), 'mg');
-  assert.equal(tacticKind(undefined), '');
-  assert.match(noReportNote('mg'), /^MG: one-step matrix game/);
-  assert.match(noReportNote({ kind: 'greedy' }), /^Greedy/);
-  assert.match(noReportNote('smcts'), /No search report/);
-  assert.match(noReportNote('something'), /does not search/);
+  // The note follows the core's parsed form, not the spelling of the name: a search
+  // tactic whatever it is called, a non-search one even if its name looks like one.
+  assert.match(noReportNote({ kind: 'mg', search: false }), /^MG: one-step matrix game/);
+  assert.match(noReportNote({ kind: 'greedy', search: false }), /^Greedy/);
+  assert.match(noReportNote({ kind: 'smcts', search: true }), /No search report/);
+  assert.match(noReportNote({ kind: 'deep-search', search: true }), /No search report/);
+  assert.match(noReportNote({ kind: 'smcts-lookalike', search: false }), /does not search/);
+  assert.match(noReportNote(undefined), /does not search/);
   assert.equal(maneuverText('hold'), 'Hold (keep the current bank)');
   assert.equal(maneuverText('sideways'), 'sideways');
   assert.equal(maneuverText(undefined), '\u2013');

@@ -90,8 +90,9 @@ class FakeWorker {
 globalThis.Worker = FakeWorker;
 const { Pool, Cancelled, mixSeed } = await import('../../www/pool.js');
 
+// The tactics of these tests are 'smcts-m' (searches) and 'mg' (does not).
 const fakeWasm = {
-  checkTactic: (t) => String(t),
+  parseTactic: (t) => ({ name: String(t), kind: String(t), search: t === 'smcts-m', options: {} }),
   mergeReports: (reports) => ({ merged: reports }),
   chooseMove: () => 'hold',
 };

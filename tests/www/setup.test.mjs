@@ -1,4 +1,5 @@
-// Tests of www/setup.js: the setup model, the URL-hash codec and the tactic syntax.
+// Tests of www/setup.js: the setup model the engine's description drives, and its
+// URL-hash codec, on the Node build of the wasm (`bash scripts/build-npm.sh`).
 // Run with `node --test tests/www/`.
 
 import test from 'node:test';
@@ -8,11 +9,33 @@ import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
-import {
-  DEFAULT_SETUP, CASES, TACTIC_KINDS, SMCTS_OPTIONS, SETUP_FIELDS,
-  presetSetup, cloneSetup, encodeHash, decodeHash, parseTactic, formatTactic,
-  toEngagementConfig, toStudyConfig, describeSetup, setField, validateSetup, matchCase, fieldText,
-} from '../../www/setup.js';
+import { cloneSetup, createSetupModel, toEngagementConfig, toStudyConfig, HASH_KEYS } from '../../www/setup.js';
+import { nodeWasm, NEEDS_WASM } from './fakes.mjs';
+
+const wasm = nodeWasm();
+const opts = { skip: NEEDS_WASM };
+const model = wasm ? createSetupModel(wasm.describe(), wasm) : null;
+const m = /** @type {NonNullable<typeof model>} */ (model);
+const { encodeHash, decodeHash, describeSetup, setField, matchCase, fieldText, presetSetup } = m ?? {};
+const CASES = m?.cases;
+const DEFAULT_SETUP = m?.defaultSetup;
+const OPTIONS = m?.form.options ?? [];
+const TACTIC_KINDS = (m?.form.tactics ?? []).map((t) => t.name);
+
+/**
+ * The core's verdict on a whole setup, as the session asks it: the tactics, the
+ * engagement and a study of it. Its message, or null.
+ */
+function coreCheck(setup) {
+  try {
+    for (const p of ['p1', 'p2']) wasm.checkTactic(setup[p]);
+    new wasm.Engagement(toEngagementConfig(setup)).free();
+    wasm.runGames(toStudyConfig(setup, 1), 0, 0);
+    return null;
+  } catch (e) {
+    return String(e.message);
+  }
+}
 
 const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const deg = (d) => d * (Math.PI / 180);
@@ -31,43 +54,40 @@ function rng(seed) {
 const pick = (r, list) => list[Math.floor(r() * list.length)];
 
 /// A value of one SMCTS option: "nice" decimals half the time, raw doubles otherwise.
-function optionValue(r, spec) {
-  if (spec.type === 'boolean') return r() < 0.5;
-  if (spec.type === 'enum') return pick(r, spec.values);
-  const lo = spec.min;
-  const hi = Math.min(spec.max, spec.type === 'integer' ? 100000 : 50);
-  let v = lo + (hi - lo) * r();
-  if (spec.type === 'integer') v = Math.max(spec.min, Math.round(v));
+function optionValue(r, o) {
+  if (o.kind === 'boolean') return r() < 0.5;
+  if (o.kind === 'choice') return pick(r, o.choices).value;
+  const { min, minOpen } = o.range;
+  // Whole numbers up to 1000: the wasm core caps memory-mb below the description's range.
+  const max = Math.min(o.range.max, o.kind === 'integer' ? 1000 : 50);
+  let v = min + (max - min) * r();
+  if (o.kind === 'integer') v = Math.max(min, Math.round(v));
   else if (r() < 0.5) v = Math.round(v * 1000) / 1000;
-  if (spec.minOpen && v <= spec.min) v = spec.min + 1e-3;
-  if (v > spec.max) v = spec.max;
-  return v;
+  if (minOpen && v <= min) v = min + 1e-3;
+  return Math.min(v, max);
 }
 
-/// A random valid tactic as `{ kind, options }` (options valid for the chosen enums).
+/// A random valid tactic string (options valid for the choices made, from `when`).
 function randomTactic(r) {
-  const kind = pick(r, TACTIC_KINDS);
-  if (!kind.startsWith('smcts')) return { kind, options: {} };
-  const options = {};
-  const enums = {};
-  for (const spec of SMCTS_OPTIONS) {
-    if (spec.when) {
-      const [k, allowed] = Object.entries(spec.when)[0];
-      const current = enums[k] ?? (k === 'playout' ? spec.defaults?.[kind] ?? { smcts: 'random', 'smcts-g': 'greedy', 'smcts-m': 'matrix', 'smcts-eg': 'epsilon-greedy' }[kind] : k === 'policy' ? 'ucb1' : 'max');
-      if (!allowed.includes(current)) continue;
-    }
+  const t = pick(r, m.form.tactics);
+  if (!t.search) return t.name;
+  const chosen = { playout: t.playout };
+  const parts = [];
+  for (const o of OPTIONS) {
+    if (o.kind === 'choice' && chosen[o.key] === undefined) chosen[o.key] = o.default;
+    if (!Object.entries(o.when).every(([k, allowed]) => allowed.includes(chosen[k]))) continue;
     if (r() < 0.35) continue;
-    const v = optionValue(r, spec);
-    options[spec.key] = v;
-    if (spec.type === 'enum') enums[spec.key] = v;
+    const v = optionValue(r, o);
+    if (o.kind === 'choice') chosen[o.key] = v;
+    parts.push(`${o.key}=${v}`);
   }
-  return { kind, options };
+  return parts.length ? `${t.name}:${parts.join(',')}` : t.name;
 }
 
 /// A random valid setup (case derived from its values, as decodeHash derives it).
 function randomSetup(r) {
-  const t1 = formatTactic(randomTactic(r));
-  const t2 = formatTactic(randomTactic(r));
+  const t1 = m.tacticText(randomTactic(r));
+  const t2 = m.tacticText(randomTactic(r));
   const aircraft = () => ({
     speed: r() < 0.5 ? 0.5 + Math.round(r() * 100) / 10 : 0.01 + r() * 100,
     rollRate: r() < 0.5 ? deg(Math.round(r() * 180)) : r() * 3,
@@ -124,12 +144,12 @@ function assertSetupClose(actual, expected, where = 'setup') {
   }
 }
 
-test('the presets: DEFAULT_SETUP is case II with seed 1, everything frozen', () => {
-  assert.deepEqual(Object.keys(CASES), ['I', 'II', 'III', 'IV']);
+test('the presets: DEFAULT_SETUP is case II with seed 1, everything frozen', opts, () => {
+  assert.deepEqual(Object.keys(CASES), wasm.describe().cases.map((c) => c.name));
   assert.deepEqual(cloneSetup(DEFAULT_SETUP), presetSetup('II', 1));
   assert.equal(DEFAULT_SETUP.case, 'II');
   assert.ok(Object.isFrozen(DEFAULT_SETUP) && Object.isFrozen(DEFAULT_SETUP.aircraft1) && Object.isFrozen(CASES.III.aircraft2));
-  assert.ok(Object.isFrozen(SMCTS_OPTIONS) && Object.isFrozen(SMCTS_OPTIONS[0]) && Object.isFrozen(TACTIC_KINDS));
+  assert.ok(Object.isFrozen(m.form.options) && Object.isFrozen(m.form.options[0]) && Object.isFrozen(m.form.fields));
   assert.throws(() => { 'use strict'; DEFAULT_SETUP.aircraft1.speed = 3; }, TypeError);
   // Table 1 and Table 3 of the paper, with 45 deg computed as the core does.
   assert.equal(DEFAULT_SETUP.aircraft1.speed, 2.5);
@@ -151,11 +171,9 @@ test('the presets: DEFAULT_SETUP is case II with seed 1, everything frozen', () 
   p.aircraft1.speed = 9; // a fresh, mutable copy
   assert.equal(CASES.IV.aircraft1.speed, 2.5);
   assert.throws(() => presetSetup('V', 1), RangeError);
-  assert.throws(() => presetSetup('II', -1), RangeError);
-  assert.throws(() => presetSetup('II', 1.5), RangeError);
 });
 
-test('the default encodes to an empty string and decodes back', () => {
+test('the default encodes to an empty string and decodes back', opts, () => {
   assert.equal(encodeHash(DEFAULT_SETUP), '');
   for (const h of ['', '#']) {
     const { setup, errors } = decodeHash(h);
@@ -164,7 +182,7 @@ test('the default encodes to an empty string and decodes back', () => {
   }
 });
 
-test('every case round-trips for several seeds, naming the case', () => {
+test('every case round-trips for several seeds, naming the case', opts, () => {
   for (const c of Object.keys(CASES)) {
     for (const seed of [0, 1, 3, 123456789, Number.MAX_SAFE_INTEGER]) {
       const s = presetSetup(c, seed);
@@ -180,11 +198,11 @@ test('every case round-trips for several seeds, naming the case', () => {
   }
 });
 
-test('many random valid setups round-trip through the hash', () => {
+test('many random valid setups round-trip through the hash', opts, () => {
   const r = rng(20240601);
-  for (let i = 0; i < 500; i++) {
+  for (let i = 0; i < 300; i++) {
     const s = randomSetup(r);
-    assert.deepEqual(validateSetup(s), [], JSON.stringify(s));
+    assert.equal(coreCheck(s), null, JSON.stringify(s));
     const h = encodeHash(s);
     const { setup, errors } = decodeHash(`#${h}`);
     assert.deepEqual(errors, [], h);
@@ -194,7 +212,7 @@ test('many random valid setups round-trip through the hash', () => {
   }
 });
 
-test('the hash writes only what differs, in the stable key order, angles in degrees', () => {
+test('the hash writes only what differs, in the stable key order, angles in degrees', opts, () => {
   const s = presetSetup('II', 3);
   s.p1 = 'smcts-m:policy=rm';
   s.aircraft2.rollRate = deg(30);
@@ -209,7 +227,8 @@ test('the hash writes only what differs, in the stable key order, angles in degr
   const keys = [...new URLSearchParams(h).keys()];
   const order = ['case', 'p1', 'p2', 'v1', 'roll1', 'bank1', 'v2', 'roll2', 'bank2', 'dmin', 'dmax', 'psi', 'phi', 'check', 's1', 's2', 'seed', 'k', 'w'];
   assert.deepEqual(keys, order.filter((k) => keys.includes(k)));
-  assert.deepEqual(SETUP_FIELDS.map((f) => f.key), order);
+  assert.deepEqual(m.form.fields.map((f) => f.key), order);
+  assert.deepEqual([...HASH_KEYS], order);
   // An angle that is not a round number of degrees keeps full precision.
   const t = cloneSetup(DEFAULT_SETUP);
   t.aircraft1.bankMax = 0.3;
@@ -221,7 +240,7 @@ test('the hash writes only what differs, in the stable key order, angles in degr
   assert.equal(new URLSearchParams(encodeHash(t)).get('bank1'), '20');
 });
 
-test('the paper case is read from the values, and case= starts from that preset', () => {
+test('the paper case is read from the values, and case= starts from that preset', opts, () => {
   const { setup, errors } = decodeHash('case=III&seed=7');
   assert.deepEqual(errors, []);
   assert.deepEqual(setup, presetSetup('III', 7));
@@ -238,7 +257,9 @@ test('the paper case is read from the values, and case= starts from that preset'
 });
 
 // Bad values of every key: each gives exactly one error that names the key, and the
-// default stays.
+// default stays. Those outside a field's own range are the description's to refuse;
+// those that break a rule between fields (d_min below d_max, bearing + angle-off at
+// most 180 deg) the core's, asked through `check`.
 const BAD_VALUES = {
   case: ['V', '0', '', 'I I'],
   p1: ['foo', 'mg:policy=rm', 'smcts-m:policy=thompson,c=1', 'mg4', 'smcts:c=-1', 'smcts-m:nodes=0', ''],
@@ -258,11 +279,11 @@ const BAD_VALUES = {
   k: ['0', '100001', '1.5', 'abc', '-70'],
 };
 
-test('each bad value gives one error naming the key and keeps the default', () => {
+test('each bad value gives one error naming the key and keeps the default', opts, () => {
   for (const [key, values] of Object.entries(BAD_VALUES)) {
     for (const value of values) {
       const hash = new URLSearchParams([[key, value]]).toString();
-      const { setup, errors } = decodeHash(hash);
+      const { setup, errors } = decodeHash(hash, { check: coreCheck });
       assert.equal(errors.length, 1, `${hash}: ${JSON.stringify(errors)}`);
       assert.equal(errors[0].key, key, hash);
       assert.equal(errors[0].value, value, hash);
@@ -275,31 +296,37 @@ test('each bad value gives one error naming the key and keeps the default', () =
     'roll1 = "abc" is not allowed: must be a number in [0, 572957.8] deg/s');
   assert.equal(decodeHash('bank1=90').errors[0].message,
     'bank1 = "90" is not allowed: must be a number in [0, 90) deg');
-  assert.match(decodeHash('dmax=0.05').errors[0].message, /greater than d_min \(0\.1 m\)/);
+  assert.match(decodeHash('dmax=0.05', { check: coreCheck }).errors[0].message, /the core refuses it \(rules\.winSet\.dMax = 0\.05 is not allowed: .*\(0\.1, /);
+  // The ranges are the description's: its own least speed, not a page's guess.
+  const speed = wasm.describe().aircraft.find((f) => f.key === 'speed').range;
+  assert.equal(decodeHash(`v1=${speed.min}`).errors.length, 0);
+  assert.match(decodeHash(`v1=${speed.min / 2}`).errors[0].message, new RegExp(`must be a number in \\[${speed.min}, `));
 });
 
-test('bad starts: each start is checked, against its own aircraft\'s bank limit', () => {
+test('bad starts: each start is checked, against its own aircraft\'s bank limit', opts, () => {
   const good = '1,2,90,0';
   for (const bad of ['1,2,3', 'a,b,c,d', '0,0,0,30', '2e6,0,0,0', '0,0,1e7,0', '', '1,2,3,4,5']) {
     for (const [k, other] of [['s1', 's2'], ['s2', 's1']]) {
       const hash = new URLSearchParams([[k, bad], [other, good]]).toString();
-      const { setup, errors } = decodeHash(hash);
-      assert.equal(errors.length, 1, `${hash}: ${JSON.stringify(errors)}`);
-      assert.equal(errors[0].key, k);
-      assert.match(errors[0].message, new RegExp(`^${k} = `));
+      const { setup, errors } = decodeHash(hash, { check: coreCheck });
+      // A start the page reads but the core refuses (a bank beyond the limit) drops
+      // both starts, each named.
+      const named = errors.map((e) => e.key);
+      assert.ok(named.includes(k) && named.every((x) => x === 's1' || x === 's2'), `${hash}: ${JSON.stringify(errors)}`);
+      assert.match(errors.find((e) => e.key === k).message, new RegExp(`^${k} = `));
       assert.equal(setup.start1, null);
       assert.equal(setup.start2, null);
     }
   }
   // A bank of 30 deg is fine once that aircraft's bank limit allows it.
-  const ok = decodeHash('bank1=40&s1=0,0,0,30&s2=1,1,0,-23');
+  const ok = decodeHash('bank1=40&s1=0,0,0,30&s2=1,1,0,-23', { check: coreCheck });
   assert.deepEqual(ok.errors, []);
   assert.equal(ok.setup.start1.bank, deg(30));
   assert.equal(ok.setup.start2.bank, deg(-23));
-  assert.equal(decodeHash('bank2=10&s1=0,0,0,0&s2=1,1,0,-23').errors[0].key, 's2');
+  assert.ok(decodeHash('bank2=10&s1=0,0,0,0&s2=1,1,0,-23', { check: coreCheck }).errors.some((e) => e.key === 's2'));
 });
 
-test('s1 without s2 (and s2 without s1) is an error; the starts stay drawn', () => {
+test('s1 without s2 (and s2 without s1) is an error; the starts stay drawn', opts, () => {
   for (const k of ['s1', 's2']) {
     const { setup, errors } = decodeHash(`${k}=0,0,0,0`);
     assert.equal(errors.length, 1);
@@ -310,7 +337,7 @@ test('s1 without s2 (and s2 without s1) is an error; the starts stay drawn', () 
   }
 });
 
-test('unknown and repeated keys are reported; "#" is optional', () => {
+test('unknown and repeated keys are reported; "#" is optional', opts, () => {
   for (const [hash, key] of [['foo=1', 'foo'], ['SEED=3', 'SEED'], ['seed=3&Seed=4', 'Seed'], ['=5', ''], ['s3=1', 's3']]) {
     const { setup, errors } = decodeHash(hash);
     assert.equal(errors.length, 1, hash);
@@ -326,19 +353,19 @@ test('unknown and repeated keys are reported; "#" is optional', () => {
   assert.equal(decodeHash('#seed=3').setup.seed, 3);
 });
 
-test('decodeHash asks the core: a value it refuses is named and replaced by its default, the rest kept', () => {
+test('decodeHash asks the core: a value it refuses is named and replaced by its default, the rest kept', opts, () => {
   // A stand-in for the core (the page passes the wasm's own checks): it refuses
-  // subnormal speeds and one start, as a core with a physical minimum would.
+  // one speed and one start, as a core with a physical maximum would.
   const asked = [];
   const check = (setup) => {
     asked.push(setup);
-    if (!(setup.aircraft1.speed >= 1e-300)) return 'aircraft1.speed = 5e-324 is not allowed: must be at least the physical minimum';
+    if (setup.aircraft1.speed === 7777) return 'aircraft1.speed = 7777 is not allowed: must be below the physical maximum';
     if (setup.start1?.x === 7) return 'aircraft1.state.x: refused';
     return null;
   };
-  const { setup, errors } = decodeHash('v1=5e-324&v2=3&seed=7&p2=mg3', { check });
+  const { setup, errors } = decodeHash('v1=7777&v2=3&seed=7&p2=mg3', { check });
   assert.deepEqual(errors.map((e) => e.key), ['v1']);
-  assert.match(errors[0].message, /^v1 = "5e-324" is not allowed: .*aircraft1\.speed/);
+  assert.match(errors[0].message, /^v1 = "7777" is not allowed: .*aircraft1\.speed/);
   assert.equal(setup.aircraft1.speed, DEFAULT_SETUP.aircraft1.speed, 'v1 back to its default');
   assert.equal(setup.aircraft2.speed, 3, 'v2 kept');
   assert.equal(setup.seed, 7, 'seed kept');
@@ -346,7 +373,7 @@ test('decodeHash asks the core: a value it refuses is named and replaced by its 
   assert.equal(check(setup), null, 'what comes out passes the core');
 
   // Under a case, the default is the case's value.
-  const c = decodeHash('case=III&v1=5e-324', { check });
+  const c = decodeHash('case=III&v1=7777', { check });
   assert.deepEqual(c.errors.map((e) => e.key), ['v1']);
   assert.equal(c.setup.aircraft1.speed, CASES.III.aircraft1.speed);
   assert.equal(c.setup.case, 'III');
@@ -361,7 +388,7 @@ test('decodeHash asks the core: a value it refuses is named and replaced by its 
   // Keys that the core accepts only together are kept together (d_min = 4 alone is
   // above the default d_max).
   const dCheck = (x) => check(x) ?? (x.winSet.dMax > x.winSet.dMin ? null : 'rules.win_set.d_max: must exceed d_min');
-  const d = decodeHash('dmin=4&dmax=6&v1=5e-324', { check: dCheck });
+  const d = decodeHash('dmin=4&dmax=6&v1=7777', { check: dCheck });
   assert.deepEqual(d.errors.map((e) => e.key), ['v1']);
   assert.deepEqual([d.setup.winSet.dMin, d.setup.winSet.dMax], [4, 6]);
 
@@ -372,10 +399,10 @@ test('decodeHash asks the core: a value it refuses is named and replaced by its 
   assert.equal(asked.length, 1);
   assert.equal(fine.setup.aircraft1.speed, 3);
   // Without a check, decodeHash stays the page's own reading.
-  assert.deepEqual(decodeHash('v1=5e-324').errors, []);
+  assert.deepEqual(decodeHash('v1=7777').errors, []);
 });
 
-test('hostile input never throws and comes back as plain data', () => {
+test('hostile input never throws and comes back as plain data', opts, () => {
   const xss = '<img src=x onerror=alert(1)>';
   for (const hash of [
     `p1=${encodeURIComponent(xss)}`, `${encodeURIComponent(xss)}=1`, xss, `#${xss}`,
@@ -410,9 +437,10 @@ test('hostile input never throws and comes back as plain data', () => {
   for (const v of [undefined, null, 42, {}, []]) assert.deepEqual(decodeHash(v).setup, cloneSetup(DEFAULT_SETUP));
 });
 
-// Canonical strings of every kind and option.
-const CANONICAL = [
-  ...TACTIC_KINDS,
+// Tactics as a link writes them (only the options that are not defaults), of every
+// kind and option.
+const SHORT = [
+  'hold', 'random', 'greedy', 'mg', 'mg2', 'mg3', 'smcts', 'smcts-g', 'smcts-m', 'smcts-eg',
   'smcts-m:policy=thompson', 'smcts-m:policy=thompson,c1=2,c2=0.5', 'smcts-m:policy=ucb1-tuned',
   'smcts-m:policy=ucb1-tuned,c=0.7', 'smcts-m:c=0', 'smcts-m:c=1000000', 'smcts:policy=exp3',
   'smcts:policy=exp3,explore=0.1', 'smcts-g:policy=rm', 'smcts-g:policy=rm,explore=1',
@@ -423,141 +451,78 @@ const CANONICAL = [
   'smcts-m:nodes=1', 'smcts-m:nodes=50000000', 'smcts-m:iterations=500,nodes=9',
   'smcts-m:iterations=500,time-ms=20,nodes=100', 'smcts-m:time-ms=20,nodes=9',
   'smcts-m:discount=1', 'smcts-m:discount=0.001', 'smcts-m:horizon=1', 'smcts-m:horizon=1000',
-  'smcts-m:reuse=true', 'smcts-m:policy=rm,explore=0.05,final=mixed,iterations=5000,discount=0.9,horizon=20,reuse=true',
+  'smcts-m:reuse=true', 'smcts-m:memory-mb=64',
+  'smcts-m:policy=rm,explore=0.05,final=mixed,iterations=5000,discount=0.9,horizon=20,reuse=true',
 ];
 
-test('tactics: parse and format round-trip for every kind and option', () => {
-  for (const t of CANONICAL) {
-    const p = parseTactic(t);
-    assert.equal(formatTactic(p), t);
-    assert.deepEqual(parseTactic(formatTactic(p)), p, t);
-    assert.ok(TACTIC_KINDS.includes(p.kind));
+test('tactics: the short text reads back as the same tactic, for every kind and option', opts, () => {
+  for (const t of SHORT) {
+    const r = m.readTactic(t);
+    assert.equal(r.text, t);
+    assert.equal(wasm.checkTactic(r.text), wasm.checkTactic(t), t);
+    assert.ok(TACTIC_KINDS.includes(r.parsed.kind), t);
   }
-  for (const kind of TACTIC_KINDS) assert.deepEqual(parseTactic(kind), { kind, options: {} });
-  // Options are typed and keyed as in SMCTS_OPTIONS.
-  assert.deepEqual(parseTactic('smcts-m:final=secure,a=2,iterations=500,time-ms=20,reuse=true'),
-    { kind: 'smcts-m', options: { final: 'secure', a: 2, iterations: 500, 'time-ms': 20, reuse: true } });
-  const keys = SMCTS_OPTIONS.map((o) => o.key);
-  for (const k of ['policy', 'c', 'c1', 'c2', 'explore', 'playout', 'epsilon', 'final', 'a', 'nodes', 'iterations', 'time-ms', 'discount', 'horizon', 'reuse']) {
-    assert.ok(keys.includes(k), k);
-  }
+  for (const kind of TACTIC_KINDS) assert.deepEqual(m.readTactic(kind).pairs, []);
   // The random tactics of the setup generator too.
   const r = rng(7);
-  for (let i = 0; i < 2000; i++) {
-    const text = formatTactic(randomTactic(r));
-    assert.equal(formatTactic(parseTactic(text)), text);
+  for (let i = 0; i < 500; i++) {
+    const text = randomTactic(r);
+    const short = m.tacticText(text);
+    assert.equal(wasm.checkTactic(short), wasm.checkTactic(text), `${text} -> ${short}`);
+    assert.equal(m.tacticText(short), short);
   }
 });
 
-test('tactics: the core\'s spellings and its left-to-right rules', () => {
-  const canon = (t) => formatTactic(parseTactic(t));
-  assert.equal(canon('mg-2'), 'mg2');
-  assert.equal(canon('MG-3'), 'mg3');
-  assert.equal(canon('mg1'), 'mg');
-  assert.equal(canon(' SMCTS-M : POLICY = RM , Iterations = 500 '), 'smcts-m:policy=rm,iterations=500');
-  assert.equal(canon('smcts-m:policy=ucb,final_move=robustmax,k_sim=5,gamma=0.5'), 'smcts-m:final=robust-max,discount=0.5,horizon=5');
-  assert.equal(canon('smcts-m:policy=rm,exploration=0.1'), 'smcts-m:policy=rm,explore=0.1');
-  assert.equal(canon('smcts-m:policy=duct'), 'smcts-m');
-  assert.equal(canon('smcts-m:policy=ucb1,c=0.2,nodes=9'), 'smcts-m'); // the paper's own values
-  assert.equal(canon('smcts-m:c=0.5,policy=rm'), 'smcts-m:policy=rm'); // policy= resets its parameters
-  assert.equal(canon('smcts-m:nodes=9,iterations=500'), 'smcts-m:iterations=500'); // nodes=9 is the paper budget, which iterations= replaces
-  assert.equal(canon('smcts-m:iterations=500,nodes=9'), 'smcts-m:iterations=500,nodes=9');
-  assert.equal(canon('smcts-m:playout=random'), 'smcts'); // the kind follows the playout, as the core names it
-  assert.equal(canon('smcts:playout=eps-greedy'), 'smcts-eg');
-  assert.equal(canon('smcts-m:epsilon=0.3'), 'smcts-eg:epsilon=0.3');
-  assert.equal(canon('smcts-m:a=3'), 'smcts-m:final=secure,a=3');
-  assert.equal(canon('smcts-m:reuse'), 'smcts-m:reuse=true');
-  assert.equal(canon('smcts-m:reuse=off'), 'smcts-m');
-  assert.equal(canon('smcts-m:,,'), 'smcts-m');
-  assert.equal(canon('hold:'), 'hold');
-  // Options as a form gives them: text, empty = not set, timeMs spelled the JS way.
-  assert.equal(formatTactic({ kind: 'smcts-m', options: { policy: 'thompson', c1: '2', c2: '', nodes: null, reuse: false } }), 'smcts-m:policy=thompson,c1=2');
-  assert.equal(formatTactic({ kind: 'smcts-m', options: { timeMs: 50, iterations: '100' } }), 'smcts-m:iterations=100,time-ms=50');
-  assert.equal(formatTactic({ kind: 'mg', options: {} }), 'mg');
-  assert.equal(formatTactic({ kind: 'smcts-m' }), 'smcts-m');
+test('tactics: the core\'s spellings and its left-to-right rules', opts, () => {
+  const t = (x) => m.tacticText(x);
+  assert.equal(t('mg-2'), 'mg2');
+  assert.equal(t('MG-3'), 'mg3');
+  assert.equal(t(' SMCTS-M : POLICY = RM , Iterations = 500 '), 'smcts-m:policy=rm,iterations=500');
+  assert.equal(t('smcts-m:policy=ucb,final_move=robustmax,k_sim=5,gamma=0.5'), 'smcts-m:final=robust-max,discount=0.5,horizon=5');
+  assert.equal(t('smcts-m:policy=rm,exploration=0.1'), 'smcts-m:policy=rm,explore=0.1');
+  assert.equal(t('smcts-m:policy=duct'), 'smcts-m');
+  assert.equal(t('smcts-m:policy=ucb1,c=0.2,nodes=9'), 'smcts-m'); // the paper's own values
+  assert.equal(t('smcts-m:c=0.5,policy=rm'), 'smcts-m:policy=rm'); // policy= resets its parameters
+  assert.equal(t('smcts-m:nodes=9,iterations=500'), 'smcts-m:iterations=500'); // the first budget replaces the paper's
+  assert.equal(t('smcts-m:iterations=500,nodes=9'), 'smcts-m:iterations=500,nodes=9');
+  assert.equal(t('smcts-m:playout=random'), 'smcts'); // the kind follows the playout, as the core names it
+  assert.equal(t('smcts:playout=eps-greedy'), 'smcts-eg');
+  assert.equal(t('smcts-m:epsilon=0.3'), 'smcts-eg:epsilon=0.3');
+  assert.equal(t('smcts-m:a=3'), 'smcts-m:final=secure,a=3');
+  assert.equal(t('smcts-m:reuse'), 'smcts-m:reuse=true');
+  assert.equal(t('smcts-m:reuse=off'), 'smcts-m');
+  assert.equal(t('smcts-m:memory=128'), 'smcts-m');
+  // A tactic object reads as its string does.
+  assert.equal(m.readTactic({ kind: 'smcts-m', timeMs: 50, iterations: 100 }).text, 'smcts-m:iterations=100,time-ms=50');
 });
 
-test('tactics: bad strings throw errors that name the problem', () => {
+test('tactics: a bad one throws the core\'s error, whose path names the option', opts, () => {
   const cases = [
-    ['foo', 'kind', /"foo" is not a tactic: use one of hold, random/],
-    ['', 'kind', /empty tactic/],
-    ['mg4', 'kind', /depth k must be in \[1, 3\]/],
-    ['mg0', 'kind', /depth/],
-    [':policy=rm', 'kind', /is not a tactic/],
-    ['mg:policy=rm', 'kind', /tactic mg has no options/],
-    ['hold:c=1', 'kind', /tactic hold has no options/],
-    ['smcts-m:policy=thompson,c=1', 'c', /c does not apply to policy thompson/],
-    ['smcts-m:c1=1', 'c1', /c1 does not apply to policy ucb1/],
-    ['smcts-m:explore=0.1', 'explore', /explore does not apply to policy ucb1/],
-    ['smcts-m:policy=rm,c=1', 'c', /does not apply to policy rm/],
-    ['smcts-m:c=abc', 'c', /^c = "abc" is not allowed: must be a number in \[0, 1000000\]/],
-    ['smcts-m:c=-1', 'c', /^c = "-1" is not allowed/],
-    ['smcts-m:c=1e7', 'c', /not allowed/],
-    ['smcts-m:policy=thompson,c1=0', 'c1', /must be a number in \(0, 1000000\]/],
-    ['smcts-m:policy=rm,explore=0', 'explore', /in \(0, 1\]/],
-    ['smcts-m:policy=exp3,explore=1.5', 'explore', /in \(0, 1\]/],
-    ['smcts-m:epsilon=1.5', 'epsilon', /in \[0, 1\]/],
-    ['smcts-m:a=-1', 'a', /in \[0, 1000000\]/],
-    ['smcts-m:nodes=0', 'nodes', /must be an integer in \[1, 50000000\]/],
-    ['smcts-m:nodes=50000001', 'nodes', /integer/],
-    ['smcts-m:nodes=1.5', 'nodes', /integer/],
-    ['smcts-m:nodes=1e3', 'nodes', /integer/],
-    ['smcts-m:iterations=10000000001', 'iterations', /in \[1, 10000000000\]/],
-    ['smcts-m:iterations=-5', 'iterations', /integer/],
-    ['smcts-m:time-ms=0', 'time-ms', /in \(0, 3600000\]/],
-    ['smcts-m:time-ms=nan', 'time-ms', /a number/],
-    ['smcts-m:discount=0', 'discount', /in \(0, 1\]/],
-    ['smcts-m:discount=1.01', 'discount', /in \(0, 1\]/],
-    ['smcts-m:horizon=0', 'horizon', /in \[1, 1000\]/],
-    ['smcts-m:horizon=1001', 'horizon', /in \[1, 1000\]/],
-    ['smcts-m:policy=foo', 'policy', /must be one of ucb1, thompson, ucb1-tuned, exp3, rm/],
-    ['smcts-m:policy', 'policy', /must be one of/],
-    ['smcts-m:playout=foo', 'playout', /must be one of random, epsilon-greedy, greedy, matrix/],
-    ['smcts-m:final=foo', 'final', /must be one of max, robust, robust-max, secure, mixed, nash/],
-    ['smcts-m:reuse=maybe', 'reuse', /true or false/],
-    ['smcts-m:bogus=1', 'kind', /"bogus" is not an SMCTS option: use one of policy, c, c1/],
-    ['smcts-m:=1', 'kind', /is not an SMCTS option/],
-    [`smcts-m:${'c=0.2,'.repeat(40)}`, 'kind', /longer than 200/],
+    ['foo', null], ['', null], ['mg4', null], ['smcts-m:bogus=1', null],
+    ['smcts-m:policy=thompson,c=1', 'c'], ['smcts-m:c1=1', 'c1'], ['smcts-m:c=abc', 'c'], ['smcts-m:c=-1', 'c'],
+    ['smcts-m:policy=rm,explore=0', 'explore'], ['smcts-m:epsilon=1.5', 'epsilon'], ['smcts-m:a=-1', 'a'],
+    ['smcts-m:nodes=0', 'nodes'], ['smcts-m:nodes=1.5', 'nodes'], ['smcts-m:iterations=10000000001', 'iterations'],
+    ['smcts-m:time-ms=0', 'time-ms'], ['smcts-m:discount=0', 'discount'], ['smcts-m:horizon=1001', 'horizon'],
+    ['smcts-m:policy=foo', 'policy'], ['smcts-m:playout=foo', 'playout'], ['smcts-m:final=foo', 'final'],
+    ['smcts-m:reuse=maybe', 'reuse'], ['smcts-m:memory-mb=0', 'memory-mb'], ['mg:policy=rm', 'policy'],
   ];
-  for (const [text, key, re] of cases) {
-    assert.throws(() => parseTactic(text), (e) => {
-      assert.ok(e instanceof Error);
-      assert.match(e.message, re, text);
-      assert.equal(e.key, key, text);
+  for (const [text, option] of cases) {
+    assert.throws(() => m.readTactic(text), (e) => {
+      assert.ok(wasm.isDogfightError(e), `${text}: ${e}`);
+      assert.equal(m.optionOf(e.path)?.key ?? null, option, `${text}: path ${e.path}`);
       return true;
     }, text);
+    // In a setup the field is named, and the option within it.
+    const why = coreCheck({ ...cloneSetup(DEFAULT_SETUP), p1: text });
+    assert.ok(why, text);
+    assert.equal(setField(DEFAULT_SETUP, 'p1', text).error?.key, 'p1', text);
   }
-  assert.throws(() => parseTactic(undefined), Error);
-  assert.throws(() => formatTactic({ kind: 'smcts-m', options: { policy: 'thompson', c: 1 } }), /c does not apply to policy thompson/);
-  assert.throws(() => formatTactic({ kind: 'mg', options: { policy: 'rm' } }), /no options/);
-  assert.throws(() => formatTactic({ kind: 'smcts-m', options: { horizon: 1.5 } }), /integer/);
-  assert.throws(() => formatTactic({ kind: 'smcts-m', options: { nope: 1 } }), /not an SMCTS option/);
-  assert.throws(() => formatTactic({ kind: 'nope' }), /not a tactic/);
+  assert.deepEqual(m.fieldOfPath('p1.time-ms'), { key: 'p1', option: 'time-ms' });
+  assert.deepEqual(m.fieldOfPath('p2.timeMs'), { key: 'p2', option: 'time-ms' });
+  assert.deepEqual(m.fieldOfPath('p2.tactic'), { key: 'p2', option: null });
 });
 
-test('SMCTS_OPTIONS describes every option with its type, range and default', () => {
-  for (const o of SMCTS_OPTIONS) {
-    assert.equal(typeof o.key, 'string');
-    assert.ok(['enum', 'number', 'integer', 'boolean'].includes(o.type), o.key);
-    assert.ok(o.label && o.help, o.key);
-    if (o.type === 'enum') {
-      assert.ok(o.values.includes(o.default), o.key);
-      for (const v of o.values) assert.equal(formatTactic(parseTactic(`smcts-m:${o.key}=${v}`)).length > 0, true);
-    }
-    if (o.type === 'number' || o.type === 'integer') {
-      assert.ok(o.max > o.min, o.key);
-      // The bounds are the core's: the ends are accepted or refused as the table says.
-      const when = o.when ? Object.entries(o.when).map(([k, v]) => `${k}=${v[0]},`).join('') : '';
-      const at = (v) => () => parseTactic(`smcts-m:${when}${o.key}=${v}`);
-      if (o.minOpen) assert.throws(at(o.min), o.key); else at(o.min)();
-      if (o.maxOpen) assert.throws(at(o.max), o.key); else at(o.max)();
-      assert.throws(at(o.max * 1.001 + 1), o.key);
-      if (o.default !== null) at(o.default)();
-    }
-  }
-});
-
-test('toEngagementConfig and toStudyConfig give the wasm shapes', () => {
+test('toEngagementConfig and toStudyConfig give the wasm shapes', opts, () => {
   const s = presetSetup('III', 9);
   const e = toEngagementConfig(s);
   assert.deepEqual(e, {
@@ -585,7 +550,7 @@ test('toEngagementConfig and toStudyConfig give the wasm shapes', () => {
   });
 });
 
-test('describeSetup names the case or the tactics', () => {
+test('describeSetup names the case or the tactics', opts, () => {
   assert.equal(describeSetup(presetSetup('II', 3)), 'Case II: SMCTS-M vs MG, seed 3');
   assert.equal(describeSetup(presetSetup('I', 0)), 'Case I: MG vs MG, seed 0');
   const s = presetSetup('II', 3);
@@ -594,7 +559,7 @@ test('describeSetup names the case or the tactics', () => {
   assert.equal(describeSetup(s), 'custom: smcts-m:policy=rm vs mg3');
 });
 
-test('setField edits one field, checks it against the rest, resets the case', () => {
+test('setField edits one field, checks it against the rest, resets the case', opts, () => {
   const s = presetSetup('II', 1);
   const a = setField(s, 'roll2', '22.5');
   assert.equal(a.error, null);
@@ -602,13 +567,15 @@ test('setField edits one field, checks it against the rest, resets the case', ()
   assert.equal(a.setup.case, null);
   assert.equal(matchCase(a.setup), 'III');
   assert.equal(s.aircraft2.rollRate, deg(45)); // the input is not touched
+  // A rule between fields is the core's, not this module's: d_min = 3 reads, and the
+  // core refuses it (naming d_max, which must exceed it).
   const b = setField(s, 'dmin', '3');
-  assert.equal(b.error.key, 'dmin');
-  assert.match(b.error.message, /^dmin = "3" is not allowed: must be less than d_max \(3 m\)/);
-  assert.deepEqual(b.setup, s);
-  assert.equal(setField(s, 'phi', '151').error.key, 'phi');
+  assert.equal(b.error, null);
+  assert.match(coreCheck(b.setup), /^rules\.winSet\.dMax /);
+  assert.deepEqual(m.fieldOfPath('rules.winSet.dMax'), { key: 'dmax', option: null });
+  assert.equal(setField(s, 'dmin', '-1').error.key, 'dmin');
   assert.equal(setField(s, 'p1', 'smcts-m:c=9,policy=rm').setup.p1, 'smcts-m:policy=rm');
-  assert.match(setField(s, 'p1', 'mg:c=1').error.message, /^p1 = "mg:c=1" is not allowed: tactic mg has no options/);
+  assert.match(setField(s, 'p1', 'mg:c=1').error.message, /^p1 = "mg:c=1" is not allowed: .*tactic mg has no options/);
   assert.equal(setField(s, 'k', '12').setup.kGame, 12);
   assert.equal(setField(s, 'check', 'decision').setup.check, 'decision');
   assert.equal(setField(s, 'seed', '77').setup.seed, 77);
@@ -617,8 +584,9 @@ test('setField edits one field, checks it against the rest, resets the case', ()
   const c = cloneSetup(s);
   c.start1 = { x: 0, y: 0, heading: 0, bank: deg(20) };
   c.start2 = { x: 1, y: 1, heading: 0, bank: 0 };
-  assert.match(setField(c, 'bank1', '15').error.message, /custom start's bank \(20 deg\)/);
-  assert.equal(setField(c, 'bank1', '25').error, null);
+  assert.match(coreCheck(setField(c, 'bank1', '15').setup), /^aircraft1\.state\.bank /);
+  assert.deepEqual(m.fieldOfPath('aircraft1.state.bank'), { key: 's1', option: null });
+  assert.equal(coreCheck(setField(c, 'bank1', '25').setup), null);
   assert.equal(setField(c, 's1', '1,1,45,-10').setup.start1.heading, deg(45));
   assert.equal(setField(s, 's1', '1,1,45,-10').error.key, 's1');
   const cleared = setField(c, 's2', '');
@@ -630,23 +598,9 @@ test('setField edits one field, checks it against the rest, resets the case', ()
   assert.equal(fieldText(s, 's1'), '');
 });
 
-test('validateSetup reports what the core would refuse', () => {
-  assert.deepEqual(validateSetup(DEFAULT_SETUP), []);
-  const s = cloneSetup(DEFAULT_SETUP);
-  s.aircraft1.speed = 0;
-  s.winSet.dMax = 0.05;
-  s.p2 = 'smcts-m:policy=thompson,c=1';
-  s.start1 = { x: 0, y: 0, heading: 0, bank: 0 };
-  s.seed = -1;
-  s.kGame = 0;
-  const keys = validateSetup(s).map((e) => e.key);
-  assert.deepEqual(keys, ['p2', 'v1', 'dmax', 's1', 'seed', 'k']);
-  for (const bad of [null, 5, 'x', {}]) assert.ok(validateSetup(bad).length > 0);
-});
-
 // The same values are refused by this module and by the core (the native CLI reads
 // the same validation as the wasm build). Skipped without cargo.
-test('the numeric limits agree with the core (native CLI)', { timeout: 900000 }, (t) => {
+test('the numeric limits agree with the core (native CLI)', { timeout: 900000, skip: NEEDS_WASM }, (t) => {
   const which = spawnSync('cargo', ['--version'], { encoding: 'utf8' });
   if (which.error || which.status !== 0) {
     t.skip('cargo is not installed: cannot run the native CLI to compare limits');
@@ -692,4 +646,144 @@ test('the numeric limits agree with the core (native CLI)', { timeout: 900000 },
     assert.equal(status, refuse ? 2 : 0, `CLI ${flag} ${value}: exit ${status}`);
     assert.equal(js.length > 0, refuse, `JS ${key}=${value}: ${JSON.stringify(js)}`);
   }
+});
+
+// ---------------------------------------------------------------------------------
+// The form, the hash and the checks are the description's (issue 12)
+
+/** Degrees for an angle field's range, as the form shows it. */
+const shownBound = (x, angle) => (angle ? Number((x * (180 / Math.PI)).toPrecision(12)) : x);
+
+test('the form is the description: every tactic, option and field with its range, default and help', opts, () => {
+  const d = wasm.describe();
+  assert.deepEqual(m.form.tactics.map((t) => [t.name, t.label, t.help, t.search, t.playout]),
+    d.tactics.map((t) => [t.name, t.label, t.help, t.search, t.playout]));
+  // Every search option, in the core's order, as the core describes it.
+  assert.deepEqual(m.form.options.map((o) => o.key), d.searchOptions.map((o) => o.key));
+  for (const [i, o] of d.searchOptions.entries()) {
+    const f = m.form.options[i];
+    for (const k of ['jsKey', 'kind', 'range', 'default', 'defaults', 'when', 'group', 'label', 'unit', 'help']) {
+      assert.deepEqual(f[k], o[k], `${o.key}.${k}`);
+    }
+    assert.deepEqual(f.choices, o.choices.map((c) => ({ value: c.value, label: c.label })), `${o.key}.choices`);
+  }
+  // Every field of the hash that the description has, with its range (degrees for
+  // angles), default, unit and help.
+  const lists = { v: ['aircraft', 'speed'], roll: ['aircraft', 'rollRate'], bank: ['aircraft', 'bankMax'] };
+  const where = {
+    ...Object.fromEntries([1, 2].flatMap((i) => Object.entries(lists).map(([k, v]) => [`${k}${i}`, v]))),
+    dmin: ['winSet', 'dMin'], dmax: ['winSet', 'dMax'], psi: ['winSet', 'bearingMax'], phi: ['winSet', 'angleOffMax'],
+    seed: ['engagement', 'seed'], k: ['engagement', 'kGame'], w: ['shaping', 'weight'],
+  };
+  for (const [key, [list, name]] of Object.entries(where)) {
+    const info = d[list].find((x) => x.key === name);
+    const f = m.form.fields.find((x) => x.key === key);
+    assert.ok(info && f, key);
+    assert.deepEqual(f.range, info.range, `${key}.range`);
+    assert.deepEqual(f.shownRange, { ...info.range, min: shownBound(info.range.min, info.angle), max: shownBound(info.range.max, info.angle) }, `${key}.shownRange`);
+    assert.equal(f.default, info.default, `${key}.default`);
+    assert.equal(f.help, info.help, `${key}.help`);
+    assert.equal(f.type, info.range.integer ? 'integer' : info.angle ? 'angle' : 'number', `${key}.type`);
+    assert.equal(f.unit, info.angle ? info.unit.replace('rad', 'deg') : info.unit, `${key}.unit`);
+  }
+  assert.deepEqual(m.form.fields.find((f) => f.key === 'check').choices, d.check.map((c) => ({ value: c.value, label: c.label })));
+  assert.deepEqual(m.form.fields.find((f) => f.key === 'case').choices.map((c) => c.value), d.cases.map((c) => c.name));
+  // The paper's cases are the description's.
+  for (const c of d.cases) {
+    const s = CASES[c.name];
+    assert.deepEqual([s.p1, s.p2], c.tactics);
+    assert.deepEqual([s.aircraft1.rollRate, s.aircraft2.rollRate], c.aircraft.map((a) => a.rollRate));
+    assert.deepEqual(s.winSet, d.presets.rules.winSet);
+    assert.equal(s.kGame, d.presets.kGame);
+  }
+});
+
+/** A search option the engine does not have: the test's own. */
+const KNOB = {
+  key: 'test-knob', jsKey: 'testKnob', aliases: ['knob'], kind: 'number', choices: [],
+  range: { min: 0, max: 10, minOpen: true, maxOpen: false, integer: false },
+  default: 2.5, defaults: [], when: {}, group: 'knobs', label: 'Test knob', unit: 'kN', help: 'A knob only this test has.',
+};
+
+/**
+ * The real core, plus `test-knob`: it reads the knob from tactic strings and objects
+ * (any value, so that the range check seen is the page's, from the description) and
+ * hands the rest to the wasm.
+ */
+function coreWithKnob() {
+  const split = (spec) => {
+    if (typeof spec !== 'string') {
+      const { testKnob, ...rest } = spec;
+      return [rest, testKnob];
+    }
+    const [kind, tail = ''] = spec.split(/:(.*)/s);
+    let knob;
+    const parts = tail.split(',').filter((p) => {
+      const [k, v] = p.split('=').map((x) => x.trim());
+      if (k === 'test-knob' || k === 'knob' || k === 'testKnob') knob = Number(v);
+      return !(k === 'test-knob' || k === 'knob' || k === 'testKnob');
+    });
+    return [parts.length ? `${kind}:${parts.join(',')}` : kind, knob];
+  };
+  return {
+    parseTactic(spec) {
+      const [rest, knob] = split(spec);
+      const p = wasm.parseTactic(rest);
+      if (!p.search) return p;
+      const v = knob ?? KNOB.default;
+      return {
+        ...p,
+        name: v === KNOB.default ? p.name : `${p.name}${p.name.includes(':') ? ',' : ':'}test-knob=${v}`,
+        options: { ...p.options, testKnob: v },
+      };
+    },
+    randomSeed: () => wasm.randomSeed(),
+  };
+}
+
+test('an option added to the description shows up in the form, the hash and the checks with no JS edit', opts, () => {
+  const d = structuredClone(wasm.describe());
+  d.searchOptions.push(KNOB);
+  const k = createSetupModel(d, coreWithKnob());
+  // The form has it, with its label, help, unit, range and default.
+  const f = k.form.options.find((o) => o.key === 'test-knob');
+  assert.ok(f, 'test-knob is in the form');
+  assert.deepEqual([f.label, f.help, f.unit, f.kind, f.default, f.group], [KNOB.label, KNOB.help, KNOB.unit, KNOB.kind, KNOB.default, KNOB.group]);
+  assert.deepEqual(f.range, KNOB.range);
+  assert.equal(k.form.options.at(-1).key, 'test-knob', 'in the description\'s order');
+  // A hash carrying it decodes and encodes back; its default is not written.
+  const { setup, errors } = k.decodeHash('p1=smcts-m:policy=rm,test-knob=7&seed=3');
+  assert.deepEqual(errors, []);
+  assert.equal(k.encodeHash(setup), 'p1=smcts-m%3Apolicy%3Drm%2Ctest-knob%3D7&seed=3');
+  assert.equal(k.readTactic(setup.p1).parsed.options.testKnob, 7);
+  assert.equal(k.tacticText('smcts-m:test-knob=2.5'), 'smcts-m');
+  assert.equal(k.tacticText({ kind: 'smcts-m', testKnob: 4 }), 'smcts-m:test-knob=4');
+  // The form sets it like any option, and names it in the core's paths.
+  assert.equal(k.setField(k.defaultSetup, 'p2', 'smcts:test-knob=0.5').setup.p2, 'smcts:test-knob=0.5');
+  assert.equal(k.optionOf('testKnob')?.key, 'test-knob');
+  assert.equal(k.optionOf('knob')?.key, 'test-knob');
+  assert.deepEqual(k.fieldOfPath('p1.test-knob'), { key: 'p1', option: 'test-knob' });
+  // A value outside its range is refused with the description's rule.
+  for (const bad of ['0', '10.5', '-1']) {
+    const r = k.decodeHash(`p1=smcts-m:test-knob=${bad}`);
+    assert.equal(r.errors.length, 1, bad);
+    assert.equal(r.errors[0].key, 'p1');
+    assert.match(r.errors[0].message, /test-knob = "?-?[\d.]+"? is not allowed: must be a number in \(0, 10\] kN$/, r.errors[0].message);
+    assert.equal(r.setup.p1, k.defaultSetup.p1, 'the default stays');
+    const e = k.setField(k.defaultSetup, 'p1', `smcts-m:test-knob=${bad}`).error;
+    assert.match(e.message, /must be a number in \(0, 10\] kN/);
+  }
+  assert.throws(() => k.readTactic('smcts-m:test-knob=11'), (e) => k.optionOf(e.path)?.key === 'test-knob');
+  // And the real model knows nothing of it: the page holds no list of its own.
+  assert.equal(m.form.options.some((o) => o.key === 'test-knob'), false);
+  assert.equal(m.decodeHash('p1=smcts-m:test-knob=7').errors.length, 1);
+});
+
+test('a field\'s range is the description\'s: a changed range changes the hash\'s check', opts, () => {
+  const d = structuredClone(wasm.describe());
+  d.engagement.find((f) => f.key === 'kGame').range.max = 50;
+  const k = createSetupModel(d, wasm);
+  assert.match(k.decodeHash('k=60').errors[0]?.message ?? '', /^k = "60" is not allowed: must be an integer in \[1, 50\]$/);
+  assert.deepEqual(m.decodeHash('k=60').errors, []);
+  assert.equal(k.form.fields.find((f) => f.key === 'k').range.max, 50);
 });

@@ -1,12 +1,22 @@
 // Tests of www/study-runner.js, a Monte Carlo study across the pool, on a fake core
-// and a fake pool (no wasm needed): `node --test tests/www/`.
+// and a fake pool (no wasm needed, but for the core's own refusals): `node --test
+// tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
 import { StudyRunner, HISTORY } from '../../www/study-runner.js';
-import { cloneSetup, presetSetup, toStudyConfig, DEFAULT_SETUP } from '../../www/setup.js';
-import { FakeClock, FakePool } from './fakes.mjs';
+import { readFileSync } from 'node:fs';
+
+import { cloneSetup, createSetupModel, toStudyConfig } from '../../www/setup.js';
+import { FakeClock, FakePool, nodeWasm, NEEDS_WASM } from './fakes.mjs';
+
+// The engine's description is the JSON the wasm's describe() returns; these tests need
+// only its cases, so they read the file and no tactic is ever parsed.
+const DESCRIPTION = JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8'));
+const model = createSetupModel(DESCRIPTION, { parseTactic: () => { throw new Error('no tactics here'); } });
+const { presetSetup } = model;
+const DEFAULT_SETUP = model.defaultSetup;
 
 const OUTCOMES = ['win1', 'win2', 'draw'];
 
@@ -58,19 +68,52 @@ test('"the current setup" studies the setup itself, with the chosen seed', async
   assert.equal(r.history[0].label, `${pool.calls[0].config.p1} vs ${pool.calls[0].config.p2}`);
 });
 
-test('a refused choice plays nothing: the runner\'s own check, then the core\'s', async () => {
+test('a refused choice plays nothing: the core judges games and seed, and its message is shown', { skip: NEEDS_WASM }, async () => {
+  const real = nodeWasm();
+  const asked = [];
+  // The fake core, but its verdict on a config (runGames with no games to play) is the
+  // real core's.
+  const core = {
+    ...fakeCore,
+    runGames(config, from, to) {
+      if (from === 0 && to === 0) {
+        asked.push(config);
+        return real.runGames(config, 0, 0);
+      }
+      return fakeCore.runGames(config, from, to);
+    },
+  };
+  const clock = new FakeClock();
+  const pool = new FakePool(core);
+  const r = new StudyRunner({ pool, group: 'g:study', clock, wasm: () => core, setup: () => cloneSetup(DEFAULT_SETUP) });
+  const failed = [];
+  r.on('studyfailed', ({ message }) => failed.push(message));
+  for (const [games, seed] of [['0', '1'], ['5', '-1'], ['abc', '1'], ['5', '9007199254740992']]) {
+    r.setChoice({ which: 'I', games, seed });
+    assert.equal(await r.run(), null, `games ${games}, seed ${seed}`);
+  }
+  assert.equal(pool.calls.length, 0, 'nothing played');
+  // Each choice went to the core as given (numbers as numbers, other text as text).
+  assert.deepEqual(asked.map((c) => [c.games, c.seed]), [[0, 1], [5, -1], ['abc', 1], [5, 9007199254740992]]);
+  assert.match(failed[0], /^games = 0 is not allowed: /);
+  assert.match(failed[1], /^seed = -1 is not allowed: /);
+  assert.match(failed[2], /^games: .*"abc"/);
+  assert.match(failed[3], /^seed = 9007199254740992 is not allowed: /);
+  // Whatever the core takes, the runner takes: more games than the page once allowed.
+  const big = DESCRIPTION.study.find((f) => f.key === 'games').range.max;
+  r.setChoice({ which: 'I', games: String(big), seed: '1' });
+  pool.hold = true;
+  const run = r.run();
+  assert.equal(failed.length, 4, `no refusal of games = ${big}: ${failed[4]}`);
+  r.cancel();
+  await run;
+});
+
+test('a refusal of the core (a fake one here) is the study\'s failure', async () => {
   const { r, pool, heard } = runner();
-  r.setChoice({ games: '0' });
-  assert.equal(await r.run(), null);
-  r.setChoice({ games: '5', seed: '-1' });
-  assert.equal(await r.run(), null);
   r.setChoice({ seed: '13' });
   assert.equal(await r.run(), null);
-  assert.deepEqual(heard.filter(([t]) => t === 'studyfailed').map(([, d]) => d.message), [
-    'games = 0 is not allowed: must be a whole number in [1, 100000]',
-    'seed = -1 is not allowed: must be a whole number >= 0',
-    'seed: 13 is refused (fake core)',
-  ]);
+  assert.deepEqual(heard.filter(([t]) => t === 'studyfailed').map(([, d]) => d.message), ['seed: 13 is refused (fake core)']);
   assert.equal(pool.calls.length, 0);
   assert.equal(heard.some(([t]) => t === 'studystart'), false);
 });
