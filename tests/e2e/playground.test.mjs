@@ -771,3 +771,65 @@ test('12. the insight panel says when a search hit its memory ceiling', { timeou
   await s.screenshot('insight-ceiling');
   s.assertClean();
 });
+
+test('13. the form shows the engine\'s own help texts, and a core refusal next to its field', { timeout: 90_000 }, async () => {
+  const s = await openPage();
+  const r = await s.evaluate(() => {
+    const d = window.dogfight.session.wasm.describe();
+    const q = (id) => document.querySelector(`[data-testid="${id}"]`);
+    const opt = (key) => d.searchOptions.find((o) => o.key === key);
+    return {
+      want: {
+        policy: opt('policy').help,
+        timeMs: opt('time-ms').help,
+        memory: opt('memory-mb').help,
+        roll: d.aircraft.find((f) => f.key === 'rollRate').help,
+        dmax: d.winSet.find((f) => f.key === 'dMax').help,
+        k: d.engagement.find((f) => f.key === 'kGame').help,
+        mg3: d.tactics.find((t) => t.name === 'mg3').help,
+      },
+      got: {
+        policy: q('p1-opt-policy')?.title,
+        timeMs: q('p2-opt-time-ms')?.title,
+        memory: q('p1-opt-memory-mb')?.title,
+        roll: q('field-roll1')?.title,
+        dmax: q('field-dmax')?.title,
+        k: q('field-k')?.title,
+        mg3: [...q('p1-tactic').options].find((o) => o.value === 'mg3')?.title,
+      },
+      // The accessible description carries the same text.
+      described: document.getElementById(q('field-roll1').getAttribute('aria-describedby').split(' ')[0])?.textContent,
+    };
+  });
+  for (const k of Object.keys(r.want)) {
+    assert.ok(r.want[k], `the description has help for ${k}`);
+    assert.equal(r.got[k], r.want[k], `${k}: the form's help is the description's`);
+  }
+  assert.equal(r.described, r.want.roll);
+
+  // d_min above d_max reads as a number but the core refuses the setup: its message
+  // goes next to the field its path names (d_max), not into the alert box.
+  const before = await setup(s);
+  await setNumber(s, 'field-dmin', 5);
+  const shown = await s.evaluate(() => {
+    const q = (id) => document.querySelector(`[data-testid="${id}"]`);
+    const err = (id) => document.getElementById(`${q(id).id}-err`)?.textContent ?? '';
+    return {
+      dmax: err('field-dmax'),
+      dmaxInvalid: q('field-dmax').getAttribute('aria-invalid'),
+      dmin: err('field-dmin'),
+      box: q('hash-error').hidden,
+    };
+  });
+  assert.match(shown.dmax, /rules\.winSet\.dMax/, `the core's message next to d_max: "${shown.dmax}"`);
+  assert.equal(shown.dmaxInvalid, 'true');
+  assert.match(shown.dmin, /rules\.winSet\.dMax/, 'the edited field says why its value was not taken');
+  assert.equal(shown.box, true, 'no alert box for a field the form holds');
+  assertClose(await setup(s), before, 'the setup is unchanged');
+  // A valid change clears the refusal.
+  await setNumber(s, 'field-dmin', 0.2);
+  await s.waitFor(() => window.dogfight.setup().winSet.dMin === 0.2, undefined, { what: 'd_min = 0.2 taken' });
+  const cleared = await s.evaluate(() => document.getElementById(`${document.querySelector('[data-testid="field-dmax"]').id}-err`).textContent);
+  assert.equal(cleared, '');
+  s.assertClean();
+});
