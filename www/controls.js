@@ -111,7 +111,7 @@ function caseHelp(model, name) {
 
 /**
  * Builds the setup form inside `container` (which it appends to) and returns
- * `{ update(setup), destroy(), getSetup() }`.
+ * `{ update(setup), showErrors(errors), destroy(), getSetup() }`.
  * @param {Element} container where the form goes
  * @param {import('./setup.js').Setup} setup the setup to show
  * @param {object} o
@@ -120,7 +120,7 @@ function caseHelp(model, name) {
  *   the core's verdict on a changed setup: its refusal placed on a field (a hash key,
  *   and for a tactic the option), or null
  * @param {(setup: import('./setup.js').Setup, errors: Array<{key: string, value: string, message: string}>) => void} [o.onChange]
- * @returns {{ update(setup: import('./setup.js').Setup): void, destroy(): void, getSetup(): import('./setup.js').Setup }}
+ * @returns {{ showErrors(errors: Array<{ key: string, option?: string | null, value?: string, message: string }>): void, update(setup: import('./setup.js').Setup): void, destroy(): void, getSetup(): import('./setup.js').Setup }}
  */
 export function renderControls(container, setup, { model, check, onChange }) {
   const idp = `sc${++formCount}`;
@@ -544,6 +544,21 @@ export function renderControls(container, setup, { model, check, onChange }) {
   container.append(root);
 
   return {
+    /**
+     * Shows problems found elsewhere (the parts of a setup string the core or the model
+     * refused) next to their fields, until the next change; those of no field are left
+     * to the caller.
+     * @param {Array<{ key: string, option?: string | null, value?: string, message: string }>} errors
+     */
+    showErrors(errors) {
+      clearCoreErrors();
+      for (const e of errors) {
+        const at = controlOf(e.option ? `${e.key}.${e.option}` : e.key);
+        if (!at || pending.has(at.key)) continue;
+        showError(at.key, at.input, at.err, e.message, e.value ?? '');
+        fromCore.add(at.key);
+      }
+    },
     /** Shows `setup` (changed elsewhere: a drag, a preset, the hash) without calling onChange. */
     update(next) {
       const prev = current;

@@ -59,12 +59,19 @@ export function bindSetup(root, session) {
     box.hidden = false;
   };
 
+  /** What could not be used of the last setup: also shown next to its fields. */
+  let skipped = [];
   const offs = [
     session.on('setupchange', ({ setup }) => {
       if (!fromForm) controls.update(setup);
+      controls.showErrors(skipped);
       label.textContent = session.model.describeSetup(setup);
     }),
-    session.on('setuperrors', ({ errors, title }) => showErrors(errors, title ?? SKIPPED)),
+    session.on('setuperrors', ({ errors, title }) => {
+      skipped = errors;
+      controls.showErrors(errors);
+      showErrors(errors, title ?? SKIPPED);
+    }),
     session.on('error', ({ message }) => {
       box.replaceChildren();
       const p = document.createElement('strong');

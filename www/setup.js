@@ -154,14 +154,24 @@ function deepFreeze(o) {
   return o;
 }
 
-function errorOf(key, value, message) {
+/**
+ * A problem with one key: `{ key, value, message }`, and `option` when a tactic's
+ * option is at fault (the form puts the message there).
+ * @param {string} key
+ * @param {string} value
+ * @param {string} message
+ * @param {string | null} [option]
+ * @returns {{ key: string, value: string, message: string, option?: string }}
+ */
+function errorOf(key, value, message, option = null) {
   const k = String(key);
   const v = String(value);
-  return {
+  const e = {
     key: k.length > 50 ? `${k.slice(0, 50)}…` : k,
     value: v.length > MAX_VALUE_LENGTH ? `${v.slice(0, MAX_VALUE_LENGTH)}…` : v,
     message,
   };
+  return option ? { ...e, option } : e;
 }
 
 // ---------------------------------------------------------------------------------
@@ -579,7 +589,7 @@ export function createSetupModel(description, core) {
 
   /**
    * Reads one field's text into the core's units, or returns `{ rule }`.
-   * @returns {{ value: any, rule?: undefined } | { rule: string }}
+   * @returns {{ value: any, rule?: undefined } | { rule: string, option?: string }}
    */
   function parseField(f, text) {
     const t = text.trim();
@@ -588,7 +598,7 @@ export function createSetupModel(description, core) {
         try {
           return { value: readTactic(text).text };
         } catch (e) {
-          return { rule: e.message };
+          return { rule: e.message, option: optionOf(e.path)?.key };
         }
       }
       case 'choice': {
@@ -740,7 +750,7 @@ export function createSetupModel(description, core) {
    * so that what comes back always passes `check`.
    * @param {string} hash
    * @param {{ check?: (setup: Setup) => string | { message: string } | null }} [options]
-   * @returns {{ setup: Setup, errors: Array<{ key: string, value: string, message: string }> }}
+   * @returns {{ setup: Setup, errors: Array<{ key: string, value: string, message: string, option?: string }> }}
    */
   function decodeHash(hash, { check } = {}) {
     const errors = [];
@@ -783,7 +793,7 @@ export function createSetupModel(description, core) {
       if (key === 'case' || key === 's1' || key === 's2' || !given.has(key)) continue;
       const f = field(key);
       const r = parseField(f, given.get(key));
-      if (r.rule !== undefined) errors.push(errorOf(key, given.get(key), notAllowed(key, given.get(key), r.rule)));
+      if (r.rule !== undefined) errors.push(errorOf(key, given.get(key), notAllowed(key, given.get(key), r.rule), r.option));
       else {
         f.spec.set(s, r.value);
         applied.add(key);

@@ -13,7 +13,6 @@ import { Emitter } from './emitter.js';
 /** Studies kept side by side in the chart. */
 export const HISTORY = 6;
 /** The paper's cases, in the order "Cases I-IV" plays them. */
-const PAPER_CASES = /** @type {const} */ (['I', 'II', 'III', 'IV']);
 
 /**
  * A choice's text as the core reads it: a number where it is one (the core then
@@ -115,7 +114,7 @@ export class StudyRunner extends Emitter {
       this.history = [];
       /** @type {Study | null} */
       let last = null;
-      for (const c of PAPER_CASES) {
+      for (const c of this.#wasm().describe().cases.map((x) => x.name)) {
         last = await this.#runOne(games, c);
         if (!last || this.#destroyed) return null;
         this.running = all;

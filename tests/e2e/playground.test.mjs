@@ -832,4 +832,16 @@ test('13. the form shows the engine\'s own help texts, and a core refusal next t
   const cleared = await s.evaluate(() => document.getElementById(`${document.querySelector('[data-testid="field-dmax"]').id}-err`).textContent);
   assert.equal(cleared, '');
   s.assertClean();
+
+  // What a link could not use is shown next to its field too (an option of a tactic
+  // next to that option), as well as in the alert box.
+  const l = await openPage('roll1=abc&p1=smcts-m%3Ahorizon%3D5000&dmax=0.05');
+  const near = await l.evaluate(() => {
+    const err = (id) => document.getElementById(`${document.querySelector(`[data-testid="${id}"]`).id}-err`)?.textContent ?? '';
+    return { roll1: err('field-roll1'), horizon: err('p1-opt-horizon'), dmax: err('field-dmax'), box: document.querySelector('[data-testid="hash-error"]').hidden };
+  });
+  assert.match(near.roll1, /^roll1 = "abc" is not allowed/);
+  assert.match(near.horizon, /^p1 = .*horizon/);
+  assert.match(near.dmax, /^dmax = "0.05" is not allowed: the core refuses it/);
+  assert.equal(near.box, false, 'the alert box lists them as before');
 });

@@ -517,6 +517,10 @@ test('tactics: a bad one throws the core\'s error, whose path names the option',
     assert.ok(why, text);
     assert.equal(setField(DEFAULT_SETUP, 'p1', text).error?.key, 'p1', text);
   }
+  // A link's bad option is named for the form to show it next to that option.
+  assert.equal(decodeHash('p1=smcts-m:horizon=5000').errors[0].option, 'horizon');
+  assert.equal(decodeHash('p2=smcts-m:time-ms=0').errors[0].option, 'time-ms');
+  assert.equal(decodeHash('p2=nope').errors[0].option, undefined);
   assert.deepEqual(m.fieldOfPath('p1.time-ms'), { key: 'p1', option: 'time-ms' });
   assert.deepEqual(m.fieldOfPath('p2.timeMs'), { key: 'p2', option: 'time-ms' });
   assert.deepEqual(m.fieldOfPath('p2.tactic'), { key: 'p2', option: null });

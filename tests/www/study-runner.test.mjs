@@ -31,6 +31,7 @@ const fakeCore = {
     return { games: results.length, wins1: n('win1'), wins2: n('win2'), draws: n('draw'), pW1: 0, pW2: 0, pD: 0, ci: { pW1: [0, 0], pW2: [0, 0], pD: [0, 0] } };
   },
   studyCsv: (results) => `csv of ${results.length}`,
+  describe: () => DESCRIPTION,
 };
 
 function runner({ setup = cloneSetup(DEFAULT_SETUP) } = {}) {
