@@ -58,7 +58,8 @@ bash scripts/test-npm.sh
 step "every wasm entry point against hostile JS values (node --test tests/wasm/, on pkg/node)"
 node --test tests/wasm/
 
-step "the page's own modules under Node (node --test tests/www/)"
+step "the page's own modules under Node (node --test tests/www/, with the web build in www/pkg)"
+build_www_pkg
 node --test tests/www/
 
 step "the playground and the widget end to end in headless Chromium (scripts/e2e.sh)"

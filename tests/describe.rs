@@ -266,3 +266,54 @@ fn the_description_file_the_wasm_returns_is_current() {
         "src/boundary/description.json is stale: run DOGFIGHT_BLESS=1 cargo test --test describe"
     );
 }
+
+#[test]
+fn tactic_objects_apply_options_in_the_order_they_depend_on() {
+    use smcts_dogfight::api;
+    // A policy's parameter needs the policy first; alphabetical order would put c1 first.
+    let t = api::tactic(r#"{"kind": "smcts-m", "policy": "thompson", "c1": 2}"#).unwrap();
+    assert_eq!(parse_tactic(&t).options["c1"], 2.0);
+    // The playout before its epsilon (which the playout would otherwise reset).
+    let t =
+        api::tactic(r#"{"kind": "smcts-m", "playout": "epsilon-greedy", "epsilon": 0.3}"#).unwrap();
+    assert_eq!(parse_tactic(&t).options["epsilon"], 0.3);
+    // The final move before its width.
+    let t = api::tactic(r#"{"kind": "smcts-m", "final": "secure", "a": 2.5}"#).unwrap();
+    assert_eq!(parse_tactic(&t).options["a"], 2.5);
+}
+
+#[test]
+fn an_unknown_option_is_named_as_given() {
+    let e = "smcts-m:timeMs=5".parse::<Tactic>().unwrap_err();
+    assert!(e.to_string().starts_with("timeMs"), "{e}");
+    let e = smcts_dogfight::api::tactic(r#"{"kind": "smcts-m", "bogusKey": 1}"#).unwrap_err();
+    assert!(e.to_string().starts_with("bogusKey"), "{e}");
+}
+
+#[test]
+fn canonical_names_are_short_and_read_back() {
+    for (text, name) in [
+        ("smcts-m", "smcts-m"),
+        ("smcts-m:policy=rm", "smcts-m:policy=rm"),
+        ("smcts-m:iterations=2000", "smcts-m:iterations=2000"),
+        ("smcts:policy=thompson,c1=2", "smcts:policy=thompson,c1=2"),
+        (
+            "smcts-m:horizon=5,reuse=true",
+            "smcts-m:horizon=5,reuse=true",
+        ),
+        ("smcts-m:nodes=9,iterations=100", "smcts-m:iterations=100"),
+        (
+            "smcts-m:iterations=100,nodes=9",
+            "smcts-m:iterations=100,nodes=9",
+        ),
+        (
+            "smcts-eg:epsilon=0.3,final=secure,a=2",
+            "smcts-eg:epsilon=0.3,final=secure,a=2",
+        ),
+        ("smcts-m:memory-mb=64", "smcts-m:memory-mb=64"),
+    ] {
+        let t: Tactic = text.parse().unwrap();
+        assert_eq!(t.name(), name, "{text}");
+        assert_eq!(t.name().parse::<Tactic>().unwrap(), t, "{text} reads back");
+    }
+}

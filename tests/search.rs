@@ -775,7 +775,10 @@ fn bad_parameters_give_clear_errors() {
         ("smcts-m:c=abc", "a number"),
         ("smcts-m:iterations=-3", "non-negative integer"),
         ("smcts-m:c1=2", "does not apply to policy ucb1"),
-        ("smcts-m:bogus=1", "smcts option"),
+        (
+            "smcts-m:bogus=1",
+            "bogus is not allowed: is not an SMCTS option",
+        ),
         ("smcts-m:nodes=0", "nodes = 0 is not allowed"),
         ("mg:iterations=5", "has no options"),
         ("smcts:reuse=maybe", "true or false"),

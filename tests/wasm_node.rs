@@ -1058,6 +1058,16 @@ mod api_contract {
         let described = rs(smcts_dogfight::wasm::describe().unwrap());
         assert_eq!(described["snapshotStride"], 9);
         assert_eq!(described["searchOptions"].as_array().unwrap().len(), 16);
+        // The description states the wasm's own memory limit, which the core enforces.
+        let memory = described["searchOptions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|o| o["key"] == "memory-mb")
+            .unwrap();
+        assert_eq!(memory["range"]["max"], 1024.0);
+        assert!(check_tactic(JsValue::from("smcts-m:memory-mb=1024")).is_ok());
+        assert!(check_tactic(JsValue::from("smcts-m:memory-mb=1025")).is_err());
         results.push(("describe", described));
         let parsed =
             rs(smcts_dogfight::wasm::parse_tactic(JsValue::from("smcts-m:time-ms=5")).unwrap());

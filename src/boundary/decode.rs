@@ -182,19 +182,20 @@ pub fn tactic(json: &str) -> Result<Tactic> {
         }
     };
     let mut t: Tactic = kind.parse()?;
-    for (k, v) in &map {
-        if k == "kind" {
-            continue;
-        }
-        let mut key = String::with_capacity(k.len() + 2);
-        for c in k.chars() {
-            if c.is_ascii_uppercase() {
-                key.push('-');
-                key.push(c.to_ascii_lowercase());
-            } else {
-                key.push(c);
-            }
-        }
+    // An object's keys have no order: apply them in the parser's, where a policy comes
+    // before its parameters, a playout before its epsilon, a final move before its width.
+    let rank = |k: &str| {
+        let key = crate::boundary::describe::kebab_case(k);
+        crate::tactics::OPTION_KEYS
+            .iter()
+            .position(|(o, aliases)| *o == key || aliases.contains(&key.as_str()))
+            .unwrap_or(usize::MAX)
+    };
+    let mut keys: Vec<&String> = map.keys().filter(|k| *k != "kind").collect();
+    keys.sort_by_key(|k| rank(k));
+    for k in keys {
+        let v = &map[k];
+        let key = crate::boundary::describe::kebab_case(k);
         // Errors name the key as JS wrote it (`timeMs`, not `time-ms`).
         t = t
             .with_option(&key, &v.text())

@@ -93,6 +93,8 @@ pub struct Choice {
     pub aliases: &'static [&'static str],
     /// A label for menus.
     pub label: &'static str,
+    /// One line of help.
+    pub help: &'static str,
 }
 
 /// One SMCTS option.
@@ -249,6 +251,20 @@ pub fn camel_case(text: &str, separators: &[char]) -> String {
     out
 }
 
+/// The tactic-string key of a tactic-object key: `timeMs` is `time-ms`.
+pub fn kebab_case(key: &str) -> String {
+    let mut out = String::with_capacity(key.len() + 2);
+    for c in key.chars() {
+        if c.is_ascii_uppercase() {
+            out.push('-');
+            out.push(c.to_ascii_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 /// The tactic-object key of a tactic-string key: `time-ms` is `timeMs`.
 pub fn js_key(key: &str) -> String {
     camel_case(key, &['-', '_'])
@@ -307,33 +323,72 @@ const TACTICS: [(&str, &str, &str); 10] = [
     ),
 ];
 
-fn policy_label(p: &SelectionPolicy) -> &'static str {
+fn policy_label(p: &SelectionPolicy) -> (&'static str, &'static str) {
     match p {
-        SelectionPolicy::Ucb1 { .. } => "UCB1",
-        SelectionPolicy::Thompson { .. } => "Thompson sampling",
-        SelectionPolicy::Ucb1Tuned { .. } => "UCB1-Tuned",
-        SelectionPolicy::Exp3 { .. } => "EXP3",
-        SelectionPolicy::RegretMatching { .. } => "Regret matching",
+        SelectionPolicy::Ucb1 { .. } => (
+            "UCB1",
+            "The mean plus c times an exploration bonus (DUCT; the paper's).",
+        ),
+        SelectionPolicy::Thompson { .. } => (
+            "Thompson sampling",
+            "Each action scored by a draw from a Beta posterior of its mean.",
+        ),
+        SelectionPolicy::Ucb1Tuned { .. } => (
+            "UCB1-Tuned",
+            "UCB1 with the bonus scaled by each action's observed variance.",
+        ),
+        SelectionPolicy::Exp3 { .. } => (
+            "EXP3",
+            "Samples from exponential weights of importance-weighted rewards.",
+        ),
+        SelectionPolicy::RegretMatching { .. } => (
+            "Regret matching",
+            "Samples in proportion to positive regrets; its average strategy converges to a Nash equilibrium.",
+        ),
     }
 }
 
-fn playout_label(p: &PlayoutPolicy) -> &'static str {
+fn playout_label(p: &PlayoutPolicy) -> (&'static str, &'static str) {
     match p {
-        PlayoutPolicy::Random => "Random",
-        PlayoutPolicy::EpsilonGreedy { .. } => "Epsilon-greedy",
-        PlayoutPolicy::Greedy => "Greedy",
-        PlayoutPolicy::Matrix => "Matrix game",
+        PlayoutPolicy::Random => ("Random", "Both aircraft maneuver at random (SMCTS)."),
+        PlayoutPolicy::EpsilonGreedy { .. } => (
+            "Epsilon-greedy",
+            "Greedy, but a random maneuver with probability epsilon.",
+        ),
+        PlayoutPolicy::Greedy => (
+            "Greedy",
+            "Each aircraft takes the best shaped reward one maneuver ahead (SMCTS-G).",
+        ),
+        PlayoutPolicy::Matrix => (
+            "Matrix game",
+            "Each aircraft samples the one-step matrix game's maxmin strategy (SMCTS-M).",
+        ),
     }
 }
 
-fn final_label(f: &FinalMove) -> &'static str {
+fn final_label(f: &FinalMove) -> (&'static str, &'static str) {
     match f {
-        FinalMove::Max => "Max child",
-        FinalMove::Robust => "Robust child",
-        FinalMove::RobustMax => "Robust-max child",
-        FinalMove::Secure { .. } => "Secure child",
-        FinalMove::Mixed => "Mixed (visit counts)",
-        FinalMove::Nash => "Nash of root matrix",
+        FinalMove::Max => (
+            "Max child",
+            "The action with the highest mean (the paper's).",
+        ),
+        FinalMove::Robust => ("Robust child", "The most visited action."),
+        FinalMove::RobustMax => (
+            "Robust-max child",
+            "An action both best and most visited; the search goes on until there is one.",
+        ),
+        FinalMove::Secure { .. } => (
+            "Secure child",
+            "The highest lower confidence bound, q - a / sqrt(n).",
+        ),
+        FinalMove::Mixed => (
+            "Mixed (visit counts)",
+            "A sample from the visits (EXP3 without its exploration; regret matching's average).",
+        ),
+        FinalMove::Nash => (
+            "Nash of root matrix",
+            "A sample from the Nash strategy of the root's joint-action values.",
+        ),
     }
 }
 
@@ -419,7 +474,8 @@ fn search_options() -> Vec<OptionInfo> {
                     .map(|(p, aliases)| Choice {
                         value: p.name(),
                         aliases,
-                        label: policy_label(p),
+                        label: policy_label(p).0,
+                        help: policy_label(p).1,
                     })
                     .collect();
                 (o.group, o.label) = ("policy", "Selection policy");
@@ -467,7 +523,8 @@ fn search_options() -> Vec<OptionInfo> {
                     .map(|(p, aliases)| Choice {
                         value: p.name(),
                         aliases,
-                        label: playout_label(p),
+                        label: playout_label(p).0,
+                        help: playout_label(p).1,
                     })
                     .collect();
                 (o.group, o.label) = ("playout", "Playout");
@@ -487,7 +544,8 @@ fn search_options() -> Vec<OptionInfo> {
                     .map(|(f, aliases)| Choice {
                         value: f.name(),
                         aliases,
-                        label: final_label(f),
+                        label: final_label(f).0,
+                        help: final_label(f).1,
                     })
                     .collect();
                 (o.group, o.label) = ("final", "Final move");
@@ -729,11 +787,13 @@ pub fn describe() -> Description {
                 value: "substep",
                 aliases: &[],
                 label: "After every substep",
+                help: "Wins are checked after every integration substep, so a pass through the win zone counts.",
             },
             Choice {
                 value: "decision",
                 aliases: &[],
                 label: "Between maneuvers only",
+                help: "Wins are checked only at the end of each maneuver, as the paper's game states are.",
             },
         ],
         initial_conditions: vec![

@@ -608,7 +608,24 @@ pub fn describe() -> Result<JsValue, JsValue> {
     // The description is constant: kept as the JSON that `describe::describe()` makes
     // (tests/describe.rs holds the file to it), it costs the module 15 kB of text
     // instead of 50 kB of serialisers.
-    js_sys::JSON::parse(super::describe::DESCRIPTION_JSON)
+    let d = js_sys::JSON::parse(super::describe::DESCRIPTION_JSON)?;
+    // The one limit that depends on the platform: the JSON is written natively.
+    let options: js_sys::Array = js_sys::Reflect::get(&d, &"searchOptions".into())?.into();
+    for o in options.iter() {
+        if js_sys::Reflect::get(&o, &"key".into())?
+            .as_string()
+            .as_deref()
+            == Some("memory-mb")
+        {
+            let range = js_sys::Reflect::get(&o, &"range".into())?;
+            js_sys::Reflect::set(
+                &range,
+                &"max".into(),
+                &f64::from(crate::search::MAX_MEMORY_MB).into(),
+            )?;
+        }
+    }
+    Ok(d)
 }
 
 /// A tactic in its canonical parsed form: `{ name, kind, search, options }` where

@@ -199,11 +199,10 @@ impl Tactic {
             }
             _ => {
                 let keys: Vec<&str> = OPTION_KEYS.iter().map(|(k, _)| *k).collect();
-                return Err(Error::parse(
-                    "smcts option",
-                    key,
-                    format!("one of {}", keys.join(", ")),
-                ));
+                return Err(Error::Inconsistent {
+                    field: key.trim().into(),
+                    rule: format!("is not an SMCTS option (one of {})", keys.join(", ")),
+                });
             }
         }
         let t = Tactic::Smcts(c);
@@ -291,14 +290,10 @@ impl Tactic {
                     PlayoutPolicy::Matrix => "smcts-m",
                     PlayoutPolicy::EpsilonGreedy { .. } => "smcts-eg",
                 };
-                let preset = SearchConfig {
-                    playout: c.playout,
-                    ..SearchConfig::PAPER_M
-                };
-                if *c == preset {
-                    base.to_string()
-                } else {
-                    format!("{base}:{}", options_text(c))
+                match short_options(c, base) {
+                    Some(o) if o.is_empty() => base.to_string(),
+                    Some(o) => format!("{base}:{o}"),
+                    None => format!("{base}:{}", options_text(c)),
                 }
             }
         }
@@ -310,6 +305,68 @@ fn wrong_policy(key: &str, p: &SelectionPolicy) -> Error {
         field: key.into(),
         rule: format!("does not apply to policy {}", p.name()),
     }
+}
+
+/// One option's value in `c` as a tactic string writes it (`None` where it does not
+/// apply).
+fn option_text(c: &SearchConfig, key: &str) -> Option<String> {
+    Some(match key {
+        "policy" => c.policy.name().to_string(),
+        "c" => match c.policy {
+            SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => c.to_string(),
+            _ => return None,
+        },
+        "c1" | "c2" => match c.policy {
+            SelectionPolicy::Thompson { c1, c2 } => if key == "c1" { c1 } else { c2 }.to_string(),
+            _ => return None,
+        },
+        "explore" => match c.policy {
+            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
+                gamma.to_string()
+            }
+            _ => return None,
+        },
+        "playout" => c.playout.name().to_string(),
+        "epsilon" => match c.playout {
+            PlayoutPolicy::EpsilonGreedy { epsilon } => epsilon.to_string(),
+            _ => return None,
+        },
+        "final" => c.final_move.name().to_string(),
+        "a" => match c.final_move {
+            FinalMove::Secure { a } => a.to_string(),
+            _ => return None,
+        },
+        "iterations" => c.budget.iterations?.to_string(),
+        "time-ms" => c.budget.time_ms?.to_string(),
+        "nodes" => c.budget.nodes?.to_string(),
+        "discount" => c.discount.gamma.to_string(),
+        "horizon" => c.discount.horizon.to_string(),
+        "reuse" => c.reuse.to_string(),
+        "memory-mb" => c.memory_mb.to_string(),
+        _ => return None,
+    })
+}
+
+/// The fewest options that, read after `base`, give `c`: each option in the parser's
+/// order, written only where it differs from what the base and the options so far give.
+/// `None` if that does not read back to `c` (then every option is written).
+fn short_options(c: &SearchConfig, base: &str) -> Option<String> {
+    let Ok(Tactic::Smcts(mut cur)) = base.parse::<Tactic>() else {
+        return None;
+    };
+    let mut out = Vec::new();
+    for (key, _) in OPTION_KEYS {
+        let want = option_text(c, key);
+        if want.is_some() && want != option_text(&cur, key) {
+            let text = want.unwrap_or_default();
+            match Tactic::Smcts(cur).with_option(key, &text) {
+                Ok(Tactic::Smcts(next)) => cur = next,
+                _ => return None,
+            }
+            out.push(format!("{key}={text}"));
+        }
+    }
+    (cur == *c).then(|| out.join(","))
 }
 
 /// The options of an SMCTS configuration as `key=value,...` (what [`Tactic::from_str`]
@@ -365,12 +422,13 @@ impl fmt::Display for Tactic {
 impl FromStr for Tactic {
     type Err = Error;
     fn from_str(s: &str) -> Result<Tactic> {
-        let t = s.trim().to_ascii_lowercase();
-        let unknown = || Error::parse("tactic", s, format!("one of {}", Tactic::NAMES.join(", ")));
-        if let Some((name, opts)) = t.split_once(':') {
+        // Options keep their spelling (for messages); each key is read case-blind.
+        if let Some((name, opts)) = s.trim().split_once(':') {
             let tactic: Tactic = name.parse()?;
             return tactic.with_options(opts);
         }
+        let t = s.trim().to_ascii_lowercase();
+        let unknown = || Error::parse("tactic", s, format!("one of {}", Tactic::NAMES.join(", ")));
         match t.as_str() {
             "smcts" => Ok(Tactic::smcts(PlayoutPolicy::Random)),
             "smcts-g" => Ok(Tactic::smcts(PlayoutPolicy::Greedy)),
