@@ -5,44 +5,8 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { FALLBACK_THEME, fitCanvas, pixelRatio, readTheme } from '../../www/canvas.js';
+import { stubCanvas } from './fakes.mjs';
 
-// A stub canvas whose 2D context records every call and property write.
-function stubCanvas({ clientWidth = 400, clientHeight = 240, width = 300, height = 150 } = {}) {
-  const calls = [];
-  const props = {};
-  const target = {
-    measureText: (s) => ({ width: String(s).length * 6 }),
-  };
-  const ctx = new Proxy(target, {
-    get(t, k) {
-      if (k in t) return t[k];
-      if (k in props) return props[k];
-      return (...args) => {
-        calls.push([k, ...args]);
-      };
-    },
-    set(t, k, v) {
-      props[k] = v;
-      calls.push([`set:${String(k)}`, v]);
-      return true;
-    },
-  });
-  const attrs = {};
-  const canvas = {
-    width,
-    height,
-    clientWidth,
-    clientHeight,
-    style: {},
-    getContext: (kind) => (kind === '2d' ? ctx : null),
-    setAttribute: (k, v) => {
-      attrs[k] = String(v);
-    },
-    getAttribute: (k) => attrs[k] ?? null,
-  };
-  const texts = () => calls.filter((c) => c[0] === 'fillText').map((c) => String(c[1]));
-  return { canvas, calls, texts, attrs, props };
-}
 
 test('readTheme without a DOM is the fallback theme', () => {
   const th = readTheme(null);
