@@ -6,6 +6,7 @@
 import { loadWasm, acquirePool } from './runtime.js';
 import { Playground } from './playground.js';
 import { byId } from './dom.js';
+import { stateAt } from './arena.js';
 
 async function main() {
   const { wasm } = await loadWasm();
@@ -53,6 +54,8 @@ const session = () => /** @type {Playground} */ (pg).session;
   ready: ready.then(() => undefined),
   setup: () => session().setup && JSON.parse(JSON.stringify(session().setup)),
   state: () => session().engagement?.state(),
+  /** The shown time and both aircraft there (what the arena draws). */
+  shown: () => stateAt(session().frames, session().shownTime),
   decide: (/** @type {1 | 2} */ player) => session().decide(player),
   lastDecision: (/** @type {1 | 2} */ player) => session().lastDecision[player - 1],
   get pool() { return pg?.session.pool; },

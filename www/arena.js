@@ -378,6 +378,21 @@ export function timeStampStep(pxPerSecond, minPx = 44) {
 }
 
 /**
+ * Seconds between time labels on a trail covering `span` seconds: round (1-2-5 x 10^k
+ * s), at least `timeStampStep` apart on screen, and at most about `maxLabels` of
+ * them, so that a 70 s game is not labelled every second.
+ * @param {number} span seconds of trail shown
+ * @param {number} pxPerSecond aircraft speed (m/s) x view scale (px/m)
+ * @param {number} [maxLabels]
+ * @returns {number} seconds, >= 1
+ */
+export function labelStep(span, pxPerSecond, maxLabels = 12) {
+  const apart = timeStampStep(pxPerSecond);
+  if (!(span > 0) || !(maxLabels >= 1)) return apart;
+  return Math.max(apart, niceStep(span / maxLabels));
+}
+
+/**
  * Relative lengths (1 = level) of the right and left wings of the glyph at a bank:
  * the lowered wing shrinks, the raised one grows.
  * @param {number} bank rad, positive = right wing down
@@ -447,6 +462,8 @@ export class Arena {
   #frames = new Float64Array(0);
   #speed = 2.5;
   #time = 0;
+  /** Seconds of trail drawn behind the aircraft; null: all of it. @type {number | null} */
+  #trail = null;
   /** @type {Float64Array[]} */
   #ghosts = [];
   #editable = false;
@@ -570,6 +587,18 @@ export class Arena {
       this.#time = v;
       this.#requestDraw();
     }
+  }
+
+  /**
+   * How much trail is drawn: the last `seconds` before the shown time, or all of it
+   * (null).
+   * @param {number | null} seconds
+   */
+  setTrail(seconds) {
+    const v = typeof seconds === 'number' && seconds > 0 ? seconds : null;
+    if (v === this.#trail) return;
+    this.#trail = v;
+    this.#requestDraw();
   }
 
   /**
@@ -1128,15 +1157,24 @@ export class Arena {
 
   /**
    * Builds one aircraft's polyline through frames 0..lastIndex, then to `end` (the
-   * interpolated point at time t) when given. One path per trail keeps it fast.
+   * interpolated point at time t) when given; with `begin` (the interpolated state at
+   * a later first time, `index` its frame) it starts there instead. One path per
+   * trail keeps it fast.
+   * @param {Float64Array} frames
+   * @param {1 | 2} player
+   * @param {number} lastIndex
+   * @param {{ x: number, y: number } | null} end
+   * @param {ReturnType<typeof stateAt>} [begin]
    */
-  #tracePath(frames, player, lastIndex, end) {
+  #tracePath(frames, player, lastIndex, end, begin = null) {
     const ctx = this.#context;
     const v = this.#view;
     const o = player === 1 ? 1 : 5;
     ctx.beginPath();
-    ctx.moveTo(v.ox + frames[o] * v.scale, v.oy + frames[o + 1] * v.scale);
-    for (let i = 1, p = STRIDE + o; i <= lastIndex; i++, p += STRIDE) {
+    const first = begin ? begin.aircraft[player - 1] : { x: frames[o], y: frames[o + 1] };
+    ctx.moveTo(v.ox + first.x * v.scale, v.oy + first.y * v.scale);
+    const i0 = begin ? begin.index + 1 : 1;
+    for (let i = i0, p = i0 * STRIDE + o; i <= lastIndex; i++, p += STRIDE) {
       ctx.lineTo(v.ox + frames[p] * v.scale, v.oy + frames[p + 1] * v.scale);
     }
     if (end) ctx.lineTo(v.ox + end.x * v.scale, v.oy + end.y * v.scale);
@@ -1198,12 +1236,16 @@ export class Arena {
     if (!start) return;
     // At the start there is no trail yet, and the start may be being edited.
     const atStart = this.#time <= frames[0];
+    const t = Math.min(this.#time, this.duration);
+    // "Last 10 s": the trail (and its labels) begin that long before the shown time.
+    const from = this.#trail !== null && t - this.#trail > frames[0] ? t - this.#trail : frames[0];
+    const begin = from > frames[0] ? stateAt(frames, from) : null;
     ctx.lineWidth = 1.6;
     ctx.lineJoin = 'round';
     for (const player of PLAYERS) {
       if (!atStart) {
         ctx.strokeStyle = colour[player - 1];
-        this.#tracePath(frames, player, cur.index, cur.aircraft[player - 1]);
+        this.#tracePath(frames, player, cur.index, cur.aircraft[player - 1], begin);
         ctx.stroke();
       }
       // Start marker: a hollow ring, as in the paper's Figure 4.
@@ -1216,15 +1258,15 @@ export class Arena {
       ctx.strokeStyle = colour[player - 1];
       ctx.stroke();
     }
-    // Time stamps: the step grows with zoom-out so labels keep their distance; labels
-    // that would still overlap (tight turns) are skipped, their dots kept.
-    const t = Math.min(this.#time, this.duration);
-    const step = timeStampStep(this.#speed * this.#view.scale);
+    // Time stamps: the step grows with zoom-out so labels keep their distance, and
+    // with the trail's length so a long game keeps about a dozen; labels that would
+    // still overlap (tight turns) are skipped, their dots kept.
+    const step = labelStep(t - from, this.#speed * this.#view.scale);
     if (!(t >= step)) return;
     ctx.font = FONT;
     ctx.textBaseline = 'middle';
     const max = Math.min(Math.floor(t / step + 1e-9), 2000);
-    for (let k = 1; k <= max; k++) {
+    for (let k = Math.max(1, Math.ceil(from / step - 1e-9)); k <= max; k++) {
       const ts = k * step;
       const s = stateAt(frames, ts);
       if (!s) break;

@@ -31,6 +31,22 @@ export const PLAYGROUND_HTML = `
     <div class="arena-wrap">
       <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
     </div>
+    <div class="timeline" data-part="timeline">
+      <label for="timeline">Time</label>
+      <input type="range" id="timeline" data-testid="timeline" min="0" max="0" step="any" value="0" aria-describedby="timeline-keys">
+      <output id="timeline-time" for="timeline" data-testid="timeline-time">0.0 s</output>
+      <label class="inline">Trail
+        <select id="trail" data-testid="trail">
+          <option value="10">last 10 s</option>
+          <option value="all" selected>all</option>
+        </select>
+      </label>
+      <span class="visually-hidden" id="timeline-keys">Arrow keys: one maneuver back or on; Play goes on from the time shown.</span>
+    </div>
+    <figure class="eval" data-part="eval">
+      <canvas id="eval-chart" data-testid="eval-chart" role="img" aria-label="Range, bearing and angle-off over time"></canvas>
+      <figcaption class="eval-legend" id="eval-legend"></figcaption>
+    </figure>
     <p class="setup-label" id="setup-label" aria-live="polite"></p>
 
     <section class="human" data-part="human" aria-labelledby="human-title">

@@ -33,6 +33,8 @@ export class PlayLoop extends Emitter {
   speed = 1;
   playing = false;
   #animating = false;
+  /** Bumps at each seek: an animation of an older run stops. */
+  #seeks = 0;
   #destroyed = false;
   #clock;
   #flight;
@@ -59,15 +61,30 @@ export class PlayLoop extends Emitter {
     this.shown = 0;
   }
 
+  /**
+   * Shows time `t` (clamped to the flown part) and stays there: play stops, and an
+   * animation toward the end (after a step) stops too.
+   * @param {number} t
+   */
+  seek(t) {
+    const end = this.#flight.end();
+    this.shown = Math.min(end, Math.max(0, Number.isFinite(t) ? t : 0));
+    if (this.playing) this.setPlaying(false);
+    this.#seeks += 1;
+    this.#animating = false;
+    this.emit('time', { t: this.shown, atEnd: this.shown >= end - AT_END });
+  }
+
   /** Runs the shown time toward the flown end (until it is there, or while playing). */
   animate() {
     if (this.#animating || this.#destroyed) return;
     this.#animating = true;
+    const seeks = this.#seeks;
     /** @type {number | null} */
     let last = null;
     /** @param {number} now */
     const tick = (now) => {
-      if (this.#destroyed) return;
+      if (this.#destroyed || seeks !== this.#seeks) return;
       const end = this.#flight.end();
       if (last !== null && this.shown < end) {
         this.shown = this.speed >= 1000 ? end : Math.min(end, this.shown + ((now - last) / 1000) * this.speed);

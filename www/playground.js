@@ -17,6 +17,7 @@ import { bindToolbar } from './toolbar-view.js';
 import { bindHuman } from './human-view.js';
 import { bindSetup } from './setup-view.js';
 import { bindStudy } from './study-view.js';
+import { bindTimeline } from './timeline-view.js';
 import { bindKeys } from './keys.js';
 import { byId, partOf } from './dom.js';
 
@@ -66,6 +67,7 @@ export class Playground {
       bindStatus(byId(container, 'status'), session),
       bindHuman(container, session, { signal }),
       bindStudy(container, session, { signal }),
+      bindTimeline(container, session, { arena: this.arena, signal }),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
@@ -97,6 +99,11 @@ export class Playground {
     if (toolbar) toolbar.hidden = controls === 'none';
     const human = partOf(c, 'human');
     if (human) human.hidden = controls !== 'full';
+    // The timeline is a control; the chart under it is for the full widget only.
+    const timeline = partOf(c, 'timeline');
+    if (timeline) timeline.hidden = controls === 'none';
+    const chart = partOf(c, 'eval');
+    if (chart) chart.hidden = controls !== 'full';
     for (const id of ['search-workers', 'fit']) {
       const el = byId(c, id);
       /** @type {HTMLElement} */ (el.closest('label') ?? el).hidden = controls !== 'full';

@@ -112,6 +112,8 @@ export class Session extends Emitter {
   #token = 0;
   /** The decision cycle in flight. @type {Promise<boolean> | null} */
   #current = null;
+  /** A seek is being shown (not the animation). */
+  #seeking = false;
 
   /**
    * @param {object} o
@@ -321,6 +323,8 @@ export class Session extends Emitter {
    */
   #shown(t, atEnd) {
     this.emit('time', { t });
+    // Scrubbed back from the outcome: the banner waits until it is shown again.
+    if (!atEnd && this.#seeking) this.emit('highlight', { text: null });
     if (atEnd) {
       if (this.replayed) this.emit('highlight', { text: this.replayed.text });
       else if (this.engagement) {
@@ -461,6 +465,37 @@ export class Session extends Emitter {
   /** The shown time (s). */
   get shownTime() { return this.loop.shown; }
 
+  /** The time of the last frame flown (or replayed), s: how far `seek` goes. */
+  get flownTime() { return this.#end(); }
+
+  /**
+   * Shows the engagement at time `t` (s, clamped to what has been flown) and pauses
+   * there, as scrubbing a recorded game does; `play()` goes on from the shown time.
+   * Emits `time` (the shown time), so every view follows.
+   * @param {number} t
+   */
+  seek(t) {
+    this.#seeking = true;
+    try {
+      this.loop.seek(t);
+    } finally {
+      this.#seeking = false;
+    }
+  }
+
+  /**
+   * Seconds of one maneuver (one decision period): the aircraft's time step times
+   * its substeps, from the engagement's config or else the core's defaults.
+   */
+  get maneuverSeconds() {
+    const fields = this.model.description.aircraft;
+    const param = (/** @type {'dt' | 'substeps'} */ key) => {
+      const given = /** @type {Record<string, number | undefined>} */ (this.config?.aircraft1 ?? {})[key];
+      return given ?? Number(fields.find((f) => f.key === key)?.default);
+    };
+    return param('dt') * param('substeps');
+  }
+
   /** One maneuver of both sides (decided in the workers), then its animation. */
   async step() {
     if (this.replayed) return false;
@@ -537,6 +572,8 @@ export class Session extends Emitter {
       this.replayed = { index, outcome: r.outcome, maneuvers: r.maneuvers.length, text: /** @type {string} */ (outcomeText(r.outcome, r.winTime ?? end, config.kGame ?? this.setup.kGame)) };
       this.frames = r.frames;
       this.emit('frames', { frames: r.frames });
+      // The study's win set, which may not be the setup's.
+      this.emit('rules', { winSet: config.winSet ? { ...this.setup.winSet, ...config.winSet } : this.setup.winSet });
       this.emit('ghosts', { ghosts: [] });
       this.emit('highlight', { text: null });
       this.emit('editable', { editable: false });

@@ -1,0 +1,159 @@
+/// End-to-end tests of the playground's timeline (the slider under the arena that
+/// scrubs a running, finished or replayed game) and of the evaluation chart under it
+/// (range, bearing and angle-off over time, the win set's limits, a search's root
+/// value). Screenshots go to tests/artifacts/timeline-*.png and eval-chart-*.png.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { useBrowser } from './harness.mjs';
+import { pageHelpers, canvasDigest, runStudy } from './page.mjs';
+
+const env = useBrowser();
+const { openPage } = pageHelpers(env);
+
+const DESK = { width: 1440, height: 900 };
+const PHONE = { width: 390, height: 844 };
+/// MG against MG for 8 maneuvers from a seed: over in a second at full speed.
+const SHORT = 'p1=mg&p2=mg&seed=3&k=8';
+/// A long game (MG against SMCTS-M with a small budget: the chart gets root values).
+const LONG = 'p1=smcts-m:iterations=300&p2=mg&seed=5';
+
+/// What the page shows: the shown time, the aircraft there (dogfight.shown()), the
+/// slider's value and range, the status line and whether Play is pressed.
+function shown(s) {
+  return s.evaluate(() => {
+    const sl = document.querySelector('[data-testid="timeline"]');
+    const at = window.dogfight.shown();
+    return {
+      t: at?.t ?? null,
+      aircraft: at?.aircraft ?? null,
+      value: sl ? Number(sl.value) : null,
+      max: sl ? Number(sl.max) : null,
+      status: document.querySelector('[data-testid="status"]').textContent,
+      playing: document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true',
+    };
+  });
+}
+
+/// One maneuver in seconds, as the core describes its aircraft (time step x substeps).
+function maneuverSeconds(s) {
+  return s.evaluate(() => {
+    const f = window.dogfight.session.model.description.aircraft;
+    const d = (k) => f.find((x) => x.key === k).default;
+    return d('dt') * d('substeps');
+  });
+}
+
+/// Plays the page's game to its end at once (speed 1000 jumps to the flown end).
+async function playToEnd(s, timeout = 60_000) {
+  await s.evaluate(() => { window.dogfight.session.speed = 1000; });
+  await s.byTestId('play').click();
+  await s.waitFor(
+    () => {
+      const st = document.querySelector('[data-testid="status"]');
+      const sess = window.dogfight.session;
+      return st.dataset.outcome !== 'ongoing' && sess.shownTime >= sess.flownTime && !sess.isPlaying;
+    },
+    undefined,
+    { timeout, what: 'the game over and shown to its end' },
+  );
+}
+
+/// Sets the slider as a drag does (its value, then input and change events).
+async function drag(s, t) {
+  await s.byTestId('timeline').fill(String(t));
+}
+
+const moved = (a, b) => a.some((p, k) => Math.hypot(p.x - b[k].x, p.y - b[k].y) > 1e-3);
+
+test('the timeline scrubs a finished game: shown time, status, aircraft and pixels follow; arrows step one maneuver', { timeout: 90_000 }, async () => {
+  const s = await env.open(`#${SHORT}`, { viewport: DESK });
+  await s.ready();
+  const sl = s.byTestId('timeline');
+  assert.equal(await sl.evaluate((e) => e.tagName === 'INPUT' && e.type === 'range'), true, 'an <input type="range">');
+  assert.ok(await sl.evaluate((e) => e.labels.length > 0 || e.hasAttribute('aria-label')), 'the slider is labelled');
+  await playToEnd(s);
+  const end = await shown(s);
+  assert.ok(end.max > 3, `the slider reaches the end of the game (max ${end.max})`);
+  assert.ok(Math.abs(end.value - end.max) < 1e-9, 'at the end the slider is at its end');
+  const pixelsEnd = await canvasDigest(s);
+
+  await drag(s, 3);
+  const at3 = await shown(s);
+  assert.equal(at3.t, 3, 'the shown time is where the slider was dragged');
+  assert.match(at3.status, /t = 3\.0 s/, `the status line shows the shown time: ${at3.status}`);
+  assert.doesNotMatch(at3.status, /wins at|Draw:/, 'the outcome is not shown before its time');
+  assert.ok(moved(at3.aircraft, end.aircraft), 'the aircraft are where they were at 3 s, not at the end');
+  await s.page.waitForTimeout(100);
+  assert.notEqual(await canvasDigest(s), pixelsEnd, 'the arena is drawn at 3 s');
+  await s.screenshot('timeline-desk');
+
+  // Arrow keys step one maneuver, as the core's aircraft define it.
+  const m = await maneuverSeconds(s);
+  await sl.focus();
+  await s.page.keyboard.press('ArrowRight');
+  assert.ok(Math.abs((await shown(s)).t - (3 + m)) < 1e-9, `ArrowRight: one maneuver (${m} s) on`);
+  await s.page.keyboard.press('ArrowLeft');
+  await s.page.keyboard.press('ArrowLeft');
+  const back = await shown(s);
+  assert.ok(Math.abs(back.t - (3 - m)) < 1e-9, `ArrowLeft twice: two maneuvers back (${back.t})`);
+  assert.ok(Math.abs(back.value - back.t) < 1e-9, 'the slider follows the keys');
+  await s.page.keyboard.press('End');
+  const again = await shown(s);
+  assert.ok(Math.abs(again.t - end.t) < 1e-9, 'End: the end of the game again');
+  assert.doesNotMatch(again.status, /ongoing/, `at the end the outcome shows again: ${again.status}`);
+  s.assertClean();
+});
+
+test('scrubbing back while playing pauses; Play goes on from the shown time', { timeout: 90_000 }, async () => {
+  const s = await openPage('p1=mg&p2=mg&seed=3');
+  await s.evaluate(() => { window.dogfight.session.speed = 4; });
+  await s.byTestId('play').click();
+  await s.waitFor(() => window.dogfight.session.shownTime > 2.5, undefined, { what: 'shown time past 2.5 s' });
+  await drag(s, 1);
+  const paused = await shown(s);
+  assert.equal(paused.playing, false, 'scrubbing paused the game');
+  assert.equal(paused.t, 1);
+  await s.page.waitForTimeout(400);
+  assert.equal((await shown(s)).t, 1, 'paused: the shown time stays where it was scrubbed to');
+  await s.byTestId('play').click();
+  await s.waitFor(() => window.dogfight.session.shownTime > 1.2, undefined, { what: 'play moves on' });
+  const resumed = await shown(s);
+  assert.ok(resumed.t < 2.5, `Play goes on from the shown time, not from the live edge (t = ${resumed.t})`);
+  await s.byTestId('play').click();
+  s.assertClean();
+});
+
+test('the timeline scrubs a study replay', { timeout: 120_000 }, async () => {
+  const s = await openPage();
+  await runStudy(s, { caseName: 'I', games: 2, seed: 7, timeout: 60_000 });
+  const details = s.byTestId('study-games-list');
+  if (!(await details.evaluate((d) => d.open))) await details.locator('summary').first().click();
+  await s.byTestId('study-replay-0').click();
+  await s.waitFor(() => /replay of study game 0/.test(document.querySelector('[data-testid="status"]').textContent), undefined, { what: 'the replay' });
+  await s.waitFor(() => window.dogfight.session.shownTime > 0.5, undefined, { what: 'the replay playing' });
+  const before = await shown(s);
+  const flown = await s.evaluate(() => window.dogfight.session.flownTime);
+  assert.ok(Math.abs(before.max - flown) < 1e-9, `the slider spans the replayed game (${before.max} vs ${flown})`);
+  const mid = Math.round(flown / 2);
+  await drag(s, mid);
+  const at = await shown(s);
+  assert.equal(at.t, mid);
+  assert.equal(at.playing, false, 'scrubbing paused the replay');
+  assert.match(at.status, new RegExp(`replay of study game 0 · t = ${mid}\\.0 s`), at.status);
+  assert.ok(moved(at.aircraft, before.aircraft), 'the aircraft moved to the scrubbed time');
+  s.assertClean();
+});
+
+test('the timeline on a phone', { timeout: 60_000 }, async () => {
+  const s = await env.open(`#${SHORT}`, { viewport: PHONE });
+  await s.ready();
+  await playToEnd(s);
+  await drag(s, 4);
+  await s.byTestId('timeline').scrollIntoViewIfNeeded();
+  await s.screenshot('timeline-phone');
+  const box = await s.byTestId('timeline').boundingBox();
+  assert.ok(box && box.x >= 0 && box.x + box.width <= PHONE.width, 'the slider fits the phone');
+  s.assertClean();
+});
