@@ -1183,3 +1183,164 @@ mod api_contract {
         ))));
     }
 }
+
+/// The geometry and win conditions of a flown trajectory, as the page's readout and
+/// outcome card show them.
+mod api_explain {
+    use super::conv::{cfg, js, rs};
+    use serde_json::{Value, json};
+    use smcts_dogfight::wasm::{Engagement, describe, explain_outcome, frame_geometry};
+    use wasm_bindgen::JsValue;
+    use wasm_bindgen_test::*;
+
+    fn path_of(e: &JsValue) -> String {
+        js_sys::Reflect::get(e, &"path".into())
+            .unwrap()
+            .as_string()
+            .unwrap_or_default()
+    }
+
+    /// A whole game of `mg` against `hold` from `seed`: its frames and its state.
+    fn game(seed: f64) -> (Vec<f64>, Value) {
+        let mut e = Engagement::new(cfg(json!({"seed": seed}))).unwrap();
+        let mut frames = e.snapshot().to_vec();
+        while e.outcome() == "ongoing" {
+            let a1 = rs(e
+                .decide(JsValue::from(1), JsValue::from("mg"), None)
+                .unwrap());
+            e.step(
+                JsValue::from(a1["action"].as_str().unwrap()),
+                JsValue::from("hold"),
+            )
+            .unwrap();
+            frames.extend(e.snapshot().to_vec());
+        }
+        (frames, rs(e.state().unwrap()))
+    }
+
+    #[wasm_bindgen_test]
+    fn the_geometry_of_the_end_frame_is_the_state_and_a_win_holds_all_three() {
+        let stride = rs(describe().unwrap())["geometryStride"].as_u64().unwrap() as usize;
+        assert_eq!(stride, 8);
+        let (frames, state) = (1..40)
+            .map(|s| game(f64::from(s)))
+            .find(|(_, s)| s["outcome"] == "win1")
+            .expect("mg beats hold in some seed");
+        let f = js_sys::Float64Array::from(&frames[..]);
+        let g = frame_geometry(f.clone().into(), None).unwrap().to_vec();
+        assert_eq!(g.len() / stride, frames.len() / 9);
+        let end = &g[g.len() - stride..];
+        let rel = &state["relative"];
+        assert_eq!(end[0], state["time"].as_f64().unwrap());
+        assert_eq!(end[1], rel[0]["range"].as_f64().unwrap());
+        for (k, p) in [(2, 0), (4, 1)] {
+            assert!((end[k] - rel[p]["bearing"].as_f64().unwrap()).abs() < 1e-12);
+            assert!((end[k + 1] - rel[p]["angleOff"].as_f64().unwrap()).abs() < 1e-12);
+        }
+        assert_eq!(end[6..], [1.0, 0.0]);
+        let e = rs(explain_outcome(f.into(), js(json!({"outcome": "win1"}))).unwrap());
+        assert_eq!(e["winner"], 1);
+        assert_eq!(e["time"], state["time"]);
+        assert_eq!(e["maneuver"], state["maneuvers"]);
+        let c = e["conditions"].as_array().unwrap();
+        let keys: Vec<&str> = c.iter().map(|c| c["key"].as_str().unwrap()).collect();
+        assert_eq!(keys, ["range", "bearing", "angleOff"]);
+        assert!(c.iter().all(|c| c["holds"] == true), "{e}");
+        assert_eq!(c[1]["unit"], "°");
+        assert_eq!(c[0]["label"], "range d");
+    }
+
+    #[wasm_bindgen_test]
+    fn a_draw_gives_each_player_a_closest_approach() {
+        let mut e = Engagement::new(cfg(json!({"seed": 3, "kGame": 5}))).unwrap();
+        let mut frames = e.snapshot().to_vec();
+        while e.outcome() == "ongoing" {
+            e.step(JsValue::from("hold"), JsValue::from("hold"))
+                .unwrap();
+            frames.extend(e.snapshot().to_vec());
+        }
+        assert_eq!(e.outcome(), "draw");
+        let f = js_sys::Float64Array::from(&frames[..]);
+        let x = rs(explain_outcome(f.into(), js(json!({"outcome": "draw", "kGame": 5}))).unwrap());
+        assert_eq!(
+            (x["kGame"].as_u64(), x["maneuver"].as_u64()),
+            (Some(5), Some(5))
+        );
+        let closest = x["closest"].as_array().unwrap();
+        assert_eq!(closest.len(), 2);
+        for a in closest {
+            assert!(a["held"].as_u64().unwrap() < 3);
+            assert_eq!(a["conditions"].as_array().unwrap().len(), 3);
+        }
+    }
+
+    #[wasm_bindgen_test]
+    fn bad_arguments_name_their_path() {
+        let ok = || js_sys::Float64Array::new_with_length(9);
+        let cases: Vec<(Result<JsValue, JsValue>, &str)> = vec![
+            (
+                frame_geometry(JsValue::from(3), None).map(Into::into),
+                "frames",
+            ),
+            (
+                frame_geometry(js_sys::Float64Array::new_with_length(10).into(), None)
+                    .map(Into::into),
+                "frames",
+            ),
+            (
+                frame_geometry(
+                    ok().into(),
+                    Some(wasm_bindgen::JsCast::unchecked_into(js(
+                        json!({"dMax": -1}),
+                    ))),
+                )
+                .map(Into::into),
+                "winSet.dMax",
+            ),
+            (
+                frame_geometry(
+                    ok().into(),
+                    Some(wasm_bindgen::JsCast::unchecked_into(js(json!({"dmax": 1})))),
+                )
+                .map(Into::into),
+                "winSet",
+            ),
+            // A missing field is the object's (serde names the field in the rule).
+            (explain_outcome(ok().into(), js(json!({}))), "options"),
+            (
+                explain_outcome(ok().into(), js(json!({"outcome": "won"}))),
+                "outcome",
+            ),
+            (
+                explain_outcome(ok().into(), js(json!({"outcome": "draw", "kGame": 0}))),
+                "kGame",
+            ),
+            (
+                explain_outcome(
+                    ok().into(),
+                    js(json!({"outcome": "draw", "aircraft": {"dt": 0}})),
+                ),
+                "aircraft.dt",
+            ),
+            (
+                explain_outcome(
+                    js_sys::Float64Array::new_with_length(0).into(),
+                    js(json!({"outcome": "draw"})),
+                ),
+                "frames",
+            ),
+        ];
+        for (k, (r, path)) in cases.into_iter().enumerate() {
+            let e = r.expect_err(&format!("case {k} must fail"));
+            assert!(
+                path_of(&e).starts_with(path),
+                "case {k}: {} vs {path}",
+                path_of(&e)
+            );
+        }
+        let mut nan = [0.0; 18];
+        nan[12] = f64::NAN;
+        let e = frame_geometry(js_sys::Float64Array::from(&nan[..]).into(), None).unwrap_err();
+        assert_eq!(path_of(&e), "frames[12]");
+    }
+}

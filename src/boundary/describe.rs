@@ -49,6 +49,11 @@ pub struct Description {
     pub start: Vec<FieldInfo>,
     /// The win set (`rules.winSet`).
     pub win_set: Vec<FieldInfo>,
+    /// Numbers per frame of `frameGeometry()`: `t, range, bearing1, angleOff1,
+    /// bearing2, angleOff2, inWinSet1, inWinSet2`.
+    pub geometry_stride: usize,
+    /// The three win conditions, in the order `explainOutcome()` gives them.
+    pub win_conditions: Vec<ConditionInfo>,
     /// Reward shaping (`rules.shaping`).
     pub shaping: Vec<FieldInfo>,
     /// When wins are checked (`rules.check`).
@@ -170,6 +175,23 @@ pub struct FieldInfo {
     pub default: f64,
     /// One line of help.
     pub help: &'static str,
+}
+
+/// One of the three win conditions of a win set.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ConditionInfo {
+    /// `range`, `bearing` or `angleOff`.
+    pub key: &'static str,
+    /// Its name in words with its symbol (`bearing ψ`).
+    pub label: &'static str,
+    /// The core's unit (`m` or `rad`).
+    pub unit: &'static str,
+    /// True for an angle (a page may show degrees).
+    pub angle: bool,
+    /// The keys of the `winSet` fields it is measured against (strict limits).
+    pub limits: Vec<&'static str>,
 }
 
 /// The paper's presets.
@@ -756,6 +778,17 @@ pub fn describe() -> Description {
                 "The win needs the angle-off (the difference of headings) below this (the paper's 60 deg); with the bearing limit at most 180 deg.",
             ),
         ],
+        geometry_stride: crate::explain::GEOMETRY_STRIDE,
+        win_conditions: crate::explain::CONDITIONS
+            .iter()
+            .map(|&(key, label, limits)| ConditionInfo {
+                key,
+                label,
+                unit: if key == "range" { "m" } else { "rad" },
+                angle: key != "range",
+                limits: limits.to_vec(),
+            })
+            .collect(),
         shaping: vec![
             field(
                 "weight",

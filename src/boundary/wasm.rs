@@ -353,6 +353,10 @@ extern "C" {
     #[wasm_bindgen(typescript_type = "(() => void)")]
     pub type HeartbeatArg;
 
+    /// An optional win set, typed in the declarations.
+    #[wasm_bindgen(typescript_type = "WinSet")]
+    pub type WinSetArg;
+
     /// Optional matrix-search options, typed in the declarations.
     #[wasm_bindgen(typescript_type = "MatrixSearchOptions")]
     pub type MatrixSearchOptionsArg;
@@ -588,6 +592,62 @@ pub use super::describe::SNAPSHOT_STRIDE;
 #[wasm_bindgen(js_name = snapshotStride)]
 pub fn snapshot_stride() -> u32 {
     SNAPSHOT_STRIDE as u32
+}
+
+/// A trajectory's frames from JS: a `Float64Array` laid out as `Engagement.snapshot()`,
+/// its size checked before it is copied.
+fn frames_of(v: &JsValue) -> Result<Vec<f64>, JsValue> {
+    use crate::explain::MAX_FRAMES;
+    let a = v.dyn_ref::<js_sys::Float64Array>().ok_or_else(|| {
+        fail(
+            "frames",
+            &format!("must be a Float64Array (got {})", type_name(v)),
+        )
+    })?;
+    let n = a.length() as usize;
+    if n > MAX_FRAMES * SNAPSHOT_STRIDE {
+        return Err(fail(
+            "frames",
+            &format!(
+                "at most {MAX_FRAMES} frames a call (got {}): pass a slice",
+                n / SNAPSHOT_STRIDE
+            ),
+        ));
+    }
+    Ok(a.to_vec())
+}
+
+/// The relative geometry of every frame of `frames` (layout of
+/// `Engagement.snapshot()`): [`crate::explain::GEOMETRY_STRIDE`] = 8 numbers per frame,
+/// `t, range, bearing1, angleOff1, bearing2, angleOff2, inWinSet1, inWinSet2` (s, m,
+/// rad; bearing and angle-off as aircraft k sees the other; the flags 0 or 1 under
+/// `winSet`, the paper's by default), computed as the game checks its win sets.
+#[wasm_bindgen(js_name = frameGeometry)]
+pub fn frame_geometry(
+    #[wasm_bindgen(unchecked_param_type = "Float64Array")] frames: JsValue,
+    #[wasm_bindgen(js_name = "winSet")] win_set: Option<WinSetArg>,
+) -> Result<js_sys::Float64Array, JsValue> {
+    let frames = frames_of(&frames)?;
+    let win_set: Option<crate::rules::WinSet> = from_js("winSet", given(win_set))?;
+    let win_set = win_set.unwrap_or_default();
+    let g = crate::explain::frame_geometry(&frames, &win_set).map_err(js_err)?;
+    Ok(js_sys::Float64Array::from(&g[..]))
+}
+
+/// Why the game of `frames` (layout of `Engagement.snapshot()`, from the start to the
+/// end) ended: `{ outcome, winner, time, maneuver, kGame, conditions, closest }`. For a
+/// win, `conditions` are the winner's range, bearing and angle-off at the end with
+/// their limits (angles in degrees); for a draw or a game still on, `closest` is each
+/// player's closest approach to a win (docs/model.md, "Why it ended"). `options`:
+/// `{ outcome, winSet?, kGame?, check?, aircraft? }`.
+#[wasm_bindgen(js_name = explainOutcome, unchecked_return_type = "Explanation")]
+pub fn explain_outcome(
+    #[wasm_bindgen(unchecked_param_type = "Float64Array")] frames: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ExplainOptions")] options: JsValue,
+) -> Result<JsValue, JsValue> {
+    let frames = frames_of(&frames)?;
+    let options: crate::explain::ExplainOptions = from_js("options", options)?;
+    to_js(&crate::explain::explain_outcome(&frames, &options).map_err(js_err)?)
 }
 
 /// The canonical name of a tactic (`"smcts-m:policy=rm,iterations=500"` and the like),

@@ -2,6 +2,7 @@
 //! studies.
 
 pub mod engagement;
+pub mod explain;
 pub mod runner;
 pub mod study;
 pub mod tactics;

@@ -66,6 +66,23 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     return r;
   })();
   const study = { case: 'I', games: 4 };
+  const frames = (() => {
+    const e = new wasm.Engagement({ seed: 4 });
+    e.step('left', 'right');
+    const f = e.snapshot();
+    e.free();
+    return f;
+  })();
+  // Hostile frames: wrong lengths, NaN, infinities, huge numbers, time going back,
+  // other typed arrays.
+  const badFrames = [
+    new Float64Array(8), new Float64Array(9).fill(NaN), new Float64Array(18).fill(1e308),
+    Float64Array.from([1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0, 0]),
+    Float64Array.from([0, 1e12, -1e12, 1e3, -1e3, -1e12, 1e12, -1e3, 1e3]),
+    Float64Array.from([0, 0, 0, 0, 0, 0, 0, 0, 0]), new Float32Array(9), new Int8Array(9),
+    new Float64Array(new SharedArrayBuffer(72)),
+  ];
+  values.push(...badFrames);
   // Each entry point with the hostile value in each argument position in turn (the
   // others valid), plus every argument hostile at once.
   const entries = [
@@ -86,6 +103,9 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['randomSeed', () => wasm.randomSeed(), []],
     ['parseTactic', (a) => wasm.parseTactic(a[0]), ['smcts-m']],
     ['isDogfightError', (a) => wasm.isDogfightError(a[0]), [new Error('x')]],
+    ['frameGeometry', (a) => wasm.frameGeometry(a[0], a[1]), [frames, { dMax: 2 }]],
+    ['explainOutcome', (a) => wasm.explainOutcome(a[0], a[1]), [frames, { outcome: 'draw', kGame: 1, check: 'decision' }]],
+    ['explainOutcome (win)', (a) => wasm.explainOutcome(a[0], a[1]), [frames, { outcome: 'win2', winSet: { dMax: 9 }, aircraft: { dt: 0.05 } }]],
   ];
   const methods = [
     ['state', (e, a) => e.state(), []],
