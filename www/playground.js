@@ -18,6 +18,7 @@ import { bindHuman } from './human-view.js';
 import { bindSetup } from './setup-view.js';
 import { bindStudy } from './study-view.js';
 import { bindTimeline } from './timeline-view.js';
+import { bindEvalChart } from './eval-chart-view.js';
 import { bindKeys } from './keys.js';
 import { byId, partOf } from './dom.js';
 
@@ -68,6 +69,7 @@ export class Playground {
       bindHuman(container, session, { signal }),
       bindStudy(container, session, { signal }),
       bindTimeline(container, session, { arena: this.arena, signal }),
+      bindEvalChart(container, session, { signal }),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.

@@ -16,8 +16,18 @@ const DESK = { width: 1440, height: 900 };
 const PHONE = { width: 390, height: 844 };
 /// MG against MG for 8 maneuvers from a seed: over in a second at full speed.
 const SHORT = 'p1=mg&p2=mg&seed=3&k=8';
-/// A long game (MG against SMCTS-M with a small budget: the chart gets root values).
-const LONG = 'p1=smcts-m:iterations=300&p2=mg&seed=5';
+/// A long game, SMCTS-M with a small budget against MG (the chart gets root values):
+/// with one worker per search, blue wins at about 63 s.
+const LONG = 'p1=smcts-m:iterations=200&p2=mg&seed=21';
+
+/// Opens the page at `hash` in `viewport`, one worker per search (a game that does not
+/// depend on the machine's core count).
+async function openAt(hash, viewport) {
+  const s = await env.open(`#${hash}`, { viewport });
+  await s.ready();
+  await s.evaluate(() => { window.dogfight.session.searchWorkers = 1; });
+  return s;
+}
 
 /// What the page shows: the shown time, the aircraft there (dogfight.shown()), the
 /// slider's value and range, the status line and whether Play is pressed.
@@ -157,3 +167,66 @@ test('the timeline on a phone', { timeout: 60_000 }, async () => {
   assert.ok(box && box.x >= 0 && box.x + box.width <= PHONE.width, 'the slider fits the phone');
   s.assertClean();
 });
+
+/// The chart's data attributes and text alternative.
+function chart(s) {
+  return s.evaluate(() => {
+    const c = document.querySelector('[data-testid="eval-chart"]');
+    return c && {
+      tag: c.tagName,
+      role: c.getAttribute('role'),
+      label: c.getAttribute('aria-label') ?? '',
+      points: Number(c.dataset.points),
+      values: Number(c.dataset.values),
+      limits: c.dataset.limits,
+      box: c.getBoundingClientRect().toJSON(),
+      legend: document.querySelector('#eval-legend')?.textContent ?? '',
+    };
+  });
+}
+
+test('the evaluation chart: the win set limits, series that grow while playing, root values, a click seeks', { timeout: 120_000 }, async () => {
+  const s = await openAt(LONG, DESK);
+  const c0 = await chart(s);
+  assert.ok(c0, 'the chart is on the page');
+  assert.equal(c0.tag, 'CANVAS');
+  assert.equal(c0.role, 'img');
+  assert.equal(c0.limits, '3,30,60', 'the limits drawn are the setup\'s win set (m, deg)');
+  assert.match(c0.label, /range under 3\.00 m, bearing under 30°, angle-off under 60°/, 'a text alternative');
+  assert.match(c0.legend, /bearing ψ/);
+  assert.match(c0.legend, /angle-off φ/);
+  await s.evaluate(() => { window.dogfight.session.speed = 4; });
+  await s.byTestId('play').click();
+  await s.waitFor(() => window.dogfight.session.shownTime > 1.5, undefined, { what: 'shown time past 1.5 s' });
+  const c1 = await chart(s);
+  await s.waitFor((n) => Number(document.querySelector('[data-testid="eval-chart"]').dataset.points) > n + 20, c1.points, { what: 'more points' });
+  const c2 = await chart(s);
+  assert.ok(c2.points > c1.points && c1.points > c0.points, `the series grow while playing (${c0.points}, ${c1.points}, ${c2.points})`);
+  assert.ok(c2.values > 0, 'the search\'s root values are drawn');
+  // A click at a quarter of the chart's width seeks (the time axis is the whole width
+  // less its margins, so only roughly a quarter of it).
+  const axisEndBefore = await s.evaluate(() => window.dogfight.session.flownTime);
+  await s.byTestId('eval-chart').click({ position: { x: c2.box.width * 0.3, y: c2.box.height / 2 } });
+  const at = await shown(s);
+  assert.equal(at.playing, false, 'a click on the chart pauses');
+  assert.ok(at.t > 0 && at.t < axisEndBefore + 10, `the click seeks (t = ${at.t})`);
+  assert.ok(Math.abs(at.value - at.t) < 1e-9, 'the slider follows');
+  s.assertClean();
+});
+
+for (const [name, viewport] of [['desk', DESK], ['phone', PHONE]]) {
+  test(`the evaluation chart of a finished long game (${name})`, { timeout: 120_000 }, async () => {
+    const s = await openAt(LONG, viewport);
+    await playToEnd(s, 90_000);
+    const c = await chart(s);
+    const flown = await s.evaluate(() => window.dogfight.session.flownTime);
+    assert.ok(flown > 20, `a long game (${flown} s)`);
+    assert.ok(c.points > 20 * 20 && c.values > 20, `the whole game is charted (${c.points} points, ${c.values} values)`);
+    assert.ok(c.box.x >= 0 && c.box.x + c.box.width <= viewport.width, 'the chart fits the width');
+    await drag(s, Math.round(flown * 0.6));
+    await s.byTestId('eval-chart').scrollIntoViewIfNeeded();
+    await s.page.waitForTimeout(100);
+    await s.screenshot(`eval-chart-${name}`);
+    s.assertClean();
+  });
+}
