@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The browser playground's end-to-end tests: headless Debian chromium driven by
 # playwright-core against www/ served on 127.0.0.1. Installs what it needs only when it
-# is missing (chromium from Debian, playwright-core at one pinned version), rebuilds the
+# is missing (chromium from Debian, playwright-core and axe-core at pinned versions), rebuilds the
 # wasm web package when its sources are newer, builds the native CLI (the studies are
 # compared with it), then runs tests/e2e/ under one global time bound.
 #
@@ -16,6 +16,8 @@ cd "$(dirname "$0")/.."
 # needs Node >= 20. Only the driver is installed: it downloads no browser by itself, and
 # the harness always launches /usr/bin/chromium.
 PLAYWRIGHT_VERSION=1.66.0
+# axe-core checks the pages' accessibility (tests/e2e/look.test.mjs injects axe.min.js).
+AXE_VERSION=4.14.1
 TOOLS=target/e2e-tools
 TIME_BOUND=${E2E_TIME_BOUND:-900}
 
@@ -35,12 +37,14 @@ fi
 # The Debian wrapper script prints a harmless shell warning on some machines; keep the version line.
 echo "chromium: $(/usr/bin/chromium --version 2>/dev/null | grep -i chromium | head -1)"
 
-installed_pw=$(node -p "require('./$TOOLS/node_modules/playwright-core/package.json').version" 2>/dev/null || true)
-if [ "$installed_pw" != "$PLAYWRIGHT_VERSION" ]; then
-  step "installing playwright-core $PLAYWRIGHT_VERSION into $TOOLS"
-  PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$TOOLS" "playwright-core@$PLAYWRIGHT_VERSION"
+installed() { node -p "require('./$TOOLS/node_modules/$1/package.json').version" 2>/dev/null || true; }
+# Both in one npm command: installing one alone would prune the other from $TOOLS.
+if [ "$(installed playwright-core)" != "$PLAYWRIGHT_VERSION" ] || [ "$(installed axe-core)" != "$AXE_VERSION" ]; then
+  step "installing playwright-core $PLAYWRIGHT_VERSION and axe-core $AXE_VERSION into $TOOLS"
+  PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$TOOLS" \
+    "playwright-core@$PLAYWRIGHT_VERSION" "axe-core@$AXE_VERSION"
 fi
-echo "playwright-core: $PLAYWRIGHT_VERSION"
+echo "playwright-core: $PLAYWRIGHT_VERSION, axe-core: $AXE_VERSION"
 
 # The wasm web package in www/pkg (tools.sh installs wasm-pack and wasm-bindgen when
 # missing and rebuilds only when a source is newer).

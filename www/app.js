@@ -6,6 +6,7 @@
 import { loadWasm, acquirePool } from './runtime.js';
 import { Playground } from './playground.js';
 import { byId } from './dom.js';
+import { bindFirstVisitHint } from './first-hint.js';
 
 async function main() {
   const { wasm } = await loadWasm();
@@ -30,6 +31,7 @@ async function main() {
       },
     },
   });
+  bindFirstVisitHint(byId(document, 'playground'), pg.session);
   window.addEventListener('hashchange', () => pg.session.applySetupString(location.hash));
   await pool.ready;
   return pg;

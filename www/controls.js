@@ -50,7 +50,12 @@ export const CONTROLS_CSS_CLASSES = Object.freeze({
   control: 'sc-control',
   unit: 'sc-unit',
   error: 'sc-error',
-  help: 'sc-visually-hidden',
+  help: 'sc-help',
+  visuallyHidden: 'sc-visually-hidden',
+  advanced: 'sc-advanced',
+  advancedToggle: 'sc-advanced-toggle',
+  basic: 'sc-basic',
+  typedStart: 'sc-typed-start',
   search: 'sc-search',
   group: 'sc-group',
   button: 'sc-button',
@@ -120,9 +125,11 @@ function caseHelp(model, name) {
  *   the core's verdict on a changed setup: its refusal placed on a field (a hash key,
  *   and for a tactic the option), or null
  * @param {(setup: import('./setup.js').Setup, errors: Array<{key: string, value: string, message: string}>) => void} [o.onChange]
- * @returns {{ showErrors(errors: Array<{ key: string, option?: string | null, value?: string, message: string }>): void, update(setup: import('./setup.js').Setup): void, destroy(): void, getSetup(): import('./setup.js').Setup }}
+ * @param {() => (ReadonlyArray<{ x: number, y: number, heading: number, bank: number }> | null)} [o.drawnStarts]
+ *   the starts drawn from the seed (rad), shown in the typed start fields while the setup has none
+ * @returns {{ showErrors(errors: Array<{ key: string, option?: string | null, value?: string, message: string }>): void, update(setup: import('./setup.js').Setup): void, refreshStarts(): void, destroy(): void, getSetup(): import('./setup.js').Setup }}
  */
-export function renderControls(container, setup, { model, check, onChange }) {
+export function renderControls(container, setup, { model, check, onChange, drawnStarts }) {
   const idp = `sc${++formCount}`;
   const abort = new AbortController();
   const on = (el, type, fn) => el.addEventListener(type, fn, { signal: abort.signal });
@@ -133,6 +140,8 @@ export function renderControls(container, setup, { model, check, onChange }) {
   const fromCore = new Set();
   /** The setup's own fields (not tactics): { key, input, err }. */
   const fields = [];
+  /** The typed parts of both starts: { key (`s1.x`), player, part, input, err }. */
+  const typedStarts = [];
   const fieldInfo = new Map(model.form.fields.map((f) => [f.key, f]));
   const tacticInfo = new Map(model.form.tactics.map((t) => [t.name, t]));
 
@@ -181,6 +190,8 @@ export function renderControls(container, setup, { model, check, onChange }) {
   }
 
   function showError(key, input, err, message, value) {
+    // A problem inside the collapsed Advanced part must not stay out of sight.
+    if (input.closest(`.${C.advanced}`)) setAdvanced(true);
     input.setAttribute('aria-invalid', 'true');
     err.textContent = message;
     pending.set(key, { key, value: String(value), message });
@@ -199,8 +210,11 @@ export function renderControls(container, setup, { model, check, onChange }) {
 
   /** The control of a pending key: a field (`roll1`), a tactic (`p1`) or an option (`p1.c`). */
   function controlOf(key) {
-    const f = fields.find((x) => x.key === key);
+    const f = fields.find((x) => x.key === key) ?? typedStarts.find((x) => x.key === key);
     if (f) return f;
+    // The core's refusal of a start goes next to that aircraft's first typed part.
+    const st = /^s([12])$/.exec(key);
+    if (st) return typedStarts.find((x) => x.player === Number(st[1])) ?? null;
     const m = /^p([12])(?:\.(.+))?$/.exec(key);
     if (!m) return null;
     const pl = players[Number(m[1])];
@@ -301,7 +315,7 @@ export function renderControls(container, setup, { model, check, onChange }) {
       cls: C.caseButton, text: name,
       attrs: { type: 'button', 'data-testid': `case-${name}`, title: help, 'aria-describedby': descId, 'aria-pressed': 'false' },
     });
-    cases.append(b, h('span', { cls: C.help, text: help, attrs: { id: descId } }));
+    cases.append(b, h('span', { cls: C.visuallyHidden, text: help, attrs: { id: descId } }));
     caseButtons[name] = b;
     on(b, 'click', () => {
       const next = model.presetSetup(name, current.seed);
@@ -312,6 +326,20 @@ export function renderControls(container, setup, { model, check, onChange }) {
     });
   }
   root.append(cases);
+
+  // ---- Advanced: the search options and the rules, collapsed so a beginner sees few controls
+  const advancedToggle = h('button', {
+    cls: `${C.button} ${C.advancedToggle}`, text: 'Advanced: search options and rules',
+    attrs: { type: 'button', 'aria-expanded': 'false', 'data-testid': 'advanced-toggle' },
+  });
+  root.append(advancedToggle);
+  /** @param {boolean} open */
+  function setAdvanced(open) {
+    advancedToggle.setAttribute('aria-expanded', String(open));
+    root.classList.toggle(C.basic, !open);
+  }
+  setAdvanced(false);
+  on(advancedToggle, 'click', () => setAdvanced(advancedToggle.getAttribute('aria-expanded') !== 'true'));
 
   // ---- both aircraft: tactic, search options, flight parameters
   const players = {};
@@ -324,7 +352,7 @@ export function renderControls(container, setup, { model, check, onChange }) {
     const kindNote = h('p', { cls: C.note, attrs: { 'aria-live': 'polite' } });
     fs.append(kindRow.el, kindNote);
 
-    const details = h('details', { cls: C.search }, h('summary', { text: 'Search options' }));
+    const details = h('details', { cls: `${C.search} ${C.advanced}` }, h('summary', { text: 'Search options' }));
     const opts = new Map();
     let budget = null;
     for (const o of model.form.options) {
@@ -454,7 +482,7 @@ export function renderControls(container, setup, { model, check, onChange }) {
   }
 
   // ---- rules
-  const rules = h('fieldset', { cls: `${C.fieldset} ${C.rules}` }, h('legend', { text: 'Rules' }));
+  const rules = h('fieldset', { cls: `${C.fieldset} ${C.rules} ${C.advanced}` }, h('legend', { text: 'Rules' }));
   for (const k of ['dmin', 'dmax', 'psi', 'phi', 'check', 'k', 'w']) setupField(k, rules);
   root.append(rules);
 
@@ -475,7 +503,64 @@ export function renderControls(container, setup, { model, check, onChange }) {
   const drawBtn = h('button', { cls: C.button, text: 'Draw from seed', attrs: { type: 'button', 'data-testid': 'draw-from-seed' } });
   custom.append(drawBtn);
   start.append(mode, custom);
+
+  // Typed starts (the keyboard's way to do what a drag does): x, y and heading per
+  // aircraft, with the description's labels, units and help; the bank is kept.
+  const parts = (model.description.start ?? []).filter((q) => q.key !== 'bank');
+  const typed = h('div', { cls: C.typedStart });
+  for (const p of /** @type {const} */ ([1, 2])) {
+    const fs = h('fieldset', { cls: `${C.fieldset} ${p === 1 ? C.aircraft1 : C.aircraft2}` },
+      h('legend', { text: p === 1 ? 'Blue start' : 'Red start' }));
+    for (const q of parts) {
+      const key = `s${p}.${q.key}`;
+      const input = numberInput(`start${p}-${q.key}`);
+      const unit = q.angle ? 'deg' : q.unit;
+      const r = row(key, q.label, input, { unit, help: q.help });
+      fs.append(r.el);
+      const t = { key, player: p, part: q.key, input, err: r.err };
+      typedStarts.push(t);
+      on(input, 'change', () => startTyped(t));
+    }
+    typed.append(fs);
+  }
+  start.append(typed);
   root.append(start);
+
+  /** Both starts (rad): the setup's, else the drawn ones; null when there are none yet. */
+  function startsNow() {
+    const drawn = drawnStarts?.() ?? null;
+    const pick = (p) => current[`start${p}`] ?? drawn?.[p - 1] ?? null;
+    const both = [pick(1), pick(2)];
+    return both[0] && both[1] ? both.map((a) => ({ x: a.x, y: a.y, heading: a.heading, bank: a.bank })) : null;
+  }
+
+  /**
+   * A typed part of a start: both starts become custom (the other one where it is),
+   * read by the model and then put to the core, as any other field.
+   * @param {{ key: string, player: 1 | 2, part: string, input: HTMLInputElement, err: HTMLElement }} t
+   */
+  function startTyped(t) {
+    for (const x of typedStarts.filter((y) => y.player === t.player)) clearError(x.key, x.input, x.err);
+    if (t.input.validity?.badInput || t.input.value.trim() === '') {
+      showError(t.key, t.input, t.err, `${t.key} is not allowed: must be a number`, t.input.value);
+      return;
+    }
+    const now = startsNow();
+    if (!now) return;
+    // Both starts become custom, the other one exactly where it is (as a drag does);
+    // the typed one is read by the model from its text, as a link's would be.
+    const base = cloneSetup(current);
+    base.start1 = now[0];
+    base.start2 = now[1];
+    const own = model.fieldText(base, `s${t.player}`).split(',');
+    own[{ x: 0, y: 1, heading: 2 }[t.part]] = t.input.value.trim();
+    const r = model.setField(base, `s${t.player}`, own.join(','));
+    if (r.error) {
+      showError(t.key, t.input, t.err, r.error.message, t.input.value);
+      return;
+    }
+    commit(r.setup, t.key, t.input.value);
+  }
 
   on(newSeed, 'click', () => {
     let seed = model.randomSeed();
@@ -491,18 +576,30 @@ export function renderControls(container, setup, { model, check, onChange }) {
   });
 
   function refreshStart() {
+    refreshTypedStarts();
     const s1 = current.start1;
     const s2 = current.start2;
     const isCustom = Boolean(s1 && s2);
     mode.textContent = isCustom
-      ? 'Custom starts (drag the aircraft on the canvas to move them).'
-      : 'Starts drawn from the seed (drag an aircraft on the canvas to set custom starts).';
+      ? 'Custom starts (drag the aircraft on the canvas, or type below, to move them).'
+      : 'Starts drawn from the seed (drag an aircraft on the canvas, or type a start below, to set custom starts).';
     custom.hidden = !isCustom;
     drawBtn.disabled = !isCustom;
     for (const [p, s] of /** @type {const} */ ([[1, s1], [2, s2]])) {
       readouts[p].textContent = s
         ? `x ${short(s.x)} m, y ${short(s.y)} m, heading ${short(s.heading * (180 / Math.PI), 1)}°, bank ${short(s.bank * (180 / Math.PI), 1)}°`
         : '';
+    }
+  }
+
+  /** The typed starts show the setup's starts, else the drawn ones (1 mm, 0.01 deg). */
+  function refreshTypedStarts() {
+    const now = startsNow();
+    for (const t of typedStarts) {
+      if (pending.has(t.key)) continue;
+      const a = now?.[t.player - 1];
+      const v = a ? (t.part === 'heading' ? a.heading * (180 / Math.PI) : a[t.part]) : NaN;
+      t.input.value = Number.isFinite(v) ? String(Number(v.toFixed(t.part === 'heading' ? 2 : 3))) : '';
     }
   }
 
@@ -565,6 +662,10 @@ export function renderControls(container, setup, { model, check, onChange }) {
       current = cloneSetup(next);
       clearCoreErrors();
       refresh(prev);
+    },
+    /** Shows the drawn starts again (a new engagement drew them). */
+    refreshStarts() {
+      refreshTypedStarts();
     },
     /** Removes the form and its listeners. */
     destroy() {

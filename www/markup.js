@@ -32,6 +32,7 @@ export const PLAYGROUND_HTML = `
       <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
     </div>
     <p class="setup-label" id="setup-label" aria-live="polite"></p>
+    <div class="legend" id="arena-legend" data-testid="arena-legend" role="group" aria-label="What the arena shows"></div>
 
     <section class="human" data-part="human" aria-labelledby="human-title">
       <h3 id="human-title">You vs the AI</h3>

@@ -907,7 +907,8 @@ export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, po
   const note = el('p', { class: 'mv-note', 'data-testid': 'matrix-note' });
 
   // Payoff table.
-  const tableWrap = el('div', { class: 'mv-table-wrap' });
+  // Focusable, so that a keyboard can scroll it when it is wider than a phone.
+  const tableWrap = el('div', { class: 'mv-table-wrap', tabindex: '0', role: 'group', 'aria-label': 'Payoff table' });
   const table = el('table', { class: 'mv-table', 'data-testid': 'matrix-table' });
   tableWrap.append(table);
 

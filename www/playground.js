@@ -18,6 +18,8 @@ import { bindHuman } from './human-view.js';
 import { bindSetup } from './setup-view.js';
 import { bindStudy } from './study-view.js';
 import { bindKeys } from './keys.js';
+import { bindLook } from './look-view.js';
+import { scrollBehavior } from './motion.js';
 import { byId, partOf } from './dom.js';
 
 /** The panels a widget may show (`data-part` in the markup). */
@@ -56,7 +58,7 @@ export class Playground {
     const offs = [
       session.on('decision', ({ player }) => insight.update(player, session.lastDecision[player - 1])),
       session.on('cleared', () => insight.clear()),
-      session.on('replaystart', () => byId(container, 'arena-section').scrollIntoView({ behavior: 'smooth', block: 'nearest' })),
+      session.on('replaystart', () => byId(container, 'arena-section').scrollIntoView({ behavior: scrollBehavior(), block: 'nearest' })),
     ];
     this.#views = [
       arenaView,
@@ -66,6 +68,7 @@ export class Playground {
       bindStatus(byId(container, 'status'), session),
       bindHuman(container, session, { signal }),
       bindStudy(container, session, { signal }),
+      bindLook(container, session),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
@@ -75,7 +78,7 @@ export class Playground {
       const target = id ? container.querySelector(`#${CSS.escape(id)}`) : null;
       if (target) {
         ev.preventDefault();
-        target.scrollIntoView({ behavior: 'smooth', block: 'start' });
+        target.scrollIntoView({ behavior: scrollBehavior(), block: 'start' });
       }
     }, { signal });
     session.applySetupString(setup);

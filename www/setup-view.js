@@ -8,6 +8,7 @@
 
 import { renderControls } from './controls.js';
 import { byId } from './dom.js';
+import { aircraftAtFrame } from './arena.js';
 
 const SKIPPED = 'Some of the setup could not be used (defaults kept for these):';
 
@@ -26,6 +27,8 @@ export function bindSetup(root, session) {
     // The core's verdict before a change is taken, so that a refusal is shown next to
     // its field rather than in the alert box.
     check: (setup) => session.verdict(setup),
+    // The starts the seed drew, for the typed start fields while the setup gives none.
+    drawnStarts: () => (session.frames?.length ? [aircraftAtFrame(session.frames, 0, 1), aircraftAtFrame(session.frames, 0, 2)] : null),
     onChange: (setup) => {
       fromForm = true;
       try {
@@ -67,6 +70,7 @@ export function bindSetup(root, session) {
       controls.showErrors(skipped);
       label.textContent = session.model.describeSetup(setup);
     }),
+    session.on('cleared', () => controls.refreshStarts()),
     session.on('setuperrors', ({ errors, title }) => {
       skipped = errors;
       controls.showErrors(errors);

@@ -25,8 +25,10 @@
 
 import { loadWasm, acquirePool, releasePool } from './runtime.js';
 import { Playground, PANELS } from './playground.js';
+import { nameLandmarks } from './look-view.js';
+import { reducedMotion, INSTANT_SPEED } from './motion.js';
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'look.css'].map((f) => new URL(f, import.meta.url).href);
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
@@ -133,6 +135,8 @@ export class SmctsDogfightElement extends HTMLElement {
         this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
       }])),
     });
+    // Several widgets on a page: each one's landmarks carry its own label.
+    nameLandmarks(container, this.getAttribute('aria-label') || this.#pg.session.model.describeSetup(this.#pg.session.setup));
     this.#layout();
     this.#speed();
     if (this.hasAttribute('autoplay')) this.#pg.session.play();
@@ -204,7 +208,8 @@ export class SmctsDogfightElement extends HTMLElement {
   #speed() {
     if (!this.#pg) return;
     const v = Number(this.getAttribute('speed'));
-    this.#pg.session.speed = Number.isFinite(v) && v > 0 ? Math.min(16, Math.max(0.25, v)) : 1;
+    // Reduced motion: no animation, whatever the attribute asks (motion.js).
+    this.#pg.session.speed = reducedMotion() ? INSTANT_SPEED : Number.isFinite(v) && v > 0 ? Math.min(16, Math.max(0.25, v)) : 1;
   }
 
   /** Resolves when the widget is up (wasm loaded, workers started). */

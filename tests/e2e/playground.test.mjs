@@ -810,6 +810,8 @@ test('13. the form shows the engine\'s own help texts, and a core refusal next t
   // d_min above d_max reads as a number but the core refuses the setup: its message
   // goes next to the field its path names (d_max), not into the alert box.
   const before = await setup(s);
+  // The rules sit in the Advanced part of the form, collapsed at first.
+  await s.byTestId('advanced-toggle').click();
   await setNumber(s, 'field-dmin', 5);
   const shown = await s.evaluate(() => {
     const q = (id) => document.querySelector(`[data-testid="${id}"]`);
