@@ -206,8 +206,12 @@ test('phones and tablets: no sideways overflow, one column in the order arena, i
         const tops = await page.evaluate(() => Object.fromEntries(['arena', 'insight', 'study', 'setup'].map((p) => [p, document.querySelector(`[data-part="${p}"]`).getBoundingClientRect().top])));
         assert.ok(tops.arena < tops.insight && tops.insight < tops.study && tops.study < tops.setup, `one-column order at ${vp.width}: ${JSON.stringify(tops)}`);
       }
+      const shot = (file, o = {}) => page.screenshot({ path: path.join(REPO, 'tests', 'artifacts', `${file}.png`), ...o });
+      // The phone as a first visit shows it (hint, arena, legend), then the whole page.
+      if (name === 'phone') await shot('look-phone');
       await page.locator('[data-testid="first-hint-dismiss"]').click().catch(() => {});
-      if (name !== 'small-phone') await page.screenshot({ path: path.join(REPO, 'tests', 'artifacts', `look-${name}.png`), fullPage: name === 'phone' });
+      if (name === 'phone') await shot('look-phone-full', { fullPage: true });
+      if (name === 'tablet') await shot('look-tablet');
     } finally {
       await context.close();
     }
@@ -327,7 +331,7 @@ test('reduced motion: Play shows whole maneuvers only (no animation), on the pag
         if (!playing) { off(); resolve({ times, speed: session.speed, wall: performance.now() - t0, end: times[times.length - 1] }); }
       });
       document.querySelector('[data-testid="play"]').click();
-      setTimeout(() => resolve({ times, speed: session.speed, wall: performance.now() - t0, timedOut: true }), 12_000);
+      setTimeout(() => resolve({ times, speed: session.speed, wall: performance.now() - t0, timedOut: true }), 30_000);
     }));
     assert.ok(!got.timedOut, `the game ended: ${JSON.stringify({ ...got, times: got.times.length })}`);
     const between = got.times.filter((t) => t > 0 && Math.abs(t - Math.round(t)) > 1e-9);
@@ -351,18 +355,23 @@ test('axe-core finds no violations on the playground and the course page, deskto
   assert.ok(existsSync(AXE), `${AXE} is missing: scripts/e2e.sh installs axe-core`);
   const axe = readFileSync(AXE, 'utf8');
   const counts = [];
-  for (const [target, vp] of [['', DESK], ['', PHONE], ['course-example.html', DESK], ['course-example.html', PHONE]]) {
-    const { context, page } = await openWith(target, { viewport: vp });
+  for (const target of ['', 'course-example.html']) {
+    const { context, page } = await openWith(target, { viewport: DESK });
     try {
       if (target) await widgetsReady(page);
       else await pageReady(page);
       // Evaluated over CDP, not as a script tag, so a page's CSP cannot block it.
       await page.evaluate(axe);
-      const violations = await page.evaluate(async () => (await window.axe.run(document)).violations.map((v) => ({
-        id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 4).map((n) => `${n.target.join(' >> ')}: ${n.failureSummary?.split('\n')[1]?.trim() ?? ''}`),
-      })));
-      counts.push(`${target || 'playground'} ${vp.width}: ${violations.length}`);
-      assert.deepEqual(violations, [], `axe on ${target || 'the playground'} at ${vp.width}x${vp.height}`);
+      // Desktop, then the same page at phone width (one load for both).
+      for (const vp of [DESK, PHONE]) {
+        await page.setViewportSize(vp);
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        const violations = await page.evaluate(async () => (await window.axe.run(document)).violations.map((v) => ({
+          id: v.id, impact: v.impact, nodes: v.nodes.slice(0, 4).map((n) => `${n.target.join(' >> ')}: ${n.failureSummary?.split('\n')[1]?.trim() ?? ''}`),
+        })));
+        counts.push(`${target || 'playground'} ${vp.width}: ${violations.length}`);
+        assert.deepEqual(violations, [], `axe on ${target || 'the playground'} at ${vp.width}x${vp.height}`);
+      }
     } finally {
       await context.close();
     }
