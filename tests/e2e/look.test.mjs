@@ -3,7 +3,8 @@
 /// (compared with the wasm's own description, not with copies), the Advanced toggle,
 /// the first-visit hint, no sideways overflow on phones, the one-column order, touch,
 /// typed starts, reduced motion, axe-core and keyboard-only use. Screenshots go to
-/// tests/artifacts/look-*.png, advanced-open-desk.png and course-phone.png.
+/// tests/artifacts/look-*.png (desk, phone, phone-full, tablet, focus-desk),
+/// advanced-open-desk.png and course-phone.png.
 ///
 /// The page under test is `$E2E_WWW` when set (an old copy, to see these tests fail).
 
@@ -393,6 +394,7 @@ test('keyboard only: Tab to Play and Enter starts a game; Tab to the study and E
   const toPlay = await tabTo('play');
   const focusRing = await s.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
   assert.notEqual(focusRing, 'none', 'Play shows a focus ring');
+  await s.screenshot('look-focus-desk');
   await page.keyboard.press('Enter');
   await waitManeuvers(s, 1);
   assert.equal(await s.byTestId('play').getAttribute('aria-pressed'), 'true', 'playing');
