@@ -7,6 +7,7 @@ import { loadWasm, acquirePool } from './runtime.js';
 import { Playground } from './playground.js';
 import { byId } from './dom.js';
 import { stateAt } from './arena.js';
+import { bindFirstVisitHint } from './first-hint.js';
 
 async function main() {
   const { wasm } = await loadWasm();
@@ -31,6 +32,7 @@ async function main() {
       },
     },
   });
+  bindFirstVisitHint(byId(document, 'playground'), pg.session);
   window.addEventListener('hashchange', () => pg.session.applySetupString(location.hash));
   await pool.ready;
   return pg;

@@ -48,6 +48,7 @@ export const PLAYGROUND_HTML = `
       <figcaption class="eval-legend" id="eval-legend"></figcaption>
     </figure>
     <p class="setup-label" id="setup-label" aria-live="polite"></p>
+    <div class="legend" id="arena-legend" data-testid="arena-legend" role="group" aria-label="What the arena shows"></div>
 
     <section class="human" data-part="human" aria-labelledby="human-title">
       <h3 id="human-title">You vs the AI</h3>

@@ -20,6 +20,8 @@ import { bindStudy } from './study-view.js';
 import { bindTimeline } from './timeline-view.js';
 import { bindEvalChart } from './eval-chart-view.js';
 import { bindKeys } from './keys.js';
+import { bindLook } from './look-view.js';
+import { scrollBehavior } from './motion.js';
 import { byId, partOf } from './dom.js';
 
 /** The panels a widget may show (`data-part` in the markup). */
@@ -58,7 +60,7 @@ export class Playground {
     const offs = [
       session.on('decision', ({ player }) => insight.update(player, session.lastDecision[player - 1])),
       session.on('cleared', () => insight.clear()),
-      session.on('replaystart', () => byId(container, 'arena-section').scrollIntoView({ behavior: 'smooth', block: 'nearest' })),
+      session.on('replaystart', () => byId(container, 'arena-section').scrollIntoView({ behavior: scrollBehavior(), block: 'nearest' })),
     ];
     this.#views = [
       arenaView,
@@ -70,6 +72,7 @@ export class Playground {
       bindStudy(container, session, { signal }),
       bindTimeline(container, session, { arena: this.arena, signal }),
       bindEvalChart(container, session, { signal }),
+      bindLook(container, session),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
@@ -79,7 +82,7 @@ export class Playground {
       const target = id ? container.querySelector(`#${CSS.escape(id)}`) : null;
       if (target) {
         ev.preventDefault();
-        target.scrollIntoView({ behavior: 'smooth', block: 'start' });
+        target.scrollIntoView({ behavior: scrollBehavior(), block: 'start' });
       }
     }, { signal });
     session.applySetupString(setup);
