@@ -79,6 +79,7 @@ export function bindEvalChart(root, session, { signal }) {
   let layout = null;
   let duration = 1;
   let label = '';
+  let labelled = -1;
   let raf = 0;
 
   const stride = () => Number(session.model.description.geometryStride);
@@ -108,10 +109,15 @@ export function bindEvalChart(root, session, { signal }) {
     const deg = (/** @type {number} */ r) => Number((r * 180 / Math.PI).toFixed(6));
     canvas.dataset.limits = [winSet.dMax, deg(winSet.bearingMax), deg(winSet.angleOffMax)].join(',');
     valueKey.hidden = shownValues.length === 0;
-    const text = describeEval(data);
-    if (text !== label) {
-      label = text;
-      canvas.setAttribute('aria-label', text);
+    // While playing, the text alternative follows once a maneuver, not every frame.
+    const maneuver = Math.floor(revealed / session.maneuverSeconds);
+    if (!session.isPlaying || maneuver !== labelled) {
+      labelled = maneuver;
+      const text = describeEval(data);
+      if (text !== label) {
+        label = text;
+        canvas.setAttribute('aria-label', text);
+      }
     }
   };
   const schedule = () => {

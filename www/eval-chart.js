@@ -159,20 +159,23 @@ export function drawEvalChart(canvas, d) {
   const rTop = Math.max(rangeMax, rTicks[rTicks.length - 1] ?? rangeMax);
   const yRange = (/** @type {number} */ v) => L.range.y + L.range.h * (1 - v / rTop);
   frame(ctx, theme, L.range, rTicks.map((v) => [yRange(v), `${v}`]));
-  limit(ctx, theme, L.range, yRange(d.winSet.dMax), `d < ${formatValue(d.winSet.dMax, 2)} m`);
-  if (d.winSet.dMin > 0) limit(ctx, theme, L.range, yRange(d.winSet.dMin), '');
+  limit(ctx, theme, L.range, yRange(d.winSet.dMax));
+  if (d.winSet.dMin > 0) limit(ctx, theme, L.range, yRange(d.winSet.dMin));
   series(ctx, d, GEOMETRY.range, xOf, yRange, L.range.w, theme.fg, []);
+  limitLabel(ctx, theme, L.range, yRange(d.winSet.dMax), `d < ${formatValue(d.winSet.dMax, 2)} m`);
   title(ctx, theme, L.range, 'range d (m)');
 
   // Angles panel: 0 to 180 degrees; bearing solid, angle-off dashed.
   const yAngle = (/** @type {number} */ rad) => L.angles.y + L.angles.h * (1 - (rad * DEG) / 180);
   frame(ctx, theme, L.angles, [0, 60, 120, 180].map((v) => [L.angles.y + L.angles.h * (1 - v / 180), `${v}°`]));
-  limit(ctx, theme, L.angles, yAngle(d.winSet.bearingMax), `ψ < ${formatValue(d.winSet.bearingMax * DEG, 0)}°`);
-  limit(ctx, theme, L.angles, yAngle(d.winSet.angleOffMax), `φ < ${formatValue(d.winSet.angleOffMax * DEG, 0)}°`);
+  limit(ctx, theme, L.angles, yAngle(d.winSet.bearingMax));
+  limit(ctx, theme, L.angles, yAngle(d.winSet.angleOffMax));
   for (const k of [0, 1]) {
     series(ctx, d, GEOMETRY.bearing[k], xOf, yAngle, L.angles.w, colour[k], []);
     series(ctx, d, GEOMETRY.angleOff[k], xOf, yAngle, L.angles.w, colour[k], [5, 3]);
   }
+  limitLabel(ctx, theme, L.angles, yAngle(d.winSet.bearingMax), `ψ < ${formatValue(d.winSet.bearingMax * DEG, 0)}°`);
+  limitLabel(ctx, theme, L.angles, yAngle(d.winSet.angleOffMax), `φ < ${formatValue(d.winSet.angleOffMax * DEG, 0)}°`);
   title(ctx, theme, L.angles, 'bearing ψ — angle-off φ - - (°)');
 
   // Root values: blue's value as each search saw it, 0.5 even.
@@ -250,14 +253,13 @@ function frame(ctx, theme, b, ticks) {
 }
 
 /**
- * A win set limit: a dashed line across the panel, labelled at its right end.
+ * A win set limit: a dashed line across the panel.
  * @param {CanvasRenderingContext2D} ctx
  * @param {ReturnType<typeof readTheme>} theme
  * @param {Box} b
  * @param {number} y
- * @param {string} label
  */
-function limit(ctx, theme, b, y, label) {
+function limit(ctx, theme, b, y) {
   if (!(y >= b.y - 0.5 && y <= b.y + b.h + 0.5)) return;
   ctx.strokeStyle = theme.muted;
   ctx.lineWidth = 1;
@@ -267,7 +269,18 @@ function limit(ctx, theme, b, y, label) {
   ctx.lineTo(b.x + b.w, y);
   ctx.stroke();
   ctx.setLineDash([]);
-  if (!label) return;
+}
+
+/**
+ * A limit's label at the right end of its line (drawn over the series).
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {ReturnType<typeof readTheme>} theme
+ * @param {Box} b
+ * @param {number} y
+ * @param {string} label
+ */
+function limitLabel(ctx, theme, b, y, label) {
+  if (!(y >= b.y - 0.5 && y <= b.y + b.h + 0.5)) return;
   const w = ctx.measureText(label).width;
   // Above the line when there is room, else below it.
   const top = y - b.y > 16 ? y - 15 : y + 2;

@@ -34,7 +34,7 @@ export const PLAYGROUND_HTML = `
     <div class="timeline" data-part="timeline">
       <label for="timeline">Time</label>
       <input type="range" id="timeline" data-testid="timeline" min="0" max="0" step="any" value="0" aria-describedby="timeline-keys">
-      <output id="timeline-time" for="timeline" data-testid="timeline-time">0.0 s</output>
+      <span class="timeline-time" id="timeline-time" data-testid="timeline-time" aria-hidden="true">0.0 s</span>
       <label class="inline">Trail
         <select id="trail" data-testid="trail">
           <option value="10">last 10 s</option>

@@ -11,7 +11,8 @@
  * Events (each with one detail object):
  * - `setupchange` `{ setup, text }`; `setuperrors` `{ errors, title }` (parts of a setup
  *   that could not be used, `errors` empty once they are gone); `error` `{ message }`;
- * - for the arena: `frames` `{ frames }`, `time` `{ t }`, `rules` `{ winSet }`, `ghosts`
+ * - for the arena: `frames` `{ frames }`, `time` `{ t }` (the shown time, animated or
+ *   sought), `rules` `{ winSet }`, `ghosts`
  *   `{ ghosts }` (the principal lines flown ahead), `highlight` `{ text }` (the banner,
  *   null for none), `editable` `{ editable }` (starts may be dragged), `fit`;
  * - `decision` `{ player, action, report, elapsedMs, workers, maneuver }` (the full

@@ -54,7 +54,9 @@ export function timelineText(t, end) {
 export function bindTimeline(root, session, { arena, signal }) {
   const on = listener(signal);
   const slider = byId(root, 'timeline', HTMLInputElement);
-  const out = byId(root, 'timeline-time', HTMLOutputElement);
+  // Not an <output>: that is a live region, and this changes at every animation frame
+  // (the slider's aria-valuetext says the same to screen readers).
+  const out = byId(root, 'timeline-time');
   const trail = byId(root, 'trail', HTMLSelectElement);
 
   const show = (/** @type {number} */ t) => {

@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { useBrowser } from './harness.mjs';
+import { useBrowser, ARTIFACTS } from './harness.mjs';
 import { pageHelpers, canvasDigest, runStudy } from './page.mjs';
 
 const env = useBrowser();
@@ -227,6 +227,15 @@ for (const [name, viewport] of [['desk', DESK], ['phone', PHONE]]) {
     await s.byTestId('eval-chart').scrollIntoViewIfNeeded();
     await s.page.waitForTimeout(100);
     await s.screenshot(`eval-chart-${name}`);
+    // The chart with its legend alone, at full size.
+    await s.page.locator('figure.eval').screenshot({ path: `${ARTIFACTS}/eval-chart-figure-${name}.png` });
+    // The trail choice: the last 10 s only draws less of the trails.
+    const all = await canvasDigest(s);
+    await s.byTestId('trail').selectOption('10');
+    await s.page.waitForTimeout(100);
+    assert.notEqual(await canvasDigest(s), all, 'the arena is drawn with shorter trails');
+    await s.byTestId('arena').scrollIntoViewIfNeeded();
+    await s.screenshot(`timeline-trail-${name}`);
     s.assertClean();
   });
 }
