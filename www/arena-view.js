@@ -14,11 +14,27 @@ import { Arena } from './arena.js';
  */
 export function bindArena(canvas, session) {
   const arena = new Arena(canvas, { onStartChange: (player, start) => session.setStart(player, start) });
+  // The ghost tracks fly on from the last maneuver flown: scrubbed back further than
+  // that (the timeline), they would start where the aircraft are not.
+  /** @type {Float64Array[]} */
+  let ghosts = [];
+  let live = true;
+  const showGhosts = (/** @type {number} */ t) => {
+    const now = t >= session.flownTime - session.maneuverSeconds - 1e-9;
+    if (now !== live) arena.setGhosts(now ? ghosts : []);
+    live = now;
+  };
   const offs = [
     session.on('frames', ({ frames }) => arena.setFrames(frames)),
-    session.on('time', ({ t }) => arena.setTime(t)),
+    session.on('time', ({ t }) => {
+      arena.setTime(t);
+      showGhosts(t);
+    }),
     session.on('rules', ({ winSet }) => arena.setRules(winSet)),
-    session.on('ghosts', ({ ghosts }) => arena.setGhosts(ghosts)),
+    session.on('ghosts', ({ ghosts: g }) => {
+      ghosts = g;
+      if (live) arena.setGhosts(g);
+    }),
     session.on('highlight', ({ text }) => arena.setHighlight(text)),
     session.on('editable', ({ editable }) => arena.setEditable(editable)),
     session.on('fit', () => arena.fit()),
