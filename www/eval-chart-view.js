@@ -38,7 +38,7 @@ const LEGEND = [
   ['label', 'range d'],
   ['label', 'bearing ψ: the other off my nose'],
   ['label dashed', 'angle-off φ: my heading off the other\'s'],
-  ['limit dashed', 'win set limits (shaded: a side has the other in its win set)'],
+  ['limit dashed', 'win set limits (shaded, marked ▼: a side has the other in its win set)'],
 ];
 
 /**
@@ -144,6 +144,8 @@ export function bindEvalChart(root, session, { signal }) {
   observer?.observe(canvas);
   const offs = [
     session.on('frames', schedule),
+    // Stopped: the text alternative catches up.
+    session.on('playing', schedule),
     session.on('time', ({ t }) => {
       revealed = Math.max(revealed, t);
       schedule();

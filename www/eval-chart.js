@@ -138,7 +138,6 @@ export function drawEvalChart(canvas, d) {
   for (const p of /** @type {const} */ ([1, 2])) {
     const o = GEOMETRY.inWinSet[p - 1];
     ctx.fillStyle = colour[p - 1];
-    ctx.globalAlpha = 0.16;
     let from = -1;
     for (let i = 0; i <= d.count; i++) {
       const on = i < d.count && d.geometry[i * d.stride + o] > 0;
@@ -146,7 +145,16 @@ export function drawEvalChart(canvas, d) {
       if (!on && from >= 0) {
         const x0 = xOf(d.geometry[from * d.stride]);
         const x1 = xOf(d.geometry[(i - 1) * d.stride]);
-        ctx.fillRect(x0, L.range.y, Math.max(2, x1 - x0), L.bottom - L.range.y);
+        ctx.globalAlpha = 0.16;
+        ctx.fillRect(x0, L.range.y, Math.max(3, x1 - x0), L.bottom - L.range.y);
+        // A mark on top: a span of a few substeps is narrow.
+        ctx.globalAlpha = 1;
+        ctx.beginPath();
+        ctx.moveTo(x0 - 5, L.range.y);
+        ctx.lineTo(x0 + 5, L.range.y);
+        ctx.lineTo(x0, L.range.y + 8);
+        ctx.closePath();
+        ctx.fill();
         from = -1;
       }
     }

@@ -239,3 +239,25 @@ for (const [name, viewport] of [['desk', DESK], ['phone', PHONE]]) {
     s.assertClean();
   });
 }
+
+test('the chart of a won game marks the win set only once it is shown', { timeout: 120_000 }, async () => {
+  // MG against MG from seed 10: red wins at about 64 s (MG does not search: the game
+  // is the same on every machine).
+  const s = await openAt('p1=mg&p2=mg&seed=10', DESK);
+  await playToEnd(s, 90_000);
+  const end = await chart(s);
+  const outcome = await s.evaluate(() => window.dogfight.state());
+  assert.equal(outcome.outcome, 'win2', 'red wins');
+  assert.match(end.label, /Red had the other in its win set at \d+\.\d\d s/, end.label);
+  await s.page.locator('figure.eval').screenshot({ path: `${ARTIFACTS}/eval-chart-win-desk.png` });
+  // A new game of the same setup, shown only to 30 s: nothing of the win yet.
+  await s.byTestId('reset').click();
+  await s.evaluate(() => { window.dogfight.session.speed = 1000; });
+  await s.byTestId('play').click();
+  await s.waitFor(() => window.dogfight.session.flownTime > 31, undefined, { timeout: 60_000, what: 'flown past 31 s' });
+  await drag(s, 30);
+  const early = await chart(s);
+  assert.doesNotMatch(early.label, /win set at/, `not yet shown: ${early.label}`);
+  assert.ok(early.points < end.points, 'fewer points drawn');
+  s.assertClean();
+});
