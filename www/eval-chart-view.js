@@ -38,7 +38,7 @@ const LEGEND = [
   ['label', 'range d'],
   ['label', 'bearing ψ: the other off my nose'],
   ['label dashed', 'angle-off φ: my heading off the other\'s'],
-  ['limit dashed', 'win set limits (shaded: a side has the other in its win set)'],
+  ['limit dashed', 'win set limits (shaded, marked ▼: a side has the other in its win set)'],
 ];
 
 /**
@@ -79,6 +79,7 @@ export function bindEvalChart(root, session, { signal }) {
   let layout = null;
   let duration = 1;
   let label = '';
+  let labelled = -1;
   let raf = 0;
 
   const stride = () => Number(session.model.description.geometryStride);
@@ -108,10 +109,15 @@ export function bindEvalChart(root, session, { signal }) {
     const deg = (/** @type {number} */ r) => Number((r * 180 / Math.PI).toFixed(6));
     canvas.dataset.limits = [winSet.dMax, deg(winSet.bearingMax), deg(winSet.angleOffMax)].join(',');
     valueKey.hidden = shownValues.length === 0;
-    const text = describeEval(data);
-    if (text !== label) {
-      label = text;
-      canvas.setAttribute('aria-label', text);
+    // While playing, the text alternative follows once a maneuver, not every frame.
+    const maneuver = Math.floor(revealed / session.maneuverSeconds);
+    if (!session.isPlaying || maneuver !== labelled) {
+      labelled = maneuver;
+      const text = describeEval(data);
+      if (text !== label) {
+        label = text;
+        canvas.setAttribute('aria-label', text);
+      }
     }
   };
   const schedule = () => {
@@ -138,6 +144,8 @@ export function bindEvalChart(root, session, { signal }) {
   observer?.observe(canvas);
   const offs = [
     session.on('frames', schedule),
+    // Stopped: the text alternative catches up.
+    session.on('playing', schedule),
     session.on('time', ({ t }) => {
       revealed = Math.max(revealed, t);
       schedule();
