@@ -1,8 +1,8 @@
 // @ts-check
 /**
  * The arena canvas (arena.js) showing a session: its frames, the shown time, the
- * win set's cones, the ghost tracks of the principal lines, the outcome banner; a drag
- * of a start goes back to the session.
+ * win set's cones, the ghost tracks of the principal lines, the outcome banner, YOU on
+ * the aircraft a person flies; a drag of a start goes back to the session.
  */
 
 import { Arena } from './arena.js';
@@ -22,6 +22,8 @@ export function bindArena(canvas, session) {
     session.on('highlight', ({ text }) => arena.setHighlight(text)),
     session.on('editable', ({ editable }) => arena.setEditable(editable)),
     session.on('fit', () => arena.fit()),
+    // The person's aircraft is marked while they fly it (not in a replay).
+    session.on('change', () => arena.setYou(session.replayed ? 0 : session.human.side)),
   ];
   return {
     arena,

@@ -452,6 +452,8 @@ export class Arena {
   #editable = false;
   /** @type {string | null} */
   #highlight = null;
+  /** The aircraft a person flies (1 or 2), marked YOU; 0 for nobody. */
+  #you = 0;
   /** @type {View} */
   #view = { scale: 40, ox: 0, oy: 0 };
   #cssW = 0;
@@ -616,6 +618,17 @@ export class Arena {
     const v = text ? String(text) : null;
     if (v === this.#highlight) return;
     this.#highlight = v;
+    this.#requestDraw();
+  }
+
+  /**
+   * Marks the aircraft a person flies with "YOU" (1 or 2; 0 for nobody).
+   * @param {0 | 1 | 2} player
+   */
+  setYou(player) {
+    const v = player === 1 || player === 2 ? player : 0;
+    if (v === this.#you) return;
+    this.#you = v;
     this.#requestDraw();
   }
 
@@ -1064,6 +1077,7 @@ export class Arena {
         this.#drawAircraft(cur.aircraft[k], colour[k], col);
         if (this.#editable && start) this.#drawHandle(start[k], colour[k], col);
       }
+      if (this.#you) this.#drawYou(cur.aircraft[this.#you - 1], colour[this.#you - 1], col);
       this.#drawReadout(cur, winning, colour, col);
     } else {
       this.#drawGhosts(colour);
@@ -1188,6 +1202,10 @@ export class Arena {
     });
     const [lx, ly] = rangeLabelPos(pts[0], pts[1]);
     boxes.push([lx - 26, ly - 8, lx + 26, ly + 8]);
+    if (this.#you) {
+      const [yx, yy] = youLabelPos(pts[this.#you - 1]);
+      boxes.push([yx - 16, yy - 8, yx + 16, yy + 8]);
+    }
     return boxes;
   }
 
@@ -1318,6 +1336,17 @@ export class Arena {
       haloText(ctx, tag, tx, ty, colour, col.bg);
       ctx.textAlign = 'start';
     }
+  }
+
+  /** "YOU" above the aircraft a person flies, so that they find it at a glance. */
+  #drawYou(a, colour, col) {
+    const ctx = this.#context;
+    const [x, y] = youLabelPos(worldToScreen(this.#view, a.x, a.y));
+    ctx.font = `700 ${FONT}`;
+    ctx.textBaseline = 'middle';
+    ctx.textAlign = 'center';
+    haloText(ctx, 'YOU', x, y, colour, col.bg);
+    ctx.textAlign = 'start';
   }
 
   /**
@@ -1525,6 +1554,11 @@ function arrow(ctx, x0, y0, x1, y1) {
   ctx.lineTo(x1 - 6 * Math.cos(a + 0.45), y1 - 6 * Math.sin(a + 0.45));
   ctx.closePath();
   ctx.fill();
+}
+
+/** Above the glyph: clear of its wings whatever the heading. */
+function youLabelPos([sx, sy]) {
+  return [sx, sy - 24];
 }
 
 function bankTagPos(sx, sy, heading) {

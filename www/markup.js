@@ -31,11 +31,19 @@ export const PLAYGROUND_HTML = `
     <div class="arena-wrap">
       <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
     </div>
-    <p class="setup-label" id="setup-label" aria-live="polite"></p>
-
     <section class="human" data-part="human" aria-labelledby="human-title">
-      <h3 id="human-title">You vs the AI</h3>
+      <div class="human-moves" id="human-moves" hidden>
+        <div class="human-buttons" role="group" aria-label="Your maneuver">
+          <button type="button" id="human-left" data-testid="human-left" aria-keyshortcuts="ArrowLeft a" disabled>◀ Left <kbd>A</kbd></button>
+          <button type="button" id="human-hold" data-testid="human-hold" aria-keyshortcuts="ArrowDown s" disabled>Hold <kbd>S</kbd></button>
+          <button type="button" id="human-right" data-testid="human-right" aria-keyshortcuts="ArrowRight d" disabled>Right ▶ <kbd>D</kbd></button>
+        </div>
+        <p class="human-prompt" id="human-prompt" data-testid="human-prompt" hidden></p>
+        <p class="human-result" id="human-result" data-testid="human-result" hidden></p>
+        <p class="human-advice" id="human-advice" data-testid="human-advice" hidden></p>
+      </div>
       <div class="human-row">
+        <h3 id="human-title">You vs the AI</h3>
         <label class="inline">Fly
           <select id="human-side" data-testid="human-side">
             <option value="none" selected>nobody (watch)</option>
@@ -49,15 +57,11 @@ export const PLAYGROUND_HTML = `
             <option value="realtime">real time (1 maneuver / s)</option>
           </select>
         </label>
-        <div class="human-buttons" role="group" aria-label="Your maneuver">
-          <button type="button" id="human-left" data-testid="human-left" aria-keyshortcuts="ArrowLeft a" disabled>◀ Left <kbd>A</kbd></button>
-          <button type="button" id="human-hold" data-testid="human-hold" aria-keyshortcuts="ArrowDown s" disabled>Hold <kbd>S</kbd></button>
-          <button type="button" id="human-right" data-testid="human-right" aria-keyshortcuts="ArrowRight d" disabled>Right ▶ <kbd>D</kbd></button>
-        </div>
         <span class="score" id="score" data-testid="score" data-you="0" data-ai="0" data-draws="0">You 0 – AI 0 – draws 0</span>
       </div>
       <p class="hint" id="human-hint">Pick a side to fly it with ← ↓ → or A S D. Both choices are committed at the same time: the AI decides without seeing yours.</p>
     </section>
+    <p class="setup-label" id="setup-label" aria-live="polite"></p>
   </section>
 
   <section class="panel setup-panel" data-part="setup" aria-labelledby="setup-title">
