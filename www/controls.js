@@ -103,10 +103,23 @@ const degrees = (rad) => String(Number((rad * (180 / Math.PI)).toPrecision(6)));
 function caseHelp(model, name) {
   const c = model.description.cases.find((x) => x.name === name);
   if (!c) return `Case ${name}`;
-  const label = (t) => model.form.tactics.find((x) => x.name === t)?.label ?? t;
+  const m = caseMatchup(model, c);
+  return `Case ${name}: ${m.tactics}; ${m.roll}. The paper: ${c.finding}.`;
+}
+
+/**
+ * A paper case's tactics and roll rates in words, from the description.
+ * @param {import('./setup.js').SetupModel} model
+ * @param {import('./pkg/smcts_dogfight.js').CaseInfo} c
+ * @returns {{ tactics: string, roll: string }}
+ */
+export function caseMatchup(model, c) {
+  const label = (/** @type {string} */ t) => model.form.tactics.find((x) => x.name === t)?.label ?? t;
   const [a1, a2] = c.aircraft;
-  return `Case ${name}: ${label(c.tactics[0])} (blue) vs ${label(c.tactics[1])} (red); roll rates ${degrees(a1.rollRate)} and `
-    + `${degrees(a2.rollRate)} deg/s. The paper: ${c.finding}.`;
+  return {
+    tactics: `${label(c.tactics[0])} (blue) vs ${label(c.tactics[1])} (red)`,
+    roll: `roll rates ${degrees(a1.rollRate)} and ${degrees(a2.rollRate)} deg/s`,
+  };
 }
 
 /**

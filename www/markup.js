@@ -100,8 +100,16 @@ export const PLAYGROUND_HTML = `
     </div>
     <p class="error-text" id="study-error" role="alert" hidden></p>
     <div id="study-result" data-testid="study-result" hidden>
+      <h3 class="study-result-title" id="study-result-title" data-testid="study-result-title" tabindex="-1"></h3>
       <canvas id="study-chart" class="chart" role="img" aria-label="Win, loss and draw shares with 95% intervals"></canvas>
-      <p class="hint" id="study-claim"></p>
+      <ol class="study-findings" id="study-findings" data-testid="study-findings" aria-label="What the paper reports, under each study's bars"></ol>
+      <div class="table-scroll" id="study-cases-box" hidden>
+        <table class="summary cases" id="study-cases" data-testid="study-cases">
+          <caption>The four cases side by side (shares with Wilson 95% intervals)</caption>
+          <thead><tr><th scope="col">Case</th><th scope="col">tactics and roll rates</th><th scope="col">games</th><th scope="col">blue (1) wins</th><th scope="col">red (2) wins</th><th scope="col">draws</th></tr></thead>
+          <tbody></tbody>
+        </table>
+      </div>
       <table class="summary" id="study-summary">
         <caption>Outcomes (Wilson 95% intervals)</caption>
         <thead><tr><th scope="col">outcome</th><th scope="col">games</th><th scope="col">share</th><th scope="col">95% interval</th><th scope="col">mean time to win</th></tr></thead>
@@ -113,7 +121,10 @@ export const PLAYGROUND_HTML = `
         <button type="button" id="export-png" data-testid="export-png">Chart as PNG</button>
       </div>
       <details class="games-list" id="study-games-list" data-testid="study-games-list">
-        <summary>Every game (click one, or press Enter on it, to replay it in the arena)</summary>
+        <summary>Every game<span id="study-games-which"></span> (click one, or press Enter on it, to replay it in the arena)</summary>
+        <label class="inline games-case" id="study-games-case-box" hidden>Games of
+          <select id="study-games-case" data-testid="study-games-case"></select>
+        </label>
         <nav class="games-pager" id="study-pager" data-testid="study-pager" aria-label="Pages of games" hidden>
           <button type="button" id="study-page-first" data-testid="study-page-first" aria-label="First page">«</button>
           <button type="button" id="study-page-prev" data-testid="study-page-prev" aria-label="Previous page">‹ Previous</button>
@@ -124,7 +135,7 @@ export const PLAYGROUND_HTML = `
         </nav>
         <table class="games" id="study-games-table">
           <caption>Games of the study</caption>
-          <thead><tr><th scope="col">#</th><th scope="col">start</th><th scope="col">swapped</th><th scope="col">outcome</th><th scope="col">win time</th><th scope="col">maneuvers</th></tr></thead>
+          <thead><tr><th scope="col">game</th><th scope="col">start</th><th scope="col">swapped</th><th scope="col">outcome</th><th scope="col">win time</th><th scope="col">maneuvers</th></tr></thead>
           <tbody></tbody>
         </table>
       </details>

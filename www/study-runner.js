@@ -35,14 +35,15 @@ function numberOrText(text) {
  * A finished study.
  * @typedef {{ config: import('./pkg/smcts_dogfight.js').StudyConfig, summary: import('./pkg/smcts_dogfight.js').Summary, results: import('./pkg/smcts_dogfight.js').GameResult[], wallSeconds: number }} Study
  */
-/** One bar group of the chart. @typedef {import('./pkg/smcts_dogfight.js').Summary & { label: string }} HistoryEntry */
+/** One bar group of the chart (`caseName` the paper's case it plays, or null). @typedef {import('./pkg/smcts_dogfight.js').Summary & { label: string, caseName: string | null }} HistoryEntry */
 
 /**
  * Events: `studychoice` (the choice changed), `studystart` `{ config, caseName }`,
  * `studyprogress` `{ done, games, elapsedMs }` (at every report of the pool),
  * `studyfinished` `{ games, wallSeconds, workers }` (all games played),
  * `studyresults` (a Study: the last study and `history` are updated), `studydone`
- * `{ config, summary, wallSeconds }`, `studycancelled`, `studyfailed` `{ message }`
+ * `{ config, summary, wallSeconds }`, `studyset` `{ cases }` (the four cases of "Cases
+ * I-IV" are all in: `cases`), `studycancelled`, `studyfailed` `{ message }`
  * (the choice or the core refused it, or the pool failed), `studyidle` (the run is
  * over, whatever its end).
  */
@@ -55,6 +56,9 @@ export class StudyRunner extends Emitter {
   lastStudy = null;
   /** @type {HistoryEntry[]} */
   history = [];
+  /** The studies of the last "Cases I-IV" run, in the description's order; empty
+   * once a single study has run since. @type {Study[]} */
+  cases = [];
   #pool;
   #group;
   #clock;
@@ -107,18 +111,24 @@ export class StudyRunner extends Emitter {
    */
   run(games) {
     if (this.running) return this.running;
-    if (this.choice.which !== 'all') return this.#runOne(games);
+    if (this.choice.which !== 'all') {
+      this.cases = [];
+      return this.#runOne(games);
+    }
     /** @type {Promise<Study | null>} */
     let all;
     const cases = async () => {
       this.history = [];
+      this.cases = [];
       /** @type {Study | null} */
       let last = null;
       for (const c of this.#wasm().describe().cases.map((x) => x.name)) {
         last = await this.#runOne(games, c);
         if (!last || this.#destroyed) return null;
+        this.cases = [...this.cases, last];
         this.running = all;
       }
+      this.emit('studyset', { cases: this.cases });
       return last;
     };
     all = cases();
@@ -202,7 +212,7 @@ export class StudyRunner extends Emitter {
     if (this.#destroyed) return null;
     this.lastStudy = { config, summary, results, wallSeconds };
     const label = config.case ? `Case ${config.case}` : `${config.p1} vs ${config.p2}`;
-    this.history = [...this.history, { label, ...summary }].slice(-HISTORY);
+    this.history = [...this.history, { label, caseName: config.case ?? null, ...summary }].slice(-HISTORY);
     this.emit('studyresults', this.lastStudy);
     this.emit('studydone', { config, summary, wallSeconds });
     return this.lastStudy;

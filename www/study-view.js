@@ -1,9 +1,11 @@
 // @ts-check
 /**
  * The study panel: the form (which setup, games, seed), Run and Cancel, the progress
- * line, and the results of the last study: its summary, the chart of the last few
- * studies (the paper's Figures 2-3), the claim the paper makes for the case, every
- * game in a paged table (a row replays its game in the arena) and the exports.
+ * line, and the results: a heading that takes the focus when they come, the chart of
+ * the last few studies (the paper's Figures 2-3) with what the paper reports of each
+ * case under its bars (the description's findings), for "Cases I-IV" a table with one
+ * row per case, else the summary of the study; every game of the study (or of the
+ * chosen case) in a paged table whose rows are replay buttons; and the exports.
  */
 
 import { drawOutcomeBars } from './charts.js';
@@ -11,14 +13,7 @@ import { canvasToPNG } from './canvas.js';
 import { downloadBlob } from './download.js';
 import { DASH, formatInteger } from './format.js';
 import { byId, listener } from './dom.js';
-
-/** What the paper says of each case (Table 3, Figure 2). */
-const CLAIMS = {
-  I: 'The paper (Table 3, Fig. 2): similar win rates for both aircraft.',
-  II: 'The paper: aircraft 2\'s wins mostly become draws; aircraft 1 wins slightly less than in Case I.',
-  III: 'The paper: aircraft 1 wins about 70 %.',
-  IV: 'The paper: aircraft 1 turns most of its losses into draws despite the slower roll.',
-};
+import { caseMatchup } from './controls.js';
 /** Rows of the games table at a time: a study of 100,000 games as rows would be
  * 700,000 DOM nodes. */
 export const PAGE_ROWS = 100;
@@ -29,6 +24,14 @@ const OUTCOME_TEXT = { win1: 'blue wins', win2: 'red wins', draw: 'draw' };
 
 /** @param {number} x a share in [0, 1] */
 const pct = (x) => `${(100 * x).toFixed(1)} %`;
+/** @param {number} p @param {[number, number]} ci */
+const share = (p, ci) => `${pct(p)} (${pct(ci[0])} – ${pct(ci[1])})`;
+
+/**
+ * What a study plays, for its heading and its games list.
+ * @param {import('./pkg/smcts_dogfight.js').StudyConfig} config
+ */
+const studyName = (config) => (config.case ? `Case ${config.case}` : `${config.p1} vs ${config.p2}`);
 
 /**
  * The text of the progress line while a study runs.
@@ -74,7 +77,16 @@ export function bindStudy(root, session, { signal }) {
   const err = $('study-error');
   const box = $('study-result');
   const chart = byId(root, 'study-chart', HTMLCanvasElement);
-  const summaryBody = byId(root, 'study-summary', HTMLTableElement).tBodies[0];
+  const summaryTable = byId(root, 'study-summary', HTMLTableElement);
+  const summaryBody = summaryTable.tBodies[0];
+  const title = $('study-result-title');
+  const findings = $('study-findings');
+  const casesBox = $('study-cases-box');
+  const casesBody = byId(root, 'study-cases', HTMLTableElement).tBodies[0];
+  const gamesCaseBox = $('study-games-case-box');
+  const gamesCase = byId(root, 'study-games-case', HTMLSelectElement);
+  const gamesCaption = /** @type {HTMLTableCaptionElement} */ (byId(root, 'study-games-table', HTMLTableElement).caption);
+  const description = session.model.description;
   const gamesBody = byId(root, 'study-games-table', HTMLTableElement).tBodies[0];
   const pageBtns = {
     first: byId(root, 'study-page-first', HTMLButtonElement),
@@ -87,6 +99,9 @@ export function bindStudy(root, session, { signal }) {
   let shownAt = -Infinity;
   /** @type {string | null} */
   let caseName = null;
+
+  /** The study whose games the table lists: the chosen case of "Cases I-IV", else the last. */
+  const listed = () => (study.cases.find((c) => c.config.case === gamesCase.value) ?? study.lastStudy);
 
   // The form is the choice: the runner reads it when a study starts.
   const pushForm = () => study.setChoice({ which: caseSel.value, games: gamesIn.value, seed: seedIn.value });
@@ -107,32 +122,92 @@ export function bindStudy(root, session, { signal }) {
     const last = h[h.length - 1];
     const title = h.length > 1 ? `The last ${h.length} studies (newest right)` : `${last.label}: ${last.games} games`;
     drawOutcomeBars(chart, h, { title });
+    // The findings' columns sit under the bar groups: as wide as the chart.
+    if (chart.clientWidth > 0) findings.style.width = `${chart.clientWidth}px`;
   };
 
-  /** @param {string[]} texts */
-  const cellRow = (texts) => {
+  /** What the paper reports of each bar group, in a column under its bars. */
+  const showFindings = () => {
+    const h = study.history;
+    findings.style.setProperty('--groups', String(Math.max(1, h.length)));
+    findings.replaceChildren(...h.map((g, k) => {
+      const li = document.createElement('li');
+      const name = document.createElement('span');
+      name.className = 'case-name';
+      name.textContent = g.label;
+      li.append(name);
+      const c = description.cases.find((x) => x.name === g.caseName);
+      if (!c) {
+        li.append('A custom setup: the paper has no figure for it.');
+        return li;
+      }
+      const q = document.createElement('q');
+      q.textContent = c.finding;
+      // One test id a case: the newest of its groups.
+      if (!h.slice(k + 1).some((x) => x.caseName === c.name)) q.dataset.testid = `study-finding-${c.name}`;
+      li.append('The paper: ', q);
+      return li;
+    }));
+  };
+
+  /** @param {string[]} texts @param {boolean} [rowHeader] the first cell heads its row */
+  const cellRow = (texts, rowHeader = false) => {
     const tr = document.createElement('tr');
-    for (const text of texts) {
-      const td = document.createElement('td');
+    texts.forEach((text, k) => {
+      const td = document.createElement(rowHeader && k === 0 ? 'th' : 'td');
+      if (rowHeader && k === 0) td.setAttribute('scope', 'row');
       td.textContent = text;
       tr.append(td);
-    }
+    });
     return tr;
+  };
+
+  /** The four cases, one row each. */
+  const showCases = () => {
+    casesBody.replaceChildren(...study.cases.map(({ config, summary }) => {
+      const c = description.cases.find((x) => x.name === config.case);
+      const m = c ? caseMatchup(session.model, c) : null;
+      return cellRow([String(config.case), m ? `${m.tactics}; ${m.roll}` : DASH, String(summary.games),
+        share(summary.pW1, summary.ci.pW1), share(summary.pW2, summary.ci.pW2), share(summary.pD, summary.ci.pD)], true);
+    }));
+    casesBox.hidden = study.cases.length === 0;
+    summaryTable.hidden = study.cases.length > 0;
+    gamesCase.replaceChildren(...study.cases.map(({ config }) => new Option(`Case ${config.case}`, String(config.case))));
+    if (study.cases.length) gamesCase.value = String(study.cases[study.cases.length - 1].config.case);
+    gamesCaseBox.hidden = study.cases.length === 0;
+  };
+
+  /** The result's heading: the four cases, or the last study. */
+  const showTitle = () => {
+    const cs = study.cases;
+    const last = study.lastStudy;
+    if (cs.length) title.textContent = `Cases ${cs[0].config.case}–${cs[cs.length - 1].config.case}: ${cs[0].config.games} games each`;
+    else if (last) title.textContent = `${studyName(last.config)}: ${last.config.games} games`;
   };
 
   /** @param {number} wanted */
   const showPage = (wanted) => {
-    const results = study.lastStudy?.results ?? [];
+    const shown = listed();
+    const results = shown?.results ?? [];
     const { page: p, pages, from, to } = gamesPage(results.length, wanted);
     page = p;
+    const which = shown ? studyName(shown.config) : '';
+    gamesCaption.textContent = shown ? `Games of ${which}` : 'Games of the study';
+    $('study-games-which').textContent = shown ? ` of ${which}` : '';
     const rows = [];
     for (let k = from; k < to; k++) {
       const g = results[k];
-      const tr = cellRow([String(g.index), `draw ${g.draw}`, g.swapped ? 'yes' : 'no', OUTCOME_TEXT[g.outcome],
+      const tr = cellRow(['', `draw ${g.draw}`, g.swapped ? 'yes' : 'no', OUTCOME_TEXT[g.outcome],
         g.winTime == null ? DASH : `${g.winTime.toFixed(2)} s`, String(g.maneuvers)]);
-      tr.tabIndex = 0;
+      // The row is clickable; its button is what the keyboard and screen readers reach.
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.className = 'replay';
+      button.textContent = `▶ ${g.index}`;
+      button.setAttribute('aria-label', `Replay game ${g.index} of ${which}`);
+      button.dataset.testid = `study-replay-${g.index}`;
+      tr.cells[0].append(button);
       tr.dataset.index = String(g.index);
-      tr.setAttribute('data-testid', `study-replay-${g.index}`);
       tr.title = 'Replay this game in the arena';
       if (g.outcome !== 'draw') tr.cells[3].className = `outcome-${g.outcome === 'win1' ? 1 : 2}`;
       rows.push(tr);
@@ -150,29 +225,27 @@ export function bindStudy(root, session, { signal }) {
 
   /** Shows the page that holds game `index` and puts the focus on its row. @param {number} index */
   const goToGame = (index) => {
-    const results = study.lastStudy?.results;
+    const results = listed()?.results;
     if (!results?.length || !Number.isInteger(index)) return;
     // Results come in index order, one per game.
     const k = Math.max(0, Math.min(results.length - 1, index));
     showPage(Math.floor(k / PAGE_ROWS));
-    /** @type {HTMLElement | null} */ (gamesBody.querySelector(`tr[data-index="${Number(results[k].index)}"]`))?.focus();
+    /** @type {HTMLElement | null} */ (gamesBody.querySelector(`tr[data-index="${Number(results[k].index)}"] button`))?.focus();
   };
 
   /** Clicks and keys on the games table: one listener for every row of every page. @param {Event} ev */
   const onTable = (ev) => {
     const tr = ev.target instanceof Element ? ev.target.closest('tr[data-index]') : null;
-    const last = study.lastStudy;
-    if (!(tr instanceof HTMLElement) || !last) return;
+    const shown = listed();
+    if (!(tr instanceof HTMLElement) || !shown) return;
     const index = Number(tr.dataset.index);
+    // Enter and Space on a row's button click it.
     if (!(ev instanceof KeyboardEvent)) {
-      session.replay(last.config, index);
+      session.replay(shown.config, index);
       return;
     }
     const moves = { ArrowDown: 1, ArrowUp: -1, PageDown: PAGE_ROWS, PageUp: -PAGE_ROWS };
-    if (ev.key === 'Enter' || ev.key === ' ') {
-      ev.preventDefault();
-      session.replay(last.config, index);
-    } else if (Object.hasOwn(moves, ev.key)) {
+    if (Object.hasOwn(moves, ev.key)) {
       ev.preventDefault();
       goToGame(index + moves[/** @type {keyof typeof moves} */ (ev.key)]);
     }
@@ -184,6 +257,7 @@ export function bindStudy(root, session, { signal }) {
   on(pageBtns.next, 'click', () => showPage(page + 1));
   on(pageBtns.last, 'click', () => showPage(Infinity));
   on(gotoIn, 'change', () => goToGame(Number(gotoIn.value)));
+  on(gamesCase, 'change', () => showPage(0));
 
   /** @param {'json' | 'csv' | 'png'} kind */
   const exportAs = (kind) => {
@@ -233,14 +307,16 @@ export function bindStudy(root, session, { signal }) {
       runBtn.disabled = false;
       cancelBtn.disabled = true;
     }),
-    session.on('studyresults', (/** @type {import('./study-runner.js').Study} */ { config, summary }) => {
+    session.on('studyresults', (/** @type {import('./study-runner.js').Study} */ { summary }) => {
       box.dataset.games = String(summary.games);
       box.dataset.wins1 = String(summary.wins1);
       box.dataset.wins2 = String(summary.wins2);
       box.dataset.draws = String(summary.draws);
       box.hidden = false;
       drawChart();
-      $('study-claim').textContent = config.case ? CLAIMS[config.case] : `Custom setup: ${config.p1} vs ${config.p2}.`;
+      showFindings();
+      // A single study, or the first case of "Cases I-IV": the set of an older run goes.
+      if (!caseName || study.cases.length === 0) showCases();
       const rows = /** @type {const} */ ([
         ['Blue (1) wins', summary.wins1, summary.pW1, summary.ci.pW1, summary.meanWinTime1],
         ['Red (2) wins', summary.wins2, summary.pW2, summary.ci.pW2, summary.meanWinTime2],
@@ -250,6 +326,15 @@ export function bindStudy(root, session, { signal }) {
         [name, String(n), pct(p), `${pct(ci[0])} – ${pct(ci[1])}`, t == null ? DASH : `${t.toFixed(2)} s`],
       )));
       showPage(0);
+      showTitle();
+      // Where a keyboard or screen-reader user goes on from (after the last case).
+      if (!caseName) title.focus();
+    }),
+    session.on('studyset', () => {
+      showCases();
+      showPage(0);
+      showTitle();
+      title.focus();
     }),
   ];
   const resizer = new ResizeObserver(drawChart);

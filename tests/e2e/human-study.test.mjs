@@ -201,12 +201,16 @@ test('four cases: one row per case, the paper\'s findings, the games list labell
   await s.byTestId('study-result').scrollIntoViewIfNeeded();
   await s.screenshot('study-cases-desk');
   await s.page.setViewportSize(PHONE);
-  await s.byTestId('study-cases').scrollIntoViewIfNeeded();
+  await s.byTestId('study-result-title').evaluate((el) => el.scrollIntoView({ block: 'start' }));
   await s.screenshot('study-cases-phone');
+  // The new parts fit the phone (a wide table scrolls inside its own box).
+  const sticking = await s.evaluate(() => ['#study-cases-box', '#study-findings', '.games-list', '#study-result-title']
+    .filter((q) => document.querySelector(q).getBoundingClientRect().right > window.innerWidth + 0.5));
+  assert.deepEqual(sticking, [], `wider than the phone: ${sticking}`);
   await s.page.setViewportSize(DESK);
 
-  // By keyboard only: from the list's summary, Tab reaches a row's replay button.
-  await list.locator('summary').focus();
+  // By keyboard only: from the list's case choice, Tab reaches a row's replay button.
+  await s.byTestId('study-games-case').focus();
   await s.page.keyboard.press('Tab');
   const focused = await s.evaluate(() => {
     const el = document.activeElement;

@@ -125,6 +125,22 @@ export class FakePool {
     return this.#task(group, () => ({ ...this.choose(req), elapsedMs: 1, workers: 1 }));
   }
 
+  /** A raw request; a `decide` runs the real search from the position, as a worker does. */
+  run(msg, { group } = {}) {
+    this.calls.push({ type: msg.type, req: msg, group });
+    return this.#task(group, () => {
+      if (msg.type !== 'decide') throw new Error(`FakePool.run: no ${msg.type}`);
+      const e = new this.wasm.Engagement(msg.config);
+      for (const [a1, a2] of msg.moves) e.step(a1, a2);
+      const search = new this.wasm.Search(e, msg.player, msg.tactic, msg.seed);
+      while (!search.run(1000).done);
+      const report = search.report();
+      search.free();
+      e.free();
+      return { report };
+    });
+  }
+
   study(config, { group, onProgress } = {}) {
     this.calls.push({ type: 'study', config, group });
     return this.#task(group, () => {

@@ -150,6 +150,22 @@ test('"Cases I-IV" plays the four cases into one history, the choice kept while 
   assert.equal(r.choice.which, 'current');
 });
 
+test('"Cases I-IV" keeps each case\'s study, says when all four are in; a single study drops them', async () => {
+  const { r } = runner();
+  const sets = [];
+  r.on('studyset', (d) => sets.push(d.cases.map((c) => c.config.case)));
+  r.setChoice({ which: 'all', games: 4 });
+  await r.run();
+  assert.deepEqual(r.cases.map((c) => [c.config.case, c.results.length]), [['I', 4], ['II', 4], ['III', 4], ['IV', 4]]);
+  assert.deepEqual(sets, [['I', 'II', 'III', 'IV']], 'one studyset, after the last case');
+  assert.deepEqual(r.history.map((h) => h.caseName), ['I', 'II', 'III', 'IV'], 'each bar group knows its case');
+  r.setChoice({ which: 'current', games: 2 });
+  await r.run();
+  assert.deepEqual(r.cases, [], 'a single study is not one of the four cases');
+  assert.equal(r.history.at(-1).caseName, null);
+  assert.equal(sets.length, 1);
+});
+
 test('history keeps the last studies; files are the last study\'s', async () => {
   const { r } = runner();
   assert.equal(r.file('json'), null);
