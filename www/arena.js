@@ -1556,9 +1556,10 @@ function arrow(ctx, x0, y0, x1, y1) {
   ctx.fill();
 }
 
-/** Above the glyph: clear of its wings whatever the heading. */
+/** Above the glyph (clear of its wings whatever the heading), or below it near the top
+ * edge, where the outcome banner is drawn. */
 function youLabelPos([sx, sy]) {
-  return [sx, sy - 24];
+  return [sx, sy - 24 < 44 ? sy + 26 : sy - 24];
 }
 
 function bankTagPos(sx, sy, heading) {

@@ -40,7 +40,7 @@ export const PLAYGROUND_HTML = `
         </div>
         <p class="human-prompt" id="human-prompt" data-testid="human-prompt" hidden></p>
         <p class="human-result" id="human-result" data-testid="human-result" hidden></p>
-        <p class="human-advice" id="human-advice" data-testid="human-advice" hidden></p>
+        <p class="human-advice" id="human-advice" data-testid="human-advice" aria-live="polite" hidden></p>
       </div>
       <div class="human-row">
         <h3 id="human-title">You vs the AI</h3>

@@ -110,6 +110,7 @@ test('human play: YOU, the prompt, the buttons under the arena, advice after eac
   assert.ok(end.startsWith(END_TEXT[outcome]), `the end text for ${outcome}: "${end}"`);
   for (const [o, t] of Object.entries(END_TEXT)) if (o !== outcome) assert.ok(!end.startsWith(t), `not "${t}" for ${outcome}`);
   assert.ok(!(await prompt.isVisible()), 'no prompt once the game is over');
+  await s.screenshot('human-end-desk');
   await s.byTestId('reset').click();
   assert.ok(!(await result.isVisible()), 'a reset clears the end text');
   s.assertClean();
