@@ -7,7 +7,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { useBrowser } from './harness.mjs';
+import { useBrowser, figure } from './harness.mjs';
 import { pageHelpers, maneuvers, waitManeuvers, state, setNumber } from './page.mjs';
 
 const env = useBrowser();
@@ -76,6 +76,7 @@ test('human play: YOU, the prompt, the buttons under the arena, advice after eac
   const moves = ['left', 'right', 'hold'];
   for (let k = 0; k < moves.length; k++) {
     const m0 = await maneuvers(s);
+    const t0 = Date.now();
     await s.byTestId(`human-${moves[k]}`).click();
     await waitManeuvers(s, m0 + 1);
     const advice = s.byTestId('human-advice');
@@ -84,6 +85,7 @@ test('human play: YOU, the prompt, the buttons under the arena, advice after eac
       m0 + 1,
       { timeout: 20_000, what: `advice for maneuver ${m0 + 1}` },
     );
+    if (k === 0) figure('human_move_to_advice_ms', Date.now() - t0, 'ms');
     const a = await advice.evaluate((el) => ({ ...el.dataset, text: el.textContent, visible: el.checkVisibility() }));
     assert.ok(a.visible, 'the advice is visible');
     assert.equal(a.yours, moves[k], 'the advice is about the maneuver you flew');
