@@ -31,6 +31,16 @@ export const PLAYGROUND_HTML = `
     <div class="arena-wrap">
       <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
     </div>
+    <div class="human-moves" id="human-moves" hidden>
+      <div class="human-buttons" role="group" aria-label="Your maneuver">
+        <button type="button" id="human-left" data-testid="human-left" aria-keyshortcuts="ArrowLeft a" disabled>◀ Left <kbd>A</kbd></button>
+        <button type="button" id="human-hold" data-testid="human-hold" aria-keyshortcuts="ArrowDown s" disabled>Hold <kbd>S</kbd></button>
+        <button type="button" id="human-right" data-testid="human-right" aria-keyshortcuts="ArrowRight d" disabled>Right ▶ <kbd>D</kbd></button>
+      </div>
+      <p class="human-prompt" id="human-prompt" data-testid="human-prompt" hidden></p>
+      <p class="human-result" id="human-result" data-testid="human-result" hidden></p>
+      <p class="human-advice" id="human-advice" data-testid="human-advice" aria-live="polite" hidden></p>
+    </div>
     <div class="timeline" data-part="timeline">
       <label for="timeline">Time</label>
       <input type="range" id="timeline" data-testid="timeline" min="0" max="0" step="any" value="0" aria-describedby="timeline-keys">
@@ -49,10 +59,9 @@ export const PLAYGROUND_HTML = `
     </figure>
     <p class="setup-label" id="setup-label" aria-live="polite"></p>
     <div class="legend" id="arena-legend" data-testid="arena-legend" role="group" aria-label="What the arena shows"></div>
-
     <section class="human" data-part="human" aria-labelledby="human-title">
-      <h3 id="human-title">You vs the AI</h3>
       <div class="human-row">
+        <h3 id="human-title">You vs the AI</h3>
         <label class="inline">Fly
           <select id="human-side" data-testid="human-side">
             <option value="none" selected>nobody (watch)</option>
@@ -66,11 +75,6 @@ export const PLAYGROUND_HTML = `
             <option value="realtime">real time (1 maneuver / s)</option>
           </select>
         </label>
-        <div class="human-buttons" role="group" aria-label="Your maneuver">
-          <button type="button" id="human-left" data-testid="human-left" aria-keyshortcuts="ArrowLeft a" disabled>◀ Left <kbd>A</kbd></button>
-          <button type="button" id="human-hold" data-testid="human-hold" aria-keyshortcuts="ArrowDown s" disabled>Hold <kbd>S</kbd></button>
-          <button type="button" id="human-right" data-testid="human-right" aria-keyshortcuts="ArrowRight d" disabled>Right ▶ <kbd>D</kbd></button>
-        </div>
         <span class="score" id="score" data-testid="score" data-you="0" data-ai="0" data-draws="0">You 0 – AI 0 – draws 0</span>
       </div>
       <p class="hint" id="human-hint">Pick a side to fly it with ← ↓ → or A S D. Both choices are committed at the same time: the AI decides without seeing yours.</p>
@@ -113,8 +117,16 @@ export const PLAYGROUND_HTML = `
     </div>
     <p class="error-text" id="study-error" role="alert" hidden></p>
     <div id="study-result" data-testid="study-result" hidden>
+      <h3 class="study-result-title" id="study-result-title" data-testid="study-result-title" tabindex="-1"></h3>
       <canvas id="study-chart" class="chart" role="img" aria-label="Win, loss and draw shares with 95% intervals"></canvas>
-      <p class="hint" id="study-claim"></p>
+      <ol class="study-findings" id="study-findings" data-testid="study-findings" aria-label="What the paper reports, under each study's bars"></ol>
+      <div class="table-scroll" id="study-cases-box" hidden>
+        <table class="summary cases" id="study-cases" data-testid="study-cases">
+          <caption>The four cases side by side (shares with Wilson 95% intervals)</caption>
+          <thead><tr><th scope="col">Case</th><th scope="col">tactics and roll rates</th><th scope="col">games</th><th scope="col">blue (1) wins</th><th scope="col">red (2) wins</th><th scope="col">draws</th></tr></thead>
+          <tbody></tbody>
+        </table>
+      </div>
       <table class="summary" id="study-summary">
         <caption>Outcomes (Wilson 95% intervals)</caption>
         <thead><tr><th scope="col">outcome</th><th scope="col">games</th><th scope="col">share</th><th scope="col">95% interval</th><th scope="col">mean time to win</th></tr></thead>
@@ -126,7 +138,10 @@ export const PLAYGROUND_HTML = `
         <button type="button" id="export-png" data-testid="export-png">Chart as PNG</button>
       </div>
       <details class="games-list" id="study-games-list" data-testid="study-games-list">
-        <summary>Every game (click one, or press Enter on it, to replay it in the arena)</summary>
+        <summary>Every game<span id="study-games-which"></span> (click one, or press Enter on it, to replay it in the arena)</summary>
+        <label class="inline games-case" id="study-games-case-box" hidden>Games of
+          <select id="study-games-case" data-testid="study-games-case"></select>
+        </label>
         <nav class="games-pager" id="study-pager" data-testid="study-pager" aria-label="Pages of games" hidden>
           <button type="button" id="study-page-first" data-testid="study-page-first" aria-label="First page">«</button>
           <button type="button" id="study-page-prev" data-testid="study-page-prev" aria-label="Previous page">‹ Previous</button>
@@ -137,7 +152,7 @@ export const PLAYGROUND_HTML = `
         </nav>
         <table class="games" id="study-games-table">
           <caption>Games of the study</caption>
-          <thead><tr><th scope="col">#</th><th scope="col">start</th><th scope="col">swapped</th><th scope="col">outcome</th><th scope="col">win time</th><th scope="col">maneuvers</th></tr></thead>
+          <thead><tr><th scope="col">game</th><th scope="col">start</th><th scope="col">swapped</th><th scope="col">outcome</th><th scope="col">win time</th><th scope="col">maneuvers</th></tr></thead>
           <tbody></tbody>
         </table>
       </details>

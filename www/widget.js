@@ -28,7 +28,7 @@ import { Playground, PANELS } from './playground.js';
 import { nameLandmarks } from './look-view.js';
 import { reducedMotion, INSTANT_SPEED } from './motion.js';
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'timeline.css', 'look.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'timeline.css', 'look.css', 'play.css'].map((f) => new URL(f, import.meta.url).href);
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
