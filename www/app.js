@@ -3,13 +3,16 @@
 // (a link reproduces it), keyboard shortcuts page-wide, and `window.dogfight`, the
 // page's scripting and test hooks (see tests/e2e).
 
-import { loadWasm, acquirePool } from './runtime.js';
+import { loading } from './page-loading.js';
+import { loadWasm, acquirePool, engineSize } from './runtime.js';
 import { Playground } from './playground.js';
 import { byId } from './dom.js';
 
 async function main() {
   const { wasm } = await loadWasm();
   const pool = await acquirePool();
+  // The loading view's markup makes way for the same markup, live.
+  byId(document, 'playground').replaceChildren();
   byId(document, 'version').textContent = `smcts-dogfight ${wasm.version()}`;
   const info = () => {
     byId(document, 'pool-info').textContent = `${pool.alive()} of ${pool.size} workers up${pool.replaced ? `, ${pool.replaced} replaced` : ''}`;
@@ -35,10 +38,12 @@ async function main() {
   return pg;
 }
 
+engineSize().then((bytes) => loading.size(bytes));
 const ready = main();
 /** @type {Playground | null} */
 let pg = null;
 ready.then((p) => { pg = p; }, (err) => {
+  loading.failed();
   const box = document.createElement('p');
   box.className = 'banner error';
   box.setAttribute('role', 'alert');

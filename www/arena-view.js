@@ -7,13 +7,31 @@
 
 import { Arena } from './arena.js';
 
+/** A dragged start is kept to 1 mm and 0.01°: finer than a hand can place it, and
+ * short in a link. */
+const MM = 1000;
+const CENTIDEG = 18000 / Math.PI;
+
+/**
+ * A start as dragged, rounded (x, y to 1 mm; heading and bank to 0.01°).
+ * @template {{ x: number, y: number, heading: number, bank?: number }} T
+ * @param {T} start
+ * @returns {T}
+ */
+export function roundStart(start) {
+  const r = (v, k) => Math.round(v * k) / k || 0;
+  const out = { ...start, x: r(start.x, MM), y: r(start.y, MM), heading: r(start.heading, CENTIDEG) };
+  if (typeof start.bank === 'number') out.bank = r(start.bank, CENTIDEG);
+  return out;
+}
+
 /**
  * @param {HTMLCanvasElement} canvas
  * @param {import('./session.js').Session} session
  * @returns {{ arena: Arena, destroy(): void }}
  */
 export function bindArena(canvas, session) {
-  const arena = new Arena(canvas, { onStartChange: (player, start) => session.setStart(player, start) });
+  const arena = new Arena(canvas, { onStartChange: (player, start) => session.setStart(player, roundStart(start)) });
   const offs = [
     session.on('frames', ({ frames }) => arena.setFrames(frames)),
     session.on('time', ({ t }) => arena.setTime(t)),

@@ -64,6 +64,12 @@ export const PLAYGROUND_HTML = `
     <h2 id="setup-title">Setup</h2>
     <div id="controls"></div>
     <p class="hint">The whole setup is in the page address: copy the link to share it.</p>
+    <div class="share" data-part="share">
+      <button type="button" id="copy-link" data-testid="copy-link">Copy link</button>
+      <button type="button" id="copy-embed" data-testid="copy-embed" title="The &lt;smcts-dogfight&gt; tag of this setup, with its script tag, for a course page">Copy embed code</button>
+      <span class="hint" id="share-note" data-testid="share-note" aria-live="polite"></span>
+      <textarea id="share-text" data-testid="share-text" readonly hidden aria-label="The link or embed code to copy" spellcheck="false"></textarea>
+    </div>
   </section>
 
   <section class="panel insight-panel" data-part="insight" aria-labelledby="insight-title">

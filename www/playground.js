@@ -17,11 +17,46 @@ import { bindToolbar } from './toolbar-view.js';
 import { bindHuman } from './human-view.js';
 import { bindSetup } from './setup-view.js';
 import { bindStudy } from './study-view.js';
+import { bindShare } from './share-view.js';
 import { bindKeys } from './keys.js';
 import { byId, partOf } from './dom.js';
 
 /** The panels a widget may show (`data-part` in the markup). */
 export const PANELS = Object.freeze(['arena', 'insight', 'study', 'setup', 'about']);
+
+/**
+ * What a widget shows: `controls` none (no toolbar), minimal (the toolbar without the
+ * expert knobs) or full (everything, with human play); `arenaHeight` a CSS length, or
+ * '' for the responsive default.
+ * @typedef {{ controls: 'none' | 'minimal' | 'full', show: Set<string>, arenaHeight?: string }} Layout
+ */
+
+/**
+ * Shows and hides the panels and controls of the playground markup in `c` (also the
+ * loading view's, so that it takes the room the playground will).
+ * @param {ParentNode} c
+ * @param {Layout} layout
+ */
+export function applyLayout(c, { controls, show, arenaHeight = '' }) {
+  for (const name of PANELS) {
+    const el = partOf(c, name);
+    if (el) el.hidden = !show.has(name);
+  }
+  const toolbar = partOf(c, 'toolbar');
+  if (toolbar) toolbar.hidden = controls === 'none';
+  const human = partOf(c, 'human');
+  if (human) human.hidden = controls !== 'full';
+  for (const id of ['search-workers', 'fit']) {
+    const el = byId(c, id);
+    /** @type {HTMLElement} */ (el.closest('label') ?? el).hidden = controls !== 'full';
+  }
+  const wrap = c.querySelector('.arena-wrap');
+  if (wrap instanceof HTMLElement) {
+    // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
+    wrap.style.height = arenaHeight;
+    wrap.style.aspectRatio = arenaHeight ? 'auto' : '';
+  }
+}
 
 export class Playground {
   #abort = new AbortController();
@@ -66,6 +101,7 @@ export class Playground {
       bindStatus(byId(container, 'status'), session),
       bindHuman(container, session, { signal }),
       bindStudy(container, session, { signal }),
+      bindShare(container, session, { signal }),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
@@ -82,31 +118,11 @@ export class Playground {
   }
 
   /**
-   * Which panels and controls show (the widget's attributes): `controls` none (no
-   * toolbar), minimal (the toolbar without the expert knobs) or full (everything, with
-   * human play); `arenaHeight` a CSS length, or '' for the responsive default.
-   * @param {{ controls: 'none' | 'minimal' | 'full', show: Set<string>, arenaHeight?: string }} layout
+   * Which panels and controls show (the widget's attributes): see applyLayout.
+   * @param {Layout} layout
    */
-  layout({ controls, show, arenaHeight = '' }) {
-    const c = this.container;
-    for (const name of PANELS) {
-      const el = partOf(c, name);
-      if (el) el.hidden = !show.has(name);
-    }
-    const toolbar = partOf(c, 'toolbar');
-    if (toolbar) toolbar.hidden = controls === 'none';
-    const human = partOf(c, 'human');
-    if (human) human.hidden = controls !== 'full';
-    for (const id of ['search-workers', 'fit']) {
-      const el = byId(c, id);
-      /** @type {HTMLElement} */ (el.closest('label') ?? el).hidden = controls !== 'full';
-    }
-    const wrap = c.querySelector('.arena-wrap');
-    if (wrap instanceof HTMLElement) {
-      // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
-      wrap.style.height = arenaHeight;
-      wrap.style.aspectRatio = arenaHeight ? 'auto' : '';
-    }
+  layout(layout) {
+    applyLayout(this.container, layout);
   }
 
   /** Stops everything this playground runs and frees what it holds. */

@@ -14,10 +14,15 @@ const wasmUrl = new URL('./pkg/smcts_dogfight_bg.wasm', import.meta.url);
 let loading = null;
 let pool = null;
 let users = 0;
+/** @type {(bytes: number | null) => void} */
+let announceSize = () => {};
+const size = new Promise((resolve) => { announceSize = resolve; });
 
 async function compile() {
+  const response = fetch(wasmUrl);
+  response.then((r) => announceSize(Number(r.headers.get('content-length')) || null), () => announceSize(null));
   try {
-    return await WebAssembly.compileStreaming(fetch(wasmUrl));
+    return await WebAssembly.compileStreaming(response);
   } catch {
     // A server that does not send application/wasm: compile from the bytes.
     const res = await fetch(wasmUrl);
@@ -34,6 +39,12 @@ export function loadWasm() {
     return { wasm, module };
   })();
   return loading;
+}
+
+/** The wasm's size on the wire (its response's Content-Length, compressed when the
+ * server compresses), once its response has started; null when not said. */
+export function engineSize() {
+  return size;
 }
 
 /** Pool options a test harness may set before the page loads, as

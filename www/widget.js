@@ -22,11 +22,47 @@
 // Everything lives in a shadow root; attribute text only ever reaches the page as
 // parsed values or textContent, never as markup or code. The wasm and the worker
 // pool are shared by every widget on the page (runtime.js).
+//
+// On a course page: the playground's markup shows at once, taking the room the live
+// widget will (loading.js), so the page does not jump when the engine arrives; an
+// `autoplay` widget plays only while it is on screen (an IntersectionObserver) and
+// pauses when scrolled away, resuming when it comes back unless the reader paused it;
+// "Open in the playground" links to index.html next to widget.js with the setup.
 
-import { loadWasm, acquirePool, releasePool } from './runtime.js';
-import { Playground, PANELS } from './playground.js';
+import { loadWasm, acquirePool, releasePool, engineSize } from './runtime.js';
+import { Playground, PANELS, applyLayout } from './playground.js';
+import { showLoading } from './loading.js';
+import { playgroundLink } from './links.js';
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'embed.css'].map((f) => new URL(f, import.meta.url).href);
+
+/**
+ * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A
+ * constructed sheet applies the moment it is adopted, so a widget is styled, and takes
+ * its final room, from its first frame (linked sheets would arrive after it, and the
+ * widget would grow when they did); the element is defined only once they are in. Null
+ * where constructable sheets are missing or a stylesheet cannot be fetched: the shadow
+ * roots then link them.
+ * @returns {Promise<CSSStyleSheet[] | null>}
+ */
+async function loadSheets() {
+  if (typeof CSSStyleSheet !== 'function' || typeof CSSStyleSheet.prototype.replace !== 'function' || !('adoptedStyleSheets' in ShadowRoot.prototype)) return null;
+  try {
+    return await Promise.all(STYLES.map(async (href) => {
+      const res = await fetch(href);
+      if (!res.ok) throw new Error(`${href}: HTTP ${res.status}`);
+      const sheet = new CSSStyleSheet({ baseURL: href });
+      await sheet.replace(await res.text());
+      return sheet;
+    }));
+  } catch {
+    return null;
+  }
+}
+const sheetsLoading = loadSheets();
+// The engine's download starts now, alongside the stylesheets, not once a widget starts.
+loadWasm().catch(() => {}); // a failure is reported by each widget's start
+const SHEETS = await sheetsLoading;
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
@@ -82,32 +118,100 @@ export class SmctsDogfightElement extends HTMLElement {
   #generation = 0;
   /** @type {import('./pool.js').Pool | null} */
   #pool = null;
+  /** @type {IntersectionObserver | null} */
+  #observer = null;
+  /** On screen (true until an observer says otherwise, where there is none). */
+  #visible = true;
+  /** Play when next on screen: autoplay not yet begun, or paused by scrolling away. */
+  #playOnView = false;
+  /** @type {HTMLAnchorElement} */
+  #link;
 
   constructor() {
     super();
     const root = this.attachShadow({ mode: 'open' });
-    for (const href of STYLES) {
-      const link = document.createElement('link');
-      link.rel = 'stylesheet';
-      link.href = href;
-      root.append(link);
+    if (SHEETS) root.adoptedStyleSheets = SHEETS;
+    else {
+      for (const href of STYLES) {
+        const link = document.createElement('link');
+        link.rel = 'stylesheet';
+        link.href = href;
+        root.append(link);
+      }
     }
     this.body = document.createElement('div');
     this.body.className = 'widget playground';
     root.append(this.body);
+    const foot = document.createElement('p');
+    foot.className = 'widget-foot';
+    this.#link = document.createElement('a');
+    this.#link.dataset.testid = 'open-in-playground';
+    this.#link.target = '_blank';
+    this.#link.rel = 'noopener';
+    this.#link.textContent = 'Open in the playground';
+    foot.append(this.#link);
+    this.foot = foot;
   }
 
   connectedCallback() {
     const gen = ++this.#generation;
+    this.#observe();
     this.#starting = this.#start(gen).catch((err) => this.#fail(err));
   }
 
   disconnectedCallback() {
     this.#generation += 1; // a start still loading will not go on
+    this.#observer?.disconnect();
+    this.#observer = null;
     this.#stop();
   }
 
+  /** Plays while on screen: pauses when the widget leaves the viewport, and plays
+   * again when it comes back if it was playing then (or is to autoplay). */
+  #observe() {
+    if (this.#observer || typeof IntersectionObserver !== 'function') return;
+    this.#visible = false;
+    this.#observer = new IntersectionObserver((entries) => {
+      const entry = entries[entries.length - 1];
+      if (!entry) return;
+      this.#visible = entry.isIntersecting;
+      const session = this.#pg?.session;
+      if (!session) return;
+      if (!this.#visible && session.isPlaying) {
+        this.#playOnView = true;
+        session.pause();
+      } else if (this.#visible && this.#playOnView) {
+        this.#playOnView = false;
+        session.play();
+      }
+    });
+    this.#observer.observe(this);
+  }
+
+  /** Plays now if on screen, else as soon as it is. */
+  #play() {
+    if (!this.#pg) return;
+    if (this.#visible) this.#pg.session.play();
+    else this.#playOnView = true;
+  }
+
+  /** The placeholder of a dogfight widget while the engine loads: the playground's
+   * markup with the widget's layout (the same room as the live one). */
+  #showLoading() {
+    const container = document.createElement('div');
+    const view = showLoading(container);
+    this.body.replaceChildren(container, this.foot);
+    this.#link.href = playgroundLink(setupFromAttributes((k) => this.getAttribute(k)), import.meta.url);
+    applyLayout(container, { ...layoutFromAttributes((k) => this.getAttribute(k)), arenaHeight: cssLength(this.getAttribute('height')) });
+    this.style.width = cssLength(this.getAttribute('width'));
+    return view;
+  }
+
   async #start(gen) {
+    if (this.getAttribute('mode') !== 'matrix') {
+      const loading = this.#showLoading();
+      engineSize().then((bytes) => loading.size(bytes));
+    }
     const { wasm } = await loadWasm();
     if (gen !== this.#generation) return;
     const pool = await acquirePool();
@@ -123,19 +227,22 @@ export class SmctsDogfightElement extends HTMLElement {
       return;
     }
     const container = document.createElement('div');
-    this.body.replaceChildren(container);
+    this.body.replaceChildren(container, this.foot);
     this.#pg = new Playground(container, {
       wasm,
       pool,
       setup: setupFromAttributes((k) => this.getAttribute(k)),
       keyTarget: this,
-      on: Object.fromEntries(EVENTS.map((type) => [type, (detail) => {
-        this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
-      }])),
+      on: {
+        ...Object.fromEntries(EVENTS.map((type) => [type, (detail) => {
+          this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
+        }])),
+        setupchange: ({ text }) => { this.#link.href = playgroundLink(text, import.meta.url); },
+      },
     });
     this.#layout();
     this.#speed();
-    if (this.hasAttribute('autoplay')) this.#pg.session.play();
+    if (this.hasAttribute('autoplay')) this.#play();
   }
 
   #stop() {
@@ -170,12 +277,15 @@ export class SmctsDogfightElement extends HTMLElement {
         const session = this.#pg.session;
         const playing = session.isPlaying;
         session.applySetupString(setupFromAttributes((k) => this.getAttribute(k)));
-        if (playing || this.hasAttribute('autoplay')) session.play();
+        if (playing || this.hasAttribute('autoplay')) this.#play();
         break;
       }
       case 'autoplay':
-        if (value !== null) this.#pg.session.play();
-        else this.#pg.session.pause();
+        if (value !== null) this.#play();
+        else {
+          this.#playOnView = false;
+          this.#pg.session.pause();
+        }
         break;
       case 'speed':
         this.#speed();
@@ -215,8 +325,11 @@ export class SmctsDogfightElement extends HTMLElement {
   /** Starts (or resumes) the engagement. */
   play() { this.#pg?.session.play(); }
 
-  /** Pauses it. */
-  pause() { this.#pg?.session.pause(); }
+  /** Pauses it (and it stays paused when scrolled away and back). */
+  pause() {
+    this.#playOnView = false;
+    this.#pg?.session.pause();
+  }
 
   /** Back to the start. */
   reset() { this.#pg?.session.reset(); }

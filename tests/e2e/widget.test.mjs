@@ -196,9 +196,11 @@ async function canvasDigest(s, selector = '#w') {
   return digest(url);
 }
 
-/// Asserts that a widget animates: its canvas pixels change over ~2 s and its status
+/// Asserts that a widget animates once scrolled into view: its canvas pixels change over ~2 s and its status
 /// data-maneuvers grows (within `timeout`). Returns the maneuvers seen at the end.
 async function assertAnimates(s, selector = '#w', { timeout = 20_000 } = {}) {
+  // An autoplaying widget plays only while on screen.
+  await s.page.locator(selector).scrollIntoViewIfNeeded();
   const before = await status(s, selector);
   assert.ok(before, `${selector} has a status element in its shadow root`);
   assert.equal(before.outcome, 'ongoing', `${selector} is still ongoing when the check starts (${JSON.stringify(before)})`);
@@ -689,8 +691,9 @@ test('3. lifecycle: 20 add/remove cycles leave no worker, timer or frame behind'
 
   // Two widgets at once share the pool; removing one leaves the other playing.
   const far = 's1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0';
-  await addAndDecide({ id: 'a', setup: `p1=mg&p2=mg&${far}`, autoplay: '', speed: '4' });
-  await addAndDecide({ id: 'b', setup: `p1=mg&p2=mg&${far}`, autoplay: '', speed: '4' });
+  // Small enough for both to be on screen (an autoplaying widget plays only there).
+  await addAndDecide({ id: 'a', setup: `p1=mg&p2=mg&${far}`, autoplay: '', speed: '4', width: '300' });
+  await addAndDecide({ id: 'b', setup: `p1=mg&p2=mg&${far}`, autoplay: '', speed: '4', width: '300' });
   const both = await counters(s);
   assert.equal(both.live, hwc, `two widgets, one pool: ${both.live} live workers`);
   await s.evaluate(() => document.getElementById('a').remove());
