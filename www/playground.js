@@ -19,44 +19,10 @@ import { bindSetup } from './setup-view.js';
 import { bindStudy } from './study-view.js';
 import { bindShare } from './share-view.js';
 import { bindKeys } from './keys.js';
-import { byId, partOf } from './dom.js';
+import { byId } from './dom.js';
+import { PANELS, applyLayout } from './layout.js';
 
-/** The panels a widget may show (`data-part` in the markup). */
-export const PANELS = Object.freeze(['arena', 'insight', 'study', 'setup', 'about']);
-
-/**
- * What a widget shows: `controls` none (no toolbar), minimal (the toolbar without the
- * expert knobs) or full (everything, with human play); `arenaHeight` a CSS length, or
- * '' for the responsive default.
- * @typedef {{ controls: 'none' | 'minimal' | 'full', show: Set<string>, arenaHeight?: string }} Layout
- */
-
-/**
- * Shows and hides the panels and controls of the playground markup in `c` (also the
- * loading view's, so that it takes the room the playground will).
- * @param {ParentNode} c
- * @param {Layout} layout
- */
-export function applyLayout(c, { controls, show, arenaHeight = '' }) {
-  for (const name of PANELS) {
-    const el = partOf(c, name);
-    if (el) el.hidden = !show.has(name);
-  }
-  const toolbar = partOf(c, 'toolbar');
-  if (toolbar) toolbar.hidden = controls === 'none';
-  const human = partOf(c, 'human');
-  if (human) human.hidden = controls !== 'full';
-  for (const id of ['search-workers', 'fit']) {
-    const el = byId(c, id);
-    /** @type {HTMLElement} */ (el.closest('label') ?? el).hidden = controls !== 'full';
-  }
-  const wrap = c.querySelector('.arena-wrap');
-  if (wrap instanceof HTMLElement) {
-    // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
-    wrap.style.height = arenaHeight;
-    wrap.style.aspectRatio = arenaHeight ? 'auto' : '';
-  }
-}
+export { PANELS, applyLayout };
 
 export class Playground {
   #abort = new AbortController();
@@ -119,7 +85,7 @@ export class Playground {
 
   /**
    * Which panels and controls show (the widget's attributes): see applyLayout.
-   * @param {Layout} layout
+   * @param {import('./layout.js').Layout} layout
    */
   layout(layout) {
     applyLayout(this.container, layout);

@@ -29,10 +29,19 @@
 // pauses when scrolled away, resuming when it comes back unless the reader paused it;
 // "Open in the playground" links to index.html next to widget.js with the setup.
 
-import { loadWasm, acquirePool, releasePool, engineSize } from './runtime.js';
-import { Playground, PANELS, applyLayout } from './playground.js';
+import { PANELS, applyLayout } from './layout.js';
 import { showLoading } from './loading.js';
 import { playgroundLink } from './links.js';
+
+// The engine (runtime.js, the wasm's glue) and the playground's views are most of the
+// widget's code: they are fetched alongside, not before, what the element needs to
+// show its loading view, and the wasm's download starts as soon as runtime.js is in.
+const runtimeLoading = import('./runtime.js');
+const viewsLoading = import('./playground.js');
+runtimeLoading.then((rt) => rt.loadWasm()).catch(() => {}); // each widget's start reports a failure
+/** runtime.js, once loaded (a widget that holds the pool has it). */
+/** @type {typeof import('./runtime.js') | null} */
+let runtime = null;
 
 const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'embed.css'].map((f) => new URL(f, import.meta.url).href);
 
@@ -59,10 +68,7 @@ async function loadSheets() {
     return null;
   }
 }
-const sheetsLoading = loadSheets();
-// The engine's download starts now, alongside the stylesheets, not once a widget starts.
-loadWasm().catch(() => {}); // a failure is reported by each widget's start
-const SHEETS = await sheetsLoading;
+const SHEETS = await loadSheets();
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
@@ -109,7 +115,7 @@ export function layoutFromAttributes(get) {
 export class SmctsDogfightElement extends HTMLElement {
   static observedAttributes = ['case', 'p1', 'p2', 'seed', 'setup', 'autoplay', 'controls', 'show', 'speed', 'width', 'height', 'mode', 'game', 'policy'];
 
-  /** @type {Playground | null} */
+  /** @type {import('./playground.js').Playground | null} */
   #pg = null;
   /** @type {import('./matrix-widget.js').MatrixWidget | null} */
   #matrix = null;
@@ -210,13 +216,16 @@ export class SmctsDogfightElement extends HTMLElement {
   async #start(gen) {
     if (this.getAttribute('mode') !== 'matrix') {
       const loading = this.#showLoading();
-      engineSize().then((bytes) => loading.size(bytes));
+      runtimeLoading.then((rt) => rt.engineSize()).then((bytes) => loading.size(bytes), () => {});
     }
-    const { wasm } = await loadWasm();
+    const [rt, { Playground }] = await Promise.all([runtimeLoading, viewsLoading]);
+    runtime = rt;
     if (gen !== this.#generation) return;
-    const pool = await acquirePool();
+    const { wasm } = await rt.loadWasm();
+    if (gen !== this.#generation) return;
+    const pool = await rt.acquirePool();
     if (gen !== this.#generation) {
-      releasePool();
+      rt.releasePool();
       return;
     }
     this.#pool = pool;
@@ -253,7 +262,7 @@ export class SmctsDogfightElement extends HTMLElement {
     this.body.replaceChildren();
     if (this.#pool) {
       this.#pool = null;
-      releasePool();
+      runtime?.releasePool();
     }
   }
 

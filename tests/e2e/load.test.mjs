@@ -206,29 +206,32 @@ test('2. an autoplaying widget below the fold plays only while on screen; a read
   s.assertClean();
 });
 
-test('3. the course page does not jump while its widgets load (cumulative layout shift < 0.05)', { timeout: 90_000 }, async () => {
-  const s = await env.open(null, { viewport: DESK });
-  await s.context.addInitScript(() => {
-    window.__shifts = [];
-    new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) {
-        if (e.hadRecentInput) continue;
-        window.__shifts.push({
-          value: e.value,
-          t: Math.round(e.startTime),
-          sources: (e.sources ?? []).map((x) => `${x.node?.nodeName ?? '?'}${x.node?.id ? `#${x.node.id}` : ''}.${x.node?.className ?? ''} ${JSON.stringify(x.previousRect)}->${JSON.stringify(x.currentRect)}`),
-        });
-      }
-    }).observe({ type: 'layout-shift', buffered: true });
-  });
-  await s.goto('www/course-example.html');
-  await allWidgetsReady(s);
-  await sleep(2000); // the first decisions fill what they fill
-  const shifts = await s.evaluate(() => window.__shifts);
-  const cls = shifts.reduce((a, e) => a + e.value, 0);
-  figure('load_course_layout_shift', cls);
-  assert.ok(cls < 0.05, `cumulative layout shift ${cls.toFixed(3)}:\n  ${shifts.map((e) => `${e.value.toFixed(4)} at ${e.t} ms: ${e.sources.join('; ')}`).join('\n  ')}`);
-  s.assertClean();
+test('3. the course page does not jump while its widgets load (cumulative layout shift < 0.05)', { timeout: 120_000 }, async () => {
+  for (const [name, viewport] of [['desk', DESK], ['phone', PHONE]]) {
+    const s = await env.open(null, { viewport });
+    await s.context.addInitScript(() => {
+      window.__shifts = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) {
+          if (e.hadRecentInput) continue;
+          window.__shifts.push({
+            value: e.value,
+            t: Math.round(e.startTime),
+            sources: (e.sources ?? []).map((x) => `${x.node?.nodeName ?? '?'}${x.node?.id ? `#${x.node.id}` : ''}.${x.node?.className ?? ''} ${JSON.stringify(x.previousRect)}->${JSON.stringify(x.currentRect)}`),
+          });
+        }
+      }).observe({ type: 'layout-shift', buffered: true });
+    });
+    await s.goto('www/course-example.html');
+    await allWidgetsReady(s);
+    await sleep(2000); // the first decisions fill what they fill
+    const shifts = await s.evaluate(() => window.__shifts);
+    const cls = shifts.reduce((a, e) => a + e.value, 0);
+    figure(`load_course_layout_shift (${name})`, cls);
+    assert.ok(cls < 0.05, `cumulative layout shift ${cls.toFixed(3)}:\n  ${shifts.map((e) => `${e.value.toFixed(4)} at ${e.t} ms: ${e.sources.join('; ')}`).join('\n  ')}`);
+    s.assertClean();
+    await s.close();
+  }
 });
 
 test('4. a widget whose script and wasm come from another origin plays', { timeout: 90_000 }, async () => {
