@@ -242,11 +242,12 @@ export class Pool extends EventTarget {
     }
   }
 
-  /** A module worker from `workerUrl`, or, where the page's origin is opaque (a
-   * sandboxed iframe without allow-same-origin, where only same-origin worker URLs are
-   * allowed and Chromium refuses module workers from blobs), a classic worker from a
-   * same-origin blob that imports worker.js (the files then need CORS). Messages that
-   * arrive before worker.js has loaded are kept and handed to it. */
+  /** A module worker from `workerUrl`, or, where that is refused (worker.js on another
+   * origin than the page: a widget loaded from a CDN; or the page's origin opaque: a
+   * sandboxed iframe without allow-same-origin, where Chromium also refuses module
+   * workers from blobs), a classic worker from a same-origin blob that imports
+   * worker.js (the files then need CORS). Messages that arrive before worker.js has
+   * loaded are kept and handed to it. */
   #newWorker(slot) {
     const name = `dogfight-${slot.index}`;
     try {

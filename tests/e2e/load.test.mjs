@@ -167,6 +167,7 @@ test('1. loading: the markup and "Loading the engine" show while the wasm is hel
     { timeout: 2500, what: 'the first widget shows its markup and "Loading the engine"', polling: 20 },
   );
   assert.equal(answered, false, 'the widget showed before the wasm was answered');
+  await s.screenshot('loading-widget-desk');
   await allWidgetsReady(s);
   assert.equal(await s.page.locator('smcts-dogfight >> nth=0 >> [data-testid="play"]').isDisabled(), false);
   s.assertClean();
@@ -265,6 +266,10 @@ test('5. "Open in the playground" opens the widget\'s setup', { timeout: 90_000 
   for (const w of widgets) {
     assert.equal(w.href, `${env.url}www/index.html#${w.setup}`, 'index.html next to widget.js, with the setup');
     assert.match(w.text, /Open in the playground/);
+  }
+  // One of them followed (the links differ only in their setup).
+  {
+    const w = widgets[1];
     const p = await env.open(null, { viewport: DESK });
     await p.goto(w.href);
     await p.ready();
@@ -292,6 +297,15 @@ test('6. the embed code copied from the playground reproduces the same game in a
   await s.waitFor(() => /Link copied/.test(document.querySelector('[data-testid="share-note"]')?.textContent ?? ''), undefined, { what: 'the link copied' });
   const link = await s.evaluate(() => navigator.clipboard.readText());
   assert.equal(link, `${env.url}www/index.html#${await s.evaluate(() => window.dogfight.session.setupString())}`);
+  // Where the clipboard is refused, the text waits selected in the box.
+  await s.evaluate(() => { navigator.clipboard.writeText = () => Promise.reject(new DOMException('refused', 'NotAllowedError')); });
+  await s.byTestId('copy-embed').click();
+  await s.waitFor(() => /from the box/.test(document.querySelector('[data-testid="share-note"]')?.textContent ?? ''), undefined, { what: 'the fallback note' });
+  const fallback = await s.evaluate(() => {
+    const box = document.querySelector('[data-testid="share-text"]');
+    return { visible: box.checkVisibility(), focused: document.activeElement === box, selected: box.value.slice(box.selectionStart, box.selectionEnd) };
+  });
+  assert.deepEqual(fallback, { visible: true, focused: true, selected: code }, 'the embed code shown, focused and selected');
   const game = await playToEnd(s, 'page');
   assert.ok(game.maneuvers >= 5, `a game of a few maneuvers at least: ${game.outcome} after ${game.maneuvers}`);
   await s.screenshot('embed-share-desk');
