@@ -1,7 +1,7 @@
 /// End-to-end tests of loading and embedding: the playground's markup and a loading
 /// message show while the wasm is still on its way (the wasm response held back 3 s),
 /// Play stays off until the engine is up; an autoplaying widget plays only while it is
-/// on screen; the course page does not jump while its widgets load (layout shift); a
+/// on screen; the course page and the playground do not jump while they load (layout shift); a
 /// widget whose script and wasm come from another origin plays; "Open in the
 /// playground" and the playground's "Copy embed code" carry the setup (the same game
 /// in the widget and the playground); a dragged start is rounded in the link.
@@ -207,8 +207,9 @@ test('2. an autoplaying widget below the fold plays only while on screen; a read
   s.assertClean();
 });
 
-test('3. the course page does not jump while its widgets load (cumulative layout shift < 0.05)', { timeout: 120_000 }, async () => {
-  for (const [name, viewport] of [['desk', DESK], ['phone', PHONE]]) {
+test('3. the course page and the playground do not jump while they load (cumulative layout shift < 0.05)', { timeout: 150_000 }, async () => {
+  const cases = [['course-example.html', 'desk', DESK], ['course-example.html', 'phone', PHONE], ['index.html', 'desk', DESK]];
+  for (const [page, name, viewport] of cases) {
     const s = await env.open(null, { viewport });
     await s.context.addInitScript(() => {
       window.__shifts = [];
@@ -223,13 +224,14 @@ test('3. the course page does not jump while its widgets load (cumulative layout
         }
       }).observe({ type: 'layout-shift', buffered: true });
     });
-    await s.goto('www/course-example.html');
-    await allWidgetsReady(s);
+    await s.goto(`www/${page}`);
+    if (page === 'index.html') await s.ready();
+    else await allWidgetsReady(s);
     await sleep(2000); // the first decisions fill what they fill
     const shifts = await s.evaluate(() => window.__shifts);
     const cls = shifts.reduce((a, e) => a + e.value, 0);
-    figure(`load_course_layout_shift (${name})`, cls);
-    assert.ok(cls < 0.05, `cumulative layout shift ${cls.toFixed(3)}:\n  ${shifts.map((e) => `${e.value.toFixed(4)} at ${e.t} ms: ${e.sources.join('; ')}`).join('\n  ')}`);
+    figure(`load_layout_shift (${page}, ${name})`, cls);
+    assert.ok(cls < 0.05, `${page} (${name}): cumulative layout shift ${cls.toFixed(3)}:\n  ${shifts.map((e) => `${e.value.toFixed(4)} at ${e.t} ms: ${e.sources.join('; ')}`).join('\n  ')}`);
     s.assertClean();
     await s.close();
   }
