@@ -47,9 +47,9 @@ const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.cs
 
 /**
  * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A
- * constructed sheet applies the moment it is adopted, so a widget is styled, and takes
- * its final room, from its first frame (linked sheets would arrive after it, and the
- * widget would grow when they did); the element is defined only once they are in. Null
+ * constructed sheet applies the moment it is adopted, so a widget shows nothing until
+ * they are in and is then styled, at its final size, from its first frame (linked
+ * sheets would arrive after the markup, and the widget would grow when they did). Null
  * where constructable sheets are missing or a stylesheet cannot be fetched: the shadow
  * roots then link them.
  * @returns {Promise<CSSStyleSheet[] | null>}
@@ -68,7 +68,9 @@ async function loadSheets() {
     return null;
   }
 }
-const SHEETS = await loadSheets();
+// Not awaited at the top level (bundlers targeting ES2020 refuse top-level await): the
+// element is defined at once, and each widget waits for the sheets before it shows.
+const sheetsLoading = loadSheets();
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
@@ -135,16 +137,8 @@ export class SmctsDogfightElement extends HTMLElement {
 
   constructor() {
     super();
+    this.#reserve();
     const root = this.attachShadow({ mode: 'open' });
-    if (SHEETS) root.adoptedStyleSheets = SHEETS;
-    else {
-      for (const href of STYLES) {
-        const link = document.createElement('link');
-        link.rel = 'stylesheet';
-        link.href = href;
-        root.append(link);
-      }
-    }
     this.body = document.createElement('div');
     this.body.className = 'widget playground';
     root.append(this.body);
@@ -157,6 +151,52 @@ export class SmctsDogfightElement extends HTMLElement {
     this.#link.textContent = 'Open in the playground';
     foot.append(this.#link);
     this.foot = foot;
+  }
+
+  /** The page's own inline values of what #reserve sets, restored by #unreserve. */
+  /** @type {Record<string, string> | null} */
+  #reserved = null;
+
+  /** The room the page gave the element before it was defined (a `:not(:defined)`
+   * rule, see docs/embedding.md), held until the widget shows its own styled markup.
+   * Read while upgrading, when `:not(:defined)` still matches; held as the outer
+   * height of a block (an unstyled custom element is inline, and its padding may have
+   * been the room). */
+  #reserve() {
+    if (!this.isConnected) return;
+    const height = this.getBoundingClientRect().height;
+    if (!(height > 0)) return;
+    const st = this.style;
+    this.#reserved = { display: st.display, boxSizing: st.boxSizing, minHeight: st.minHeight };
+    // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
+    st.display = 'block';
+    st.boxSizing = 'border-box';
+    st.minHeight = `${height}px`;
+  }
+
+  /** The widget shows its own markup now: the page's room is no longer needed. */
+  #unreserve() {
+    if (!this.#reserved) return;
+    Object.assign(this.style, this.#reserved);
+    this.#reserved = null;
+  }
+
+  /** Adopts the stylesheets (or links them), once. */
+  #styled = false;
+  #style(/** @type {CSSStyleSheet[] | null} */ sheets) {
+    if (this.#styled) return;
+    this.#styled = true;
+    const root = /** @type {ShadowRoot} */ (this.shadowRoot);
+    if (sheets) {
+      root.adoptedStyleSheets = sheets;
+      return;
+    }
+    for (const href of STYLES) {
+      const link = document.createElement('link');
+      link.rel = 'stylesheet';
+      link.href = href;
+      root.prepend(link);
+    }
   }
 
   connectedCallback() {
@@ -214,9 +254,12 @@ export class SmctsDogfightElement extends HTMLElement {
   }
 
   async #start(gen) {
+    this.#style(await sheetsLoading);
+    if (gen !== this.#generation) return;
     if (this.getAttribute('mode') !== 'matrix') {
       const loading = this.#showLoading();
       runtimeLoading.then((rt) => rt.engineSize()).then((bytes) => loading.size(bytes), () => {});
+      this.#unreserve();
     }
     const [rt, { Playground }] = await Promise.all([runtimeLoading, viewsLoading]);
     runtime = rt;
@@ -233,6 +276,7 @@ export class SmctsDogfightElement extends HTMLElement {
       const { MatrixWidget } = await import('./matrix-widget.js');
       if (gen !== this.#generation) return;
       this.#matrix = new MatrixWidget(this.body, { wasm, pool, host: this });
+      this.#unreserve();
       return;
     }
     const container = document.createElement('div');
@@ -267,6 +311,7 @@ export class SmctsDogfightElement extends HTMLElement {
   }
 
   #fail(err) {
+    this.#unreserve();
     const p = document.createElement('p');
     p.className = 'banner error';
     p.setAttribute('role', 'alert');
