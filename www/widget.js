@@ -35,10 +35,9 @@ import { playgroundLink } from './links.js';
 
 // The engine (runtime.js, the wasm's glue) and the playground's views are most of the
 // widget's code: they are fetched alongside, not before, what the element needs to
-// show its loading view, and the wasm's download starts as soon as runtime.js is in.
+// show its loading view.
 const runtimeLoading = import('./runtime.js');
 const viewsLoading = import('./playground.js');
-runtimeLoading.then((rt) => rt.loadWasm()).catch(() => {}); // each widget's start reports a failure
 /** runtime.js, once loaded (a widget that holds the pool has it). */
 /** @type {typeof import('./runtime.js') | null} */
 let runtime = null;
@@ -200,6 +199,9 @@ export class SmctsDogfightElement extends HTMLElement {
   }
 
   connectedCallback() {
+    // The wasm's download starts with the first widget on the page (not with the
+    // script, which a site may put on every page), alongside its stylesheets.
+    runtimeLoading.then((rt) => rt.loadWasm()).catch(() => {}); // #start reports a failure
     const gen = ++this.#generation;
     this.#observe();
     this.#starting = this.#start(gen).catch((err) => this.#fail(err));
