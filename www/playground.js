@@ -19,13 +19,14 @@ import { bindSetup } from './setup-view.js';
 import { bindStudy } from './study-view.js';
 import { bindTimeline } from './timeline-view.js';
 import { bindEvalChart } from './eval-chart-view.js';
+import { bindShare } from './share-view.js';
 import { bindKeys } from './keys.js';
 import { bindLook } from './look-view.js';
 import { scrollBehavior } from './motion.js';
-import { byId, partOf } from './dom.js';
+import { byId } from './dom.js';
+import { PANELS, applyLayout } from './layout.js';
 
-/** The panels a widget may show (`data-part` in the markup). */
-export const PANELS = Object.freeze(['arena', 'insight', 'study', 'setup', 'about']);
+export { PANELS, applyLayout };
 
 export class Playground {
   #abort = new AbortController();
@@ -73,6 +74,7 @@ export class Playground {
       bindTimeline(container, session, { arena: this.arena, signal }),
       bindEvalChart(container, session, { signal }),
       bindLook(container, session),
+      bindShare(container, session, { signal }),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
@@ -89,36 +91,11 @@ export class Playground {
   }
 
   /**
-   * Which panels and controls show (the widget's attributes): `controls` none (no
-   * toolbar), minimal (the toolbar without the expert knobs) or full (everything, with
-   * human play); `arenaHeight` a CSS length, or '' for the responsive default.
-   * @param {{ controls: 'none' | 'minimal' | 'full', show: Set<string>, arenaHeight?: string }} layout
+   * Which panels and controls show (the widget's attributes): see applyLayout.
+   * @param {import('./layout.js').Layout} layout
    */
-  layout({ controls, show, arenaHeight = '' }) {
-    const c = this.container;
-    for (const name of PANELS) {
-      const el = partOf(c, name);
-      if (el) el.hidden = !show.has(name);
-    }
-    const toolbar = partOf(c, 'toolbar');
-    if (toolbar) toolbar.hidden = controls === 'none';
-    const human = partOf(c, 'human');
-    if (human) human.hidden = controls !== 'full';
-    // The timeline is a control; the chart under it is for the full widget only.
-    const timeline = partOf(c, 'timeline');
-    if (timeline) timeline.hidden = controls === 'none';
-    const chart = partOf(c, 'eval');
-    if (chart) chart.hidden = controls !== 'full';
-    for (const id of ['search-workers', 'fit']) {
-      const el = byId(c, id);
-      /** @type {HTMLElement} */ (el.closest('label') ?? el).hidden = controls !== 'full';
-    }
-    const wrap = c.querySelector('.arena-wrap');
-    if (wrap instanceof HTMLElement) {
-      // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
-      wrap.style.height = arenaHeight;
-      wrap.style.aspectRatio = arenaHeight ? 'auto' : '';
-    }
+  layout(layout) {
+    applyLayout(this.container, layout);
   }
 
   /** Stops everything this playground runs and frees what it holds. */

@@ -22,13 +22,56 @@
 // Everything lives in a shadow root; attribute text only ever reaches the page as
 // parsed values or textContent, never as markup or code. The wasm and the worker
 // pool are shared by every widget on the page (runtime.js).
+//
+// On a course page: the playground's markup shows at once, taking the room the live
+// widget will (loading.js), so the page does not jump when the engine arrives; an
+// `autoplay` widget plays only while it is on screen (an IntersectionObserver) and
+// pauses when scrolled away, resuming when it comes back unless the reader paused it;
+// "Open in the playground" links to index.html next to widget.js with the setup.
 
-import { loadWasm, acquirePool, releasePool } from './runtime.js';
-import { Playground, PANELS } from './playground.js';
+import { PANELS, applyLayout } from './layout.js';
+import { showLoading } from './loading.js';
+import { playgroundLink } from './links.js';
 import { nameLandmarks } from './look-view.js';
 import { reducedMotion, INSTANT_SPEED } from './motion.js';
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'timeline.css', 'look.css', 'play.css'].map((f) => new URL(f, import.meta.url).href);
+// The engine (runtime.js, the wasm's glue) and the playground's views are most of the
+// widget's code: they are fetched alongside, not before, what the element needs to
+// show its loading view.
+const runtimeLoading = import('./runtime.js');
+const viewsLoading = import('./playground.js');
+/** runtime.js, once loaded (a widget that holds the pool has it). */
+/** @type {typeof import('./runtime.js') | null} */
+let runtime = null;
+
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'timeline.css', 'look.css', 'play.css', 'embed.css'].map((f) => new URL(f, import.meta.url).href);
+
+/**
+ * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A
+ * constructed sheet applies the moment it is adopted, so a widget shows nothing until
+ * they are in and is then styled, at its final size, from its first frame (linked
+ * sheets would arrive after the markup, and the widget would grow when they did). Null
+ * where constructable sheets are missing or a stylesheet cannot be fetched: the shadow
+ * roots then link them.
+ * @returns {Promise<CSSStyleSheet[] | null>}
+ */
+async function loadSheets() {
+  if (typeof CSSStyleSheet !== 'function' || typeof CSSStyleSheet.prototype.replace !== 'function' || !('adoptedStyleSheets' in ShadowRoot.prototype)) return null;
+  try {
+    return await Promise.all(STYLES.map(async (href) => {
+      const res = await fetch(href);
+      if (!res.ok) throw new Error(`${href}: HTTP ${res.status}`);
+      const sheet = new CSSStyleSheet({ baseURL: href });
+      await sheet.replace(await res.text());
+      return sheet;
+    }));
+  } catch {
+    return null;
+  }
+}
+// Not awaited at the top level (bundlers targeting ES2020 refuse top-level await): the
+// element is defined at once, and each widget waits for the sheets before it shows.
+const sheetsLoading = loadSheets();
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];
@@ -75,7 +118,7 @@ export function layoutFromAttributes(get) {
 export class SmctsDogfightElement extends HTMLElement {
   static observedAttributes = ['case', 'p1', 'p2', 'seed', 'setup', 'autoplay', 'controls', 'show', 'speed', 'width', 'height', 'mode', 'game', 'policy'];
 
-  /** @type {Playground | null} */
+  /** @type {import('./playground.js').Playground | null} */
   #pg = null;
   /** @type {import('./matrix-widget.js').MatrixWidget | null} */
   #matrix = null;
@@ -84,37 +127,152 @@ export class SmctsDogfightElement extends HTMLElement {
   #generation = 0;
   /** @type {import('./pool.js').Pool | null} */
   #pool = null;
+  /** @type {IntersectionObserver | null} */
+  #observer = null;
+  /** On screen (true until an observer says otherwise, where there is none). */
+  #visible = true;
+  /** Play when next on screen: autoplay not yet begun, or paused by scrolling away. */
+  #playOnView = false;
+  /** @type {HTMLAnchorElement} */
+  #link;
 
   constructor() {
     super();
+    this.#reserve();
     const root = this.attachShadow({ mode: 'open' });
+    this.body = document.createElement('div');
+    this.body.className = 'widget playground';
+    root.append(this.body);
+    const foot = document.createElement('p');
+    foot.className = 'widget-foot';
+    this.#link = document.createElement('a');
+    this.#link.dataset.testid = 'open-in-playground';
+    this.#link.target = '_blank';
+    this.#link.rel = 'noopener';
+    this.#link.textContent = 'Open in the playground';
+    foot.append(this.#link);
+    this.foot = foot;
+  }
+
+  /** The page's own inline values of what #reserve sets, restored by #unreserve. */
+  /** @type {Record<string, string> | null} */
+  #reserved = null;
+
+  /** The room the page gave the element before it was defined (a `:not(:defined)`
+   * rule, see docs/embedding.md), held until the widget shows its own styled markup.
+   * Read while upgrading, when `:not(:defined)` still matches; held as the outer
+   * height of a block (an unstyled custom element is inline, and its padding may have
+   * been the room). */
+  #reserve() {
+    if (!this.isConnected) return;
+    const height = this.getBoundingClientRect().height;
+    if (!(height > 0)) return;
+    const st = this.style;
+    this.#reserved = { display: st.display, boxSizing: st.boxSizing, minHeight: st.minHeight };
+    // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.
+    st.display = 'block';
+    st.boxSizing = 'border-box';
+    st.minHeight = `${height}px`;
+  }
+
+  /** The widget shows its own markup now: the page's room is no longer needed. */
+  #unreserve() {
+    if (!this.#reserved) return;
+    Object.assign(this.style, this.#reserved);
+    this.#reserved = null;
+  }
+
+  /** Adopts the stylesheets (or links them), once. */
+  #styled = false;
+  #style(/** @type {CSSStyleSheet[] | null} */ sheets) {
+    if (this.#styled) return;
+    this.#styled = true;
+    const root = /** @type {ShadowRoot} */ (this.shadowRoot);
+    if (sheets) {
+      root.adoptedStyleSheets = sheets;
+      return;
+    }
     for (const href of STYLES) {
       const link = document.createElement('link');
       link.rel = 'stylesheet';
       link.href = href;
-      root.append(link);
+      root.prepend(link);
     }
-    this.body = document.createElement('div');
-    this.body.className = 'widget playground';
-    root.append(this.body);
   }
 
   connectedCallback() {
+    // The wasm's download starts with the first widget on the page (not with the
+    // script, which a site may put on every page), alongside its stylesheets.
+    runtimeLoading.then((rt) => rt.loadWasm()).catch(() => {}); // #start reports a failure
     const gen = ++this.#generation;
+    this.#observe();
     this.#starting = this.#start(gen).catch((err) => this.#fail(err));
   }
 
   disconnectedCallback() {
     this.#generation += 1; // a start still loading will not go on
+    this.#observer?.disconnect();
+    this.#observer = null;
     this.#stop();
   }
 
+  /** Plays while on screen: pauses when the widget leaves the viewport, and plays
+   * again when it comes back if it was playing then (or is to autoplay). */
+  #observe() {
+    if (this.#observer || typeof IntersectionObserver !== 'function') return;
+    this.#visible = false;
+    this.#observer = new IntersectionObserver((entries) => {
+      const entry = entries[entries.length - 1];
+      if (!entry) return;
+      this.#visible = entry.isIntersecting;
+      const session = this.#pg?.session;
+      if (!session) return;
+      if (!this.#visible && session.isPlaying) {
+        this.#playOnView = true;
+        session.pause();
+      } else if (this.#visible && this.#playOnView) {
+        this.#playOnView = false;
+        session.play();
+      }
+    });
+    this.#observer.observe(this);
+  }
+
+  /** Plays now if on screen, else as soon as it is. */
+  #play() {
+    if (!this.#pg) return;
+    if (this.#visible) this.#pg.session.play();
+    else this.#playOnView = true;
+  }
+
+  /** The placeholder of a dogfight widget while the engine loads: the playground's
+   * markup with the widget's layout (the same room as the live one). */
+  #showLoading() {
+    const container = document.createElement('div');
+    const view = showLoading(container);
+    this.body.replaceChildren(container, this.foot);
+    this.#link.href = playgroundLink(setupFromAttributes((k) => this.getAttribute(k)), import.meta.url);
+    applyLayout(container, { ...layoutFromAttributes((k) => this.getAttribute(k)), arenaHeight: cssLength(this.getAttribute('height')) });
+    this.style.width = cssLength(this.getAttribute('width'));
+    return view;
+  }
+
   async #start(gen) {
-    const { wasm } = await loadWasm();
+    this.#style(await sheetsLoading);
     if (gen !== this.#generation) return;
-    const pool = await acquirePool();
+    if (this.getAttribute('mode') !== 'matrix') {
+      const loading = this.#showLoading();
+      runtimeLoading.then((rt) => rt.engineSize()).then((bytes) => loading.size(bytes), () => {});
+      this.#unreserve();
+    }
+    const [rt, { Playground }] = await Promise.all([runtimeLoading, viewsLoading]);
+    runtime = rt;
+    if (gen !== this.#generation) return;
+    const { wasm } = await rt.loadWasm();
+    if (gen !== this.#generation) return;
+    const pool = await rt.acquirePool();
     if (gen !== this.#generation) {
-      releasePool();
+      rt.releasePool();
       return;
     }
     this.#pool = pool;
@@ -122,24 +280,28 @@ export class SmctsDogfightElement extends HTMLElement {
       const { MatrixWidget } = await import('./matrix-widget.js');
       if (gen !== this.#generation) return;
       this.#matrix = new MatrixWidget(this.body, { wasm, pool, host: this });
+      this.#unreserve();
       return;
     }
     const container = document.createElement('div');
-    this.body.replaceChildren(container);
+    this.body.replaceChildren(container, this.foot);
     this.#pg = new Playground(container, {
       wasm,
       pool,
       setup: setupFromAttributes((k) => this.getAttribute(k)),
       keyTarget: this,
-      on: Object.fromEntries(EVENTS.map((type) => [type, (detail) => {
-        this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
-      }])),
+      on: {
+        ...Object.fromEntries(EVENTS.map((type) => [type, (detail) => {
+          this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
+        }])),
+        setupchange: ({ text }) => { this.#link.href = playgroundLink(text, import.meta.url); },
+      },
     });
     // Several widgets on a page: each one's landmarks carry its own label.
     nameLandmarks(container, this.getAttribute('aria-label') || this.#pg.session.model.describeSetup(this.#pg.session.setup));
     this.#layout();
     this.#speed();
-    if (this.hasAttribute('autoplay')) this.#pg.session.play();
+    if (this.hasAttribute('autoplay')) this.#play();
   }
 
   #stop() {
@@ -150,11 +312,12 @@ export class SmctsDogfightElement extends HTMLElement {
     this.body.replaceChildren();
     if (this.#pool) {
       this.#pool = null;
-      releasePool();
+      runtime?.releasePool();
     }
   }
 
   #fail(err) {
+    this.#unreserve();
     const p = document.createElement('p');
     p.className = 'banner error';
     p.setAttribute('role', 'alert');
@@ -174,12 +337,15 @@ export class SmctsDogfightElement extends HTMLElement {
         const session = this.#pg.session;
         const playing = session.isPlaying;
         session.applySetupString(setupFromAttributes((k) => this.getAttribute(k)));
-        if (playing || this.hasAttribute('autoplay')) session.play();
+        if (playing || this.hasAttribute('autoplay')) this.#play();
         break;
       }
       case 'autoplay':
-        if (value !== null) this.#pg.session.play();
-        else this.#pg.session.pause();
+        if (value !== null) this.#play();
+        else {
+          this.#playOnView = false;
+          this.#pg.session.pause();
+        }
         break;
       case 'speed':
         this.#speed();
@@ -220,8 +386,11 @@ export class SmctsDogfightElement extends HTMLElement {
   /** Starts (or resumes) the engagement. */
   play() { this.#pg?.session.play(); }
 
-  /** Pauses it. */
-  pause() { this.#pg?.session.pause(); }
+  /** Pauses it (and it stays paused when scrolled away and back). */
+  pause() {
+    this.#playOnView = false;
+    this.#pg?.session.pause();
+  }
 
   /** Back to the start. */
   reset() { this.#pg?.session.reset(); }
