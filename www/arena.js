@@ -1,12 +1,14 @@
 // @ts-check
 /**
  * The canvas arena of the playground: draws an engagement (trails, win cones,
- * aircraft, range, readout) and handles zoom, pan and editing of the initial state.
+ * aircraft, range) and handles zoom, pan and editing of the initial state. The
+ * geometry in numbers and words is the readout's (readout-view.js), from the core; which
+ * aircraft is in its win set comes from the core too (`setInWinSet`).
  *
  * The module is split in two halves:
  * - pure math helpers (exported, no DOM access) that the node tests exercise:
- *   world <-> screen transforms, zoom/fit, interpolation of the track, relative
- *   geometry and cone geometry;
+ *   world <-> screen transforms, zoom/fit, interpolation of the track and cone
+ *   geometry;
  * - `class Arena`, which only draws and wires events, and touches the DOM only when
  *   it is constructed (so importing this module in node is safe).
  *
@@ -20,14 +22,6 @@ import { readTheme, pixelRatio } from './canvas.js';
 
 /** Numbers per substep in a track: `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`. */
 export const STRIDE = 9;
-
-/** The paper's win set (m, rad): 0.1 m < d < 3 m, bearing < 30 deg, angle-off < 60 deg. */
-export const PAPER_RULES = Object.freeze({
-  dMin: 0.1,
-  dMax: 3,
-  bearingMax: Math.PI / 6,
-  angleOffMax: Math.PI / 3,
-});
 
 /**
  * Zoom limits, CSS pixels per metre: a 70 s game at 2.5 m/s spans < 200 m, and
@@ -137,44 +131,6 @@ export function stateAt(frames, t) {
     };
   };
   return { t, index: i, aircraft: [lerp(1), lerp(2)] };
-}
-
-/**
- * Bearing psi, angle-off phi (rad, in [0, pi], clamped arccos) and range d (m) of
- * `own` relative to `other`, as in the core: the line of sight goes from own to
- * other; psi is its angle to own's velocity, phi its angle to other's velocity. At
- * d = 0 both angles are pi/2 (the core's neutral value).
- * @param {{x:number,y:number,heading:number}} own
- * @param {{x:number,y:number,heading:number}} other
- * @returns {{bearing: number, angleOff: number, range: number}}
- */
-export function relativeGeometry(own, other) {
-  const dx = other.x - own.x;
-  const dy = other.y - own.y;
-  const range = Math.hypot(dx, dy);
-  if (range === 0) return { bearing: Math.PI / 2, angleOff: Math.PI / 2, range };
-  const clamp = (c) => Math.min(1, Math.max(-1, c));
-  const cb = (dx * Math.cos(own.heading) + dy * Math.sin(own.heading)) / range;
-  const ca = (dx * Math.cos(other.heading) + dy * Math.sin(other.heading)) / range;
-  return { bearing: Math.acos(clamp(cb)), angleOff: Math.acos(clamp(ca)), range };
-}
-
-/**
- * Whether `own` is in its win set against `other`: dMin < d < dMax, psi < bearingMax
- * and phi < angleOffMax (strict, as in the core).
- * @param {{x:number,y:number,heading:number}} own
- * @param {{x:number,y:number,heading:number}} other
- * @param {{dMin:number,dMax:number,bearingMax:number,angleOffMax:number}} rules
- * @returns {boolean}
- */
-export function isWinning(own, other, rules) {
-  const r = relativeGeometry(own, other);
-  return (
-    r.range > rules.dMin &&
-    r.range < rules.dMax &&
-    r.bearing < rules.bearingMax &&
-    r.angleOff < rules.angleOffMax
-  );
 }
 
 /**
@@ -416,11 +372,8 @@ const HANDLE_PX = 34;
 const HANDLE_HIT = 10;
 const BODY_HIT = 15;
 const FONT = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
-const MONO = '12px ui-monospace, "SF Mono", Menlo, Consolas, monospace';
 /** Cap on each side of the backing store: guards memory if the canvas is huge. */
 const MAX_BACKING = 8192;
-
-const deg = (r) => (r * 180) / Math.PI;
 
 /** Formats a length for a scale bar or label: "0.5 m", "20 m". */
 function formatMetres(m) {
@@ -442,7 +395,10 @@ export class Arena {
   #ctx;
   /** @type {((player: 1 | 2, start: Start) => void) | null} */
   #onStartChange;
-  #rules = { ...PAPER_RULES };
+  /** The win set the cones show (m, rad): none until `setRules`. @type {{dMin: number, dMax: number, bearingMax: number, angleOffMax: number} | null} */
+  #rules = null;
+  /** Which aircraft are in their win set at a frame, as the core says. @type {((index: number) => [boolean, boolean]) | null} */
+  #inWinSet = null;
   /** @type {Float64Array} */
   #frames = new Float64Array(0);
   #speed = 2.5;
@@ -531,14 +487,27 @@ export class Arena {
   }
 
   /**
-   * Sets the win set used for the cones (m, rad); missing fields keep their value.
+   * Sets the win set used for the cones (m, rad); missing fields keep their value (no
+   * cone is drawn until all four are known).
    * @param {{dMin?: number, dMax?: number, bearingMax?: number, angleOffMax?: number}} rules
    */
   setRules(rules) {
-    for (const k of ['dMin', 'dMax', 'bearingMax', 'angleOffMax']) {
+    const next = { dMin: NaN, dMax: NaN, bearingMax: NaN, angleOffMax: NaN, ...this.#rules };
+    for (const k of /** @type {const} */ (['dMin', 'dMax', 'bearingMax', 'angleOffMax'])) {
       const v = rules?.[k];
-      if (typeof v === 'number' && Number.isFinite(v)) this.#rules[k] = v;
+      if (typeof v === 'number' && Number.isFinite(v)) next[k] = v;
     }
+    this.#rules = Object.values(next).every(Number.isFinite) ? next : this.#rules;
+    this.#requestDraw();
+  }
+
+  /**
+   * Which aircraft are in their win set at a frame of the current frames (the core's
+   * `frameGeometry`): a cone lights up there. Null: none lights.
+   * @param {((index: number) => [boolean, boolean]) | null} inWinSet
+   */
+  setInWinSet(inWinSet) {
+    this.#inWinSet = inWinSet;
     this.#requestDraw();
   }
 
@@ -775,7 +744,7 @@ export class Arena {
         if (!pair) continue;
         for (const a of pair) {
           extendBounds(b, a.x, a.y);
-          mergeBounds(b, coneBounds(coneGeometry(a, this.#rules)));
+          if (this.#rules) mergeBounds(b, coneBounds(coneGeometry(a, this.#rules)));
         }
       }
     }
@@ -1054,8 +1023,8 @@ export class Arena {
     const cur = this.#currentState();
     if (cur) {
       const [a1, a2] = cur.aircraft;
-      const winning = [isWinning(a1, a2, this.#rules), isWinning(a2, a1, this.#rules)];
-      for (let k = 0; k < 2; k++) this.#drawCone(cur.aircraft[k], colour[k], winning[k]);
+      const winning = this.#inWinSet?.(cur.index) ?? [false, false];
+      if (this.#rules) for (let k = 0; k < 2; k++) this.#drawCone(cur.aircraft[k], this.#rules, colour[k], winning[k]);
       this.#drawGhosts(colour);
       this.#drawTrails(cur, colour, col, this.#labelObstacles(cur));
       this.#drawRange(a1, a2, col);
@@ -1064,7 +1033,6 @@ export class Arena {
         this.#drawAircraft(cur.aircraft[k], colour[k], col);
         if (this.#editable && start) this.#drawHandle(start[k], colour[k], col);
       }
-      this.#drawReadout(cur, winning, colour, col);
     } else {
       this.#drawGhosts(colour);
     }
@@ -1106,9 +1074,9 @@ export class Arena {
     lines(true);
   }
 
-  #drawCone(ac, colour, winning) {
+  #drawCone(ac, rules, colour, winning) {
     const ctx = this.#context;
-    const c = coneGeometry(ac, this.#rules);
+    const c = coneGeometry(ac, rules);
     const [sx, sy] = worldToScreen(this.#view, c.x, c.y);
     const r0 = c.rMin * this.#view.scale;
     const r1 = c.rMax * this.#view.scale;
@@ -1357,51 +1325,6 @@ export class Arena {
     ctx.setLineDash([]);
   }
 
-
-  #drawReadout(cur, winning, colour, col) {
-    const ctx = this.#context;
-    const [a1, a2] = cur.aircraft;
-    const r = [relativeGeometry(a1, a2), relativeGeometry(a2, a1)];
-    const f = (x, w) => x.toFixed(1).padStart(w);
-    const lines = [
-      { text: `t ${cur.t.toFixed(2).padStart(6)} s   d ${r[0].range.toFixed(2)} m`, colour: null },
-      ...[0, 1].map((k) => ({
-        text: `ψ${f(deg(r[k].bearing), 6)}°  φ${f(deg(r[k].angleOff), 6)}°  bank${f(deg(cur.aircraft[k].bank), 6)}°${winning[k] ? '  WIN' : ''}`,
-        colour: colour[k],
-      })),
-    ];
-    // Measured first: it sets the (bold) banner font.
-    const bannerW = this.#highlight ? this.#bannerWidth() : 0;
-    ctx.font = MONO;
-    ctx.textBaseline = 'middle';
-    const lh = 17;
-    const swatch = 14;
-    const width = Math.max(...lines.map((l) => ctx.measureText(l.text).width + (l.colour ? swatch : 0))) + 16;
-    const height = lines.length * lh + 10;
-    // Below the banner when the canvas is too narrow for both side by side.
-    const x = 8;
-    const y = this.#highlight && x + width + 8 > (this.#cssW - bannerW) / 2 ? 44 : 8;
-    ctx.globalAlpha = 0.85;
-    ctx.fillStyle = col.bg;
-    roundRect(ctx, x, y, width, height, 5);
-    ctx.fill();
-    ctx.globalAlpha = 0.3;
-    ctx.strokeStyle = col.fg;
-    ctx.lineWidth = 1;
-    ctx.stroke();
-    ctx.globalAlpha = 1;
-    lines.forEach((l, i) => {
-      const ly = y + 5 + lh * (i + 0.5);
-      let lx = x + 8;
-      if (l.colour) {
-        ctx.fillStyle = l.colour;
-        ctx.fillRect(lx, ly - 4, 8, 8);
-        lx += swatch;
-      }
-      ctx.fillStyle = col.fg;
-      ctx.fillText(l.text, lx, ly);
-    });
-  }
 
   #drawScaleBar(col) {
     const ctx = this.#context;

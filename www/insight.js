@@ -144,8 +144,8 @@ function buildSide(side, uid) {
   const tactic = el('p', 'insight-tactic');
   const tacticValue = el('code', 'insight-tactic-value', '');
   tactic.append(el('span', 'insight-label', 'Tactic: '), tacticValue);
+  // Not a live region: the page's announcer (announce-view.js) says each decision once.
   const note = el('p', 'insight-note', 'No decision yet.');
-  note.setAttribute('role', 'status');
 
   const body = el('div', 'insight-body');
   const figBars = el('figure', 'insight-figure');

@@ -26,11 +26,15 @@ export const PLAYGROUND_HTML = `
         <select id="search-workers" data-testid="search-workers"></select>
       </label>
       <button type="button" id="fit" title="Zoom to fit (0)">Fit</button>
-      <span class="status" id="status" data-testid="status" role="status" aria-live="polite" data-outcome="ongoing" data-maneuvers="0">loading…</span>
+      <span class="status" id="status" data-testid="status" data-outcome="ongoing" data-maneuvers="0">loading…</span>
     </div>
     <div class="arena-wrap">
-      <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
+      <canvas id="arena" data-testid="arena" tabindex="0" aria-describedby="arena-desc" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
     </div>
+    <p class="visually-hidden" id="arena-desc" data-testid="arena-desc"></p>
+    <div class="visually-hidden" id="announcer" data-testid="announcer" aria-live="polite"></div>
+    <div class="readout" id="readout" data-testid="readout"></div>
+    <div class="outcome-card" id="outcome-card" data-testid="outcome-card" hidden></div>
     <p class="setup-label" id="setup-label" aria-live="polite"></p>
 
     <section class="human" data-part="human" aria-labelledby="human-title">

@@ -13,6 +13,9 @@ import { renderInsight } from './insight.js';
 import { playgroundFragment } from './markup.js';
 import { bindArena } from './arena-view.js';
 import { bindStatus } from './status-view.js';
+import { bindReadout } from './readout-view.js';
+import { bindOutcomeCard } from './outcome-view.js';
+import { bindAnnouncer } from './announce-view.js';
 import { bindToolbar } from './toolbar-view.js';
 import { bindHuman } from './human-view.js';
 import { bindSetup } from './setup-view.js';
@@ -64,6 +67,9 @@ export class Playground {
       bindSetup(container, session),
       bindToolbar(container, session, { fit: () => this.arena.fit(), signal }),
       bindStatus(byId(container, 'status'), session),
+      bindReadout(byId(container, 'readout'), session),
+      bindOutcomeCard(byId(container, 'outcome-card'), session),
+      bindAnnouncer({ live: byId(container, 'announcer'), description: byId(container, 'arena-desc') }, session),
       bindHuman(container, session, { signal }),
       bindStudy(container, session, { signal }),
     ];

@@ -59,7 +59,7 @@ export function setupModelOf(wasm) {
  * from the pool, the tactic's parsed form.
  * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, parsed?: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number }} Decision
  */
-/** A study game shown in the arena. @typedef {{ index: number, outcome: 'win1' | 'win2' | 'draw', maneuvers: number, text: string }} Replayed */
+/** A study game shown in the arena, with the study it is from. @typedef {{ index: number, outcome: 'win1' | 'win2' | 'draw', maneuvers: number, text: string, config: import('./pkg/smcts_dogfight.js').StudyConfig }} Replayed */
 /**
  * What the status line says, as data.
  * @typedef {object} StatusInfo
@@ -534,7 +534,7 @@ export class Session extends Emitter {
       this.#current = null;
       this.human.cancel();
       const end = r.frames[r.frames.length - STRIDE];
-      this.replayed = { index, outcome: r.outcome, maneuvers: r.maneuvers.length, text: /** @type {string} */ (outcomeText(r.outcome, r.winTime ?? end, config.kGame ?? this.setup.kGame)) };
+      this.replayed = { index, outcome: r.outcome, maneuvers: r.maneuvers.length, text: /** @type {string} */ (outcomeText(r.outcome, r.winTime ?? end, config.kGame ?? this.setup.kGame)), config };
       this.frames = r.frames;
       this.emit('frames', { frames: r.frames });
       this.emit('ghosts', { ghosts: [] });

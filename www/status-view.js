@@ -2,7 +2,9 @@
 /**
  * The status line: the shown time, the maneuvers flown and how the engagement stands
  * (or which study game is replayed), with the outcome and maneuver count also as
- * data-outcome / data-maneuvers for scripts and tests.
+ * data-outcome / data-maneuvers for scripts and tests. The outcome (text, colour and
+ * data-outcome) shows only once the animation has reached it. Not a live region:
+ * it changes at every animation frame (announce-view.js speaks).
  */
 
 import { outcomeText } from './session.js';
@@ -11,17 +13,28 @@ import { outcomeText } from './session.js';
 const AT_END = 1e-9;
 
 /**
+ * The outcome as far as the animation has shown it: the final outcome of a finished
+ * game (live or replayed) once the shown time has reached its end, else `ongoing` (no
+ * spoilers: a game is decided a maneuver ahead of what is shown, and a replay is
+ * known whole before it plays).
+ * @param {import('./session.js').StatusInfo} s
+ * @returns {string}
+ */
+export function shownOutcome(s) {
+  const final = s.replay ? s.replay.outcome : s.outcome;
+  return final !== 'ongoing' && s.shown >= s.time - AT_END ? final : 'ongoing';
+}
+
+/**
  * What the status line says.
  * @param {import('./session.js').StatusInfo} s
  * @returns {string}
  */
 export function statusText(s) {
-  if (s.replay) return `replay of study game ${s.replay.index} · t = ${s.shown.toFixed(1)} s · ${s.replay.text}`;
   // The outcome waits until the animation has shown it happen.
-  const shownAll = s.shown >= s.time - AT_END;
-  const what = s.outcome === 'ongoing'
-    ? (s.deciding ? 'deciding…' : 'ongoing')
-    : (shownAll ? outcomeText(s.outcome, s.time, s.kGame) : 'ongoing');
+  const reached = shownOutcome(s) !== 'ongoing';
+  if (s.replay) return `replay of study game ${s.replay.index} · t = ${Math.min(s.shown, s.time).toFixed(1)} s · ${reached ? s.replay.text : 'ongoing'}`;
+  const what = reached ? outcomeText(s.outcome, s.time, s.kGame) : (s.deciding ? 'deciding…' : 'ongoing');
   return `t = ${Math.min(s.shown, s.time).toFixed(1)} s · ${s.maneuvers} maneuver${s.maneuvers === 1 ? '' : 's'} · ${what}`;
 }
 
@@ -34,7 +47,7 @@ export function bindStatus(el, session) {
   const render = () => {
     const s = session.status();
     if (!s) return;
-    el.dataset.outcome = s.outcome;
+    el.dataset.outcome = shownOutcome(s);
     el.dataset.maneuvers = String(s.maneuvers);
     el.textContent = statusText(s);
   };

@@ -26,7 +26,7 @@
 import { loadWasm, acquirePool, releasePool } from './runtime.js';
 import { Playground, PANELS } from './playground.js';
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'why.css'].map((f) => new URL(f, import.meta.url).href);
 const CONTROLS = ['none', 'minimal', 'full'];
 /** The session's events a page hears from the element. */
 const EVENTS = ['outcome', 'decision', 'studyprogress', 'studydone', 'error'];

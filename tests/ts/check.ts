@@ -16,11 +16,25 @@ import init, {
   parseTactic,
   isDogfightError,
   studyCsv,
+  frameGeometry,
+  explainOutcome,
   type Decision,
   type EngagementState,
   type GameResult,
   type Summary,
 } from "../../target/pkg-web/smcts_dogfight.js";
+
+/** A trajectory's geometry and the explanation of its outcome are typed. */
+export function explained(frames: Float64Array): number {
+  const g: Float64Array = frameGeometry(frames, { dMax: 2 });
+  const e = explainOutcome(frames, { outcome: "win1", kGame: 70, check: "decision" });
+  const held: number = e.closest.reduce((n, a) => n + a.held, 0);
+  const limit: number = e.conditions[0]?.min ?? e.conditions[0]?.max ?? 0;
+  const stride: number = describe().geometryStride + describe().winConditions.length;
+  // @ts-expect-error an outcome is one of the four codes
+  explainOutcome(frames, { outcome: "won" });
+  return g.length + held + limit + stride + (e.winner ?? 0);
+}
 
 /** The description, the parsed tactic and errors are typed: no `unknown` where the shape is known. */
 export function typed(results: GameResult[]): number {

@@ -1,19 +1,21 @@
-// Tests of www/arena.js: the pure math helpers (transforms, interpolation, relative
-// geometry, cones, steps) and, with a minimal fake DOM, the Arena's lifecycle (draws
+// Tests of www/arena.js: the pure math helpers (transforms, interpolation, cones,
+// steps; the relative geometry and the win test are the core's, tests/wasm_node.rs) and, with a minimal fake DOM, the Arena's lifecycle (draws
 // coalesced on demand, no animation loop when idle, destroy removes everything).
 // Run: node --test tests/www/
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
 import {
-  STRIDE, PAPER_RULES, MIN_SCALE, MAX_SCALE,
+  STRIDE, MIN_SCALE, MAX_SCALE,
   wrapAngle, lerpAngle, frameCount, frameIndexAt, aircraftAtFrame, stateAt,
-  relativeGeometry, isWinning, coneGeometry, pointInCone, coneBounds, extendBounds,
+  coneGeometry, pointInCone, coneBounds, extendBounds,
   trackBounds, worldToScreen, screenToWorld, zoomAt, fitView, niceStep, timeStampStep,
   wingSpans, bankTag, Arena,
 } from '../../www/arena.js';
 
 const DEG = Math.PI / 180;
+/** A win set to draw cones with (the paper's, m and rad). */
+const PAPER_RULES = Object.freeze({ dMin: 0.1, dMax: 3, bearingMax: 30 * DEG, angleOffMax: 60 * DEG });
 const close = (a, b, eps = 1e-9, msg = '') =>
   assert.ok(Math.abs(a - b) <= eps, `${msg} expected ${b}, got ${a} (eps ${eps})`);
 
@@ -145,77 +147,18 @@ test('stateAt interpolates the heading on the circle', () => {
   close(Math.cos(stateAt(f, 0.0125).aircraft[0].heading), Math.cos(179.5 * DEG), 1e-12);
 });
 
-test('relativeGeometry: tail chase, head-on and the identities psi1 + phi2 = pi', () => {
-  // Blue 2 m behind red, both heading north: blue sees red dead ahead, tail on.
-  const blue = { x: 0, y: 0, heading: 0 };
-  const red = { x: 2, y: 0, heading: 0 };
-  const r1 = relativeGeometry(blue, red);
-  close(r1.bearing, 0);
-  close(r1.angleOff, 0);
-  close(r1.range, 2);
-  const r2 = relativeGeometry(red, blue);
-  close(r2.bearing, Math.PI);
-  close(r2.angleOff, Math.PI);
-  // Red 1 m east of blue: 90 deg off blue's nose (east = clockwise from north).
-  const east = relativeGeometry(blue, { x: 0, y: 1, heading: Math.PI / 2 });
-  close(east.bearing, Math.PI / 2, 1e-12);
-  close(east.angleOff, 0, 1e-12);
-  // Coincident: neutral pi/2, as in the core.
-  const z = relativeGeometry(blue, { x: 0, y: 0, heading: 1 });
-  assert.deepEqual(z, { bearing: Math.PI / 2, angleOff: Math.PI / 2, range: 0 });
-  const r = rng(3);
-  for (let i = 0; i < 500; i++) {
-    const a = { x: r() * 5, y: r() * 5, heading: r() * 7 };
-    const b = { x: r() * 5, y: r() * 5, heading: r() * 7 };
-    const ab = relativeGeometry(a, b);
-    const ba = relativeGeometry(b, a);
-    close(ab.bearing + ba.angleOff, Math.PI, 1e-7);
-    close(ab.angleOff + ba.bearing, Math.PI, 1e-7);
-    close(ab.range, ba.range, 1e-12);
-    assert.ok(ab.bearing >= 0 && ab.bearing <= Math.PI);
-  }
-});
-
-test('isWinning follows the paper win set with strict bounds', () => {
-  const R = PAPER_RULES;
-  const me = { x: 0, y: 0, heading: 0 };
-  assert.ok(isWinning(me, { x: 2, y: 0, heading: 0 }, R));
-  assert.ok(!isWinning({ x: 2, y: 0, heading: 0 }, me, R), 'the target is not winning');
-  assert.ok(!isWinning(me, { x: 3.5, y: 0, heading: 0 }, R), 'too far');
-  assert.ok(!isWinning(me, { x: 0.05, y: 0, heading: 0 }, R), 'too close');
-  assert.ok(!isWinning(me, { x: 2, y: 0, heading: Math.PI }, R), 'head-on: angle-off 180');
-  // Bearing just inside / outside 30 deg at 2 m, target flying along the line of sight.
-  for (const [b, want] of [[29.5, true], [30.5, false]]) {
-    const a = b * DEG;
-    assert.equal(isWinning(me, { x: 2 * Math.cos(a), y: 2 * Math.sin(a), heading: a }, R), want, `bearing ${b}`);
-  }
-  // Angle-off just inside / outside 60 deg with the target dead ahead.
-  for (const [p, want] of [[59.5, true], [60.5, false]]) {
-    assert.equal(isWinning(me, { x: 2, y: 0, heading: p * DEG }, R), want, `angle-off ${p}`);
-  }
-  // Both can never win at once.
-  const r = rng(4);
-  for (let i = 0; i < 2000; i++) {
-    const a = { x: r() * 4, y: r() * 4, heading: r() * 7 };
-    const b = { x: r() * 4, y: r() * 4, heading: r() * 7 };
-    assert.ok(!(isWinning(a, b, R) && isWinning(b, a, R)));
-  }
-});
-
-test('the cone is the position part of the win test', () => {
+test('the cone holds the positions within the range limits and the bearing limit', () => {
   const r = rng(5);
   let inside = 0;
   for (let i = 0; i < 3000; i++) {
     const own = { x: r() * 4 - 2, y: r() * 4 - 2, heading: r() * 7 - 3.5 };
     const other = { x: r() * 8 - 4, y: r() * 8 - 4, heading: 0 };
     const cone = coneGeometry(own, PAPER_RULES);
-    const rel = relativeGeometry(own, other);
-    const want = rel.range > 0.1 && rel.range < 3 && rel.bearing < 30 * DEG;
+    const range = Math.hypot(other.x - own.x, other.y - own.y);
+    const off = Math.abs(wrapAngle(Math.atan2(other.y - own.y, other.x - own.x) - own.heading));
+    const want = range > 0.1 && range < 3 && off < 30 * DEG;
     assert.equal(pointInCone(cone, other.x, other.y), want);
     if (want) inside++;
-    // Winning implies inside the cone (the angle-off is the extra condition).
-    other.heading = rel.bearing; // anything
-    if (isWinning(own, other, PAPER_RULES)) assert.ok(pointInCone(cone, other.x, other.y));
   }
   assert.ok(inside > 50, `enough samples inside (${inside})`);
   const c = coneGeometry({ x: 1, y: 2, heading: 0.5 }, PAPER_RULES);

@@ -6,7 +6,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 
 import { Session, outcomeText } from '../../www/session.js';
-import { statusText } from '../../www/status-view.js';
+import { statusText, shownOutcome } from '../../www/status-view.js';
 import { mixSeed } from '../../www/pool.js';
 import { toEngagementConfig } from '../../www/setup.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM, settle } from './fakes.mjs';
@@ -190,16 +190,20 @@ test('a study game replays in the arena exactly as the study played it, to its e
   const study = await s.study.run();
   assert.equal(of('studydone').length, 1);
   await s.replay(study.config, 1);
-  assert.deepEqual(s.replayed, { index: 1, outcome: 'draw', maneuvers: 3, text: 'Draw: no win in 3 maneuvers' });
+  assert.deepEqual(s.replayed, { index: 1, outcome: 'draw', maneuvers: 3, text: 'Draw: no win in 3 maneuvers', config: study.config });
   assert.deepEqual([...s.frames], [...wasm.replayGame(study.config, 1).frames]);
   assert.deepEqual(of('replaystart'), [{ index: 1 }]);
   assert.deepEqual(of('editable').at(-1), { editable: false });
   assert.equal(s.isPlaying, true);
   assert.equal(await s.step(), false, 'a replay does not step');
+  // No spoiler: the replay's outcome is known, but not shown before its end.
+  assert.equal(shownOutcome(s.status()), 'ongoing');
+  assert.match(statusText(s.status()), /^replay of study game 1 · t = 0\.0 s · ongoing$/);
   s.speed = 1000;
   await until(clock, () => !s.isPlaying);
   assert.deepEqual(of('highlight').at(-1), { text: 'Draw: no win in 3 maneuvers' });
   assert.equal(statusText(s.status()), 'replay of study game 1 · t = 3.0 s · Draw: no win in 3 maneuvers');
+  assert.equal(shownOutcome(s.status()), 'draw');
   s.reset();
   assert.equal(s.replayed, null, 'a reset goes back to the setup');
 });

@@ -4,7 +4,7 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { statusText } from '../../www/status-view.js';
+import { statusText, shownOutcome } from '../../www/status-view.js';
 import { progressText, gamesPage, PAGE_ROWS } from '../../www/study-view.js';
 
 const info = (o) => ({ outcome: 'ongoing', maneuvers: 0, shown: 0, time: 0, deciding: false, kGame: 70, replay: null, ...o });
@@ -15,8 +15,17 @@ test('the status line: time shown, maneuvers, and the outcome only once it is sh
   assert.equal(statusText(info({ outcome: 'win2', maneuvers: 5, time: 4.35, shown: 4 })), 't = 4.0 s · 5 maneuvers · ongoing', 'not yet shown');
   assert.equal(statusText(info({ outcome: 'win2', maneuvers: 5, time: 4.35, shown: 4.35 })), 't = 4.3 s · 5 maneuvers · Red wins at 4.35 s');
   assert.equal(statusText(info({ shown: 9, time: 2 })), 't = 2.0 s · 0 maneuvers · ongoing', 'never past the flown time');
-  assert.equal(statusText(info({ shown: 1.25, replay: { index: 7, outcome: 'draw', maneuvers: 3, text: 'Draw: no win in 3 maneuvers' } })),
-    'replay of study game 7 · t = 1.3 s · Draw: no win in 3 maneuvers');
+  const replay = { index: 7, outcome: 'draw', maneuvers: 3, text: 'Draw: no win in 3 maneuvers' };
+  assert.equal(statusText(info({ shown: 1.25, time: 3, replay })), 'replay of study game 7 · t = 1.3 s · ongoing', 'a replay is known whole: not shown yet');
+  assert.equal(statusText(info({ shown: 3, time: 3, replay })), 'replay of study game 7 · t = 3.0 s · Draw: no win in 3 maneuvers');
+});
+
+test('data-outcome: the outcome only once the animation has reached it', () => {
+  assert.equal(shownOutcome(info({ outcome: 'win1', time: 4.35, shown: 4 })), 'ongoing', 'flown, not shown');
+  assert.equal(shownOutcome(info({ outcome: 'win1', time: 4.35, shown: 4.35 })), 'win1');
+  const replay = { index: 2, outcome: 'win2', maneuvers: 64, text: 'Red wins at 63.40 s' };
+  assert.equal(shownOutcome(info({ time: 63.4, shown: 40, replay })), 'ongoing', 'a replay at t = 40 s of a win at 63.40 s');
+  assert.equal(shownOutcome(info({ time: 63.4, shown: 63.4, replay })), 'win2');
 });
 
 test('the study progress line', () => {
