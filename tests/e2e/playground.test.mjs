@@ -293,6 +293,8 @@ test('4b. a study row replays its game in the arena', { timeout: 120_000 }, asyn
   // As a person would: open the collapsed list the row is in, if it is in one.
   const details = row.locator('xpath=ancestor::details[1]');
   if ((await details.count()) > 0 && !(await details.evaluate((d) => d.open))) await details.locator('summary').first().click();
+  // At once to the end: the status tells a replay's outcome only when it is shown.
+  await s.evaluate(() => { window.dogfight.session.speed = 1000; });
   await row.click();
   // The arena shows that game: the status carries its outcome and length.
   const expected = { outcome: game.outcome, maneuvers: String(game.maneuvers) };
@@ -696,6 +698,8 @@ test('10. a 100,000-game study renders without a long task, its games table stay
       { what: `the replay of game ${index} (${JSON.stringify(real[index])})` },
     );
   };
+  // At once to the end: the status tells a replay's outcome only when it is shown.
+  await s.evaluate(() => { window.dogfight.session.speed = 1000; });
   await s.byTestId('study-replay-150').click();
   await replayed(150);
   // By keyboard: a row takes the focus and Enter replays it.
