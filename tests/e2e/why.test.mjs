@@ -212,3 +212,17 @@ test('the live region speaks once per decision: at most 10 changes in 3 s of pla
   assert.match(said, /^Maneuver \d+: blue (left|hold|right), red (left|hold|right)$/, said);
   s.assertClean();
 });
+
+test('a human game: its decisions are spoken and its card shows at the end', { timeout: 60_000 }, async () => {
+  const s = await openPage('p2=hold&k=2&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0');
+  await s.byTestId('human-side').selectOption('1');
+  await s.byTestId('human-mode').selectOption('turn');
+  await s.evaluate(() => document.activeElement?.blur());
+  await s.page.keyboard.press('d');
+  await s.waitFor(() => /^Maneuver 1: blue right, red hold$/.test(document.querySelector('[data-testid="announcer"]').textContent), undefined, { what: 'the first decision spoken' });
+  await s.page.keyboard.press('a');
+  await s.waitFor(() => !document.querySelector('[data-testid="outcome-card"]').hidden, undefined, { what: 'the outcome card', timeout: 20_000 });
+  assert.match(await s.byTestId('outcome-card').textContent(), /Draw: no win in K_game = 2 maneuvers/);
+  await s.waitFor(() => /^Draw: no win in K_game = 2 maneuvers$/.test(document.querySelector('[data-testid="announcer"]').textContent), undefined, { what: 'the outcome spoken', timeout: 3000 });
+  s.assertClean();
+});
