@@ -26,11 +26,13 @@ export const PLAYGROUND_HTML = `
         <select id="search-workers" data-testid="search-workers"></select>
       </label>
       <button type="button" id="fit" title="Zoom to fit (0)">Fit</button>
-      <span class="status" id="status" data-testid="status" role="status" aria-live="polite" data-outcome="ongoing" data-maneuvers="0">loading…</span>
+      <span class="status" id="status" data-testid="status" data-outcome="ongoing" data-maneuvers="0">loading…</span>
     </div>
     <div class="arena-wrap">
-      <canvas id="arena" data-testid="arena" tabindex="0" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
+      <canvas id="arena" data-testid="arena" tabindex="0" aria-describedby="arena-desc" aria-label="The arena: blue is aircraft 1, red is aircraft 2. Drag an aircraft or its nose handle to set the start while the engagement is at its start."></canvas>
     </div>
+    <p class="visually-hidden" id="arena-desc" data-testid="arena-desc"></p>
+    <div class="visually-hidden" id="announcer" data-testid="announcer" aria-live="polite"></div>
     <div class="human-moves" id="human-moves" hidden>
       <div class="human-buttons" role="group" aria-label="Your maneuver">
         <button type="button" id="human-left" data-testid="human-left" aria-keyshortcuts="ArrowLeft a" disabled>◀ Left <kbd>A</kbd></button>
@@ -41,6 +43,7 @@ export const PLAYGROUND_HTML = `
       <p class="human-result" id="human-result" data-testid="human-result" hidden></p>
       <p class="human-advice" id="human-advice" data-testid="human-advice" aria-live="polite" hidden></p>
     </div>
+    <div class="readout" id="readout" data-testid="readout"></div>
     <div class="timeline" data-part="timeline">
       <label for="timeline">Time</label>
       <input type="range" id="timeline" data-testid="timeline" min="0" max="0" step="any" value="0" aria-describedby="timeline-keys">
@@ -53,6 +56,7 @@ export const PLAYGROUND_HTML = `
       </label>
       <span class="visually-hidden" id="timeline-keys">Arrow keys: one maneuver back or on; Play goes on from the time shown.</span>
     </div>
+    <div class="outcome-card" id="outcome-card" data-testid="outcome-card" hidden></div>
     <figure class="eval" data-part="eval">
       <canvas id="eval-chart" data-testid="eval-chart" role="img" aria-label="Range, bearing and angle-off over time"></canvas>
       <figcaption class="eval-legend" id="eval-legend"></figcaption>
