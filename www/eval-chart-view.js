@@ -12,6 +12,7 @@
 import { byId, listener } from './dom.js';
 import { frameIndexAt } from './arena.js';
 import { drawEvalChart, describeEval, timeAtX } from './eval-chart.js';
+import { geometryOf as sharedGeometry, rulesShown } from './explain.js';
 
 /** Maneuvers the time axis of a game still on grows by. */
 const AXIS_STEP = 10;
@@ -67,10 +68,6 @@ export function bindEvalChart(root, session, { signal }) {
   legend.append(valueKey);
 
   let winSet = { ...session.setup.winSet };
-  /** @type {Float64Array | null} */
-  let geometry = null;
-  /** @type {Float64Array | null} */
-  let geometryOf = null;
   /** The furthest time shown since the game began. */
   let revealed = 0;
   /** @type {import('./eval-chart.js').RootValue[]} */
@@ -83,13 +80,9 @@ export function bindEvalChart(root, session, { signal }) {
   let raf = 0;
 
   const stride = () => Number(session.model.description.geometryStride);
-  const frameGeometry = () => {
-    if (geometryOf !== session.frames) {
-      geometry = session.wasm.frameGeometry(session.frames, winSet);
-      geometryOf = session.frames;
-    }
-    return /** @type {Float64Array} */ (geometry);
-  };
+  // The same cached geometry as the readout's and the arena's (explain.js): one core
+  // call per new maneuver for all of them.
+  const frameGeometry = () => sharedGeometry(session.wasm, session.frames, rulesShown(session).winSet);
   const over = () => session.replayed !== null || (session.status()?.outcome ?? 'ongoing') !== 'ongoing';
 
   const draw = () => {
@@ -152,7 +145,6 @@ export function bindEvalChart(root, session, { signal }) {
     }),
     session.on('rules', ({ winSet: w }) => {
       winSet = { ...w };
-      geometryOf = null;
       schedule();
     }),
     session.on('cleared', () => {
