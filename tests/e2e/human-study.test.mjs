@@ -224,6 +224,8 @@ test('four cases: one row per case, the paper\'s findings, the games list labell
   assert.ok(focused.outline !== 'none' && focused.width >= 2, `a visible focus ring (${focused.outline} ${focused.width}px)`);
   await s.page.keyboard.press('ArrowDown');
   assert.equal(await s.evaluate(() => document.activeElement.dataset.testid), 'study-replay-1', 'ArrowDown goes to the next row');
+  // The status tells a replay's outcome only when it is shown: run it to its end at once.
+  await s.evaluate(() => { window.dogfight.session.speed = 1000; });
   await s.page.keyboard.press('Space');
   await s.waitFor(
     (g) => {
