@@ -26,9 +26,7 @@ use crate::tactics::{OPTION_KEYS, Tactic};
 /// describe` writes it anew).
 pub const DESCRIPTION_JSON: &str = include_str!("description.json");
 
-/// Numbers per frame of `Engagement.snapshot()`, `preview()` and replays: `t, x1, y1,
-/// heading1, bank1, x2, y2, heading2, bank2`.
-pub const SNAPSHOT_STRIDE: usize = 9;
+pub use crate::explain::SNAPSHOT_STRIDE;
 
 /// The whole description.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]

@@ -28,7 +28,10 @@ use crate::geometry::{RelativeCos, relative_cos_dirs};
 use crate::rules::{TerminalCheck, WinSet};
 use crate::runner::K_GAME_PAPER;
 
-pub use crate::boundary::describe::SNAPSHOT_STRIDE;
+/// Numbers per frame of a flown trajectory (`Engagement.snapshot()`, `preview()` and
+/// replays): `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`. The layout belongs
+/// to the core's trajectories; the boundary only passes it on.
+pub const SNAPSHOT_STRIDE: usize = 9;
 
 /// Numbers per frame of a trajectory's geometry ([`frame_geometry`]): `t, range,
 /// bearing1, angleOff1, bearing2, angleOff2, inWinSet1, inWinSet2`.
