@@ -155,17 +155,23 @@ export function limitText(v, unit) {
 
 /**
  * One condition in words against its limits: "bearing ψ 27.8° < 30°" (the range with
- * its lower limit too: "0.1 m < range d 2.62 m < 3 m"), ≥ / ≤ where it fails.
+ * its lower limit too: "0.1 m < range d 2.62 m < 3 m"); one that fails says on which
+ * side and what it needed: "range d 3.42 m ≥ 3 m (needs 0.1 m to 3 m)".
  * @param {import('./pkg/smcts_dogfight.js').Condition} c
  * @returns {string}
  */
 export function conditionText(c) {
   const v = `${c.label} ${withUnit(c.value, c.unit)}`;
-  const below = c.value < c.max ? '<' : '≥';
-  const upper = `${below} ${limitText(c.max, c.unit)}`;
-  if (c.min === null || c.min === undefined) return `${v} ${upper}`;
-  const above = c.value > c.min ? '<' : '≤';
-  return `${limitText(c.min, c.unit)} ${above} ${v} ${upper}`;
+  const lower = c.min === null || c.min === undefined ? null : c.min;
+  if (c.holds) {
+    const upper = `< ${limitText(c.max, c.unit)}`;
+    return lower === null ? `${v} ${upper}` : `${limitText(lower, c.unit)} < ${v} ${upper}`;
+  }
+  // A condition that fails says which side it fails on, then what it needed: a chained
+  // "0.1 m < d 3.42 m ≥ 3 m" reads as a riddle.
+  const side = lower !== null && !(c.value > lower) ? `≤ ${limitText(lower, c.unit)}` : `≥ ${limitText(c.max, c.unit)}`;
+  const needed = lower === null ? `< ${limitText(c.max, c.unit)}` : `${limitText(lower, c.unit)} to ${limitText(c.max, c.unit)}`;
+  return `${v} ${side} (needs ${needed})`;
 }
 
 /**
