@@ -1344,3 +1344,65 @@ mod api_explain {
         assert_eq!(path_of(&e), "frames[12]");
     }
 }
+
+mod see_the_search {
+    use super::conv::{cfg, err_text, js, rs};
+    use serde_json::json;
+    use smcts_dogfight::wasm::{Engagement, Search};
+    use wasm_bindgen::{JsCast, JsValue};
+    use wasm_bindgen_test::*;
+
+    fn searched(iterations: f64) -> Search {
+        // Seed 4: no one-move win (at seed 5 every root child is terminal).
+        let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
+        let t = js(json!({"kind": "smcts", "iterations": 3000}));
+        let mut s = Search::new(&e, JsValue::from(1), t, JsValue::from(2)).unwrap();
+        s.run(JsValue::from(iterations)).unwrap();
+        s
+    }
+
+    #[wasm_bindgen_test]
+    fn tree_snapshot_binding() {
+        let s = searched(2000.0);
+        let snap = rs(s.tree_snapshot(None).unwrap());
+        let nodes = snap["nodes"].as_array().unwrap();
+        assert!(
+            nodes.len() > 9,
+            "a 2,000-iteration tree is deeper than the root's"
+        );
+        assert!(snap["maxDepth"].as_u64().unwrap() >= 2);
+        assert_eq!(snap["rootVisits"], 2000);
+        assert_eq!(nodes[0]["parent"], serde_json::Value::Null);
+        assert_eq!(nodes[0]["visits"], 2000);
+        for key in [
+            "hiddenChildren",
+            "hiddenVisits",
+            "ended",
+            "terminal",
+            "a1",
+            "a2",
+        ] {
+            assert!(nodes[1].get(key).is_some(), "{key}");
+        }
+        let few = rs(s
+            .tree_snapshot(Some(js(json!({"maxNodes": 5})).unchecked_into()))
+            .unwrap());
+        assert_eq!(few["nodes"].as_array().unwrap().len(), 5);
+        for (bad, path) in [
+            (json!({"maxNodes": 0}), "maxNodes"),
+            (json!({"maxNodes": 20001}), "maxNodes"),
+            (json!({"maxNodes": 1.5}), "maxNodes"),
+            (json!({"nope": 1}), ""),
+        ] {
+            let e = s
+                .tree_snapshot(Some(js(bad.clone()).unchecked_into()))
+                .unwrap_err();
+            let p = js_sys::Reflect::get(&e, &"path".into()).unwrap();
+            assert!(
+                p.as_string().unwrap().contains(path),
+                "{bad}: {}",
+                err_text(e)
+            );
+        }
+    }
+}

@@ -77,9 +77,9 @@ pub fn is_dogfight_error(error: JsValue) -> bool {
 
 /// The names a function gives its arguments, which decoders put in front of paths
 /// (`config.rules.check`): a path is reported within its argument.
-const ARGUMENTS: [&str; 10] = [
+const ARGUMENTS: [&str; 12] = [
     "config", "study", "tactic", "options", "matrix", "report", "reports", "other", "line",
-    "results",
+    "results", "limits", "path",
 ];
 
 /// A core field path as JS spells it: each `snake_case` segment in camelCase, within
@@ -356,6 +356,10 @@ extern "C" {
     /// An optional win set, typed in the declarations.
     #[wasm_bindgen(typescript_type = "WinSet")]
     pub type WinSetArg;
+
+    /// Optional tree-snapshot limits, typed in the declarations.
+    #[wasm_bindgen(typescript_type = "TreeLimits")]
+    pub type TreeLimitsArg;
 
     /// Optional matrix-search options, typed in the declarations.
     #[wasm_bindgen(typescript_type = "MatrixSearchOptions")]
@@ -891,6 +895,23 @@ impl Search {
     #[wasm_bindgen(unchecked_return_type = "SearchReport")]
     pub fn report(&self) -> Result<JsValue, JsValue> {
         to_js(&self.inner.report())
+    }
+
+    /// A bounded snapshot of the top of the tree, breadth-first: `{ nodes: [{ parent,
+    /// a1, a2, depth, visits, ended, value, terminal, children, hiddenChildren,
+    /// hiddenVisits }], iterations, treeNodes, maxDepth, rootVisits, limits }`.
+    /// `limits` (all optional): `{ maxNodes (default 2,000, at most 20,000),
+    /// minVisits, maxDepth }`; what they leave out is counted in the parent's
+    /// `hiddenChildren` and `hiddenVisits`. Its cost is bounded by `maxNodes`, so a
+    /// worker can post one with every progress message of its `run` loop.
+    #[wasm_bindgen(js_name = treeSnapshot, unchecked_return_type = "TreeSnapshot")]
+    pub fn tree_snapshot(&self, limits: Option<TreeLimitsArg>) -> Result<JsValue, JsValue> {
+        let limits: Option<crate::search::TreeLimits> = from_js("limits", given(limits))?;
+        let snap = self
+            .inner
+            .tree_snapshot(&limits.unwrap_or_default())
+            .map_err(|e| js_err(e.within("limits")))?;
+        to_js(&snap)
     }
 
     /// This search's report merged with `other` (a report of a search of the same

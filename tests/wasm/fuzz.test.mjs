@@ -124,6 +124,7 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['reseed', (s, a) => s.reseed(a[0]), [3]],
     ['report', (s) => s.report(), []],
     ['merge', (s, a) => s.merge(a[0]), [report]],
+    ['treeSnapshot', (s, a) => s.treeSnapshot(a[0]), [{ maxNodes: 50, minVisits: 1, maxDepth: 3 }]],
   ];
   const variants = (good) => {
     const out = [good];

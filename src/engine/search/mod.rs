@@ -35,6 +35,7 @@ pub mod matrix;
 mod playout;
 pub mod policy;
 mod report;
+mod tree;
 
 pub use config::{
     Budget, DEFAULT_MEMORY_MB, FinalMove, MAX_ITERATIONS, MAX_MEMORY_MB, MAX_NODES, PlayoutPolicy,
@@ -44,6 +45,7 @@ pub use discount::{Discount, normalise_mean};
 pub use playout::Playout;
 pub use policy::Marginal;
 pub use report::{PlayerReport, RootStats, SearchReport, choose};
+pub use tree::{DEFAULT_SNAPSHOT_NODES, MAX_SNAPSHOT_NODES, TreeLimits, TreeNode, TreeSnapshot};
 
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
@@ -490,9 +492,13 @@ impl<G: SimultaneousGame + Clone> Search<G> {
                 break;
             }
             let m = nd.marginals as usize;
-            let (a1, p1) = policy::select(&policy, &self.marginals[m..m + n1], &mut self.rng);
-            let (a2, p2) =
-                policy::select(&policy, &self.marginals[m + n1..m + n1 + n2], &mut self.rng);
+            let (a1, p1) = policy::select(&policy, &self.marginals[m..m + n1], &mut self.rng, None);
+            let (a2, p2) = policy::select(
+                &policy,
+                &self.marginals[m + n1..m + n1 + n2],
+                &mut self.rng,
+                None,
+            );
             self.path.push(Step {
                 node,
                 actions: [a1 as u16, a2 as u16],
@@ -592,6 +598,78 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         }
         let c = self.children[root.children as usize + a1 * n2 + a2];
         (c != NONE).then(|| self.node_stats(c))
+    }
+
+    /// A bounded snapshot of the top of the tree (see [`TreeSnapshot`] and the counting
+    /// in `tree.rs`): a breadth-first walk that stops at `limits.max_nodes` shown
+    /// nodes, so it reads at most `max_nodes` nodes and their child slots whatever the
+    /// tree's size; what it does not show is counted from the shown nodes' marginals.
+    pub fn tree_snapshot(&self, limits: &TreeLimits) -> Result<TreeSnapshot> {
+        limits.validate()?;
+        let most = limits.max_nodes as usize;
+        let mut ids: Vec<u32> = Vec::with_capacity(most.min(self.nodes.len()));
+        let mut out: Vec<TreeNode> = Vec::with_capacity(ids.capacity());
+        let root = &self.nodes[0];
+        ids.push(0);
+        out.push(self.tree_node(root, None, [0, 0]));
+        let mut cursor = 0;
+        while cursor < ids.len() {
+            let nd = &self.nodes[ids[cursor] as usize];
+            let mut shown_visits = 0u64;
+            if !nd.terminal {
+                let n2 = nd.n[1] as usize;
+                let count = nd.n[0] as usize * n2;
+                let base = nd.children as usize;
+                for j in 0..count {
+                    let c = self.children[base + j];
+                    if c == NONE {
+                        continue;
+                    }
+                    out[cursor].children += 1;
+                    let cn = &self.nodes[c as usize];
+                    if out.len() < most
+                        && cn.depth <= limits.max_depth
+                        && cn.visits >= limits.min_visits
+                    {
+                        shown_visits += cn.visits;
+                        ids.push(c);
+                        let a = [(j / n2) as u8, (j % n2) as u8];
+                        out.push(self.tree_node(cn, Some(cursor as u32), a));
+                    } else {
+                        out[cursor].hidden_children += 1;
+                    }
+                }
+            }
+            let t = &mut out[cursor];
+            t.hidden_visits = (t.visits - t.ended).saturating_sub(shown_visits);
+            cursor += 1;
+        }
+        Ok(TreeSnapshot {
+            nodes: out,
+            iterations: self.iterations,
+            tree_nodes: self.nodes_below_root(),
+            max_depth: self.max_depth,
+            root_visits: root.visits,
+            limits: *limits,
+        })
+    }
+
+    fn tree_node(&self, nd: &Node<G::State>, parent: Option<u32>, a: [u8; 2]) -> TreeNode {
+        let m = nd.marginals as usize;
+        let through = policy::passes(&self.marginals[m..m + nd.n[0] as usize]);
+        TreeNode {
+            parent,
+            a1: a[0],
+            a2: a[1],
+            depth: nd.depth,
+            visits: nd.visits,
+            ended: nd.visits.saturating_sub(through),
+            value: tree::mean_or_neutral(nd.value[0], nd.visits),
+            terminal: nd.terminal,
+            children: 0,
+            hidden_children: 0,
+            hidden_visits: 0,
+        }
     }
 
     /// The principal joint-action line: from the root, the most visited child each time.

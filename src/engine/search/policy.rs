@@ -48,46 +48,193 @@ impl Marginal {
 
 /// Chooses an action from `m` (one player's marginals at a node) and returns it with
 /// the probability it had of being chosen (1 for deterministic policies; needed by
-/// EXP3's and regret matching's importance weights).
-pub fn select(policy: &SelectionPolicy, m: &[Marginal], rng: &mut Rng) -> (usize, f64) {
+/// EXP3's and regret matching's importance weights). With `chose_among`, the scores
+/// the choice was made on are written there: UCB's indices (infinite for an untried
+/// action, which is tried first), Thompson's Beta draws, EXP3's or regret matching's
+/// sampling probabilities.
+pub fn select(
+    policy: &SelectionPolicy,
+    m: &[Marginal],
+    rng: &mut Rng,
+    chose_among: Option<&mut [f64]>,
+) -> (usize, f64) {
     let k = m.len();
     let mut scores = [0.0f64; MAX_ACTIONS];
     let scores = &mut scores[..k];
-    match *policy {
+    let choice = match *policy {
         SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => {
+            let tuned = matches!(policy, SelectionPolicy::Ucb1Tuned { .. });
+            let index = |x: &Marginal, ln_n: f64| {
+                let [q, bonus, _] = ucb_terms(c, tuned, x, ln_n);
+                q + bonus
+            };
             if let Some(a) = untried(m, rng) {
+                // Only a trace needs the other indices here: untraced, this stays cheap.
+                if let Some(out) = chose_among {
+                    let ln_n = libm::log(passes(m) as f64);
+                    for (o, x) in out.iter_mut().zip(m) {
+                        *o = if x.visits == 0 {
+                            f64::INFINITY
+                        } else {
+                            index(x, ln_n)
+                        };
+                    }
+                }
                 return (a, 1.0);
             }
-            let n: u64 = m.iter().map(|x| x.visits).sum();
-            let ln_n = libm::log(n as f64);
-            let tuned = matches!(policy, SelectionPolicy::Ucb1Tuned { .. });
+            let ln_n = libm::log(passes(m) as f64);
             for (s, x) in scores.iter_mut().zip(m) {
-                let nj = x.visits as f64;
-                let q = x.sum / nj;
-                *s = if tuned {
-                    let var = (x.sum_sq / nj - q * q).max(0.0) + (2.0 * ln_n / nj).sqrt();
-                    q + c * (ln_n / nj * var.min(0.25)).sqrt()
-                } else {
-                    q + c * (ln_n / nj).sqrt()
-                };
+                *s = index(x, ln_n);
             }
             (rng.argmax_tie_random(scores), 1.0)
         }
         SelectionPolicy::Thompson { c1, c2 } => {
             for (s, x) in scores.iter_mut().zip(m) {
-                let nj = x.visits as f64;
-                let q = x.mean();
-                *s = beta(rng, c1 + q * nj, c2 + (1.0 - q) * nj);
+                let [a, b] = beta_parameters(c1, c2, x);
+                *s = beta(rng, a, b);
             }
             (rng.argmax_tie_random(scores), 1.0)
         }
         SelectionPolicy::Exp3 { .. } | SelectionPolicy::RegretMatching { .. } => {
-            let mut probs = [0.0f64; MAX_ACTIONS];
-            sampling_distribution(policy, m, &mut probs[..k]);
-            let a = sample(&probs[..k], rng);
-            (a, probs[a])
+            sampling_distribution(policy, m, scores);
+            let a = sample(scores, rng);
+            (a, scores[a])
         }
+    };
+    if let Some(out) = chose_among {
+        out[..k].copy_from_slice(scores);
     }
+    choice
+}
+
+/// Iterations that chose among `m`: one player's marginal visits summed (the same for
+/// both players at a node).
+#[inline]
+pub fn passes(m: &[Marginal]) -> u64 {
+    m.iter().map(|x| x.visits).sum()
+}
+
+/// UCB's terms of a visited action, `ln_n` the log of the node's passes: the mean
+/// `q_ij`, the exploration bonus (UCB1: `c sqrt(ln n / n_ij)`; UCB1-Tuned:
+/// `c sqrt(ln n / n_ij min(1/4, V_ij))`) and UCB1-Tuned's variance bound `V_ij` (NaN
+/// for UCB1). The index is mean + bonus.
+#[inline(always)]
+fn ucb_terms(c: f64, tuned: bool, x: &Marginal, ln_n: f64) -> [f64; 3] {
+    let nj = x.visits as f64;
+    let q = x.sum / nj;
+    if tuned {
+        let var = (x.sum_sq / nj - q * q).max(0.0) + (2.0 * ln_n / nj).sqrt();
+        [q, c * (ln_n / nj * var.min(0.25)).sqrt(), var]
+    } else {
+        [q, c * (ln_n / nj).sqrt(), f64::NAN]
+    }
+}
+
+/// Thompson sampling's Beta(alpha, beta) of an action: prior `(c1, c2)` plus its
+/// rewards read as successes and failures.
+#[inline(always)]
+fn beta_parameters(c1: f64, c2: f64, x: &Marginal) -> [f64; 2] {
+    let nj = x.visits as f64;
+    let q = x.mean();
+    [c1 + q * nj, c2 + (1.0 - q) * nj]
+}
+
+/// One action of one player at a node, as the selection policy sees it. Fields a
+/// policy does not keep are `None`.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ActionTerms {
+    /// Marginal visits `n_ij`.
+    pub visits: u64,
+    /// Marginal mean `q_ij` (0 when unvisited).
+    pub mean: f64,
+    /// The policy's score of the action: UCB's index (mean + exploration; `None` for an
+    /// untried action, whose index is infinite: it is tried first), Thompson's Beta
+    /// mean (its draw is random), EXP3's or regret matching's sampling probability.
+    pub score: Option<f64>,
+    /// UCB1 and UCB1-Tuned: the exploration bonus.
+    pub exploration: Option<f64>,
+    /// UCB1-Tuned: the variance bound `V_ij` (the bonus uses `min(1/4, V_ij)`).
+    pub variance: Option<f64>,
+    /// Thompson: Beta's alpha.
+    pub alpha: Option<f64>,
+    /// Thompson: Beta's beta.
+    pub beta: Option<f64>,
+    /// EXP3: the importance-weighted reward sum `S_j` (weight `exp(gamma / K S_j)`).
+    pub weight: Option<f64>,
+    /// Regret matching: the cumulative (clipped) regret.
+    pub regret: Option<f64>,
+    /// EXP3 and regret matching: the probability of choosing the action now.
+    pub probability: Option<f64>,
+    /// Regret matching: the average strategy's share of the action.
+    pub average: Option<f64>,
+}
+
+/// Every action's terms under `policy` at one node, as [`select`] computes them.
+pub fn action_terms(policy: &SelectionPolicy, m: &[Marginal]) -> Vec<ActionTerms> {
+    let k = m.len();
+    let mut probs = [0.0f64; MAX_ACTIONS];
+    let sampled = matches!(
+        policy,
+        SelectionPolicy::Exp3 { .. } | SelectionPolicy::RegretMatching { .. }
+    );
+    if sampled {
+        sampling_distribution(policy, m, &mut probs[..k]);
+    }
+    let ln_n = libm::log(passes(m) as f64);
+    let averages: f64 = m.iter().map(|x| x.average).sum();
+    m.iter()
+        .enumerate()
+        .map(|(j, x)| {
+            let mut t = ActionTerms {
+                visits: x.visits,
+                mean: x.mean(),
+                score: None,
+                exploration: None,
+                variance: None,
+                alpha: None,
+                beta: None,
+                weight: None,
+                regret: None,
+                probability: None,
+                average: None,
+            };
+            match *policy {
+                SelectionPolicy::Ucb1 { c } | SelectionPolicy::Ucb1Tuned { c } => {
+                    let tuned = matches!(policy, SelectionPolicy::Ucb1Tuned { .. });
+                    if x.visits > 0 {
+                        let [q, bonus, var] = ucb_terms(c, tuned, x, ln_n);
+                        t.score = Some(q + bonus);
+                        t.exploration = Some(bonus);
+                        t.variance = tuned.then_some(var);
+                    }
+                }
+                SelectionPolicy::Thompson { c1, c2 } => {
+                    let [a, b] = beta_parameters(c1, c2, x);
+                    t.alpha = Some(a);
+                    t.beta = Some(b);
+                    t.score = Some(a / (a + b));
+                }
+                SelectionPolicy::Exp3 { .. } => {
+                    t.weight = Some(x.score);
+                    t.probability = Some(probs[j]);
+                    t.score = t.probability;
+                }
+                SelectionPolicy::RegretMatching { .. } => {
+                    t.regret = Some(x.score);
+                    t.probability = Some(probs[j]);
+                    t.score = t.probability;
+                    t.average = Some(if averages > 0.0 {
+                        x.average / averages
+                    } else {
+                        1.0 / k as f64
+                    });
+                }
+            }
+            t
+        })
+        .collect()
 }
 
 /// Backs up reward `r` (in [0, 1]) of action `a`, chosen with probability `p`.

@@ -1,0 +1,255 @@
+//! What a teacher sees of a search: the tree snapshot's counts add up, it is bounded,
+//! node details agree with the root's report, and a traced iteration is a normal one.
+#![cfg(not(target_arch = "wasm32"))]
+
+use smcts_dogfight::runner::InitialConditions;
+use smcts_dogfight::search::{
+    Budget, NoClock, PlayoutPolicy, Search, SearchConfig, SelectionPolicy, TreeLimits, TreeSnapshot,
+};
+use smcts_dogfight::{Dogfight, DogfightState, Rng};
+
+fn start(seed: u64) -> DogfightState {
+    let game = Dogfight::paper();
+    InitialConditions::DEFAULT
+        .draw(&game, &mut Rng::new(seed))
+        .unwrap()
+}
+
+const POLICIES: [SelectionPolicy; 5] = [
+    SelectionPolicy::Ucb1 { c: 0.7 },
+    SelectionPolicy::Ucb1Tuned { c: 1.0 },
+    SelectionPolicy::Thompson { c1: 1.0, c2: 1.0 },
+    SelectionPolicy::Exp3 { gamma: 0.2 },
+    SelectionPolicy::RegretMatching { gamma: 0.1 },
+];
+
+fn config(policy: SelectionPolicy, playout: PlayoutPolicy, iterations: u64) -> SearchConfig {
+    SearchConfig {
+        policy,
+        playout,
+        budget: Budget {
+            nodes: None,
+            iterations: Some(iterations),
+            time_ms: None,
+        },
+        ..SearchConfig::PAPER_M
+    }
+}
+
+fn search(policy: SelectionPolicy, iterations: u64, seed: u64) -> Search<Dogfight> {
+    let cfg = config(policy, PlayoutPolicy::Random, iterations);
+    let mut s = Search::new(Dogfight::paper(), start(seed), cfg, seed).unwrap();
+    s.complete(&NoClock).unwrap();
+    s
+}
+
+fn everything() -> TreeLimits {
+    TreeLimits {
+        max_nodes: smcts_dogfight::search::MAX_SNAPSHOT_NODES,
+        min_visits: 0,
+        max_depth: u32::MAX,
+    }
+}
+
+/// The invariant of every shown node, checked against the snapshot's own shape: its
+/// shown children (found by their `parent`) and its `hidden_*` counts.
+fn check_counts(snap: &TreeSnapshot) {
+    let n = snap.nodes.len();
+    let mut shown_visits = vec![0u64; n];
+    let mut shown_children = vec![0u32; n];
+    for (i, t) in snap.nodes.iter().enumerate() {
+        match t.parent {
+            None => assert_eq!(i, 0, "only the root has no parent"),
+            Some(p) => {
+                let p = p as usize;
+                assert!(p < i, "breadth-first: a parent comes first");
+                assert_eq!(t.depth, snap.nodes[p].depth + 1);
+                shown_visits[p] += t.visits;
+                shown_children[p] += 1;
+            }
+        }
+    }
+    for (i, t) in snap.nodes.iter().enumerate() {
+        assert_eq!(
+            shown_visits[i] + t.hidden_visits,
+            t.visits - t.ended,
+            "node {i}: shown children's visits + hidden visits = visits - ended ({t:?})"
+        );
+        assert_eq!(
+            shown_children[i] + t.hidden_children,
+            t.children,
+            "node {i}"
+        );
+        assert!((0.0..=1.0).contains(&t.value));
+    }
+    assert_eq!(snap.nodes[0].visits, snap.root_visits);
+}
+
+/// What ended at each node, from the engine's rules rather than from its counts: a
+/// terminal state's every visit; a non-terminal node's first one (the playout from it
+/// when it was expanded), except at the root of a fresh tree, which was never
+/// expanded.
+fn check_ended(snap: &TreeSnapshot, fresh_root: bool) {
+    for (i, t) in snap.nodes.iter().enumerate() {
+        let want = if t.terminal {
+            t.visits
+        } else if i == 0 && fresh_root {
+            0
+        } else {
+            1
+        };
+        assert_eq!(t.ended, want, "node {i}: {t:?}");
+    }
+}
+
+#[test]
+fn snapshot_counts_add_up_on_random_searches() {
+    for (k, policy) in POLICIES.into_iter().enumerate() {
+        for seed in 0..3u64 {
+            let s = search(policy, 300 + 400 * seed, seed * 11 + k as u64);
+            let all = s.tree_snapshot(&everything()).unwrap();
+            check_counts(&all);
+            check_ended(&all, true);
+            assert_eq!(all.nodes.len() as u64, s.nodes_below_root() + 1);
+            assert_eq!(all.tree_nodes, s.nodes_below_root());
+            assert_eq!(all.max_depth, s.max_depth());
+            // Away from the ceiling every pass through a node went to an expanded child.
+            assert!(all.nodes.iter().all(|t| t.hidden_visits == 0));
+            // A bounded view aggregates exactly what the full one shows below it.
+            for limits in [
+                TreeLimits {
+                    max_nodes: 20,
+                    ..TreeLimits::default()
+                },
+                TreeLimits {
+                    max_depth: 1,
+                    ..TreeLimits::default()
+                },
+                TreeLimits {
+                    min_visits: 5,
+                    ..TreeLimits::default()
+                },
+            ] {
+                let part = s.tree_snapshot(&limits).unwrap();
+                check_counts(&part);
+                check_ended(&part, true);
+                assert!(part.nodes.len() <= limits.max_nodes as usize);
+                assert!(part.nodes.iter().all(|t| t.depth <= limits.max_depth));
+                assert!(part.nodes.iter().all(|t| t.visits >= limits.min_visits));
+                // Breadth-first with the same child order: the shown nodes are the
+                // full snapshot's nodes (same parents' paths), so the hidden visits are
+                // the full tree's visits of the children left out.
+                let path = |snap: &TreeSnapshot, mut i: usize| {
+                    let mut p = Vec::new();
+                    while let Some(q) = snap.nodes[i].parent {
+                        p.push((snap.nodes[i].a1, snap.nodes[i].a2));
+                        i = q as usize;
+                    }
+                    p.reverse();
+                    p
+                };
+                let full: std::collections::HashMap<_, _> =
+                    (0..all.nodes.len()).map(|i| (path(&all, i), i)).collect();
+                for i in 0..part.nodes.len() {
+                    let j = full[&path(&part, i)];
+                    let (a, b) = (&part.nodes[i], &all.nodes[j]);
+                    assert_eq!(
+                        (a.visits, a.ended, a.children),
+                        (b.visits, b.ended, b.children)
+                    );
+                    let shown: std::collections::HashSet<_> = part
+                        .nodes
+                        .iter()
+                        .filter(|t| t.parent == Some(i as u32))
+                        .map(|t| (t.a1, t.a2))
+                        .collect();
+                    let left_out: u64 = all
+                        .nodes
+                        .iter()
+                        .filter(|t| t.parent == Some(j as u32) && !shown.contains(&(t.a1, t.a2)))
+                        .map(|t| t.visits)
+                        .sum();
+                    assert_eq!(a.hidden_visits, left_out, "node {i}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn snapshot_counts_add_up_after_tree_reuse() {
+    for policy in POLICIES {
+        let mut s = search(policy, 2000, 5);
+        let line = s.principal_line();
+        assert!(
+            s.advance(line[0][0], line[0][1]),
+            "the played child was expanded"
+        );
+        let snap = s.tree_snapshot(&everything()).unwrap();
+        check_counts(&snap);
+        check_ended(&snap, false);
+        assert_eq!(snap.nodes.len() as u64, s.nodes_below_root() + 1);
+        s.set_budget(Budget {
+            nodes: None,
+            iterations: Some(500),
+            time_ms: None,
+        })
+        .unwrap();
+        s.complete(&NoClock).unwrap();
+        let snap = s.tree_snapshot(&everything()).unwrap();
+        check_counts(&snap);
+        check_ended(&snap, false);
+    }
+}
+
+#[test]
+fn snapshot_counts_add_up_at_the_memory_ceiling() {
+    for policy in POLICIES {
+        let cfg = SearchConfig {
+            memory_mb: 1,
+            ..config(policy, PlayoutPolicy::Random, 20_000)
+        };
+        let mut s = Search::new(Dogfight::paper(), start(9), cfg, 9).unwrap();
+        s.complete(&NoClock).unwrap();
+        assert!(s.ceiling_reached());
+        let snap = s.tree_snapshot(&everything()).unwrap();
+        check_counts(&snap);
+        check_ended(&snap, true);
+        // At the ceiling iterations go on without expanding: their playouts from
+        // unexpanded joint actions are what the shown nodes still hide.
+        assert!(snap.nodes.iter().any(|t| t.hidden_visits > 0));
+        assert_eq!(snap.nodes.len() as u64, s.nodes_below_root() + 1);
+    }
+}
+
+#[test]
+fn snapshot_is_bounded_on_a_large_tree() {
+    let s = search(SelectionPolicy::Ucb1 { c: 0.7 }, 120_000, 3);
+    assert!(s.nodes_below_root() >= 100_000, "{}", s.nodes_below_root());
+    for max_nodes in [1, 2_000, 20_000] {
+        let snap = s
+            .tree_snapshot(&TreeLimits {
+                max_nodes,
+                ..TreeLimits::default()
+            })
+            .unwrap();
+        assert_eq!(snap.nodes.len(), max_nodes as usize);
+        check_counts(&snap);
+        assert_eq!(snap.tree_nodes, s.nodes_below_root());
+        assert_eq!(snap.root_visits, 120_000);
+    }
+}
+
+#[test]
+fn snapshot_limits_are_validated() {
+    let s = search(SelectionPolicy::Ucb1 { c: 0.7 }, 50, 1);
+    for bad in [0, 20_001] {
+        let e = s
+            .tree_snapshot(&TreeLimits {
+                max_nodes: bad,
+                ..TreeLimits::default()
+            })
+            .unwrap_err();
+        assert!(e.to_string().contains("max_nodes"), "{e}");
+    }
+}
