@@ -253,3 +253,88 @@ fn snapshot_limits_are_validated() {
         assert!(e.to_string().contains("max_nodes"), "{e}");
     }
 }
+
+#[test]
+fn node_detail_of_the_root_is_the_report() {
+    for policy in POLICIES {
+        let s = search(policy, 1500, 21);
+        let d = s.node_detail(&[]).unwrap();
+        let r = s.report();
+        assert_eq!(d.stats, s.root_stats());
+        assert_eq!(d.visits, r.stats.visits);
+        for p in 0..2 {
+            let visits: Vec<u64> = d.players[p].iter().map(|t| t.visits).collect();
+            let mean: Vec<f64> = d.players[p].iter().map(|t| t.mean).collect();
+            assert_eq!(visits, r.players[p].visits);
+            assert_eq!(mean, r.players[p].mean);
+        }
+        assert_eq!(d.matrix, r.root_matrix);
+        assert_eq!(d.joint_visits, r.root_visits);
+        assert_eq!(d.nash, r.nash);
+        assert_eq!(d.policy, r.policy);
+        // Each policy's own terms are there, and only its own.
+        for t in d.players.iter().flatten() {
+            match policy {
+                SelectionPolicy::Ucb1 { .. } => {
+                    let (q, b) = (t.mean, t.exploration.unwrap());
+                    assert!((t.score.unwrap() - (q + b)).abs() < 1e-12);
+                    assert!(t.variance.is_none() && t.alpha.is_none());
+                }
+                SelectionPolicy::Ucb1Tuned { .. } => {
+                    assert!(t.variance.unwrap() >= 0.0 && t.exploration.is_some());
+                }
+                SelectionPolicy::Thompson { .. } => {
+                    let (a, b) = (t.alpha.unwrap(), t.beta.unwrap());
+                    assert!((a + b - 2.0 - t.visits as f64).abs() < 1e-9, "prior 1 + 1");
+                }
+                SelectionPolicy::Exp3 { .. } => {
+                    assert!(t.weight.is_some() && t.probability.unwrap() > 0.0);
+                }
+                SelectionPolicy::RegretMatching { .. } => {
+                    assert!(t.regret.unwrap() >= 0.0, "regret matching+ clips at 0");
+                    assert!(t.average.is_some() && t.probability.is_some());
+                }
+            }
+        }
+        let sampled = matches!(
+            policy,
+            SelectionPolicy::Exp3 { .. } | SelectionPolicy::RegretMatching { .. }
+        );
+        if sampled {
+            for p in 0..2 {
+                let total: f64 = d.players[p].iter().map(|t| t.probability.unwrap()).sum();
+                assert!((total - 1.0).abs() < 1e-9);
+            }
+        }
+    }
+}
+
+#[test]
+fn node_detail_follows_a_path_and_names_a_bad_step() {
+    let s = search(SelectionPolicy::Ucb1 { c: 0.7 }, 3000, 4);
+    let line = s.principal_line();
+    assert!(line.len() >= 2);
+    let child = s.child_stats(line[0][0], line[0][1]).unwrap();
+    assert_eq!(s.node_detail(&line[..1]).unwrap().stats, child);
+    let d = s.node_detail(&line[..2]).unwrap();
+    assert_eq!(d.depth, 2);
+    let snap = s.tree_snapshot(&everything()).unwrap();
+    let by_path = snap
+        .nodes
+        .iter()
+        .find(|t| {
+            t.depth == 2
+                && (t.a1 as usize, t.a2 as usize) == (line[1][0], line[1][1])
+                && snap.nodes[t.parent.unwrap() as usize].a1 as usize == line[0][0]
+                && snap.nodes[t.parent.unwrap() as usize].a2 as usize == line[0][1]
+        })
+        .unwrap();
+    assert_eq!((d.visits, d.ended), (by_path.visits, by_path.ended));
+    for (bad, field) in [
+        (vec![[3, 0]], "path[0]"),
+        (vec![line[0], [0, 9]], "path[1]"),
+    ] {
+        let e = s.node_detail(&bad).unwrap_err();
+        assert!(e.to_string().contains(field), "{e}");
+    }
+}

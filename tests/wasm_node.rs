@@ -1405,4 +1405,34 @@ mod see_the_search {
             );
         }
     }
+
+    #[wasm_bindgen_test]
+    fn node_detail_binding() {
+        let s = searched(1000.0);
+        let root = rs(s.node_detail(js(json!([]))).unwrap());
+        let report = rs(s.report().unwrap());
+        assert_eq!(root["stats"], report["stats"]);
+        assert_eq!(root["matrix"], report["rootMatrix"]);
+        let ucb = &root["players"][0][0];
+        assert!(ucb["exploration"].as_f64().unwrap() > 0.0);
+        let line = report["principalLine"].clone();
+        let first = json!([line[0]]);
+        let child = rs(s.node_detail(js(first)).unwrap());
+        assert_eq!(child["depth"], 1);
+        for (bad, path) in [
+            (json!([[3, 0]]), "path[0]"),
+            // Deeper than the tree: refused at the first step past its leaves.
+            (json!(vec![[0, 0]; 13]), "path["),
+            (json!([[0.5, 0]]), "[0][0]"),
+            (json!("root"), "path"),
+        ] {
+            let e = s.node_detail(js(bad.clone())).unwrap_err();
+            let p = js_sys::Reflect::get(&e, &"path".into()).unwrap();
+            assert!(
+                p.as_string().unwrap().starts_with(path),
+                "{bad}: {}",
+                err_text(e)
+            );
+        }
+    }
 }

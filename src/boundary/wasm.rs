@@ -914,6 +914,25 @@ impl Search {
         to_js(&snap)
     }
 
+    /// The node reached by the joint maneuvers of `path` (`[a1, a2]` indices, 0 = left,
+    /// 1 = hold, 2 = right; `[]` is the root), opened: `{ path, depth, visits, ended,
+    /// value, terminal, policy, players, matrix, jointVisits, nash, stats }` where
+    /// `players[p]` is player p + 1's marginal table (per maneuver `visits`, `mean`,
+    /// the policy's `score` and its terms: UCB's `exploration` (and UCB1-Tuned's
+    /// `variance`), Thompson's `alpha` and `beta`, EXP3's `weight` and `probability`,
+    /// regret matching's `regret`, `probability` and `average`), `matrix` player 1's
+    /// mean value of each joint child and `nash` its Nash solution. `preview(path)` of
+    /// the searched engagement flies the node's line. A path that leads to no expanded
+    /// node is refused at its first bad step (`path[k]`).
+    #[wasm_bindgen(js_name = nodeDetail, unchecked_return_type = "NodeDetail")]
+    pub fn node_detail(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "[number, number][]")] path: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let path: Vec<[usize; 2]> = from_js("path", path)?;
+        to_js(&self.inner.node_detail(&path).map_err(js_err)?)
+    }
+
     /// This search's report merged with `other` (a report of a search of the same
     /// position, e.g. from another worker): statistics add, views are recomputed.
     #[wasm_bindgen(unchecked_return_type = "SearchReport")]

@@ -43,9 +43,12 @@ pub use config::{
 };
 pub use discount::{Discount, normalise_mean};
 pub use playout::Playout;
-pub use policy::Marginal;
-pub use report::{PlayerReport, RootStats, SearchReport, choose};
-pub use tree::{DEFAULT_SNAPSHOT_NODES, MAX_SNAPSHOT_NODES, TreeLimits, TreeNode, TreeSnapshot};
+pub use policy::{ActionTerms, Marginal};
+pub use report::{NashReport, PlayerReport, RootStats, SearchReport, choose};
+pub use tree::{
+    DEFAULT_SNAPSHOT_NODES, MAX_PATH, MAX_SNAPSHOT_NODES, NodeDetail, TreeLimits, TreeNode,
+    TreeSnapshot,
+};
 
 use crate::error::{Error, Result};
 use crate::game::{Player, SimultaneousGame};
@@ -651,6 +654,61 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             max_depth: self.max_depth,
             root_visits: root.visits,
             limits: *limits,
+        })
+    }
+
+    /// The node reached from the root by the joint actions of `path` (`[a1, a2]` each),
+    /// opened: both players' marginal tables with the selection policy's terms, the
+    /// joint-value matrix of its children and that matrix's Nash solution. An error
+    /// names the first step that leads to no expanded node.
+    pub fn node_detail(&self, path: &[[usize; 2]]) -> Result<NodeDetail> {
+        if path.len() > MAX_PATH {
+            return Err(Error::range(
+                "path",
+                path.len() as f64,
+                format!("at most {MAX_PATH} joint actions"),
+            ));
+        }
+        let mut id = 0u32;
+        for (k, &[a1, a2]) in path.iter().enumerate() {
+            let nd = &self.nodes[id as usize];
+            let [n1, n2] = [nd.n[0] as usize, nd.n[1] as usize];
+            if nd.terminal {
+                return Err(tree::path_error(k, [a1, a2], "the node before is terminal"));
+            }
+            if a1 >= n1 || a2 >= n2 {
+                return Err(tree::path_error(
+                    k,
+                    [a1, a2],
+                    format_args!("actions must be below [{n1}, {n2}]"),
+                ));
+            }
+            id = self.children[nd.children as usize + a1 * n2 + a2];
+            if id == NONE {
+                return Err(tree::path_error(k, [a1, a2], "never expanded"));
+            }
+        }
+        let nd = &self.nodes[id as usize];
+        let stats = self.node_stats(id);
+        let shown = self.tree_node(nd, None, [0, 0]);
+        let terminal = nd.terminal;
+        Ok(NodeDetail {
+            path: path.to_vec(),
+            depth: nd.depth,
+            visits: nd.visits,
+            ended: shown.ended,
+            value: shown.value,
+            terminal,
+            policy: self.config.policy.name().into(),
+            players: [0, 1].map(|p| policy::action_terms(&self.config.policy, &stats.marginals[p])),
+            matrix: if terminal {
+                Vec::new()
+            } else {
+                stats.value_matrix(Player::One)
+            },
+            joint_visits: stats.visit_rows(),
+            nash: if terminal { None } else { stats.nash_report() },
+            stats,
         })
     }
 

@@ -171,6 +171,23 @@ impl RootStats {
         solver::solve_rows(&self.value_matrix(Player::One)).ok()
     }
 
+    /// The Nash solution of player 1's value matrix, as reported.
+    pub fn nash_report(&self) -> Option<NashReport> {
+        self.nash().map(|s| NashReport {
+            value: s.value,
+            row: s.row.as_slice().to_vec(),
+            col: s.col.as_slice().to_vec(),
+        })
+    }
+
+    /// Visits of each joint action, rows player 1's actions.
+    pub fn visit_rows(&self) -> Vec<Vec<u64>> {
+        let [n1, n2] = self.actions;
+        (0..n1)
+            .map(|a| (0..n2).map(|b| self.joint_visits[a * n2 + b]).collect())
+            .collect()
+    }
+
     /// The distribution `player`'s final move is drawn from under `config`'s rule (one-hot
     /// or uniform over ties for the deterministic rules), and whether robust-max's
     /// condition holds.
@@ -407,14 +424,8 @@ impl SearchReport {
             }
         });
         let [n1, n2] = stats.actions;
-        let root_visits = (0..n1)
-            .map(|a| (0..n2).map(|b| stats.joint_visits[a * n2 + b]).collect())
-            .collect();
-        let nash = stats.nash().map(|s| NashReport {
-            value: s.value,
-            row: s.row.as_slice().to_vec(),
-            col: s.col.as_slice().to_vec(),
-        });
+        let root_visits = stats.visit_rows();
+        let nash = stats.nash_report();
         SearchReport {
             iterations,
             nodes,

@@ -16,7 +16,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Range, Result};
+use super::policy::ActionTerms;
+use super::report::{NashReport, RootStats};
+use crate::error::{Error, Range, Result};
 
 /// Most nodes a snapshot shows by default.
 pub const DEFAULT_SNAPSHOT_NODES: u32 = 2_000;
@@ -117,5 +119,50 @@ pub(super) fn mean_or_neutral(sum: f64, visits: u64) -> f64 {
         0.5
     } else {
         sum / visits as f64
+    }
+}
+
+/// Most joint actions in a node's path.
+pub const MAX_PATH: usize = 100_000;
+
+/// One node opened: what each player's bandit sees there and the joint-action matrix
+/// the two bandits play on.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct NodeDetail {
+    /// The joint actions `[a1, a2]` from the root to the node.
+    pub path: Vec<[usize; 2]>,
+    /// Joint actions below the root.
+    pub depth: u32,
+    /// Iterations whose path reached the node.
+    pub visits: u64,
+    /// Of those, the ones that ended here (see [`TreeNode::ended`]).
+    pub ended: u64,
+    /// Player 1's mean value here, in [0, 1] (0.5 when unvisited).
+    pub value: f64,
+    /// A terminal state.
+    pub terminal: bool,
+    /// The selection policy's name.
+    pub policy: String,
+    /// Each player's marginal table: per action its visits, mean and the selection
+    /// policy's score with its terms.
+    pub players: [Vec<ActionTerms>; 2],
+    /// Player 1's mean value of each joint child (rows its actions; an unexpanded one
+    /// gets the node's mean, a neutral guess).
+    pub matrix: Vec<Vec<f64>>,
+    /// Visits of each joint child (rows player 1's actions; 0 when unexpanded).
+    pub joint_visits: Vec<Vec<u64>>,
+    /// The Nash solution of `matrix` (none at a terminal node).
+    pub nash: Option<NashReport>,
+    /// The node's mergeable statistics, as [`RootStats`] (the root's are `root_stats`).
+    pub stats: RootStats,
+}
+
+/// A path step that leads nowhere: which step and why.
+pub(super) fn path_error(k: usize, a: [usize; 2], rule: impl core::fmt::Display) -> Error {
+    Error::Inconsistent {
+        field: format!("path[{k}]"),
+        rule: format!("[{}, {}]: {rule}", a[0], a[1]),
     }
 }
