@@ -7,7 +7,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use smcts_dogfight::runner::InitialConditions;
-use smcts_dogfight::search::{Budget, NoClock, PlayoutPolicy, Search, SearchConfig};
+use smcts_dogfight::search::{Budget, NoClock, PlayoutPolicy, Search, SearchConfig, TreeLimits};
 use smcts_dogfight::{Dogfight, DogfightState, Player, Rng, Tactic};
 
 fn starts(game: &Dogfight, n: usize) -> Vec<DogfightState> {
@@ -72,5 +72,38 @@ fn decisions(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, playouts, decisions);
+/// What the tree view costs the search: a snapshot of a 100,000-node tree (bounded by
+/// its `max_nodes`, whatever the tree's size) and one traced iteration.
+fn tree_view(c: &mut Criterion) {
+    let game = Dogfight::paper();
+    let pool = starts(&game, 1);
+    let config = SearchConfig {
+        playout: PlayoutPolicy::Random,
+        budget: Budget {
+            nodes: None,
+            iterations: Some(110_000),
+            time_ms: None,
+        },
+        ..SearchConfig::PAPER_M
+    };
+    let mut s = Search::new(game.clone(), pool[0], config, 3).unwrap();
+    s.complete(&NoClock).unwrap();
+    assert!(s.nodes_below_root() >= 100_000);
+    let mut g = c.benchmark_group("tree_view_100000_nodes");
+    for max_nodes in [2_000, 20_000] {
+        let limits = TreeLimits {
+            max_nodes,
+            ..TreeLimits::default()
+        };
+        g.bench_function(format!("snapshot_{max_nodes}"), |b| {
+            b.iter(|| black_box(s.tree_snapshot(&limits).unwrap().nodes.len()))
+        });
+    }
+    g.bench_function("iterate_traced", |b| {
+        b.iter(|| black_box(s.iterate_traced().unwrap().line.len()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, playouts, decisions, tree_view);
 criterion_main!(benches);

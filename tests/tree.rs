@@ -338,3 +338,108 @@ fn node_detail_follows_a_path_and_names_a_bad_step() {
         assert!(e.to_string().contains(field), "{e}");
     }
 }
+
+const PLAYOUTS: [PlayoutPolicy; 4] = [
+    PlayoutPolicy::Random,
+    PlayoutPolicy::Greedy,
+    PlayoutPolicy::EpsilonGreedy { epsilon: 0.3 },
+    PlayoutPolicy::Matrix,
+];
+
+#[test]
+fn a_traced_iteration_is_a_normal_iteration() {
+    for policy in POLICIES {
+        for playout in PLAYOUTS {
+            // A node cap of 40 makes the later iterations play out from unexpanded
+            // joint actions: that branch is traced too.
+            for nodes in [None, Some(40)] {
+                let cfg = SearchConfig {
+                    budget: Budget {
+                        nodes,
+                        iterations: Some(10_000),
+                        time_ms: None,
+                    },
+                    ..config(policy, playout, 10_000)
+                };
+                let game = Dogfight::paper();
+                let mut plain = Search::new(game.clone(), start(4), cfg, 77).unwrap();
+                let mut traced = Search::new(game, start(4), cfg, 77).unwrap();
+                let mut saw_unexpanded = false;
+                for k in 1..=150u64 {
+                    plain.run(1, &NoClock);
+                    let before = traced.root_stats();
+                    let t = traced.iterate_traced().unwrap();
+                    assert_eq!(t.iteration, k);
+                    let after = traced.root_stats();
+                    assert_eq!(after.visits, before.visits + 1);
+                    check_trace(&t, &before, &after, cfg.discount.horizon);
+                    saw_unexpanded |= t.unexpanded.is_some();
+                }
+                assert_eq!(
+                    traced.report(),
+                    plain.report(),
+                    "{policy:?} {playout:?} {nodes:?}"
+                );
+                assert_eq!(
+                    traced.tree_snapshot(&everything()).unwrap(),
+                    plain.tree_snapshot(&everything()).unwrap()
+                );
+                // The same random stream afterwards.
+                assert_eq!(traced.iterate_traced().unwrap().line, {
+                    let t = plain.iterate_traced().unwrap();
+                    t.line
+                });
+                assert_eq!(saw_unexpanded, nodes.is_some(), "{policy:?} {playout:?}");
+            }
+        }
+    }
+}
+
+/// A trace's phases agree with each other and with the root's statistics.
+fn check_trace(
+    t: &smcts_dogfight::search::IterationTrace,
+    before: &smcts_dogfight::search::RootStats,
+    after: &smcts_dogfight::search::RootStats,
+    horizon: u32,
+) {
+    assert!(!t.selection.is_empty(), "the root is never terminal here");
+    for (d, s) in t.selection.iter().enumerate() {
+        assert_eq!(s.depth, d as u32);
+        if !s.untried {
+            assert_eq!(s.scores[0].len(), 3);
+            assert_eq!(s.scores[1].len(), 3);
+        }
+    }
+    assert_eq!(t.selection[0].visits, before.visits);
+    assert_eq!(t.backup.len(), t.selection.len());
+    // The backup runs from the deepest node up; at the root it is the root's change.
+    let root = t.backup.last().unwrap();
+    assert_eq!(root.depth, 0);
+    assert_eq!(root.visits, after.visits);
+    for p in 0..2 {
+        let c = &root.players[p];
+        assert_eq!(c.action, t.selection[0].actions[p]);
+        assert_eq!(c.visits_before, before.marginals[p][c.action].visits);
+        assert_eq!(c.visits_after, c.visits_before + 1);
+        assert_eq!(c.mean_after, after.marginals[p][c.action].mean());
+        let added = after.value[p] - before.value[p];
+        assert!((added - t.playout.value[p]).abs() < 1e-9);
+    }
+    if let Some(e) = t.expansion {
+        assert_eq!(e.depth, t.selection.len() as u32);
+        assert_eq!(e.actions, t.selection.last().unwrap().actions);
+        assert!(t.unexpanded.is_none());
+    }
+    let p = &t.playout;
+    assert_eq!(p.horizon, horizon);
+    assert!(p.actions.len() < horizon as usize);
+    assert_eq!(p.rewards.len(), p.actions.len() + 1);
+    assert!(p.value.iter().all(|v| (0.0..=1.0).contains(v)));
+    let line: Vec<[usize; 2]> = t
+        .selection
+        .iter()
+        .map(|s| s.actions)
+        .chain(p.actions.iter().copied())
+        .collect();
+    assert_eq!(t.line, line);
+}

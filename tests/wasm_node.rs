@@ -1435,4 +1435,25 @@ mod see_the_search {
             );
         }
     }
+
+    #[wasm_bindgen_test]
+    fn iterate_traced_binding() {
+        let mut s = searched(200.0);
+        let before = rs(s.report().unwrap())["stats"]["visits"].as_u64().unwrap();
+        let t = rs(s.iterate_traced().unwrap());
+        let after = rs(s.report().unwrap())["stats"]["visits"].as_u64().unwrap();
+        assert_eq!(after, before + 1, "exactly one iteration");
+        assert_eq!(t["iteration"], 201);
+        for key in ["selection", "playout", "backup", "line"] {
+            assert!(t.get(key).is_some(), "{key}");
+        }
+        let playout = &t["playout"];
+        assert_eq!(playout["horizon"], 10);
+        assert!(playout["value"][0].as_f64().unwrap() <= 1.0);
+        assert!(t["backup"][0]["players"][0].get("meanBefore").is_some());
+        // The line flies as a ghost track from the searched position.
+        let e = Engagement::new(cfg(json!({"seed": 4}))).unwrap();
+        let frames = e.preview(js(t["line"].clone())).unwrap();
+        assert!(frames.length() > 9);
+    }
 }

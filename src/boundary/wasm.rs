@@ -933,6 +933,23 @@ impl Search {
         to_js(&self.inner.node_detail(&path).map_err(js_err)?)
     }
 
+    /// Runs exactly one more iteration, the search's own, and returns what it did
+    /// phase by phase (the paper's Algorithm 1): `{ iteration, selection, expansion,
+    /// unexpanded, playout, backup, line }`. `selection` is the path down the tree
+    /// (per level both players' chosen maneuvers, the scores they chose among and
+    /// their probabilities), `expansion` the node added (none at a terminal state or
+    /// at the node budget or memory ceiling, then `unexpanded` is the joint maneuver
+    /// played out from), `playout` the `K_sim` states flown (`actions`, shaped
+    /// `rewards`, the `discounted` sums and the normalised `value` backed up),
+    /// `backup` both players' marginal of the chosen maneuver before and after at each
+    /// node from the deepest up. `line` is the selection's joint maneuvers then the
+    /// playout's: `Engagement.preview(line)` flies it as a ghost track. The budget does
+    /// not stop it; a terminal root is refused.
+    #[wasm_bindgen(js_name = iterateTraced, unchecked_return_type = "IterationTrace")]
+    pub fn iterate_traced(&mut self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.iterate_traced().map_err(js_err)?)
+    }
+
     /// This search's report merged with `other` (a report of a search of the same
     /// position, e.g. from another worker): statistics add, views are recomputed.
     #[wasm_bindgen(unchecked_return_type = "SearchReport")]

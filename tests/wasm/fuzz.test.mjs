@@ -126,6 +126,7 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['merge', (s, a) => s.merge(a[0]), [report]],
     ['treeSnapshot', (s, a) => s.treeSnapshot(a[0]), [{ maxNodes: 50, minVisits: 1, maxDepth: 3 }]],
     ['nodeDetail', (s, a) => s.nodeDetail(a[0]), [[[1, 1]]]],
+    ['iterateTraced', (s) => s.iterateTraced(), []],
   ];
   const variants = (good) => {
     const out = [good];

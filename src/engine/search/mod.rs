@@ -35,6 +35,7 @@ pub mod matrix;
 mod playout;
 pub mod policy;
 mod report;
+mod trace;
 mod tree;
 
 pub use config::{
@@ -45,13 +46,16 @@ pub use discount::{Discount, normalise_mean};
 pub use playout::Playout;
 pub use policy::{ActionTerms, Marginal};
 pub use report::{NashReport, PlayerReport, RootStats, SearchReport, choose};
+pub use trace::{
+    BackupStep, Expansion, IterationTrace, MarginalChange, PlayoutTrace, SelectionStep,
+};
 pub use tree::{
     DEFAULT_SNAPSHOT_NODES, MAX_PATH, MAX_SNAPSHOT_NODES, NodeDetail, TreeLimits, TreeNode,
     TreeSnapshot,
 };
 
 use crate::error::{Error, Result};
-use crate::game::{Player, SimultaneousGame};
+use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
 use crate::rng::Rng;
 
 /// Milliseconds from some fixed origin; injected so that the core reads no clock.
@@ -461,6 +465,39 @@ impl<G: SimultaneousGame + Clone> Search<G> {
 
     /// One iteration: selection (with expansion), playout, backup.
     fn iterate(&mut self) {
+        self.iterate_with(None);
+    }
+
+    /// One iteration recorded phase by phase (the paper's Algorithm 1: selection,
+    /// expansion, playout, backup): the same iteration as every other, run by the same
+    /// code, so the search afterwards is exactly what one more iteration of `run`
+    /// would have made it (same statistics, same random stream). It runs whatever the
+    /// budget says (a teacher may step past it), except at a terminal root, where
+    /// there is nothing to search. For the dogfight, `trace.line` (the selection's
+    /// joint actions then the playout's) is what `Engagement.preview(line)` flies as a
+    /// ghost track.
+    pub fn iterate_traced(&mut self) -> Result<IterationTrace> {
+        if self.nodes[0].terminal {
+            return Err(Error::Inconsistent {
+                field: "search".into(),
+                rule: "the root is a terminal state: there is nothing to search".into(),
+            });
+        }
+        let mut trace = IterationTrace::default();
+        self.iterate_with(Some(&mut trace));
+        trace.line = trace
+            .selection
+            .iter()
+            .map(|s| s.actions)
+            .chain(trace.playout.actions.iter().copied())
+            .collect();
+        Ok(trace)
+    }
+
+    /// The iteration itself; `trace`, when given, is filled as it goes (untraced, each
+    /// record is one never-taken branch).
+    #[inline(always)]
+    fn iterate_with(&mut self, mut trace: Option<&mut IterationTrace>) {
         let nodes_before = self.nodes_below_root();
         let can_expand = self.can_expand();
         let select_first = matches!(
@@ -491,39 +528,78 @@ impl<G: SimultaneousGame + Clone> Search<G> {
                     actions: [a1 as u16, a2 as u16],
                     probs: [1.0, 1.0],
                 });
+                if let Some(t) = trace.as_deref_mut() {
+                    t.selection.push(SelectionStep {
+                        depth: nd.depth,
+                        visits: nd.visits,
+                        actions: [a1, a2],
+                        untried: true,
+                        scores: [Vec::new(), Vec::new()],
+                        probabilities: [1.0, 1.0],
+                    });
+                }
                 node = self.expand(node, a1, a2);
+                self.trace_expansion(trace.as_deref_mut(), node, [a1, a2]);
                 break;
             }
             let m = nd.marginals as usize;
-            let (a1, p1) = policy::select(&policy, &self.marginals[m..m + n1], &mut self.rng, None);
+            let mut scores = [[0.0f64; MAX_ACTIONS]; 2];
+            let [s1, s2] = &mut scores;
+            let (a1, p1) = policy::select(
+                &policy,
+                &self.marginals[m..m + n1],
+                &mut self.rng,
+                trace.is_some().then_some(&mut s1[..]),
+            );
             let (a2, p2) = policy::select(
                 &policy,
                 &self.marginals[m + n1..m + n1 + n2],
                 &mut self.rng,
-                None,
+                trace.is_some().then_some(&mut s2[..]),
             );
             self.path.push(Step {
                 node,
                 actions: [a1 as u16, a2 as u16],
                 probs: [p1, p2],
             });
+            if let Some(t) = trace.as_deref_mut() {
+                let finite = |v: &[f64]| v.iter().map(|&x| x.is_finite().then_some(x)).collect();
+                t.selection.push(SelectionStep {
+                    depth: nd.depth,
+                    visits: nd.visits,
+                    actions: [a1, a2],
+                    untried: false,
+                    scores: [finite(&scores[0][..n1]), finite(&scores[1][..n2])],
+                    probabilities: [p1, p2],
+                });
+            }
             let child = self.children[nd.children as usize + a1 * n2 + a2];
             if child == NONE {
                 if can_expand {
                     node = self.expand(node, a1, a2);
+                    self.trace_expansion(trace.as_deref_mut(), node, [a1, a2]);
                 } else {
                     detached = Some(self.game.transition(&nd.state, a1, a2));
                     node = NONE;
+                    if let Some(t) = trace.as_deref_mut() {
+                        t.unexpanded = Some([a1, a2]);
+                    }
                 }
                 break;
             }
             node = child;
         }
+        let playout_trace = trace.as_deref_mut().map(|t| &mut t.playout);
         let values = match &detached {
-            Some(s) => self.playout.run(&self.game, s, &mut self.rng),
-            None => self
+            Some(s) => self
                 .playout
-                .run(&self.game, &self.nodes[node as usize].state, &mut self.rng),
+                .run(&self.game, s, &mut self.rng, playout_trace),
+            None => self.playout.run(
+                &self.game,
+                &self.nodes[node as usize].state,
+                &mut self.rng,
+                playout_trace,
+            ),
         };
         if node != NONE {
             let nd = &mut self.nodes[node as usize];
@@ -537,24 +613,51 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             nd.value[0] += values[0];
             nd.value[1] += values[1];
             let (m, n1, n2) = (nd.marginals as usize, nd.n[0] as usize, nd.n[1] as usize);
+            let [a1, a2] = [step.actions[0] as usize, step.actions[1] as usize];
+            let (depth, visits) = (nd.depth, nd.visits);
+            let before = [self.marginals[m + a1], self.marginals[m + n1 + a2]];
             policy::update(
                 &policy,
                 &mut self.marginals[m..m + n1],
-                step.actions[0] as usize,
+                a1,
                 step.probs[0],
                 values[0],
             );
             policy::update(
                 &policy,
                 &mut self.marginals[m + n1..m + n1 + n2],
-                step.actions[1] as usize,
+                a2,
                 step.probs[1],
                 values[1],
             );
+            if let Some(t) = trace.as_deref_mut() {
+                t.backup.push(BackupStep {
+                    depth,
+                    visits,
+                    players: [
+                        MarginalChange::new(a1, &before[0], &self.marginals[m + a1]),
+                        MarginalChange::new(a2, &before[1], &self.marginals[m + n1 + a2]),
+                    ],
+                });
+            }
         }
         self.iterations += 1;
+        if let Some(t) = trace {
+            t.iteration = self.iterations;
+        }
         let grew = self.nodes.len() as u64 - 1 > nodes_before;
         self.stalled = if grew { 0 } else { self.stalled + 1 };
+    }
+
+    fn trace_expansion(&self, trace: Option<&mut IterationTrace>, node: u32, a: [usize; 2]) {
+        if let Some(t) = trace {
+            let nd = &self.nodes[node as usize];
+            t.expansion = Some(Expansion {
+                actions: a,
+                depth: nd.depth,
+                terminal: nd.terminal,
+            });
+        }
     }
 
     /// The root's statistics: marginals and the joint-action matrix (mergeable).

@@ -10,6 +10,7 @@
 use super::config::PlayoutPolicy;
 use super::discount::{Discount, normalise_mean};
 use super::policy::sample;
+use super::trace::PlayoutTrace;
 use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
 use crate::rng::Rng;
 use crate::solver;
@@ -47,21 +48,29 @@ impl<S: Clone> Playout<S> {
         }
     }
 
-    /// Plays out from `start` and returns both players' normalised values in [0, 1].
+    /// Plays out from `start` and returns both players' normalised values in [0, 1];
+    /// with `trace`, records what it flew there.
     pub fn run<G: SimultaneousGame<State = S>>(
         &mut self,
         game: &G,
         start: &S,
         rng: &mut Rng,
+        mut trace: Option<&mut PlayoutTrace>,
     ) -> [f64; 2] {
         let horizon = self.weights.len();
         let mut acc = [0.0f64; 2];
         let mut state = start.clone();
         let mut rewards = game.state_rewards(&state);
         for k in 0..horizon {
+            if let Some(t) = trace.as_deref_mut() {
+                t.rewards.push(rewards);
+            }
             if game.is_terminal(&state) {
                 acc[0] += self.tails[k] * rewards[0];
                 acc[1] += self.tails[k] * rewards[1];
+                if let Some(t) = trace.as_deref_mut() {
+                    t.terminal_at = Some(k as u32);
+                }
                 break;
             }
             acc[0] += self.weights[k] * rewards[0];
@@ -69,25 +78,34 @@ impl<S: Clone> Playout<S> {
             if k + 1 == horizon {
                 break;
             }
-            let (next, r) = self.advance(game, &state, rng);
+            let (next, r, joint) = self.advance(game, &state, rng);
+            if let Some(t) = trace.as_deref_mut() {
+                t.actions.push(joint);
+            }
             state = next;
             rewards = r;
         }
         let bounds = game.reward_bounds();
         let total = self.tails[0];
-        [0, 1].map(|p| {
+        let value = [0, 1].map(|p| {
             let (lo, hi) = bounds[p];
             normalise_mean(acc[p] / total, lo, hi).clamp(0.0, 1.0)
-        })
+        });
+        if let Some(t) = trace {
+            t.horizon = horizon as u32;
+            t.discounted = acc;
+            t.value = value;
+        }
+        value
     }
 
-    /// One playout step: the next state and its rewards.
+    /// One playout step: the next state, its rewards and the joint action flown.
     fn advance<G: SimultaneousGame<State = S>>(
         &mut self,
         game: &G,
         s: &S,
         rng: &mut Rng,
-    ) -> (S, [f64; 2]) {
+    ) -> (S, [f64; 2], [usize; 2]) {
         let n1 = game.num_actions(s, Player::One);
         let n2 = game.num_actions(s, Player::Two);
         let (a1, a2) = match self.policy {
@@ -120,12 +138,12 @@ impl<S: Clone> Playout<S> {
                 }
                 let (a1, a2) = matrix_actions(game, &r, n1, n2, rng);
                 let i = a1 * n2 + a2;
-                return (self.successors[i].clone(), [r[0][i], r[1][i]]);
+                return (self.successors[i].clone(), [r[0][i], r[1][i]], [a1, a2]);
             }
         };
         let next = game.transition(s, a1, a2);
         let r = game.state_rewards(&next);
-        (next, r)
+        (next, r, [a1, a2])
     }
 }
 
