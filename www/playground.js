@@ -10,6 +10,7 @@
 
 import { Session } from './session.js';
 import { renderInsight } from './insight.js';
+import { bindTreeViews } from './tree-view.js';
 import { playgroundFragment } from './markup.js';
 import { bindArena } from './arena-view.js';
 import { bindStatus } from './status-view.js';
@@ -69,6 +70,7 @@ export class Playground {
     this.#views = [
       arenaView,
       { destroy: () => { for (const off of offs) off(); insight.destroy(); } },
+      bindTreeViews(insight.element, session),
       bindSetup(container, session),
       bindToolbar(container, session, { fit: () => this.arena.fit(), signal }),
       bindStatus(byId(container, 'status'), session),

@@ -472,8 +472,8 @@ export class Pool extends EventTarget {
    */
   /**
    * @param {{ config: unknown, moves: unknown, player: 1 | 2, tactic: string, seed: number, workers?: number }} req
-   * @param {{ onProgress?: (p: { iterations: number }) => void, group?: string }} [opts]
-   * @returns {Promise<{ action: import('./pkg/smcts_dogfight.js').Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, parsed: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number }>}
+   * @param {{ onProgress?: (p: { iterations: number, tree?: import('./tree-layout.js').TreeSnapshot, elapsedMs: number, workers: number }) => void, group?: string }} [opts]
+   * @returns {Promise<{ action: import('./pkg/smcts_dogfight.js').Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, parsed: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number, tree?: import('./tree-layout.js').TreeSnapshot }>}
    */
   async decide(req, { onProgress, group } = {}) {
     const t0 = performance.now();
@@ -486,14 +486,15 @@ export class Pool extends EventTarget {
     const n = Math.max(1, Math.min(this.size, req.workers ?? this.size));
     const seen = new Array(n).fill(0);
     const parts = await Promise.all(Array.from({ length: n }, (_, i) => this.#run(
-      { ...base, seed: mixSeed(req.seed, i) },
+      // Only the first worker's tree is shown: the others spend nothing on snapshots.
+      { ...base, seed: mixSeed(req.seed, i), tree: i === 0 },
       {
         group,
         urgent: true,
         prefer: i, // the same worker each time, so that a reused tree is found again
         onProgress: (p) => {
           seen[i] = p.iterations;
-          onProgress?.({ iterations: seen.reduce((a, b) => a + b, 0) });
+          onProgress?.({ iterations: seen.reduce((a, b) => a + b, 0), tree: i === 0 ? p.tree : undefined, elapsedMs: performance.now() - t0, workers: n });
         },
         onRestart: () => { seen[i] = 0; },
       },
@@ -501,7 +502,7 @@ export class Pool extends EventTarget {
     const reports = parts.map((p) => p.report);
     const report = n > 1 ? this.wasm.mergeReports(reports, req.tactic) : reports[0];
     const action = this.wasm.chooseMove(report, req.player, req.tactic, mixSeed(req.seed, 0xfeed));
-    return { action, report, parsed, elapsedMs: performance.now() - t0, workers: n };
+    return { action, report, parsed, elapsedMs: performance.now() - t0, workers: n, tree: parts[0].tree };
   }
 
   /**

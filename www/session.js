@@ -16,7 +16,9 @@
  *   `{ ghosts }` (the principal lines flown ahead), `highlight` `{ text }` (the banner,
  *   null for none), `editable` `{ editable }` (starts may be dragged), `fit`;
  * - `decision` `{ player, action, report, elapsedMs, workers, maneuver }` (the full
- *   decision is `lastDecision[player - 1]`), `cleared` (no decision shown any more),
+ *   decision is `lastDecision[player - 1]`), `searchprogress` ({ player, iterations,
+ *   elapsedMs, workers, tree? }: a search still running; tree a snapshot of its top),
+ *   `cleared` (no decision shown any more),
  *   `outcome` `{ outcome, time, maneuvers }`, `change` (`status()`, `canFly` and the
  *   like may read differently), `playing` `{ playing }`, `speed` `{ speed }`,
  *   `replaystart` `{ index }`;
@@ -58,7 +60,7 @@ export function setupModelOf(wasm) {
 /**
  * A decision as the session keeps it: the pool's (or a person's) with its tactic and,
  * from the pool, the tactic's parsed form.
- * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, parsed?: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number }} Decision
+ * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, parsed?: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number, tree?: import('./tree-layout.js').TreeSnapshot }} Decision
  */
 /** A study game shown in the arena, with the study it is from. @typedef {{ index: number, outcome: 'win1' | 'win2' | 'draw', maneuvers: number, text: string, config: import('./pkg/smcts_dogfight.js').StudyConfig }} Replayed */
 /**
@@ -376,7 +378,9 @@ export class Session extends Emitter {
    * @returns {Promise<Decision>}
    */
   decide(player) {
-    return this.pool.decide(this.request(player), { group: this.groups.game })
+    // Progress carries the first worker's tree snapshot: the tree view grows with it.
+    const onProgress = (/** @type {object} */ p) => { if (!this.destroyed) this.emit('searchprogress', { player, ...p }); };
+    return this.pool.decide(this.request(player), { group: this.groups.game, onProgress })
       .then((d) => ({ ...d, tactic: this.setup[`p${player}`] }));
   }
 

@@ -5,9 +5,12 @@
 //   init { heartbeatMs?, testHooks? }      -> ready { version }
 //   ping                                   -> pong (while idle; the pool's liveness check)
 //   decide { config, moves, player, tactic, seed, search }
-//                                          -> progress { iterations, nodes }* then
+//                                          -> progress { iterations, nodes, tree? }* then
 //                                             result { decision } (non-search tactic) or
-//                                             result { report, progress } (SMCTS)
+//                                             result { report, progress, tree? } (SMCTS)
+//                                             (tree: a snapshot of the top of the tree,
+//                                             at most every TREE_MS, when decide has
+//                                             `tree: true` and the core can take one)
 //   games { study, from, to }              -> progress { done }* then result { results }
 //   matrix { matrix, policy, schedule, final?, seed? }
 //                                          -> progress { points }* then result { points }
@@ -40,6 +43,15 @@ const kept = new Map(); // key (config, player, tactic) -> { moves, search }: tr
 const streams = new Map(); // request id -> { items, need, done, fail }: lists coming in parts
 
 const SLICE_MS = 10;
+/** How often a search posts a snapshot of its tree: the tree view's refresh rate. */
+const TREE_MS = 250;
+/** The snapshot's node bound: what a view can draw in a frame, whatever the tree's size. */
+const TREE_LIMITS = { maxNodes: 2000 };
+
+/** A snapshot of the top of the search tree, or undefined when the core has none. */
+function treeOf(search) {
+  return typeof search.treeSnapshot === 'function' ? search.treeSnapshot(TREE_LIMITS) : undefined;
+}
 
 /** A macrotask yield without setTimeout's 4 ms clamping. */
 const yieldNow = (() => {
@@ -195,12 +207,13 @@ async function decide(msg) {
     // the beats) waiting for as long as it runs.
     let chunk = 1;
     let lastPost = performance.now();
+    let lastTree = lastPost;
     for (;;) {
       const t0 = performance.now();
       const p = search.run(chunk);
       const dt = performance.now() - t0;
       if (p.done) {
-        post({ type: 'result', id: msg.id, report: search.report(), progress: p });
+        post({ type: 'result', id: msg.id, report: search.report(), progress: p, tree: msg.tree ? treeOf(search) : undefined });
         return;
       }
       // Aim each slice at SLICE_MS: cheap playouts get bigger chunks (at most 16 times
@@ -208,7 +221,9 @@ async function decide(msg) {
       const factor = dt > 0 ? Math.min(16, SLICE_MS / dt) : 4;
       chunk = Math.max(1, Math.min(1 << 20, Math.round(chunk * factor)));
       if (t0 - lastPost > 50) {
-        post({ type: 'progress', id: msg.id, iterations: p.iterations, nodes: p.nodes, ceilingReached: p.ceilingReached });
+        const tree = msg.tree && t0 - lastTree >= TREE_MS ? treeOf(search) : undefined;
+        if (tree) lastTree = t0;
+        post({ type: 'progress', id: msg.id, iterations: p.iterations, nodes: p.nodes, ceilingReached: p.ceilingReached, tree });
         lastPost = t0;
       }
       await yieldNow();

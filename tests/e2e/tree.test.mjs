@@ -1,0 +1,85 @@
+/// End-to-end tests of the search tree view (issue 14, part 1): the searching side's
+/// tree under its card in the insight panel, deeper than the root's joint actions at a
+/// 2,000-iteration budget, and growing while a timed search runs. Screenshots go to
+/// tests/artifacts/ (tree-desk, tree-phone).
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { useBrowser, figure } from './harness.mjs';
+import { pageHelpers } from './page.mjs';
+
+const env = useBrowser({ viewport: { width: 1440, height: 900 } });
+const { openPage } = pageHelpers(env);
+const PHONE = { width: 390, height: 844 };
+
+/// The paper's M_tree = 9 caps the tree at the root's joint actions: a bigger search
+/// lifts the node cap too.
+const BIG = 'smcts-m:iterations=2000,nodes=100000';
+const TIMED = 'smcts-m:time-ms=1500,nodes=100000';
+const hash = (p1) => `p1=${encodeURIComponent(p1)}&p2=hold&seed=3`;
+
+const BLUE_TREE = '[data-testid="tree-view"][data-player="1"]';
+
+/// The blue tree view's data-nodes / data-depth / data-live and whether it shows.
+const treeState = (s) => s.evaluate((sel) => {
+  const el = document.querySelector(sel);
+  return el && { nodes: Number(el.dataset.nodes), depth: Number(el.dataset.depth), live: el.dataset.live, hidden: el.hidden || el.closest('[hidden]') !== null, text: el.textContent };
+}, BLUE_TREE);
+
+/// One maneuver of both sides, waited for (the decision is in when data-maneuvers is 1).
+async function stepOnce(s) {
+  await s.byTestId('step').click();
+  await s.waitFor(() => Number(document.querySelector('[data-testid="status"]')?.dataset.maneuvers) >= 1, undefined, { timeout: 30_000, what: 'one maneuver flown' });
+}
+
+test('a 2,000-iteration search shows a tree of more than 9 nodes and depth >= 2', async () => {
+  const s = await openPage(hash(BIG));
+  await stepOnce(s);
+  await s.waitFor((sel) => Number(document.querySelector(sel)?.dataset.nodes) > 0, BLUE_TREE, { what: 'the blue tree view filled' });
+  const t = await treeState(s);
+  assert.ok(t, 'a tree view for blue');
+  assert.equal(t.hidden, false, 'it shows');
+  assert.ok(t.nodes > 9, `more nodes than the root's joint actions: ${t.nodes}`);
+  assert.ok(t.depth >= 2, `depth ${t.depth}`);
+  assert.match(t.text, /Depth \d+/);
+  assert.match(t.text, /iterations\/s/);
+  // Red holds: no search, no tree.
+  const red = await s.evaluate(() => document.querySelector('[data-testid="tree-view"][data-player="2"]')?.hidden);
+  assert.equal(red, true, 'no tree for a side that does not search');
+  await s.evaluate((sel) => document.querySelector(sel).scrollIntoView({ block: 'center' }), BLUE_TREE);
+  await s.screenshot('tree-desk');
+  await s.page.setViewportSize(PHONE);
+  await s.evaluate((sel) => document.querySelector(sel).scrollIntoView({ block: 'center' }), BLUE_TREE);
+  await s.screenshot('tree-phone');
+  s.assertClean();
+});
+
+test('the tree grows while a timed search runs: data-nodes rises between progress updates', async () => {
+  const s = await openPage(hash(TIMED));
+  // Every value data-nodes takes while the search is live, with the time it took it.
+  await s.evaluate((sel) => {
+    const seen = [];
+    window.__tree = seen;
+    new MutationObserver(() => {
+      const el = document.querySelector(sel);
+      if (el) seen.push({ nodes: Number(el.dataset.nodes), live: el.dataset.live, text: el.querySelector('.tree-view-stats')?.textContent, t: performance.now() });
+    }).observe(document.querySelector('[data-testid="insight-panel"], #insight') ?? document.body, { attributes: true, subtree: true, attributeFilter: ['data-nodes', 'data-live'] });
+  }, BLUE_TREE);
+  await s.startProbe();
+  const t0 = await s.evaluate(() => performance.now());
+  await stepOnce(s);
+  const t1 = await s.evaluate(() => performance.now());
+  const probe = await s.stopProbe(t0, t1);
+  const seen = await s.evaluate(() => window.__tree);
+  const live = seen.filter((x) => x.live === 'true').map((x) => x.nodes);
+  assert.ok(live.length >= 2, `at least two live snapshots: ${JSON.stringify(seen.map((x) => [x.nodes, x.live]))}`);
+  assert.ok(live.some((n, k) => k > 0 && n > live[k - 1]), `the node count grows: ${live.join(', ')}`);
+  const last = seen.filter((x) => x.live === 'false').pop();
+  assert.ok(last && last.nodes >= live[live.length - 1], 'the final tree is at least the last live one');
+  const longest = Math.max(0, ...probe.longTasks.map((x) => x.duration));
+  figure('tree view: longest main-thread task during a 1.5 s search', longest.toFixed(0), 'ms');
+  figure('tree view: live snapshots shown during a 1.5 s search', live.length);
+  figure('tree view: stats at the end', JSON.stringify(last.text));
+  s.assertClean();
+});

@@ -1,0 +1,161 @@
+// Tests of the tree view's layout (www/tree-layout.js) and of the view on a stub
+// canvas (www/tree-view.js), from fake snapshots of the shape the core's
+// `Search.treeSnapshot` gives: `node --test tests/www/`.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { cellAt, jointLabel, layoutTree, pathTo } from '../../www/tree-layout.js';
+import { createTreeView, treeStatsText } from '../../www/tree-view.js';
+import { stubCanvas } from './fakes.mjs';
+
+/**
+ * A fake snapshot: a full tree of `depth` levels below the root, each node with
+ * `branching` children whose visits split the parent's (minus the one that expanded
+ * it) in the ratios `weights` (cycled).
+ */
+function fakeSnapshot({ depth = 2, branching = 9, rootVisits = 1000, weights = [1] } = {}) {
+  const list = [{ parent: null, a1: 0, a2: 0, depth: 0, visits: rootVisits, value: 0.5, children: 0, hiddenChildren: 0, hiddenVisits: 0 }];
+  let level = [0];
+  for (let d = 1; d <= depth; d++) {
+    const next = [];
+    for (const p of level) {
+      const ws = Array.from({ length: branching }, (_, k) => weights[k % weights.length]);
+      const sum = ws.reduce((a, b) => a + b, 0);
+      const share = list[p].visits - 1;
+      list[p].children = branching;
+      ws.forEach((w, k) => {
+        list.push({ parent: p, a1: Math.floor(k / 3) % 3, a2: k % 3, depth: d, visits: Math.floor((share * w) / sum), value: (k % 3) / 2, children: 0, hiddenChildren: 0, hiddenVisits: 0 });
+        next.push(list.length - 1);
+      });
+    }
+    level = next;
+  }
+  return { iterations: rootVisits, nodes: list.length, maxDepth: depth, rootVisits, list };
+}
+
+test('jointLabel: blue first, one letter each', () => {
+  assert.equal(jointLabel(0, 2), 'L/R');
+  assert.equal(jointLabel(1, 1), 'H/H');
+});
+
+test('layout: the root spans the width; each cell is as wide as its share of the root visits', () => {
+  const snap = fakeSnapshot({ depth: 2, weights: [4, 2, 1] });
+  const width = 900;
+  const { cells, rows } = layoutTree(snap, { width, height: 300, minPx: 0 });
+  assert.equal(rows, 3);
+  const root = cells.find((c) => c.node === 0);
+  assert.equal(root.w, width);
+  assert.equal(root.label, 'root');
+  for (const c of cells) {
+    if (c.node === null) continue;
+    const n = snap.list[c.node];
+    // The width of a cell is the product of its visits' shares down from the root.
+    let share = 1;
+    for (let k = c.node; snap.list[k].parent !== null; k = snap.list[k].parent) share *= snap.list[k].visits / snap.list[snap.list[k].parent].visits;
+    assert.ok(Math.abs(c.w - width * share) < 1e-6, `${c.label} width ${c.w} vs ${width * share}`);
+    assert.equal(c.y, n.depth * 100);
+  }
+  // Children lie inside their parent's span.
+  for (const c of cells) {
+    if (c.node === null || c.node === 0) continue;
+    const p = cells.find((q) => q.node === snap.list[c.node].parent);
+    assert.ok(c.x >= p.x - 1e-9 && c.x + c.w <= p.x + p.w + 1e-6);
+  }
+});
+
+test('layout: children under minPx and hidden children go into one "+k more" cell per parent', () => {
+  const snap = fakeSnapshot({ depth: 1, weights: [1000, 1, 1, 1, 1, 1, 1, 1, 1] });
+  snap.list[0].hiddenChildren = 2;
+  snap.list[0].hiddenVisits = 3;
+  const { cells } = layoutTree(snap, { width: 300, height: 100, minPx: 2 });
+  const more = cells.filter((c) => c.node === null);
+  assert.equal(more.length, 1);
+  assert.equal(more[0].more, 8 + 2);
+  assert.equal(more[0].label, '+10 more');
+  assert.ok(more[0].w >= 2);
+  for (const c of cells) assert.ok(c.w >= 2, `${c.label} is ${c.w} px wide`);
+});
+
+test('layout: a 100,000-node tree stays bounded: cells >= 2 px and far fewer than nodes', () => {
+  // 9 + 81 + 729 + 6561 + 59049 + 1 = 66,430 nodes, visits split evenly.
+  const snap = fakeSnapshot({ depth: 5, rootVisits: 200000 });
+  const t0 = performance.now();
+  const { cells, rows } = layoutTree(snap, { width: 600, height: 240 });
+  const ms = performance.now() - t0;
+  assert.equal(rows, 6);
+  assert.ok(cells.length < 2000, `${cells.length} cells`);
+  for (const c of cells) assert.ok(c.w >= 2 - 1e-9, `${c.label} ${c.w}`);
+  assert.ok(cells.some((c) => c.node === null), 'some aggregated');
+  // Not a speed target: a sanity bound far above what a frame needs.
+  assert.ok(ms < 2000, `${ms} ms`);
+});
+
+test('cellAt and pathTo: the cell under a point and its line of joint actions', () => {
+  const snap = fakeSnapshot({ depth: 2 });
+  const { cells } = layoutTree(snap, { width: 900, height: 300, minPx: 0 });
+  const c = cellAt(cells, 5, 250);
+  assert.ok(c && c.depth === 2);
+  const line = pathTo(snap, c.node);
+  assert.equal(line.length, 2);
+  const parent = snap.list[snap.list[c.node].parent];
+  assert.deepEqual(line[0], [parent.a1, parent.a2]);
+  assert.equal(cellAt(cells, 5, 400), null);
+});
+
+test('treeStatsText: depth, nodes, iterations/s and the workers', () => {
+  const snap = fakeSnapshot({ depth: 2 });
+  const text = treeStatsText(snap, { iterations: 2000, elapsedMs: 500, workers: 2, live: true });
+  assert.match(text, /Depth 2/);
+  assert.match(text, /91 nodes/);
+  assert.match(text, /4,000 iterations\/s|4\.0k iterations\/s|4k iterations\/s/);
+  assert.match(text, /2 workers/);
+  assert.equal(treeStatsText(null), 'No search tree yet.');
+});
+
+/** A document just big enough for the view: elements with attributes and children. */
+function fakeDocument() {
+  const made = [];
+  const element = (tag) => {
+    if (tag === 'canvas') {
+      const { canvas, texts } = stubCanvas({ clientWidth: 600, clientHeight: 224 });
+      Object.assign(canvas, { tagName: 'CANVAS', dataset: {}, addEventListener() {}, getBoundingClientRect: () => ({ left: 0, top: 0 }), texts });
+      made.push(canvas);
+      return canvas;
+    }
+    const attrs = {};
+    const e = {
+      tagName: tag.toUpperCase(), dataset: {}, hidden: false, textContent: '', children: [], className: '', id: '',
+      setAttribute: (k, v) => { attrs[k] = String(v); },
+      getAttribute: (k) => attrs[k] ?? null,
+      append: (...xs) => e.children.push(...xs),
+      remove() {},
+    };
+    made.push(e);
+    return e;
+  };
+  return { createElement: element, made };
+}
+
+test('view: shows the totals in data-nodes / data-depth, draws once per frame, labels cells', () => {
+  const doc = fakeDocument();
+  const frames = [];
+  const view = createTreeView(/** @type {any} */ (doc), { player: 1, frame: (fn) => { frames.push(fn); return frames.length; }, cancelFrame() {} });
+  assert.equal(view.element.hidden, true);
+  const small = fakeSnapshot({ depth: 1 });
+  const big = fakeSnapshot({ depth: 2 });
+  view.show(small, { live: true });
+  view.show(big, { iterations: 1000, elapsedMs: 100, live: true });
+  assert.equal(frames.length, 1, 'one frame for two snapshots');
+  assert.equal(view.element.hidden, false);
+  assert.equal(view.element.dataset.nodes, String(big.nodes));
+  assert.equal(view.element.dataset.depth, '2');
+  frames.shift()(0);
+  const texts = view.canvas.texts();
+  assert.ok(texts.some((t) => t.startsWith('root')), texts.join(','));
+  assert.ok(texts.some((t) => /^[LHR]\/[LHR]/.test(t)), texts.join(','));
+  assert.match(view.canvas.getAttribute('aria-label'), /91 nodes, depth 2/);
+  view.clear();
+  assert.equal(view.element.hidden, true);
+  assert.equal(view.element.dataset.nodes, '0');
+});

@@ -1,0 +1,243 @@
+// @ts-check
+/**
+ * The search tree, live: an icicle (www/tree-layout.js) of the searching side's tree
+ * on a canvas, fed by the snapshots the decision worker posts while it searches.
+ *
+ * ```js
+ * import { createTreeView, bindTreeViews } from './tree-view.js';
+ * const view = createTreeView(document, { player: 1 });
+ * parent.append(view.element);
+ * view.show(snapshot, { iterations, elapsedMs, workers, live: true });
+ * bindTreeViews(insightRoot, session); // one view under each side's card
+ * ```
+ *
+ * A snapshot is bounded in size (the core cuts it at its node limit), and the view
+ * draws at most once per animation frame, only the last snapshot it was given, so a
+ * stream of snapshots of a 100,000-node tree costs the main thread one small layout
+ * per frame. The element carries `data-nodes` and `data-depth`: the node count and
+ * depth of the whole tree the snapshot was taken from.
+ */
+
+import { readTheme, fitCanvas } from './canvas.js';
+import { divergingColor, textColorOn } from './charts.js';
+import { formatCount, formatInteger } from './format.js';
+import { cellAt, layoutTree } from './tree-layout.js';
+
+/** @typedef {import('./tree-layout.js').TreeSnapshot} TreeSnapshot */
+/** @typedef {import('./tree-layout.js').TreeCell} TreeCell */
+
+/**
+ * What the view says of the search that made the snapshot.
+ * @typedef {object} TreeInfo
+ * @property {number} [iterations] iterations so far, every worker's together
+ * @property {number} [elapsedMs] since the decision began
+ * @property {number} [workers] root-parallel workers merged into the decision
+ * @property {boolean} [live] still searching
+ */
+
+/**
+ * The stats line under the tree: depth, node count, iterations/s and workers.
+ * @param {TreeSnapshot | null} snapshot
+ * @param {TreeInfo} info
+ * @returns {string}
+ */
+export function treeStatsText(snapshot, info = {}) {
+  if (!snapshot) return 'No search tree yet.';
+  const parts = [
+    `Depth ${formatInteger(snapshot.maxDepth ?? 0)}`,
+    `${formatInteger(snapshot.nodes ?? snapshot.list?.length ?? 0)} nodes`,
+  ];
+  const ms = info.elapsedMs ?? NaN;
+  const it = info.iterations ?? snapshot.iterations ?? NaN;
+  if (Number.isFinite(ms) && ms > 0 && Number.isFinite(it)) parts.push(`${formatCount(it / (ms / 1000))} iterations/s`);
+  const w = info.workers ?? 1;
+  if (w > 1) parts.push(`${w} workers searched in parallel: the tree of the first is shown, the root's statistics are merged`);
+  if (info.live) parts.push('searching\u2026');
+  return parts.join(' \u00b7 ');
+}
+
+/** A short accessible description of what the canvas shows. */
+function describe(snapshot, shown) {
+  if (!snapshot) return 'Search tree: none yet.';
+  return `Search tree (icicle): the root on top, one row per depth, each cell a joint maneuver (blue/red) `
+    + `as wide as its share of the visits, coloured by blue's mean value; ${shown} cells drawn of `
+    + `${snapshot.nodes ?? snapshot.list.length} nodes, depth ${snapshot.maxDepth ?? 0}.`;
+}
+
+/**
+ * Draws the cells on the canvas's 2D context.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {TreeCell[]} cells
+ * @param {typeof import('./canvas.js').FALLBACK_THEME & {font: string}} theme
+ */
+function paint(ctx, cells, theme) {
+  ctx.font = `11px ${theme.font}`;
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'center';
+  for (const c of cells) {
+    const fill = c.node === null ? theme.grid : divergingColor(c.value, theme);
+    ctx.fillStyle = fill;
+    ctx.fillRect(c.x, c.y, Math.max(1, c.w - 1), c.h - 1);
+    const label = c.w >= 64 && c.node !== null ? `${c.label} ${formatInteger(c.visits)}` : c.label;
+    const m = ctx.measureText(label);
+    if (c.h >= 12 && (m?.width ?? label.length * 6) + 4 <= c.w) {
+      ctx.fillStyle = textColorOn(fill, theme);
+      ctx.fillText(label, c.x + c.w / 2, c.y + c.h / 2);
+    }
+  }
+}
+
+let uid = 0;
+
+/**
+ * A tree view element (not attached) and its controls: `show(snapshot, info)` shows a
+ * snapshot (drawn in the next animation frame; later calls in the same frame replace
+ * it), `clear()`, `redraw()`, `destroy()`; `cellAt(x, y)` the cell under a point in CSS
+ * pixels of the canvas; `onSelect(fn)` calls `fn(cell)` when a node's cell is clicked.
+ * @param {Document} doc
+ * @param {{ player: 1 | 2, frame?: (fn: FrameRequestCallback) => number, cancelFrame?: (id: number) => void }} opts
+ */
+export function createTreeView(doc, { player, frame, cancelFrame }) {
+  const raf = frame ?? globalThis.requestAnimationFrame?.bind(globalThis) ?? ((f) => setTimeout(() => f(0), 16));
+  const caf = cancelFrame ?? globalThis.cancelAnimationFrame?.bind(globalThis) ?? clearTimeout;
+  const id = `tree-view-${++uid}`;
+  const element = doc.createElement('figure');
+  element.className = 'tree-view';
+  element.dataset.testid = 'tree-view';
+  element.setAttribute('data-testid', 'tree-view');
+  element.dataset.player = String(player);
+  element.dataset.nodes = '0';
+  element.dataset.depth = '0';
+  element.hidden = true;
+  const canvas = doc.createElement('canvas');
+  canvas.className = 'tree-view-canvas';
+  canvas.setAttribute('role', 'img');
+  const stats = doc.createElement('figcaption');
+  stats.className = 'tree-view-stats';
+  stats.id = `${id}-stats`;
+  stats.textContent = treeStatsText(null);
+  const legend = doc.createElement('p');
+  legend.className = 'tree-view-legend';
+  legend.textContent = 'The search tree: the root on top, one row per depth; each cell is a joint maneuver '
+    + '(blue\u2019s/red\u2019s: L left, H hold, R right), as wide as its share of the visits, blue when the '
+    + 'mean value favours blue, red when it favours red; grey "+k more" cells gather children too narrow to draw.';
+  element.append(stats, canvas, legend);
+
+  /** @type {TreeSnapshot | null} */
+  let snapshot = null;
+  /** @type {TreeInfo} */
+  let info = {};
+  /** @type {TreeCell[]} */
+  let cells = [];
+  let pending = 0;
+  let destroyed = false;
+  /** @type {((cell: TreeCell, snapshot: TreeSnapshot) => void) | null} */
+  let select = null;
+
+  const draw = () => {
+    pending = 0;
+    if (destroyed || !snapshot) return;
+    const fit = fitCanvas(/** @type {HTMLCanvasElement} */ (/** @type {unknown} */ (canvas)));
+    if (!fit) return;
+    const { ctx, width, height } = fit;
+    const theme = readTheme(canvas);
+    ctx.clearRect(0, 0, width, height);
+    ctx.fillStyle = theme.bg;
+    ctx.fillRect(0, 0, width, height);
+    const laid = layoutTree(snapshot, { width, height });
+    cells = laid.cells;
+    paint(ctx, cells, theme);
+    canvas.setAttribute('aria-label', describe(snapshot, laid.shown));
+  };
+  const schedule = () => {
+    if (!pending && !destroyed) pending = raf(draw);
+  };
+
+  const observer = typeof ResizeObserver === 'function' ? new ResizeObserver(() => { if (snapshot) schedule(); }) : null;
+  observer?.observe(/** @type {Element} */ (/** @type {unknown} */ (canvas)));
+
+  canvas.addEventListener?.('click', (/** @type {MouseEvent} */ ev) => {
+    if (!select || !snapshot) return;
+    const r = canvas.getBoundingClientRect();
+    const c = cellAt(cells, ev.clientX - r.left, ev.clientY - r.top);
+    if (c && c.node !== null) select(c, snapshot);
+  });
+
+  return {
+    element,
+    canvas,
+    /** @param {TreeSnapshot | null | undefined} snap @param {TreeInfo} [about] */
+    show(snap, about = {}) {
+      if (destroyed || !snap || !Array.isArray(snap.list)) return;
+      snapshot = snap;
+      info = about;
+      element.hidden = false;
+      element.dataset.nodes = String(snap.nodes ?? snap.list.length);
+      element.dataset.depth = String(snap.maxDepth ?? 0);
+      element.dataset.live = about.live ? 'true' : 'false';
+      stats.textContent = treeStatsText(snap, about);
+      schedule();
+    },
+    clear() {
+      snapshot = null;
+      info = {};
+      cells = [];
+      element.hidden = true;
+      element.dataset.nodes = '0';
+      element.dataset.depth = '0';
+      stats.textContent = treeStatsText(null);
+    },
+    redraw() { if (snapshot) schedule(); },
+    /** @param {number} x @param {number} y */
+    cellAt(x, y) { return cellAt(cells, x, y); },
+    /** @param {(cell: TreeCell, snapshot: TreeSnapshot) => void} fn */
+    onSelect(fn) { select = fn; },
+    get snapshot() { return snapshot; },
+    get info() { return info; },
+    destroy() {
+      destroyed = true;
+      observer?.disconnect();
+      if (pending) caf(pending);
+      pending = 0;
+      element.remove();
+    },
+  };
+}
+
+/**
+ * One tree view under each side's card of the insight panel (`root`, from
+ * `renderInsight`), bound to the session: a side's view grows with its search's
+ * progress, shows its decision's final tree, and empties when the session is cleared.
+ * Returns `{ views, destroy }`.
+ * @param {HTMLElement} root the insight panel's element
+ * @param {import('./session.js').Session} session
+ */
+export function bindTreeViews(root, session) {
+  const doc = root.ownerDocument;
+  const views = /** @type {const} */ ([1, 2]).map((player) => {
+    const view = createTreeView(doc, { player });
+    const card = root.querySelector(`.insight-side--${player === 1 ? 'blue' : 'red'}`);
+    (card ?? root).append(view.element);
+    return view;
+  });
+  const offs = [
+    session.on('searchprogress', (/** @type {any} */ p) => {
+      if (p?.tree) views[p.player - 1]?.show(p.tree, { iterations: p.iterations, elapsedMs: p.elapsedMs, workers: p.workers, live: true });
+    }),
+    session.on('decision', (/** @type {any} */ d) => {
+      const view = views[d.player - 1];
+      const tree = session.lastDecision?.[d.player - 1]?.tree;
+      if (tree) view.show(tree, { iterations: d.report?.iterations, elapsedMs: d.elapsedMs, workers: d.workers, live: false });
+      else view.clear();
+    }),
+    session.on('cleared', () => { for (const v of views) v.clear(); }),
+  ];
+  return {
+    views,
+    redraw() { for (const v of views) v.redraw(); },
+    destroy() {
+      for (const off of offs) off();
+      for (const v of views) v.destroy();
+    },
+  };
+}
