@@ -506,6 +506,17 @@ export class Pool extends EventTarget {
   }
 
   /**
+   * The detail of one node of the tree shown for `player`'s last decision (the first
+   * worker keeps that search until the side's next decision): `path` the joint
+   * actions from the root, `config` and `moves` the decision's position.
+   * @param {{ config: unknown, moves: unknown, player: 1 | 2, path: Array<[number, number]> }} req
+   * @returns {Promise<unknown>}
+   */
+  async nodeDetail(req, { group } = /** @type {{ group?: string }} */ ({})) {
+    return (await this.#run({ type: 'node', ...req }, { group, urgent: true, prefer: 0 })).detail;
+  }
+
+  /**
    * A Monte Carlo study across the pool: resolves with every game's result in index
    * order. `onProgress({ done, games })` after each game.
    */

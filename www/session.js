@@ -60,7 +60,7 @@ export function setupModelOf(wasm) {
 /**
  * A decision as the session keeps it: the pool's (or a person's) with its tactic and,
  * from the pool, the tactic's parsed form.
- * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, parsed?: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number, tree?: import('./tree-layout.js').TreeSnapshot }} Decision
+ * @typedef {{ action: Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, tactic: string, parsed?: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number, tree?: import('./tree-layout.js').TreeSnapshot, config?: unknown, moves?: Array<[Maneuver, Maneuver]> }} Decision
  */
 /** A study game shown in the arena, with the study it is from. @typedef {{ index: number, outcome: 'win1' | 'win2' | 'draw', maneuvers: number, text: string, config: import('./pkg/smcts_dogfight.js').StudyConfig }} Replayed */
 /**
@@ -380,8 +380,41 @@ export class Session extends Emitter {
   decide(player) {
     // Progress carries the first worker's tree snapshot: the tree view grows with it.
     const onProgress = (/** @type {object} */ p) => { if (!this.destroyed) this.emit('searchprogress', { player, ...p }); };
-    return this.pool.decide(this.request(player), { group: this.groups.game, onProgress })
-      .then((d) => ({ ...d, tactic: this.setup[`p${player}`] }));
+    const req = this.request(player);
+    return this.pool.decide(req, { group: this.groups.game, onProgress })
+      .then((d) => ({ ...d, tactic: this.setup[`p${player}`], config: req.config, moves: req.moves }));
+  }
+
+  /**
+   * The detail of node `path` (joint actions from the root) of the tree shown for
+   * `player`'s last decision, from the worker that still holds that search; null when
+   * the decision had no tree.
+   * @param {1 | 2} player
+   * @param {Array<[number, number]>} path
+   * @returns {Promise<unknown>}
+   */
+  nodeDetail(player, path) {
+    const d = this.lastDecision[player - 1];
+    if (!d?.tree) return Promise.resolve(null);
+    return this.pool.nodeDetail({ config: d.config, moves: d.moves, player, path }, { group: this.groups.game });
+  }
+
+  /**
+   * Flies `line` (joint actions) from the position of `player`'s last decision as the
+   * arena's ghost track.
+   * @param {1 | 2} player
+   * @param {Array<[number, number]>} line
+   */
+  showLine(player, line) {
+    const d = this.lastDecision[player - 1];
+    if (!d?.moves || !line.length) return;
+    const e = new this.wasm.Engagement(/** @type {any} */ (d.config));
+    try {
+      for (const [a1, a2] of d.moves) e.step(a1, a2);
+      this.emit('ghosts', { ghosts: [e.preview(line)] });
+    } finally {
+      e.free();
+    }
   }
 
   /**

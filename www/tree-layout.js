@@ -17,9 +17,9 @@
 import { maneuverAbbrev } from './charts.js';
 
 /**
- * One node of a snapshot's BFS list (the fields the layout reads).
+ * One node of a snapshot's breadth-first `nodes` (the fields the layout reads).
  * @typedef {object} SnapshotNode
- * @property {number | null} parent index of the parent in the list, null for the root
+ * @property {number | null | undefined} parent index of the parent in `nodes`, none for the root
  * @property {number} a1 blue's maneuver index into the joint action (root: any)
  * @property {number} a2 red's maneuver index
  * @property {number} depth 0 at the root
@@ -27,21 +27,22 @@ import { maneuverAbbrev } from './charts.js';
  * @property {number} value player 1's mean normalised value in [0, 1]
  * @property {number} [children] how many children the node has in the tree
  * @property {number} [hiddenChildren] children the snapshot left out
- * @property {number} [hiddenVisits] their visits, summed
+ * @property {number} [hiddenVisits] visits below the node not in a shown child (the
+ *   hidden children's and the playouts of joint actions not expanded)
  */
 
 /**
  * A snapshot of the top of the tree.
  * @typedef {object} TreeSnapshot
  * @property {number} [iterations]
- * @property {number} [nodes] the whole tree's node count
+ * @property {number} [treeNodes] the whole tree's node count (below the root)
  * @property {number} [maxDepth] the whole tree's depth
  * @property {number} [rootVisits]
- * @property {SnapshotNode[]} list
+ * @property {SnapshotNode[]} nodes the shown nodes, breadth-first, the root first
  */
 
 /**
- * One drawn cell. `node` is the index of its node in the snapshot's list, or null for
+ * One drawn cell. `node` is the index of its node in the snapshot's nodes, or null for
  * a "+k more" cell (`more` nodes aggregated, with `visits` between them).
  * @typedef {object} TreeCell
  * @property {number} x
@@ -79,7 +80,7 @@ export function jointLabel(a1, a2, names1 = DEFAULT_ACTIONS, names2 = DEFAULT_AC
 export function pathTo(snapshot, index) {
   /** @type {Array<[number, number]>} */
   const line = [];
-  const list = snapshot?.list ?? [];
+  const list = snapshot?.nodes ?? [];
   for (let k = index, guard = 0; k !== null && k !== undefined && list[k] && guard <= list.length; guard++) {
     const n = list[k];
     if (n.parent === null || n.parent === undefined) break;
@@ -96,7 +97,7 @@ export function pathTo(snapshot, index) {
  * @returns {{ cells: TreeCell[], rows: number, shown: number }}
  */
 export function layoutTree(snapshot, { width, height, minPx = 2, maxRows = 12, names1, names2 }) {
-  const list = snapshot?.list ?? [];
+  const list = snapshot?.nodes ?? [];
   /** @type {TreeCell[]} */
   const cells = [];
   if (!list.length || !(width > 0) || !(height > 0)) return { cells, rows: 0, shown: 0 };

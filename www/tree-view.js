@@ -21,7 +21,8 @@
 import { readTheme, fitCanvas } from './canvas.js';
 import { divergingColor, textColorOn } from './charts.js';
 import { formatCount, formatInteger } from './format.js';
-import { cellAt, layoutTree } from './tree-layout.js';
+import { cellAt, layoutTree, pathTo } from './tree-layout.js';
+import { createNodeDetail, lineTitle } from './tree-detail.js';
 
 /** @typedef {import('./tree-layout.js').TreeSnapshot} TreeSnapshot */
 /** @typedef {import('./tree-layout.js').TreeCell} TreeCell */
@@ -45,7 +46,7 @@ export function treeStatsText(snapshot, info = {}) {
   if (!snapshot) return 'No search tree yet.';
   const parts = [
     `Depth ${formatInteger(snapshot.maxDepth ?? 0)}`,
-    `${formatInteger(snapshot.nodes ?? snapshot.list?.length ?? 0)} nodes`,
+    `${formatInteger(snapshot.treeNodes ?? 0)} nodes`,
   ];
   const ms = info.elapsedMs ?? NaN;
   const it = info.iterations ?? snapshot.iterations ?? NaN;
@@ -61,7 +62,7 @@ function describe(snapshot, shown) {
   if (!snapshot) return 'Search tree: none yet.';
   return `Search tree (icicle): the root on top, one row per depth, each cell a joint maneuver (blue/red) `
     + `as wide as its share of the visits, coloured by blue's mean value; ${shown} cells drawn of `
-    + `${snapshot.nodes ?? snapshot.list.length} nodes, depth ${snapshot.maxDepth ?? 0}.`;
+    + `${snapshot.treeNodes ?? 0} nodes, depth ${snapshot.maxDepth ?? 0}.`;
 }
 
 /**
@@ -168,11 +169,11 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
     canvas,
     /** @param {TreeSnapshot | null | undefined} snap @param {TreeInfo} [about] */
     show(snap, about = {}) {
-      if (destroyed || !snap || !Array.isArray(snap.list)) return;
+      if (destroyed || !snap || !Array.isArray(snap.nodes)) return;
       snapshot = snap;
       info = about;
       element.hidden = false;
-      element.dataset.nodes = String(snap.nodes ?? snap.list.length);
+      element.dataset.nodes = String(snap.treeNodes ?? 0);
       element.dataset.depth = String(snap.maxDepth ?? 0);
       element.dataset.live = about.live ? 'true' : 'false';
       stats.textContent = treeStatsText(snap, about);
@@ -205,6 +206,23 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
 }
 
 /**
+ * What the node panel shows of the core's node detail.
+ * @param {any} d a wasm NodeDetail
+ * @param {Array<[number, number]>} line
+ * @returns {import('./tree-detail.js').NodeShown}
+ */
+function shownOf(d, line) {
+  return {
+    title: lineTitle(line),
+    terms: [d.players?.[0]?.terms ?? d.terms?.[0] ?? [], d.players?.[1]?.terms ?? d.terms?.[1] ?? []],
+    matrix: d.matrix ?? null,
+    visits: d.visits ?? null,
+    nash: d.nash ?? null,
+    policy: d.policy,
+  };
+}
+
+/**
  * One tree view under each side's card of the insight panel (`root`, from
  * `renderInsight`), bound to the session: a side's view grows with its search's
  * progress, shows its decision's final tree, and empties when the session is cleared.
@@ -214,10 +232,22 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
  */
 export function bindTreeViews(root, session) {
   const doc = root.ownerDocument;
+  const details = [];
   const views = /** @type {const} */ ([1, 2]).map((player) => {
     const view = createTreeView(doc, { player });
+    const detail = createNodeDetail(doc);
+    details.push(detail);
     const card = root.querySelector(`.insight-side--${player === 1 ? 'blue' : 'red'}`);
-    (card ?? root).append(view.element);
+    (card ?? root).append(view.element, detail.element);
+    view.onSelect((cell, snapshot) => {
+      if (view.info.live || cell.node === null) return;
+      const line = pathTo(snapshot, cell.node);
+      session.showLine(player, line);
+      session.nodeDetail(player, line).then((d) => {
+        if (view.snapshot !== snapshot) return; // a later decision's tree is shown
+        if (d) detail.show(shownOf(/** @type {any} */ (d), line));
+      }, (err) => detail.showError(String(err?.message ?? err)));
+    });
     return view;
   });
   const offs = [
@@ -227,14 +257,22 @@ export function bindTreeViews(root, session) {
     session.on('decision', (/** @type {any} */ d) => {
       const view = views[d.player - 1];
       const tree = session.lastDecision?.[d.player - 1]?.tree;
+      details[d.player - 1]?.hide();
       if (tree) view.show(tree, { iterations: d.report?.iterations, elapsedMs: d.elapsedMs, workers: d.workers, live: false });
       else view.clear();
     }),
-    session.on('cleared', () => { for (const v of views) v.clear(); }),
+    session.on('cleared', () => {
+      for (const v of views) v.clear();
+      for (const d of details) d.hide();
+    }),
   ];
   return {
     views,
-    redraw() { for (const v of views) v.redraw(); },
+    details,
+    redraw() {
+      for (const v of views) v.redraw();
+      for (const d of details) d.redraw();
+    },
     destroy() {
       for (const off of offs) off();
       for (const v of views) v.destroy();

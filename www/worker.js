@@ -11,6 +11,9 @@
 //                                             (tree: a snapshot of the top of the tree,
 //                                             at most every TREE_MS, when decide has
 //                                             `tree: true` and the core can take one)
+//   node { config, player, moves, path }          -> result { detail } (wasm Search.nodeDetail of
+//                                             the node at `path` in the tree of `player`'s
+//                                             last decision with `tree: true` at `moves`)
 //   games { study, from, to }              -> progress { done }* then result { results }
 //   matrix { matrix, policy, schedule, final?, seed? }
 //                                          -> progress { points }* then result { points }
@@ -41,6 +44,9 @@ const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
 const kept = new Map(); // key (config, player, tactic) -> { moves, search }: trees kept for reuse
 const streams = new Map(); // request id -> { items, need, done, fail }: lists coming in parts
+// player -> { moves, search }: the search of that side's last shown decision, kept until
+// its next one so that a node of the tree the page shows can be opened.
+const last = new Map();
 
 const SLICE_MS = 10;
 /** How often a search posts a snapshot of its tree: the tree view's refresh rate. */
@@ -83,6 +89,7 @@ function poison(why) {
   // Nothing of the old instance may be touched again, not even to free it.
   engagement = null;
   kept.clear();
+  last.clear();
   post({ type: 'fatal', message: why });
 }
 
@@ -114,6 +121,12 @@ function release(obj) {
   } catch (err) {
     suspect(err);
   }
+}
+
+/** Frees a search unless a kept tree or a last decision still holds it. */
+function releaseIfUnused(search) {
+  const held = (m) => [...m.values()].some((t) => t.search === search);
+  if (!held(kept) && !held(last)) release(search);
 }
 
 /** A heartbeat for request `id`: posts a beat at most every `heartbeatMs`. Passed to
@@ -177,13 +190,13 @@ function searchFor(msg, e, reuse) {
   }
   if (tree) {
     kept.delete(key);
-    release(tree.search);
+    releaseIfUnused(tree.search);
   }
   // Trees of another engagement are of no further use.
   for (const [k, t] of kept) {
     if (!k.startsWith(`[${JSON.stringify(msg.config)},`)) {
       kept.delete(k);
-      release(t.search);
+      releaseIfUnused(t.search);
     }
   }
   const search = new wasm.Search(e, msg.player, msg.tactic, msg.seed);
@@ -202,6 +215,7 @@ async function decide(msg) {
     return;
   }
   const { search, owned } = searchFor(msg, e, tactic.options.reuse === true);
+  let failed = false;
   try {
     // From one iteration up: a first slice that is too long would keep a cancel (and
     // the beats) waiting for as long as it runs.
@@ -233,12 +247,27 @@ async function decide(msg) {
     // Before the cleanup below: after a trap the search is still marked as borrowed,
     // and freeing it would throw an error of its own.
     if (isTrap(err)) suspect(err);
+    failed = true;
     // A search that failed half-way is no use to a later decision either.
     for (const [k, t] of kept) if (t.search === search) kept.delete(k);
+    for (const [k, t] of last) if (t.search === search) last.delete(k);
     throw err;
   } finally {
-    if (owned || ![...kept.values()].some((t) => t.search === search)) release(search);
+    const old = last.get(msg.player)?.search;
+    if (msg.tree && !failed && !poisoned) last.set(msg.player, { config: JSON.stringify(msg.config), moves: msg.moves.slice(), search });
+    if (old && old !== search) releaseIfUnused(old);
+    if (owned || ![...kept.values()].some((t) => t.search === search)) releaseIfUnused(search);
   }
+}
+
+/** The detail of one node of the tree of `player`'s last decision at `moves`. */
+function nodeDetail(msg) {
+  const t = last.get(msg.player);
+  if (!t || t.config !== JSON.stringify(msg.config) || t.moves.length !== msg.moves.length || !movesEqualPrefix(t.moves, msg.moves)) {
+    throw new Error('that search is gone: a later decision replaced it');
+  }
+  if (typeof t.search.nodeDetail !== 'function') throw new Error('this build of the core cannot open a node');
+  post({ type: 'result', id: msg.id, detail: t.search.nodeDetail(msg.path) });
 }
 
 async function games(msg) {
@@ -345,6 +374,8 @@ async function handle(msg) {
       return decide(msg);
     case 'games':
       return games(msg);
+    case 'node':
+      return nodeDetail(msg);
     case 'matrix':
       return matrixRuns(msg);
     case 'summarize':
