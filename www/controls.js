@@ -387,13 +387,32 @@ export function renderControls(container, setup, { model, check, onChange, drawn
       parent.append(r.el);
       opts.set(o.key, { o, input, row: r.el, err: r.err });
     }
-    fs.append(details);
+    // Outside the advanced options: a teacher's first step to a tree worth looking at.
+    const bigger = h('div', {}, ...biggerSearch(p, opts, () => tacticChanged(p, false)));
+    fs.append(bigger, details);
     const aircraftFields = [`v${p}`, `roll${p}`, `bank${p}`].map((k) => setupField(k, fs));
-    players[p] = { fs, kindSel, kindRow, kindNote, details, opts, aircraftFields };
+    players[p] = { fs, kindSel, kindRow, kindNote, details, bigger, opts, aircraftFields };
 
     on(kindSel, 'change', () => tacticChanged(p, true));
     for (const { input } of opts.values()) on(input, 'change', () => tacticChanged(p, false));
     root.append(fs);
+  }
+
+  /**
+   * A suggestion next to the paper's budget: a search big enough for a tree deeper than
+   * the root (the tree view shows it), and what the paper's M_tree = 9 means.
+   */
+  function biggerSearch(p, opts, changed) {
+    const button = h('button', { cls: C.button, text: 'Bigger search: 2,000 iterations', attrs: { type: 'button', 'data-testid': `p${p}-bigger-search` } });
+    on(button, 'click', () => {
+      for (const [key, c] of opts) if (c.o.group === 'budget' && c.o.kind !== 'choice' && c.o.kind !== 'boolean' && key !== 'memory-mb') c.input.value = '';
+      const it = opts.get('iterations');
+      if (it) it.input.value = '2000';
+      changed();
+    });
+    const note = h('p', { cls: C.note, text: 'The paper\u2019s M_tree = 9 caps the tree at exactly the root\u2019s 3 \u00d7 3 joint actions: '
+      + 'its tree is one level deep. Any budget set here replaces that cap; 2,000 iterations grow a tree several levels deep.' });
+    return [note, button];
   }
 
   function clearTacticErrors(p) {
@@ -476,6 +495,7 @@ export function renderControls(container, setup, { model, check, onChange, drawn
     pl.kindSel.value = kind;
     pl.kindNote.textContent = tacticInfo.get(kind)?.help ?? '';
     pl.details.hidden = !read?.parsed.search;
+    pl.bigger.hidden = !read?.parsed.search;
     /** @type {Record<string, string>} */
     const chosen = {};
     for (const { o } of pl.opts.values()) {

@@ -13,10 +13,10 @@ const env = useBrowser({ viewport: { width: 1440, height: 900 } });
 const { openPage } = pageHelpers(env);
 const PHONE = { width: 390, height: 844 };
 
-/// The paper's M_tree = 9 caps the tree at the root's joint actions: a bigger search
-/// lifts the node cap too.
-const BIG = 'smcts-m:iterations=2000,nodes=100000';
-const TIMED = 'smcts-m:time-ms=1500,nodes=100000';
+/// The paper's M_tree = 9 caps the tree at the root's joint actions; any budget set
+/// replaces that cap.
+const BIG = 'smcts-m:iterations=2000';
+const TIMED = 'smcts-m:time-ms=1500';
 const hash = (p1) => `p1=${encodeURIComponent(p1)}&p2=hold&seed=3`;
 
 const BLUE_TREE = '[data-testid="tree-view"][data-player="1"]';
@@ -81,5 +81,57 @@ test('the tree grows while a timed search runs: data-nodes rises between progres
   figure('tree view: longest main-thread task during a 1.5 s search', longest.toFixed(0), 'ms');
   figure('tree view: live snapshots shown during a 1.5 s search', live.length);
   figure('tree view: stats at the end', JSON.stringify(last.text));
+  s.assertClean();
+});
+
+test('clicking a node of the tree shows its two marginal tables and its matrix, and flies its line', async () => {
+  const s = await openPage(hash(BIG));
+  await stepOnce(s);
+  await s.waitFor((sel) => document.querySelector(sel)?.dataset.live === 'false' && Number(document.querySelector(sel).dataset.nodes) > 9, BLUE_TREE, { what: 'the final blue tree' });
+  await s.evaluate(() => {
+    window.__ghosts = [];
+    window.dogfight.session.on('ghosts', (g) => window.__ghosts.push(g.ghosts.length));
+  });
+  const canvas = s.page.locator(`${BLUE_TREE} canvas`);
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  // The first cell of the second row: the root's most visited joint child.
+  const rows = Number(await s.evaluate((sel) => document.querySelector(sel).dataset.depth, BLUE_TREE));
+  const rowH = box.height / Math.min(12, rows + 1);
+  await canvas.click({ position: { x: 4, y: rowH * 1.5 } });
+  const detail = `${BLUE_TREE} ~ [data-testid="node-detail"]`;
+  await s.waitFor((sel) => { const d = document.querySelector(sel); return d && !d.hidden && d.querySelectorAll('[data-testid="node-marginals"]').length === 2; }, detail, { what: 'the node detail' });
+  const shown = await s.evaluate((sel) => {
+    const d = document.querySelector(sel);
+    return {
+      heading: d.querySelector('h4').textContent,
+      tables: [...d.querySelectorAll('[data-testid="node-marginals"]')].map((t) => t.querySelectorAll('tbody tr').length),
+      head: d.querySelector('[data-testid="node-marginals"] thead').textContent,
+      matrix: !d.querySelector('[data-testid="node-matrix"]').closest('figure').hidden,
+      matrixLabel: d.querySelector('[data-testid="node-matrix"]').getAttribute('aria-label'),
+    };
+  }, detail);
+  assert.match(shown.heading, /Node [LHR]\/[LHR]/);
+  assert.deepEqual(shown.tables, [3, 3], 'three maneuvers in each player\'s marginals');
+  assert.match(shown.head, /mean q/);
+  assert.match(shown.head, /exploration bonus/, 'UCB1\'s terms');
+  assert.equal(shown.matrix, true, 'the joint matrix shows');
+  assert.ok(shown.matrixLabel && shown.matrixLabel.length > 0, 'the matrix is drawn with a description');
+  const ghosts = await s.evaluate(() => window.__ghosts);
+  assert.deepEqual(ghosts, [1], 'the node\'s line flown as one ghost track');
+  await s.page.locator(detail).scrollIntoViewIfNeeded();
+  await s.screenshot('tree-node-desk');
+  await s.page.setViewportSize(PHONE);
+  await s.page.locator(detail).scrollIntoViewIfNeeded();
+  await s.screenshot('tree-node-phone');
+  s.assertClean();
+});
+
+test('"bigger search" sets a 2,000-iteration budget next to the paper\'s', async () => {
+  const s = await openPage('p1=smcts-m&p2=hold&seed=3');
+  await s.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
+  await s.byTestId('p1-bigger-search').click();
+  await s.waitFor(() => window.dogfight.setup().p1 !== 'smcts-m', undefined, { what: 'the tactic changed' });
+  assert.equal((await s.evaluate(() => window.dogfight.setup())).p1, 'smcts-m:iterations=2000');
   s.assertClean();
 });

@@ -31,7 +31,7 @@ function fakeSnapshot({ depth = 2, branching = 9, rootVisits = 1000, weights = [
     }
     level = next;
   }
-  return { iterations: rootVisits, nodes: list.length, maxDepth: depth, rootVisits, list };
+  return { iterations: rootVisits, treeNodes: list.length - 1, maxDepth: depth, rootVisits, nodes: list };
 }
 
 test('jointLabel: blue first, one letter each', () => {
@@ -49,25 +49,25 @@ test('layout: the root spans the width; each cell is as wide as its share of the
   assert.equal(root.label, 'root');
   for (const c of cells) {
     if (c.node === null) continue;
-    const n = snap.list[c.node];
+    const n = snap.nodes[c.node];
     // The width of a cell is the product of its visits' shares down from the root.
     let share = 1;
-    for (let k = c.node; snap.list[k].parent !== null; k = snap.list[k].parent) share *= snap.list[k].visits / snap.list[snap.list[k].parent].visits;
+    for (let k = c.node; snap.nodes[k].parent !== null; k = snap.nodes[k].parent) share *= snap.nodes[k].visits / snap.nodes[snap.nodes[k].parent].visits;
     assert.ok(Math.abs(c.w - width * share) < 1e-6, `${c.label} width ${c.w} vs ${width * share}`);
     assert.equal(c.y, n.depth * 100);
   }
   // Children lie inside their parent's span.
   for (const c of cells) {
     if (c.node === null || c.node === 0) continue;
-    const p = cells.find((q) => q.node === snap.list[c.node].parent);
+    const p = cells.find((q) => q.node === snap.nodes[c.node].parent);
     assert.ok(c.x >= p.x - 1e-9 && c.x + c.w <= p.x + p.w + 1e-6);
   }
 });
 
 test('layout: children under minPx and hidden children go into one "+k more" cell per parent', () => {
   const snap = fakeSnapshot({ depth: 1, weights: [1000, 1, 1, 1, 1, 1, 1, 1, 1] });
-  snap.list[0].hiddenChildren = 2;
-  snap.list[0].hiddenVisits = 3;
+  snap.nodes[0].hiddenChildren = 2;
+  snap.nodes[0].hiddenVisits = 3;
   const { cells } = layoutTree(snap, { width: 300, height: 100, minPx: 2 });
   const more = cells.filter((c) => c.node === null);
   assert.equal(more.length, 1);
@@ -98,7 +98,7 @@ test('cellAt and pathTo: the cell under a point and its line of joint actions', 
   assert.ok(c && c.depth === 2);
   const line = pathTo(snap, c.node);
   assert.equal(line.length, 2);
-  const parent = snap.list[snap.list[c.node].parent];
+  const parent = snap.nodes[snap.nodes[c.node].parent];
   assert.deepEqual(line[0], [parent.a1, parent.a2]);
   assert.equal(cellAt(cells, 5, 400), null);
 });
@@ -107,7 +107,7 @@ test('treeStatsText: depth, nodes, iterations/s and the workers', () => {
   const snap = fakeSnapshot({ depth: 2 });
   const text = treeStatsText(snap, { iterations: 2000, elapsedMs: 500, workers: 2, live: true });
   assert.match(text, /Depth 2/);
-  assert.match(text, /91 nodes/);
+  assert.match(text, /90 nodes/);
   assert.match(text, /4,000 iterations\/s|4\.0k iterations\/s|4k iterations\/s/);
   assert.match(text, /2 workers/);
   assert.equal(treeStatsText(null), 'No search tree yet.');
@@ -148,14 +148,27 @@ test('view: shows the totals in data-nodes / data-depth, draws once per frame, l
   view.show(big, { iterations: 1000, elapsedMs: 100, live: true });
   assert.equal(frames.length, 1, 'one frame for two snapshots');
   assert.equal(view.element.hidden, false);
-  assert.equal(view.element.dataset.nodes, String(big.nodes));
+  assert.equal(view.element.dataset.nodes, String(big.treeNodes));
   assert.equal(view.element.dataset.depth, '2');
   frames.shift()(0);
   const texts = view.canvas.texts();
   assert.ok(texts.some((t) => t.startsWith('root')), texts.join(','));
   assert.ok(texts.some((t) => /^[LHR]\/[LHR]/.test(t)), texts.join(','));
-  assert.match(view.canvas.getAttribute('aria-label'), /91 nodes, depth 2/);
+  assert.match(view.canvas.getAttribute('aria-label'), /90 nodes, depth 2/);
   view.clear();
   assert.equal(view.element.hidden, true);
   assert.equal(view.element.dataset.nodes, '0');
+});
+
+test('node detail: the columns are those the policy fills; an untried action says so', async () => {
+  const { termColumns, termText, lineTitle } = await import('../../www/tree-detail.js');
+  const ucb = [{ visits: 10, mean: 0.6, score: 0.7, exploration: 0.1, variance: null }, { visits: 0, mean: 0, score: null, exploration: null }];
+  assert.deepEqual(termColumns(ucb).map(([k]) => k), ['visits', 'mean', 'score', 'exploration']);
+  const rm = [{ visits: 3, mean: 0.5, score: 0.2, regret: 1.5, probability: 0.2, average: 0.3 }];
+  assert.deepEqual(termColumns(rm).map(([k]) => k), ['visits', 'mean', 'score', 'regret', 'probability', 'average']);
+  assert.equal(termText('score', null), 'untried');
+  assert.equal(termText('visits', 1234), '1,234');
+  assert.equal(termText('mean', 0.61234), '0.612');
+  assert.equal(lineTitle([]), 'root');
+  assert.equal(lineTitle([[0, 2], [1, 1]]), 'L/R, H/H');
 });
