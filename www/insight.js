@@ -244,7 +244,14 @@ export function renderInsight(container) {
       + 'children; their mean values for blue form the heat map (the game is constant-sum, so red '
       + 'wants those values low). Solving that matrix as a zero-sum game gives the Nash strategies on '
       + 'its edges: the mixes of maneuvers that neither side could exploit if the matrix were the true '
-      + 'payoffs, and the value blue can guarantee with its mix.'));
+      + 'payoffs, and the value blue can guarantee with its mix.'),
+    el('p', '',
+      'Below a searching side\u2019s card its tree grows while it searches: the root on top, one row per '
+      + 'depth, each cell a joint maneuver (blue\u2019s/red\u2019s) as wide as its share of the visits, '
+      + 'coloured by blue\u2019s mean value. Click a cell of a decided tree to open that node: each '
+      + 'player\u2019s own marginals with the selection policy\u2019s terms, the node\u2019s 3 \u00d7 3 '
+      + 'joint-value matrix and its Nash strategies, and its line flown in the arena. At the paper\u2019s '
+      + 'M_tree = 9 the tree is exactly the root\u2019s 9 joint actions; a bigger budget shows depth.'));
   root.append(grid, details);
   container.append(root);
 
