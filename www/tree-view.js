@@ -138,7 +138,8 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
   const draw = () => {
     pending = 0;
     if (destroyed || !snapshot) return;
-    const fit = fitCanvas(/** @type {HTMLCanvasElement} */ (/** @type {unknown} */ (canvas)));
+    // A hidden panel draws nothing: its ResizeObserver redraws it once it shows.
+    const fit = fitCanvas(/** @type {HTMLCanvasElement} */ (/** @type {unknown} */ (canvas)), { laidOut: true });
     if (!fit) return;
     const { ctx, width, height } = fit;
     const theme = readTheme(canvas);
