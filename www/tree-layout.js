@@ -16,30 +16,9 @@
 
 import { maneuverAbbrev } from './charts.js';
 
-/**
- * One node of a snapshot's breadth-first `nodes` (the fields the layout reads).
- * @typedef {object} SnapshotNode
- * @property {number | null | undefined} parent index of the parent in `nodes`, none for the root
- * @property {number} a1 blue's maneuver index into the joint action (root: any)
- * @property {number} a2 red's maneuver index
- * @property {number} depth 0 at the root
- * @property {number} visits
- * @property {number} value player 1's mean normalised value in [0, 1]
- * @property {number} [children] how many children the node has in the tree
- * @property {number} [hiddenChildren] children the snapshot left out
- * @property {number} [hiddenVisits] visits below the node not in a shown child (the
- *   hidden children's and the playouts of joint actions not expanded)
- */
-
-/**
- * A snapshot of the top of the tree.
- * @typedef {object} TreeSnapshot
- * @property {number} [iterations]
- * @property {number} [treeNodes] the whole tree's node count (below the root)
- * @property {number} [maxDepth] the whole tree's depth
- * @property {number} [rootVisits]
- * @property {SnapshotNode[]} nodes the shown nodes, breadth-first, the root first
- */
+/** A snapshot of the top of the tree (the core's `Search.treeSnapshot`): `nodes`
+ * breadth-first, the root first; `treeNodes` and `maxDepth` the whole tree's.
+ * @typedef {import('./pkg/smcts_dogfight.js').TreeSnapshot} TreeSnapshot */
 
 /**
  * One drawn cell. `node` is the index of its node in the snapshot's nodes, or null for
