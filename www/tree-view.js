@@ -70,8 +70,9 @@ function describe(snapshot, shown) {
  * @param {CanvasRenderingContext2D} ctx
  * @param {TreeCell[]} cells
  * @param {typeof import('./canvas.js').FALLBACK_THEME & {font: string}} theme
+ * @param {number | null} selected the opened node's index, outlined
  */
-function paint(ctx, cells, theme) {
+function paint(ctx, cells, theme, selected) {
   ctx.font = `11px ${theme.font}`;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'center';
@@ -85,6 +86,12 @@ function paint(ctx, cells, theme) {
       ctx.fillStyle = textColorOn(fill, theme);
       ctx.fillText(label, c.x + c.w / 2, c.y + c.h / 2);
     }
+  }
+  const open = selected === null ? undefined : cells.find((c) => c.node === selected);
+  if (open) {
+    ctx.strokeStyle = theme.fg;
+    ctx.lineWidth = 2;
+    ctx.strokeRect(open.x + 1, open.y + 1, Math.max(1, open.w - 3), open.h - 3);
   }
 }
 
@@ -134,6 +141,8 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
   let destroyed = false;
   /** @type {((cell: TreeCell, snapshot: TreeSnapshot) => void) | null} */
   let select = null;
+  /** @type {number | null} */
+  let selected = null;
 
   const draw = () => {
     pending = 0;
@@ -148,7 +157,7 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
     ctx.fillRect(0, 0, width, height);
     const laid = layoutTree(snapshot, { width, height });
     cells = laid.cells;
-    paint(ctx, cells, theme);
+    paint(ctx, cells, theme, selected);
     canvas.setAttribute('aria-label', describe(snapshot, laid.shown));
   };
   const schedule = () => {
@@ -162,7 +171,11 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
     if (!select || !snapshot) return;
     const r = canvas.getBoundingClientRect();
     const c = cellAt(cells, ev.clientX - r.left, ev.clientY - r.top);
-    if (c && c.node !== null) select(c, snapshot);
+    if (c && c.node !== null && !info.live) {
+      selected = c.node;
+      schedule();
+      select(c, snapshot);
+    }
   });
 
   return {
@@ -171,6 +184,7 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
     /** @param {TreeSnapshot | null | undefined} snap @param {TreeInfo} [about] */
     show(snap, about = {}) {
       if (destroyed || !snap || !Array.isArray(snap.nodes)) return;
+      if (snap !== snapshot) selected = null;
       snapshot = snap;
       info = about;
       element.hidden = false;
@@ -182,6 +196,7 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
     },
     clear() {
       snapshot = null;
+      selected = null;
       info = {};
       cells = [];
       element.hidden = true;
@@ -208,16 +223,16 @@ export function createTreeView(doc, { player, frame, cancelFrame }) {
 
 /**
  * What the node panel shows of the core's node detail.
- * @param {any} d a wasm NodeDetail
+ * @param {import('./pkg/smcts_dogfight.js').NodeDetail} d
  * @param {Array<[number, number]>} line
  * @returns {import('./tree-detail.js').NodeShown}
  */
 function shownOf(d, line) {
   return {
     title: lineTitle(line),
-    terms: [d.players?.[0]?.terms ?? d.terms?.[0] ?? [], d.players?.[1]?.terms ?? d.terms?.[1] ?? []],
+    terms: /** @type {any} */ (d.players),
     matrix: d.matrix ?? null,
-    visits: d.visits ?? null,
+    visits: d.jointVisits ?? null,
     nash: d.nash ?? null,
     policy: d.policy,
   };
@@ -241,12 +256,12 @@ export function bindTreeViews(root, session) {
     const card = root.querySelector(`.insight-side--${player === 1 ? 'blue' : 'red'}`);
     (card ?? root).append(view.element, detail.element);
     view.onSelect((cell, snapshot) => {
-      if (view.info.live || cell.node === null) return;
+      if (cell.node === null) return;
       const line = pathTo(snapshot, cell.node);
       session.showLine(player, line);
       session.nodeDetail(player, line).then((d) => {
         if (view.snapshot !== snapshot) return; // a later decision's tree is shown
-        if (d) detail.show(shownOf(/** @type {any} */ (d), line));
+        if (d) detail.show(shownOf(/** @type {import('./pkg/smcts_dogfight.js').NodeDetail} */ (d), line));
       }, (err) => detail.showError(String(err?.message ?? err)));
     });
     return view;
