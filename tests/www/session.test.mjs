@@ -223,3 +223,22 @@ test('destroy cancels the session\'s work, frees the engagement and goes quiet',
   assert.equal(heard.length, n, 'no event after destroy');
   assert.equal(clock.pendingFrames, 0);
 });
+
+test('a search\'s progress is heard as searchprogress with its side; the decision keeps its position for opening a node', opts, async () => {
+  const { s, pool } = open();
+  const tree = { nodes: [{ parent: null, a1: 0, a2: 0, depth: 0, visits: 5, value: 0.5 }], treeNodes: 0, maxDepth: 0 };
+  const nodeAsks = [];
+  pool.decide = (req, { onProgress } = {}) => {
+    onProgress?.({ iterations: 5, tree, elapsedMs: 2, workers: 1 });
+    return Promise.resolve({ action: 'hold', report: null, elapsedMs: 2, workers: 1, tree });
+  };
+  pool.nodeDetail = (req) => { nodeAsks.push(req); return Promise.resolve({ path: req.path }); };
+  const heard = [];
+  s.on('searchprogress', (p) => heard.push(p));
+  await s.step();
+  assert.deepEqual(heard.map((p) => [p.player, p.iterations, p.tree === tree]), [[1, 5, true], [2, 5, true]]);
+  assert.deepEqual(s.lastDecision[0].moves, [], 'decided at the start');
+  const detail = await s.nodeDetail(1, [[0, 2]]);
+  assert.deepEqual(detail, { path: [[0, 2]] });
+  assert.deepEqual(nodeAsks.map((r) => [r.player, r.moves.length, r.config === s.lastDecision[0].config]), [[1, 0, true]]);
+});
