@@ -44,77 +44,40 @@ export const MATRIX_POLICIES = Object.freeze([
 /** The iteration budgets of the picker; the default is the last (1e5). */
 export const MATRIX_ITERATIONS = Object.freeze([1000, 10000, 100000]);
 
-function deepFreeze(o) {
-  if (o && typeof o === 'object') {
-    Object.values(o).forEach(deepFreeze);
-    Object.freeze(o);
-  }
-  return o;
+/**
+ * The panels' element factory: `el(tag, { class, ...attributes }, text)`, text by
+ * `textContent` only (so no markup is ever parsed, as the CSP wants).
+ * @param {Document} doc
+ * @returns {(tag: string, attrs?: Record<string, string>, text?: string | null) => any}
+ */
+export function elementMaker(doc) {
+  return (tag, attrs = {}, text) => {
+    const e = doc.createElement(tag);
+    for (const [k, v] of Object.entries(attrs)) {
+      if (k === 'class') e.className = v;
+      else e.setAttribute(k, v);
+    }
+    if (text != null) e.textContent = text;
+    return e;
+  };
 }
 
 /**
- * The games of the picker. Every one is zero-sum: `matrix` holds the row player's
- * payoffs and the column player receives their negative (the prisoner's dilemma is
- * not zero-sum, so it has no place here). `note` is a one-line explanation for the
- * panel; the exact Nash strategies come from the solver with each result.
+ * @typedef {{ key: string, label: string, rows: string[], cols: string[], matrix: number[][], note: string }} MatrixPreset
+ *   A game of the core's `matrixPresets()` (row-player payoffs; the column player gets
+ *   their negative).
  */
-export const MATRIX_PRESETS = deepFreeze({
-  rps: {
-    label: 'Rock-paper-scissors',
-    rows: ['rock', 'paper', 'scissors'],
-    cols: ['rock', 'paper', 'scissors'],
-    matrix: [[0, -1, 1], [1, 0, -1], [-1, 1, 0]],
-    note: 'Symmetric, value 0: the only equilibrium plays each action a third of the time.',
-  },
-  'biased-rps': {
-    label: 'Biased rock-paper-scissors',
-    rows: ['rock', 'paper', 'scissors'],
-    cols: ['rock', 'paper', 'scissors'],
-    matrix: [[0, -1, 2], [1, 0, -1], [-2, 1, 0]],
-    note: 'Rock beating scissors pays double: the equilibrium is 25% rock, 50% paper, 25% scissors.',
-  },
-  'matching-pennies': {
-    label: 'Matching pennies',
-    rows: ['heads', 'tails'],
-    cols: ['heads', 'tails'],
-    matrix: [[1, -1], [-1, 1]],
-    note: 'The row player wins on a match, the column player on a mismatch: 50/50 each.',
-  },
-  'asymmetric-pennies': {
-    label: 'Asymmetric pennies',
-    rows: ['heads', 'tails'],
-    cols: ['heads', 'tails'],
-    matrix: [[2, -1], [-1, 1]],
-    note: 'A match on heads pays 2: the equilibrium is 40% heads, 60% tails and the game is worth 0.2 to the row player.',
-  },
-  'penalty-kick': {
-    label: 'Penalty kick',
-    rows: ['kick left', 'kick right'],
-    cols: ['dive left', 'dive right'],
-    matrix: [[0.5, 0.9], [0.8, 0.3]],
-    note: 'Payoff = probability of a goal (the keeper gets minus it): the kicker mixes about 56/44.',
-  },
-  rpsls: {
-    label: 'Rock-paper-scissors-lizard-Spock',
-    rows: ['rock', 'paper', 'scissors', 'lizard', 'Spock'],
-    cols: ['rock', 'paper', 'scissors', 'lizard', 'Spock'],
-    matrix: [
-      [0, -1, 1, 1, -1],
-      [1, 0, -1, -1, 1],
-      [-1, 1, 0, 1, -1],
-      [-1, 1, -1, 0, 1],
-      [1, -1, 1, -1, 0],
-    ],
-    note: 'Five actions, each beating two and losing to two: uniform equilibrium, value 0.',
-  },
-  saddle: {
-    label: 'Saddle point (pure equilibrium)',
-    rows: ['A', 'B', 'C'],
-    cols: ['X', 'Y', 'Z'],
-    matrix: [[4, 2, 3], [1, 0, -1], [5, 1, 2]],
-    note: 'A pure equilibrium (A, Y) worth 2: a good learner stops mixing.',
-  },
-});
+
+/**
+ * The core's presets by key (a game lives in Rust once: the page reads the list from
+ * the wasm and hands it to the views).
+ * @param {MatrixPreset[]} presets
+ * @returns {Record<string, MatrixPreset>}
+ */
+export function presetTable(presets) {
+  if (!Array.isArray(presets) || presets.length === 0) throw new TypeError('presets: expected the core\'s matrixPresets() list');
+  return Object.fromEntries(presets.map((p) => [p.key, p]));
+}
 
 /** The default game key. */
 export const DEFAULT_PRESET = 'rps';
@@ -821,16 +784,16 @@ export function drawStrategy(canvas, points, opts = {}) {
 // ---------------------------------------------------------------------------------
 // The panel
 
-function resolvePreset(preset) {
+function resolvePreset(preset, known) {
   if (typeof preset === 'string') {
-    const p = MATRIX_PRESETS[preset];
-    if (!p) throw new RangeError(`preset: unknown game "${preset}" (known: ${Object.keys(MATRIX_PRESETS).join(', ')})`);
+    const p = known[preset];
+    if (!p) throw new RangeError(`preset: unknown game "${preset}" (known: ${Object.keys(known).join(', ')})`);
     return { key: preset, ...p };
   }
   if (!preset || typeof preset !== 'object') throw new TypeError('preset: expected a preset key or { label, rows, cols, matrix }');
   const matrix = checkMatrix(preset.matrix);
-  const key = Object.keys(MATRIX_PRESETS).find((k) => MATRIX_PRESETS[k] === preset)
-    ?? (typeof preset.key === 'string' && MATRIX_PRESETS[preset.key] ? preset.key : 'custom');
+  const key = Object.keys(known).find((k) => known[k] === preset)
+    ?? (typeof preset.key === 'string' && known[preset.key] ? preset.key : 'custom');
   const labels = (names, n, what) => {
     if (names == null) return Array.from({ length: n }, (_, i) => String(i + 1));
     if (!Array.isArray(names) || names.length !== n) throw new TypeError(`preset.${what}: expected ${n} labels`);
@@ -862,23 +825,15 @@ function resolvePreset(preset) {
  * shown in the result line (`data-state="error"`).
  *
  * @param {HTMLElement} container
- * @param {{ onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
+ * @param {{ presets?: MatrixPreset[], onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
  * @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
  */
-export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, policy = 'rm', iterations = 100000 } = {}) {
+export function renderMatrixView(container, { presets, onRun, preset = DEFAULT_PRESET, policy = 'rm', iterations = 100000 } = {}) {
   if (!container || typeof container.appendChild !== 'function') {
     throw new TypeError('renderMatrixView: container must be an element');
   }
-  const doc = container.ownerDocument ?? globalThis.document;
-  const el = (tag, attrs = {}, text) => {
-    const e = doc.createElement(tag);
-    for (const [k, v] of Object.entries(attrs)) {
-      if (k === 'class') e.className = v;
-      else e.setAttribute(k, v);
-    }
-    if (text != null) e.textContent = text;
-    return e;
-  };
+  const known = presetTable(/** @type {MatrixPreset[]} */ (presets));
+  const el = elementMaker(container.ownerDocument ?? globalThis.document);
   const uid = `mv${Math.random().toString(36).slice(2, 8)}`;
 
   const root = el('section', { class: 'mv-panel', 'aria-label': 'Matrix game: convergence of the selection policies' });
@@ -893,7 +848,7 @@ export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, po
     return wrap;
   };
   const gameSelect = el('select', { 'data-testid': 'matrix-game' });
-  for (const [k, p] of Object.entries(MATRIX_PRESETS)) gameSelect.append(el('option', { value: k }, p.label));
+  for (const [k, p] of Object.entries(known)) gameSelect.append(el('option', { value: k }, p.label));
   let customOption = null;
   const policySelect = el('select', { 'data-testid': 'matrix-policy' });
   for (const p of MATRIX_POLICIES) policySelect.append(el('option', { value: p.value }, p.label));
@@ -1013,7 +968,7 @@ export function renderMatrixView(container, { onRun, preset = DEFAULT_PRESET, po
 
   function showGame(p) {
     if (destroyed) return;
-    const g = resolvePreset(p);
+    const g = resolvePreset(p, known);
     game = g;
     if (g.key === 'custom') {
       if (!customOption) {

@@ -3,32 +3,35 @@
 // SMCTS engine on a one-shot matrix game at growing budgets, run in the shared worker
 // pool, drawn by matrix-view.js as a convergence curve.
 
-import { renderMatrixView, MATRIX_PRESETS, DEFAULT_PRESET, MATRIX_POLICIES } from './matrix-view.js';
+import { renderMatrixView, presetTable, DEFAULT_PRESET, MATRIX_POLICIES } from './matrix-view.js';
 
 let runs = 0;
 
 export class MatrixWidget {
   /**
    * @param {HTMLElement} container
-   * @param {{ wasm: object, pool: import('./pool.js').Pool, host: HTMLElement }} o
+   * @param {{ wasm: typeof import('./pkg/smcts_dogfight.js'), pool: import('./pool.js').Pool, host: HTMLElement }} o
    */
-  constructor(container, { pool, host }) {
+  constructor(container, { wasm, pool, host }) {
     this.pool = pool;
     this.group = `matrix${++runs}`;
     const game = (host.getAttribute('game') ?? '').trim();
     const policy = (host.getAttribute('policy') ?? '').trim().toLowerCase();
-    const preset = Object.hasOwn(MATRIX_PRESETS, game) ? game : DEFAULT_PRESET;
+    const presets = wasm.matrixPresets();
+    const games = presetTable(presets);
+    const preset = Object.hasOwn(games, game) ? game : DEFAULT_PRESET;
     const known = MATRIX_POLICIES.some((p) => p.value === policy);
     this.box = document.createElement('div');
     container.replaceChildren(this.box);
     /** @type {ReturnType<typeof renderMatrixView> | null} */
     this.view = renderMatrixView(this.box, {
+      presets,
       preset,
       policy: known ? policy : 'rm',
       onRun: (req) => this.run(req),
     });
-    if (game && !Object.hasOwn(MATRIX_PRESETS, game)) {
-      this.view?.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(MATRIX_PRESETS).join(', ')}`));
+    if (game && !Object.hasOwn(games, game)) {
+      this.view?.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(games).join(', ')}`));
     } else if (policy && !known) {
       this.view?.showError(new Error(`policy = "${policy}" is not allowed: must be one of ${MATRIX_POLICIES.map((p) => p.value).join(', ')}`));
     }

@@ -1028,3 +1028,19 @@ pub fn summarize(
     let r: Vec<crate::study::GameResult> = from_js("results", results)?;
     to_js(&crate::study::summarize(&r))
 }
+
+// --- Matrix mode (the hands-on matrix games of the playground's matrix tab) ---
+
+/// The matrix games of the teaching pages, in picker order: `{ key, label, rows,
+/// cols, matrix, note }[]`, `matrix` the row player's payoffs (the column player gets
+/// their negative).
+#[wasm_bindgen(js_name = matrixPresets, unchecked_return_type = "MatrixPreset[]")]
+pub fn matrix_presets() -> Result<JsValue, JsValue> {
+    to_js(&crate::search::matrix::PRESETS)
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const MATRIX_PRESET_TS: &'static str = r#"
+/** A matrix game of `matrixPresets()`: row-player payoffs, action names, a teaching note. */
+export interface MatrixPreset { key: string; label: string; rows: string[]; cols: string[]; matrix: number[][]; note: string; }
+"#;

@@ -92,6 +92,7 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['checkTactic', (a) => wasm.checkTactic(a[0]), ['mg']],
     ['snapshotStride', () => wasm.snapshotStride(), []],
     ['paperPresets', () => wasm.paperPresets(), []],
+    ['matrixPresets', () => wasm.matrixPresets(), []],
     ['mergeReports', (a) => wasm.mergeReports(a[0], a[1]), [[report, report], 'smcts-m']],
     ['chooseMove', (a) => wasm.chooseMove(a[0], a[1], a[2], a[3]), [report, 1, 'smcts-m', 5]],
     ['matrixSearch', (a) => wasm.matrixSearch(a[0], a[1]), [[[0, -1], [1, 0]], { iterations: 100 }]],

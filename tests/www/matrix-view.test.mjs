@@ -12,7 +12,7 @@ import {
   LOG_FLOOR,
   MATRIX_ITERATIONS,
   MATRIX_POLICIES,
-  MATRIX_PRESETS,
+  presetTable,
   actionColor,
   checkMatrix,
   clampLog,
@@ -39,6 +39,16 @@ import {
 import { readTheme } from '../../www/canvas.js';
 
 const near = (a, b, eps = 1e-9) => Math.abs(a - b) <= eps;
+
+// A few games in the shape of the core's matrixPresets() (the real list is checked
+// against the views in the wasm test at the end).
+const PRESETS = [
+  { key: 'rps', label: 'Rock-paper-scissors', rows: ['rock', 'paper', 'scissors'], cols: ['rock', 'paper', 'scissors'], matrix: [[0, -1, 1], [1, 0, -1], [-1, 1, 0]], note: 'uniform' },
+  { key: 'biased-rps', label: 'Biased', rows: ['rock', 'paper', 'scissors'], cols: ['rock', 'paper', 'scissors'], matrix: [[0, -0.25, 0.5], [0.25, 0, -0.05], [-0.5, 0.05, 0]], note: 'biased' },
+  { key: 'matching-pennies', label: 'Matching pennies', rows: ['heads', 'tails'], cols: ['heads', 'tails'], matrix: [[1, -1], [-1, 1]], note: 'pennies' },
+  { key: 'saddle', label: 'Saddle', rows: ['A', 'B', 'C'], cols: ['X', 'Y', 'Z'], matrix: [[4, 2, 3], [1, 0, -1], [5, 1, 2]], note: 'pure' },
+];
+const KNOWN = presetTable(PRESETS);
 
 // ----------------------------------------------------------------------------------
 // Schedule and scales
@@ -215,17 +225,11 @@ test('checkMatrix: copies a good matrix, names the problem in a bad one', () => 
   assert.throws(() => checkMatrix(Array.from({ length: 10 }, () => [0])), /1 to 9 rows/);
 });
 
-test('presets: well-formed, labelled, frozen, and the policies and budgets are as specified', () => {
-  assert.ok(Object.keys(MATRIX_PRESETS).length >= 4);
-  for (const key of ['rps', 'biased-rps', 'matching-pennies']) assert.ok(MATRIX_PRESETS[key], key);
-  assert.deepEqual(MATRIX_PRESETS.rps.matrix, [[0, -1, 1], [1, 0, -1], [-1, 1, 0]]);
-  for (const [key, p] of Object.entries(MATRIX_PRESETS)) {
-    checkMatrix(p.matrix);
-    assert.equal(typeof p.label, 'string', key);
-    assert.equal(p.rows.length, p.matrix.length, `${key} rows`);
-    assert.equal(p.cols.length, p.matrix[0].length, `${key} cols`);
-    assert.ok(Object.isFrozen(p) && Object.isFrozen(p.matrix) && Object.isFrozen(p.matrix[0]), `${key} frozen`);
-  }
+test('presetTable: the core\'s list by key, refused when missing; the policies and budgets are as specified', () => {
+  assert.deepEqual(Object.keys(KNOWN), ['rps', 'biased-rps', 'matching-pennies', 'saddle']);
+  assert.equal(KNOWN.rps, PRESETS[0]);
+  assert.throws(() => presetTable(undefined), /matrixPresets/);
+  assert.throws(() => presetTable([]), /matrixPresets/);
   assert.deepEqual(MATRIX_POLICIES.map((p) => p.value), ['rm', 'exp3', 'ucb1', 'thompson', 'ucb1-tuned']);
   assert.deepEqual([...MATRIX_ITERATIONS], [1000, 10000, 100000]);
 });
@@ -458,7 +462,7 @@ function mount(opts) {
   const doc = fakeDocument();
   const container = doc.createElement('div');
   const runs = [];
-  const view = renderMatrixView(container, { onRun: (r) => { runs.push(r); }, ...opts });
+  const view = renderMatrixView(container, { presets: PRESETS, onRun: (r) => { runs.push(r); }, ...opts });
   return { container, view, runs };
 }
 
@@ -470,7 +474,7 @@ test('renderMatrixView: controls, payoff table and charts are built', () => {
   assert.equal(game.value, 'rps');
   assert.equal(policy.value, 'rm', 'rm is the default policy');
   assert.equal(iters.value, '100000', '1e5 is the default budget');
-  assert.deepEqual(game.children.map((o) => o.getAttribute('value')), Object.keys(MATRIX_PRESETS));
+  assert.deepEqual(game.children.map((o) => o.getAttribute('value')), Object.keys(KNOWN));
   assert.deepEqual(policy.children.map((o) => o.getAttribute('value')), ['rm', 'exp3', 'ucb1', 'thompson', 'ucb1-tuned']);
   assert.deepEqual(iters.children.map((o) => o.getAttribute('value')), ['1000', '10000', '100000']);
   assert.equal(container.find('matrix-run').tagName, 'BUTTON');
@@ -507,7 +511,7 @@ test('renderMatrixView: Run calls onRun with the game, policy, budget and schedu
   assert.equal(r.presetKey, 'rps');
   // A copy: the integrator may not alter the frozen preset through it.
   r.matrix[0][0] = 99;
-  assert.equal(MATRIX_PRESETS.rps.matrix[0][0], 0);
+  assert.equal(KNOWN.rps.matrix[0][0], 0);
   assert.equal(container.find('matrix-result').getAttribute('data-state'), 'running');
 
   // Busy disables everything; a click while busy does not run.
@@ -569,7 +573,7 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   container.find('matrix-run').fire('click');
   assert.equal(runs[0].presetKey, 'custom');
   assert.deepEqual(runs[0].matrix, [[1], [-1]]);
-  view.showGame(MATRIX_PRESETS.saddle);
+  view.showGame(KNOWN.saddle);
   assert.equal(game.value, 'saddle', 'a preset object is recognised');
   assert.ok(!game.children.some((o) => o.getAttribute('value') === 'custom'), 'the custom entry goes');
   assert.throws(() => view.showGame('nope'), RangeError);
@@ -579,7 +583,7 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   const doc = fakeDocument();
   const box = doc.createElement('div');
   let rejectRun;
-  const v2 = renderMatrixView(box, { onRun: () => new Promise((_, rej) => { rejectRun = rej; }) });
+  const v2 = renderMatrixView(box, { presets: PRESETS, onRun: () => new Promise((_, rej) => { rejectRun = rej; }) });
   box.find('matrix-run').fire('click');
   rejectRun(new Error('worker died'));
   await new Promise((r) => setTimeout(r, 0));
@@ -587,7 +591,7 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   assert.match(box.find('matrix-result').textContent, /worker died/);
 
   const v3box = doc.createElement('div');
-  const v3 = renderMatrixView(v3box, { onRun: () => { throw new Error('sync boom'); } });
+  const v3 = renderMatrixView(v3box, { presets: PRESETS, onRun: () => { throw new Error('sync boom'); } });
   v3box.find('matrix-run').fire('click');
   assert.match(v3box.find('matrix-result').textContent, /sync boom/);
 
@@ -634,13 +638,18 @@ const hasPkg = existsSync(`${pkgDir}smcts_dogfight.js`) && existsSync(`${pkgDir}
 test('wasm: every preset is accepted and RM converges on rock-paper-scissors', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
   const mod = await import('../../www/pkg/smcts_dogfight.js');
   await mod.default({ module_or_path: readFileSync(`${pkgDir}smcts_dogfight_bg.wasm`) });
+  const core = mod.matrixPresets();
+  const MATRIX_PRESETS = presetTable(core);
+  for (const key of ['rps', 'biased-rps', 'matching-pennies', 'prisoners-dilemma', 'dominated']) assert.ok(MATRIX_PRESETS[key], key);
   for (const [key, p] of Object.entries(MATRIX_PRESETS)) {
+    checkMatrix(p.matrix);
+    assert.ok(p.label && p.note, `${key} labelled, with a note`);
     const sol = mod.solveMatrixGame(p.matrix);
     assert.equal(sol.row.length, p.rows.length, key);
     assert.equal(sol.col.length, p.cols.length, key);
   }
   // The Nash strategies the notes quote.
-  assert.ok(mod.solveMatrixGame(MATRIX_PRESETS['biased-rps'].matrix).row.every((x, i) => near(x, [0.25, 0.5, 0.25][i], 1e-6)));
+  assert.ok(mod.solveMatrixGame(MATRIX_PRESETS['biased-rps'].matrix).row.every((x, i) => near(x, [1 / 16, 10 / 16, 5 / 16][i], 1e-6)));
   assert.ok(near(mod.solveMatrixGame(MATRIX_PRESETS['asymmetric-pennies'].matrix).value, 0.2, 1e-9));
   assert.ok(near(mod.solveMatrixGame(MATRIX_PRESETS.saddle.matrix).value, 2, 1e-9));
 
@@ -657,4 +666,109 @@ test('wasm: every preset is accepted and RM converges on rock-paper-scissors', {
   // And the view draws the real points.
   const out = drawConvergence(stubCanvas(), points, { schedule: convergenceSchedule(100000) });
   assert.equal(out.markers.length, 13);
+  // Every core game is one the view shows.
+  const doc = fakeDocument();
+  const box = doc.createElement('div');
+  const view = renderMatrixView(box, { presets: core });
+  for (const p of core) view.showGame(p.key);
+  assert.deepEqual(box.find('matrix-game').children.map((o) => o.getAttribute('value')), core.map((p) => p.key));
+  view.destroy();
+});
+
+// ----------------------------------------------------------------------------------
+// The hands-on lab: the simplex and the editable game (www/simplex.js, www/matrix-lab.js)
+
+const { simplexCorners, simplexPoint, strategyGap, drawSimplex } = await import('../../www/simplex.js');
+const { renderMatrixLab, LAB_POLICIES, LAB_ITERATIONS, parsePayoff } = await import('../../www/matrix-lab.js');
+
+test('simplex: corners are pure actions, the uniform mix is the centroid, 2 actions a segment', () => {
+  const box = { x0: 0, y0: 0, x1: 200, y1: 200 };
+  const c = simplexCorners(3, box);
+  assert.equal(c.length, 3);
+  assert.ok(near(c[1].x - c[0].x, Math.hypot(c[2].x - c[0].x, c[2].y - c[0].y), 1e-9), 'equilateral');
+  assert.deepEqual(simplexPoint([0, 1, 0], c), c[1]);
+  const mid = simplexPoint([1, 1, 1].map((x) => x / 3), c);
+  assert.ok(near(mid.x, (c[0].x + c[1].x + c[2].x) / 3) && near(mid.y, (c[0].y + c[1].y + c[2].y) / 3));
+  const seg = simplexCorners(2, box);
+  assert.deepEqual(simplexPoint([0.25, 0.75], seg), { x: 150, y: 100 });
+  assert.equal(simplexCorners(5, box), null);
+  assert.equal(simplexPoint([1, 0], c), null, 'wrong length');
+  assert.equal(simplexPoint([0, 0, 0], c), null, 'no mass');
+  assert.equal(simplexPoint([NaN, 1, 0], c), null);
+  assert.ok(near(strategyGap([0.3, 0.4, 0.3], [1 / 3, 1 / 3, 1 / 3]), 0.4 - 1 / 3));
+  assert.equal(strategyGap([1], [0.5, 0.5]), Infinity);
+});
+
+test('drawSimplex: the path from start to end, the Nash cross, a message for other sizes', () => {
+  const canvas = stubCanvas({ clientWidth: 220, clientHeight: 200 });
+  const out = drawSimplex(canvas, { k: 3, names: ['rock', 'paper', 'scissors'], path: [[1, 0, 0], [0.5, 0.25, 0.25], [1 / 3, 1 / 3, 1 / 3]], nash: [1 / 3, 1 / 3, 1 / 3] });
+  assert.equal(out.path.length, 3);
+  assert.deepEqual(out.path[0], out.corners[0], 'starts at rock');
+  assert.ok(near(out.path[2].x, out.nash.x) && near(out.path[2].y, out.nash.y), 'ends on the Nash point');
+  assert.deepEqual(texts(canvas).filter((t) => ['rock', 'paper', 'scissors'].includes(t)), ['rock', 'paper', 'scissors']);
+  const five = stubCanvas();
+  assert.equal(drawSimplex(five, { k: 5 }).corners, null);
+  assert.ok(texts(five).some((t) => /5 actions/.test(t)));
+  assert.equal(drawSimplex(stubCanvas({ clientWidth: 0, clientHeight: 0 }), { k: 3 }), null, 'not laid out');
+});
+
+test('parsePayoff: numbers (a typed minus sign too), null for what is not one yet', () => {
+  assert.equal(parsePayoff(' -0.5 '), -0.5);
+  assert.equal(parsePayoff('\u22122'), -2);
+  assert.equal(parsePayoff(''), null);
+  assert.equal(parsePayoff('-'), null);
+  assert.equal(parsePayoff('1e400'), null);
+});
+
+test('renderMatrixLab: core presets, editable cells re-solve, one search per policy drawn on its simplex', async () => {
+  const doc = fakeDocument();
+  const box = doc.createElement('div');
+  const solved = [];
+  const runs = [];
+  const solve = (m) => {
+    solved.push(m.map((r) => [...r]));
+    const k = m.length;
+    // Not a solver: a marker of which matrix was solved.
+    return { value: m[0][k - 1], row: Array.from({ length: k }, (_, i) => (i === 0 ? 1 : 0)), col: Array.from({ length: m[0].length }, () => 1 / m[0].length) };
+  };
+  const runPath = async (req) => {
+    runs.push(req);
+    const k = req.matrix.length;
+    const u = Array.from({ length: k }, () => 1 / k);
+    return { path: [{ iterations: 1, row: u.map((_, i) => (i === 0 ? 1 : 0)), col: u, exploitability: 1 }, { iterations: req.iterations, row: u, col: u, exploitability: 0.01 }] };
+  };
+  const lab = renderMatrixLab(box, { presets: PRESETS, solve, runPath });
+  await new Promise((r) => setTimeout(r, 0));
+  assert.deepEqual(box.find('matrix-preset').children.map((o) => o.getAttribute('value')), PRESETS.map((p) => p.key));
+  const cells = [...box.walk()].filter((e) => e.getAttribute('data-testid') === 'payoff-cell');
+  assert.equal(cells.length, 9);
+  assert.deepEqual(cells.map((c) => Number(c.value)), PRESETS[0].matrix.flat());
+  assert.deepEqual(runs.map((r) => r.policy), LAB_POLICIES.map((p) => p.value));
+  assert.deepEqual(LAB_POLICIES.map((p) => p.value), ['ucb1', 'rm', 'exp3']);
+  assert.ok(runs.every((r) => r.iterations === LAB_ITERATIONS));
+  const simplexes = [...box.walk()].filter((e) => e.getAttribute('data-testid') === 'simplex');
+  assert.deepEqual(simplexes.map((s) => s.getAttribute('data-policy')), ['ucb1', 'rm', 'exp3']);
+  assert.deepEqual(JSON.parse(simplexes[1].getAttribute('data-end')), [1 / 3, 1 / 3, 1 / 3]);
+  assert.equal(box.find('matrix-lab').getAttribute('data-state'), 'done');
+  assert.equal(box.find('matrix-nash').getAttribute('data-row'), '[1,0,0]');
+
+  // An edit re-solves at once (the cell's matrix), searches again after a pause.
+  cells[2].value = '3';
+  cells[2].fire('input');
+  assert.deepEqual(solved[solved.length - 1], [[0, -1, 3], [1, 0, -1], [-1, 1, 0]]);
+  assert.equal(box.find('matrix-nash').getAttribute('data-value'), '3');
+  cells[2].value = '-';
+  cells[2].fire('input');
+  assert.equal(solved.length, 2, 'a half-typed number does not re-solve');
+  await new Promise((r) => setTimeout(r, 350));
+  assert.equal(runs.length, 6);
+  assert.deepEqual(runs[5].matrix, [[0, -1, 3], [1, 0, -1], [-1, 1, 0]]);
+
+  // Another preset: its own size.
+  box.find('matrix-preset').value = 'matching-pennies';
+  box.find('matrix-preset').fire('change');
+  assert.equal([...box.walk()].filter((e) => e.getAttribute('data-testid') === 'payoff-cell').length, 4);
+  assert.equal(box.find('matrix-lab-note').textContent, 'pennies');
+  lab.destroy();
+  assert.equal(box.children.length, 0);
 });

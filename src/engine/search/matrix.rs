@@ -38,7 +38,155 @@ pub struct MatrixSearchResult {
     pub nash_col: Vec<f64>,
     /// Iterations run.
     pub iterations: u64,
+    /// Both players' final mixed strategies at checkpoints along the run (about four
+    /// per doubling of the iteration count, the last at `iterations`), so that a page
+    /// can draw each policy's strategy path on the simplex from one search.
+    pub path: Vec<MatrixCheckpoint>,
 }
+
+/// Both players' strategies after `iterations` iterations of a matrix search.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct MatrixCheckpoint {
+    /// Iterations run so far.
+    pub iterations: u64,
+    /// Player 1's (row) final mixed strategy then.
+    pub row: Vec<f64>,
+    /// Player 2's (column) final mixed strategy then.
+    pub col: Vec<f64>,
+    /// Exploitability of the pair then, in payoff units.
+    pub exploitability: f64,
+}
+
+/// Checkpoints per doubling of the iteration count: a path of at most
+/// `4 * 64 + 1` points, smooth enough to show a cycle.
+const CHECKPOINTS_PER_DOUBLING: f64 = 4.0;
+
+/// The iteration counts of the checkpoints of a run of `iterations`: 1, then about
+/// four per doubling, strictly increasing, ending at `iterations` (empty for 0).
+pub fn checkpoints(iterations: u64) -> Vec<u64> {
+    let mut out: Vec<u64> = Vec::new();
+    let mut k = 0.0f64;
+    loop {
+        let n = libm::round(libm::exp2(k / CHECKPOINTS_PER_DOUBLING)) as u64;
+        if n >= iterations {
+            break;
+        }
+        if out.last() != Some(&n) {
+            out.push(n);
+        }
+        k += 1.0;
+    }
+    if iterations > 0 {
+        out.push(iterations);
+    }
+    out
+}
+
+/// A matrix game to learn from: the row player's payoffs (the column player gets
+/// their negative), the action names and a one-line teaching note.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct MatrixPreset {
+    /// Stable key (`<smcts-dogfight mode="matrix" game="...">`).
+    pub key: &'static str,
+    /// Name for a picker.
+    pub label: &'static str,
+    /// The row player's action names.
+    pub rows: &'static [&'static str],
+    /// The column player's action names.
+    pub cols: &'static [&'static str],
+    /// Row-player payoffs, row-major.
+    pub matrix: &'static [&'static [f64]],
+    /// What the game teaches, in one line.
+    pub note: &'static str,
+}
+
+const RPS: &[&str] = &["rock", "paper", "scissors"];
+const PENNIES: &[&str] = &["heads", "tails"];
+const PD: &[&str] = &["cooperate", "defect"];
+
+/// The matrix games of the teaching pages, in picker order.
+pub const PRESETS: &[MatrixPreset] = &[
+    MatrixPreset {
+        key: "rps",
+        label: "Rock-paper-scissors",
+        rows: RPS,
+        cols: RPS,
+        matrix: &[&[0.0, -1.0, 1.0], &[1.0, 0.0, -1.0], &[-1.0, 1.0, 0.0]],
+        note: "Symmetric, value 0: the only equilibrium plays each action a third of the time.",
+    },
+    MatrixPreset {
+        key: "biased-rps",
+        label: "Biased rock-paper-scissors",
+        rows: RPS,
+        cols: RPS,
+        matrix: &[&[0.0, -0.25, 0.5], &[0.25, 0.0, -0.05], &[-0.5, 0.05, 0.0]],
+        note: "Uneven stakes move the equilibrium off the centre: 1/16 rock, 10/16 paper, 5/16 scissors.",
+    },
+    MatrixPreset {
+        key: "matching-pennies",
+        label: "Matching pennies",
+        rows: PENNIES,
+        cols: PENNIES,
+        matrix: &[&[1.0, -1.0], &[-1.0, 1.0]],
+        note: "The row player wins on a match, the column player on a mismatch: 50/50 each.",
+    },
+    MatrixPreset {
+        key: "prisoners-dilemma",
+        label: "Prisoner's dilemma (zero-sum reading)",
+        rows: PD,
+        cols: PD,
+        matrix: &[&[3.0, 0.0], &[5.0, 1.0]],
+        note: "The row player's dilemma payoffs, the column player gets minus them (the engine's games are zero-sum): defect still dominates for both, (defect, defect) is worth 1, and the gain of cooperating together is gone.",
+    },
+    MatrixPreset {
+        key: "dominated",
+        label: "A dominated action",
+        rows: &["A", "B", "C"],
+        cols: &["X", "Y", "Z"],
+        matrix: &[&[2.0, -1.0, 3.0], &[-1.0, 1.0, 2.0], &[1.0, -2.0, 1.5]],
+        note: "C pays less than A whatever the column does (and Z costs the column more than X): a learner drops them and mixes A and B 40/60, value 0.2.",
+    },
+    MatrixPreset {
+        key: "asymmetric-pennies",
+        label: "Asymmetric pennies",
+        rows: PENNIES,
+        cols: PENNIES,
+        matrix: &[&[2.0, -1.0], &[-1.0, 1.0]],
+        note: "A match on heads pays 2: the equilibrium is 40% heads, 60% tails and the game is worth 0.2 to the row player.",
+    },
+    MatrixPreset {
+        key: "penalty-kick",
+        label: "Penalty kick",
+        rows: &["kick left", "kick right"],
+        cols: &["dive left", "dive right"],
+        matrix: &[&[0.5, 0.9], &[0.8, 0.3]],
+        note: "Payoff = probability of a goal (the keeper gets minus it): the kicker mixes about 56/44.",
+    },
+    MatrixPreset {
+        key: "rpsls",
+        label: "Rock-paper-scissors-lizard-Spock",
+        rows: &["rock", "paper", "scissors", "lizard", "Spock"],
+        cols: &["rock", "paper", "scissors", "lizard", "Spock"],
+        matrix: &[
+            &[0.0, -1.0, 1.0, 1.0, -1.0],
+            &[1.0, 0.0, -1.0, -1.0, 1.0],
+            &[-1.0, 1.0, 0.0, 1.0, -1.0],
+            &[-1.0, 1.0, -1.0, 0.0, 1.0],
+            &[1.0, -1.0, 1.0, -1.0, 0.0],
+        ],
+        note: "Five actions, each beating two and losing to two: uniform equilibrium, value 0.",
+    },
+    MatrixPreset {
+        key: "saddle",
+        label: "Saddle point (pure equilibrium)",
+        rows: &["A", "B", "C"],
+        cols: &["X", "Y", "Z"],
+        matrix: &[&[4.0, 2.0, 3.0], &[1.0, 0.0, -1.0], &[5.0, 1.0, 2.0]],
+        note: "A pure equilibrium (A, Y) worth 2: a good learner stops mixing.",
+    },
+];
 
 /// The search configuration of a matrix search: `policy` by name (with its
 /// exploration parameter `explore`, gamma for EXP3 / regret matching, c for UCB1 /
@@ -87,11 +235,30 @@ pub fn matrix_search(
 ) -> Result<MatrixSearchResult> {
     let game = MatrixGame::new(rows)?;
     let mut search = Search::new(game.clone(), MatrixState::default(), *config, seed)?;
-    search.complete(&NoClock)?;
-    let stats = search.root_stats();
-    let (x, _) = stats.final_distribution(Player::One, config);
-    let (y, _) = stats.final_distribution(Player::Two, config);
     let (m, n) = (game.rows(), game.cols());
+    let strategies = |search: &Search<MatrixGame>| {
+        let stats = search.root_stats();
+        let (x, _) = stats.final_distribution(Player::One, config);
+        let (y, _) = stats.final_distribution(Player::Two, config);
+        (x, y)
+    };
+    let mut path = Vec::new();
+    for at in checkpoints(config.budget.iterations.unwrap_or(0)) {
+        let p = search.run(at - search.iterations(), &NoClock);
+        let (x, y) = strategies(&search);
+        path.push(MatrixCheckpoint {
+            iterations: p.iterations,
+            exploitability: exploitability(game.payoff(), m, n, &x, &y),
+            row: x,
+            col: y,
+        });
+        if p.done {
+            break;
+        }
+    }
+    // A budget without an iteration count (or a node cap met first) ends here.
+    search.complete(&NoClock)?;
+    let (x, y) = strategies(&search);
     let exact = solver::solve(game.payoff(), m, n)?;
     Ok(MatrixSearchResult {
         exploitability: exploitability(game.payoff(), m, n, &x, &y),
@@ -101,5 +268,71 @@ pub fn matrix_search(
         nash_row: exact.row.as_slice().to_vec(),
         nash_col: exact.col.as_slice().to_vec(),
         iterations: search.iterations(),
+        path,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checkpoints_double_and_end_at_the_budget() {
+        assert!(checkpoints(0).is_empty());
+        assert_eq!(checkpoints(1), vec![1]);
+        assert_eq!(checkpoints(8), vec![1, 2, 3, 4, 5, 6, 7, 8]);
+        let c = checkpoints(100_000);
+        assert!(c.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!(*c.last().unwrap(), 100_000);
+        assert!(c.len() < 70, "{}", c.len());
+        assert!(checkpoints(u64::MAX).len() <= 4 * 64 + 1);
+    }
+
+    #[test]
+    fn the_path_ends_at_the_result_and_rm_nears_the_centre_of_rps() {
+        let rows: Vec<Vec<f64>> = PRESETS[0].matrix.iter().map(|r| r.to_vec()).collect();
+        let cfg = config("rm", None, "mixed", 20_000).unwrap();
+        let r = matrix_search(&rows, &cfg, 1).unwrap();
+        let last = r.path.last().unwrap();
+        assert_eq!(last.iterations, 20_000);
+        assert_eq!((&last.row, &last.col), (&r.row, &r.col));
+        assert!(
+            r.row.iter().all(|p| (p - 1.0 / 3.0).abs() < 0.05),
+            "{:?}",
+            r.row
+        );
+    }
+
+    #[test]
+    fn every_preset_solves_with_the_equilibrium_its_note_quotes() {
+        let mut keys: Vec<&str> = PRESETS.iter().map(|p| p.key).collect();
+        keys.sort_unstable();
+        keys.dedup();
+        assert_eq!(keys.len(), PRESETS.len(), "keys are unique");
+        let solve = |key: &str| {
+            let p = PRESETS.iter().find(|p| p.key == key).unwrap();
+            assert_eq!(p.rows.len(), p.matrix.len(), "{key}");
+            assert!(p.matrix.iter().all(|r| r.len() == p.cols.len()), "{key}");
+            let rows: Vec<Vec<f64>> = p.matrix.iter().map(|r| r.to_vec()).collect();
+            solver::solve_rows(&rows).unwrap()
+        };
+        for p in PRESETS {
+            solve(p.key);
+        }
+        let near = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-6);
+        let biased = solve("biased-rps");
+        assert!(near(
+            biased.row.as_slice(),
+            &[1.0 / 16.0, 10.0 / 16.0, 5.0 / 16.0]
+        ));
+        let pd = solve("prisoners-dilemma");
+        assert!(near(pd.row.as_slice(), &[0.0, 1.0]) && near(pd.col.as_slice(), &[0.0, 1.0]));
+        assert!((pd.value - 1.0).abs() < 1e-9);
+        let dom = solve("dominated");
+        assert!(
+            near(dom.row.as_slice(), &[0.4, 0.6, 0.0])
+                && near(dom.col.as_slice(), &[0.4, 0.6, 0.0])
+        );
+        assert!((dom.value - 0.2).abs() < 1e-9);
+    }
 }

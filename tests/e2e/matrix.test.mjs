@@ -1,0 +1,82 @@
+/// End-to-end tests of the playground's matrix mode, hands on (issue 14, part 6): the
+/// matrix tab opens it on the page, its presets are the core's (`matrixPresets()`),
+/// editing a payoff cell changes the exact Nash point, and regret matching's path on
+/// the simplex ends at rock-paper-scissors' centre. Screenshots go to
+/// tests/artifacts/matrix-desk.png and matrix-phone.png.
+///
+/// The page under test is `$E2E_WWW` when set (an old copy, to see these tests fail).
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { useBrowser, figure } from './harness.mjs';
+import { pageHelpers } from './page.mjs';
+
+const env = useBrowser({ viewport: { width: 1440, height: 900 } });
+const { openPage } = pageHelpers(env);
+
+/// Opens the page, clicks the matrix tab and waits until the three searches are done.
+async function openLab(viewport) {
+  const s = await openPage();
+  if (viewport) await s.page.setViewportSize(viewport);
+  await s.byTestId('matrix-tab').click();
+  await s.waitFor(() => document.querySelector('[data-testid="matrix-lab"]')?.dataset.state === 'done', undefined, { timeout: 60_000, what: 'the lab\u2019s searches done' });
+  return s;
+}
+
+const nashRow = (s) => s.evaluate(() => JSON.parse(document.querySelector('[data-testid="matrix-nash"]').dataset.row));
+
+test('the matrix tab opens the lab: core presets, editable payoffs re-solve the Nash point, RM ends at RPS\u2019s centre', { timeout: 120_000 }, async () => {
+  const s = await openLab();
+  assert.equal(await s.page.locator('#playground').isVisible(), false, 'the dogfight makes way');
+  assert.equal(await s.byTestId('matrix-lab').isVisible(), true, 'the lab is shown');
+
+  // The presets are the core's, in its order, with its labels.
+  const { core, shown } = await s.evaluate(async () => {
+    const wasm = await import('./pkg/smcts_dogfight.js');
+    return {
+      core: wasm.matrixPresets().map((p) => [p.key, p.label]),
+      shown: [...document.querySelectorAll('[data-testid="matrix-preset"] option')].map((o) => [o.value, o.textContent]),
+    };
+  });
+  assert.deepEqual(shown, core);
+  for (const key of ['rps', 'biased-rps', 'matching-pennies', 'prisoners-dilemma', 'dominated']) {
+    assert.ok(core.some(([k]) => k === key), key);
+  }
+
+  // RPS: nine cells, Nash at the centre, RM's path ends within 0.05 of it.
+  assert.equal(await s.page.locator('[data-testid="payoff-cell"]').count(), 9);
+  const centre = await nashRow(s);
+  assert.ok(centre.every((p) => Math.abs(p - 1 / 3) < 1e-6), `Nash ${centre}`);
+  assert.equal(await s.page.locator('[data-testid="simplex"]').count(), 3, 'UCB1, RM and EXP3 side by side');
+  const end = await s.evaluate(() => JSON.parse(document.querySelector('[data-testid="simplex"][data-policy="rm"]').dataset.end));
+  const gap = Math.max(...end.map((p) => Math.abs(p - 1 / 3)));
+  figure('matrix_rm_rps_path_end_gap', gap);
+  assert.ok(gap < 0.05, `RM ends at ${end}`);
+  await s.screenshot('matrix-desk');
+
+  // Rock beating scissors pays 3 instead of 1: the Nash point moves.
+  const cell = s.page.locator('[data-testid="payoff-cell"][data-row="0"][data-col="2"]');
+  await cell.fill('3');
+  await s.waitFor(() => document.querySelector('[data-testid="matrix-nash"]').dataset.row !== JSON.stringify([1 / 3, 1 / 3, 1 / 3]), undefined, { what: 'the Nash point moved' });
+  const moved = await nashRow(s);
+  assert.ok(Math.max(...moved.map((p, i) => Math.abs(p - centre[i]))) > 0.05, `Nash ${moved}`);
+  // The core's solution of the edited game, not a copy of the solver.
+  const exact = await s.evaluate(async () => (await import('./pkg/smcts_dogfight.js')).solveMatrixGame([[0, -1, 3], [1, 0, -1], [-1, 1, 0]]).row);
+  assert.deepEqual(moved, exact);
+
+  // A preset from the core replaces the matrix, its size included.
+  await s.page.selectOption('[data-testid="matrix-preset"]', 'matching-pennies');
+  assert.equal(await s.page.locator('[data-testid="payoff-cell"]').count(), 4);
+  s.assertClean();
+  await s.close();
+});
+
+test('the lab on a phone', { timeout: 120_000 }, async () => {
+  const s = await openLab({ width: 390, height: 844 });
+  const { scrollWidth, innerWidth } = await s.evaluate(() => ({ scrollWidth: document.documentElement.scrollWidth, innerWidth }));
+  assert.ok(scrollWidth <= innerWidth, `no sideways scroll (${scrollWidth} > ${innerWidth})`);
+  await s.screenshot('matrix-phone', { fullPage: true });
+  s.assertClean();
+  await s.close();
+});
