@@ -228,3 +228,40 @@ fn mg2_beats_hold_and_mg_wins_against_random_more_than_it_loses() {
     }
     assert!(wins[0] > 2 * wins[1] + 5, "MG vs random: {wins:?}");
 }
+
+#[test]
+fn mg_reasoning_is_the_matrix_mg_solves_and_the_strategy_it_samples() {
+    let game = Dogfight::paper();
+    let s = red_off_the_right(&game);
+    for me in [Player::One, Player::Two] {
+        let r = Tactic::Mg.mg_reasoning(&game, &s, me).unwrap();
+        assert_eq!(r.matrix, one_step_matrix(&game, &s, me));
+        let sol = solver::solve_3x3(&r.matrix).unwrap();
+        assert_eq!(r.strategy, sol.row.as_slice());
+        assert_eq!(r.value, Some(sol.value));
+        assert!((r.strategy.iter().sum::<f64>() - 1.0).abs() < 1e-9);
+        // MG samples its maneuver from that strategy: never one it gives no weight.
+        let mut rng = Rng::new(3);
+        for _ in 0..20 {
+            let m = Tactic::Mg.decide(&game, &s, me, &mut rng);
+            assert!(r.strategy[m.index()] > 0.0, "{m:?} {:?}", r.strategy);
+        }
+    }
+    let k2 = Tactic::MgK(2).mg_reasoning(&game, &s, Player::One).unwrap();
+    let m2 = payoff_matrix(&game, &s, Player::One, |c| {
+        mg_value(&game, c, Player::One, 1)
+    });
+    assert_eq!(k2.matrix, m2);
+    assert!(
+        Tactic::Greedy
+            .mg_reasoning(&game, &s, Player::One)
+            .is_none()
+    );
+    assert!(
+        "smcts-m"
+            .parse::<Tactic>()
+            .unwrap()
+            .mg_reasoning(&game, &s, Player::One)
+            .is_none()
+    );
+}

@@ -19,6 +19,7 @@
 
 import { drawActionBars, drawHeatmap, formatPrincipalLine } from './charts.js';
 import { DASH, formatCount, formatInteger, formatValue } from './format.js';
+import { fillMgCard } from './mg-card.js';
 
 const SIDES = [
   { player: 1, name: 'Aircraft 1', colour: 'blue', Colour: 'Blue' },
@@ -177,8 +178,10 @@ function buildSide(side, uid) {
 
   body.append(figBars, figHeat, table, line);
   body.hidden = true;
-  section.append(h, chosen, tactic, note, body);
-  return { side, section, chosenValue, tacticValue, note, body, bars, heat, tbody, lineValue, decision: null, drawn: new Map() };
+  const mg = el('div', 'insight-mg');
+  mg.hidden = true;
+  section.append(h, chosen, tactic, note, mg, body);
+  return { side, section, chosenValue, tacticValue, note, body, bars, heat, tbody, lineValue, mg, decision: null, drawn: new Map() };
 }
 
 function fillTable(tbody, rows) {
@@ -222,7 +225,7 @@ function drawSide(s) {
  * `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
  * `destroy()` removes the panel and stops observing resizes. `element` is the root.
  * @param {HTMLElement} container
- * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, parsed?: { kind?: string, search?: boolean }, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+ * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, parsed?: { kind?: string, search?: boolean }, elapsedMs?: number, workers?: number, mg?: import('./mg-card.js').MgReasoning | null} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
  */
 export function renderInsight(container) {
   if (!container || typeof container.append !== 'function') throw new TypeError('renderInsight: container must be an element');
@@ -271,6 +274,7 @@ export function renderInsight(container) {
   const setSide = (s, decision) => {
     s.decision = decision ?? null;
     s.drawn.clear();
+    fillMgCard(s.mg, decision ?? null, { me: s.side.colour, other: s.side.colour === 'blue' ? 'red' : 'blue' });
     if (!decision) {
       s.chosenValue.textContent = DASH;
       s.tacticValue.textContent = '';

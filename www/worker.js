@@ -185,7 +185,9 @@ async function decide(msg) {
   // The core's reading of the tactic: whether it searches and keeps its tree.
   const tactic = wasm.parseTactic(msg.tactic);
   if (!tactic.search) {
-    const decision = e.decide(msg.player, msg.tactic, msg.seed);
+    // MG's matrix and maxmin mix, for its card (null for tactics without one).
+    const mg = e.mgReasoning(msg.player, msg.tactic);
+    const decision = { ...e.decide(msg.player, msg.tactic, msg.seed), mg };
     post({ type: 'result', id: msg.id, decision });
     return;
   }

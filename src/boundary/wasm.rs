@@ -1044,3 +1044,24 @@ const MATRIX_PRESET_TS: &'static str = r#"
 /** A matrix game of `matrixPresets()`: row-player payoffs, action names, a teaching note. */
 export interface MatrixPreset { key: string; label: string; rows: string[]; cols: string[]; matrix: number[][]; note: string; }
 "#;
+
+#[wasm_bindgen]
+impl Engagement {
+    /// What MG or MG-k reasons from for `player` here: `{ matrix, strategy, value }`
+    /// (the 3 x 3 payoff matrix from `player`'s side, rows its maneuvers left, hold,
+    /// right; its maxmin mixed strategy; the matrix's value), or `null` for any other
+    /// tactic and once the engagement is over.
+    #[wasm_bindgen(js_name = mgReasoning, unchecked_return_type = "MgReasoning | null")]
+    pub fn mg_reasoning(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let p = player_of(&player)?;
+        let t = tactic_of(tactic)?;
+        match t.mg_reasoning(self.m.game(), self.m.state(), p) {
+            Some(r) => to_js(&r),
+            None => Ok(JsValue::NULL),
+        }
+    }
+}

@@ -238,20 +238,59 @@ impl Tactic {
             Tactic::Hold => Maneuver::Hold,
             Tactic::Random => Maneuver::ALL[rng.below(3) as usize],
             Tactic::Greedy => greedy(game, state, me, rng),
-            Tactic::Mg => {
-                let m = one_step_matrix(game, state, me);
-                sample(&m, rng)
-            }
-            Tactic::MgK(k) => {
-                let k = k.clamp(1, MAX_MG_DEPTH);
-                let m = payoff_matrix(game, state, me, |c| mg_value(game, c, me, k - 1));
-                sample(&m, rng)
-            }
+            Tactic::Mg | Tactic::MgK(_) => match self.mg_matrix(game, state, me) {
+                Some(m) => sample(&m, rng),
+                None => Maneuver::Hold,
+            },
             Tactic::Smcts(config) => {
                 let mut pilot = SmctsPilot::new(config, Box::new(NoClock));
                 pilot.decide(game, state, me, rng)
             }
         }
+    }
+
+    /// The 3 x 3 payoff matrix MG or MG-k solves at `state` for `me` (rows `me`'s
+    /// maneuvers, columns the other's); `None` for the other tactics.
+    pub fn mg_matrix(
+        &self,
+        game: &Dogfight,
+        state: &DogfightState,
+        me: Player,
+    ) -> Option<[[f64; 3]; 3]> {
+        match *self {
+            Tactic::Mg => Some(one_step_matrix(game, state, me)),
+            Tactic::MgK(k) => {
+                let k = k.clamp(1, MAX_MG_DEPTH);
+                Some(payoff_matrix(game, state, me, |c| {
+                    mg_value(game, c, me, k - 1)
+                }))
+            }
+            _ => None,
+        }
+    }
+
+    /// What MG or MG-k reasons from at `state` for `me`: its payoff matrix, the maxmin
+    /// mixed strategy it samples its maneuver from and the matrix's value; `None` for
+    /// the other tactics and at a terminal state (where no matrix is solved).
+    pub fn mg_reasoning(
+        &self,
+        game: &Dogfight,
+        state: &DogfightState,
+        me: Player,
+    ) -> Option<MgReasoning> {
+        if state.status.is_terminal() {
+            return None;
+        }
+        let matrix = self.mg_matrix(game, state, me)?;
+        let (strategy, value) = match solve_3x3(&matrix) {
+            Ok(sol) => (sol.row.as_slice().to_vec(), Some(sol.value)),
+            Err(_) => (Strategy::uniform(3).as_slice().to_vec(), None),
+        };
+        Some(MgReasoning {
+            matrix,
+            strategy,
+            value,
+        })
     }
 
     /// A pilot for this tactic: a search tactic gets its own tree (kept between
@@ -496,6 +535,20 @@ pub fn mg_value(game: &Dogfight, state: &DogfightState, me: Player, depth: u8) -
         // fallback keeps the search total anyway.
         Err(_) => m.iter().flatten().copied().fold(f64::INFINITY, f64::min),
     }
+}
+
+/// MG's reasoning at one decision ([`Tactic::mg_reasoning`]).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MgReasoning {
+    /// The payoff matrix from the decider's side: rows its maneuvers (left, hold,
+    /// right), columns the other aircraft's.
+    pub matrix: [[f64; 3]; 3],
+    /// The decider's maxmin mixed strategy over its maneuvers (sampled to decide).
+    pub strategy: Vec<f64>,
+    /// The matrix game's value for the decider (`None` if it could not be solved,
+    /// when the strategy is uniform).
+    pub value: Option<f64>,
 }
 
 /// The maxmin mixed strategy of a 3 x 3 payoff matrix (uniform if it could not be solved).

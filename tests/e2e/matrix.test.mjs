@@ -80,3 +80,37 @@ test('the lab on a phone', { timeout: 120_000 }, async () => {
   s.assertClean();
   await s.close();
 });
+
+/// The 3 x 3 numbers of red's MG card, or null when there is none.
+const mgCard = (s) => s.evaluate(() => {
+  const t = document.querySelector('#insight .insight-side--red [data-testid="mg-matrix"]');
+  if (!t || t.closest('[hidden]')) return null;
+  return {
+    cells: [...t.querySelectorAll('tbody tr')].map((r) => [...r.querySelectorAll('td:not(.mg-mix)')].map((c) => Number(c.textContent))),
+    mix: [...t.querySelectorAll('td.mg-mix')].map((c) => c.textContent),
+    sampled: document.querySelector('#insight .insight-side--red [data-testid="mg-sampled"]')?.textContent,
+    chosen: document.querySelector('#insight .insight-side--red .insight-chosen-value')?.textContent,
+  };
+});
+
+test('MG\u2019s card shows the 3 x 3 matrix it solved, its maxmin mix and the sampled maneuver', { timeout: 90_000 }, async () => {
+  const s = await openPage('p1=mg2&p2=mg&seed=3');
+  await s.byTestId('step').click();
+  await s.waitFor(() => document.querySelector('[data-testid="status"]')?.dataset.maneuvers === '1', undefined, { timeout: 30_000, what: 'one maneuver' });
+  const card = await mgCard(s);
+  assert.ok(card, 'red (MG) has a matrix card');
+  assert.equal(card.cells.length, 3);
+  assert.ok(card.cells.every((r) => r.length === 3 && r.every(Number.isFinite)), JSON.stringify(card.cells));
+  assert.equal(card.mix.length, 3);
+  const chosen = await s.evaluate(() => window.dogfight.lastDecision(2).action);
+  assert.match(card.sampled, new RegExp(`sampled: ${chosen}`));
+  // MG-2 (blue) shows its root matrix too.
+  assert.equal(await s.evaluate(() => document.querySelectorAll('#insight .insight-side--blue [data-testid="mg-matrix"] tbody tr').length), 3);
+  await s.page.locator('#insight').scrollIntoViewIfNeeded();
+  await s.screenshot('matrix-mg-card-desk');
+  await s.page.setViewportSize({ width: 390, height: 844 });
+  await s.page.locator('#insight .insight-side--red [data-testid="mg-matrix"]').scrollIntoViewIfNeeded();
+  await s.screenshot('matrix-mg-card-phone');
+  s.assertClean();
+  await s.close();
+});
