@@ -247,7 +247,11 @@ export function renderInsight(container) {
       + 'children; their mean values for blue form the heat map (the game is constant-sum, so red '
       + 'wants those values low). Solving that matrix as a zero-sum game gives the Nash strategies on '
       + 'its edges: the mixes of maneuvers that neither side could exploit if the matrix were the true '
-      + 'payoffs, and the value blue can guarantee with its mix.'));
+      + 'payoffs, and the value blue can guarantee with its mix.'),
+    el('p', '',
+      'MG and MG-k do not search: their card shows the 3 \u00d7 3 matrix game they solve instead, from '
+      + 'their own side (rows their maneuvers, columns the other\u2019s), its maxmin mix and the maneuver '
+      + 'sampled from that mix.'));
   root.append(grid, details);
   container.append(root);
 

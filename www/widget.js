@@ -10,7 +10,7 @@
 // it), `autoplay`, `controls` (none | minimal | full), `show` (comma list of arena,
 // insight, study, setup, about; default "arena"), `speed` (0.5-16), `width` / `height`
 // (positive CSS lengths up to a few screens, see MAX_LENGTH; responsive by default), `mode` ("dogfight", or "matrix" for the
-// matrix-game engine demo with `game` = rps | biased-rps | matching-pennies and
+// matrix-game engine demo with `game` = a key of the core's matrixPresets() and
 // `policy`).
 // API: play(), pause(), reset(), runStudy(n) -> Promise<{ config, summary, results }>,
 // `setup` (getter: the setup string), `session` (the playground's session.js, for

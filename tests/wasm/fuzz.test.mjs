@@ -116,6 +116,7 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['preview', (e, a) => e.preview(a[0]), [[[0, 1]]]],
     ['reset', (e, a) => e.reset(), []],
     ['decide', (e, a) => e.decide(a[0], a[1], a[2]), [1, 'mg', undefined]],
+    ['mgReasoning', (e, a) => e.mgReasoning(a[0], a[1]), [2, 'mg2']],
     ['new Search', (e, a) => new wasm.Search(a[0] === '__engagement' ? e : a[0], a[1], a[2], a[3]), ['__engagement', 1, 'smcts-m', 1]],
   ];
   const searchMethods = [
