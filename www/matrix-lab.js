@@ -70,7 +70,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
   const nashLine = el('p', { class: 'ml-nash', 'data-testid': 'matrix-nash', 'aria-live': 'polite' });
   const simplexes = el('div', { class: 'ml-simplexes' });
   const hint = el('p', { class: 'ml-hint' },
-    'Each triangle (a segment for two actions) is the row player\u2019s mixed strategies: a corner plays one action, the centre mixes evenly. '
+    'Each triangle is the row player\u2019s mixed strategies: a corner plays one action, the centre mixes evenly (for two actions, the bottom segment, with the path coming down it in time). '
     + `The line is the policy\u2019s mean strategy from its first iteration (hollow dot) to ${LAB_ITERATIONS.toLocaleString('en-US')} (filled dot); the cross is the exact Nash point.`);
   root.append(pickWrap, note, tableWrap, nashLine, simplexes, hint);
   container.appendChild(root);
@@ -158,7 +158,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
         card.canvas.setAttribute('data-end', JSON.stringify(last.row));
         const gap = strategyGap(last.row, nash?.row);
         card.caption.textContent = `${card.policy.label}: ${formatStrategy(last.row, game.rows)}; exploitability ${formatExploitability(last.exploitability)}`
-          + (Number.isFinite(gap) ? `, ${gap < 0.05 ? 'near' : 'off'} the Nash point by ${formatPayoff(gap)}` : '');
+          + (Number.isFinite(gap) ? `, ${gap < 0.05 ? 'near' : 'off'} the Nash point by ${gap.toFixed(3)}` : '');
         card.canvas.setAttribute('aria-label', card.caption.textContent);
         draw(card);
       } catch (e) {

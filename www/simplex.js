@@ -18,8 +18,8 @@ export const SIMPLEX_ACTIONS = Object.freeze([2, 3]);
 /**
  * The corners of the simplex of `k` actions (2 or 3) in the box `{ x0, y0, x1, y1 }`:
  * for 3, action 0 bottom left, 1 bottom right, 2 at the top of an equilateral
- * triangle centred in the box; for 2, the ends of a horizontal segment across its
- * middle. `null` for any other `k`.
+ * triangle centred in the box; for 2, the ends of a horizontal segment along its
+ * bottom. `null` for any other `k`.
  * @param {number} k
  * @param {{ x0: number, y0: number, x1: number, y1: number }} box
  * @returns {{ x: number, y: number }[] | null}
@@ -29,8 +29,8 @@ export function simplexCorners(k, box) {
   const h = box.y1 - box.y0;
   const cx = (box.x0 + box.x1) / 2;
   if (k === 2) {
-    const y = box.y0 + h / 2;
-    return [{ x: box.x0, y }, { x: box.x1, y }];
+    // At the bottom: the height above it is the path's time axis (see drawSimplex).
+    return [{ x: box.x0, y: box.y1 }, { x: box.x1, y: box.y1 }];
   }
   if (k !== 3) return null;
   const side = Math.min(w, (2 * h) / Math.sqrt(3));
@@ -80,7 +80,9 @@ const PAD = Object.freeze({ side: 14, top: 22, bottom: 18 });
 
 /**
  * Draws one simplex on `canvas`: its corners labelled with `names`, the path of
- * strategies (`path`, oldest first) in `color`, the Nash point as a cross. Returns
+ * strategies (`path`, oldest first) in `color`, the Nash point as a cross. For 2
+ * actions the path runs down from the top (first checkpoint) to the segment (last),
+ * with the Nash probability as a dashed vertical line. Returns
  * `null` when the canvas is not laid out, else what was drawn (pixel points), for the
  * tests: `{ corners, path, nash }` (`corners` null when `k` is not 2 or 3).
  * @param {HTMLCanvasElement} canvas
@@ -134,7 +136,13 @@ export function drawSimplex(canvas, opts) {
   });
 
   // The path, then the Nash cross over it, so the target stays visible.
-  const path = (opts.path ?? []).map((p) => simplexPoint(p, corners)).filter((p) => p !== null);
+  let path = (opts.path ?? []).map((p) => simplexPoint(p, corners)).filter((p) => p !== null);
+  if (corners.length === 2 && path.length > 1) {
+    // On a segment a path would retrace itself: spread it upwards in checkpoint order,
+    // so it comes down from the first iteration (top) to the last (on the segment).
+    const n = path.length - 1;
+    path = path.map((p, i) => ({ x: p.x, y: box.y0 + (i / n) * (box.y1 - box.y0) }));
+  }
   if (path.length) {
     ctx.strokeStyle = color;
     ctx.lineWidth = 1.5;
@@ -155,6 +163,16 @@ export function drawSimplex(canvas, opts) {
     ctx.fill();
   }
   const nash = simplexPoint(opts.nash ?? null, corners);
+  if (nash && corners.length === 2) {
+    ctx.strokeStyle = theme.muted;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([4, 4]);
+    ctx.beginPath();
+    ctx.moveTo(nash.x, box.y0);
+    ctx.lineTo(nash.x, box.y1);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
   if (nash) {
     ctx.strokeStyle = theme.fg;
     ctx.lineWidth = 2;

@@ -8,8 +8,10 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
 
-import { useBrowser, figure } from './harness.mjs';
+import { useBrowser, figure, REPO } from './harness.mjs';
 import { pageHelpers } from './page.mjs';
 
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
@@ -68,6 +70,10 @@ test('the matrix tab opens the lab: core presets, editable payoffs re-solve the 
   // A preset from the core replaces the matrix, its size included.
   await s.page.selectOption('[data-testid="matrix-preset"]', 'matching-pennies');
   assert.equal(await s.page.locator('[data-testid="payoff-cell"]').count(), 4);
+  await s.waitFor(() => document.querySelector('[data-testid="matrix-lab"]')?.dataset.state === 'done', undefined, { timeout: 60_000, what: 'the pennies searched' });
+  const pennies = await s.evaluate(() => JSON.parse(document.querySelector('[data-testid="simplex"][data-policy="rm"]').dataset.end));
+  assert.equal(pennies.length, 2, 'two actions: a segment');
+  await s.screenshot('matrix-pennies-desk');
   s.assertClean();
   await s.close();
 });
@@ -77,6 +83,10 @@ test('the lab on a phone', { timeout: 120_000 }, async () => {
   const { scrollWidth, innerWidth } = await s.evaluate(() => ({ scrollWidth: document.documentElement.scrollWidth, innerWidth }));
   assert.ok(scrollWidth <= innerWidth, `no sideways scroll (${scrollWidth} > ${innerWidth})`);
   await s.screenshot('matrix-phone', { fullPage: true });
+  // axe-core (installed by scripts/e2e.sh next to playwright-core) on the lab's tab.
+  await s.page.evaluate(readFileSync(path.join(REPO, 'target', 'e2e-tools', 'node_modules', 'axe-core', 'axe.min.js'), 'utf8'));
+  const violations = await s.evaluate(async () => (await window.axe.run(document)).violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target).join(' ')}`));
+  assert.deepEqual(violations, [], 'axe on the matrix tab');
   s.assertClean();
   await s.close();
 });

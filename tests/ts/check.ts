@@ -18,6 +18,7 @@ import init, {
   studyCsv,
   frameGeometry,
   explainOutcome,
+  matrixPresets,
   type Decision,
   type EngagementState,
   type GameResult,
@@ -78,6 +79,12 @@ export async function demo(): Promise<number> {
   const v: number = solveMatrixGame([[0, -1], [-1, 0]]).value;
   const r = matrixSearch([[0, -1, 1], [1, 0, -1], [-1, 1, 0]], { policy: "exp3", iterations: 1000 });
   const k: number = paperPresets().kGame;
+  // The matrix mode: the core's games, a search's strategy path, MG's matrix.
+  const games0: number[][] = matrixPresets()[0].matrix;
+  const pathRow: number[] = r.path[r.path.length - 1].row;
+  const mgMix: number[] | undefined = new Engagement().mgReasoning(2, "mg")?.strategy;
+  // @ts-expect-error: a preset's note is a string
+  const badNote: number = matrixPresets()[0].note;
   const fresh = new Engagement();
   const ghost: Float64Array = fresh.preview([[0, 2], [1, 1]]);
   const seeded: Decision = fresh.decide(1, "random", 3);

@@ -690,7 +690,7 @@ test('simplex: corners are pure actions, the uniform mix is the centroid, 2 acti
   const mid = simplexPoint([1, 1, 1].map((x) => x / 3), c);
   assert.ok(near(mid.x, (c[0].x + c[1].x + c[2].x) / 3) && near(mid.y, (c[0].y + c[1].y + c[2].y) / 3));
   const seg = simplexCorners(2, box);
-  assert.deepEqual(simplexPoint([0.25, 0.75], seg), { x: 150, y: 100 });
+  assert.deepEqual(simplexPoint([0.25, 0.75], seg), { x: 150, y: 200 });
   assert.equal(simplexCorners(5, box), null);
   assert.equal(simplexPoint([1, 0], c), null, 'wrong length');
   assert.equal(simplexPoint([0, 0, 0], c), null, 'no mass');
@@ -706,6 +706,9 @@ test('drawSimplex: the path from start to end, the Nash cross, a message for oth
   assert.deepEqual(out.path[0], out.corners[0], 'starts at rock');
   assert.ok(near(out.path[2].x, out.nash.x) && near(out.path[2].y, out.nash.y), 'ends on the Nash point');
   assert.deepEqual(texts(canvas).filter((t) => ['rock', 'paper', 'scissors'].includes(t)), ['rock', 'paper', 'scissors']);
+  const two = drawSimplex(stubCanvas({ clientWidth: 220, clientHeight: 200 }), { k: 2, path: [[1, 0], [0.4, 0.6], [0.5, 0.5]], nash: [0.5, 0.5] });
+  assert.ok(two.path[0].y < two.path[1].y && two.path[1].y < two.path[2].y, 'two actions: the path comes down in time');
+  assert.ok(near(two.path[2].y, two.corners[0].y) && near(two.path[2].x, two.nash.x), 'and ends on the segment at the Nash point');
   const five = stubCanvas();
   assert.equal(drawSimplex(five, { k: 5 }).corners, null);
   assert.ok(texts(five).some((t) => /5 actions/.test(t)));
