@@ -17,12 +17,15 @@ import { pageHelpers } from './page.mjs';
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
 const { openPage } = pageHelpers(env);
 
+const labDone = (s) => s.waitFor(() => document.querySelector('[data-testid="matrix-lab"]')?.dataset.state === 'done', undefined, { timeout: 60_000, what: 'the lab\u2019s searches done' });
+
 /// Opens the page, clicks the matrix tab and waits until the three searches are done.
-async function openLab(viewport) {
+async function openLab() {
   const s = await openPage();
-  if (viewport) await s.page.setViewportSize(viewport);
+  const t0 = Date.now();
   await s.byTestId('matrix-tab').click();
-  await s.waitFor(() => document.querySelector('[data-testid="matrix-lab"]')?.dataset.state === 'done', undefined, { timeout: 60_000, what: 'the lab\u2019s searches done' });
+  await labDone(s);
+  figure('matrix_lab_open_and_three_searches_ms', Date.now() - t0, 'ms');
   return s;
 }
 
@@ -78,8 +81,11 @@ test('the matrix tab opens the lab: core presets, editable payoffs re-solve the 
   await s.close();
 });
 
-test('the lab on a phone', { timeout: 120_000 }, async () => {
-  const s = await openLab({ width: 390, height: 844 });
+test('the lab on a phone, opened by the link ?tab=matrix', { timeout: 120_000 }, async () => {
+  const s = await env.open('?tab=matrix', { viewport: { width: 390, height: 844 } });
+  await s.ready();
+  await labDone(s);
+  assert.equal(await s.byTestId('matrix-tab').getAttribute('aria-selected'), 'true');
   const { scrollWidth, innerWidth } = await s.evaluate(() => ({ scrollWidth: document.documentElement.scrollWidth, innerWidth }));
   assert.ok(scrollWidth <= innerWidth, `no sideways scroll (${scrollWidth} > ${innerWidth})`);
   await s.screenshot('matrix-phone', { fullPage: true });
