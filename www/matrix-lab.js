@@ -25,6 +25,27 @@ export const LAB_POLICIES = Object.freeze([
 export const LAB_ITERATIONS = 20000;
 
 /**
+ * The lab's `runPath` on a worker pool: one `matrix` job per policy (a budget
+ * schedule of one, whose result carries the checkpoint path), each policy in its own
+ * cancel group so that a new run replaces only that policy's last one.
+ * @param {import('./pool.js').Pool} pool
+ * @param {string} group  a prefix unique to this lab
+ * @returns {{ runPath: (req: { matrix: number[][], policy: string, iterations: number }) => Promise<any>, cancel: () => void }}
+ */
+export function poolPaths(pool, group) {
+  return {
+    async runPath({ matrix, policy, iterations }) {
+      pool.cancel(`${group}-${policy}`);
+      const r = await pool.run({ type: 'matrix', matrix, policy, schedule: [iterations], final: 'mixed', seed: 1 }, { group: `${group}-${policy}` });
+      return r.points[r.points.length - 1];
+    },
+    cancel() {
+      for (const p of LAB_POLICIES) pool.cancel(`${group}-${p.value}`);
+    },
+  };
+}
+
+/**
  * A preset as the lab edits it: a deep copy with its payoffs as plain arrays.
  * @param {{ key: string, label: string, rows: string[], cols: string[], matrix: number[][], note: string }} p
  */
@@ -72,7 +93,8 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
   const hint = el('p', { class: 'ml-hint' },
     'Each triangle is the row player\u2019s mixed strategies: a corner plays one action, the centre mixes evenly (for two actions, the bottom segment, with the path coming down it in time). '
     + `The line is the policy\u2019s mean strategy from its first iteration (hollow dot) to ${LAB_ITERATIONS.toLocaleString('en-US')} (filled dot); the cross is the exact Nash point.`);
-  root.append(pickWrap, note, tableWrap, nashLine, simplexes, hint);
+  const heading = el('h2', { class: 'ml-title' }, 'Hands on: edit the payoffs, compare UCB1, regret matching and EXP3 on the simplex');
+  root.append(heading, pickWrap, note, tableWrap, nashLine, simplexes, hint);
   container.appendChild(root);
 
   /** @type {ReturnType<typeof copyPreset>} */

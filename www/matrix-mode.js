@@ -5,27 +5,22 @@
 // second engine. `?tab=matrix` opens the page on it (a link a teacher can hand out).
 
 import { loadWasm, acquirePool } from './runtime.js';
-import { renderMatrixLab } from './matrix-lab.js';
+import { renderMatrixLab, poolPaths } from './matrix-lab.js';
 
 const tabs = /** @type {HTMLButtonElement[]} */ ([...document.querySelectorAll('[data-mode-tab]')]);
 const panels = { dogfight: document.getElementById('playground'), matrix: document.getElementById('matrix-mode') };
 /** @type {ReturnType<typeof renderMatrixLab> | null} */
 let lab = null;
-let runs = 0;
 
 async function openLab() {
   const { wasm } = await loadWasm();
   const pool = await acquirePool();
   const box = /** @type {HTMLElement} */ (panels.matrix);
   box.replaceChildren();
-  const group = `matrix-lab${++runs}`;
   lab = renderMatrixLab(box, {
     presets: wasm.matrixPresets(),
     solve: (m) => wasm.solveMatrixGame(m),
-    runPath: async ({ matrix, policy, iterations }) => {
-      const r = await pool.run({ type: 'matrix', matrix, policy, schedule: [iterations], final: 'mixed', seed: 1 }, { group: `${group}-${policy}` });
-      return r.points[r.points.length - 1];
-    },
+    runPath: poolPaths(pool, 'matrix-tab').runPath,
   });
 }
 

@@ -4,6 +4,7 @@
 // pool, drawn by matrix-view.js as a convergence curve.
 
 import { renderMatrixView, presetTable, DEFAULT_PRESET, MATRIX_POLICIES } from './matrix-view.js';
+import { renderMatrixLab, poolPaths } from './matrix-lab.js';
 
 let runs = 0;
 
@@ -30,6 +31,12 @@ export class MatrixWidget {
       policy: known ? policy : 'rm',
       onRun: (req) => this.run(req),
     });
+    // Under the convergence curve, the hands-on lab on the same game.
+    this.paths = poolPaths(pool, `${this.group}-lab`);
+    const labBox = document.createElement('div');
+    this.box.after(labBox);
+    /** @type {ReturnType<typeof renderMatrixLab> | null} */
+    this.lab = renderMatrixLab(labBox, { presets, preset, solve: (m) => wasm.solveMatrixGame(m), runPath: this.paths.runPath });
     if (game && !Object.hasOwn(games, game)) {
       this.view?.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(games).join(', ')}`));
     } else if (policy && !known) {
@@ -56,6 +63,9 @@ export class MatrixWidget {
 
   destroy() {
     this.pool.cancel(this.group);
+    this.paths.cancel();
+    this.lab?.destroy();
+    this.lab = null;
     this.view?.destroy();
     this.view = null;
   }

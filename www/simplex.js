@@ -76,7 +76,7 @@ export function strategyGap(a, b) {
   return Math.max(...a.map((v, i) => Math.abs(v - b[i])));
 }
 
-const PAD = Object.freeze({ side: 14, top: 22, bottom: 18 });
+const PAD = Object.freeze({ side: 14, top: 36, bottom: 18 });
 
 /**
  * Draws one simplex on `canvas`: its corners labelled with `names`, the path of

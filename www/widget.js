@@ -44,7 +44,7 @@ const viewsLoading = import('./playground.js');
 /** @type {typeof import('./runtime.js') | null} */
 let runtime = null;
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'matrix-view.css', 'matrix-lab.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(f, import.meta.url).href);
 
 /**
  * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A

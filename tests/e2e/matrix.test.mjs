@@ -130,3 +130,22 @@ test('MG\u2019s card shows the 3 x 3 matrix it solved, its maxmin mix and the sa
   s.assertClean();
   await s.close();
 });
+
+test('the widget\u2019s matrix mode has the lab too: three simplexes under the convergence curve', { timeout: 90_000 }, async () => {
+  const s = await env.open('course-example.html#matrix');
+  const sel = 'smcts-dogfight[mode="matrix"]';
+  await s.waitFor((sel) => document.querySelector(sel)?.shadowRoot?.querySelector('[data-testid="matrix-lab"]')?.dataset.state === 'done', sel, { timeout: 60_000, what: 'the widget\u2019s lab done', polling: 100 });
+  const info = await s.evaluate((sel) => {
+    const root = document.querySelector(sel).shadowRoot;
+    return {
+      simplexes: [...root.querySelectorAll('[data-testid="simplex"]')].map((c) => c.dataset.policy),
+      cells: root.querySelectorAll('[data-testid="payoff-cell"]').length,
+      run: root.querySelectorAll('[data-testid="matrix-run"]').length,
+    };
+  }, sel);
+  assert.deepEqual(info, { simplexes: ['ucb1', 'rm', 'exp3'], cells: 9, run: 1 });
+  await s.page.locator(sel).locator('[data-testid="matrix-lab"]').scrollIntoViewIfNeeded();
+  await s.screenshot('matrix-widget-desk');
+  s.assertClean();
+  await s.close();
+});
