@@ -19,6 +19,7 @@
 
 import { drawActionBars, drawHeatmap, formatPrincipalLine } from './charts.js';
 import { DASH, formatCount, formatInteger, formatValue } from './format.js';
+import { fillMgCard } from './mg-card.js';
 
 const SIDES = [
   { player: 1, name: 'Aircraft 1', colour: 'blue', Colour: 'Blue' },
@@ -177,8 +178,10 @@ function buildSide(side, uid) {
 
   body.append(figBars, figHeat, table, line);
   body.hidden = true;
-  section.append(h, chosen, tactic, note, body);
-  return { side, section, chosenValue, tacticValue, note, body, bars, heat, tbody, lineValue, decision: null, drawn: new Map() };
+  const mg = el('div', 'insight-mg');
+  mg.hidden = true;
+  section.append(h, chosen, tactic, note, mg, body);
+  return { side, section, chosenValue, tacticValue, note, body, bars, heat, tbody, lineValue, mg, decision: null, drawn: new Map() };
 }
 
 function fillTable(tbody, rows) {
@@ -222,7 +225,7 @@ function drawSide(s) {
  * `clear()` empties both sides; `redraw()` repaints the charts (after a theme switch);
  * `destroy()` removes the panel and stops observing resizes. `element` is the root.
  * @param {HTMLElement} container
- * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, parsed?: { kind?: string, search?: boolean }, elapsedMs?: number, workers?: number} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
+ * @returns {{element: HTMLElement, update: (player: 1 | 2, decision: {action: string, report: object | null, tactic?: unknown, parsed?: { kind?: string, search?: boolean }, elapsedMs?: number, workers?: number, mg?: import('./mg-card.js').MgReasoning | null} | null) => void, clear: () => void, redraw: () => void, destroy: () => void}}
  */
 export function renderInsight(container) {
   if (!container || typeof container.append !== 'function') throw new TypeError('renderInsight: container must be an element');
@@ -251,7 +254,11 @@ export function renderInsight(container) {
       + 'coloured by blue\u2019s mean value. Click a cell of a decided tree to open that node: each '
       + 'player\u2019s own marginals with the selection policy\u2019s terms, the node\u2019s 3 \u00d7 3 '
       + 'joint-value matrix and its Nash strategies, and its line flown in the arena. At the paper\u2019s '
-      + 'M_tree = 9 the tree is exactly the root\u2019s 9 joint actions; a bigger budget shows depth.'));
+      + 'M_tree = 9 the tree is exactly the root\u2019s 9 joint actions; a bigger budget shows depth.'),
+    el('p', '',
+      'MG and MG-k do not search: their card shows the 3 \u00d7 3 matrix game they solve instead, from '
+      + 'their own side (rows their maneuvers, columns the other\u2019s), its maxmin mix and the maneuver '
+      + 'sampled from that mix.'));
   root.append(grid, details);
   container.append(root);
 
@@ -278,6 +285,7 @@ export function renderInsight(container) {
   const setSide = (s, decision) => {
     s.decision = decision ?? null;
     s.drawn.clear();
+    fillMgCard(s.mg, decision ?? null, { me: s.side.colour, other: s.side.colour === 'blue' ? 'red' : 'blue' });
     if (!decision) {
       s.chosenValue.textContent = DASH;
       s.tacticValue.textContent = '';

@@ -10,7 +10,7 @@
 // it), `autoplay`, `controls` (none | minimal | full), `show` (comma list of arena,
 // insight, study, setup, about; default "arena"), `speed` (0.5-16), `width` / `height`
 // (positive CSS lengths up to a few screens, see MAX_LENGTH; responsive by default), `mode` ("dogfight", or "matrix" for the
-// matrix-game engine demo with `game` = rps | biased-rps | matching-pennies and
+// matrix-game engine demo with `game` = a key of the core's matrixPresets() and
 // `policy`).
 // API: play(), pause(), reset(), runStudy(n) -> Promise<{ config, summary, results }>,
 // `setup` (getter: the setup string), `session` (the playground's session.js, for
@@ -44,7 +44,7 @@ const viewsLoading = import('./playground.js');
 /** @type {typeof import('./runtime.js') | null} */
 let runtime = null;
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'tree-view.css', 'matrix-view.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'tree-view.css', 'matrix-view.css', 'matrix-lab.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(f, import.meta.url).href);
 
 /**
  * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A
