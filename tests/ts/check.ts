@@ -99,3 +99,22 @@ export async function demo(): Promise<number> {
   new Engagement({ rules: { check: "sometimes" } });
   return s.time + xs.length + (best ?? 0) + Number(done) + merged.iterations + sum.pW1 + v + r.exploitability + k + stride + bad.length;
 }
+
+/** Seeing the search: the snapshot, a node opened and a traced iteration are typed. */
+export function seen(e: Engagement): number {
+  const search = new Search(e, 1, "smcts:iterations=2000", 3);
+  search.run(2000);
+  const snap = search.treeSnapshot({ maxNodes: 500, minVisits: 2 });
+  const parent: number | null | undefined = snap.nodes[1].parent;
+  const hidden: number = snap.nodes[0].hiddenVisits + snap.nodes[0].ended;
+  const all = search.treeSnapshot();
+  const detail = search.nodeDetail([[1, 1]]);
+  const bonus: number | null | undefined = detail.players[0][0].exploration;
+  const nash: number | undefined = detail.nash?.row[0];
+  const t = search.iterateTraced();
+  const ghost: Float64Array = e.preview(t.line);
+  const value: number = t.playout.value[0] + t.backup[0].players[1].meanAfter;
+  // @ts-expect-error: limits are typed
+  search.treeSnapshot({ maxNodes: "all" });
+  return all.treeNodes + hidden + (parent ?? 0) + (bonus ?? 0) + (nash ?? 0) + ghost.length + value;
+}
