@@ -8,6 +8,7 @@
 
 import { byId, listener } from './dom.js';
 import { Advisor } from './advice.js';
+import { shownOutcome } from './status-view.js';
 
 const MANEUVERS = /** @type {const} */ (['left', 'hold', 'right']);
 const PROMPTS = {
@@ -18,8 +19,6 @@ const HINTS = {
   realtime: 'Choose within the second (hold if you do not).',
   turn: 'Your move: ← ↓ → or A S D (the AI decides without seeing yours).',
 };
-/** How close the shown time must be to the flown time to show the end (s). */
-const AT_END = 1e-9;
 
 /**
  * How the game ended, said to the person who flew `side`.
@@ -111,13 +110,15 @@ export function bindHuman(root, session, { signal }) {
     const st = session.status();
     const yourTurn = can && st !== null && (h.waiting || (h.mode === 'turn' && !st.deciding));
     setText(prompt, yourTurn ? PROMPTS[h.mode] : null);
-    const ended = flying && st !== null && st.outcome !== 'ongoing' && st.shown >= st.time - AT_END;
+    // The same moment as the status line's: the end only once the animation shows it.
+    const shown = flying && st !== null ? shownOutcome(st) : 'ongoing';
+    const ended = st !== null && shown !== 'ongoing';
     if (ended && pendingScore) {
       showScore(pendingScore);
       pendingScore = null;
     }
-    result.dataset.outcome = ended && st ? st.outcome : '';
-    setText(result, ended && st ? endText(st.outcome, /** @type {1 | 2} */ (h.side), st.time, st.kGame) : null);
+    result.dataset.outcome = ended ? shown : '';
+    setText(result, ended && st ? endText(shown, /** @type {1 | 2} */ (h.side), st.time, st.kGame) : null);
   };
 
   /** @param {import('./advice.js').Advice | null} a */
