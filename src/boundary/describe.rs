@@ -343,6 +343,26 @@ const TACTICS: [(&str, &str, &str); 10] = [
     ),
 ];
 
+/// The menu of one alias table (`SelectionPolicy::ALL` and the like): each value as the
+/// core writes it, the spellings it also reads, and its label and help.
+fn choices<T>(
+    all: &[(T, &'static [&'static str])],
+    name: impl Fn(&T) -> &'static str,
+    label: fn(&T) -> (&'static str, &'static str),
+) -> Vec<Choice> {
+    all.iter()
+        .map(|(v, aliases)| {
+            let (label, help) = label(v);
+            Choice {
+                value: name(v),
+                aliases,
+                label,
+                help,
+            }
+        })
+        .collect()
+}
+
 fn policy_label(p: &SelectionPolicy) -> (&'static str, &'static str) {
     match p {
         SelectionPolicy::Ucb1 { .. } => (
@@ -489,15 +509,7 @@ fn search_options() -> Vec<OptionInfo> {
         match key {
             "policy" => {
                 o.kind = "choice";
-                o.choices = SelectionPolicy::ALL
-                    .iter()
-                    .map(|(p, aliases)| Choice {
-                        value: p.name(),
-                        aliases,
-                        label: policy_label(p).0,
-                        help: policy_label(p).1,
-                    })
-                    .collect();
+                o.choices = choices(&SelectionPolicy::ALL, |p| p.name(), policy_label);
                 (o.group, o.label) = ("policy", "Selection policy");
                 o.help = "How each player picks its action at a tree node from its own statistics (the paper: UCB1).";
             }
@@ -538,15 +550,7 @@ fn search_options() -> Vec<OptionInfo> {
             }
             "playout" => {
                 o.kind = "choice";
-                o.choices = PlayoutPolicy::ALL
-                    .iter()
-                    .map(|(p, aliases)| Choice {
-                        value: p.name(),
-                        aliases,
-                        label: playout_label(p).0,
-                        help: playout_label(p).1,
-                    })
-                    .collect();
+                o.choices = choices(&PlayoutPolicy::ALL, |p| p.name(), playout_label);
                 (o.group, o.label) = ("playout", "Playout");
                 o.help = "How a playout picks moves; it also names the kind (smcts, smcts-eg, smcts-g, smcts-m).";
             }
@@ -559,15 +563,7 @@ fn search_options() -> Vec<OptionInfo> {
             }
             "final" => {
                 o.kind = "choice";
-                o.choices = FinalMove::ALL
-                    .iter()
-                    .map(|(f, aliases)| Choice {
-                        value: f.name(),
-                        aliases,
-                        label: final_label(f).0,
-                        help: final_label(f).1,
-                    })
-                    .collect();
+                o.choices = choices(&FinalMove::ALL, |f| f.name(), final_label);
                 (o.group, o.label) = ("final", "Final move");
                 o.help = "How the root's statistics become the move (the paper: max child).";
             }
