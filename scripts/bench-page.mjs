@@ -11,8 +11,8 @@
 ///     [--trace /tmp/trace.json]
 ///
 /// `--workers`: root-parallel workers of the decision (the session's searchWorkers);
-/// `--trace`: also records a Chrome trace of the first run with the view shown and
-/// prints what ran in its tasks over 50 ms.
+/// `--trace`: also records a Chrome trace of every run with the view shown (the first in
+/// the file named, run k in NAME-k.json) and prints what ran in its tasks over 50 ms.
 
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
@@ -59,6 +59,11 @@ async function oneRun(browser, base, shown, trace) {
       cdp.on('Tracing.dataCollected', (e) => events.push(...e.value));
       await cdp.send('Tracing.start', { categories: 'devtools.timeline,disabled-by-default-devtools.timeline,v8.execute', transferMode: 'ReportEvents' });
     }
+    // Playwright's own script is injected into the page on its first locator and first
+    // waitForFunction (a 20-50 ms task of the page's main thread): done before the
+    // run, so that the run's long tasks are the page's.
+    await page.locator('[data-testid="step"]').waitFor();
+    await page.waitForFunction(() => true);
     const t0 = await page.evaluate(() => performance.now());
     await page.locator('[data-testid="step"]').click();
     await page.waitForFunction(() => Number(document.querySelector('[data-testid="status"]')?.dataset.maneuvers) >= 1, undefined, { timeout: 120_000, polling: 200 });
@@ -112,7 +117,7 @@ try {
     // Alternating which goes first, so that a drift of the machine hits both alike.
     const order = run % 2 === 0 ? [true, false] : [false, true];
     for (const shown of order) {
-      const trace = Boolean(opts.trace) && shown && run === 0;
+      const trace = Boolean(opts.trace) && shown;
       const r = await oneRun(browser, server.url, shown, trace);
       const rate = r.iterations / (r.elapsedMs / 1000);
       rows.push({ shown, rate, ...r });
@@ -120,7 +125,7 @@ try {
         + `(${r.iterations.toLocaleString('en')} in ${Math.round(r.elapsedMs)} ms, tree ${r.nodes.toLocaleString('en')} nodes, `
         + `view ${r.shownNodes.toLocaleString('en')}), longest tasks ${r.long.slice(0, 5).map((x) => Math.round(x)).join(', ') || 'none'} ms`);
       if (trace) {
-        await writeFile(opts.trace, JSON.stringify({ traceEvents: r.events }));
+        await writeFile(run === 0 ? opts.trace : opts.trace.replace(/(\.json)?$/, `-${run + 1}.json`), JSON.stringify({ traceEvents: r.events }));
         for (const t of longTasks(r.events)) console.log(`  task ${t.ms.toFixed(1)} ms: ${t.top.join('; ')}`);
       }
     }

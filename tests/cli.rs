@@ -229,6 +229,30 @@ fn errors_are_one_line_with_exit_code_2() {
 }
 
 #[test]
+fn a_command_without_its_subcommand_lists_them() {
+    // `dogfight game` alone is a question, not a typo: the answer is the list of what
+    // can follow, on stderr (nothing was done: exit code 2), not one line of its about.
+    for (args, names) in [
+        (
+            &["game"][..],
+            &["solve", "exploitability", "converge", "tournament"][..],
+        ),
+        (&[][..], &["fly", "play", "study", "game"][..]),
+    ] {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {out} {err}");
+        assert!(out.is_empty(), "{args:?} printed {out:?}");
+        assert!(err.contains("Commands:"), "{args:?}: {err}");
+        for n in names {
+            assert!(
+                err.contains(&format!("  {n} ")),
+                "{args:?} lists {n}: {err}"
+            );
+        }
+    }
+}
+
+#[test]
 fn demo_runs() {
     let (code, out, _) = run(&["demo"]);
     assert_eq!(code, 0);

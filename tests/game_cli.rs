@@ -28,6 +28,20 @@ fn nash_conv(v: &Value) -> f64 {
     v["nash_conv"].as_f64().unwrap()
 }
 
+/// `dogfight game report --dir DIR --out OUT` with `extra` arguments.
+fn report(dir: &std::path::Path, out: &std::path::Path, extra: &[&str]) -> (i32, String, String) {
+    let mut args = vec![
+        "game",
+        "report",
+        "--dir",
+        dir.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
 #[test]
 fn ucb1_with_stochastic_ties_beats_ucb1_without_on_biased_rps() {
     let measure = |policy: &str| {
@@ -273,6 +287,37 @@ fn converge_with_seconds_stops_at_the_time_and_is_measured_there() {
 }
 
 #[test]
+fn report_names_the_longer_time_budget_of_a_policy_run_twice() {
+    // The 500 s runs sit beside the 50 s ones: one policy, two rows, told apart by
+    // the budget of the longer.
+    let dir = std::env::temp_dir().join(format!("dogfight-game-budgets-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, seconds) in [("short", "0.05"), ("long", "0.1")] {
+        let args = [
+            "game",
+            "converge",
+            "brps",
+            "--policy",
+            "smcts:policy=rm",
+            "--seconds",
+            seconds,
+            "--json",
+        ];
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        std::fs::write(dir.join(format!("converge-brps-{name}-rm.json")), out).unwrap();
+    }
+    let out = dir.join("benchmarks.md");
+    let (code, _, err) = report(&dir, &out, &[]);
+    assert_eq!(code, 0, "{err}");
+    let md = std::fs::read_to_string(&out).unwrap();
+    assert!(md.contains("| RM (explore 0.02) | "), "{md}");
+    assert!(md.contains("| RM (explore 0.02), 0.1 s | "), "{md}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn report_writes_the_tables_and_figures_of_the_runs() {
     let dir = std::env::temp_dir().join(format!("dogfight-game-report-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -319,16 +364,7 @@ fn report_writes_the_tables_and_figures_of_the_runs() {
     );
     let out = dir.join("doc/benchmarks.md");
     std::fs::create_dir_all(out.parent().unwrap()).unwrap();
-    let (code, _, err) = run(&[
-        "game",
-        "report",
-        "--dir",
-        dir.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--note",
-        "a note",
-    ]);
+    let (code, _, err) = report(&dir, &out, &["--note", "a note"]);
     assert_eq!(code, 0, "{err}");
     let md = std::fs::read_to_string(&out).unwrap();
     for needle in [
@@ -358,14 +394,7 @@ fn report_writes_the_tables_and_figures_of_the_runs() {
     // No runs, no report.
     let empty = dir.join("empty");
     std::fs::create_dir_all(&empty).unwrap();
-    let (code, _, err) = run(&[
-        "game",
-        "report",
-        "--dir",
-        empty.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (code, _, err) = report(&empty, &out, &[]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("holds no"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);

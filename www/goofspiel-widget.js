@@ -35,8 +35,10 @@ export class GoofspielWidget {
     this.box = el('section', { class: 'gs-panel', 'aria-labelledby': `${this.ids}-title` });
     container.replaceChildren(this.box);
     const cards = host.getAttribute('cards');
-    const seed = Number(host.getAttribute('seed') ?? '1');
     try {
+      // The core checks the seed: a bad one is named, not replaced by another.
+      const given = (host.getAttribute('seed') ?? '').trim();
+      const seed = wasm.checkSeed(given === '' ? 1 : Number(given));
       const spec = goofspielSpec({ cards, returns: host.getAttribute('returns') });
       const n = Number(/cards=(\d+)/.exec(spec)?.[1]);
       if (n > MAX_WIDGET_CARDS) throw new Error(`cards = ${n} is not allowed here: the widget plays at most ${MAX_WIDGET_CARDS} cards (the page solves the whole game at once)`);
@@ -46,7 +48,7 @@ export class GoofspielWidget {
         newMatch: (s) => new wasm.GameMatch(s),
         spec,
         tactic,
-        seed: Number.isSafeInteger(seed) && seed >= 0 ? seed : 1,
+        seed,
         search: (req) => pool.run({ type: 'game-search', ...req }, { group: this.group, urgent: true }),
       });
     } catch (err) {
@@ -110,7 +112,8 @@ export class GoofspielWidget {
     const value = /** @type {HTMLElement} */ (this.value);
     value.dataset.value = String(v.value);
     value.dataset.turn = String(s.turn);
-    value.textContent = `${signed(v.value, 3)}: ${describeValue(v.value, v.pointDifference, s.terminal)}`;
+    const left = (pos.pointCard ?? 0) + pos.pointCardsLater.reduce((a, b) => a + b, 0);
+    value.textContent = `${signed(v.value, 3)}: ${describeValue(v.value, v.pointDifference, s.terminal, [s.points[0], s.points[1]], left)}`;
     const last = /** @type {HTMLElement} */ (this.last);
     // The tricks of the turn just played: one, or two with the forced last cards.
     const before = s.tricks.length >= this.shownTricks ? this.shownTricks : 0;

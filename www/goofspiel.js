@@ -40,21 +40,36 @@ export function signed(x, digits = 2) {
 }
 
 /**
- * What the exact value means, in words, for the student as player 1.
+ * What the exact value means, in words, for the student as player 1. In points the
+ * value is the final point difference, the points already won included: a student 5
+ * behind is told both where they stand and what the rest of the game is worth, so that
+ * "+0.16" while behind reads as "take 5.16 more of what is left", not as a mistake.
  * @param {number} value player 1's exact value of the position
  * @param {boolean} pointDifference the returns: point difference, else win/loss
  * @param {boolean} terminal the game is over (the value is the result)
+ * @param {[number, number]} [points] both players' points so far (you, computer)
+ * @param {number} [left] the points still to be played for
  */
-export function describeValue(value, pointDifference, terminal) {
-  const size = signed(Math.abs(value)).replace('+', '');
-  const points = size === '1' ? 'point' : 'points';
-  const gap = Math.abs(value) < 5e-3 ? 'level with the computer' : `${size} ${points} ${value > 0 ? 'ahead of' : 'behind'} the computer`;
+export function describeValue(value, pointDifference, terminal, points, left) {
+  const gapOf = (/** @type {number} */ x, /** @type {string} */ ahead, /** @type {string} */ behind, /** @type {string} */ level) => {
+    const size = signed(Math.abs(x)).replace('+', '');
+    return Math.abs(x) < 5e-3 ? level : `${size} ${size === '1' ? 'point' : 'points'} ${x > 0 ? ahead : behind}`;
+  };
+  const gap = gapOf(value, 'ahead of the computer', 'behind the computer', 'level with the computer');
   if (terminal) {
     return pointDifference
       ? `The game is over: you finished ${gap}.`
       : `The game is over: ${value > 0 ? 'you won' : value < 0 ? 'the computer won' : 'a draw'}.`;
   }
-  if (pointDifference) return `With best play from here by both sides, you expect to finish ${gap}.`;
+  if (pointDifference) {
+    const best = `With best play from here by both sides, you expect to finish ${gap}`;
+    if (!points || left === undefined) return `${best}.`;
+    const now = points[0] - points[1];
+    const rest = value - now;
+    const standing = `You are ${gapOf(now, 'ahead', 'behind', 'level')} now.`;
+    const share = `to take ${gapOf(rest, 'more than', 'fewer than', 'as many as').replace(/^as many as$/, 'as many points as')} the computer from the ${left} left`;
+    return `${standing} ${best}: ${share}.`;
+  }
   return `With best play from here by both sides, you expect ${signed(value)} wins per game (a win counts +1, a loss −1).`;
 }
 

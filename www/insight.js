@@ -298,17 +298,31 @@ export function renderInsight(container) {
   container.append(root);
 
   let frame = 0;
+  /** The task drawing the next side, and the sides still to draw. */
+  let task = /** @type {ReturnType<typeof setTimeout> | 0} */ (0);
+  /** @type {typeof sides} */
+  let queue = [];
   let destroyed = false;
+  // Redraw only canvases whose CSS size changed since they were last drawn.
+  const stale = (/** @type {typeof sides[number]} */ s) => [s.bars, s.heat].some((c) => s.drawn.get(c) !== `${c.clientWidth}x${c.clientHeight}`);
+  const drawNext = () => {
+    task = 0;
+    if (destroyed) return;
+    const s = queue.shift();
+    if (!s) return;
+    if (stale(s)) drawSide(s);
+    if (queue.length) task = setTimeout(drawNext, 0);
+  };
   const schedule = () => {
     if (frame || destroyed) return;
     const raf = globalThis.requestAnimationFrame ?? ((f) => setTimeout(f, 16));
     frame = raf(() => {
       frame = 0;
-      for (const s of sides) {
-        // Redraw only canvases whose CSS size changed since they were last drawn.
-        const stale = [s.bars, s.heat].some((c) => s.drawn.get(c) !== `${c.clientWidth}x${c.clientHeight}`);
-        if (stale) drawSide(s);
-      }
+      // Each side in a task of its own after the frame: the frame that shows a
+      // decision already lays the panel out and draws the arena and the tree view, and
+      // with both sides' charts (drawn cold the first time) it ran past 50 ms.
+      for (const s of sides) if (!queue.includes(s)) queue.push(s);
+      if (!task) task = setTimeout(drawNext, 0);
     });
   };
   const observer = typeof ResizeObserver === 'function' ? new ResizeObserver(schedule) : null;
@@ -375,6 +389,9 @@ export function renderInsight(container) {
       observer?.disconnect();
       if (frame) (globalThis.cancelAnimationFrame ?? clearTimeout)(frame);
       frame = 0;
+      if (task) clearTimeout(task);
+      task = 0;
+      queue = [];
       root.remove();
     },
   };

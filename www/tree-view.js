@@ -97,37 +97,98 @@ function paintMarks(ctx, cells, theme, nodes, strong) {
   return drawn;
 }
 
+/** Glyph widths by font, measured once each: a label's width is the sum of its
+ * glyphs' (kerning ignored; the 4 px margin covers it). */
+const glyphs = new Map();
+
 /**
- * Draws the cells on the canvas's 2D context.
+ * The width of `text` in the context's current font, from cached glyph widths.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {string} font
+ * @param {string} text
+ */
+function textWidth(ctx, font, text) {
+  let widths = glyphs.get(font);
+  if (!widths) glyphs.set(font, (widths = new Map()));
+  let w = 0;
+  for (const ch of text) {
+    let g = widths.get(ch);
+    if (g === undefined) {
+      g = ctx.measureText(ch)?.width ?? 6;
+      widths.set(ch, g);
+    }
+    w += g;
+  }
+  return w;
+}
+
+/** Steps of the colour scale: finer than the eye tells apart on a cell. */
+const COLOUR_STEPS = 256;
+
+/** Cells (or labels) painted between two looks at the clock. */
+const CHUNK = 128;
+
+/** Milliseconds of one frame the tree view paints for, at most (about one chunk more). */
+const PAINT_BUDGET_MS = 8;
+
+/**
+ * Paints the cells on a 2D context, a chunk at a time: the generator yields after every
+ * CHUNK cells or labels, so that the caller can spread a large tree over frames.
+ * Nothing is done per cell that can be done per colour: values are quantised to
+ * COLOUR_STEPS, each colour (and the text colour on it) is worked out once, cells of
+ * one colour are filled together and labels are measured from cached glyph widths.
  * @param {CanvasRenderingContext2D} ctx
  * @param {TreeCell[]} cells
  * @param {typeof import('./canvas.js').FALLBACK_THEME & {font: string}} theme
- * @param {number | null} selected the opened node's index, outlined
+ * @returns {Generator<void, void, void>}
  */
-function paint(ctx, cells, theme, selected) {
-  ctx.font = `11px ${theme.font}`;
+function* paintSteps(ctx, cells, theme) {
+  const font = `11px ${theme.font}`;
+  const colour = divergingScale(theme);
+  /** @type {Map<string, { fill: string, text: string, cells: TreeCell[] }>} by colour */
+  const groups = new Map();
+  /** @type {Map<number | string, { fill: string, text: string, cells: TreeCell[] }>} by step */
+  const byStep = new Map();
+  for (const c of cells) {
+    const step = c.node === null ? 'more' : Number.isFinite(c.value) ? Math.round(c.value * COLOUR_STEPS) : 'none';
+    let g = byStep.get(step);
+    if (!g) {
+      const fill = typeof step === 'number' ? colour(step / COLOUR_STEPS) : step === 'more' ? theme.grid : colour(NaN);
+      g = groups.get(fill);
+      if (!g) groups.set(fill, (g = { fill, text: '', cells: [] }));
+      byStep.set(step, g);
+    }
+    g.cells.push(c);
+  }
+  /** @type {Map<string, Array<[string, number, number]>>} labels by text colour */
+  const labels = new Map();
+  // The context is the view's own offscreen one, untouched between two chunks: its
+  // state holds across a pause.
+  ctx.font = font;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'center';
-  // Thousands of cells a frame: the theme's colours parsed once, and no label measured
-  // in a cell too narrow for its shortest one ("L/R", about 20 px at 11 px).
-  const colour = divergingScale(theme);
-  for (const c of cells) {
-    const fill = c.node === null ? theme.grid : colour(c.value);
-    ctx.fillStyle = fill;
-    ctx.fillRect(c.x, c.y, Math.max(1, c.w - 1), c.h - 1);
-    if (c.h < 12 || c.w < 4 * c.label.length + 4) continue;
-    const label = c.w >= 64 && c.node !== null ? `${c.label} ${formatInteger(c.visits)}` : c.label;
-    const m = ctx.measureText(label);
-    if ((m?.width ?? label.length * 6) + 4 <= c.w) {
-      ctx.fillStyle = textColorOn(fill, theme);
-      ctx.fillText(label, c.x + c.w / 2, c.y + c.h / 2);
+  let n = 0;
+  for (const g of groups.values()) {
+    ctx.fillStyle = g.fill;
+    for (const c of g.cells) {
+      if (++n % CHUNK === 0) yield;
+      ctx.fillRect(c.x, c.y, Math.max(1, c.w - 1), c.h - 1);
+      // No label is worked out in a cell too narrow for its shortest one.
+      if (c.h < 12 || c.w < 4 * c.label.length + 4) continue;
+      const label = c.w >= 64 && c.node !== null ? `${c.label} ${formatInteger(c.visits)}` : c.label;
+      if (textWidth(ctx, font, label) + 4 > c.w) continue;
+      if (!g.text) g.text = textColorOn(g.fill, theme);
+      let list = labels.get(g.text);
+      if (!list) labels.set(g.text, (list = []));
+      list.push([label, c.x + c.w / 2, c.y + c.h / 2]);
     }
   }
-  const open = selected === null ? undefined : cells.find((c) => c.node === selected);
-  if (open) {
-    ctx.strokeStyle = theme.fg;
-    ctx.lineWidth = 2;
-    ctx.strokeRect(open.x + 1, open.y + 1, Math.max(1, open.w - 3), open.h - 3);
+  for (const [text, list] of labels) {
+    ctx.fillStyle = text;
+    for (const [label, x, y] of list) {
+      if (++n % CHUNK === 0) yield;
+      ctx.fillText(label, x, y);
+    }
   }
 }
 
@@ -141,9 +202,12 @@ let uid = 0;
  * `mark(marks)` outlines a path (the step mode's), `null` none: `data-marked` says how
  * many of its cells were drawn. `testid` names the element (default "tree-view").
  * @param {Document} doc
- * @param {{ player: 1 | 2, testid?: string, frame?: (fn: FrameRequestCallback) => number, cancelFrame?: (id: number) => void }} opts
+ * `frame`, `cancelFrame` and `now` stand in for the browser's animation frames and clock
+ * (tests).
+ * @param {{ player: 1 | 2, testid?: string, frame?: (fn: FrameRequestCallback) => number, cancelFrame?: (id: number) => void, now?: () => number }} opts
  */
-export function createTreeView(doc, { player, testid = 'tree-view', frame, cancelFrame }) {
+export function createTreeView(doc, { player, testid = 'tree-view', frame, cancelFrame, now }) {
+  const clock = now ?? (() => globalThis.performance?.now?.() ?? Date.now());
   const raf = frame ?? globalThis.requestAnimationFrame?.bind(globalThis) ?? ((f) => setTimeout(() => f(0), 16));
   const caf = cancelFrame ?? globalThis.cancelAnimationFrame?.bind(globalThis) ?? clearTimeout;
   const id = `tree-view-${++uid}`;
@@ -183,6 +247,34 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
   /** @type {TreeMarks | null} */
   let marks = null;
 
+  /**
+   * A tree painted (or being painted) offscreen: the snapshot, the CSS size, the laid
+   * out cells and, while unfinished, the paint's steps.
+   * @typedef {{ snapshot: TreeSnapshot, width: number, height: number, cells: TreeCell[], shown: number, steps: Generator<void, void, void> | null }} Picture
+   */
+  const offscreen = /** @type {HTMLCanvasElement} */ (/** @type {unknown} */ (doc.createElement('canvas')));
+  /** The picture on show (finished). @type {Picture | null} */
+  let picture = null;
+  /** The picture being painted. @type {Picture | null} */
+  let painting = null;
+
+  /** @returns {Picture | null} */
+  const startPicture = (/** @type {TreeSnapshot} */ snap, /** @type {number} */ width, /** @type {number} */ height) => {
+    const fit = fitCanvas(offscreen, { width, height });
+    if (!fit) return null;
+    const theme = readTheme(canvas);
+    fit.ctx.clearRect(0, 0, width, height);
+    fit.ctx.fillStyle = theme.bg;
+    fit.ctx.fillRect(0, 0, width, height);
+    const laid = layoutTree(snap, { width, height });
+    return { snapshot: snap, width, height, cells: laid.cells, shown: laid.shown, steps: paintSteps(fit.ctx, laid.cells, theme) };
+  };
+
+  // A tree of 2,000 cells is painted offscreen over as many frames as it needs, at most
+  // PAINT_BUDGET_MS of each (one frame of it took 27-35 ms cold, and its frame's task
+  // ran past 50 ms), and shown whole once done: the canvas never shows half a tree. A
+  // picture being painted is finished before the newest snapshot is started, so a
+  // stream of snapshots cannot keep the view from ever showing one.
   const draw = () => {
     pending = 0;
     if (destroyed || !snapshot) return;
@@ -192,17 +284,45 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     const fit = box ? (box.w > 0 && box.h > 0 ? fitCanvas(c, { width: box.w, height: box.h }) : null) : fitCanvas(c, { laidOut: true });
     if (!fit) return;
     const { ctx, width, height } = fit;
+    const current = (/** @type {Picture | null} */ p) => p !== null && p.snapshot === snapshot && p.width === width && p.height === height;
+    // The budget counts the layout too: a cold start (the first large tree, its code
+    // not yet compiled) lays out in one frame and paints from the next.
+    const t0 = clock();
+    const fresh = !painting && !current(picture);
+    if (fresh) painting = startPicture(snapshot, width, height);
+    if (painting) {
+      let done = false;
+      // At least one chunk a frame, but for a frame that already spent its budget on
+      // the layout.
+      if (!fresh || clock() - t0 < PAINT_BUDGET_MS) {
+        do done = painting.steps?.next().done ?? true;
+        while (!done && clock() - t0 < PAINT_BUDGET_MS);
+      }
+      if (!done) {
+        schedule();
+        return;
+      }
+      picture = { ...painting, steps: null };
+      painting = null;
+      if (!current(picture)) schedule();
+    }
+    if (!picture || picture.width !== width || picture.height !== height) return;
     const theme = readTheme(canvas);
-    ctx.clearRect(0, 0, width, height);
-    ctx.fillStyle = theme.bg;
-    ctx.fillRect(0, 0, width, height);
-    const laid = layoutTree(snapshot, { width, height });
-    cells = laid.cells;
-    paint(ctx, cells, theme, selected);
-    const marked = marks ? nodesOnPath(snapshot, marks.path) : [];
+    ctx.save?.();
+    ctx.setTransform?.(1, 0, 0, 1, 0, 0);
+    ctx.drawImage?.(offscreen, 0, 0);
+    ctx.restore?.();
+    cells = picture.cells;
+    const open = selected === null ? undefined : cells.find((x) => x.node === selected);
+    if (open) {
+      ctx.strokeStyle = theme.fg;
+      ctx.lineWidth = 2;
+      ctx.strokeRect(open.x + 1, open.y + 1, Math.max(1, open.w - 3), open.h - 3);
+    }
+    const marked = marks ? nodesOnPath(picture.snapshot, marks.path) : [];
     const full = marks !== null && marked.length === marks.path.length + 1;
     element.dataset.marked = String(marked.length ? paintMarks(ctx, cells, theme, marked, full && marks?.strong === true) : 0);
-    canvas.setAttribute('aria-label', describe(snapshot, laid.shown));
+    canvas.setAttribute('aria-label', describe(picture.snapshot, picture.shown));
   };
   const schedule = () => {
     if (!pending && !destroyed) pending = raf(draw);
@@ -253,12 +373,19 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
       element.dataset.marked = '0';
       info = {};
       cells = [];
+      picture = null;
+      painting = null;
       element.hidden = true;
       element.dataset.nodes = '0';
       element.dataset.depth = '0';
       stats.textContent = treeStatsText(null);
     },
-    redraw() { if (snapshot) schedule(); },
+    /** Paints the tree again (after a theme switch: its colours are the theme's). */
+    redraw() {
+      picture = null;
+      painting = null;
+      if (snapshot) schedule();
+    },
     /** @param {TreeMarks | null} m */
     mark(m) {
       marks = m;

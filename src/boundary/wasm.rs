@@ -690,6 +690,16 @@ pub fn check_tactic(
     Ok(tactic_of(tactic)?.name())
 }
 
+/// `seed` as the engine takes it (an integer in [0, 2^53 - 1]), or an error with `path`
+/// "seed" and the rule: lets a page refuse a bad seed attribute up front instead of
+/// replacing it with another.
+#[wasm_bindgen(js_name = checkSeed)]
+pub fn check_seed(
+    #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+) -> Result<f64, JsValue> {
+    Ok(seed_arg(&seed)? as f64)
+}
+
 /// Everything a page needs to know, from the engine itself: every tactic and SMCTS
 /// option (aliases, defaults, ranges, help), every field of an engagement and a study
 /// (ranges, units, help), the presets and the paper's cases. Forms built from it

@@ -330,6 +330,23 @@ mod tests {
     }
 
     #[test]
+    fn the_value_counts_the_points_already_won() {
+        // Goofspiel(3): 1 against 3 for the 3 leaves player 1 three behind, holding 2
+        // and 3 against 1 and 2 with the 2 and then the forced 1 to come. By hand, the
+        // point differences still to come are [[3, 1], [2, 3]] (rows: player 1's 2 or
+        // 3; columns: player 2's 1 or 2), no saddle point, worth (9 - 2) / (6 - 3) =
+        // 7/3: the position is worth -3 + 7/3 = -2/3 to player 1.
+        let mut m = goofspiel(3);
+        m.play(0, 2).unwrap();
+        assert_eq!(m.state().points, [0, 3]);
+        assert!(
+            (m.value().unwrap() - (-2.0 / 3.0)).abs() < 1e-12,
+            "{}",
+            m.value().unwrap()
+        );
+    }
+
+    #[test]
     fn the_value_follows_the_position_and_illegal_moves_are_refused() {
         let mut m = goofspiel(4);
         let v0 = m.value().unwrap();

@@ -157,3 +157,26 @@ test('keyboard only, a 390 px phone without sideways scrolling, and axe-core cle
   assert.deepEqual(violations, [], 'axe on the Goofspiel widget');
   s.assertClean();
 });
+
+test('a bad seed is refused by the core and named in the widget, not replaced by another', { timeout: 120_000 }, async () => {
+  const { s } = await openGame({ width: 1280, height: 900 });
+  const banner = await s.evaluate(async () => {
+    const w = document.createElement('smcts-dogfight');
+    w.setAttribute('mode', 'goofspiel');
+    w.setAttribute('seed', '2.5');
+    document.body.append(w);
+    await w.ready;
+    const root = w.shadowRoot;
+    const deadline = Date.now() + 20_000;
+    while (Date.now() < deadline) {
+      const b = root.querySelector('.banner.error');
+      if (b) return { text: b.textContent, cards: root.querySelectorAll('[data-testid="goofspiel-card"]').length };
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    return null;
+  });
+  assert.ok(banner, 'an error banner shows');
+  assert.match(banner.text, /seed/);
+  assert.match(banner.text, /integer/);
+  assert.equal(banner.cards, 0, 'no game starts with another seed');
+});

@@ -203,8 +203,13 @@ export class FakePool {
 export function stubCanvas({ clientWidth = 400, clientHeight = 240, width = 300, height = 150 } = {}) {
   const calls = [];
   const props = {};
+  /** Every string measured, in order (kept apart from `calls`: tests count them). */
+  const measured = [];
   const target = {
-    measureText: (s) => ({ width: String(s).length * 6 }),
+    measureText: (s) => {
+      measured.push(String(s));
+      return { width: String(s).length * 6 };
+    },
   };
   const ctx = new Proxy(target, {
     get(t, k) {
@@ -234,5 +239,5 @@ export function stubCanvas({ clientWidth = 400, clientHeight = 240, width = 300,
     getAttribute: (k) => attrs[k] ?? null,
   };
   const texts = () => calls.filter((c) => c[0] === 'fillText').map((c) => String(c[1]));
-  return { canvas, calls, texts, attrs, props };
+  return { canvas, calls, texts, attrs, props, measured };
 }

@@ -26,6 +26,14 @@ test('values, tricks and results in words', () => {
   assert.match(describeValue(0, true, false), /level with the computer/);
   assert.match(describeValue(0.25, false, false), /\+0\.25 wins per game/);
   assert.match(describeValue(-1, false, true), /the computer won/);
+  // The value counts the points already won: 5 behind now and +0.16 at the end means
+  // taking 5.16 more than the computer from the 10 points left.
+  const behind = describeValue(0.161, true, false, [0, 5], 10);
+  assert.match(behind, /You are 5 points behind now/);
+  assert.match(behind, /finish 0\.16 points ahead of the computer/);
+  assert.match(behind, /5\.16 points more than the computer from the 10 left/);
+  assert.match(describeValue(3, true, false, [4, 1], 6), /3 points ahead now.*as many points as the computer from the 6 left/);
+  assert.match(describeValue(-2, true, false, [0, 0], 15), /level now.*2 points fewer than the computer from the 15 left/);
   assert.equal(describeResult([9, 6]), 'You win, 9 to 6.');
   assert.equal(describeResult([3, 3]), 'A draw, 3 to 3.');
   assert.equal(describeTrick({ pointCard: 5, cards: [2, 4], winner: 2 }), 'Point card 5: you 2, computer 4: the computer takes 5.');

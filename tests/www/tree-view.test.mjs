@@ -122,12 +122,12 @@ test('shownOf: a merged node says how many workers had it', () => {
 });
 
 /** A document just big enough for the view: elements with attributes and children. */
-function fakeDocument() {
+function fakeDocument({ clientWidth = 600, clientHeight = 224 } = {}) {
   const made = [];
   const element = (tag) => {
     if (tag === 'canvas') {
-      const { canvas, texts } = stubCanvas({ clientWidth: 600, clientHeight: 224 });
-      Object.assign(canvas, { tagName: 'CANVAS', dataset: {}, addEventListener() {}, getBoundingClientRect: () => ({ left: 0, top: 0 }), texts });
+      const { canvas, texts, calls, measured } = stubCanvas({ clientWidth, clientHeight });
+      Object.assign(canvas, { tagName: 'CANVAS', dataset: {}, addEventListener() {}, getBoundingClientRect: () => ({ left: 0, top: 0 }), texts, calls, measured });
       made.push(canvas);
       return canvas;
     }
@@ -159,13 +159,95 @@ test('view: shows the totals in data-nodes / data-depth, draws once per frame, l
   assert.equal(view.element.dataset.nodes, String(big.treeNodes));
   assert.equal(view.element.dataset.depth, '2');
   frames.shift()(0);
-  const texts = view.canvas.texts();
+  assert.equal(frames.length, 0, 'a small tree is painted and shown in one frame');
+  assert.ok(view.canvas.calls.some((c) => c[0] === 'drawImage'), 'shown on the canvas');
+  const texts = paintedOn(doc, view).texts();
   assert.ok(texts.some((t) => t.startsWith('root')), texts.join(','));
   assert.ok(texts.some((t) => /^[LHR]\/[LHR]/.test(t)), texts.join(','));
   assert.match(view.canvas.getAttribute('aria-label'), /90 nodes, depth 2/);
   view.clear();
   assert.equal(view.element.hidden, true);
   assert.equal(view.element.dataset.nodes, '0');
+});
+
+/** The view's offscreen canvas, where the tree is painted before it is shown. */
+function paintedOn(doc, view) {
+  return doc.made.find((e) => e.tagName === 'CANVAS' && e !== view.canvas);
+}
+
+/** Runs animation frames until none is asked for; returns how many ran. */
+function flush(frames, most = 1000) {
+  let n = 0;
+  while (frames.length && n < most) {
+    frames.shift()(0);
+    n++;
+  }
+  return n;
+}
+
+/** A depth-5 tree of about 700 cells at 1400 px, values spread over the colour scale. */
+function bigSnapshot() {
+  const snap = fakeSnapshot({ depth: 5, rootVisits: 200000, weights: [9, 5, 3, 2, 1, 1, 1, 1, 1] });
+  snap.nodes.forEach((n, i) => { n.value = (i * 0.6180339887) % 1; });
+  return snap;
+}
+
+test('view: a tree of hundreds of cells sets each colour once and measures each glyph once', () => {
+  // A frame of the tree view is one task of the main thread: at 2,000 cells a colour
+  // parsed and a label measured per cell cost it tens of milliseconds (issue 14's
+  // 50 ms bound). Cells of one colour are filled together, labels are measured from
+  // cached glyph widths.
+  const doc = fakeDocument({ clientWidth: 1400, clientHeight: 224 });
+  const frames = [];
+  const view = createTreeView(/** @type {any} */ (doc), { player: 1, frame: (fn) => { frames.push(fn); return frames.length; }, cancelFrame() {}, now: () => 0 });
+  view.show(bigSnapshot(), {});
+  flush(frames);
+  const off = paintedOn(doc, view);
+  // Every cell is one fillRect, after the background's.
+  const cells = off.calls.filter((c) => c[0] === 'fillRect').length - 1;
+  assert.ok(cells > 500, `${cells} cells drawn`);
+  const fills = off.calls.filter((c) => c[0] === 'set:fillStyle');
+  const distinct = new Set(fills.map((c) => c[1])).size;
+  assert.ok(fills.length <= distinct + 4, `${fills.length} fill styles set for ${distinct} colours`);
+  assert.ok(off.measured.length <= 64, `${off.measured.length} strings measured for ${cells} cells`);
+  assert.ok(off.texts().length > 20, 'labels drawn');
+  // Painting again measures nothing new.
+  const before = off.measured.length;
+  view.redraw();
+  flush(frames);
+  assert.equal(off.measured.length, before);
+});
+
+test('view: a large tree is painted over several frames, shown whole, and finished before a newer one', () => {
+  // Each look at the clock says 10 ms have passed: a frame paints one chunk.
+  let t = 0;
+  const doc = fakeDocument({ clientWidth: 1400, clientHeight: 224 });
+  const frames = [];
+  const view = createTreeView(/** @type {any} */ (doc), { player: 1, frame: (fn) => { frames.push(fn); return frames.length; }, cancelFrame() {}, now: () => (t += 10) });
+  const first = bigSnapshot();
+  view.show(first, {});
+  const shown = () => view.canvas.calls.filter((c) => c[0] === 'drawImage').length;
+  frames.shift()(0);
+  assert.equal(frames.length, 1, 'the paint goes on in the next frame');
+  assert.equal(shown(), 0, 'nothing half painted is shown');
+  frames.shift()(0);
+  // A newer snapshot mid-paint waits for the picture being painted.
+  const second = bigSnapshot();
+  second.nodes[0].visits += 1;
+  view.show(second, {});
+  let n = 2;
+  while (frames.length && shown() === 0 && n < 1000) {
+    frames.shift()(0);
+    n++;
+  }
+  assert.equal(shown(), 1, 'the first picture is shown once done');
+  assert.ok(n > 3, `painted over ${n} frames`);
+  assert.match(view.canvas.getAttribute('aria-label'), /depth 5/);
+  const cellsFirst = view.cellAt(700, 20);
+  assert.equal(cellsFirst?.node, 0, 'the cells answer clicks as shown');
+  assert.ok(flush(frames) > 1, 'then the newer one is painted');
+  assert.equal(shown(), 2);
+  assert.equal(frames.length, 0, 'and nothing more is asked for');
 });
 
 test('node detail: the columns are those the policy fills; an untried action says so', async () => {

@@ -145,6 +145,8 @@ const BENCHMARKS: [Benchmark; 3] = [
 struct Run {
     game: String,
     label: String,
+    /// Its time budget in seconds (`None` for an iteration budget).
+    budget: Option<f64>,
     /// (iterations, seconds, NashConv, nodes) at each checkpoint.
     points: Vec<(f64, f64, f64, f64)>,
 }
@@ -203,8 +205,28 @@ fn read_run(file: &Path) -> CliResult<Run> {
     Ok(Run {
         game: v["game"].as_str().unwrap_or("?").to_string(),
         label: policy_label(&v["search"]),
+        budget: v["search"]["seconds"].as_f64(),
         points,
     })
+}
+
+/// Runs of one game with time budgets longer than the game's shortest (the 500 s runs
+/// beside the 50 s ones) say their budget: the same policy appears once per budget.
+fn label_budgets(runs: &mut [Run]) {
+    let mut shortest: BTreeMap<String, f64> = BTreeMap::new();
+    for r in runs.iter() {
+        if let Some(b) = r.budget {
+            let e = shortest.entry(r.game.clone()).or_insert(b);
+            *e = e.min(b);
+        }
+    }
+    for r in runs.iter_mut() {
+        if let (Some(b), Some(&min)) = (r.budget, shortest.get(&r.game))
+            && b > min
+        {
+            r.label = format!("{}, {} s", r.label, b);
+        }
+    }
 }
 
 fn fmt_int(v: f64) -> String {
@@ -515,6 +537,7 @@ fn write_report(a: &GameReportArgs) -> CliResult<String> {
         .iter()
         .map(|f| read_run(f))
         .collect::<CliResult<_>>()?;
+    label_budgets(&mut runs);
     runs.sort_by_key(|r| rank(&r.label));
     let matches: Vec<Match> = files(&a.dir, "tournament-")?
         .iter()

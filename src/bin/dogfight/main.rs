@@ -113,6 +113,14 @@ mod cli {
                 let _ = e.print();
                 return 0;
             }
+            Err(e)
+                if e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand =>
+            {
+                // A command named without its subcommand (`dogfight game`): what can
+                // follow it is the answer, on stderr since nothing was done.
+                let _ = e.print();
+                return 2;
+            }
             Err(e) => {
                 let _ = writeln!(std::io::stderr(), "error: {}", one_line(&e));
                 return 2;
