@@ -1264,6 +1264,76 @@ fn game_spec_of(v: &JsValue) -> Result<crate::games::GameSpec, JsValue> {
     string_of("spec", v)?.parse().map_err(js_err)
 }
 
+/// A game search's configuration from a tactic string, as `dogfight game` reads it
+/// (the games' defaults first), a time budget allowed: the wasm has a clock.
+fn game_search_config_of(v: &JsValue) -> Result<SearchConfig, JsValue> {
+    crate::games::searched::search_config_timed("tactic", &string_of("tactic", v)?).map_err(js_err)
+}
+
+/// What `gameSearch` gives.
+#[derive(Serialize, tsify::Tsify)]
+#[serde(rename_all = "camelCase")]
+struct GameSearchResult {
+    /// The canonical spec.
+    spec: String,
+    /// The search's canonical tactic, every option spelled out.
+    tactic: String,
+    /// Iterations run.
+    iterations: u64,
+    /// Tree nodes below the root.
+    nodes: u64,
+    /// Did the tree stop growing at its memory ceiling?
+    ceiling_reached: bool,
+    /// NashConv of the strategy the search leaves (its mean strategy at every tree
+    /// node, uniform off the tree), by exact best response.
+    nash_conv: f64,
+    /// NashConv / 2.
+    exploitability: f64,
+}
+
+/// Searches a game from its initial state with a search `tactic` string (as
+/// `GameMatch.search` reads it), seeded by `seed`, and measures the strategy it leaves
+/// exactly: `{ spec, tactic, iterations, nodes, ceilingReached, nashConv,
+/// exploitability }`, the numbers of `dogfight game exploitability SPEC --policy
+/// TACTIC`. The best response is bounded as `solveGame`.
+#[wasm_bindgen(js_name = gameSearch, unchecked_return_type = "GameSearchResult")]
+pub fn game_search(
+    #[wasm_bindgen(unchecked_param_type = "string")] spec: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "string")] tactic: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+) -> Result<JsValue, JsValue> {
+    struct Measure(SearchConfig, u64);
+    impl crate::games::GameVisitor for Measure {
+        type Output = crate::Result<(u64, u64, bool, crate::games::NashConv)>;
+        fn visit<G: crate::games::ExactGame>(self, game: &G) -> Self::Output {
+            use crate::games::searched::{game_search, search_nash_conv};
+            let mut search = game_search(game, &self.0, self.1)?;
+            search.complete(&JsClock)?;
+            let nc = search_nash_conv(&search)?;
+            Ok((
+                search.iterations(),
+                search.nodes_below_root(),
+                search.ceiling_reached(),
+                nc,
+            ))
+        }
+    }
+    let spec = game_spec_of(&spec)?;
+    let config = game_search_config_of(&tactic)?;
+    let seed = seed_arg(&seed)?;
+    let (iterations, nodes, ceiling_reached, nc) =
+        spec.visit(Measure(config, seed)).map_err(js_err)?;
+    to_js(&GameSearchResult {
+        spec: spec.to_string(),
+        tactic: crate::tactics::Tactic::Smcts(config).name(),
+        iterations,
+        nodes,
+        ceiling_reached,
+        nash_conv: nc.nash_conv,
+        exploitability: nc.exploitability(),
+    })
+}
+
 /// What `solveGame` gives.
 #[derive(Serialize, tsify::Tsify)]
 #[serde(rename_all = "camelCase")]
@@ -1422,19 +1492,21 @@ impl GameMatch {
         to_js(&self.inner.solution().map_err(js_err)?)
     }
 
-    /// Searches the current position for `player` (1 or 2) with an SMCTS `tactic`
-    /// (`"smcts:policy=rm,iterations=5000"`; a time budget reads `performance.now()`),
-    /// seeded by `seed`: `{ player, action, name, report }`, the report's action names
-    /// those of the position.
+    /// Searches the current position for `player` (1 or 2) with a search `tactic`
+    /// string read as `dogfight game` reads it, over the games' defaults (random
+    /// playouts to the end without discount, the mixed final move):
+    /// `"smcts:policy=rm,iterations=5000"`; a time budget (`time-ms=`) reads
+    /// `performance.now()`. Seeded by `seed`: `{ player, action, name, report }`, the
+    /// report's action names those of the position.
     #[wasm_bindgen(unchecked_return_type = "SessionSearch")]
     pub fn search(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] tactic: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<JsValue, JsValue> {
         let player = player_of(&player)?;
-        let config = search_config_of(tactic)?;
+        let config = game_search_config_of(&tactic)?;
         let seed = seed_arg(&seed)?;
         let r = self
             .inner

@@ -70,6 +70,24 @@ pub const GAME_SEARCH: SearchConfig = SearchConfig {
 /// time budget is set (game searches are measured by iterations, and the core reads
 /// no clock).
 pub fn search_config(field: &str, text: &str) -> Result<SearchConfig> {
+    let config = search_config_timed(field, text)?;
+    if config.budget.time_ms.is_some() {
+        return Err(Error::Inconsistent {
+            field: format!("{field}.time-ms"),
+            rule: "a game search's budget is iterations (set iterations=N)".into(),
+        });
+    }
+    Ok(config)
+}
+
+/// [`search_config`] where a time budget is allowed too: for callers that have a clock
+/// to pass the search (the browser's `GameMatch.search` and `gameSearch`), so that the
+/// same text means the same search there as in `dogfight game`.
+///
+/// # Errors
+///
+/// As [`search_config`], but for the time budget.
+pub fn search_config_timed(field: &str, text: &str) -> Result<SearchConfig> {
     let (name, options) = text.trim().split_once(':').unwrap_or((text.trim(), ""));
     let not_search = || {
         Error::parse(
@@ -85,14 +103,19 @@ pub fn search_config(field: &str, text: &str) -> Result<SearchConfig> {
         playout: preset.playout,
         ..GAME_SEARCH
     });
-    let Tactic::Smcts(config) = start.with_options(options).map_err(|e| e.within(field))? else {
+    let Tactic::Smcts(mut config) = start.with_options(options).map_err(|e| e.within(field))?
+    else {
         unreachable!("options keep a search tactic a search tactic")
     };
-    if config.budget.time_ms.is_some() {
-        return Err(Error::Inconsistent {
-            field: format!("{field}.time-ms"),
-            rule: "a game search's budget is iterations (set iterations=N)".into(),
-        });
+    // `time-ms=500` alone means 500 ms, not the default iterations or 500 ms, whichever
+    // comes first.
+    let names_iterations = options.split(',').any(|kv| {
+        kv.split('=')
+            .next()
+            .is_some_and(|k| k.trim().eq_ignore_ascii_case("iterations"))
+    });
+    if config.budget.time_ms.is_some() && !names_iterations {
+        config.budget.iterations = None;
     }
     Ok(config)
 }
@@ -342,5 +365,15 @@ mod tests {
             let e = search_config("policy", bad).unwrap_err().to_string();
             assert!(e.contains("policy"), "{bad}: {e}");
         }
+        // With a clock at hand a time budget is taken, over the same game defaults.
+        let c = search_config_timed("tactic", "smcts:policy=rm,time-ms=5").unwrap();
+        assert_eq!((c.budget.time_ms, c.budget.iterations), (Some(5.0), None));
+        assert_eq!((c.discount.gamma, c.final_move), (1.0, FinalMove::Mixed));
+        let c = search_config_timed("tactic", "smcts:time-ms=5,iterations=7").unwrap();
+        assert_eq!(
+            (c.budget.time_ms, c.budget.iterations),
+            (Some(5.0), Some(7))
+        );
+        assert!(search_config_timed("tactic", "smcts:ties=2").is_err());
     }
 }

@@ -20,6 +20,8 @@ import init, {
   explainOutcome,
   matrixPresets,
   solveGame,
+  gameSearch,
+  checkSeed,
   exploitability,
   GameMatch,
   type Decision,
@@ -98,6 +100,11 @@ export async function demo(): Promise<number> {
   const exact: number = gm.value();
   const mixed: number[] | undefined = gm.solution()?.row;
   const chosen: number = gm.search(2, "smcts:policy=rm,iterations=500", 1).action;
+  // @ts-expect-error: a game search takes a tactic string, read as `dogfight game` reads it
+  gm.search(2, { kind: "smcts" }, 1);
+  const searched: number = gameSearch("brps", "smcts:policy=rm,iterations=1000", 1).nashConv;
+  const ceiling: boolean = gameSearch("brps", "smcts", 1).ceilingReached;
+  const seed: number = checkSeed(3);
   const pos = gm.state().position;
   const up: number | null | undefined = pos?.game === "goofspiel" ? pos.pointCard : undefined;
   // @ts-expect-error: the state's points are numbers

@@ -121,6 +121,8 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['solveGame', (a) => wasm.solveGame(a[0]), ['goofspiel:cards=4']],
     ['exploitability', (a) => wasm.exploitability(a[0], a[1]), ['goofspiel:cards=4', 'uniform']],
     ['new GameMatch', (a) => new wasm.GameMatch(a[0]), ['goofspiel:cards=4']],
+    ['gameSearch', (a) => wasm.gameSearch(a[0], a[1], a[2]), ['goofspiel:cards=3', 'smcts:policy=rm,iterations=200', 2]],
+    ['checkSeed', (a) => wasm.checkSeed(a[0]), [7]],
     ['explainOutcome (win)', (a) => wasm.explainOutcome(a[0], a[1]), [frames, { outcome: 'win2', winSet: { dMax: 9 }, aircraft: { dt: 0.05 } }]],
   ];
   const methods = [

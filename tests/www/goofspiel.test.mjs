@@ -6,6 +6,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { GoofspielMatch, goofspielSpec, describeValue, describeResult, describeTrick, cardOf, signed, nashBars, DEFAULT_P2 } from '../../www/goofspiel.js';
@@ -122,4 +124,39 @@ test('wasm: a whole Goofspiel(5) match, the value after each turn that of the so
   assert.equal(v.value, v.state.points[0] - v.state.points[1], 'the last value is the result');
   assert.equal(new Set(v.state.tricks.map((t) => t.cards[1])).size, 5, 'every computer card once');
   g.destroy();
+});
+
+test('wasm: a game search in the browser is the CLI\'s: the game defaults (no discount, mixed final move), and gameSearch measures its strategy', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
+  const wasm = await import('../../www/pkg/smcts_dogfight.js');
+  await wasm.default({ module_or_path: readFileSync(`${pkgDir}smcts_dogfight_bg.wasm`) });
+  const m = new wasm.GameMatch('goofspiel:cards=4');
+  const r = m.search(2, 'smcts:policy=rm,iterations=300', 3);
+  m.free();
+  // The dogfight's defaults (discount 0.8 over 10 steps, the most visited move) are
+  // not Goofspiel's: the computer would play a pure, exploitable card.
+  assert.equal(r.report.finalMove, 'mixed');
+  assert.equal(r.report.iterations, 300);
+  const g = wasm.gameSearch('brps', 'smcts:policy=rm,iterations=20000', 1);
+  assert.match(g.tactic, /policy=rm/);
+  assert.match(g.tactic, /discount=1/);
+  assert.equal(g.iterations, 20000);
+  assert.ok(g.nodes >= 0 && g.nashConv >= 0 && g.nashConv < 0.1, JSON.stringify(g));
+  assert.equal(g.exploitability, g.nashConv / 2);
+  // Seeded: the same search twice is the same strategy.
+  assert.equal(wasm.gameSearch('brps', 'smcts:policy=rm,iterations=20000', 1).nashConv, g.nashConv);
+  assert.throws(() => wasm.gameSearch('brps', 'mg', 1), /tactic/);
+});
+
+// The native CLI that `cargo test --all-targets` (scripts/test.sh's first step) builds.
+const cli = path.join(process.env.CARGO_TARGET_DIR ?? fileURLToPath(new URL('../../target/', import.meta.url)), 'debug', 'dogfight');
+
+test('wasm: gameSearch gives the native CLI\'s NashConv bit for bit (same seed, same draws)', { skip: !hasPkg ? 'www/pkg not built' : !existsSync(cli) ? `${cli} not built (cargo build)` : false }, async () => {
+  const wasm = await import('../../www/pkg/smcts_dogfight.js');
+  await wasm.default({ module_or_path: readFileSync(`${pkgDir}smcts_dogfight_bg.wasm`) });
+  for (const [spec, tactic, seed] of [['brps', 'smcts:policy=rm,iterations=20000', 1], ['goofspiel:cards=4', 'smcts:policy=ucb1,ties=0.01,iterations=5000', 9]]) {
+    const native = JSON.parse(execFileSync(cli, ['game', 'exploitability', spec, '--policy', tactic, '--seed', String(seed), '--json'], { encoding: 'utf8' }));
+    const here = wasm.gameSearch(spec, tactic, seed);
+    assert.equal(here.nashConv, native.nash_conv, `${spec} ${tactic}`);
+    assert.equal(here.iterations, native.search.iterations);
+  }
 });
