@@ -2,28 +2,10 @@
 #![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
+mod common;
 
-use serde_json::Value;
+use common::{json, run};
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver, fly_sequence};
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_dogfight"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?} printed non-JSON {out:?}: {e}"))
-}
 
 #[test]
 fn fly_json_with_negative_numbers_matches_the_library() {

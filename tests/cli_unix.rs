@@ -3,19 +3,14 @@
 //! and `study` / `merge` / `results` check their inputs and outputs before long work.
 #![cfg(all(not(target_arch = "wasm32"), target_os = "linux"))]
 
+mod common;
+
 use std::io::Read;
 use std::process::{Command, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_dogfight");
+use common::run;
 
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(BIN).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+const BIN: &str = env!("CARGO_BIN_EXE_dogfight");
 
 /// Exit 2 with exactly one line on stderr that contains every one of `words`.
 fn refused(args: &[&str], words: &[&str]) -> String {

@@ -1,0 +1,27 @@
+//! What the CLI's test files share: running the `dogfight` binary.
+#![allow(dead_code)] // each test crate uses its own part of it
+
+use std::process::Command;
+
+use serde_json::Value;
+
+/// `dogfight ARGS`: the exit code, stdout and stderr (invalid UTF-8 replaced, so that a
+/// test can show what was printed whatever it was).
+pub fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_dogfight"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// `dogfight ARGS` that must succeed and print JSON: the JSON.
+pub fn json(args: &[&str]) -> Value {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?} printed non-JSON {out:?}: {e}"))
+}
