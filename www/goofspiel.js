@@ -67,7 +67,7 @@ export function describeValue(value, pointDifference, terminal, points, left) {
     const now = points[0] - points[1];
     const rest = value - now;
     const standing = `You are ${gapOf(now, 'ahead', 'behind', 'level')} now.`;
-    const share = `to take ${gapOf(rest, 'more than', 'fewer than', 'as many as').replace(/^as many as$/, 'as many points as')} the computer from the ${left} left`;
+    const share = `to take ${gapOf(rest, 'more than', 'fewer than', 'as many points as')} the computer from the ${left} left`;
     return `${standing} ${best}: ${share}.`;
   }
   return `With best play from here by both sides, you expect ${signed(value)} wins per game (a win counts +1, a loss −1).`;

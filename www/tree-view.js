@@ -259,10 +259,9 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
   let painting = null;
 
   /** @returns {Picture | null} */
-  const startPicture = (/** @type {TreeSnapshot} */ snap, /** @type {number} */ width, /** @type {number} */ height) => {
+  const startPicture = (/** @type {TreeSnapshot} */ snap, /** @type {number} */ width, /** @type {number} */ height, /** @type {typeof import('./canvas.js').FALLBACK_THEME & {font: string}} */ theme) => {
     const fit = fitCanvas(offscreen, { width, height });
     if (!fit) return null;
-    const theme = readTheme(canvas);
     fit.ctx.clearRect(0, 0, width, height);
     fit.ctx.fillStyle = theme.bg;
     fit.ctx.fillRect(0, 0, width, height);
@@ -284,12 +283,13 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     const fit = box ? (box.w > 0 && box.h > 0 ? fitCanvas(c, { width: box.w, height: box.h }) : null) : fitCanvas(c, { laidOut: true });
     if (!fit) return;
     const { ctx, width, height } = fit;
+    const theme = readTheme(canvas);
     const current = (/** @type {Picture | null} */ p) => p !== null && p.snapshot === snapshot && p.width === width && p.height === height;
     // The budget counts the layout too: a cold start (the first large tree, its code
     // not yet compiled) lays out in one frame and paints from the next.
     const t0 = clock();
     const fresh = !painting && !current(picture);
-    if (fresh) painting = startPicture(snapshot, width, height);
+    if (fresh) painting = startPicture(snapshot, width, height, theme);
     if (painting) {
       let done = false;
       // At least one chunk a frame, but for a frame that already spent its budget on
@@ -307,7 +307,6 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
       if (!current(picture)) schedule();
     }
     if (!picture || picture.width !== width || picture.height !== height) return;
-    const theme = readTheme(canvas);
     ctx.save?.();
     ctx.setTransform?.(1, 0, 0, 1, 0, 0);
     ctx.drawImage?.(offscreen, 0, 0);

@@ -90,9 +90,15 @@ test('a turn asks the search with the history so far, plays both cards and keeps
 const pkgDir = fileURLToPath(new URL('../../www/pkg/', import.meta.url));
 const hasPkg = existsSync(`${pkgDir}smcts_dogfight.js`) && existsSync(`${pkgDir}smcts_dogfight_bg.wasm`);
 
-test('wasm: a whole Goofspiel(5) match, the value after each turn that of the solved position', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
+/** The web build of the wasm, initialised from its file. */
+async function loadWasm() {
   const wasm = await import('../../www/pkg/smcts_dogfight.js');
   await wasm.default({ module_or_path: readFileSync(`${pkgDir}smcts_dogfight_bg.wasm`) });
+  return wasm;
+}
+
+test('wasm: a whole Goofspiel(5) match, the value after each turn that of the solved position', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
+  const wasm = await loadWasm();
   // The search as the worker runs it: the match replayed, then searched for player 2.
   const search = async ({ spec, history, tactic, seed }) => {
     const m = new wasm.GameMatch(spec);
@@ -127,8 +133,7 @@ test('wasm: a whole Goofspiel(5) match, the value after each turn that of the so
 });
 
 test('wasm: a game search in the browser is the CLI\'s: the game defaults (no discount, mixed final move), and gameSearch measures its strategy', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
-  const wasm = await import('../../www/pkg/smcts_dogfight.js');
-  await wasm.default({ module_or_path: readFileSync(`${pkgDir}smcts_dogfight_bg.wasm`) });
+  const wasm = await loadWasm();
   const m = new wasm.GameMatch('goofspiel:cards=4');
   const r = m.search(2, 'smcts:policy=rm,iterations=300', 3);
   m.free();
@@ -151,8 +156,7 @@ test('wasm: a game search in the browser is the CLI\'s: the game defaults (no di
 const cli = path.join(process.env.CARGO_TARGET_DIR ?? fileURLToPath(new URL('../../target/', import.meta.url)), 'debug', 'dogfight');
 
 test('wasm: gameSearch gives the native CLI\'s NashConv bit for bit (same seed, same draws)', { skip: !hasPkg ? 'www/pkg not built' : !existsSync(cli) ? `${cli} not built (cargo build)` : false }, async () => {
-  const wasm = await import('../../www/pkg/smcts_dogfight.js');
-  await wasm.default({ module_or_path: readFileSync(`${pkgDir}smcts_dogfight_bg.wasm`) });
+  const wasm = await loadWasm();
   for (const [spec, tactic, seed] of [['brps', 'smcts:policy=rm,iterations=20000', 1], ['goofspiel:cards=4', 'smcts:policy=ucb1,ties=0.01,iterations=5000', 9]]) {
     const native = JSON.parse(execFileSync(cli, ['game', 'exploitability', spec, '--policy', tactic, '--seed', String(seed), '--json'], { encoding: 'utf8' }));
     const here = wasm.gameSearch(spec, tactic, seed);
