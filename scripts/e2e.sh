@@ -18,6 +18,9 @@ cd "$(dirname "$0")/.."
 PLAYWRIGHT_VERSION=1.66.0
 # axe-core checks the pages' accessibility (tests/e2e/look.test.mjs injects axe.min.js).
 AXE_VERSION=4.14.1
+# puppeteer-core drives Debian's firefox-esr over WebDriver BiDi (tests/e2e/firefox.mjs);
+# 24.x is the last line that runs on Node 20. It downloads no browser by itself.
+PUPPETEER_VERSION=24.43.1
 TOOLS=target/e2e-tools
 TIME_BOUND=${E2E_TIME_BOUND:-900}
 
@@ -34,17 +37,24 @@ if [ ! -x /usr/bin/chromium ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
 fi
+if [ ! -x /usr/bin/firefox-esr ]; then
+  step "installing Debian's firefox-esr"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq firefox-esr
+fi
+echo "firefox: $(/usr/bin/firefox-esr --version 2>/dev/null | head -1)"
 # The Debian wrapper script prints a harmless shell warning on some machines; keep the version line.
 echo "chromium: $(/usr/bin/chromium --version 2>/dev/null | grep -i chromium | head -1)"
 
 installed() { node -p "require('./$TOOLS/node_modules/$1/package.json').version" 2>/dev/null || true; }
-# Both in one npm command: installing one alone would prune the other from $TOOLS.
-if [ "$(installed playwright-core)" != "$PLAYWRIGHT_VERSION" ] || [ "$(installed axe-core)" != "$AXE_VERSION" ]; then
-  step "installing playwright-core $PLAYWRIGHT_VERSION and axe-core $AXE_VERSION into $TOOLS"
-  PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$TOOLS" \
-    "playwright-core@$PLAYWRIGHT_VERSION" "axe-core@$AXE_VERSION"
+# All in one npm command: installing one alone would prune the others from $TOOLS.
+if [ "$(installed playwright-core)" != "$PLAYWRIGHT_VERSION" ] || [ "$(installed axe-core)" != "$AXE_VERSION" ] \
+  || [ "$(installed puppeteer-core)" != "$PUPPETEER_VERSION" ]; then
+  step "installing playwright-core $PLAYWRIGHT_VERSION, puppeteer-core $PUPPETEER_VERSION and axe-core $AXE_VERSION into $TOOLS"
+  PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 PUPPETEER_SKIP_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$TOOLS" \
+    "playwright-core@$PLAYWRIGHT_VERSION" "puppeteer-core@$PUPPETEER_VERSION" "axe-core@$AXE_VERSION"
 fi
-echo "playwright-core: $PLAYWRIGHT_VERSION, axe-core: $AXE_VERSION"
+echo "playwright-core: $PLAYWRIGHT_VERSION, puppeteer-core: $PUPPETEER_VERSION, axe-core: $AXE_VERSION"
 
 # The wasm web package in www/pkg (tools.sh installs wasm-pack and wasm-bindgen when
 # missing and rebuilds only when a source is newer).

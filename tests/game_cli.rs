@@ -295,8 +295,53 @@ fn report_names_the_longer_time_budget_of_a_policy_run_twice() {
     let (code, _, err) = report(&dir, &out, &[]);
     assert_eq!(code, 0, "{err}");
     let md = std::fs::read_to_string(&out).unwrap();
-    assert!(md.contains("| RM (explore 0.02) | "), "{md}");
-    assert!(md.contains("| RM (explore 0.02), 0.1 s | "), "{md}");
+    assert!(md.contains("| RM+ (explore 0.02) | "), "{md}");
+    assert!(md.contains("| RM+ (explore 0.02), 0.1 s | "), "{md}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn report_sets_no_verdict_between_a_published_algorithm_and_a_variant_of_it() {
+    // The engine's `rm` is RM+ and its `exp3` is EXP3-VR: beside GTLibrary's RM figure
+    // they are named as what they are, and not judged against it.
+    let dir = std::env::temp_dir().join(format!("dogfight-game-variants-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for policy in ["rm", "exp3"] {
+        let spec = "oshi-zumo:coins=10,size=3,min-bid=1,utility=wtl";
+        let tactic = format!("smcts:policy={policy}");
+        let args = [
+            "game",
+            "converge",
+            spec,
+            "--policy",
+            &tactic,
+            "--iterations",
+            "64",
+            "--json",
+        ];
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        std::fs::write(dir.join(format!("converge-oz-{policy}.json")), out).unwrap();
+    }
+    let out = dir.join("benchmarks.md");
+    let (code, _, err) = report(&dir, &out, &[]);
+    assert_eq!(code, 0, "{err}");
+    let md = std::fs::read_to_string(&out).unwrap();
+    assert!(md.contains("| EXP3-VR (gamma 0.007) | "), "{md}");
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| Bošanský et al. 2016 (GTLibrary), RM |"))
+        .unwrap_or_else(|| panic!("no GTLibrary RM row in\n{md}"));
+    assert!(row.contains("RM+ (explore 0.02): "), "{row}");
+    assert!(
+        row.contains("(RM+, not the published RM: no verdict)"),
+        "{row}"
+    );
+    assert!(
+        !row.contains("at or below") && !row.contains("(above)"),
+        "{row}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -354,13 +399,13 @@ fn report_writes_the_tables_and_figures_of_the_runs() {
         "a note",
         "### biased RPS",
         "| UCB1 c = 0.2, ties 0.01 | ",
-        "| RM (explore 0.02) | ",
+        "| RM+ (explore 0.02) | ",
         "| 2,000 |",
         "figures/benchmarks_brps_iterations.svg",
         "Lisý et al. 2013, UCT, ties 0.01 | 0.05 at 1e5 iterations | UCB1 c = 0.2, ties 0.01: ",
         "short of the published 100,000 iterations",
         "### `goofspiel:cards=4,order=descending,returns=wl`",
-        "| RM (explore 0.02) | UCB1 c = 0.2 | 4 | 50 |",
+        "| RM+ (explore 0.02) | UCB1 c = 0.2 | 4 | 50 |",
     ] {
         assert!(md.contains(needle), "no {needle:?} in\n{md}");
     }

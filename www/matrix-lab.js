@@ -17,8 +17,8 @@ import { drawSimplex, strategyGap } from './simplex.js';
 /** The policies compared, in the order of the simplexes. `color` names a theme colour. */
 export const LAB_POLICIES = Object.freeze([
   Object.freeze({ value: 'ucb1', label: 'UCB1 (DUCT)', color: 'blue' }),
-  Object.freeze({ value: 'rm', label: 'Regret matching', color: 'accent' }),
-  Object.freeze({ value: 'exp3', label: 'EXP3', color: 'red' }),
+  Object.freeze({ value: 'rm', label: 'RM+', color: 'accent' }),
+  Object.freeze({ value: 'exp3', label: 'EXP3-VR', color: 'red' }),
 ]);
 
 /** Iterations of each search; enough for regret matching to settle on small games. */

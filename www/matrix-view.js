@@ -34,8 +34,8 @@ export const LOG_FLOOR = 1e-6;
  * matching first: it is the one that provably converges to a Nash equilibrium).
  */
 export const MATRIX_POLICIES = Object.freeze([
-  Object.freeze({ value: 'rm', label: 'Regret matching (RM)', short: 'RM' }),
-  Object.freeze({ value: 'exp3', label: 'Exp3', short: 'Exp3' }),
+  Object.freeze({ value: 'rm', label: 'Regret matching plus (RM+)', short: 'RM+' }),
+  Object.freeze({ value: 'exp3', label: 'Variance-reduced EXP3 (EXP3-VR)', short: 'EXP3-VR' }),
   Object.freeze({ value: 'ucb1', label: 'UCB1 (DUCT)', short: 'UCB1' }),
   Object.freeze({ value: 'thompson', label: 'Thompson sampling', short: 'Thompson' }),
   Object.freeze({ value: 'ucb1-tuned', label: 'UCB1-Tuned', short: 'UCB1-Tuned' }),

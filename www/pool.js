@@ -92,7 +92,7 @@ export const POOL_DEFAULTS = Object.freeze({
  */
 /**
  * One worker's place in the pool (a dead worker is replaced in its slot).
- * @typedef {{ index: number, worker: Worker | null, ready: boolean, task: Task | null, heard: number, pinged: boolean }} Slot
+ * @typedef {{ index: number, worker: Worker | null, ready: boolean, task: Task | null, heard: number, pinged: boolean, spoke?: boolean }} Slot
  */
 
 export class Pool extends EventTarget {
@@ -246,29 +246,43 @@ export class Pool extends EventTarget {
    * origin than the page: a widget loaded from a CDN; or the page's origin opaque: a
    * sandboxed iframe without allow-same-origin, where Chromium also refuses module
    * workers from blobs), a classic worker from a same-origin blob that imports
-   * worker.js (the files then need CORS). Messages that arrive before worker.js has
-   * loaded are kept and handed to it. */
-  #newWorker(slot) {
+   * worker.js (the files then need CORS). Chromium refuses at once (`new Worker`
+   * throws); Firefox creates the worker and reports the refusal later as an error
+   * event, which `#spawn` answers by calling this again with `blob` set. Messages that
+   * arrive before worker.js has loaded are kept and handed to it. */
+  #newWorker(slot, blob = false) {
     const name = `dogfight-${slot.index}`;
-    try {
-      return new Worker(this.workerUrl, { type: 'module', name });
-    } catch (err) {
-      if (err?.name !== 'SecurityError') throw err;
-      const href = new URL(this.workerUrl, globalThis.location?.href).href;
-      const boot = new Blob([
-        'const early = []; self.onmessage = (e) => early.push(e);\n'
-        + `import(${JSON.stringify(href)}).then(() => { for (const e of early) self.onmessage(e); });\n`,
-      ], { type: 'text/javascript' });
-      return new Worker(URL.createObjectURL(boot), { name });
+    if (!blob) {
+      try {
+        return { worker: new Worker(this.workerUrl, { type: 'module', name }), blob: false };
+      } catch (err) {
+        if (err?.name !== 'SecurityError') throw err;
+      }
     }
+    const href = new URL(this.workerUrl, globalThis.location?.href).href;
+    const boot = new Blob([
+      'const early = []; self.onmessage = (e) => early.push(e);\n'
+      + `import(${JSON.stringify(href)}).then(() => { for (const e of early) self.onmessage(e); });\n`,
+    ], { type: 'text/javascript' });
+    return { worker: new Worker(URL.createObjectURL(boot), { name }), blob: true };
+  }
+
+  /** True when the worker script is on another origin than the page: the one case in
+   * which a module worker that fails before its first message was refused rather
+   * than broken, and a blob worker may succeed. */
+  #crossOrigin() {
+    const here = globalThis.location?.href;
+    if (!here) return false;
+    return new URL(this.workerUrl, here).origin !== new URL(here).origin;
   }
 
   #spawn(slot) {
-    const worker = this.#newWorker(slot);
+    const { worker, blob } = this.#newWorker(slot, this.blobWorkers === true);
     slot.worker = worker;
     slot.ready = false;
     slot.heard = performance.now();
     slot.pinged = false;
+    slot.spoke = false;
     return new Promise((resolve, reject) => {
       const id = this.nextId++;
       slot.initId = id;
@@ -278,7 +292,16 @@ export class Pool extends EventTarget {
         // Handled here: replacing the worker is the answer, not a console error.
         ev.preventDefault();
         if (slot.worker !== worker) return;
-        this.#died(slot, ev.message ?? 'error');
+        // A module worker refused after the fact (Firefox, worker.js cross-origin):
+        // every slot starts from a blob from now on, and this refusal is no failure.
+        if (!blob && !slot.ready && !slot.spoke && this.#crossOrigin()) {
+          this.blobWorkers = true;
+          worker.terminate();
+          slot.worker = null;
+          this.#spawn(slot).then(resolve, reject);
+          return;
+        }
+        this.#died(slot, ev.message || 'error');
       };
       worker.onmessageerror = () => {
         if (slot.worker === worker) this.#died(slot, 'message error');
@@ -290,6 +313,7 @@ export class Pool extends EventTarget {
 
   #message(slot, worker, msg, resolveReady) {
     if (slot.worker !== worker) return; // a reply from a worker already replaced
+    slot.spoke = true;
     slot.heard = performance.now();
     slot.pinged = false;
     if (msg.type === 'ready' && msg.id === slot.initId) {

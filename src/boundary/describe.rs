@@ -423,13 +423,14 @@ fn policy_label(p: &SelectionPolicy) -> (&'static str, &'static str) {
             "UCB1-Tuned",
             "UCB1 with the bonus scaled by each action's observed variance.",
         ),
+        // This project's variants, named as such: neither is the published algorithm.
         SelectionPolicy::Exp3 { .. } => (
-            "EXP3",
-            "Samples from exponential weights of importance-weighted rewards.",
+            "EXP3-VR",
+            "This project's variance-reduced EXP3: exponential weights of importance-weighted rewards, each action with a running-mean baseline.",
         ),
         SelectionPolicy::RegretMatching { .. } => (
-            "Regret matching",
-            "Samples in proportion to positive regrets; its average strategy converges to a Nash equilibrium.",
+            "RM+",
+            "This project's regret matching plus: samples in proportion to positive, baseline-corrected regrets; its t-weighted average strategy converges to a Nash equilibrium.",
         ),
     }
 }

@@ -16,6 +16,7 @@ class FakeWorker {
   constructor(url, opts) {
     this.url = String(url);
     this.name = opts?.name;
+    this.type = opts?.type ?? 'classic';
     this.terminated = false;
     this.deaf = false;
     this.received = [];
@@ -46,7 +47,10 @@ class FakeWorker {
     setTimeout(() => {
       if (this.terminated || this.deaf) return;
       if (msg.type === 'init') {
-        if (b.failStart) this.onerror?.({ message: 'no script', preventDefault() {} });
+        // Firefox's way with a module worker from another origin: created, then an
+        // error event, never a word from the script.
+        if (b.refuseModuleFrom && this.type === 'module' && this.url.startsWith(b.refuseModuleFrom)) this.onerror?.({ message: '', preventDefault() {} });
+        else if (b.failStart) this.onerror?.({ message: 'no script', preventDefault() {} });
         else this.send({ type: 'ready', id: msg.id, version: 'fake' });
       } else if (msg.type === 'ping') {
         this.send({ type: 'pong', id: msg.id });
@@ -189,6 +193,49 @@ test('workers that cannot start make the pool fail clearly, not respawn forever'
   assert.ok(FakeWorker.all.length <= 4, `spawned ${FakeWorker.all.length} workers`);
   await assert.rejects(pool.study({ games: 2 }), /cannot start/);
   pool.destroy();
+});
+
+test('a cross-origin module worker refused after it was created (Firefox) is started again from a blob, once for the pool', async () => {
+  fresh({ refuseModuleFrom: 'http://127.0.0.2:9/' });
+  const had = globalThis.location;
+  let pool;
+  globalThis.location = /** @type {any} */ ({ href: 'http://127.0.0.1:8/page.html' });
+  try {
+    pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.2:9/www/worker.js' });
+    await within(pool.ready, 2000, 'the pool starts');
+    assert.equal(pool.alive(), 3);
+    assert.equal(pool.replaced, 0, 'a refusal is no death');
+    const modules = FakeWorker.all.filter((w) => w.type === 'module');
+    const blobs = FakeWorker.all.filter((w) => w.type === 'classic');
+    assert.ok(modules.length >= 1 && modules.length <= 3, `module workers tried: ${modules.length}`);
+    assert.ok(modules.every((w) => w.terminated), 'each refused module worker was terminated');
+    assert.equal(blobs.length, 3, 'one blob worker per slot');
+    assert.ok(blobs.every((w) => w.url.startsWith('blob:')), blobs.map((w) => w.url).join(', '));
+    const results = await pool.study({ games: 6 });
+    assert.deepEqual(indices(results), range(6));
+    // A slot replaced later starts from a blob straight away.
+    pool.kill(0);
+    await until(() => pool.alive() === 3, 2000, 'the killed worker is replaced');
+    assert.equal(FakeWorker.all.at(-1).type, 'classic');
+  } finally {
+    pool?.destroy();
+    globalThis.location = had;
+  }
+});
+
+test('a same-origin worker that fails to start is not retried from a blob', async () => {
+  fresh({ failStart: true });
+  const had = globalThis.location;
+  let pool;
+  globalThis.location = /** @type {any} */ ({ href: 'http://127.0.0.1:8/page.html' });
+  try {
+    pool = new Pool({ wasm: fakeWasm, size: 1, workerUrl: 'http://127.0.0.1:8/www/worker.js' });
+    await assert.rejects(pool.ready, /failed to start/);
+    assert.ok(FakeWorker.all.every((w) => w.type === 'module'), 'no blob worker');
+  } finally {
+    pool?.destroy();
+    globalThis.location = had;
+  }
 });
 
 test('cancelling a group rejects its tasks with Cancelled and leaves other groups alone', async () => {

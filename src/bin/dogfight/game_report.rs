@@ -185,8 +185,11 @@ fn policy_label(search: &Value) -> String {
     match p["kind"].as_str().unwrap_or("?") {
         "ucb1" if num("ties") > 0.0 => format!("UCB1 c = {}, ties {}", num("c"), num("ties")),
         "ucb1" => format!("UCB1 c = {}", num("c")),
-        "rm" => format!("RM (explore {})", num("gamma")),
-        "exp3" => format!("EXP3 (gamma {})", num("gamma")),
+        // Neither is the published algorithm of its family (docs/games.md): RM+ clips
+        // baseline-corrected regrets at zero and weights its average by t; EXP3-VR
+        // gives every action a running-mean baseline and averages visit counts.
+        "rm" => format!("RM+ (explore {})", num("gamma")),
+        "exp3" => format!("EXP3-VR (gamma {})", num("gamma")),
         other => other.to_string(),
     }
 }
@@ -351,6 +354,14 @@ fn beside(r: &Reference, runs: &[&Run]) -> String {
             label.starts_with(r.policy)
         }
     };
+    // A variant of the published algorithm is shown beside it, but judged against it
+    // by no verdict: the figures measure two algorithms.
+    let judge = |label: &str, here: f64| match variant_of(label) {
+        Some(v) if !label.starts_with(&format!("{} ", r.policy)) => {
+            format!(" ({v}, not the published {}: no verdict)", r.policy)
+        }
+        _ => verdict(here, r.nash_conv).to_string(),
+    };
     let mut parts = Vec::new();
     for run in runs.iter().filter(|run| family(&run.label)) {
         let x_of = |p: &(f64, f64, f64, f64)| if r.axis == Axis::Iterations { p.0 } else { p.1 };
@@ -362,7 +373,7 @@ fn beside(r: &Reference, runs: &[&Run]) -> String {
                 p.2,
                 fmt_int(p.0),
                 p.1,
-                verdict(p.2, r.nash_conv)
+                judge(&run.label, p.2)
             ),
             (None, Some(p)) => format!(
                 "{}: {:.4} after {} iterations ({:.1} s), short of the published {}{}",
@@ -375,7 +386,7 @@ fn beside(r: &Reference, runs: &[&Run]) -> String {
                 } else {
                     format!("{} s", r.x)
                 },
-                verdict(p.2, r.nash_conv)
+                judge(&run.label, p.2)
             ),
             (None, None) => continue,
         };
@@ -386,6 +397,13 @@ fn beside(r: &Reference, runs: &[&Run]) -> String {
     } else {
         parts.join("; ")
     }
+}
+
+/// This project's variant a label names, when it is one (`RM+`, `EXP3-VR`).
+fn variant_of(label: &str) -> Option<&'static str> {
+    ["RM+", "EXP3-VR"]
+        .into_iter()
+        .find(|v| label.starts_with(v))
 }
 
 fn verdict(here: f64, published: f64) -> &'static str {
