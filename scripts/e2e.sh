@@ -19,8 +19,9 @@ PLAYWRIGHT_VERSION=1.66.0
 # axe-core checks the pages' accessibility (tests/e2e/look.test.mjs injects axe.min.js).
 AXE_VERSION=4.14.1
 # puppeteer-core drives Debian's firefox-esr over WebDriver BiDi (tests/e2e/firefox.mjs);
-# 24.x is the last line that runs on Node 20. It downloads no browser by itself.
-PUPPETEER_VERSION=24.43.1
+# 24.x is the last line that runs on Node 20, and later 24.x releases set the screen
+# orientation with a BiDi command Firefox 140 ESR lacks. It downloads no browser by itself.
+PUPPETEER_VERSION=24.20.0
 TOOLS=target/e2e-tools
 TIME_BOUND=${E2E_TIME_BOUND:-900}
 

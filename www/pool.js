@@ -242,17 +242,19 @@ export class Pool extends EventTarget {
     }
   }
 
-  /** A module worker from `workerUrl`, or, where that is refused (worker.js on another
-   * origin than the page: a widget loaded from a CDN; or the page's origin opaque: a
+  /** A module worker from `workerUrl`, or a classic worker from a same-origin blob
+   * that imports worker.js (the files then need CORS) where a module worker would be
+   * refused: worker.js on another origin than the page (a widget hot-linked from a
+   * CDN; no browser runs a cross-origin worker script), or the page's origin opaque (a
    * sandboxed iframe without allow-same-origin, where Chromium also refuses module
-   * workers from blobs), a classic worker from a same-origin blob that imports
-   * worker.js (the files then need CORS). Chromium refuses at once (`new Worker`
-   * throws); Firefox creates the worker and reports the refusal later as an error
-   * event, which `#spawn` answers by calling this again with `blob` set. Messages that
-   * arrive before worker.js has loaded are kept and handed to it. */
+   * workers from blobs). Both are known before trying, so neither browser logs a
+   * refusal. Anything else that refuses a module worker is caught when it happens:
+   * Chromium throws at once, Firefox reports it later as an error event, which
+   * `#spawn` answers by calling this again with `blob` set. Messages that arrive
+   * before worker.js has loaded are kept and handed to it. */
   #newWorker(slot, blob = false) {
     const name = `dogfight-${slot.index}`;
-    if (!blob) {
+    if (!blob && !this.#foreignScript()) {
       try {
         return { worker: new Worker(this.workerUrl, { type: 'module', name }), blob: false };
       } catch (err) {
@@ -264,16 +266,18 @@ export class Pool extends EventTarget {
       'const early = []; self.onmessage = (e) => early.push(e);\n'
       + `import(${JSON.stringify(href)}).then(() => { for (const e of early) self.onmessage(e); });\n`,
     ], { type: 'text/javascript' });
+    /** Whether this pool starts its workers from blobs (for the status and tests). */
+    this.blobWorkers = true;
     return { worker: new Worker(URL.createObjectURL(boot), { name }), blob: true };
   }
 
-  /** True when the worker script is on another origin than the page: the one case in
-   * which a module worker that fails before its first message was refused rather
-   * than broken, and a blob worker may succeed. */
-  #crossOrigin() {
+  /** True when the worker script's origin is not the page's (`self.origin`, which is
+   * "null" in an opaque origin): a module worker from it would be refused. */
+  #foreignScript() {
     const here = globalThis.location?.href;
-    if (!here) return false;
-    return new URL(this.workerUrl, here).origin !== new URL(here).origin;
+    const origin = globalThis.origin;
+    if (!here || typeof origin !== 'string') return false;
+    return new URL(this.workerUrl, here).origin !== origin;
   }
 
   #spawn(slot) {
@@ -292,9 +296,10 @@ export class Pool extends EventTarget {
         // Handled here: replacing the worker is the answer, not a console error.
         ev.preventDefault();
         if (slot.worker !== worker) return;
-        // A module worker refused after the fact (Firefox, worker.js cross-origin):
-        // every slot starts from a blob from now on, and this refusal is no failure.
-        if (!blob && !slot.ready && !slot.spoke && this.#crossOrigin()) {
+        // A module worker that fails before its first word was refused after the
+        // fact (Firefox's way): every slot starts from a blob from now on, and this
+        // refusal is no failure. A blob worker that fails too is a real failure.
+        if (!blob && !slot.ready && !slot.spoke) {
           this.blobWorkers = true;
           worker.terminate();
           slot.worker = null;

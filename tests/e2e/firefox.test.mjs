@@ -84,8 +84,8 @@ test('a widget hot-linked from another origin starts its workers in Firefox and 
   assert.equal(pool.replaced, 0, `no worker died: ${JSON.stringify(pool)}`);
   const fromWidget = s.requests.filter((u) => u.startsWith(widget)).map((u) => new URL(u).pathname);
   assert.ok(fromWidget.includes('/worker.js'), `the workers' module came from the widget's origin: ${fromWidget.join(', ')}`);
-  // Firefox logs each refused module worker as a security error before the pool
-  // turns to blobs: that refusal is the case under test, anything else is a problem.
-  s.assertClean({ allowConsole: [/may not load data from .*worker\.js/] });
+  assert.equal(pool.blob, true, 'the workers were started from blobs');
+  // Not even a refused module worker is logged: the pool knew before trying.
+  s.assertClean();
   await s.screenshot('firefox-cross-origin-widget');
 });

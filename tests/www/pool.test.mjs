@@ -195,47 +195,73 @@ test('workers that cannot start make the pool fail clearly, not respawn forever'
   pool.destroy();
 });
 
-test('a cross-origin module worker refused after it was created (Firefox) is started again from a blob, once for the pool', async () => {
-  fresh({ refuseModuleFrom: 'http://127.0.0.2:9/' });
-  const had = globalThis.location;
-  let pool;
-  globalThis.location = /** @type {any} */ ({ href: 'http://127.0.0.1:8/page.html' });
+/** Runs `fn` with the page at `href` (its origin as `self.origin` says it). */
+async function atPage(href, fn) {
+  const had = { location: globalThis.location, origin: Object.getOwnPropertyDescriptor(globalThis, 'origin') };
+  globalThis.location = /** @type {any} */ ({ href });
+  Object.defineProperty(globalThis, 'origin', { value: new URL(href).origin, configurable: true, writable: true });
   try {
-    pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.2:9/www/worker.js' });
-    await within(pool.ready, 2000, 'the pool starts');
-    assert.equal(pool.alive(), 3);
-    assert.equal(pool.replaced, 0, 'a refusal is no death');
-    const modules = FakeWorker.all.filter((w) => w.type === 'module');
-    const blobs = FakeWorker.all.filter((w) => w.type === 'classic');
-    assert.ok(modules.length >= 1 && modules.length <= 3, `module workers tried: ${modules.length}`);
-    assert.ok(modules.every((w) => w.terminated), 'each refused module worker was terminated');
-    assert.equal(blobs.length, 3, 'one blob worker per slot');
-    assert.ok(blobs.every((w) => w.url.startsWith('blob:')), blobs.map((w) => w.url).join(', '));
-    const results = await pool.study({ games: 6 });
-    assert.deepEqual(indices(results), range(6));
-    // A slot replaced later starts from a blob straight away.
-    pool.kill(0);
-    await until(() => pool.alive() === 3, 2000, 'the killed worker is replaced');
-    assert.equal(FakeWorker.all.at(-1).type, 'classic');
+    return await fn();
   } finally {
-    pool?.destroy();
-    globalThis.location = had;
+    globalThis.location = had.location;
+    if (had.origin) Object.defineProperty(globalThis, 'origin', had.origin);
+    else delete globalThis.origin;
   }
+}
+
+test('a worker script on another origin (a hot-linked widget) is started from blobs without trying a module worker', async () => {
+  fresh({ refuseModuleFrom: 'http://127.0.0.2:9/' });
+  await atPage('http://127.0.0.1:8/page.html', async () => {
+    const pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.2:9/www/worker.js' });
+    try {
+      await within(pool.ready, 2000, 'the pool starts');
+      assert.equal(pool.alive(), 3);
+      assert.equal(pool.replaced, 0);
+      assert.deepEqual(FakeWorker.all.map((w) => w.type), ['classic', 'classic', 'classic'], 'no module worker was refused');
+      assert.ok(FakeWorker.all.every((w) => w.url.startsWith('blob:')));
+      assert.deepEqual(indices(await pool.study({ games: 6 })), range(6));
+    } finally {
+      pool.destroy();
+    }
+  });
 });
 
-test('a same-origin worker that fails to start is not retried from a blob', async () => {
+test('a module worker refused after it was created (Firefox\'s error event) is started again from a blob, and so is every later one', async () => {
+  // The page thinks the script is its own, the browser refuses it all the same.
+  fresh({ refuseModuleFrom: 'http://127.0.0.1:8/' });
+  await atPage('http://127.0.0.1:8/page.html', async () => {
+    const pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.1:8/www/worker.js' });
+    try {
+      await within(pool.ready, 2000, 'the pool starts');
+      assert.equal(pool.alive(), 3);
+      assert.equal(pool.replaced, 0, 'a refusal is no death');
+      const modules = FakeWorker.all.filter((w) => w.type === 'module');
+      const blobs = FakeWorker.all.filter((w) => w.type === 'classic');
+      assert.ok(modules.length >= 1 && modules.length <= 3, `module workers tried: ${modules.length}`);
+      assert.ok(modules.every((w) => w.terminated), 'each refused module worker was terminated');
+      assert.equal(blobs.length, 3, 'one blob worker per slot');
+      assert.deepEqual(indices(await pool.study({ games: 6 })), range(6));
+      pool.kill(0);
+      await until(() => pool.alive() === 3, 2000, 'the killed worker is replaced');
+      assert.equal(FakeWorker.all.at(-1).type, 'classic', 'a replacement starts from a blob straight away');
+    } finally {
+      pool.destroy();
+    }
+  });
+});
+
+test('a worker that cannot start from a blob either makes the pool fail clearly', async () => {
   fresh({ failStart: true });
-  const had = globalThis.location;
-  let pool;
-  globalThis.location = /** @type {any} */ ({ href: 'http://127.0.0.1:8/page.html' });
-  try {
-    pool = new Pool({ wasm: fakeWasm, size: 1, workerUrl: 'http://127.0.0.1:8/www/worker.js' });
-    await assert.rejects(pool.ready, /failed to start/);
-    assert.ok(FakeWorker.all.every((w) => w.type === 'module'), 'no blob worker');
-  } finally {
-    pool?.destroy();
-    globalThis.location = had;
-  }
+  await atPage('http://127.0.0.1:8/page.html', async () => {
+    const pool = new Pool({ wasm: fakeWasm, size: 1, workerUrl: 'http://127.0.0.1:8/www/worker.js' });
+    try {
+      await assert.rejects(pool.ready, /failed to start/);
+      await sleep(50);
+      assert.ok(FakeWorker.all.length <= 5, `spawned ${FakeWorker.all.length} workers`);
+    } finally {
+      pool.destroy();
+    }
+  });
 });
 
 test('cancelling a group rejects its tasks with Cancelled and leaves other groups alone', async () => {
