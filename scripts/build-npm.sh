@@ -8,13 +8,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/tools.sh
+# The two builds of scripts/tools.sh (each made only when a source is newer), copied.
+build_www_pkg
+build_node_pkg
 rm -rf pkg
-wasm_pack_build web pkg/www/pkg
-wasm_pack_build nodejs pkg/node
-for d in www/pkg node; do
-  rm -f pkg/$d/package.json pkg/$d/README.md pkg/$d/.gitignore
-  optimize_wasm pkg/$d/smcts_dogfight_bg.wasm
-done
+mkdir -p pkg/www
+cp -r www/pkg pkg/www/pkg
+cp -r target/pkg-node pkg/node
 # The playground and the widget: every module and stylesheet of www/ (the single-module
 # demos live in examples/, outside the package).
 for f in www/*.js www/*.d.ts www/*.css www/index.html www/course-example.html; do

@@ -4,7 +4,31 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-step() { printf '\n==> %s\n' "$*"; }
+# Each step's seconds, printed at the end of the run (also when a step fails).
+STEP_NAME=""
+STEP_START=0
+RUN_START=$(date +%s.%N)
+STEP_TIMES=()
+end_step() {
+  if [ -n "$STEP_NAME" ]; then
+    STEP_TIMES+=("$(awk -v a="$STEP_START" -v b="$(date +%s.%N)" 'BEGIN { printf "%7.1f", b - a }') s  $STEP_NAME")
+  fi
+  STEP_NAME=""
+}
+step() {
+  end_step
+  STEP_NAME="$*"
+  STEP_START=$(date +%s.%N)
+  printf '\n==> %s\n' "$*"
+}
+print_times() {
+  local rc=$?
+  end_step
+  printf '\n==> seconds per step%s\n' "$([ "$rc" -eq 0 ] || echo " (the run failed: exit $rc)")"
+  printf '  %s\n' "${STEP_TIMES[@]}"
+  awk -v a="$RUN_START" -v b="$(date +%s.%N)" 'BEGIN { printf "  %7.1f s  in all\n", b - a }'
+}
+trap print_times EXIT
 
 step "toolchain: wasm32 target, rustfmt, clippy, wasm-bindgen, wasm-pack, wasm-opt"
 for c in rustfmt clippy; do
@@ -36,14 +60,18 @@ cargo test --doc
 step "the benchmark games against OpenSpiel (scripts/openspiel-check.sh; SKIP only if it cannot be installed)"
 bash scripts/openspiel-check.sh
 
-step "the core builds for wasm32-unknown-unknown"
-cargo build --lib --target wasm32-unknown-unknown --release
-
 step "wasm tests under Node (wasm-pack test --node)"
 wasm-pack test --node
 
+# Each wasm build once per run, used by every step after it: the web build in www/pkg
+# (the page, tests/www, tsc, the npm package, e2e) and the Node build in
+# target/pkg-node (the npm package, tests/wasm). Both also prove that the core builds
+# for wasm32-unknown-unknown.
+step "the wasm packages: web (www/pkg) and Node (target/pkg-node), release, wasm-opt"
+build_www_pkg
+build_node_pkg
+
 step "the TypeScript declarations type-check (tsc --strict on tests/ts/check.ts)"
-wasm_pack_build web target/pkg-web
 TSC=target/ts-tools/node_modules/.bin/tsc
 if [ ! -x "$TSC" ] || [ "$("$TSC" --version)" != "Version 5.9.3" ]; then
   npm install --silent --no-audit --no-fund --prefix target/ts-tools typescript@5.9.3
@@ -51,18 +79,16 @@ fi
 "$TSC" -p tests/ts/tsconfig.json
 
 step "the page's modules type-check (tsc --checkJs on www/ against the wasm declarations)"
-build_www_pkg
 "$TSC" -p www/jsconfig.json
 "$TSC" -p www/jsconfig.worker.json
 
-step "the npm package: build, npm pack, install into a fresh project, run from Node ESM, tsc"
+step "the npm package: pack the builds above, install into a fresh project, run from Node ESM, tsc"
 bash scripts/test-npm.sh
 
 step "every wasm entry point against hostile JS values (node --test tests/wasm/, on pkg/node)"
 node --test tests/wasm/
 
 step "the page's own modules under Node (node --test tests/www/, with the web build in www/pkg)"
-build_www_pkg
 node --test tests/www/
 
 step "the playground and the widget end to end in headless Chromium (scripts/e2e.sh)"

@@ -55,10 +55,26 @@ optimize_wasm() {
   fi
 }
 
+# True when a source of the crate is newer than $1 (or $1 is absent).
+stale() {
+  [ ! -f "$1" ] || [ -n "$(find src Cargo.toml Cargo.lock -newer "$1" -print -quit)" ]
+}
+
+# Builds the Node package into target/pkg-node when a source is newer than it.
+build_node_pkg() {
+  local out=target/pkg-node/smcts_dogfight_bg.wasm
+  if stale "$out"; then
+    echo "==> building the wasm package for Node into target/pkg-node"
+    wasm_pack_build nodejs target/pkg-node
+    optimize_wasm "$out"
+    rm -f target/pkg-node/.gitignore target/pkg-node/package.json target/pkg-node/README.md
+  fi
+}
+
 # Builds the web package into www/pkg when a source is newer than it (or it is absent).
 build_www_pkg() {
   local out=www/pkg/smcts_dogfight_bg.wasm
-  if [ ! -f "$out" ] || [ -n "$(find src Cargo.toml Cargo.lock -newer "$out" -print -quit)" ]; then
+  if stale "$out"; then
     echo "==> building the wasm package into www/pkg"
     wasm_pack_build web www/pkg
     optimize_wasm "$out"

@@ -28,7 +28,7 @@ import init, {
   type EngagementState,
   type GameResult,
   type Summary,
-} from "../../target/pkg-web/smcts_dogfight.js";
+} from "../../www/pkg/smcts_dogfight.js";
 
 /** A trajectory's geometry and the explanation of its outcome are typed. */
 export function explained(frames: Float64Array): number {
