@@ -23,11 +23,20 @@ import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
 import { startServer } from '../../scripts/serve.mjs';
+import { launchFirefox } from './firefox.mjs';
 
 /// The repository root.
 export const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 /// Where screenshots go (gitignored).
 export const ARTIFACTS = path.join(REPO, 'tests', 'artifacts');
+/// The browser of this run: `E2E_BROWSER=firefox` runs the same files in Debian's
+/// Firefox ESR (firefox.mjs), else Debian's chromium.
+export const BROWSER = process.env.E2E_BROWSER === 'firefox' ? 'firefox' : 'chromium';
+/// Test options that skip a test outside Chromium, saying why: `test(name,
+/// { ...chromiumOnly('CDP'), timeout }, fn)`.
+export function chromiumOnly(why) {
+  return BROWSER === 'chromium' ? {} : { skip: `Chromium only: ${why}` };
+}
 /// Debian's chromium; never a downloaded browser.
 export const CHROMIUM = '/usr/bin/chromium';
 /// Chromium flags: headless, no sandbox (root in a container), no GPU, and nothing
@@ -63,8 +72,9 @@ export async function loadPlaywright() {
   }
 }
 
-/// Launches headless chromium with the flags above.
+/// Launches the run's browser: headless chromium with the flags above, or Firefox ESR.
 export async function launchBrowser() {
+  if (BROWSER === 'firefox') return launchFirefox(REPO, { timeout: TIMEOUTS.launch });
   if (!existsSync(CHROMIUM)) throw new Error(`${CHROMIUM} is missing: apt-get install -y chromium (scripts/e2e.sh does)`);
   const pw = await loadPlaywright();
   return pw.chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_ARGS], timeout: TIMEOUTS.launch });
@@ -224,7 +234,7 @@ export class Session {
   /// `{ fullPage: true }`) to tests/artifacts/<name>.png; returns the path.
   async screenshot(name, { fullPage = false } = {}) {
     await mkdir(ARTIFACTS, { recursive: true });
-    const file = path.join(ARTIFACTS, `${name}.png`);
+    const file = path.join(ARTIFACTS, `${name}${BROWSER === 'chromium' ? '' : `-${BROWSER}`}.png`);
     await this.page.screenshot({ path: file, fullPage, timeout: TIMEOUTS.action });
     return file;
   }
@@ -332,8 +342,10 @@ export function useBrowser({ root = process.env.E2E_WWW || path.join(REPO, 'www'
       const context = await env.browser.newContext({ viewport: vp, serviceWorkers: 'block' });
       context.setDefaultTimeout(TIMEOUTS.action);
       context.setDefaultNavigationTimeout(TIMEOUTS.navigation);
-      // Only our own servers: any other request would be a bug (and there is no network).
-      await context.route(
+      // Only our own servers: any other request would be a bug (and there is no
+      // network). Firefox is launched with everything that would reach out by itself
+      // turned off, and intercepting its every request would slow each page.
+      if (BROWSER === 'chromium') await context.route(
         (u) => !env.isOurs(u.href) && !u.protocol.startsWith('data') && !u.protocol.startsWith('blob'),
         (r) => r.abort('blockedbyclient'),
       );

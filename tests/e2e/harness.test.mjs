@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { readFile, stat } from 'node:fs/promises';
 import path from 'node:path';
 
-import { useBrowser, REPO, withTimeout, digest } from './harness.mjs';
+import { useBrowser, REPO, withTimeout, digest, BROWSER, chromiumOnly } from './harness.mjs';
 
 const env = useBrowser({
   root: path.join(REPO, 'tests', 'e2e', 'fixtures'),
@@ -41,7 +41,9 @@ test('the fixture loads cleanly; the wasm package runs in a module worker', asyn
 test('a screenshot is written to tests/artifacts/', async () => {
   const s = await openFixture();
   const file = await s.screenshot('harness-fixture');
-  assert.equal(file, path.join(REPO, 'tests', 'artifacts', 'harness-fixture.png'));
+  // Firefox's screenshots are told apart from Chromium's by their name.
+  const name = BROWSER === 'chromium' ? 'harness-fixture.png' : `harness-fixture-${BROWSER}.png`;
+  assert.equal(file, path.join(REPO, 'tests', 'artifacts', name));
   const bytes = await readFile(file);
   assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   assert.ok((await stat(file)).size > 1000);
@@ -84,7 +86,7 @@ test('failed requests (404) are caught', async () => {
   assert.throws(() => s.assertClean(), /no-such-file\.json \(HTTP 404\)/);
 });
 
-test('requests to other origins are blocked and reported', async () => {
+test('requests to other origins are blocked and reported', chromiumOnly('request routing blocks other origins'), async () => {
   const s = await openFixture();
   const outcome = await s.evaluate(() =>
     fetch('http://127.0.0.1:9/elsewhere').then(
@@ -135,8 +137,11 @@ test('the probe: a busy worker leaves the main thread free; a busy main thread i
   });
   const freeProbe = await s.stopProbe(free.t0, free.t1);
   assert.ok(free.t1 - free.t0 >= 590, `worker busy for ${free.t1 - free.t0} ms`);
-  assert.equal(freeProbe.longTaskUnsupported, false, 'longtask entries are observable');
-  assert.deepEqual(freeProbe.longTasks, [], 'no long task while only the worker works');
+  // Firefox has no longtask entries: there the heartbeat gaps alone tell.
+  if (BROWSER === 'chromium') {
+    assert.equal(freeProbe.longTaskUnsupported, false, 'longtask entries are observable');
+    assert.deepEqual(freeProbe.longTasks, [], 'no long task while only the worker works');
+  }
   assert.ok(freeProbe.maxTimeoutGapMs < 50, `timeout gap ${freeProbe.maxTimeoutGapMs} ms`);
   assert.ok(freeProbe.timeoutTicks > 20, `only ${freeProbe.timeoutTicks} heartbeats`);
 
@@ -151,6 +156,6 @@ test('the probe: a busy worker leaves the main thread free; a busy main thread i
   });
   const busyProbe = await s.stopProbe(busy.t0, busy.t1);
   assert.ok(busyProbe.maxTimeoutGapMs >= 190, `timeout gap ${busyProbe.maxTimeoutGapMs} ms`);
-  assert.ok(busyProbe.longTasks.some((lt) => lt.duration >= 190), JSON.stringify(busyProbe.longTasks));
+  if (BROWSER === 'chromium') assert.ok(busyProbe.longTasks.some((lt) => lt.duration >= 190), JSON.stringify(busyProbe.longTasks));
   s.assertClean();
 });

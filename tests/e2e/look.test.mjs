@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, existsSync } from 'node:fs';
 import path from 'node:path';
 
-import { useBrowser, figure, REPO, TIMEOUTS } from './harness.mjs';
+import { useBrowser, figure, REPO, TIMEOUTS, chromiumOnly } from './harness.mjs';
 import { pageHelpers, waitManeuvers } from './page.mjs';
 
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
@@ -232,7 +232,7 @@ test('phones and tablets: no sideways overflow, one column in the order arena, i
   figure('look: scrollWidth/innerWidth', figures.join('; '));
 });
 
-test('touch: a start drags with a finger, and the human-play buttons take taps', async () => {
+test('touch: a start drags with a finger, and the human-play buttons take taps', chromiumOnly('touch input through CDP'), async () => {
   const { context, page } = await openWith('#case=I&seed=5', { viewport: PHONE, hasTouch: true, isMobile: true });
   try {
     await pageReady(page);

@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 
-import { useBrowser, figure } from './harness.mjs';
+import { useBrowser, figure, BROWSER } from './harness.mjs';
 import { pageHelpers, waitManeuvers, setNumber, resultCounts, assertMatchesNative, assertLastStudy } from './page.mjs';
 
 const env = useBrowser();
@@ -20,10 +20,13 @@ const FAST = { testHooks: true, watchdogMs: 1000, pingMs: 200, heartbeatMs: 100,
 /// The same with a watchdog too slow to matter: what frees the workers is the cancel.
 const SLOW_WATCHDOG = { ...FAST, watchdogMs: 60_000 };
 
-/// Resident memory of every chromium process, MiB.
+/// Resident memory of every process of the run's browser (Debian's chromium, or
+/// Firefox ESR and its content processes), MiB.
 function chromiumRssMiB() {
-  const out = execFileSync('ps', ['-C', 'chromium', '-o', 'rss='], { encoding: 'utf8' });
-  return out.split('\n').map(Number).filter(Number.isFinite).reduce((a, b) => a + b, 0) / 1024;
+  const exe = BROWSER === 'firefox' ? '/usr/lib/firefox-esr/' : '/usr/lib/chromium/';
+  const out = execFileSync('ps', ['-eo', 'rss=,args='], { encoding: 'utf8' });
+  return out.split('\n').map((l) => l.trim().split(/\s+/)).filter(([, cmd]) => cmd?.startsWith(exe))
+    .map(([rss]) => Number(rss)).filter(Number.isFinite).reduce((a, b) => a + b, 0) / 1024;
 }
 
 /// The decision's comparable part: action, iterations and the root statistics.

@@ -16,7 +16,7 @@ import { mkdtemp, rm, copyFile, writeFile, readdir } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
 
-import { useBrowser, figure, digest, run, REPO, TIMEOUTS } from './harness.mjs';
+import { useBrowser, figure, digest, run, REPO, TIMEOUTS, BROWSER } from './harness.mjs';
 
 /// The widget's folder under test, and the fixture pages.
 const WWW = process.env.E2E_WWW ? path.resolve(process.env.E2E_WWW) : path.join(REPO, 'www');
@@ -290,7 +290,8 @@ test('1. the course example: five widgets, one wasm fetch, one pool', { timeout:
   figure('widget_course_hardware_concurrency', c.hardwareConcurrency);
   assert.equal(wasmRequests, 1, `requests for smcts_dogfight_bg.wasm: ${s.requests.filter((u) => u.includes('.wasm')).join(', ')}`);
   assert.equal(c.created, c.hardwareConcurrency, `workers constructed (${c.created}) vs navigator.hardwareConcurrency`);
-  assert.equal(s.workers.length, c.hardwareConcurrency, `workers the browser started: ${s.workers.join(', ')}`);
+  // The browser's own count of started workers: Firefox's BiDi does not report them.
+  if (BROWSER === 'chromium') assert.equal(s.workers.length, c.hardwareConcurrency, `workers the browser started: ${s.workers.join(', ')}`);
   assert.equal(c.live, c.hardwareConcurrency, 'all of them are still alive (none died and was replaced)');
 
   await s.screenshot('course-example', { fullPage: true });
@@ -795,7 +796,8 @@ test('6. from a sub-folder: the widget finds its files relative to widget.js', {
   assert.deepEqual(outside, [], 'everything came from the page\'s folder or the widget\'s');
   assert.ok(paths.includes('/static/deep/smcts/pkg/smcts_dogfight_bg.wasm'), `the wasm from the widget's folder: ${paths.filter((p) => p.endsWith('.wasm'))}`);
   assert.equal(requestsEndingWith(s, '/smcts_dogfight_bg.wasm'), 1, 'one wasm request');
-  assert.ok(s.workers.length >= 1, 'workers started');
+  if (BROWSER === 'chromium') assert.ok(s.workers.length >= 1, 'workers started');
+  assert.ok((await counters(s)).created >= 1, 'workers constructed');
   for (const w of s.workers) {
     // A worker started from a blob (the opaque-origin fallback) has no path of its own.
     if (w.startsWith('blob:')) continue;
