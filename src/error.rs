@@ -60,16 +60,34 @@ impl Error {
         }
     }
 
-    /// An [`Error::Parse`].
+    /// An [`Error::Parse`]; a long field or input is cut to an [`excerpt`].
     pub fn parse(
         field: impl Into<String>,
         input: impl Into<String>,
         expected: impl Into<String>,
     ) -> Self {
         Error::Parse {
-            field: field.into(),
-            input: input.into(),
+            field: excerpt(&field.into()),
+            input: excerpt(&input.into()),
             expected: expected.into(),
+        }
+    }
+
+    /// An [`Error::Decode`]; a long path or message (which may quote the input) is
+    /// cut to an [`excerpt`].
+    pub fn decode(path: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Decode {
+            path: excerpt(&path.into()),
+            message: excerpt(&message.into()),
+        }
+    }
+
+    /// An option key given more than once in one list (a tactic's or a game spec's
+    /// options): refused everywhere, never resolved by order.
+    pub fn repeated(field: impl Into<String>) -> Self {
+        Error::Inconsistent {
+            field: excerpt(&field.into()),
+            rule: "given more than once (each option at most once)".into(),
         }
     }
 
@@ -139,6 +157,23 @@ pub fn short_number(x: f64) -> String {
         format!("{x:e}")
     } else {
         format!("{x}")
+    }
+}
+
+/// Most characters of user text an error quotes: a 10 MB input gives a short
+/// message, not a 10 MB one.
+pub const EXCERPT_CHARS: usize = 120;
+
+/// `text` as an error quotes it: whole when short, else its first
+/// [`EXCERPT_CHARS`] characters and a note saying it was cut and how long it was.
+pub fn excerpt(text: &str) -> String {
+    match text.char_indices().nth(EXCERPT_CHARS) {
+        None => text.to_string(),
+        Some((end, _)) => format!(
+            "{}... (cut: {} characters in all)",
+            &text[..end],
+            text.chars().count()
+        ),
     }
 }
 

@@ -374,7 +374,7 @@ fn specs_read_back_and_errors_name_the_field() {
         ),
         (
             "oshi-zumo:coins=3,coins=4",
-            "game.coins: cannot read \"coins=4\": each option at most once",
+            "game.coins is not allowed: given more than once (each option at most once)",
         ),
         ("oshi-zumo:coins", "an option key=value"),
         (

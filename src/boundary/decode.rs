@@ -22,18 +22,22 @@ use crate::tactics::Tactic;
 
 /// Decodes `json` into `T`; errors carry the path below `field`.
 pub fn decode<T: DeserializeOwned>(field: &str, json: &str) -> Result<T> {
-    let de = &mut serde_json::Deserializer::from_str(json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let mut de = serde_json::Deserializer::from_str(json);
+    let value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();
-        Error::Decode {
-            path: if path == "." {
+        Error::decode(
+            if path == "." {
                 field.to_string()
             } else {
                 format!("{field}.{path}")
             },
-            message: e.inner().to_string(),
-        }
-    })
+            e.inner().to_string(),
+        )
+    })?;
+    // Whatever follows the value (`[[1]]garbage`, `[[1]],x=1`) is refused, not ignored.
+    de.end()
+        .map_err(|e| Error::decode(field, format!("{e}: nothing may follow the value")))?;
+    Ok(value)
 }
 
 /// Allowed seeds (and other integers given as JS numbers): whole, in `[0, 2^53 - 1]`,
@@ -193,9 +197,17 @@ pub fn tactic(json: &str) -> Result<Tactic> {
     };
     let mut keys: Vec<&String> = map.keys().filter(|k| *k != "kind").collect();
     keys.sort_by_key(|k| rank(k));
+    // Two spellings of one option (`timeMs` and `time-ms`) are a repeated key, refused
+    // as in a tactic string.
+    let mut seen: Vec<String> = Vec::new();
     for k in keys {
         let v = &map[k];
         let key = crate::boundary::describe::kebab_case(k);
+        let canonical = crate::tactics::canonical_key(&key);
+        if seen.contains(&canonical) {
+            return Err(Error::repeated(k.as_str()));
+        }
+        seen.push(canonical);
         // Errors name the key as JS wrote it (`timeMs`, not `time-ms`).
         t = t
             .with_option(&key, &v.text())

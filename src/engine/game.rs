@@ -272,10 +272,19 @@ impl StagedMatrixGame {
                 format!("must be an integer in [1, {MAX_STAGES}]"),
             ));
         }
-        Ok(StagedMatrixGame {
-            stage: MatrixGame::new(rows)?,
-            stages,
-        })
+        let stage = MatrixGame::new(rows)?;
+        let (lo, hi) = stage.bounds;
+        let t = f64::from(stages);
+        // The running total reaches `stages` times an entry, and its bounds' span too.
+        if !(hi * t - lo * t).is_finite() {
+            return Err(Error::Inconsistent {
+                field: "stages".into(),
+                rule: format!(
+                    "{stages} stages of payoffs in [{lo:e}, {hi:e}] sum beyond the largest number"
+                ),
+            });
+        }
+        Ok(StagedMatrixGame { stage, stages })
     }
 
     /// The stage game.

@@ -140,8 +140,15 @@ pub fn solve_valid(a: &[f64], m: usize, n: usize, tolerance: f64) -> LpSolution 
     let lo = a.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = a.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     // A finite matrix without saddle point has hi > lo; the span can still overflow
-    // (entries near +-f64::MAX), so scale by an exact power of two first.
-    let scale = if (hi - lo).is_finite() { 1.0 } else { 0.25 };
+    // (entries near +-f64::MAX) or be so small that the map loses every bit (subnormal
+    // entries), so scale by an exact power of two first.
+    let scale = if !(hi - lo).is_finite() {
+        0.25
+    } else if hi - lo < TINY_SPAN {
+        TINY_SCALE
+    } else {
+        1.0
+    };
     let span = (hi * scale - lo * scale).max(f64::MIN_POSITIVE);
     let w: Vec<f64> = a
         .iter()
@@ -165,7 +172,7 @@ pub fn solve_valid(a: &[f64], m: usize, n: usize, tolerance: f64) -> LpSolution 
     }
     // The true value lies in [rg, cg] whatever the strategies; its midpoint needs no
     // unscaling of the LP's own value.
-    let value = if rg <= cg { 0.5 * (rg + cg) } else { rg };
+    let value = if rg <= cg { midpoint(rg, cg) } else { rg };
     LpSolution {
         value,
         row: p,
@@ -174,6 +181,18 @@ pub fn solve_valid(a: &[f64], m: usize, n: usize, tolerance: f64) -> LpSolution 
         saddle: false,
     }
 }
+
+/// `(a + b) / 2` without overflowing where `a + b` would (both near f64::MAX).
+fn midpoint(a: f64, b: f64) -> f64 {
+    let m = 0.5 * (a + b);
+    if m.is_finite() { m } else { 0.5 * a + 0.5 * b }
+}
+
+/// Spans below this are scaled up by [`TINY_SCALE`] before the map onto `[1, 2]`.
+const TINY_SPAN: f64 = 1e-290;
+
+/// 2^600: brings a tiny span into the normal range, exactly.
+const TINY_SCALE: f64 = 4.149515568880993e180;
 
 fn saddle(a: &[f64], m: usize, n: usize, tolerance: f64) -> Option<LpSolution> {
     if saddle_gap(a, m, n) > tolerance {
@@ -203,11 +222,15 @@ fn saddle(a: &[f64], m: usize, n: usize, tolerance: f64) -> Option<LpSolution> {
             .map(|j| col_max(a, m, n, j) <= minimax + tolerance)
             .collect(),
     );
+    // Rows and columns within the tolerance of a saddle are no exact one: the gap is
+    // what the strategies returned prove, not the saddle test's.
+    let rg = row_guarantee(a, m, n, &row);
+    let cg = col_guarantee(a, m, n, &col);
     Some(LpSolution {
         value: maximin,
         row,
         col,
-        gap: minimax - maximin,
+        gap: (cg - rg).max(minimax - maximin).max(0.0),
         saddle: true,
     })
 }

@@ -45,9 +45,12 @@ fn too_many_visits(what: &str) -> Error {
     }
 }
 
-/// Two entries of a stage game closer than this (relative to the payoff scale) are
-/// one value when looking for a pure saddle point: the successors' values come out
-/// of different LPs and may differ in their last bits where they are equal.
+/// Two entries of a stage game closer than this (relative to the payoff scale: the
+/// game's reward bounds or the stage's largest entry, whichever is larger) are one
+/// value when looking for a pure saddle point: the successors' values come out of
+/// different LPs and may differ in their last bits where they are equal. A stage whose
+/// successors are all terminal has exact rewards for entries, and its saddle test is
+/// exact.
 const SADDLE_TOLERANCE: f64 = 1e-12;
 
 /// The solved stage game of one state.
@@ -182,17 +185,29 @@ fn value_of<G: ExactGame>(
         a.push(value_of(game, c, table, budget, max_gap)?);
     }
     budget.charge(table.len() + 1, m, n)?;
-    let stage = stage_solution(&a, m, n);
+    let exact = children.iter().all(|c| game.is_terminal(c));
+    let stage = stage_solution(&a, m, n, (!exact).then(|| payoff_scale(game)));
     *max_gap = max_gap.max(stage.1);
     let value = stage.0.value;
     table.insert(state.clone(), stage.0);
     Ok(value)
 }
 
-/// The stage game's solution and the LP's gap.
-fn stage_solution(a: &[f64], m: usize, n: usize) -> (StageSolution, f64) {
-    let scale = a.iter().fold(1.0f64, |s, x| s.max(x.abs()));
-    let sol = lp::solve_valid(a, m, n, SADDLE_TOLERANCE * scale);
+/// The largest magnitude of player 1's reward bounds.
+fn payoff_scale<G: ExactGame>(game: &G) -> f64 {
+    let (lo, hi) = game.reward_bounds()[0];
+    let s = lo.abs().max(hi.abs());
+    if s.is_finite() { s } else { 0.0 }
+}
+
+/// The stage game's solution and the LP's gap: entries within [`SADDLE_TOLERANCE`]
+/// of `scale` or of the largest entry count as tied in the saddle test (`None`:
+/// exactly equal ones only).
+fn stage_solution(a: &[f64], m: usize, n: usize, scale: Option<f64>) -> (StageSolution, f64) {
+    let tolerance = scale.map_or(0.0, |scale| {
+        SADDLE_TOLERANCE * a.iter().fold(scale, |s, x| s.max(x.abs()))
+    });
+    let sol = lp::solve_valid(a, m, n, tolerance);
     let stage = StageSolution {
         value: sol.value,
         row: sol.row,

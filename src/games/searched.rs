@@ -329,13 +329,24 @@ pub fn tournament<G: ExactGame>(
     let (wins, draws, losses) = (count(|x| x > 0.0), count(|x| x == 0.0), count(|x| x < 0.0));
     let n = u64::from(games);
     Ok(TournamentResult {
-        mean_points: out.iter().map(|r| r.points).sum::<f64>() / f64::from(games),
+        mean_points: mean(out.iter().map(|r| r.points), f64::from(games)),
         intervals: [wins, draws, losses].map(|k| wilson(u64::from(k), n)),
         games: out,
         wins,
         draws,
         losses,
     })
+}
+
+/// The mean of `count` values: their sum over `count`, or where the sum overflows
+/// (payoffs near f64::MAX) the sum of each over `count`.
+fn mean(values: impl Iterator<Item = f64> + Clone, count: f64) -> f64 {
+    let m = values.clone().sum::<f64>() / count;
+    if m.is_finite() {
+        m
+    } else {
+        values.map(|v| v / count).sum()
+    }
 }
 
 #[cfg(test)]

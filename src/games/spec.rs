@@ -56,18 +56,15 @@ impl<'a> Options<'a> {
                 .ok_or_else(|| Error::parse("game", part, "an option key=value, e.g. coins=10"))?;
             let k = k.trim().to_ascii_lowercase();
             if !allowed.contains(&k.as_str()) {
-                return Err(Error::parse(
-                    "game",
-                    k,
-                    format!("one of the options {}", allowed.join(", ")),
-                ));
+                let expected = if allowed.is_empty() {
+                    "nothing: this game takes no options".to_string()
+                } else {
+                    format!("one of the options {}", allowed.join(", "))
+                };
+                return Err(Error::parse("game", k, expected));
             }
             if pairs.iter().any(|(seen, _)| *seen == k) {
-                return Err(Error::parse(
-                    format!("game.{k}"),
-                    part,
-                    "each option at most once",
-                ));
+                return Err(Error::repeated(format!("game.{k}")));
             }
             pairs.push((k, v.trim()));
         }
@@ -169,6 +166,28 @@ fn random(o: &Options) -> Result<RandomGame> {
     RandomGame::new(o.int("branching", 2)?, o.int("depth", 2)?, seed).map_err(|e| e.within("game"))
 }
 
+/// A game's measures are in payoff units and reach its span `max - min` (NashConv
+/// of a pure profile, a best response's gain): a matrix whose span overflows is
+/// refused rather than measured as infinite. (A matrix search measures half the
+/// span at most, and takes any finite matrix.)
+fn check_span(game: &MatrixGame) -> Result<()> {
+    let p = game.payoff();
+    let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if (hi - lo).is_finite() {
+        return Ok(());
+    }
+    Err(Error::Inconsistent {
+        field: "game.matrix".into(),
+        rule: format!(
+            "its payoff span max - min = {} - ({}) exceeds the largest number, {:e}: scale the payoffs down",
+            crate::error::short_number(hi),
+            crate::error::short_number(lo),
+            f64::MAX
+        ),
+    })
+}
+
 impl FromStr for GameSpec {
     type Err = Error;
     fn from_str(s: &str) -> Result<GameSpec> {
@@ -183,7 +202,9 @@ impl FromStr for GameSpec {
             }
             "matrix" => {
                 let rows = crate::api::decode::<Vec<Vec<f64>>>("game.matrix", opts)?;
-                Ok(GameSpec::Matrix(MatrixGame::new(&rows)?))
+                let game = MatrixGame::new(&rows)?;
+                check_span(&game)?;
+                Ok(GameSpec::Matrix(game))
             }
             "oshi-zumo" | "oshizumo" | "oshi_zumo" => {
                 Ok(GameSpec::OshiZumo(oshi_zumo(&options(&[

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::aircraft::Maneuver;
 use crate::dogfight::{Dogfight, DogfightState};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, excerpt};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::search::{
@@ -122,7 +122,7 @@ impl Tactic {
     pub fn with_option(self, key: &str, value: &str) -> Result<Tactic> {
         let Tactic::Smcts(mut c) = self else {
             return Err(Error::Inconsistent {
-                field: key.into(),
+                field: excerpt(key),
                 rule: format!("is an SMCTS option; tactic {} has no options", self.name()),
             });
         };
@@ -137,10 +137,7 @@ impl Tactic {
                 .map_err(|_| Error::parse(key, v, "a non-negative integer"))
         };
         let typed = key.trim().to_ascii_lowercase().replace('_', "-");
-        let key_norm = OPTION_KEYS
-            .iter()
-            .find(|(k, aliases)| *k == typed || aliases.contains(&typed.as_str()))
-            .map_or(typed.as_str(), |(k, _)| *k);
+        let key_norm = option_key(&typed).unwrap_or(typed.as_str());
         match key_norm {
             "policy" => {
                 c.policy = SelectionPolicy::from_name(value)?;
@@ -210,7 +207,7 @@ impl Tactic {
             _ => {
                 let keys: Vec<&str> = OPTION_KEYS.iter().map(|(k, _)| *k).collect();
                 return Err(Error::Inconsistent {
-                    field: key.trim().into(),
+                    field: excerpt(key.trim()),
                     rule: format!("is not an SMCTS option (one of {})", keys.join(", ")),
                 });
             }
@@ -223,12 +220,20 @@ impl Tactic {
     }
 
     /// Sets the options of a `key=value,key=value` list in order (what follows the `:`
-    /// of a tactic string), each as [`Tactic::with_option`].
+    /// of a tactic string), each as [`Tactic::with_option`]. A key given twice (in any
+    /// case or spelling: `explore` and `exploration` are one key) is refused, as in a
+    /// game spec.
     pub fn with_options(self, list: &str) -> Result<Tactic> {
         let mut t = self;
+        let mut seen: Vec<String> = Vec::new();
         for kv in list.split(',').filter(|x| !x.trim().is_empty()) {
             let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
+            let canonical = canonical_key(k);
+            if seen.contains(&canonical) {
+                return Err(Error::repeated(k.trim()));
+            }
             t = t.with_option(k, v)?;
+            seen.push(canonical);
         }
         Ok(t)
     }
@@ -349,9 +354,24 @@ impl Tactic {
     }
 }
 
+/// The canonical name of an option key (`exploration` is `explore`), if it is one.
+fn option_key(typed: &str) -> Option<&'static str> {
+    OPTION_KEYS
+        .iter()
+        .find(|(k, aliases)| *k == typed || aliases.contains(&typed))
+        .map(|(k, _)| *k)
+}
+
+/// An option key as the parser reads it (case-blind, `_` as `-`, aliases as their
+/// key): two spellings of one option compare equal.
+pub fn canonical_key(key: &str) -> String {
+    let typed = key.trim().to_ascii_lowercase().replace('_', "-");
+    option_key(&typed).map_or(typed, str::to_string)
+}
+
 fn wrong_policy(key: &str, p: &SelectionPolicy) -> Error {
     Error::Inconsistent {
-        field: key.into(),
+        field: excerpt(key),
         rule: format!("does not apply to policy {}", p.name()),
     }
 }

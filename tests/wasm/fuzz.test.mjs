@@ -7,6 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import { existsSync } from 'node:fs';
+import { Worker } from 'node:worker_threads';
 
 const require = createRequire(import.meta.url);
 const path = new URL('../../pkg/node/smcts_dogfight.js', import.meta.url).pathname;
@@ -204,4 +205,34 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
   assert.deepEqual(traps, [], 'no traps');
   assert.deepEqual(oddThrows, [], 'every throw is an Error');
   assert.ok(calls > 2000, `${calls} calls`);
+});
+
+
+// Payoffs at the edges of f64 (a span that overflows, entries near 9e307, tiny 1e-300
+// ones, a near tie) through every entry point that takes payoffs or a game spec, under
+// every selection policy (tests/wasm/edge-payoffs.worker.mjs): each call ends with
+// finite numbers everywhere in its result, or a DogfightError refusal. The calls run in
+// a worker, so that a call that never returns (a sampler that spins) fails the test
+// instead of hanging it.
+test('payoffs of any magnitude give finite results or a refusal', async () => {
+  assert.ok(existsSync(path), 'pkg/node is not built: run bash scripts/build-npm.sh first');
+  const worker = new Worker(new URL('./edge-payoffs.worker.mjs', import.meta.url), { workerData: { path } });
+  let timer;
+  let last = '';
+  const outcome = await new Promise((resolve, reject) => {
+    timer = setTimeout(() => resolve({ hang: true, last }), 240_000);
+    worker.on('message', (m) => {
+      if (m.progress) last = m.last;
+      else resolve(m);
+    });
+    worker.on('error', reject);
+  }).finally(() => {
+    clearTimeout(timer);
+    worker.terminate();
+  });
+  assert.ok(!outcome.hang, `no answer within 240 s (a hang), last call: ${outcome.last}`);
+  console.log(`FIGURE: ${outcome.results} results and ${outcome.refusals} refusals over ${outcome.matrices} edge matrices and ${outcome.policies.length} policies (${outcome.policies.join(', ')})`);
+  assert.deepEqual(outcome.bad, []);
+  assert.ok(outcome.policies.includes('thompson') && outcome.policies.length >= 5, `policies: ${outcome.policies}`);
+  assert.ok(outcome.results > outcome.refusals, `${outcome.results} results, ${outcome.refusals} refusals`);
 });

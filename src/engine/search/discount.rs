@@ -77,10 +77,38 @@ impl Discount {
 #[inline]
 pub fn normalise_mean(mean: f64, lo: f64, hi: f64) -> f64 {
     if hi > lo {
-        (mean - lo) / (hi - lo)
+        let span = hi - lo;
+        if span.is_finite() {
+            (mean - lo) / span
+        } else {
+            // Bounds near +-f64::MAX: halving is exact, and the halves' span fits.
+            (mean * 0.5 - lo * 0.5) / (hi * 0.5 - lo * 0.5)
+        }
     } else {
         0.5
     }
+}
+
+/// Payoffs below this in magnitude are scaled up by [`payoff_scale`]: their sums and
+/// differences would otherwise lose bits to subnormal numbers.
+const TINY_PAYOFF: f64 = 1.0e-270;
+
+/// The exact power of two by which payoffs of magnitude up to `m`, summed with
+/// weights adding up to `weight`, are multiplied before any arithmetic on them: 1
+/// for ordinary magnitudes (so that their results keep every bit), and otherwise
+/// the one that brings `m` into `[1/2, 1)`, where neither a weighted sum nor a span
+/// (`hi - lo`, up to `2 m`) overflows and no bit is lost to subnormal numbers.
+/// Optimal strategies and normalised values are invariant under the scale, and
+/// multiplying by a power of two is exact, so a search on scaled payoffs sees the
+/// same numbers as on ordinary ones.
+pub fn payoff_scale(m: f64, weight: f64) -> f64 {
+    let fits = (4.0 * m * weight.max(1.0)).is_finite() && m >= TINY_PAYOFF;
+    if fits || m == 0.0 || !m.is_finite() {
+        return 1.0;
+    }
+    let (_, e) = libm::frexp(m);
+    // 2^1000 at most: a scale of 2^-e would overflow for the smallest subnormals.
+    libm::scalbn(1.0, (-e).min(1000))
 }
 
 impl Default for Discount {

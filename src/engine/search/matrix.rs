@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy};
+use super::{Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale};
 use crate::error::{Error, Result};
 use crate::game::{MatrixGame, MatrixState, Player};
 use crate::solver;
@@ -12,11 +12,25 @@ use crate::solver;
 /// Exploitability of the strategy pair `(x, y)` in the zero-sum game with row-player
 /// payoffs `a` (row-major `rows x cols`): the mean of what each player would gain by
 /// switching to a best response, `(max_i (A y)_i - min_j (x^T A)_j) / 2`. Zero exactly
-/// at a Nash equilibrium; in the matrix's own payoff units.
+/// at a Nash equilibrium; in the matrix's own payoff units, and finite for every
+/// finite matrix (at most half its span). Never negative: round-off that makes the two
+/// sides cross (they are equal at an equilibrium) is read as 0.
 pub fn exploitability(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &[f64]) -> f64 {
-    let best_row = solver::col_guarantee(a, rows, cols, y);
-    let best_col = solver::row_guarantee(a, rows, cols, x);
-    (best_row - best_col) / 2.0
+    let largest = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let scale = payoff_scale(largest, 1.0);
+    let e = if scale == 1.0 {
+        let best_row = solver::col_guarantee(a, rows, cols, y);
+        let best_col = solver::row_guarantee(a, rows, cols, x);
+        (best_row - best_col) / 2.0
+    } else {
+        // Payoffs near +-f64::MAX (whose span overflows) or subnormal: measured on the
+        // matrix scaled by an exact power of two, and scaled back.
+        let b: Vec<f64> = a.iter().map(|v| v * scale).collect();
+        let best_row = solver::col_guarantee(&b, rows, cols, y);
+        let best_col = solver::row_guarantee(&b, rows, cols, x);
+        (best_row - best_col) / 2.0 / scale
+    };
+    e.max(0.0)
 }
 
 /// What [`matrix_search`] found.

@@ -50,7 +50,7 @@ pub use config::{
     Budget, DEFAULT_MEMORY_MB, FinalMove, MAX_ITERATIONS, MAX_MEMORY_MB, MAX_NODES, PlayoutPolicy,
     SearchConfig, SelectionPolicy,
 };
-pub use discount::{Discount, normalise_mean};
+pub use discount::{Discount, normalise_mean, payoff_scale};
 pub use playout::Playout;
 pub use policy::{ActionTerms, Marginal};
 pub use report::{NashReport, PlayerReport, RootStats, SearchReport, choose};

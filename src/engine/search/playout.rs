@@ -8,7 +8,7 @@
 //! sum to 1.
 
 use super::config::PlayoutPolicy;
-use super::discount::{Discount, normalise_mean};
+use super::discount::{Discount, normalise_mean, payoff_scale};
 use super::policy::{SMALL, sample};
 use super::trace::PlayoutTrace;
 use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
@@ -17,6 +17,12 @@ use crate::solver;
 
 /// Most joint actions of a stage matrix the matrix playout solves (the solver's 9 x 9).
 const STAGE: usize = solver::MAX_ACTIONS * solver::MAX_ACTIONS;
+
+/// Both players' rewards multiplied by `scale` (see [`payoff_scale`]).
+#[inline(always)]
+fn scaled(r: [f64; 2], scale: f64) -> [f64; 2] {
+    [r[0] * scale, r[1] * scale]
+}
 
 /// Reusable buffers and precomputed weights of a playout (no allocation per playout).
 #[derive(Clone, Debug)]
@@ -61,12 +67,21 @@ impl<S: Clone> Playout<S> {
         mut trace: Option<&mut PlayoutTrace>,
     ) -> [f64; 2] {
         let horizon = self.weights.len();
+        let total = self.tails[0];
+        let bounds = game.reward_bounds();
+        let largest = bounds
+            .iter()
+            .fold(0.0f64, |m, &(lo, hi)| m.max(lo.abs()).max(hi.abs()));
+        // Payoffs near +-f64::MAX would overflow the discounted sum or the span, and
+        // subnormal ones lose bits: both are summed scaled by an exact power of two (1
+        // for every ordinary game, which then keeps its bits).
+        let scale = payoff_scale(largest, total);
         let mut acc = [0.0f64; 2];
         let mut state = start.clone();
-        let mut rewards = game.state_rewards(&state);
+        let mut rewards = scaled(game.state_rewards(&state), scale);
         for k in 0..horizon {
             if let Some(t) = trace.as_deref_mut() {
-                t.rewards.push(rewards);
+                t.rewards.push(rewards.map(|r| r / scale));
             }
             if game.is_terminal(&state) {
                 acc[0] += self.tails[k] * rewards[0];
@@ -86,17 +101,18 @@ impl<S: Clone> Playout<S> {
                 t.actions.push(joint);
             }
             state = next;
-            rewards = r;
+            rewards = scaled(r, scale);
         }
-        let bounds = game.reward_bounds();
-        let total = self.tails[0];
         let value = [0, 1].map(|p| {
             let (lo, hi) = bounds[p];
-            normalise_mean(acc[p] / total, lo, hi).clamp(0.0, 1.0)
+            let v = normalise_mean(acc[p] / total, lo * scale, hi * scale).clamp(0.0, 1.0);
+            // Only a game whose rewards are not finite gets here; a NaN value would
+            // reach the selection policies.
+            if v.is_nan() { 0.5 } else { v }
         });
         if let Some(t) = trace {
             t.horizon = horizon as u32;
-            t.discounted = acc;
+            t.discounted = acc.map(|a| a / scale);
             t.value = value;
         }
         value

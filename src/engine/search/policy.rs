@@ -417,16 +417,26 @@ fn normal(rng: &mut Rng) -> f64 {
     libm::sqrt(-2.0 * libm::log(u1)) * libm::cos(core::f64::consts::TAU * u2)
 }
 
+/// Most proposals of [`gamma`]'s rejection loop. Marsaglia and Tsang accept each with
+/// probability above 0.95 for every shape >= 1, so a valid shape reaches the cap with
+/// probability below 1e-390; the cap is there for what no valid shape gives.
+const GAMMA_PROPOSALS: u32 = 300;
+
 /// A Gamma(shape, 1) draw (Marsaglia and Tsang; shape < 1 by the boost
-/// `Gamma(a) = Gamma(a + 1) U^(1/a)`), with `libm` for portability.
+/// `Gamma(a) = Gamma(a + 1) U^(1/a)`), with `libm` for portability. A shape that is
+/// not a finite positive number gives NaN, and a loop that never accepts ends after
+/// [`GAMMA_PROPOSALS`] with the mean: whatever it is fed, it returns.
 fn gamma(rng: &mut Rng, shape: f64) -> f64 {
+    if !(shape > 0.0 && shape.is_finite()) {
+        return f64::NAN;
+    }
     if shape < 1.0 {
         let u = 1.0 - rng.unit();
         return gamma(rng, shape + 1.0) * libm::pow(u, 1.0 / shape);
     }
     let d = shape - 1.0 / 3.0;
     let c = 1.0 / libm::sqrt(9.0 * d);
-    loop {
+    for _ in 0..GAMMA_PROPOSALS {
         let x = normal(rng);
         let v = 1.0 + c * x;
         if v <= 0.0 {
@@ -438,11 +448,14 @@ fn gamma(rng: &mut Rng, shape: f64) -> f64 {
             return d * v;
         }
     }
+    shape
 }
 
-/// A Beta(a, b) draw from two Gamma draws.
+/// A Beta(a, b) draw from two Gamma draws; 1/2 where they give no number in [0, 1]
+/// (parameters that are not finite positive numbers).
 pub fn beta(rng: &mut Rng, a: f64, b: f64) -> f64 {
     let x = gamma(rng, a);
     let y = gamma(rng, b);
-    if x + y > 0.0 { x / (x + y) } else { 0.5 }
+    let p = x / (x + y);
+    if (0.0..=1.0).contains(&p) { p } else { 0.5 }
 }
