@@ -261,6 +261,12 @@ fn a_repeated_key_is_refused_everywhere_with_its_name() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("more than once"), "{e}");
+    // A JS tactic object: two spellings of one key.
+    let e = smcts_dogfight::api::tactic(r#"{"kind":"smcts","timeMs":5,"time-ms":6}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("more than once") && e.contains("time"), "{e}");
+    assert!(smcts_dogfight::api::tactic(r#"{"kind":"smcts","timeMs":5}"#).is_ok());
     let e = "oshi-zumo:coins=5,coins=6"
         .parse::<GameSpec>()
         .unwrap_err()

@@ -1425,7 +1425,7 @@ pub fn exploitability(
     let baseline = Baseline::from_name(&name).ok_or_else(|| {
         fail_value(
             "policy",
-            format!("{name:?}"),
+            format!("{:?}", crate::error::excerpt(&name)),
             &format!("must be one of {}", Baseline::NAMES.join(", ")),
         )
     })?;

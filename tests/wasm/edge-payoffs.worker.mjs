@@ -91,4 +91,28 @@ for (const m of matrices) {
     g.free();
   }
 }
+// A 10 MB input is refused with a short message that says it quotes an excerpt.
+const huge = 'x'.repeat(10_000_000);
+for (const [label, f] of [
+  ['solveGame', () => wasm.solveGame(huge)],
+  ['solveGame options', () => wasm.solveGame(`oshi-zumo:coins=${huge}`)],
+  ['solveGame matrix', () => wasm.solveGame(`matrix:[[1]]${huge}`)],
+  ['exploitability', () => wasm.exploitability('brps', huge)],
+  ['gameSearch', () => wasm.gameSearch('brps', `smcts:${huge}=1`, 1)],
+  ['new GameMatch', () => new wasm.GameMatch(`goofspiel:order=${huge}`)],
+  ['parseTactic', () => wasm.parseTactic(`smcts:iterations=${huge}`)],
+  ['matrixSearch', () => wasm.matrixSearch([[1]], { policy: huge })],
+]) {
+  parentPort.postMessage({ last: label, progress: true });
+  try {
+    f();
+    bad.push(`${label}: a 10 MB input was accepted`);
+  } catch (err) {
+    const m = String(err?.message);
+    if (!wasm.isDogfightError(err)) bad.push(`${label}: threw ${m.slice(0, 200)}`);
+    else if (m.length > 1000 || (m.includes('x'.repeat(200)) && !m.includes('cut'))) {
+      bad.push(`${label}: a message of ${m.length} characters: ${m.slice(0, 200)}`);
+    }
+  }
+}
 parentPort.postMessage({ bad, results, refusals, policies, matrices: matrices.length });

@@ -22,10 +22,16 @@ pub struct SolveArgs {
 
 /// Reads a payoff matrix given as JSON rows.
 pub fn parse_matrix(text: &str) -> Result<Vec<Vec<f64>>, Error> {
-    serde_json::from_str(text).map_err(|e| Error::Parse {
-        field: "matrix".into(),
-        input: text.chars().take(80).collect(),
-        expected: format!("a JSON array of rows of numbers, e.g. [[0,-1],[-1,0]] ({e})"),
+    // serde's message may quote the input too: both are cut to an excerpt.
+    serde_json::from_str(text).map_err(|e| {
+        Error::parse(
+            "matrix",
+            text,
+            format!(
+                "a JSON array of rows of numbers, e.g. [[0,-1],[-1,0]] ({})",
+                smcts_dogfight::error::excerpt(&e.to_string())
+            ),
+        )
     })
 }
 
