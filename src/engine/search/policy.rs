@@ -459,3 +459,42 @@ pub fn beta(rng: &mut Rng, a: f64, b: f64) -> f64 {
     let p = x / (x + y);
     if (0.0..=1.0).contains(&p) { p } else { 0.5 }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_beta_draw_returns_a_probability_whatever_it_is_fed() {
+        let odd = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            0.0,
+            5e-324,
+            1e-300,
+            0.5,
+            1.0,
+            1e300,
+            f64::MAX,
+        ];
+        // On its own thread: a rejection loop fed NaN once never returned.
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut rng = Rng::new(7);
+            let draws: Vec<(f64, f64, f64)> = odd
+                .iter()
+                .flat_map(|&a| odd.iter().map(move |&b| (a, b)))
+                .map(|(a, b)| (a, b, beta(&mut rng, a, b)))
+                .collect();
+            let _ = tx.send(draws);
+        });
+        let draws = rx
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("no Beta draw within a minute (a hang)");
+        for (a, b, p) in draws {
+            assert!((0.0..=1.0).contains(&p), "Beta({a}, {b}) drew {p}");
+        }
+    }
+}
