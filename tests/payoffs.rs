@@ -14,7 +14,7 @@ use smcts_dogfight::games::{ExactGame, GameSpec, GameVisitor};
 use smcts_dogfight::lp::{col_guarantee, row_guarantee};
 use smcts_dogfight::search::matrix::{MatrixSearchResult, config, matrix_search};
 use smcts_dogfight::search::{NoClock, SelectionPolicy};
-use smcts_dogfight::{Error, MatrixGame, Player, Tactic};
+use smcts_dogfight::{Error, MatrixGame, Tactic};
 
 /// Every selection policy by name.
 fn policies() -> Vec<&'static str> {
@@ -388,6 +388,5 @@ proptest! {
             let solver = smcts_dogfight::solver::solve_rows(&rows).unwrap();
             prop_assert!(solver.value.is_finite());
         }
-        let _ = Player::One;
     }
 }

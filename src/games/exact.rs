@@ -186,7 +186,7 @@ fn value_of<G: ExactGame>(
     }
     budget.charge(table.len() + 1, m, n)?;
     let exact = children.iter().all(|c| game.is_terminal(c));
-    let stage = stage_solution(&a, m, n, (!exact).then(|| payoff_scale(game)));
+    let stage = stage_solution(&a, m, n, (!exact).then(|| reward_scale(game)));
     *max_gap = max_gap.max(stage.1);
     let value = stage.0.value;
     table.insert(state.clone(), stage.0);
@@ -194,7 +194,7 @@ fn value_of<G: ExactGame>(
 }
 
 /// The largest magnitude of player 1's reward bounds.
-fn payoff_scale<G: ExactGame>(game: &G) -> f64 {
+fn reward_scale<G: ExactGame>(game: &G) -> f64 {
     let (lo, hi) = game.reward_bounds()[0];
     let s = lo.abs().max(hi.abs());
     if s.is_finite() { s } else { 0.0 }
