@@ -417,16 +417,26 @@ fn normal(rng: &mut Rng) -> f64 {
     libm::sqrt(-2.0 * libm::log(u1)) * libm::cos(core::f64::consts::TAU * u2)
 }
 
+/// Most proposals of [`gamma`]'s rejection loop. Marsaglia and Tsang accept each with
+/// probability above 0.95 for every shape >= 1, so a valid shape reaches the cap with
+/// probability below 1e-390; the cap is there for what no valid shape gives.
+const GAMMA_PROPOSALS: u32 = 300;
+
 /// A Gamma(shape, 1) draw (Marsaglia and Tsang; shape < 1 by the boost
-/// `Gamma(a) = Gamma(a + 1) U^(1/a)`), with `libm` for portability.
+/// `Gamma(a) = Gamma(a + 1) U^(1/a)`), with `libm` for portability. A shape that is
+/// not a finite positive number gives NaN, and a loop that never accepts ends after
+/// [`GAMMA_PROPOSALS`] with the mean: whatever it is fed, it returns.
 fn gamma(rng: &mut Rng, shape: f64) -> f64 {
+    if !(shape > 0.0 && shape.is_finite()) {
+        return f64::NAN;
+    }
     if shape < 1.0 {
         let u = 1.0 - rng.unit();
         return gamma(rng, shape + 1.0) * libm::pow(u, 1.0 / shape);
     }
     let d = shape - 1.0 / 3.0;
     let c = 1.0 / libm::sqrt(9.0 * d);
-    loop {
+    for _ in 0..GAMMA_PROPOSALS {
         let x = normal(rng);
         let v = 1.0 + c * x;
         if v <= 0.0 {
@@ -438,11 +448,53 @@ fn gamma(rng: &mut Rng, shape: f64) -> f64 {
             return d * v;
         }
     }
+    shape
 }
 
-/// A Beta(a, b) draw from two Gamma draws.
+/// A Beta(a, b) draw from two Gamma draws; 1/2 where they give no number in [0, 1]
+/// (parameters that are not finite positive numbers).
 pub fn beta(rng: &mut Rng, a: f64, b: f64) -> f64 {
     let x = gamma(rng, a);
     let y = gamma(rng, b);
-    if x + y > 0.0 { x / (x + y) } else { 0.5 }
+    let p = x / (x + y);
+    if (0.0..=1.0).contains(&p) { p } else { 0.5 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_beta_draw_returns_a_probability_whatever_it_is_fed() {
+        let odd = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            0.0,
+            5e-324,
+            1e-300,
+            0.5,
+            1.0,
+            1e300,
+            f64::MAX,
+        ];
+        // On its own thread: a rejection loop fed NaN once never returned.
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut rng = Rng::new(7);
+            let draws: Vec<(f64, f64, f64)> = odd
+                .iter()
+                .flat_map(|&a| odd.iter().map(move |&b| (a, b)))
+                .map(|(a, b)| (a, b, beta(&mut rng, a, b)))
+                .collect();
+            let _ = tx.send(draws);
+        });
+        let draws = rx
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("no Beta draw within a minute (a hang)");
+        for (a, b, p) in draws {
+            assert!((0.0..=1.0).contains(&p), "Beta({a}, {b}) drew {p}");
+        }
+    }
 }
