@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# The browser playground's end-to-end tests: headless Debian chromium driven by
-# playwright-core against www/ served on 127.0.0.1. Installs what it needs only when it
-# is missing (chromium from Debian, playwright-core and axe-core at pinned versions), rebuilds the
-# wasm web package when its sources are newer, builds the native CLI (the studies are
-# compared with it), then runs tests/e2e/ under one global time bound.
+# The browser playground's end-to-end tests against www/ served on 127.0.0.1: headless
+# Debian chromium driven by playwright-core, then the same files in Debian's Firefox ESR
+# driven by puppeteer-core over WebDriver BiDi (tests/e2e/firefox.mjs). Installs what it
+# needs only when it is missing (chromium and firefox-esr from Debian, playwright-core,
+# puppeteer-core and axe-core at pinned versions), rebuilds the wasm web package when
+# its sources are newer, builds the native CLI (the studies are compared with it), then
+# runs tests/e2e/ in each browser under one time bound each.
 #
-#   bash scripts/e2e.sh                      # every e2e test
+#   bash scripts/e2e.sh                      # every e2e test, in Chromium and in Firefox ESR
 #   bash scripts/e2e.sh tests/e2e/serve.test.mjs   # some files only
+#   E2E_BROWSERS=firefox bash scripts/e2e.sh ...   # one browser only
 #
 # Exit code: non-zero when anything fails (124 when the time bound ran out).
 set -euo pipefail
@@ -67,6 +70,9 @@ cargo build --release --bin dogfight
 
 mkdir -p tests/artifacts
 if [ "$#" -eq 0 ]; then set -- tests/e2e/; fi
-step "end-to-end tests (bound: ${TIME_BOUND} s): $*"
-# --kill-after: a test process that ignores SIGTERM (or a stuck chromium) still ends.
-timeout --kill-after=20 "$TIME_BOUND" node --test --test-concurrency=1 "$@"
+# The same files in each browser (E2E_BROWSERS="chromium" for one), each under the bound.
+for browser in ${E2E_BROWSERS:-chromium firefox}; do
+  step "end-to-end tests in $browser (bound: ${TIME_BOUND} s): $*"
+  # --kill-after: a test process that ignores SIGTERM (or a stuck browser) still ends.
+  E2E_BROWSER=$browser timeout --kill-after=20 "$TIME_BOUND" node --test --test-concurrency=1 "$@"
+done
