@@ -91,7 +91,7 @@ node --test tests/wasm/
 step "the page's own modules under Node (node --test tests/www/, with the web build in www/pkg)"
 node --test tests/www/
 
-step "the playground and the widget end to end in headless Chromium (scripts/e2e.sh)"
+step "the playground and the widget end to end in headless Chromium and Firefox ESR (scripts/e2e.sh)"
 bash scripts/e2e.sh
 
 step "all tests passed"
