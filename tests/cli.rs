@@ -722,3 +722,61 @@ fn the_tie_window_flag_is_read_by_play_study_and_matrix_search_and_checked() {
         assert!(err.contains(words), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn every_seed_flag_takes_the_seeds_the_browser_takes() {
+    // One range for every seed (the page's checkSeed reads the same), so that any run
+    // of the CLI can be replayed in the browser.
+    let max = smcts_dogfight::api::SEED.max as u64;
+    assert_eq!(max, (1 << 53) - 1);
+    let too_big = [(max + 1).to_string(), u64::MAX.to_string()];
+    let commands: [&[&str]; 7] = [
+        &["play", "--p1", "hold", "--p2", "hold", "--k-game", "1"],
+        &["study", "--games", "2", "--k-game", "1"],
+        &["matrix-search", "[[1,0],[0,1]]", "--iterations", "10"],
+        &["game", "exploitability", "brps", "--iterations", "10"],
+        &["game", "converge", "brps", "--iterations", "10"],
+        &[
+            "game",
+            "tournament",
+            "brps",
+            "--games",
+            "2",
+            "--iterations-per-move",
+            "10",
+        ],
+        &[
+            "results",
+            "--out",
+            "/nonexistent-dir/r.md",
+            "--scale",
+            "0.01",
+        ],
+    ];
+    for args in commands {
+        for seed in &too_big {
+            let all = [args, &["--seed", seed]].concat();
+            let (code, out, err) = run(&all);
+            assert_eq!(code, 2, "{all:?}: {out} {err}");
+            assert_eq!(err.trim().lines().count(), 1, "{all:?}: {err}");
+            assert!(
+                err.contains("seed") && err.contains(&max.to_string()),
+                "{all:?}: {err}"
+            );
+        }
+    }
+    // The largest seed is taken, and plays.
+    let v = json(&[
+        "play",
+        "--p1",
+        "mg",
+        "--p2",
+        "mg",
+        "--k-game",
+        "2",
+        "--seed",
+        &max.to_string(),
+        "--json",
+    ]);
+    assert_eq!(v["seed"], max, "{v}");
+}

@@ -36,9 +36,13 @@ pub fn decode<T: DeserializeOwned>(field: &str, json: &str) -> Result<T> {
     })
 }
 
+/// The largest seed: `2^53 - 1`, the largest integer a JS number holds exactly.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
+
 /// Allowed seeds (and other integers given as JS numbers): whole, in `[0, 2^53 - 1]`,
-/// where JS numbers are exact.
-pub const SEED: crate::error::Range = crate::error::Range::integers(0, (1 << 53) - 1);
+/// where JS numbers are exact. The one range of every seed, the CLI's flags and the
+/// page's `checkSeed` alike, so that any run can be replayed in the browser.
+pub const SEED: crate::error::Range = crate::error::Range::integers(0, MAX_SEED);
 
 /// An integer given as a JS number: finite, whole, in `[0, 2^53 - 1]`.
 pub fn whole_number(field: &str, x: f64) -> Result<u64> {

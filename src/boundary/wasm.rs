@@ -598,7 +598,7 @@ fn player_of(player: &JsValue) -> Result<Player, JsValue> {
 
 /// A seed from a JS value: an integer in [0, 2^53 - 1].
 fn seed_arg(v: &JsValue) -> Result<u64, JsValue> {
-    integer_of("seed", v, 0, MAX_SAFE_INTEGER)
+    integer_of("seed", v, 0, crate::api::MAX_SEED)
 }
 
 /// JavaScript's `Number.MAX_SAFE_INTEGER`.

@@ -182,6 +182,7 @@ impl StudyConfig {
     /// Checks every part and builds the engagement.
     pub fn validate(&self) -> Result<Dogfight> {
         GAMES.check_int("games", u64::from(self.games))?;
+        crate::api::SEED.check_int("seed", self.seed)?;
         crate::engagement::check_k_game("k_game", self.k_game)?;
         self.tactics[0].validate().map_err(|e| e.within("p1"))?;
         self.tactics[1].validate().map_err(|e| e.within("p2"))?;

@@ -32,11 +32,18 @@ pub fn clock() -> Box<dyn Clock + Send> {
     Box::new(WallClock::new())
 }
 
-/// Reads a seed: a non-negative integer (clap shows this message after the value).
+/// Reads a seed in the core's one seed range, the browser's (clap shows this message
+/// after the value), so that any run can be replayed on the page.
 pub fn parse_seed(text: &str) -> Result<u64, String> {
-    text.trim()
-        .parse::<u64>()
-        .map_err(|_| "the seed must be a non-negative integer below 2^64, e.g. 7".into())
+    let range = smcts_dogfight::api::SEED;
+    let refuse = || {
+        format!(
+            "a seed {} (exact as a JS number, so that the page can replay the run), e.g. 7",
+            range.rule()
+        )
+    };
+    let n = text.trim().parse::<u64>().map_err(|_| refuse())?;
+    range.check_int("seed", n).map_err(|_| refuse())
 }
 
 /// Worker threads per core at most: more only add switching.

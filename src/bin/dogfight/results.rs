@@ -35,7 +35,7 @@ pub struct ResultsArgs {
     #[arg(long, default_value_t = 1.0)]
     pub scale: f64,
     /// Study seed.
-    #[arg(long, default_value_t = 2026)]
+    #[arg(long, default_value_t = 2026, value_parser = crate::options::parse_seed, allow_hyphen_values = true)]
     pub seed: u64,
 }
 
