@@ -16,11 +16,20 @@ static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// Runs the CLI with stdout and stderr discarded; returns the exit code and the peak
 /// resident set, bytes.
 fn peak(args: &[&str]) -> (i32, u64) {
+    let (code, rss, _) = peak_and_stderr(args);
+    (code, rss)
+}
+
+/// [`peak`] and what the CLI wrote on stderr (through a file: a pipe read after the
+/// child ends could fill and stall it).
+fn peak_and_stderr(args: &[&str]) -> (i32, u64, String) {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let err_path = std::env::temp_dir().join(format!("bounds-stderr-{}", std::process::id()));
+    let err_file = std::fs::File::create(&err_path).unwrap();
     let child = Command::new(BIN)
         .args(args)
         .stdout(Stdio::null())
-        .stderr(Stdio::null())
+        .stderr(err_file)
         .spawn()
         .expect("the CLI starts");
     let pid = child.id() as libc::pid_t;
@@ -43,7 +52,9 @@ fn peak(args: &[&str]) -> (i32, u64) {
         rss as f64 / MIB as f64,
         args.join(" ")
     );
-    (code, rss)
+    let err = std::fs::read_to_string(&err_path).unwrap_or_default();
+    let _ = std::fs::remove_file(&err_path);
+    (code, rss, err)
 }
 
 /// The CLI's own footprint: a game that allocates nothing to speak of.
@@ -199,4 +210,106 @@ fn thread_counts_are_capped_at_a_multiple_of_the_cores() {
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("capped at"), "{err}");
+}
+
+/// What this machine can give now, MiB (the figure the CLI reads too).
+fn available_mib() -> u64 {
+    let text = std::fs::read_to_string("/proc/meminfo").unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("MemAvailable:"))
+        .expect("a kernel with MemAvailable");
+    let kb: u64 = line
+        .trim_start_matches("MemAvailable:")
+        .trim()
+        .trim_end_matches("kB")
+        .trim()
+        .parse()
+        .unwrap();
+    kb / 1024
+}
+
+#[test]
+fn a_memory_ceiling_above_the_machine_is_refused_in_one_line() {
+    use smcts_dogfight::search::MAX_MEMORY_MB;
+    let base = baseline();
+    let most = MAX_MEMORY_MB.to_string();
+    if available_mib() >= u64::from(MAX_MEMORY_MB) {
+        eprintln!("FIGURE: skipped: this machine can give the largest ceiling");
+        return;
+    }
+    let policy = format!("smcts:memory-mb={most}");
+    let tactic = format!("smcts-m:memory-mb={most},iterations=10000000000");
+    let runs: [&[&str]; 5] = [
+        &["play", "--p1", &tactic, "--p2", "mg"],
+        &["game", "exploitability", "brps", "--policy", &policy],
+        &["game", "converge", "brps", "--policy", &policy],
+        &[
+            "game",
+            "tournament",
+            "brps",
+            "--p1",
+            &policy,
+            "--p2",
+            "smcts",
+            "--games",
+            "2",
+        ],
+        &[
+            "study",
+            "--p1",
+            "smcts-m",
+            "--games",
+            "2",
+            "--memory-mb",
+            &most,
+        ],
+    ];
+    for args in runs {
+        let (code, rss, err) = peak_and_stderr(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.starts_with("error: ") && err.contains(&format!("memory-mb = {most}")),
+            "{args:?}: {err}"
+        );
+        assert!(err.contains("MiB this machine can give"), "{args:?}: {err}");
+        assert!(rss <= base + 16 * MIB, "{args:?}: peak {} MiB", rss / MIB);
+    }
+    // Ceilings that fit one by one but not all at once: two threads, each holding
+    // both players' trees.
+    let each = (available_mib() * 2 / 3).to_string();
+    let args = [
+        "study",
+        "--p1",
+        "smcts",
+        "--p2",
+        "smcts",
+        "--games",
+        "2",
+        "--threads",
+        "2",
+        "--memory-mb",
+        &each,
+    ];
+    let (code, rss, err) = peak_and_stderr(&args);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("2 thread(s)") && err.contains("--threads"),
+        "{err}"
+    );
+    assert!(rss <= base + 16 * MIB, "peak {} MiB", rss / MIB);
+    // A ceiling the machine has is taken, and a normal search runs within it.
+    let (code, rss, err) = peak_and_stderr(&[
+        "play",
+        "--p1",
+        "smcts-m:iterations=20000,memory-mb=64",
+        "--p2",
+        "mg",
+        "--k-game",
+        "2",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(rss <= base + 64 * MIB + 8 * MIB, "peak {} MiB", rss / MIB);
 }

@@ -108,11 +108,11 @@ fn argument_errors_are_one_line() {
     refused(&["nonsense"], &["nonsense"]);
     refused(
         &["play", "--seed", "-1"],
-        &["seed must be a non-negative integer"],
+        &["a seed must be an integer in [0, 9007199254740991]"],
     );
     refused(
         &["study", "--seed", "-1"],
-        &["seed must be a non-negative integer"],
+        &["a seed must be an integer in [0, 9007199254740991]"],
     );
     refused(
         &["bench", "--seconds", "1e308"],

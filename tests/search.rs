@@ -972,9 +972,8 @@ fn a_node_cap_alone_stops_when_the_tree_stops_growing() {
     assert!(s.iterations() < 100_000);
 }
 
-#[test]
-fn the_memory_ceiling_is_a_node_cap_from_the_bytes_a_node_costs() {
-    use smcts_dogfight::search::{DEFAULT_MEMORY_MB, MAX_MEMORY_MB};
+/// The paper's game and a position where neither aircraft is near a win.
+fn open_position() -> (Dogfight, smcts_dogfight::DogfightState) {
     let game = Dogfight::paper();
     let start = game
         .initial_state(
@@ -982,6 +981,13 @@ fn the_memory_ceiling_is_a_node_cap_from_the_bytes_a_node_costs() {
             AircraftState::new(-6.0, 1.0, 0.5, 0.0, &AircraftParams::PAPER),
         )
         .unwrap();
+    (game, start)
+}
+
+#[test]
+fn the_memory_ceiling_is_a_node_cap_from_the_bytes_a_node_costs() {
+    use smcts_dogfight::search::{DEFAULT_MEMORY_MB, MAX_MEMORY_MB};
+    let (game, start) = open_position();
     assert!(!start.status.is_terminal());
     let s = Search::new(game.clone(), start, SearchConfig::PAPER_M, 1).unwrap();
     let per_node = s.bytes_per_node();
@@ -1121,4 +1127,26 @@ fn a_config_without_a_tie_window_is_the_papers_ucb1() {
         a.stats,
         run(SelectionPolicy::Ucb1 { c: 0.2, ties: 0.05 }).stats
     );
+}
+
+#[test]
+fn a_ceiling_above_what_the_allocator_gives_is_no_abort() {
+    // The largest ceiling with the largest iteration budget asks for far more arena
+    // than this machine can promise (64 GiB of tables): the search must start, run and
+    // stay within its ceiling, its arenas growing with the tree instead.
+    use smcts_dogfight::search::{MAX_ITERATIONS, MAX_MEMORY_MB};
+    let (game, start) = open_position();
+    let config = SearchConfig {
+        budget: Budget {
+            iterations: Some(MAX_ITERATIONS),
+            ..Budget::default()
+        },
+        memory_mb: MAX_MEMORY_MB,
+        ..SearchConfig::PAPER_M
+    };
+    let mut s = Search::new(game, start, config, 1).unwrap();
+    let p = s.run(2_000, &NoClock);
+    assert_eq!(p.iterations, 2_000);
+    assert!(p.nodes > 1_000, "{p:?}");
+    assert!(s.arena_bytes() <= (MAX_MEMORY_MB as usize) << 20);
 }

@@ -7,10 +7,10 @@ use std::io::Write;
 
 use clap::{Args, Subcommand};
 
+use smcts_dogfight::Tactic;
 use smcts_dogfight::games::GameSpec;
 use smcts_dogfight::games::searched;
 use smcts_dogfight::search::SearchConfig;
-use smcts_dogfight::{Error, Tactic};
 
 use crate::error::CliResult;
 use crate::options::parse_seed;
@@ -76,8 +76,9 @@ pub struct SearchArgs {
 
 impl SearchArgs {
     /// The configuration of the search tactic `text` (given as `--field`) on a game,
-    /// with `--iterations` and `--ties` applied over its own options.
-    pub fn config(&self, field: &str, text: &str) -> Result<SearchConfig, Error> {
+    /// with `--iterations` and `--ties` applied over its own options; its memory
+    /// ceiling must fit this machine (the game commands hold one tree at a time).
+    pub fn config(&self, field: &str, text: &str) -> CliResult<SearchConfig> {
         let mut t = Tactic::Smcts(searched::search_config(field, text)?);
         if let Some(n) = self.iterations {
             t = t.with_option("iterations", &n.to_string())?;
@@ -85,10 +86,11 @@ impl SearchArgs {
         if let Some(w) = self.ties {
             t = t.with_option("ties", &w.to_string())?;
         }
-        match t {
-            Tactic::Smcts(c) => Ok(c),
-            _ => unreachable!("options keep a search tactic a search tactic"),
-        }
+        let Tactic::Smcts(c) = t else {
+            unreachable!("options keep a search tactic a search tactic")
+        };
+        crate::options::check_memory(&[(field, c.memory_mb)], 1)?;
+        Ok(c)
     }
 }
 

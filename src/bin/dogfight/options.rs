@@ -124,7 +124,9 @@ pub struct SearchOpts {
     #[arg(long)]
     horizon: Option<u64>,
     /// Memory ceiling of each search tree, MiB (default 128): the tree stops growing
-    /// there and the search goes on without expanding.
+    /// there and the search goes on without expanding. Refused when the trees held at
+    /// once (both players', on every thread) could outgrow the memory this machine can
+    /// give now.
     #[arg(long)]
     memory_mb: Option<u64>,
 }
@@ -273,4 +275,180 @@ pub fn parse_init(
     let s = AircraftState::new(v[0], v[1], v[2].to_radians(), v[3].to_radians(), params);
     s.validate(params).map_err(|e| e.within(field))?;
     Ok(s)
+}
+
+/// The memory this process can be given now, MiB, and where that figure comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MachineMemory {
+    /// MiB.
+    pub mib: u64,
+    /// Where it was read, for the error message.
+    pub source: &'static str,
+}
+
+/// What dogfight assumes where it cannot read the machine's memory: what a wasm32
+/// instance can have at most, so that no search accepted there outgrows a small machine.
+const UNKNOWN_MEMORY_MIB: u64 = 4096;
+
+/// The memory this process can be given now: on Linux the kernel's estimate of what
+/// can be had without swapping (`MemAvailable`, or `MemTotal` on kernels without it),
+/// lowered to what a cgroup limit leaves; on macOS the installed memory; elsewhere
+/// [`UNKNOWN_MEMORY_MIB`].
+pub fn machine_memory() -> MachineMemory {
+    let mut best = os_memory();
+    if let Some(mib) = cgroup_room_mib()
+        && mib < best.mib
+    {
+        best = MachineMemory {
+            mib,
+            source: "the cgroup's memory limit less its usage",
+        };
+    }
+    best
+}
+
+fn os_memory() -> MachineMemory {
+    if let Ok(text) = std::fs::read_to_string("/proc/meminfo") {
+        let field = |name: &str| {
+            text.lines()
+                .find_map(|l| l.strip_prefix(name))
+                .and_then(|rest| rest.trim().strip_suffix("kB"))
+                .and_then(|kb| kb.trim().parse::<u64>().ok())
+                .map(|kb| kb / 1024)
+        };
+        if let Some(mib) = field("MemAvailable:") {
+            return MachineMemory {
+                mib,
+                source: "MemAvailable in /proc/meminfo",
+            };
+        }
+        if let Some(mib) = field("MemTotal:") {
+            return MachineMemory {
+                mib,
+                source: "MemTotal in /proc/meminfo",
+            };
+        }
+    }
+    if cfg!(target_os = "macos")
+        && let Ok(out) = std::process::Command::new("sysctl")
+            .args(["-n", "hw.memsize"])
+            .output()
+        && let Ok(bytes) = String::from_utf8_lossy(&out.stdout).trim().parse::<u64>()
+    {
+        return MachineMemory {
+            mib: bytes >> 20,
+            source: "hw.memsize, the installed memory",
+        };
+    }
+    MachineMemory {
+        mib: UNKNOWN_MEMORY_MIB,
+        source: "assumed: this system's memory could not be read",
+    }
+}
+
+/// What a cgroup memory limit (v2 `memory.max`, v1 `memory.limit_in_bytes`) leaves
+/// after its usage, MiB; none without a limit.
+fn cgroup_room_mib() -> Option<u64> {
+    let read =
+        |path: &str| -> Option<u64> { std::fs::read_to_string(path).ok()?.trim().parse().ok() };
+    let pairs = [
+        ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current"),
+        (
+            "/sys/fs/cgroup/memory/memory.limit_in_bytes",
+            "/sys/fs/cgroup/memory/memory.usage_in_bytes",
+        ),
+    ];
+    pairs.iter().find_map(|(limit, usage)| {
+        // "max", or v1's near-2^63 for none, is no limit.
+        let limit = read(limit).filter(|&l| l < 1 << 60)?;
+        Some(limit.saturating_sub(read(usage).unwrap_or(0)) >> 20)
+    })
+}
+
+/// The memory ceilings of a player's search trees: `(field, MiB)` of each searching
+/// tactic, named `p1` or `p2`.
+pub fn search_trees(tactics: &[Tactic; 2]) -> Vec<(&'static str, u32)> {
+    ["p1", "p2"]
+        .into_iter()
+        .zip(tactics)
+        .filter_map(|(field, t)| match t {
+            Tactic::Smcts(c) => Some((field, c.memory_mb)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Refuses memory ceilings that this machine cannot hold: `trees` are the `(field,
+/// MiB)` of the trees one worker holds at once, `workers` how many work at once. Every
+/// tree may grow to its ceiling, so their sum must fit in [`machine_memory`]. The core
+/// accepts up to `MAX_MEMORY_MB` and reads no machine; this is where the two meet.
+pub fn check_memory(trees: &[(&str, u32)], workers: usize) -> CliResult {
+    check_memory_within(trees, workers, &machine_memory())
+}
+
+fn check_memory_within(
+    trees: &[(&str, u32)],
+    workers: usize,
+    machine: &MachineMemory,
+) -> CliResult {
+    let Some(&(field, largest)) = trees.iter().max_by_key(|t| t.1) else {
+        return Ok(());
+    };
+    let field = format!("{field}.memory-mb");
+    let have = format!(
+        "{} MiB this machine can give now ({})",
+        machine.mib, machine.source
+    );
+    if u64::from(largest) > machine.mib {
+        return Err(Error::range(
+            field,
+            f64::from(largest),
+            format!("a search tree may grow to its ceiling, and this one is above the {have}"),
+        )
+        .into());
+    }
+    let per_worker: u64 = trees.iter().map(|t| u64::from(t.1)).sum();
+    let total = per_worker.saturating_mul(workers as u64);
+    if total > machine.mib {
+        let sizes: Vec<String> = trees
+            .iter()
+            .map(|t| format!("{} {} MiB", t.0, t.1))
+            .collect();
+        return Err(Error::Inconsistent {
+            field: "memory-mb".into(),
+            rule: format!(
+                "{workers} thread(s), each holding {}, may grow to {total} MiB at once, above the {have}: lower memory-mb or --threads",
+                sizes.join(" + ")
+            ),
+        }
+        .into());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ceilings_must_fit_the_machine_alone_and_together() {
+        let m = MachineMemory {
+            mib: 1000,
+            source: "a test",
+        };
+        assert!(check_memory_within(&[("p1", 600), ("p2", 400)], 1, &m).is_ok());
+        let e = check_memory_within(&[("p1", 1001)], 1, &m)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("p1.memory-mb = 1001") && e.contains("1000 MiB"),
+            "{e}"
+        );
+        let e = check_memory_within(&[("p1", 600), ("p2", 400)], 2, &m)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("2000 MiB") && e.contains("--threads"), "{e}");
+        assert!(check_memory_within(&[], 64, &m).is_ok());
+        assert!(machine_memory().mib > 0);
+    }
 }

@@ -165,6 +165,7 @@ pub fn run(a: PlayArgs, out: &mut dyn Write) -> CliResult {
     let t1 = a.search.tactic("p1", &a.p1)?;
     let t2 = a.search.tactic("p2", &a.p2)?;
     a.search.check_used(&[t1, t2])?;
+    crate::options::check_memory(&crate::options::search_trees(&[t1, t2]), 1)?;
     let mut pilot1 = t1.pilot(clock())?;
     let mut pilot2 = t2.pilot(clock())?;
     let initial = match (&a.init1, &a.init2) {

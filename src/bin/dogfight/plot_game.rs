@@ -82,6 +82,7 @@ pub fn draw_game(
 /// `dogfight plot-game`.
 pub fn run(a: PlotGameArgs, out: &mut dyn Write) -> CliResult {
     let cfg = a.spec.config()?;
+    crate::options::check_memory(&crate::options::search_trees(&cfg.tactics), 1)?;
     let title = format!(
         "{} game {}{}: {} (blue) vs {} (red)",
         label_of(&a.spec),

@@ -438,6 +438,9 @@ pub fn run(a: StudyArgs, out: &mut dyn Write) -> CliResult {
         }
         None => (0, cfg.games),
     };
+    // Each thread plays one game at a time, holding both players' trees.
+    let at_once = threads.min((to - from).max(1) as usize);
+    crate::options::check_memory(&crate::options::search_trees(&cfg.tactics), at_once)?;
     // The partial result of a shard without --out takes stdout: a summary cannot share it.
     let partial_on_stdout = a.shard.is_some() && a.out.is_none();
     if partial_on_stdout && a.json {

@@ -23,7 +23,10 @@
 //!   budget does: with an iteration or time budget iterations go on without expanding;
 //!   a node budget alone stops there. The arenas are reserved once for the most nodes
 //!   the budget and the cap allow (so they never reallocate), and tree reuse compacts
-//!   the kept subtree in place, so no second copy of the tree is ever made. A node
+//!   the kept subtree in place, so no second copy of the tree is ever made. Every
+//!   reservation is fallible: one the allocator refuses (more than the machine or a
+//!   wasm32 instance can give) leaves the arenas to grow with the tree, and a growth
+//!   it refuses stops the tree there as the ceiling does, never an abort. A node
 //!   with more actions than the root (a game may have them) costs more than the cap
 //!   assumed: each expansion checks that the child's own tables still fit the
 //!   reservation, and the tree is full when one does not ([`Search::arena_bytes`]).
@@ -214,7 +217,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         s.node_cap = (u64::from(config.memory_mb) << 20) / s.bytes_per_node() as u64;
         s.node_cap = s.node_cap.saturating_sub(1).max(1);
         s.reserve_arenas();
-        s.add_node(root, 0, 0);
+        s.add_root(root);
         Ok(s)
     }
 
@@ -224,6 +227,12 @@ impl<G: SimultaneousGame + Clone> Search<G> {
     /// old and the new block at once, and in wasm leave the freed ones in the linear
     /// memory for good (measured: 1.74 times the tree). Reserved pages the tree never
     /// reaches are never touched, so they cost address space, not memory.
+    ///
+    /// The reservation may be refused (a ceiling above what the allocator can give: a
+    /// wasm32 instance past its 4 GiB, an operating system that will not promise that
+    /// much): it is asked for fallibly, and when refused the arenas grow as the tree
+    /// does ([`Search::reserve_node`]), where a refusal stops the growth instead of
+    /// aborting.
     fn reserve_arenas(&mut self) {
         let b = &self.config.budget;
         let mut most = self.node_cap;
@@ -233,10 +242,25 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         if let (Some(n), None) = (b.iterations, b.time_ms) {
             most = most.min(n);
         }
-        let most = most as usize + 1;
-        self.nodes.reserve_exact(most);
-        self.children.reserve_exact(most * self.block[0]);
-        self.marginals.reserve_exact(most * self.block[1]);
+        let most = usize::try_from(most)
+            .unwrap_or(usize::MAX)
+            .saturating_add(1);
+        let reserved = self.nodes.try_reserve_exact(most).is_ok()
+            && self
+                .children
+                .try_reserve_exact(most.saturating_mul(self.block[0]))
+                .is_ok()
+            && self
+                .marginals
+                .try_reserve_exact(most.saturating_mul(self.block[1]))
+                .is_ok();
+        if !reserved {
+            // Whatever part was granted goes back: growing from nothing holds no more
+            // than the tree needs.
+            self.nodes = Vec::new();
+            self.children = Vec::new();
+            self.marginals = Vec::new();
+        }
     }
 
     /// Bytes one node below the root costs in the arenas: the node with its state, its
@@ -340,18 +364,46 @@ impl<G: SimultaneousGame + Clone> Search<G> {
     }
 
     /// Room for one more node in all three arenas, growing each by doubling but never
-    /// past what the node cap needs, so that capacity stays within the ceiling.
-    fn reserve_node(&mut self, n1: usize, n2: usize) {
+    /// past what the node cap needs, so that capacity stays within the ceiling. False
+    /// when the allocator refuses even the node's own room: the tree is then full.
+    fn reserve_node(&mut self, n1: usize, n2: usize) -> bool {
         let [children, marginals] = self.arena_limits();
-        grow_within(&mut self.nodes, 1, self.node_cap as usize + 1);
-        grow_within(&mut self.children, n1 * n2, children);
-        grow_within(&mut self.marginals, n1 + n2, marginals);
+        grow_within(&mut self.nodes, 1, self.node_cap as usize + 1)
+            && grow_within(&mut self.children, n1 * n2, children)
+            && grow_within(&mut self.marginals, n1 + n2, marginals)
     }
 
-    fn add_node(&mut self, state: G::State, joint: u16, depth: u32) -> u32 {
+    /// The root of a new tree. Its tables are one node's (kilobytes), so when even
+    /// fallible growth is refused they are reserved as any small allocation is.
+    fn add_root(&mut self, root: G::State) {
+        let (n1, n2) = self.action_counts(&root);
+        if !self.reserve_node(n1, n2) {
+            self.nodes.reserve_exact(1);
+            self.children.reserve_exact(n1 * n2);
+            self.marginals.reserve_exact(n1 + n2);
+        }
+        self.push_node(root, 0, 0);
+    }
+
+    /// Adds a node, or gives its state back when the arenas cannot grow to hold it.
+    fn add_node(
+        &mut self,
+        state: G::State,
+        joint: u16,
+        depth: u32,
+    ) -> core::result::Result<u32, G::State> {
+        let (n1, n2) = self.action_counts(&state);
+        if self.reserve_node(n1, n2) {
+            Ok(self.push_node(state, joint, depth))
+        } else {
+            Err(state)
+        }
+    }
+
+    /// Adds a node where the arenas have room for it (no allocation then).
+    fn push_node(&mut self, state: G::State, joint: u16, depth: u32) -> u32 {
         let terminal = self.game.is_terminal(&state);
         let (n1, n2) = self.action_counts(&state);
-        self.reserve_node(n1, n2);
         let id = self.nodes.len() as u32;
         let children = if terminal {
             NONE
@@ -404,7 +456,15 @@ impl<G: SimultaneousGame + Clone> Search<G> {
             self.ceiling_reached = true;
             return Err(state);
         }
-        let child = self.add_node(state, joint as u16, depth);
+        let child = match self.add_node(state, joint as u16, depth) {
+            Ok(child) => child,
+            Err(state) => {
+                // The allocator refused the room: a ceiling below the configured one.
+                self.full = true;
+                self.ceiling_reached = true;
+                return Err(state);
+            }
+        };
         self.children[slot] = child;
         let nd = &mut self.nodes[node as usize];
         nd.untried -= 1;
@@ -1021,7 +1081,7 @@ impl<G: SimultaneousGame + Clone> Search<G> {
         self.max_depth = 0;
         self.ceiling_reached = false;
         self.full = false;
-        self.add_node(state, 0, 0);
+        self.add_root(state);
         self.restart_budget();
     }
 
@@ -1103,14 +1163,15 @@ impl<G: SimultaneousGame + Clone> Search<G> {
 
 /// Makes room for `extra` more items in `v`, doubling its capacity but never past
 /// `most` (unless `extra` alone needs more), so that an arena at the node cap holds no
-/// slack beyond the ceiling.
-fn grow_within<T>(v: &mut Vec<T>, extra: usize, most: usize) {
+/// slack beyond the ceiling. Asked fallibly: when the doubling is refused, only
+/// `extra`; false when that is refused too (never an abort).
+fn grow_within<T>(v: &mut Vec<T>, extra: usize, most: usize) -> bool {
     let need = v.len() + extra;
     if need <= v.capacity() {
-        return;
+        return true;
     }
     let target = (v.capacity() * 2).max(need).max(16).min(most.max(need));
-    v.reserve_exact(target - v.len());
+    v.try_reserve_exact(target - v.len()).is_ok() || v.try_reserve_exact(extra).is_ok()
 }
 
 /// Refuses a root whose action counts the search cannot hold ([`MAX_ACTIONS`] per
