@@ -344,6 +344,97 @@ fn merge_checks_each_file_as_study_checks_its_config() {
         &["merge", "/dev/zero"],
         &["/dev/zero", "not a partial result"],
     );
+    // What a row claims is checked: its start against (seed, index), its timing
+    // against its maneuvers, and the rest (who won, when) by its checksum. None of
+    // these may reach the counts or the CSV.
+    let rows = good["results"].as_array().unwrap();
+    let win = rows
+        .iter()
+        .position(|r| r["outcome"] == "win1")
+        .expect("a win of aircraft 1 in Case II's first games");
+    let draw = rows
+        .iter()
+        .position(|r| r["outcome"] == "draw")
+        .expect("a draw in Case II's first games");
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let tampered: [(&str, Edit, &str); 8] = [
+        (
+            "winner.json",
+            Box::new(move |v| v["results"][win]["outcome"] = "win2".into()),
+            "checksum",
+        ),
+        (
+            "later.json",
+            Box::new(move |v| {
+                let t = v["results"][win]["winTime"].as_f64().unwrap();
+                v["results"][win]["winTime"] = (t - 0.05).into();
+            }),
+            "checksum",
+        ),
+        (
+            "between.json",
+            Box::new(move |v| {
+                let t = v["results"][win]["winTime"].as_f64().unwrap();
+                v["results"][win]["winTime"] = (t - 0.01).into();
+            }),
+            "does not end maneuver",
+        ),
+        (
+            "start.json",
+            Box::new(move |v| {
+                let x = v["results"][draw]["initial"][0]["x"].as_f64().unwrap();
+                v["results"][draw]["initial"][0]["x"] = (x + 0.1).into();
+            }),
+            "initial states",
+        ),
+        (
+            "speed.json",
+            Box::new(move |v| v["results"][draw]["initial"][1]["v"] = 3.0.into()),
+            "initial states",
+        ),
+        (
+            "long.json",
+            Box::new(move |v| {
+                let r = &mut v["results"][win];
+                r["maneuvers"] = 70.into();
+                r["winTime"] = 16.9.into();
+            }),
+            "does not end maneuver 70",
+        ),
+        (
+            "short.json",
+            Box::new(move |v| v["results"][draw]["maneuvers"] = 69.into()),
+            "a draw lasts all",
+        ),
+        (
+            "old.json",
+            Box::new(|v| v["version"] = 1.into()),
+            "no row checksums",
+        ),
+    ];
+    for (name, edit, word) in &tampered {
+        let file = tamper(name, &**edit);
+        let csv = f(&format!("{name}.csv"));
+        refused(&["merge", &file, "--csv", &csv], &[word, name]);
+        assert!(
+            !std::path::Path::new(&csv).exists(),
+            "{name}: a refused merge leaves no CSV"
+        );
+    }
+    // The checksum binds a row to its study: the same rows under another shaping weight
+    // (same starts, same timing) are refused.
+    let other = tamper("other.json", &|v| {
+        v["config"]["rules"]["shaping"]["weight"] = 0.6.into()
+    });
+    refused(&["merge", &other], &["checksum"]);
+    // The untouched file still merges, with its CSV.
+    let csv = f("ok.csv");
+    let (code, _, err) = run(&["merge", &f("ok.json"), "--csv", &csv]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap().lines().count(),
+        rows.len() + 1
+    );
 }
 
 #[test]

@@ -107,12 +107,7 @@ fn results_do_not_depend_on_threads_order_or_shards() {
     let mut parts: Vec<Partial> = (1..=3)
         .map(|k| {
             let (from, to) = cfg.shard(k, 3).unwrap();
-            Partial {
-                version: 1,
-                config: cfg.clone(),
-                range: [from, to],
-                results: run_range(&cfg, from, to).unwrap(),
-            }
+            Partial::new(&cfg, [from, to], &run_range(&cfg, from, to).unwrap()).unwrap()
         })
         .collect();
     parts.reverse();
@@ -126,6 +121,20 @@ fn results_do_not_depend_on_threads_order_or_shards() {
     let mut dup = parts.clone();
     dup.push(parts[0].clone());
     assert!(merge(&dup).unwrap_err().to_string().contains("overlap"));
+    // Every row is checked: its start is recomputed, its checksum must match, and a
+    // format without checksums is refused.
+    let refused = |edit: &dyn Fn(&mut Vec<Partial>), word: &str| {
+        let mut p = parts.clone();
+        edit(&mut p);
+        let e = merge(&p).unwrap_err().to_string();
+        assert!(e.contains(word), "{e} lacks {word:?}");
+    };
+    refused(
+        &|p| p[1].results[0].result.initial[0].x += 0.1,
+        "initial states",
+    );
+    refused(&|p| p[1].results[0].check = "0".repeat(16), "checksum");
+    refused(&|p| p[2].version = 2, "no row checksums");
     let mut other = parts.clone();
     other[0].config.seed += 1;
     assert!(
@@ -154,12 +163,7 @@ fn csv_and_json_round_trip() {
     let results = run_range(&cfg, 0, cfg.games).unwrap();
     let back = from_csv(&to_csv(&results)).unwrap();
     assert_eq!(back, results);
-    let part = Partial {
-        version: 1,
-        config: cfg.clone(),
-        range: [0, 16],
-        results: results.clone(),
-    };
+    let part = Partial::new(&cfg, [0, 16], &results).unwrap();
     let text = serde_json::to_string(&part).unwrap();
     let again: Partial = serde_json::from_str(&text).unwrap();
     assert_eq!(again, part);

@@ -514,15 +514,188 @@ pub fn summarize(results: &[GameResult]) -> Summary {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Partial {
-    /// Format version: 2 ([`PARTIAL_VERSION`]); version 1 files (outcomes as
-    /// `{"win": "1"}`) still read.
+    /// Format version: 3 ([`PARTIAL_VERSION`]), the first whose rows carry checksums;
+    /// older files are refused (their rows cannot be checked).
     pub version: u32,
     /// The study.
     pub config: StudyConfig,
     /// Games `[from, to)`.
     pub range: [u32; 2],
-    /// One result per game, in index order.
-    pub results: Vec<GameResult>,
+    /// One row per game, in index order.
+    pub results: Vec<ShardRow>,
+}
+
+impl Partial {
+    /// The partial result of games `[from, to)` of `config`, each row with its
+    /// checksum.
+    ///
+    /// # Errors
+    ///
+    /// When the configuration is invalid.
+    pub fn new(config: &StudyConfig, range: [u32; 2], results: &[GameResult]) -> Result<Partial> {
+        let check = ShardCheck::new(config)?;
+        Ok(Partial {
+            version: PARTIAL_VERSION,
+            config: config.clone(),
+            range,
+            results: results.iter().map(|r| check.row(r)).collect(),
+        })
+    }
+}
+
+/// One game's row in a shard file: the result and its checksum
+/// ([`ShardCheck::checksum`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShardRow {
+    /// The game's result.
+    #[serde(flatten)]
+    pub result: GameResult,
+    /// Its checksum: 16 hexadecimal digits.
+    pub check: String,
+}
+
+/// FNV-1a, 64 bits: a checksum any language recomputes in a few lines, the same on
+/// every platform (bytes in, integer arithmetic only).
+#[derive(Clone, Copy)]
+struct Fnv(u64);
+
+impl Fnv {
+    const START: Fnv = Fnv(0xcbf2_9ce4_8422_2325);
+
+    fn bytes(mut self, data: &[u8]) -> Fnv {
+        for &b in data {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        self
+    }
+
+    fn f64(self, x: f64) -> Fnv {
+        self.bytes(&x.to_bits().to_le_bytes())
+    }
+}
+
+/// Checks the rows of a shard against their study, and writes their checksums.
+///
+/// What a row claims is checked as far as it can be without replaying the game: the
+/// start follows from (study seed, index) and is recomputed exactly; the maneuvers fit
+/// `K_game`, a draw lasted all of them and a win ended the game, at a substep time
+/// (`tick * dt`) within its last maneuver (at its end when wins are checked per
+/// decision). The outcome, the win time and the maneuvers are what only a replay could
+/// confirm: they are protected by the row's checksum, FNV-1a over the study's
+/// configuration (its JSON as the core writes it) and the row's fields, so that a row
+/// edited by hand, or moved from another study, is refused. It is a checksum, not a
+/// signature: it catches edits and corruption, not a forger who recomputes it.
+pub struct ShardCheck {
+    config: StudyConfig,
+    game: Dogfight,
+    study: Fnv,
+}
+
+impl ShardCheck {
+    /// The checker of `config`'s rows.
+    ///
+    /// # Errors
+    ///
+    /// When the configuration is invalid.
+    pub fn new(config: &StudyConfig) -> Result<ShardCheck> {
+        let game = config.validate()?;
+        let json = serde_json::to_string(config).map_err(|e| Error::Inconsistent {
+            field: "config".into(),
+            rule: format!("cannot be written as JSON: {e}"),
+        })?;
+        Ok(ShardCheck {
+            config: config.clone(),
+            game,
+            study: Fnv::START.bytes(json.as_bytes()),
+        })
+    }
+
+    /// The checksum of a row of this study: 16 hexadecimal digits of FNV-1a over the
+    /// configuration's JSON, then the index, the outcome's code, the win time (a 0
+    /// byte for none, else 1 and its bits), the maneuvers and both initial states'
+    /// five numbers (integers and bits little-endian).
+    pub fn checksum(&self, r: &GameResult) -> String {
+        let mut h = self
+            .study
+            .bytes(&r.index.to_le_bytes())
+            .bytes(r.outcome.code().as_bytes());
+        h = match r.win_time {
+            None => h.bytes(&[0]),
+            Some(t) => h.bytes(&[1]).f64(t),
+        };
+        h = h.bytes(&r.maneuvers.to_le_bytes());
+        for a in &r.initial {
+            for x in [a.x, a.y, a.v, a.heading, a.bank] {
+                h = h.f64(x);
+            }
+        }
+        format!("{:016x}", h.0)
+    }
+
+    /// A result as the row a shard file holds.
+    pub fn row(&self, r: &GameResult) -> ShardRow {
+        ShardRow {
+            check: self.checksum(r),
+            result: r.clone(),
+        }
+    }
+
+    /// Checks a row read from a shard file (see [`ShardCheck`]); the error names the
+    /// row and what is wrong with it.
+    ///
+    /// # Errors
+    ///
+    /// When any check fails.
+    pub fn verify(&self, row: &ShardRow) -> Result<()> {
+        let r = &row.result;
+        let cfg = &self.config;
+        r.validate(cfg)?;
+        let bad = |rule: String| Error::Inconsistent {
+            field: format!("results[{}]", r.index),
+            rule,
+        };
+        let (start, _) = setup(cfg, &self.game, r.index)?;
+        if start.aircraft != r.initial {
+            return Err(bad(format!(
+                "its initial states are not the ones seed {} draws for game {}",
+                cfg.seed, r.index
+            )));
+        }
+        let substeps = cfg.aircraft[0].substeps;
+        let dt = cfg.aircraft[0].dt;
+        match r.win_time {
+            None if r.maneuvers != cfg.k_game => {
+                return Err(bad(format!(
+                    "a draw lasts all kGame = {} maneuvers, not {}",
+                    cfg.k_game, r.maneuvers
+                )));
+            }
+            None => {}
+            Some(t) => {
+                let last = u64::from(r.maneuvers) * u64::from(substeps);
+                let first = match cfg.rules.check {
+                    TerminalCheck::Substep => last - u64::from(substeps) + 1,
+                    TerminalCheck::Decision => last,
+                };
+                let tick = (t / dt).round();
+                let on_grid = (first as f64..=last as f64).contains(&tick) && tick * dt == t;
+                if !on_grid {
+                    return Err(bad(format!(
+                        "a win at {t} s does not end maneuver {} (substeps of {dt} s from {:.2} s to {:.2} s)",
+                        r.maneuvers,
+                        first as f64 * dt,
+                        last as f64 * dt
+                    )));
+                }
+            }
+        }
+        if row.check != self.checksum(r) {
+            return Err(bad(
+                "its checksum does not match the row: it was changed after the study wrote it, or belongs to another study".into(),
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl GameResult {
@@ -565,11 +738,34 @@ impl GameResult {
     }
 }
 
-/// The format version of partial results written now.
-pub const PARTIAL_VERSION: u32 = 2;
+/// The format version of partial results written now (and the only one read): the
+/// first whose rows carry checksums.
+pub const PARTIAL_VERSION: u32 = 3;
+
+/// Refuses a partial result's format version other than [`PARTIAL_VERSION`].
+///
+/// # Errors
+///
+/// For any other version, saying why.
+pub fn check_version(version: u32) -> Result<()> {
+    if version == PARTIAL_VERSION {
+        return Ok(());
+    }
+    Err(Error::Inconsistent {
+        field: "version".into(),
+        rule: if version < PARTIAL_VERSION {
+            format!(
+                "format {version} has no row checksums, so its rows cannot be checked: run the shard again with this dogfight (format {PARTIAL_VERSION})"
+            )
+        } else {
+            format!("format {version} is newer than this dogfight's ({PARTIAL_VERSION})")
+        },
+    })
+}
 
 /// Combines partial results of one study exactly: same configuration, disjoint ranges,
-/// together covering every game. Returns the results in game order.
+/// together covering every game, every row checked ([`ShardCheck::verify`]). Returns
+/// the results in game order.
 pub fn merge(parts: &[Partial]) -> Result<(StudyConfig, Vec<GameResult>)> {
     let Some(first) = parts.first() else {
         return Err(Error::Inconsistent {
@@ -577,7 +773,9 @@ pub fn merge(parts: &[Partial]) -> Result<(StudyConfig, Vec<GameResult>)> {
             rule: "needs at least one partial result".into(),
         });
     };
+    let check = ShardCheck::new(&first.config)?;
     for (i, p) in parts.iter().enumerate() {
+        check_version(p.version).map_err(|e| e.within(&format!("merge: file {}", i + 1)))?;
         if p.config != first.config {
             return Err(Error::Inconsistent {
                 field: format!("merge: file {}", i + 1),
@@ -586,7 +784,10 @@ pub fn merge(parts: &[Partial]) -> Result<(StudyConfig, Vec<GameResult>)> {
         }
         let [from, to] = p.range;
         let ok = p.results.len() == (to.saturating_sub(from)) as usize
-            && p.results.iter().zip(from..to).all(|(r, g)| r.index == g);
+            && p.results
+                .iter()
+                .zip(from..to)
+                .all(|(r, g)| r.result.index == g);
         if !ok {
             return Err(Error::Inconsistent {
                 field: format!("merge: file {}", i + 1),
@@ -616,10 +817,11 @@ pub fn merge(parts: &[Partial]) -> Result<(StudyConfig, Vec<GameResult>)> {
             rule: format!("games [{next}, {}) are missing", first.config.games),
         });
     }
-    let results = ordered
-        .iter()
-        .flat_map(|p| p.results.iter().cloned())
-        .collect();
+    let mut results = Vec::with_capacity(first.config.games as usize);
+    for row in ordered.iter().flat_map(|p| &p.results) {
+        check.verify(row)?;
+        results.push(row.result.clone());
+    }
     Ok((first.config.clone(), results))
 }
 

@@ -3,7 +3,8 @@
 //! Shard files can hold millions of games, so they are never read whole: a first pass
 //! reads each file's configuration and range (skipping its rows), checks the shards
 //! belong together and cover the study, and a second pass streams the rows in game
-//! order into the counts (and the CSV). Reading goes through [`Guarded`], which caps
+//! order, each checked by the core's `study::ShardCheck`, into the counts (and the
+//! CSV). Reading goes through [`Guarded`], which caps
 //! every JSON token, so no input, not even `/dev/zero` or one giant string, can make
 //! the reader buffer without bound.
 
@@ -16,7 +17,7 @@ use clap::Args;
 use serde::de::{self, DeserializeSeed, IgnoredAny, MapAccess, SeqAccess, Visitor};
 
 use smcts_dogfight::Error;
-use smcts_dogfight::study::{self, GameResult, StudyConfig, Tally};
+use smcts_dogfight::study::{self, ShardCheck, ShardRow, StudyConfig, Tally};
 
 use crate::error::{CliError, CliResult};
 use crate::study::{CsvOut, report};
@@ -24,10 +25,13 @@ use crate::study::{CsvOut, report};
 /// Arguments of `dogfight merge`.
 #[derive(Args, Debug)]
 pub struct MergeArgs {
-    /// Partial results written by `dogfight study --shard K/N --out FILE`.
+    /// Partial results written by `dogfight study --shard K/N --out FILE`. Every row is
+    /// checked: its start recomputed from the study's seed, its win time against its
+    /// maneuvers, the rest (who won, when) by its checksum; files from a dogfight
+    /// before row checksums are refused (run their shards again).
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
-    /// Write per-game results as CSV.
+    /// Write per-game results as CSV (removed again if the merge is refused).
     #[arg(long)]
     pub csv: Option<PathBuf>,
     /// Draw the bars (.svg or .png).
@@ -131,7 +135,7 @@ fn not_a_shard(path: &Path, e: impl fmt::Display) -> CliError {
 
 /// The rows of one shard, fed to a callback as they are parsed (the second pass).
 struct Rows<'a> {
-    each: &'a mut dyn FnMut(GameResult) -> Result<(), String>,
+    each: &'a mut dyn FnMut(ShardRow) -> Result<(), String>,
 }
 
 impl<'de> DeserializeSeed<'de> for Rows<'_> {
@@ -147,7 +151,7 @@ impl<'de> Visitor<'de> for Rows<'_> {
         f.write_str("an array of game results")
     }
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
-        while let Some(r) = seq.next_element::<GameResult>()? {
+        while let Some(r) = seq.next_element::<ShardRow>()? {
             (self.each)(r).map_err(de::Error::custom)?;
         }
         Ok(())
@@ -194,16 +198,10 @@ pub fn run(a: MergeArgs, out: &mut dyn Write) -> CliResult {
         let head: Head =
             serde::Deserialize::deserialize(&mut de).map_err(|e| not_a_shard(path, e))?;
         de.end().map_err(|e| not_a_shard(path, e))?;
-        if head.version == 0 || head.version > study::PARTIAL_VERSION {
-            return Err(not_a_shard(
-                path,
-                format!(
-                    "format version {} (this dogfight reads 1 to {})",
-                    head.version,
-                    study::PARTIAL_VERSION
-                ),
-            ));
-        }
+        study::check_version(head.version).map_err(|e| Error::Decode {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
         head.config
             .validate()
             .map_err(|e| CliError::Core(e.within(&format!("{}: config", path.display()))))?;
@@ -256,36 +254,78 @@ pub fn run(a: MergeArgs, out: &mut dyn Write) -> CliResult {
     if let Some(p) = &a.plot {
         smcts_dogfight::plot::check_target(p).map_err(CliError::Plot)?;
     }
-    let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
-    // Pass 2: rows in game order, each checked against the study.
     let cfg = first;
+    let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
+    let tally = match count_rows(&cfg, &heads, csv.as_mut()) {
+        Ok(t) => t,
+        Err(e) => {
+            // No CSV of a merge that was refused: its rows stop at the bad one.
+            drop(csv);
+            if let Some(p) = &a.csv {
+                let _ = std::fs::remove_file(p);
+            }
+            return Err(e);
+        }
+    };
+    if let Some(c) = csv {
+        c.finish()?;
+    }
+    report(
+        &cfg,
+        &tally.summary(),
+        None,
+        &a.plot,
+        a.json,
+        "Merged study",
+        None,
+        out,
+    )
+}
+
+/// Pass 2: the rows of every shard in game order, each checked against the study
+/// ([`ShardCheck::verify`]), counted and written to the CSV.
+fn count_rows(
+    cfg: &StudyConfig,
+    heads: &[(&PathBuf, Head)],
+    mut csv: Option<&mut CsvOut>,
+) -> CliResult<Tally> {
+    let check = ShardCheck::new(cfg)?;
     let mut tally = Tally::default();
-    for (path, h) in &heads {
+    for (path, h) in heads {
         let [from, to] = h.range;
         let mut expect = from;
-        let mut io_err: Option<CliError> = None;
-        let mut each = |r: GameResult| -> Result<(), String> {
+        // What stopped the rows, told as itself rather than as a parse error.
+        let mut stopped: Option<CliError> = None;
+        let mut each = |row: ShardRow| -> Result<(), String> {
+            let r = &row.result;
             if r.index != expect || r.index >= to {
                 return Err(format!(
                     "its results do not match its range [{from}, {to}): game {} where {expect} was due",
                     r.index
                 ));
             }
-            r.validate(&cfg).map_err(|e| e.to_string())?;
+            if let Err(e) = check.verify(&row) {
+                let text = e.to_string();
+                stopped = Some(CliError::Core(Error::Decode {
+                    path: path.display().to_string(),
+                    message: text.clone(),
+                }));
+                return Err(text);
+            }
             expect += 1;
-            tally.add(&r);
-            if let Some(c) = csv.as_mut()
-                && let Err(e) = c.row(&r)
+            tally.add(r);
+            if let Some(c) = csv.as_deref_mut()
+                && let Err(e) = c.row(r)
             {
                 let text = e.to_string();
-                io_err = Some(e);
+                stopped = Some(e);
                 return Err(text);
             }
             Ok(())
         };
         let mut de = open(path)?;
         let streamed = Streamed(Rows { each: &mut each }).deserialize(&mut de);
-        if let Some(e) = io_err {
+        if let Some(e) = stopped {
             return Err(e);
         }
         streamed.map_err(|e| not_a_shard(path, e))?;
@@ -300,17 +340,5 @@ pub fn run(a: MergeArgs, out: &mut dyn Write) -> CliResult {
             .into());
         }
     }
-    if let Some(c) = csv {
-        c.finish()?;
-    }
-    report(
-        &cfg,
-        &tally.summary(),
-        None,
-        &a.plot,
-        a.json,
-        "Merged study",
-        None,
-        out,
-    )
+    Ok(tally)
 }

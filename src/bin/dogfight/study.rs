@@ -295,11 +295,13 @@ impl CsvOut {
     }
 }
 
-/// Streams a partial result (`study::Partial`'s JSON form, row by row).
+/// Streams a partial result (`study::Partial`'s JSON form, row by row, each with its
+/// checksum).
 struct PartialOut<'a> {
     what: Option<PathBuf>,
     w: Box<dyn Write + 'a>,
     rows: u64,
+    check: study::ShardCheck,
 }
 
 impl<'a> PartialOut<'a> {
@@ -322,7 +324,12 @@ impl<'a> PartialOut<'a> {
             range[1]
         )
         .map_err(fail)?;
-        Ok(PartialOut { what, w, rows: 0 })
+        Ok(PartialOut {
+            what,
+            w,
+            rows: 0,
+            check: study::ShardCheck::new(cfg)?,
+        })
     }
 
     fn fail(&self, e: std::io::Error) -> CliError {
@@ -337,7 +344,8 @@ impl<'a> PartialOut<'a> {
             self.w.write_all(b",").map_err(|e| self.fail(e))?;
         }
         self.rows += 1;
-        serde_json::to_writer(&mut self.w, r).map_err(|e| self.fail(e.into()))
+        let row = self.check.row(r);
+        serde_json::to_writer(&mut self.w, &row).map_err(|e| self.fail(e.into()))
     }
 
     fn finish(mut self) -> CliResult {
