@@ -5,15 +5,17 @@
 # and Oshi-Zumo(50, 3, 1). Runs one search at a time (the speeds are one core's).
 #
 # Scale (environment):
-#   SECONDS_PER_CURVE    seconds of search per Oshi-Zumo / Goofspiel curve (default 50,
-#                        as issue 15 asks: 4 policies x 2 games x 50 s = about 7 minutes
-#                        plus the best responses; the whole script takes about 45 minutes)
+#   SECONDS_PER_CURVE    seconds per Oshi-Zumo / Goofspiel curve, its search and best
+#                        responses together (default 50: 4 policies x 2 games x 50 s =
+#                        about 7 minutes; the whole script takes about 45 minutes)
 #   BRPS_ITERATIONS      iterations per biased RPS curve (default 1000000)
 #   GAMES                games per round-robin pairing (default 200, seats swapped)
 #   ITERATIONS_PER_MOVE  iterations of each search at every move (default 10000; about
 #                        0.25 s per game, 10 minutes for the 12 pairings)
 #   LONG_SECONDS         seconds of the long Oshi-Zumo(10, 3, 1) curves of UCB1, EXP3 and
-#                        RM (default 500, the published figures' time: 25 minutes)
+#                        RM, best responses included (default 500, the published figures'
+#                        time of search: 25 minutes; the search gets what the best
+#                        responses leave, its last checkpoint's seconds)
 #   PARTS                what to run: "curves long tournaments" (default), or some of
 #                        them; the other parts' JSON in OUT_DIR is kept (the round robins
 #                        are seeded and do not depend on the machine's load, the curves'

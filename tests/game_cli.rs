@@ -239,7 +239,7 @@ fn bad_specs_and_policies_are_one_line_errors_with_exit_2() {
 }
 
 #[test]
-fn converge_with_seconds_stops_at_the_time_and_is_measured_there() {
+fn converge_with_seconds_ends_the_whole_run_within_them() {
     let curve = json(&[
         "game",
         "converge",
@@ -256,17 +256,62 @@ fn converge_with_seconds_stops_at_the_time_and_is_measured_there() {
         last["iterations"].as_u64().unwrap(),
         last["seconds"].as_f64().unwrap(),
     );
-    // Unbounded iterations: only the clock stopped it, after 0.3 s plus at most one
-    // chunk of 4,096 iterations (milliseconds; the bound leaves room for a loaded
-    // machine), and every checkpoint before the last came before the limit.
-    assert!((0.3..2.0).contains(&secs), "{secs}");
+    // Unbounded iterations: only the clock stopped it. The search and the measurements
+    // together end by 0.3 s, plus at most one chunk of 4,096 iterations or 65,536
+    // successors of a best response (milliseconds; the bound leaves room for a loaded
+    // machine); the curve's seconds are the search's alone.
+    let wall = curve["wall_seconds"].as_f64().unwrap();
+    assert!(wall < 0.6, "{wall}");
+    assert!(secs <= wall && secs > 0.0, "{secs} of {wall}");
     assert!(its > 1000, "{its}");
-    let before = points[points.len() - 2]["seconds"].as_f64().unwrap();
-    assert!(before < 0.3, "{before}");
+    assert!(curve["skipped"].is_array(), "{curve}");
     assert_eq!(curve["search"]["seconds"], 0.3);
     let (code, _, err) = run(&["game", "converge", "brps", "--seconds", "0", "--json"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("seconds"), "{err}");
+}
+
+#[test]
+fn converge_with_seconds_counts_its_exact_best_responses() {
+    // In Goofspiel(7) a measurement (an exact best response over the game) takes longer
+    // than the search between checkpoints: the run still ends within its seconds
+    // (checked from outside, with seconds to spare for a loaded machine), and says
+    // which checkpoints it did not measure. It used to take ten times as long.
+    let started = std::time::Instant::now();
+    let curve = json(&[
+        "game",
+        "converge",
+        "goofspiel:cards=7",
+        "--seconds",
+        "4",
+        "--json",
+    ]);
+    let took = started.elapsed().as_secs_f64();
+    assert!(took < 4.0 + 3.0, "{took} s");
+    let points = curve["checkpoints"].as_array().unwrap();
+    let skipped = curve["skipped"].as_array().unwrap();
+    assert!(!points.is_empty() && !skipped.is_empty(), "{curve}");
+    let measured: Vec<u64> = points
+        .iter()
+        .map(|p| p["iterations"].as_u64().unwrap())
+        .collect();
+    for s in skipped {
+        assert!(!measured.contains(&s.as_u64().unwrap()), "{curve}");
+    }
+    // Where not even one best response fits, the run says so at its limit.
+    let started = std::time::Instant::now();
+    let (code, _, err) = run(&[
+        "game",
+        "converge",
+        "oshi-zumo:coins=30,size=5,min-bid=0,horizon=30",
+        "--seconds",
+        "1",
+    ]);
+    let took = started.elapsed().as_secs_f64();
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("first checkpoint"), "{err}");
+    assert!(took < 1.0 + 3.0, "{took} s");
 }
 
 #[test]

@@ -272,6 +272,17 @@ struct Values {
     best: [f64; 2],
 }
 
+impl Values {
+    /// The root's values as both players' gains from a best response.
+    fn nash_conv(self) -> NashConv {
+        NashConv {
+            values: self.profile,
+            best_responses: self.best,
+            nash_conv: (self.best[0] - self.profile[0]) + (self.best[1] - self.profile[1]),
+        }
+    }
+}
+
 /// NashConv of the profile that plays `strategy(state)` (player 1's and player 2's
 /// mixed strategies over their actions) in every state.
 ///
@@ -288,13 +299,10 @@ where
 {
     let mut memo = HashMap::new();
     let root = game.initial_state();
-    let mut visits = 0.0;
-    let v = values_of(game, &root, &mut strategy, &mut memo, &mut visits)?;
-    Ok(NashConv {
-        values: v.profile,
-        best_responses: v.best,
-        nash_conv: (v.best[0] - v.profile[0]) + (v.best[1] - v.profile[1]),
-    })
+    let mut never = || false;
+    let mut walk = Walk::new(&mut never);
+    let v = values_of(game, &root, &mut strategy, &mut memo, &mut walk)?;
+    Ok(v.nash_conv())
 }
 
 fn check_strategy(p: &[f64], n: usize, player: Player) -> Result<()> {
@@ -308,12 +316,55 @@ fn check_strategy(p: &[f64], n: usize, player: Player) -> Result<()> {
     Ok(())
 }
 
+/// Successors between two calls of a best response's stop test: a few milliseconds.
+const VISITS_PER_LOOK: f64 = 65_536.0;
+
+/// A best response under way: the successors it has visited, and the test that can
+/// stop it (looked at every [`VISITS_PER_LOOK`] successors).
+struct Walk<'a> {
+    visits: f64,
+    next_look: f64,
+    stop: &'a mut dyn FnMut() -> bool,
+    stopped: bool,
+}
+
+impl<'a> Walk<'a> {
+    fn new(stop: &'a mut dyn FnMut() -> bool) -> Self {
+        Walk {
+            visits: 0.0,
+            next_look: VISITS_PER_LOOK,
+            stop,
+            stopped: false,
+        }
+    }
+
+    /// Counts `n` successors; an error past [`MAX_VISITS`] or once the stop test says so
+    /// (then `stopped` tells the two apart).
+    fn visit(&mut self, n: usize) -> Result<()> {
+        self.visits += n as f64;
+        if self.visits > MAX_VISITS {
+            return Err(too_many_visits("the best response"));
+        }
+        if self.visits >= self.next_look {
+            self.next_look = self.visits + VISITS_PER_LOOK;
+            if (self.stop)() {
+                self.stopped = true;
+                return Err(Error::Inconsistent {
+                    field: "best response".into(),
+                    rule: "stopped before its end".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 fn values_of<G, F>(
     game: &G,
     state: &G::State,
     strategy: &mut F,
     memo: &mut HashMap<G::State, Values>,
-    visits: &mut f64,
+    walk: &mut Walk<'_>,
 ) -> Result<Values>
 where
     G: ExactGame,
@@ -326,8 +377,8 @@ where
         return Ok(*v);
     }
     let profile = strategy(state);
-    let v = stage_values(game, state, profile, visits, |_, _, c, visits| {
-        values_of(game, c, strategy, memo, visits)
+    let v = stage_values(game, state, profile, walk, |_, _, c, walk| {
+        values_of(game, c, strategy, memo, walk)
     })?;
     if memo.len() >= MAX_STATES {
         return Err(Error::Inconsistent {
@@ -350,17 +401,17 @@ fn terminal_values<G: ExactGame>(game: &G, state: &G::State) -> Values {
 }
 
 /// The values of a non-terminal state where the profile plays `[p, q]`, from its
-/// successors' values (`child(a1, a2, successor, visits)`).
+/// successors' values (`child(a1, a2, successor, walk)`).
 fn stage_values<G, C>(
     game: &G,
     state: &G::State,
     [p, q]: [Vec<f64>; 2],
-    visits: &mut f64,
+    walk: &mut Walk<'_>,
     mut child: C,
 ) -> Result<Values>
 where
     G: ExactGame,
-    C: FnMut(usize, usize, &G::State, &mut f64) -> Result<Values>,
+    C: FnMut(usize, usize, &G::State, &mut Walk<'_>) -> Result<Values>,
 {
     let m = game.num_actions(state, Player::One);
     let n = game.num_actions(state, Player::Two);
@@ -368,10 +419,7 @@ where
     check_strategy(&q, n, Player::Two)?;
     let mut children = Vec::with_capacity(m * n);
     game.successors_into(state, &mut children);
-    *visits += children.len() as f64;
-    if *visits > MAX_VISITS {
-        return Err(too_many_visits("the best response"));
-    }
+    walk.visit(children.len())?;
     let mut profile = [0.0; 2];
     // Each player's best-response value of each of its own actions, against the
     // other's strategy.
@@ -379,7 +427,7 @@ where
     let mut col_best = vec![0.0; n];
     for (k, c) in children.iter().enumerate() {
         let (i, j) = (k / n, k % n);
-        let v = child(i, j, c, visits)?;
+        let v = child(i, j, c, walk)?;
         let w = p[i] * q[j];
         profile[0] += w * v.profile[0];
         profile[1] += w * v.profile[1];
@@ -425,15 +473,68 @@ where
     G: ExactGame,
     T: HistoryTree<G::State>,
 {
-    let mut memo = HashMap::new();
-    let mut visits = 0.0;
+    tree_nash_conv(
+        game,
+        tree,
+        &mut HashMap::new(),
+        &mut Walk::new(&mut || false),
+    )
+}
+
+/// Best responses to the profiles of one game's growing tree (a search measured at
+/// checkpoints): [`nash_conv_of_tree`] each time, but the values off the tree, which
+/// are the uniform profile's and so a function of the state alone, are kept from one
+/// measurement to the next. The first measurement pays for the game; the later ones
+/// mostly for the tree. The values, and so every NashConv, are the same as
+/// [`nash_conv_of_tree`]'s to the bit: each is computed once, the same way.
+pub struct TreeBestResponse<'g, G: ExactGame> {
+    game: &'g G,
+    off_tree: HashMap<G::State, Values>,
+}
+
+impl<'g, G: ExactGame> TreeBestResponse<'g, G> {
+    /// Best responses in `game`, nothing known yet.
+    pub fn new(game: &'g G) -> Self {
+        TreeBestResponse {
+            game,
+            off_tree: HashMap::new(),
+        }
+    }
+
+    /// NashConv of the profile `tree` gives (see [`nash_conv_of_tree`]), or `None`
+    /// once `stop` says so (it is asked every few milliseconds of work); what was
+    /// computed before the stop is kept.
+    ///
+    /// # Errors
+    ///
+    /// As [`nash_conv`].
+    pub fn nash_conv_until<T: HistoryTree<G::State>>(
+        &mut self,
+        tree: &T,
+        stop: &mut dyn FnMut() -> bool,
+    ) -> Result<Option<NashConv>> {
+        let mut walk = Walk::new(stop);
+        match tree_nash_conv(self.game, tree, &mut self.off_tree, &mut walk) {
+            Ok(v) => Ok(Some(v)),
+            Err(_) if walk.stopped => Ok(None),
+            Err(e) => Err(e),
+        }
+    }
+}
+
+fn tree_nash_conv<G, T>(
+    game: &G,
+    tree: &T,
+    off_tree: &mut HashMap<G::State, Values>,
+    walk: &mut Walk<'_>,
+) -> Result<NashConv>
+where
+    G: ExactGame,
+    T: HistoryTree<G::State>,
+{
     let root = game.initial_state();
-    let v = tree_values_of(game, &root, tree.root(), tree, &mut memo, &mut visits)?;
-    Ok(NashConv {
-        values: v.profile,
-        best_responses: v.best,
-        nash_conv: (v.best[0] - v.profile[0]) + (v.best[1] - v.profile[1]),
-    })
+    let v = tree_values_of(game, &root, tree.root(), tree, off_tree, walk)?;
+    Ok(v.nash_conv())
 }
 
 fn tree_values_of<G, T>(
@@ -442,7 +543,7 @@ fn tree_values_of<G, T>(
     node: T::Node,
     tree: &T,
     memo: &mut HashMap<G::State, Values>,
-    visits: &mut f64,
+    walk: &mut Walk<'_>,
 ) -> Result<Values>
 where
     G: ExactGame,
@@ -452,16 +553,12 @@ where
         return Ok(terminal_values(game, state));
     }
     let profile = tree.strategies(node, state);
-    stage_values(
-        game,
-        state,
-        profile,
-        visits,
-        |a1, a2, c, visits| match tree.child(node, a1, a2) {
-            Some(next) => tree_values_of(game, c, next, tree, memo, visits),
-            None => values_of(game, c, &mut uniform(game), memo, visits),
-        },
-    )
+    stage_values(game, state, profile, walk, |a1, a2, c, walk| {
+        match tree.child(node, a1, a2) {
+            Some(next) => tree_values_of(game, c, next, tree, memo, walk),
+            None => values_of(game, c, &mut uniform(game), memo, walk),
+        }
+    })
 }
 
 /// Plays uniformly at random in every state.

@@ -31,7 +31,7 @@ use crate::study::wilson;
 use crate::tactics::Tactic;
 
 use super::ExactGame;
-use super::exact::{HistoryTree, NashConv, nash_conv_of_tree};
+use super::exact::{HistoryTree, NashConv, TreeBestResponse, nash_conv_of_tree};
 
 /// Iterations of a game search when none are given.
 pub const DEFAULT_ITERATIONS: u64 = 10_000;
@@ -192,18 +192,39 @@ pub const CLOCK_CHUNK: u64 = 4096;
 /// The time limits a [`converge`] run accepts, in seconds (up to 11.6 days).
 pub const CONVERGE_SECONDS: crate::error::Range = crate::error::Range::closed(1e-3, 1e6);
 
+/// A [`converge`] run: the checkpoints measured and those skipped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Convergence {
+    /// The checkpoints measured, in order.
+    pub points: Vec<ConvergencePoint>,
+    /// The iteration counts of the checkpoints the search passed but that were not
+    /// measured, to stay within the run's time limit.
+    pub skipped: Vec<u64>,
+}
+
 /// One search of `config`'s iterations from `game`'s initial state, measured at each
-/// of [`doubling_checkpoints`] without restarting; `clock` times the search alone, and
-/// `each` sees every point as it is measured (for progress).
+/// of [`doubling_checkpoints`] without restarting; `clock` times the search and the
+/// measurements, and `each` sees every point as it is measured (for progress). A
+/// point's `seconds` are the search's alone.
 ///
-/// With `max_seconds`, the search also stops once it has searched that long (looking
-/// at the clock every [`CLOCK_CHUNK`] iterations) and is measured there a last time:
-/// the published curves are NashConv after a fixed time, not a fixed iteration count.
+/// The measurements are exact best responses ([`TreeBestResponse`]: the values off
+/// the tree are kept from one checkpoint to the next, so the first measurement pays for
+/// the game and the later ones mostly for the tree).
+///
+/// With `max_seconds`, the whole run, search and measurements (which can take longer
+/// than the search), ends within that many seconds on `clock`: the search stops when
+/// what is left is what the last measurement took (looking at the clock every
+/// [`CLOCK_CHUNK`] iterations) and is measured there a last time, given up at the
+/// limit. A checkpoint before is measured only while that leaves the last one its
+/// room, and given up when it does not; a checkpoint given up or not measured is
+/// listed in [`Convergence::skipped`]. The published curves are NashConv after a fixed
+/// time, not a fixed iteration count.
 ///
 /// # Errors
 ///
-/// As [`game_search`] and [`search_nash_conv`], and when `max_seconds` is not a
-/// positive number.
+/// As [`game_search`] and [`search_nash_conv`]; when `max_seconds` is not a positive
+/// number; and when the limit ends before a first checkpoint is measured (one exact
+/// best response of the game takes longer).
 pub fn converge<G: ExactGame>(
     game: &G,
     config: &SearchConfig,
@@ -211,15 +232,24 @@ pub fn converge<G: ExactGame>(
     clock: &dyn Clock,
     max_seconds: Option<f64>,
     mut each: impl FnMut(&ConvergencePoint),
-) -> Result<Vec<ConvergencePoint>> {
+) -> Result<Convergence> {
     if let Some(s) = max_seconds {
         CONVERGE_SECONDS.check("seconds", s)?;
     }
+    let begun = clock.now_ms();
+    // Rooted at the game's initial state, as a measured search must be.
     let mut search = game_search(game, config, seed)?;
+    let mut best_response = TreeBestResponse::new(game);
     let total = config.budget.iterations.unwrap_or(DEFAULT_ITERATIONS);
     let limit_ms = max_seconds.map(|s| s * 1e3);
+    let spent = || clock.now_ms() - begun;
+    // What the last measurement took: the room the last one is given.
+    let mut measuring_ms = 0.0;
     let mut ms = 0.0;
-    let mut out = Vec::new();
+    let mut run = Convergence {
+        points: Vec::new(),
+        skipped: Vec::new(),
+    };
     for at in doubling_checkpoints(total) {
         let (progress, out_of_time) = loop {
             let left = at - search.iterations();
@@ -231,24 +261,52 @@ pub fn converge<G: ExactGame>(
             let t0 = clock.now_ms();
             let progress = search.run(chunk, clock);
             ms += clock.now_ms() - t0;
-            let out_of_time = limit_ms.is_some_and(|l| ms >= l);
+            let out_of_time = limit_ms.is_some_and(|l| spent() + measuring_ms >= l);
             if out_of_time || progress.done || progress.iterations >= at {
                 break (progress, out_of_time);
             }
         };
+        let last = out_of_time || progress.done || progress.iterations >= total;
+        // A checkpoint before the last must leave the last one its room.
+        let deadline = limit_ms.map(|l| if last { l } else { l - measuring_ms });
+        let t0 = clock.now_ms();
+        let measured = if deadline.is_some_and(|d| spent() >= d) {
+            None
+        } else {
+            // Given up at its deadline, what it computed is kept for the next one.
+            best_response
+                .nash_conv_until(&search, &mut || deadline.is_some_and(|d| spent() >= d))?
+        };
+        let Some(nc) = measured else {
+            run.skipped.push(progress.iterations);
+            if last {
+                break;
+            }
+            continue;
+        };
+        measuring_ms = clock.now_ms() - t0;
         let point = ConvergencePoint {
             iterations: progress.iterations,
             seconds: ms / 1e3,
-            nash_conv: search_nash_conv(&search)?.nash_conv,
+            nash_conv: nc.nash_conv,
             nodes: progress.nodes,
         };
         each(&point);
-        out.push(point);
-        if out_of_time || (progress.done && progress.iterations < at) {
+        run.points.push(point);
+        if last {
             break;
         }
     }
-    Ok(out)
+    if run.points.is_empty() {
+        return Err(Error::Inconsistent {
+            field: "seconds".into(),
+            rule: format!(
+                "{} s ended before a first checkpoint was measured: one exact best response of this game takes longer (give more seconds)",
+                max_seconds.unwrap_or(0.0)
+            ),
+        });
+    }
+    Ok(run)
 }
 
 /// One game of a [`tournament`], from the first search's side.

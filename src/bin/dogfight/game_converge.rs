@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
 use smcts_dogfight::Error;
-use smcts_dogfight::games::searched::{ConvergencePoint, converge};
+use smcts_dogfight::games::searched::{Convergence, converge};
 use smcts_dogfight::games::{ExactGame, GameVisitor};
 use smcts_dogfight::search::{MAX_ITERATIONS, SearchConfig};
 
@@ -26,8 +26,13 @@ pub struct GameConvergeArgs {
     pub policy: String,
     #[command(flatten)]
     pub search: SearchArgs,
-    /// Stop after this many seconds of search (measured there a last time); without
-    /// `--iterations` the iterations are then unbounded (up to the engine's maximum).
+    /// End the whole run within this many seconds: the search and the exact best
+    /// responses that measure it at the checkpoints together (a measurement can take
+    /// longer than the search). The search stops when what is left is what the last
+    /// measurement took, and is measured there a last time; a checkpoint whose
+    /// measurement would not leave room for that one is skipped (listed in the output).
+    /// A checkpoint's seconds are the search's alone. Without `--iterations` the
+    /// iterations are then unbounded (up to the engine's maximum).
     #[arg(long)]
     pub seconds: Option<f64>,
     /// Print JSON.
@@ -38,7 +43,7 @@ pub struct GameConvergeArgs {
 struct Converge(SearchConfig, u64, Option<f64>);
 
 impl GameVisitor for Converge {
-    type Output = Result<Vec<ConvergencePoint>, Error>;
+    type Output = Result<Convergence, Error>;
     fn visit<G: ExactGame>(self, game: &G) -> Self::Output {
         let total = self.0.budget.iterations.unwrap_or(0);
         let bar = ProgressBar::new(total);
@@ -62,7 +67,10 @@ pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
         search_args.iterations = Some(MAX_ITERATIONS);
     }
     let config = search_args.config("policy", &a.policy)?;
-    let points = spec.visit(Converge(config, a.search.seed, a.seconds))?;
+    let started = std::time::Instant::now();
+    let run = spec.visit(Converge(config, a.search.seed, a.seconds))?;
+    let wall = started.elapsed().as_secs_f64();
+    let points = &run.points;
     let text = if a.json {
         let mut search = config_json(&config);
         search["seed"] = json!(a.search.seed);
@@ -78,6 +86,8 @@ pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
                 "exploitability": p.nash_conv / 2.0,
                 "nodes": p.nodes,
             })).collect::<Vec<_>>(),
+            "skipped": run.skipped,
+            "wall_seconds": wall,
         })
         .to_string()
     } else {
@@ -90,12 +100,21 @@ pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
             "NashConv",
             "nodes"
         );
-        for p in &points {
+        for p in points {
             t.push_str(&format!(
                 "\n  {:>12} {:>10.3} {:>12.6} {:>10}",
                 p.iterations, p.seconds, p.nash_conv, p.nodes
             ));
         }
+        if !run.skipped.is_empty() {
+            let list: Vec<String> = run.skipped.iter().map(u64::to_string).collect();
+            t.push_str(&format!(
+                "\n  not measured, to end within {} s: the checkpoints at {} iterations",
+                a.seconds.unwrap_or(0.0),
+                list.join(", ")
+            ));
+        }
+        t.push_str(&format!("\n  {wall:.2} s in all, measurements included"));
         t
     };
     writeln!(out, "{text}").map_err(CliError::stdout)
