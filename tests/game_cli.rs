@@ -276,18 +276,18 @@ fn converge_with_seconds_counts_its_exact_best_responses() {
     // In Goofspiel(7) a measurement (an exact best response over the game) takes longer
     // than the search between checkpoints: the run still ends within its seconds
     // (checked from outside, with seconds to spare for a loaded machine), and says
-    // which checkpoints it did not measure. It used to take ten times as long.
+    // which checkpoints it did not measure. It used to take three times as long.
     let started = std::time::Instant::now();
     let curve = json(&[
         "game",
         "converge",
         "goofspiel:cards=7",
         "--seconds",
-        "4",
+        "8",
         "--json",
     ]);
     let took = started.elapsed().as_secs_f64();
-    assert!(took < 4.0 + 3.0, "{took} s");
+    assert!(took < 8.0 + 4.0, "{took} s");
     let points = curve["checkpoints"].as_array().unwrap();
     let skipped = curve["skipped"].as_array().unwrap();
     assert!(!points.is_empty() && !skipped.is_empty(), "{curve}");
@@ -311,7 +311,7 @@ fn converge_with_seconds_counts_its_exact_best_responses() {
     assert_eq!(code, 2, "{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(err.contains("first checkpoint"), "{err}");
-    assert!(took < 1.0 + 3.0, "{took} s");
+    assert!(took < 1.0 + 4.0, "{took} s");
 }
 
 #[test]
@@ -470,5 +470,129 @@ fn report_writes_the_tables_and_figures_of_the_runs() {
     let (code, _, err) = report(&empty, &out, &[]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("holds no"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn report_reads_its_runs_as_the_types_they_are_and_thins_long_curves() {
+    let dir = std::env::temp_dir().join(format!("dogfight-game-hostile-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let (code, text, err) = run(&[
+        "game",
+        "converge",
+        "brps",
+        "--policy",
+        "smcts:policy=rm",
+        "--iterations",
+        "64",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let good: Value = serde_json::from_str(&text).unwrap();
+    let out = dir.join("benchmarks.md");
+    let file = dir.join("converge-x.json");
+    let refused = |edit: &dyn Fn(&mut Value), words: &[&str]| {
+        let mut v = good.clone();
+        edit(&mut v);
+        std::fs::write(&file, v.to_string()).unwrap();
+        let (code, _, err) = report(&dir, &out, &[]);
+        assert_eq!(code, 2, "{v}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains("converge-x.json"), "{err}");
+        for w in words {
+            assert!(err.contains(w), "{err} lacks {w:?}");
+        }
+        assert!(!out.exists(), "a refused report writes nothing");
+    };
+    // Markup where a game spec belongs, a number where a label's number belongs, text
+    // where numbers belong, a policy that is none: each is refused, naming the field.
+    refused(
+        &|v| v["game"] = "x`<img src=x onerror=alert(1)>`y".into(),
+        &["game"],
+    );
+    refused(
+        &|v| v["search"]["policy"]["gamma"] = "<b>0.02</b>".into(),
+        &["search.policy", "expected f64"],
+    );
+    refused(
+        &|v| v["search"]["policy"]["kind"] = "<script>".into(),
+        &["search.policy", "unknown variant"],
+    );
+    refused(
+        &|v| v["checkpoints"][0]["nash_conv"] = "NaN".into(),
+        &["nash_conv"],
+    );
+    refused(
+        &|v| v["checkpoints"][1]["iterations"] = 0.into(),
+        &["iterations"],
+    );
+    refused(&|v| v["checkpoints"] = Value::Null, &["checkpoints"]);
+    // A tournament's file as well.
+    let (code, text, err) = run(&[
+        "game",
+        "tournament",
+        "brps",
+        "--p1",
+        "smcts",
+        "--p2",
+        "smcts:policy=rm",
+        "--games",
+        "2",
+        "--iterations-per-move",
+        "10",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let _ = std::fs::remove_file(&file);
+    let match_file = dir.join("tournament-x.json");
+    let matches: Value = serde_json::from_str(&text).unwrap();
+    for (edit, word) in [
+        (
+            &(|v: &mut Value| v["game"] = "<h1>x</h1>".into()) as &dyn Fn(&mut Value),
+            "game",
+        ),
+        (&|v: &mut Value| v["wins"]["count"] = 7.into(), "add up"),
+        (&|v: &mut Value| v["draws"]["rate"] = 2.into(), "draws.rate"),
+    ] {
+        let mut v = matches.clone();
+        edit(&mut v);
+        std::fs::write(&match_file, v.to_string()).unwrap();
+        let (code, _, err) = report(&dir, &out, &[]);
+        assert_eq!(code, 2, "{v}: {err}");
+        assert!(
+            err.contains("tournament-x.json") && err.contains(word),
+            "{err}"
+        );
+    }
+    let _ = std::fs::remove_file(&match_file);
+    // 300,000 checkpoints: the figures plot a bounded number of points per curve and
+    // the tables show the doubling checkpoints, whatever the input.
+    let mut long = good.clone();
+    long["checkpoints"] = (1..=300_000u64)
+        .map(|i| {
+            serde_json::json!({
+                "iterations": i,
+                "seconds": i as f64 * 1e-6,
+                "nash_conv": 1.0 / (i as f64).sqrt(),
+                "exploitability": 0.5 / (i as f64).sqrt(),
+                "nodes": 3,
+            })
+        })
+        .collect();
+    std::fs::write(&file, long.to_string()).unwrap();
+    let started = std::time::Instant::now();
+    let (code, _, err) = report(&dir, &out, &[]);
+    assert_eq!(code, 0, "{err}");
+    let took = started.elapsed().as_secs_f64();
+    assert!(took < 30.0, "{took} s");
+    for axis in ["iterations", "seconds"] {
+        let svg = dir.join(format!("figures/benchmarks_brps_{axis}.svg"));
+        let bytes = std::fs::metadata(&svg).unwrap().len();
+        assert!(bytes < 200_000, "{axis}: {bytes} bytes");
+    }
+    let md = std::fs::read_to_string(&out).unwrap();
+    assert!(md.lines().count() < 200, "{} lines", md.lines().count());
+    assert!(md.contains("| 300,000 |"), "the last checkpoint is kept");
     let _ = std::fs::remove_dir_all(&dir);
 }

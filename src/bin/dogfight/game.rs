@@ -7,10 +7,10 @@ use std::io::Write;
 
 use clap::{Args, Subcommand};
 
-use smcts_dogfight::Tactic;
 use smcts_dogfight::games::GameSpec;
 use smcts_dogfight::games::searched;
-use smcts_dogfight::search::SearchConfig;
+use smcts_dogfight::search::{SearchConfig, SelectionPolicy};
+use smcts_dogfight::{Error, Tactic};
 
 use crate::error::CliResult;
 use crate::options::parse_seed;
@@ -94,11 +94,53 @@ impl SearchArgs {
     }
 }
 
+/// A search configuration as the JSON of the game commands shows it (and `game
+/// report` reads it back).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SearchJson {
+    /// The tactic's canonical name.
+    pub tactic: String,
+    /// The selection policy.
+    pub policy: SelectionPolicy,
+    /// The iteration budget.
+    pub iterations: Option<u64>,
+}
+
+impl SearchJson {
+    /// The JSON form of a configuration.
+    pub fn of(c: &SearchConfig) -> SearchJson {
+        SearchJson {
+            tactic: Tactic::Smcts(*c).name(),
+            policy: c.policy,
+            iterations: c.budget.iterations,
+        }
+    }
+
+    /// Checks a form read back: a search tactic that parses, a valid policy.
+    pub fn validate(&self) -> Result<(), Error> {
+        searched::search_config_timed("tactic", &self.tactic)?;
+        self.policy.validate().map_err(|e| e.within("policy"))
+    }
+}
+
 /// A search configuration as the JSON of the game commands shows it.
 pub fn config_json(c: &SearchConfig) -> serde_json::Value {
-    serde_json::json!({
-        "tactic": Tactic::Smcts(*c).name(),
-        "policy": serde_json::to_value(c.policy).unwrap_or_default(),
-        "iterations": c.budget.iterations,
-    })
+    serde_json::to_value(SearchJson::of(c)).unwrap_or_default()
+}
+
+/// A game spec read back from a run's JSON: it must parse, and is kept in its
+/// canonical form (no text of the file's own reaches a report).
+pub fn spec_field(text: &str) -> Result<String, Error> {
+    parse_spec(text)
+        .map(|s| s.to_string())
+        .map_err(|e| e.within("game"))
+}
+
+/// A number read back from a run's JSON: finite.
+pub fn finite(field: &str, x: f64) -> Result<f64, Error> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(Error::range(field, x, "must be a finite number"))
+    }
 }

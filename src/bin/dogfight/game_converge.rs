@@ -5,15 +5,16 @@ use std::io::Write;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use serde_json::json;
+use serde::{Deserialize, Serialize};
 
 use smcts_dogfight::Error;
-use smcts_dogfight::games::searched::{Convergence, converge};
+use smcts_dogfight::games::searched::{self, Convergence, converge};
 use smcts_dogfight::games::{ExactGame, GameVisitor};
+use smcts_dogfight::search::SelectionPolicy;
 use smcts_dogfight::search::{MAX_ITERATIONS, SearchConfig};
 
 use crate::error::{CliError, CliResult};
-use crate::game::{SearchArgs, config_json};
+use crate::game::{SearchArgs, SearchJson};
 use crate::options::WallClock;
 
 /// Arguments of `dogfight game converge`.
@@ -38,6 +39,123 @@ pub struct GameConvergeArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The JSON of a run (`--json`), what `game report` reads back.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ConvergeJson {
+    /// The game's canonical spec.
+    pub game: String,
+    /// The search tactic's canonical name.
+    pub policy: String,
+    /// The search.
+    pub search: ConvergeSearch,
+    /// The checkpoints measured.
+    pub checkpoints: Vec<CheckpointJson>,
+    /// The iteration counts of the checkpoints not measured (runs made before this
+    /// field have none).
+    #[serde(default)]
+    pub skipped: Vec<u64>,
+    /// The whole run's wall time, s (none in runs made before this field).
+    #[serde(default)]
+    pub wall_seconds: Option<f64>,
+}
+
+/// The search of a run: its configuration as [`SearchJson`] (the fields spelled out,
+/// so that an error reading them names the field), its seed and the time limit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ConvergeSearch {
+    /// The tactic's canonical name.
+    pub tactic: String,
+    /// The selection policy.
+    pub policy: SelectionPolicy,
+    /// The iteration budget.
+    pub iterations: Option<u64>,
+    /// Its seed.
+    pub seed: u64,
+    /// The run's time limit, s.
+    pub seconds: Option<f64>,
+}
+
+impl ConvergeSearch {
+    /// Its configuration.
+    pub fn config(&self) -> SearchJson {
+        SearchJson {
+            tactic: self.tactic.clone(),
+            policy: self.policy,
+            iterations: self.iterations,
+        }
+    }
+}
+
+/// One checkpoint of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CheckpointJson {
+    /// Iterations run so far.
+    pub iterations: u64,
+    /// Seconds of search so far.
+    pub seconds: f64,
+    /// NashConv of the strategy the search leaves.
+    pub nash_conv: f64,
+    /// NashConv / 2.
+    pub exploitability: f64,
+    /// Nodes below the root.
+    pub nodes: u64,
+}
+
+impl ConvergeJson {
+    /// Checks a run read back, field by field as the types they are: a game spec
+    /// that parses (kept in its canonical form), a search that parses, a time limit
+    /// `converge` accepts, checkpoints at increasing iteration counts with finite
+    /// numbers and non-negative, non-decreasing seconds.
+    pub fn validate(mut self) -> Result<ConvergeJson, Error> {
+        self.game = crate::game::spec_field(&self.game)?;
+        searched::search_config_timed("policy", &self.policy)?;
+        self.search
+            .config()
+            .validate()
+            .map_err(|e| e.within("search"))?;
+        if let Some(s) = self.search.seconds {
+            searched::CONVERGE_SECONDS.check("search.seconds", s)?;
+        }
+        if self.checkpoints.is_empty() {
+            return Err(Error::Inconsistent {
+                field: "checkpoints".into(),
+                rule: "a run has at least one".into(),
+            });
+        }
+        let mut before: Option<CheckpointJson> = None;
+        for (k, c) in self.checkpoints.iter().enumerate() {
+            let field = |f: &str| format!("checkpoints[{k}].{f}");
+            for (f, x) in [
+                ("seconds", c.seconds),
+                ("nash_conv", c.nash_conv),
+                ("exploitability", c.exploitability),
+            ] {
+                crate::game::finite(&field(f), x)?;
+            }
+            let rising = before.is_none_or(|b| c.iterations > b.iterations);
+            if c.iterations == 0 || !rising {
+                return Err(Error::range(
+                    field("iterations"),
+                    c.iterations as f64,
+                    "must be a positive integer above the checkpoint before",
+                ));
+            }
+            if c.seconds < before.map_or(0.0, |b| b.seconds) {
+                return Err(Error::range(
+                    field("seconds"),
+                    c.seconds,
+                    "must be at least 0 and the checkpoint before's",
+                ));
+            }
+            before = Some(*c);
+        }
+        if let Some(w) = self.wall_seconds {
+            crate::game::finite("wall_seconds", w)?;
+        }
+        Ok(self)
+    }
 }
 
 struct Converge(SearchConfig, u64, Option<f64>);
@@ -72,24 +190,31 @@ pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
     let wall = started.elapsed().as_secs_f64();
     let points = &run.points;
     let text = if a.json {
-        let mut search = config_json(&config);
-        search["seed"] = json!(a.search.seed);
-        search["seconds"] = json!(a.seconds);
-        json!({
-            "game": spec.to_string(),
-            "policy": search["tactic"].clone(),
-            "search": search,
-            "checkpoints": points.iter().map(|p| json!({
-                "iterations": p.iterations,
-                "seconds": p.seconds,
-                "nash_conv": p.nash_conv,
-                "exploitability": p.nash_conv / 2.0,
-                "nodes": p.nodes,
-            })).collect::<Vec<_>>(),
-            "skipped": run.skipped,
-            "wall_seconds": wall,
-        })
-        .to_string()
+        let search = SearchJson::of(&config);
+        let json = ConvergeJson {
+            game: spec.to_string(),
+            policy: search.tactic.clone(),
+            search: ConvergeSearch {
+                tactic: search.tactic,
+                policy: search.policy,
+                iterations: search.iterations,
+                seed: a.search.seed,
+                seconds: a.seconds,
+            },
+            checkpoints: points
+                .iter()
+                .map(|p| CheckpointJson {
+                    iterations: p.iterations,
+                    seconds: p.seconds,
+                    nash_conv: p.nash_conv,
+                    exploitability: p.nash_conv / 2.0,
+                    nodes: p.nodes,
+                })
+                .collect(),
+            skipped: run.skipped.clone(),
+            wall_seconds: Some(wall),
+        };
+        serde_json::to_string(&json).map_err(|e| CliError::stdout(e.into()))?
     } else {
         let mut t = format!(
             "{spec}, {} (seed {}):\n  {:>12} {:>10} {:>12} {:>10}",

@@ -7,17 +7,22 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use serde_json::Value;
+use serde::de::DeserializeOwned;
 
 use smcts_dogfight::Error;
 use smcts_dogfight::plot;
+use smcts_dogfight::search::SelectionPolicy;
 
 use crate::error::{CliError, CliResult};
+use crate::game_converge::ConvergeJson;
+use crate::game_tournament::TournamentJson;
 
 /// Arguments of `dogfight game report`.
 #[derive(Args, Debug)]
 pub struct GameReportArgs {
-    /// The folder of the runs' JSON: `converge-*.json` and `tournament-*.json`.
+    /// The folder of the runs' JSON: `converge-*.json` and `tournament-*.json`, each
+    /// read as the types `converge` and `tournament` write (a file that is not one is
+    /// refused, naming it and the field).
     #[arg(long)]
     pub dir: PathBuf,
     /// The Markdown file to write.
@@ -158,9 +163,39 @@ fn bad(file: &Path, rule: &str) -> Error {
     }
 }
 
-fn read_json(file: &Path) -> CliResult<Value> {
+/// Largest run file read, bytes: a real run's JSON is a few kB (a tournament of the
+/// most games a few MB).
+const MAX_RUN_FILE: u64 = 64 << 20;
+
+/// Most points a figure plots per curve, whatever the run holds: a real run's
+/// doubling checkpoints are 35 at most.
+const MAX_CURVE_POINTS: usize = 256;
+
+/// A run's file read as the type it is (`T`), or the error naming the file and the
+/// field.
+fn read_json<T: DeserializeOwned>(file: &Path) -> CliResult<T> {
+    let size = std::fs::metadata(file)
+        .map_err(|e| bad(file, &e.to_string()))?
+        .len();
+    if size > MAX_RUN_FILE {
+        return Err(bad(
+            file,
+            &format!("holds {size} bytes, more than a run writes ({MAX_RUN_FILE} at most)"),
+        )
+        .into());
+    }
     let text = std::fs::read_to_string(file).map_err(|e| bad(file, &e.to_string()))?;
-    serde_json::from_str(&text).map_err(|e| bad(file, &format!("not JSON: {e}")).into())
+    // The error names the field: `converge-x.json.search.policy.gamma: invalid type`.
+    smcts_dogfight::api::decode(&file.display().to_string(), &text).map_err(CliError::from)
+}
+
+/// `e` of a run's `file`, naming both.
+fn invalid(file: &Path, e: Error) -> CliError {
+    Error::Decode {
+        path: file.display().to_string(),
+        message: e.to_string(),
+    }
+    .into()
 }
 
 /// The runs' files named `{prefix}*.json` in `dir`, in name order.
@@ -178,37 +213,34 @@ fn files(dir: &Path, prefix: &str) -> CliResult<Vec<PathBuf>> {
     Ok(out)
 }
 
-/// A search policy in the paper's words, from the JSON of `config_json`.
-fn policy_label(search: &Value) -> String {
-    let p = &search["policy"];
-    let num = |k: &str| p[k].as_f64().unwrap_or(0.0);
-    match p["kind"].as_str().unwrap_or("?") {
-        "ucb1" if num("ties") > 0.0 => format!("UCB1 c = {}, ties {}", num("c"), num("ties")),
-        "ucb1" => format!("UCB1 c = {}", num("c")),
+/// A search policy in the paper's words.
+fn policy_label(p: &SelectionPolicy) -> String {
+    match *p {
+        SelectionPolicy::Ucb1 { c, ties } if ties > 0.0 => format!("UCB1 c = {c}, ties {ties}"),
+        SelectionPolicy::Ucb1 { c, .. } => format!("UCB1 c = {c}"),
         // Neither is the published algorithm of its family (docs/games.md): RM+ clips
         // baseline-corrected regrets at zero and weights its average by t; EXP3-VR
         // gives every action a running-mean baseline and averages visit counts.
-        "rm" => format!("RM+ (explore {})", num("gamma")),
-        "exp3" => format!("EXP3-VR (gamma {})", num("gamma")),
-        other => other.to_string(),
+        SelectionPolicy::RegretMatching { gamma } => format!("RM+ (explore {gamma})"),
+        SelectionPolicy::Exp3 { gamma } => format!("EXP3-VR (gamma {gamma})"),
+        SelectionPolicy::Thompson { .. } => "thompson".into(),
+        SelectionPolicy::Ucb1Tuned { .. } => "ucb1Tuned".into(),
     }
 }
 
 fn read_run(file: &Path) -> CliResult<Run> {
-    let v = read_json(file)?;
-    let points = v["checkpoints"]
-        .as_array()
-        .ok_or_else(|| bad(file, "has no checkpoints"))?
+    let v = read_json::<ConvergeJson>(file)?
+        .validate()
+        .map_err(|e| invalid(file, e))?;
+    let points = v
+        .checkpoints
         .iter()
-        .map(|c| {
-            let f = |k: &str| c[k].as_f64().unwrap_or(f64::NAN);
-            (f("iterations"), f("seconds"), f("nash_conv"), f("nodes"))
-        })
+        .map(|c| (c.iterations as f64, c.seconds, c.nash_conv, c.nodes as f64))
         .collect();
     Ok(Run {
-        game: v["game"].as_str().unwrap_or("?").to_string(),
-        label: policy_label(&v["search"]),
-        budget: v["search"]["seconds"].as_f64(),
+        game: v.game,
+        label: policy_label(&v.search.policy),
+        budget: v.search.seconds,
         points,
     })
 }
@@ -292,7 +324,8 @@ fn summary_table(runs: &[&Run]) -> String {
 }
 
 /// NashConv (and the seconds of search so far) at every doubling checkpoint from
-/// 2^`from`, one column per policy.
+/// 2^`from` and at each run's last, one column per policy: at most 64 rows and one per
+/// run, whatever the runs hold.
 fn checkpoint_table(runs: &[&Run], from: u32) -> String {
     let mut t = String::from("| iterations |");
     for r in runs {
@@ -301,9 +334,12 @@ fn checkpoint_table(runs: &[&Run], from: u32) -> String {
     t.push_str("\n|---|");
     t.push_str(&"---|".repeat(runs.len()));
     t.push('\n');
+    let doubling = |x: f64| x.fract() == 0.0 && (x as u64).is_power_of_two();
+    let lasts = runs.iter().filter_map(|r| r.points.last().map(|p| p.0));
     let mut xs: Vec<f64> = runs
         .iter()
-        .flat_map(|r| r.points.iter().map(|p| p.0))
+        .flat_map(|r| r.points.iter().map(|p| p.0).filter(|&x| doubling(x)))
+        .chain(lasts)
         .filter(|&x| x >= f64::from(1u32 << from))
         .collect();
     xs.sort_by(f64::total_cmp);
@@ -319,19 +355,57 @@ fn checkpoint_table(runs: &[&Run], from: u32) -> String {
 }
 
 /// The curve of a run on one axis, leaving out checkpoints a log axis cannot show
-/// (a NashConv of 0, a time of 0).
+/// (a NashConv of 0, a time of 0), thinned to [`MAX_CURVE_POINTS`].
 fn curve(run: &Run, axis: Axis) -> plot::Curve {
-    let (x, y) = run
+    let points: Vec<(f64, f64)> = run
         .points
         .iter()
         .map(|p| (if axis == Axis::Iterations { p.0 } else { p.1 }, p.2))
         .filter(|&(x, y)| x > 0.0 && y > 0.0 && x.is_finite() && y.is_finite())
-        .unzip();
+        .collect();
+    let (x, y) = thin(&points, MAX_CURVE_POINTS).into_iter().unzip();
     plot::Curve {
         label: run.label.clone(),
         x,
         y,
     }
+}
+
+/// At most `most` of `points` (x positive, in order), evenly spread on a log x axis:
+/// the last point of each of `most - 1` equal spans of log x, and the first point.
+/// A run's doubling checkpoints are a few per span at most, so all are kept.
+fn thin(points: &[(f64, f64)], most: usize) -> Vec<(f64, f64)> {
+    if points.len() <= most {
+        return points.to_vec();
+    }
+    let lo = points
+        .iter()
+        .map(|p| p.0.ln())
+        .fold(f64::INFINITY, f64::min);
+    let hi = points
+        .iter()
+        .map(|p| p.0.ln())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let spans = (most - 1) as f64;
+    let span_of = |x: f64| {
+        if hi > lo {
+            (((x.ln() - lo) / (hi - lo)) * spans)
+                .floor()
+                .min(spans - 1.0) as usize
+        } else {
+            0
+        }
+    };
+    let mut out = vec![points[0]];
+    for (k, p) in points.iter().enumerate().skip(1) {
+        let last_of_span = points
+            .get(k + 1)
+            .is_none_or(|q| span_of(q.0) != span_of(p.0));
+        if last_of_span {
+            out.push(*p);
+        }
+    }
+    out
 }
 
 fn plot_err(e: String) -> Error {
@@ -491,26 +565,19 @@ struct Match {
 }
 
 fn read_match(file: &Path) -> CliResult<Match> {
-    let v = read_json(file)?;
-    let r = |k: &str| {
-        let w = &v[k]["wilson95"];
-        (
-            v[k]["rate"].as_f64().unwrap_or(f64::NAN),
-            [
-                w[0].as_f64().unwrap_or(f64::NAN),
-                w[1].as_f64().unwrap_or(f64::NAN),
-            ],
-        )
-    };
+    let v = read_json::<TournamentJson>(file)?
+        .validate()
+        .map_err(|e| invalid(file, e))?;
+    let r = |x: crate::game_tournament::RateJson| (x.rate, x.wilson95);
     Ok(Match {
-        game: v["game"].as_str().unwrap_or("?").to_string(),
-        p1: policy_label(&v["p1"]),
-        p2: policy_label(&v["p2"]),
-        games: v["games"].as_u64().unwrap_or(0),
-        rates: [r("wins"), r("draws"), r("losses")],
-        mean_points: v["mean_points"].as_f64().unwrap_or(f64::NAN),
-        seconds: v["seconds"].as_f64().unwrap_or(f64::NAN),
-        iterations: v["p1"]["iterations"].as_f64().unwrap_or(f64::NAN),
+        game: v.game,
+        p1: policy_label(&v.p1.policy),
+        p2: policy_label(&v.p2.policy),
+        games: u64::from(v.games),
+        rates: [r(v.wins), r(v.draws), r(v.losses)],
+        mean_points: v.mean_points,
+        seconds: v.seconds,
+        iterations: v.p1.iterations.map_or(f64::NAN, |n| n as f64),
     })
 }
 

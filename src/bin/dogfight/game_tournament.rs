@@ -4,15 +4,15 @@ use std::io::Write;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use serde_json::json;
+use serde::{Deserialize, Serialize};
 
-use smcts_dogfight::games::searched::{TournamentResult, tournament};
+use smcts_dogfight::games::searched::{MAX_TOURNAMENT_GAMES, TournamentResult, tournament};
 use smcts_dogfight::games::{ExactGame, GameVisitor};
 use smcts_dogfight::search::SearchConfig;
 use smcts_dogfight::{Error, Tactic};
 
 use crate::error::{CliError, CliResult};
-use crate::game::{SearchArgs, config_json};
+use crate::game::{SearchArgs, SearchJson, finite};
 
 /// Arguments of `dogfight game tournament`.
 #[derive(Args, Debug)]
@@ -41,6 +41,99 @@ pub struct GameTournamentArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The JSON of a tournament (`--json`), from the first search's side: what `game
+/// report` reads back.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TournamentJson {
+    /// The game's canonical spec.
+    pub game: String,
+    /// The first search.
+    pub p1: SearchJson,
+    /// The second search.
+    pub p2: SearchJson,
+    /// Games played.
+    pub games: u32,
+    /// The seed.
+    pub seed: u64,
+    /// The first search's wins.
+    pub wins: RateJson,
+    /// Draws.
+    pub draws: RateJson,
+    /// The first search's losses.
+    pub losses: RateJson,
+    /// The first search's mean points per game.
+    pub mean_points: f64,
+    /// Wall time of all games, s.
+    pub seconds: f64,
+    /// The first search's seat in each game (1 or 2).
+    pub p1_seats: Vec<u8>,
+    /// The first search's points in each game.
+    pub p1_points: Vec<f64>,
+}
+
+/// A count of games with its rate and Wilson 95% interval.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RateJson {
+    /// Games.
+    pub count: u32,
+    /// `count / games`.
+    pub rate: f64,
+    /// The rate's Wilson 95% interval.
+    pub wilson95: [f64; 2],
+}
+
+impl TournamentJson {
+    /// Checks a tournament read back, field by field as the types they are: a game
+    /// spec that parses (kept canonical), two searches that parse, counts that add up
+    /// to the games, rates and intervals in [0, 1], finite numbers.
+    pub fn validate(mut self) -> Result<TournamentJson, Error> {
+        self.game = crate::game::spec_field(&self.game)?;
+        self.p1.validate().map_err(|e| e.within("p1"))?;
+        self.p2.validate().map_err(|e| e.within("p2"))?;
+        smcts_dogfight::error::Range::integers(1, u64::from(MAX_TOURNAMENT_GAMES))
+            .check_int("games", u64::from(self.games))?;
+        let rates = [
+            ("wins", self.wins),
+            ("draws", self.draws),
+            ("losses", self.losses),
+        ];
+        let counted: u64 = rates.iter().map(|(_, r)| u64::from(r.count)).sum();
+        if counted != u64::from(self.games) {
+            return Err(Error::Inconsistent {
+                field: "wins".into(),
+                rule: format!("wins, draws and losses ({counted}) must add up to the games"),
+            });
+        }
+        for (name, r) in rates {
+            let unit = smcts_dogfight::error::Range::closed(0.0, 1.0);
+            unit.check(&format!("{name}.rate"), r.rate)?;
+            for (k, w) in r.wilson95.iter().enumerate() {
+                unit.check(&format!("{name}.wilson95[{k}]"), *w)?;
+            }
+        }
+        let games = self.games as usize;
+        if self.p1_seats.len() != games || self.p1_points.len() != games {
+            return Err(Error::Inconsistent {
+                field: "p1_seats".into(),
+                rule: "p1_seats and p1_points hold one entry per game".into(),
+            });
+        }
+        if let Some(k) = self.p1_seats.iter().position(|s| !matches!(s, 1 | 2)) {
+            return Err(Error::range(
+                format!("p1_seats[{k}]"),
+                f64::from(self.p1_seats[k]),
+                "must be 1 or 2",
+            ));
+        }
+        for (k, x) in self.p1_points.iter().enumerate() {
+            finite(&format!("p1_points[{k}]"), *x)?;
+        }
+        finite("mean_points", self.mean_points)?;
+        smcts_dogfight::error::Range::closed(0.0, f64::MAX).check("seconds", self.seconds)?;
+        Ok(self)
+    }
 }
 
 struct Play([SearchConfig; 2], u32, u64);
@@ -74,23 +167,27 @@ pub fn run(a: GameTournamentArgs, out: &mut dyn Write) -> CliResult {
     let r = spec.visit(Play(configs, a.games, a.seed))?;
     let seconds = t0.elapsed().as_secs_f64();
     let names = configs.map(|c| Tactic::Smcts(c).name());
-    let rates = |k: u32, i: usize| json!({"count": k, "rate": f64::from(k) / f64::from(a.games), "wilson95": r.intervals[i]});
+    let rates = |count: u32, i: usize| RateJson {
+        count,
+        rate: f64::from(count) / f64::from(a.games),
+        wilson95: r.intervals[i],
+    };
     let text = if a.json {
-        json!({
-            "game": spec.to_string(),
-            "p1": config_json(&configs[0]),
-            "p2": config_json(&configs[1]),
-            "games": a.games,
-            "seed": a.seed,
-            "wins": rates(r.wins, 0),
-            "draws": rates(r.draws, 1),
-            "losses": rates(r.losses, 2),
-            "mean_points": r.mean_points,
-            "seconds": seconds,
-            "p1_seats": r.games.iter().map(|g| g.seat.number()).collect::<Vec<_>>(),
-            "p1_points": r.games.iter().map(|g| g.points).collect::<Vec<_>>(),
-        })
-        .to_string()
+        let json = TournamentJson {
+            game: spec.to_string(),
+            p1: SearchJson::of(&configs[0]),
+            p2: SearchJson::of(&configs[1]),
+            games: a.games,
+            seed: a.seed,
+            wins: rates(r.wins, 0),
+            draws: rates(r.draws, 1),
+            losses: rates(r.losses, 2),
+            mean_points: r.mean_points,
+            seconds,
+            p1_seats: r.games.iter().map(|g| g.seat.number()).collect(),
+            p1_points: r.games.iter().map(|g| g.points).collect(),
+        };
+        serde_json::to_string(&json).map_err(|e| CliError::stdout(e.into()))?
     } else {
         let line = |what: &str, k: u32, i: usize| {
             format!(
