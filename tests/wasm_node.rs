@@ -1492,6 +1492,7 @@ fn game_bindings_solve_play_and_search() {
             JsValue::from(2),
             JsValue::from_str("smcts:policy=rm,iterations=300"),
             JsValue::from(1),
+            None,
         )
         .unwrap());
     assert_eq!(r["report"]["iterations"], 300);

@@ -1,11 +1,12 @@
 // @ts-check
 // The widget's Goofspiel mode (<smcts-dogfight mode="goofspiel" cards="5"
 // p2="smcts:policy=rm,iterations=5000">): the student plays player 1's cards against
-// the search, which answers in a worker of the shared pool; after each turn the
-// page's wasm gives the exact value of the position and the solved (Nash) strategy of
-// the turn just played (goofspiel.js holds the match and the words).
+// the search, which answers in a worker of the shared pool; after each turn the worker
+// gives the exact value of the position and the solved (Nash) strategy of the turn
+// just played (goofspiel.js holds the match and the words). The core reads the
+// attributes (`goofspielWidget`: the game, its size limit, the search and its budget).
 
-import { GoofspielMatch, DEFAULT_P2, MAX_WIDGET_CARDS, goofspielSpec, describeValue, describeResult, describeTrick, cardOf, signed } from './goofspiel.js';
+import { GoofspielMatch, describeValue, describeResult, describeTrick, cardOf, signed } from './goofspiel.js';
 
 let widgets = 0;
 
@@ -34,35 +35,58 @@ export class GoofspielWidget {
     this.shownTricks = 0;
     this.box = el('section', { class: 'gs-panel', 'aria-labelledby': `${this.ids}-title` });
     container.replaceChildren(this.box);
-    const cards = host.getAttribute('cards');
+    /** Cards per player, as the core read the attribute. */
+    this.cards = 0;
     try {
       // The core checks the seed: a bad one is named, not replaced by another.
       const given = (host.getAttribute('seed') ?? '').trim();
       const seed = wasm.checkSeed(given === '' ? 1 : Number(given));
-      const spec = goofspielSpec({ cards, returns: host.getAttribute('returns') });
-      const n = Number(/cards=(\d+)/.exec(spec)?.[1]);
-      if (n > MAX_WIDGET_CARDS) throw new Error(`cards = ${n} is not allowed here: the widget plays at most ${MAX_WIDGET_CARDS} cards (the page solves the whole game at once)`);
-      const tactic = (host.getAttribute('p2') ?? '').trim() || DEFAULT_P2;
-      wasm.checkTactic(tactic);
+      // The core reads the game and the search from the attributes, and refuses what the
+      // widget cannot play (too many cards, a tactic the game mode has not, a budget
+      // too long for a turn), naming the attribute.
+      const game = wasm.goofspielWidget({ cards: host.getAttribute('cards'), returns: host.getAttribute('returns'), p2: host.getAttribute('p2') });
+      this.cards = game.cards;
       this.game = new GoofspielMatch({
-        newMatch: (s) => new wasm.GameMatch(s),
-        spec,
-        tactic,
+        spec: game.spec,
+        tactic: game.tactic,
         seed,
-        search: (req) => pool.run({ type: 'game-search', ...req }, { group: this.group, urgent: true }),
+        ask: (req) => pool.run({ type: 'game', ...req }, { group: this.group, urgent: true }),
       });
     } catch (err) {
       this.game = null;
-      this.box.append(el('p', { class: 'banner error', role: 'alert' }, `The Goofspiel mode could not start: ${/** @type {any} */ (err)?.message ?? err}`));
+      this.#fail(`The Goofspiel mode could not start: ${/** @type {any} */ (err)?.message ?? err}`);
       return;
     }
     this.#build();
-    this.#show(this.game.view());
+    void this.#start();
+  }
+
+  /** @param {string} text */
+  #fail(text) {
+    this.box.append(el('p', { class: 'banner error', role: 'alert' }, text));
+  }
+
+  /** A new match, dealt in a worker; a search still on its way is cancelled. */
+  async #start() {
+    const game = this.game;
+    if (!game) return;
+    this.pool.cancel(this.group);
+    // What the last match's searches grew is given back (a worker that grew large
+    // is replaced once idle).
+    this.pool.reclaim([this.group]).catch(() => {});
+    /** @type {HTMLElement} */ (this.status).textContent = 'Dealing the cards…';
+    /** @type {HTMLElement} */ (this.hand).replaceChildren();
+    try {
+      this.#show(await game.start());
+    } catch (err) {
+      if (/** @type {any} */ (err)?.cancelled || !this.game) return;
+      /** @type {HTMLElement} */ (this.status).textContent = `The game could not start: ${/** @type {any} */ (err)?.message ?? err}`;
+    }
   }
 
   #build() {
     const ids = this.ids;
-    const n = this.game?.view().state.actions[0].length ?? 0;
+    const n = this.cards ?? 0;
     this.title = el('h3', { id: `${ids}-title`, class: 'gs-title' }, `Goofspiel(${n}) against the search`);
     const rules = el('p', { class: 'gs-rules' }, `You and the computer each hold the cards 1 to ${n}. Each turn a point card is turned up; you both pick a card at once, the higher card takes the point card's value, equal cards discard it. Cards are used once. The last cards are played by themselves.`);
     this.point = el('p', { class: 'gs-point', 'data-testid': 'goofspiel-point' });
@@ -78,9 +102,10 @@ export class GoofspielWidget {
     this.nash = el('ul', { class: 'gs-nash', 'data-testid': 'goofspiel-nash', 'aria-labelledby': `${ids}-nash` });
     this.result = el('p', { class: 'gs-result', 'data-testid': 'goofspiel-result' });
     this.again = /** @type {HTMLButtonElement} */ (el('button', { type: 'button', class: 'gs-new', 'data-testid': 'goofspiel-new' }, 'New game'));
-    this.again.addEventListener('click', () => {
-      if (!this.game || this.game.busy) return;
-      this.#show(this.game.restart());
+    // Also while the computer searches: that search is cancelled.
+    this.again.addEventListener('click', async () => {
+      if (!this.game) return;
+      await this.#start();
       this.hand?.querySelector('button')?.focus();
     });
     const table = el('div', { class: 'gs-table' });
@@ -134,7 +159,6 @@ export class GoofspielWidget {
       return li;
     }));
     /** @type {HTMLElement} */ (this.result).textContent = s.terminal ? describeResult(/** @type {[number, number]} */ (s.points)) : '';
-    /** @type {HTMLButtonElement} */ (this.again).hidden = !s.terminal;
     /** @type {HTMLElement} */ (this.status).textContent = s.terminal ? 'Game over.' : s.turn === 0 ? 'Your move: pick a card.' : 'Your move.';
   }
 
@@ -159,6 +183,7 @@ export class GoofspielWidget {
 
   destroy() {
     this.pool.cancel(this.group);
+    this.pool.reclaim([this.group]).catch(() => {});
     this.game?.destroy();
     this.game = null;
   }

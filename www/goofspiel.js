@@ -1,31 +1,9 @@
 // @ts-check
-// The widget's Goofspiel mode without the DOM: a match of the core's GameMatch (the
-// page's wasm instance holds it and its exact solution), the student as player 1, the
-// computer's card asked of a search in a worker, and the texts a teaching page shows.
-// Rules, names, values and limits all come from the wasm; this file only orders the
-// turn and words the numbers.
-
-/** The computer's search when the page names none: regret matching (the policy that
- * converges to a Nash equilibrium in Goofspiel) on a fixed budget, a few milliseconds
- * of a worker for Goofspiel(5). */
-export const DEFAULT_P2 = 'smcts:policy=rm,iterations=5000';
-
-/** Cards per player when the page names none: Goofspiel(5), the published benchmark. */
-export const DEFAULT_CARDS = 5;
-
-/** The most cards the widget plays: the page's thread solves the whole game at the
- * start, a few milliseconds for Goofspiel(5) but tens for Goofspiel(6). */
-export const MAX_WIDGET_CARDS = 5;
-
-/**
- * The spec of the widget's game from its attributes (the core parses and checks it).
- * @param {{ cards?: string | null, returns?: string | null }} attrs
- */
-export function goofspielSpec({ cards, returns }) {
-  const n = (cards ?? '').trim() || String(DEFAULT_CARDS);
-  const r = (returns ?? '').trim().toLowerCase() || 'pd';
-  return `goofspiel:cards=${n},order=descending,returns=${r}`;
-}
+// The widget's Goofspiel mode without the DOM: a match of the core's GameMatch played in
+// a worker (which replays it, searches the computer's card and solves the game, off the
+// page's thread), the student as player 1, and the texts a teaching page shows. Rules,
+// names, values, defaults and limits all come from the wasm (`goofspielWidget` reads
+// the widget's attributes); this file only orders the turn and words the numbers.
 
 /**
  * A signed number for the reader: "+1.25", "−0.5", "0".
@@ -110,45 +88,73 @@ export function nashBars(actions, row) {
 
 /**
  * @typedef {import('./pkg/smcts_dogfight.js').SessionState} SessionState
- * @typedef {{ state(): SessionState, play(a1: number, a2: number): SessionState, value(): number, solution(): any, free?(): void }} MatchLike
- * @typedef {(req: { spec: string, history: Array<[number, number]>, tactic: string, seed: number }) => Promise<{ action: number, name: string }>} SearchFn
+ * @typedef {import('./pkg/smcts_dogfight.js').StageView} StageView
+ * @typedef {{ action: number, name: string, iterations: number, stage: StageView | null }} Answer
+ * @typedef {{ state: SessionState, value: number, answer: Answer | null }} Position
+ * @typedef {(req: { spec: string, history: Array<[number, number]>, turn?: { a1: number, tactic: string, seed: number } }) => Promise<Position>} AskFn
  * @typedef {{ card: number, p: number }} Bar
  * @typedef {{ state: SessionState, value: number, pointDifference: boolean, lastNash: Bar[] | null, lastCards: [number, number] | null }} View
  */
 
+/** What `play` rejects with when a new game started before its turn came back. */
+export class Superseded extends Error {
+  constructor() {
+    super('a new game started');
+    this.name = 'Superseded';
+    this.cancelled = true;
+  }
+}
+
 /**
  * One match: the student's card, the computer's from the search, the exact value
- * after each turn.
+ * after each turn, all asked of a worker (`ask`: a `game` request of worker.js).
  */
 export class GoofspielMatch {
   /**
    * @param {object} o
-   * @param {(spec: string) => MatchLike} o.newMatch the wasm's `new GameMatch(spec)`
-   * @param {string} o.spec the game
-   * @param {SearchFn} o.search the computer's search (a worker)
-   * @param {string} [o.tactic] the computer's search tactic
+   * @param {string} o.spec the game, as the core spells it (`goofspielWidget().spec`)
+   * @param {string} o.tactic the computer's search tactic
+   * @param {AskFn} o.ask a position (and a turn) worked out in a worker
    * @param {number} [o.seed] the search's seed (one per turn follows from it)
    */
-  constructor({ newMatch, spec, search, tactic = DEFAULT_P2, seed = 1 }) {
-    this.newMatch = newMatch;
-    this.search = search;
+  constructor({ spec, tactic, ask, seed = 1 }) {
+    this.spec = spec;
     this.tactic = tactic;
+    this.ask = ask;
     this.seed = seed;
-    this.match = newMatch(spec);
-    this.spec = this.match.state().spec;
-    this.pointDifference = this.spec.endsWith('returns=pd');
+    this.pointDifference = spec.endsWith('returns=pd');
     /** @type {Array<[number, number]>} */
     this.history = [];
     /** @type {Bar[] | null} */
     this.lastNash = null;
     /** @type {[number, number] | null} */
     this.lastCards = null;
+    /** The position as the worker last gave it (null until `start` is done). @type {Position | null} */
+    this.position = null;
     this.busy = false;
+    /** Bumped by every new game: a turn of an older one is dropped when it comes. */
+    this.generation = 0;
+  }
+
+  /** The match at its start, from the worker. @returns {Promise<View>} */
+  async start() {
+    const generation = ++this.generation;
+    this.history = [];
+    this.lastNash = null;
+    this.lastCards = null;
+    this.position = null;
+    this.busy = false;
+    const position = await this.ask({ spec: this.spec, history: [] });
+    if (generation !== this.generation) throw new Superseded();
+    this.position = position;
+    return this.view();
   }
 
   /** @returns {View} */
   view() {
-    return { state: this.match.state(), value: this.match.value(), pointDifference: this.pointDifference, lastNash: this.lastNash, lastCards: this.lastCards };
+    if (!this.position) throw new Error('the match has not started');
+    const { state, value } = this.position;
+    return { state, value, pointDifference: this.pointDifference, lastNash: this.lastNash, lastCards: this.lastCards };
   }
 
   /**
@@ -158,34 +164,34 @@ export class GoofspielMatch {
    */
   async play(card) {
     if (this.busy) throw new Error('a turn is being played');
-    const before = this.match.state();
+    const before = this.position?.state;
+    if (!before) throw new Error('the match has not started');
     const mine = before.actions[0].find((a) => cardOf(a.name) === card);
     if (before.terminal || !mine) throw new Error(`card ${card} is not in your hand`);
+    const generation = this.generation;
     this.busy = true;
     try {
-      const stage = this.match.solution();
-      const answer = await this.search({ spec: this.spec, history: this.history.slice(), tactic: this.tactic, seed: this.seed + this.history.length });
-      this.match.play(mine.index, answer.action);
+      const turn = { a1: mine.index, tactic: this.tactic, seed: this.seed + this.history.length };
+      const position = await this.ask({ spec: this.spec, history: this.history.slice(), turn });
+      if (generation !== this.generation) throw new Superseded();
+      const answer = /** @type {Answer} */ (position.answer);
       this.history.push([mine.index, answer.action]);
-      this.lastNash = stage ? nashBars(before.actions[0], stage.row) : null;
+      this.position = position;
+      this.lastNash = answer.stage ? nashBars(before.actions[0], answer.stage.row) : null;
       this.lastCards = [card, cardOf(answer.name)];
       return this.view();
     } finally {
-      this.busy = false;
+      if (generation === this.generation) this.busy = false;
     }
   }
 
-  /** A new match of the same game. */
+  /** A new match of the same game, also while a turn is on its way (that turn is
+   * then dropped: its `play` rejects with Superseded). */
   restart() {
-    this.match.free?.();
-    this.match = this.newMatch(this.spec);
-    this.history = [];
-    this.lastNash = null;
-    this.lastCards = null;
-    return this.view();
+    return this.start();
   }
 
   destroy() {
-    this.match.free?.();
+    this.generation += 1;
   }
 }

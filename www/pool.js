@@ -11,6 +11,11 @@
 // watchdog replaces any worker silent for `watchdogMs` (busy workers beat, idle ones
 // are pinged). A cancelled task is rejected at once and, if its worker cannot stop
 // (one long wasm call), that worker is replaced after `cancelGraceMs`.
+// Memory: the page has one ceiling for all its search trees, from the core
+// (`poolLimits`): each worker's instance gets its share. Wasm memory never shrinks, so
+// when a page gives its searches back (`reclaim`, on a reset) a worker that grew more
+// than the core's `keepMemoryMb` beyond a fresh one, and holds nothing of anyone else,
+// is replaced by a fresh one.
 
 /** A 32-bit mix of a few integers: decorrelated seeds for workers and decisions. */
 export function mixSeed(...parts) {
@@ -73,6 +78,7 @@ export const POOL_DEFAULTS = Object.freeze({
  * @property {() => void} [onRestart] the request starts again on another worker
  * @property {unknown[]} [stream] a long list sent after the request, in parts
  * @property {boolean} [urgent] someone waits for it: before the queued study slices
+ * @property {(slot: Slot, msg: any) => void} [settled] see Task
  */
 /**
  * A request in the queue or on a worker.
@@ -89,10 +95,13 @@ export const POOL_DEFAULTS = Object.freeze({
  * @property {number} [id]
  * @property {boolean} [cancelled]
  * @property {number} [silenceMs] how long it may stay silent on this attempt
+ * @property {(slot: Slot, msg: any) => void} [settled] called with its result on the
+ *   worker that gave it, before that worker is handed anything else
  */
 /**
- * One worker's place in the pool (a dead worker is replaced in its slot).
- * @typedef {{ index: number, worker: Worker | null, ready: boolean, task: Task | null, heard: number, pinged: boolean, spoke?: boolean }} Slot
+ * One worker's place in the pool (a dead worker is replaced in its slot). `memory`: the
+ * bytes of its wasm memory as it last said; `freshMemory`: as it said when it started.
+ * @typedef {{ index: number, worker: Worker | null, ready: boolean, task: Task | null, heard: number, pinged: boolean, spoke?: boolean, memory?: number, freshMemory?: number }} Slot
  */
 
 export class Pool extends EventTarget {
@@ -127,7 +136,10 @@ export class Pool extends EventTarget {
     this.testHooks = testHooks === true;
     this.wasm = wasm;
     this.wasmModule = wasmModule;
-    this.size = Math.max(1, Math.min(64, size ?? (globalThis.navigator?.hardwareConcurrency || 2)));
+    /** The core's bounds for this pool: its size, each tree's share of the page's
+     * memory, what a worker may keep (see `poolLimits`). */
+    this.limits = wasm.poolLimits(Math.max(1, Math.round(Number(size ?? globalThis.navigator?.hardwareConcurrency) || 2)));
+    this.size = this.limits.workers;
     this.workerUrl = workerUrl ?? new URL('./worker.js', import.meta.url);
     this.module = module ?? new URL('./pkg/smcts_dogfight.js', import.meta.url).href;
     this.wasmUrl = wasmUrl;
@@ -143,6 +155,8 @@ export class Pool extends EventTarget {
     };
     /** How many workers were replaced after a death. */
     this.replaced = 0;
+    /** How many workers were replaced to give their memory back (not deaths). */
+    this.recycled = 0;
     /** The last death: `{ index, why }` (for the status line and tests), or null. */
     this.lastDeath = null;
     /** @type {Task[]} */
@@ -161,6 +175,32 @@ export class Pool extends EventTarget {
   /** Live workers (started and not dead). */
   alive() {
     return this.slots.filter((s) => s.worker && s.ready).length;
+  }
+
+  /** The workers' wasm memory as they last said: `{ bytes, workers }`, `bytes` the
+   * total and `workers` each live worker's (0 for a slot without one). */
+  memory() {
+    const workers = this.slots.map((s) => (s.worker && s.ready ? s.memory ?? 0 : 0));
+    return { bytes: workers.reduce((a, b) => a + b, 0), workers };
+  }
+
+  /**
+   * Gives back the memory of `owners`' searches (the owners of decisions and steps, e.g.
+   * a session's groups): every worker frees what they keep there and, if it then holds
+   * nothing of anyone else and has grown more than the core's `keepMemoryMb` beyond a
+   * fresh instance, is replaced by a fresh one, the only way to shrink wasm memory. A
+   * busy worker does so once its task ends. Resolves when every worker has answered.
+   * @param {string[]} owners
+   */
+  reclaim(owners) {
+    const keep = this.limits.keepMemoryMb * 2 ** 20;
+    return Promise.allSettled(this.slots.map((_, i) => this.#run({ type: 'reclaim', owners }, {
+      prefer: i,
+      settled: (slot, msg) => {
+        const grown = (slot.memory ?? 0) - (slot.freshMemory ?? 0);
+        if (msg.holding === 0 && grown > keep) this.#recycle(slot);
+      },
+    }))).then(() => {});
   }
 
   /**
@@ -307,7 +347,8 @@ export class Pool extends EventTarget {
         if (slot.worker === worker) this.#died(slot, 'message error');
       };
       const { heartbeatMs } = this.timing;
-      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule, testHooks: this.testHooks, heartbeatMs });
+      const { treeMemoryMb } = this.limits;
+      worker.postMessage({ type: 'init', id, module: this.module, wasmUrl: this.wasmUrl, wasmModule: this.wasmModule, testHooks: this.testHooks, heartbeatMs, treeMemoryMb });
     });
   }
 
@@ -316,7 +357,9 @@ export class Pool extends EventTarget {
     slot.spoke = true;
     slot.heard = performance.now();
     slot.pinged = false;
+    if (Number.isFinite(msg.memory)) slot.memory = msg.memory;
     if (msg.type === 'ready' && msg.id === slot.initId) {
+      slot.freshMemory = slot.memory;
       slot.ready = true;
       slot.failures = 0;
       resolveReady();
@@ -349,10 +392,24 @@ export class Pool extends EventTarget {
     slot.task = null;
     // A cancelled task was rejected when it was cancelled: its end only frees the slot.
     if (!task.cancelled) {
-      if (msg.type === 'result') task.resolve(msg);
-      else if (msg.type === 'error') task.reject(msg.cancelled ? new Cancelled() : new Error(msg.message));
+      if (msg.type === 'result') {
+        task.settled?.(slot, msg);
+        task.resolve(msg);
+      } else if (msg.type === 'error') task.reject(msg.cancelled ? new Cancelled() : new Error(msg.message));
     }
     this.#pump();
+  }
+
+  /** Replaces an idle worker by a fresh one to give its memory back (not a death: its
+   * task, if it had one, is not redone, and it does not count as replaced). */
+  #recycle(slot) {
+    if (this.destroyed || !slot.worker || slot.task) return;
+    slot.worker.terminate();
+    slot.worker = null;
+    slot.ready = false;
+    this.recycled += 1;
+    this.#spawn(slot).catch(() => {});
+    this.onChange(this);
   }
 
   #died(slot, why) {
@@ -419,13 +476,13 @@ export class Pool extends EventTarget {
    * @param {RunOptions} [opts]
    * @returns {Promise<any>}
    */
-  #run(msg, { group, prefer, onProgress, onRestart, stream, urgent = false } = {}) {
+  #run(msg, { group, prefer, onProgress, onRestart, stream, urgent = false, settled } = {}) {
     return new Promise((resolve, reject) => {
       if (this.broken) {
         reject(new Error(this.broken));
         return;
       }
-      const task = { msg, group, prefer, onProgress, onRestart, stream, resolve, reject, attempts: 0 };
+      const task = { msg, group, prefer, onProgress, onRestart, stream, settled, resolve, reject, attempts: 0 };
       if (urgent) this.queue.unshift(task);
       else this.queue.push(task);
       this.#pump();
@@ -495,14 +552,14 @@ export class Pool extends EventTarget {
    * tactic as the core reads it, `parseTactic`).
    */
   /**
-   * @param {{ config: unknown, moves: unknown, player: 1 | 2, tactic: string, seed: number, workers?: number }} req
+   * @param {{ owner?: string, config: unknown, moves: unknown, player: 1 | 2, tactic: string, seed: number, workers?: number }} req
    * @param {{ onProgress?: (p: { iterations: number, tree?: import('./tree-layout.js').TreeSnapshot, elapsedMs: number, workers: number }) => void, group?: string }} [opts]
    * @returns {Promise<{ action: import('./pkg/smcts_dogfight.js').Maneuver, report: import('./pkg/smcts_dogfight.js').SearchReport | null, parsed: import('./pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number, tree?: import('./tree-layout.js').TreeSnapshot }>}
    */
   async decide(req, { onProgress, group } = {}) {
     const t0 = performance.now();
     const parsed = this.wasm.parseTactic(req.tactic);
-    const base = { type: 'decide', config: req.config, moves: req.moves, player: req.player, tactic: req.tactic };
+    const base = { type: 'decide', owner: req.owner, config: req.config, moves: req.moves, player: req.player, tactic: req.tactic };
     if (!parsed.search) {
       const r = await this.#run({ ...base, seed: req.seed }, { group, urgent: true });
       return { ...r.decision, parsed, elapsedMs: performance.now() - t0, workers: 1 };
@@ -549,7 +606,7 @@ export class Pool extends EventTarget {
    * actions from the root, `config` and `moves` the decision's position. The workers
    * that expanded the node are asked and their details merged (wasm mergeNodeDetails
    * under `tactic`'s policy); the detail's `workers` says how many had it.
-   * @param {{ config: unknown, moves: unknown, player: 1 | 2, path: Array<[number, number]>, workers?: number, tactic?: string }} req
+   * @param {{ owner?: string, config: unknown, moves: unknown, player: 1 | 2, path: Array<[number, number]>, workers?: number, tactic?: string }} req
    * @returns {Promise<unknown>}
    */
   async nodeDetail({ workers = 1, tactic, ...req }, { group } = /** @type {{ group?: string }} */ ({})) {

@@ -277,6 +277,8 @@ export class Session extends Emitter {
     this.pool.cancel(this.groups.step);
     // A replay still on its way would take the arena back from the new engagement.
     this.pool.cancel(this.groups.replay);
+    // The old engagement's searches are of no further use: their memory goes back.
+    this.#reclaim();
     this.#current = null;
     this.replayed = null;
     this.#load(this.setup);
@@ -367,6 +369,7 @@ export class Session extends Emitter {
    */
   request(player) {
     return {
+      owner: this.groups.game,
       config: this.config,
       moves: this.moves,
       player,
@@ -400,7 +403,7 @@ export class Session extends Emitter {
   nodeDetail(player, path) {
     const d = this.lastDecision[player - 1];
     if (!d?.tree) return Promise.resolve(null);
-    return this.pool.nodeDetail({ config: d.config, moves: d.moves, player, path, workers: d.workers, tactic: d.tactic }, { group: this.groups.game });
+    return this.pool.nodeDetail({ owner: this.groups.game, config: d.config, moves: d.moves, player, path, workers: d.workers, tactic: d.tactic }, { group: this.groups.game });
   }
 
   /**
@@ -702,12 +705,19 @@ export class Session extends Emitter {
   }
 
   /** Stops everything this session runs and frees what it holds. */
+  /** Frees this session's searches in the workers (decisions' trees, step searches);
+   * a worker that grew large is then replaced, which gives its memory back. */
+  #reclaim() {
+    this.pool.reclaim([this.groups.game, this.groups.step]).catch(() => {});
+  }
+
   destroy() {
     if (this.destroyed) return;
     this.destroyed = true;
     this.loop.destroy();
     this.#token += 1;
     for (const g of Object.values(this.groups)) this.pool.cancel(g);
+    this.#reclaim();
     this.clock.cancelAll();
     this.study.destroy();
     this.human.clearListeners();

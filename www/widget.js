@@ -12,8 +12,9 @@
 // (positive CSS lengths up to a few screens, see MAX_LENGTH; responsive by default), `mode` ("dogfight", or "matrix" for the
 // matrix-game engine demo with `game` = a key of the core's matrixPresets() and
 // `policy`; or "goofspiel": the student plays Goofspiel against the search, with
-// `cards` (default 5), `returns` ("pd" points, default, or "wl") and `p2` (the
-// computer's search tactic, default goofspiel.js's DEFAULT_P2) and `seed`).
+// `cards` (default 5, at most 5), `returns` ("pd" points, default, or "wl") and `p2`
+// (the computer's search tactic, a game search within a turn's budget; defaults and
+// limits are the core's `goofspielWidget`) and `seed`).
 // API: play(), pause(), reset(), runStudy(n) -> Promise<{ config, summary, results }>,
 // `setup` (getter: the setup string), `session` (the playground's session.js, for
 // scripts); events `outcome`, `decision`, `studyprogress`, `studydone`, `error`

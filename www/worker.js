@@ -2,18 +2,23 @@
 // A module Web Worker that owns one wasm instance and runs searches, decisions and
 // study slices for the page's pool (www/pool.js). Protocol: every request is
 // `{ type, id, ... }`; every reply carries the request's `id`:
-//   init { heartbeatMs?, testHooks? }      -> ready { version }
+//   init { heartbeatMs?, testHooks?, treeMemoryMb? }
+//                                          -> ready { version } (treeMemoryMb: this
+//                                             worker's share of the page's memory, the
+//                                             ceiling of every tree it builds)
 //   ping                                   -> pong (while idle; the pool's liveness check)
-//   decide { config, moves, player, tactic, seed, search }
+//   decide { owner, config, moves, player, tactic, seed, search }
 //                                          -> progress { iterations, nodes, tree? }* then
 //                                             result { decision } (non-search tactic) or
 //                                             result { report, progress, tree? } (SMCTS)
 //                                             (tree: a packed snapshot of the top of the
 //                                             tree, at most every TREE_MS, when decide has
 //                                             `tree: true` and the core can take one)
-//   node { config, player, moves, path }          -> result { detail } (wasm Search.nodeDetail of
-//                                             the node at `path` in the tree of `player`'s
-//                                             last decision with `tree: true` at `moves`)
+//   node { owner, config, player, moves, path }
+//                                          -> result { detail } (wasm Search.nodeDetail of
+//                                             the node at `path` in the tree of `owner`'s
+//                                             `player`'s last decision with `tree: true`
+//                                             at `moves`)
 //   step { owner, config, moves, player, tactic, seed, done }
 //                                          -> result { trace, tree, report } (one more
 //                                             iteration of the step search of `player`,
@@ -28,6 +33,18 @@
 //   replay { study, index }                -> result { replay } (one study game's frames)
 //   summarize { count } then part { items }* (until count items have come)
 //                                          -> result { summary } (wasm summarize)
+//   game { spec, history, turn? { a1, tactic, seed } }
+//                                          -> result { state, value, answer? } (a match
+//                                             of a game spec replayed from its joint
+//                                             actions; with `turn`, player 2's action
+//                                             searched (GameMatch.search, beating) and
+//                                             played with a1, `answer` { action, name,
+//                                             iterations, stage } where stage is the
+//                                             solved stage game before the turn; then
+//                                             the state and its exact value)
+//   reclaim { owners }                     -> result { holding } (frees the searches the
+//                                             owners' decisions and steps keep; holding:
+//                                             how many searches of others are still kept)
 //   cancel { target }                      -> the running request `target` stops and
 //                                             replies error { cancelled: true }
 //   test-hook { hook }                     -> a fault on purpose, for the tests of the
@@ -38,7 +55,9 @@
 // replayGame call back), so that the pool can tell a long task from a dead or hung
 // worker. A worker whose wasm instance trapped is poisoned for good: it sends
 // fatal { message } once and answers every later request with error { fatal: true },
-// and the pool replaces it.
+// and the pool replaces it. Every ready, pong, result and error carries `memory`, the
+// bytes of the instance's wasm memory (which never shrinks): the pool replaces a worker
+// that grew large once its searches are given back.
 // Work is cut into slices of about 10 ms with a macrotask yield between slices, so a
 // cancel message is seen promptly and progress flows.
 
@@ -50,10 +69,11 @@ let heartbeatMs = 250;
 let poisoned = null;
 const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
-const kept = new Map(); // key (config, player, tactic) -> { moves, search }: trees kept for reuse
+const kept = new Map(); // key (owner, config, player, tactic) -> { owner, moves, search }: trees kept for reuse
 const streams = new Map(); // request id -> { items, need, done, fail }: lists coming in parts
-// player -> { moves, search }: the search of that side's last shown decision, kept until
-// its next one so that a node of the tree the page shows can be opened.
+// owner and player -> { owner, config, moves, search }: the search of that side's last
+// shown decision, kept until its next one so that a node of the tree the page shows can
+// be opened.
 const last = new Map();
 // owner and player -> { key, iterations, search }: the search a teacher steps one
 // iteration at a time (step requests; the owner is the page's session, as widgets share
@@ -89,7 +109,11 @@ const yieldNow = (() => {
   });
 })();
 
+/** Replies that say how large the instance has grown. */
+const SIZED = new Set(['ready', 'pong', 'result', 'error']);
+
 function post(msg, transfer) {
+  if (SIZED.has(msg.type) && exports?.memory) msg.memory = exports.memory.buffer.byteLength;
   self.postMessage(msg, transfer ?? []);
 }
 
@@ -199,7 +223,8 @@ function checkCancel(id) {
  * `{ search, owned }`; an owned search is freed after the decision.
  * @param {boolean} reuse the tactic's own `reuse`, as the core parsed it */
 function searchFor(msg, e, reuse) {
-  const key = JSON.stringify([msg.config, msg.player, msg.tactic]);
+  const owner = msg.owner ?? null;
+  const key = JSON.stringify([owner, msg.config, msg.player, msg.tactic]);
   const tree = kept.get(key);
   if (tree && reuse && tree.moves.length + 1 === msg.moves.length && movesEqualPrefix(tree.moves, msg.moves)) {
     const [a1, a2] = msg.moves[msg.moves.length - 1];
@@ -212,16 +237,18 @@ function searchFor(msg, e, reuse) {
     kept.delete(key);
     releaseIfUnused(tree.search);
   }
-  // Trees of another engagement are of no further use.
+  // The owner's trees of another engagement, or of this side under another tactic, are
+  // of no further use; trees of other owners (other widgets of the page) are theirs.
   for (const [k, t] of kept) {
-    if (!k.startsWith(`[${JSON.stringify(msg.config)},`)) {
+    if (t.owner !== owner) continue;
+    if (t.config !== JSON.stringify(msg.config) || t.player === msg.player) {
       kept.delete(k);
       releaseIfUnused(t.search);
     }
   }
   const search = new wasm.Search(e, msg.player, msg.tactic, msg.seed);
   if (!reuse) return { search, owned: true };
-  kept.set(key, { moves: msg.moves.slice(), search });
+  kept.set(key, { owner, config: JSON.stringify(msg.config), player: msg.player, moves: msg.moves.slice(), search });
   return { search, owned: false };
 }
 
@@ -236,6 +263,14 @@ async function decide(msg) {
     post({ type: 'result', id: msg.id, decision });
     return;
   }
+  const slot = lastSlot(msg);
+  // The side's previous tree is shown no more once it decides again: freed before the
+  // new tree grows, so that a worker holds one tree per side (the page's memory
+  // ceiling counts on it).
+  const old = last.get(slot);
+  last.delete(slot);
+  // (A tree kept for reuse stays: searchFor reuses it or frees it.)
+  if (old) releaseIfUnused(old.search);
   const { search, owned } = searchFor(msg, e, tactic.options.reuse === true);
   let failed = false;
   try {
@@ -276,16 +311,39 @@ async function decide(msg) {
     for (const [k, t] of last) if (t.search === search) last.delete(k);
     throw err;
   } finally {
-    const old = last.get(msg.player)?.search;
-    if (msg.tree && !failed && !poisoned) last.set(msg.player, { config: JSON.stringify(msg.config), moves: msg.moves.slice(), search });
-    if (old && old !== search) releaseIfUnused(old);
+    if (msg.tree && !failed && !poisoned) last.set(slot, { owner: msg.owner ?? null, config: JSON.stringify(msg.config), moves: msg.moves.slice(), search });
     if (owned || ![...kept.values()].some((t) => t.search === search)) releaseIfUnused(search);
   }
 }
 
+/** Where the search of a side's last shown decision is kept: per owner, per side. */
+const lastSlot = (msg) => JSON.stringify([msg.owner ?? null, msg.player]);
+
+/** Frees every search that `owners` keep here (reused trees, last decisions, step
+ * searches): a reset page gives its memory back. Replies how many searches of other
+ * owners are still kept, so that the pool knows whether replacing this worker (the
+ * only way to shrink its memory) would take anything from anyone. */
+function reclaim(msg) {
+  const owners = new Set(msg.owners ?? []);
+  for (const [k, t] of [...kept]) {
+    if (owners.has(t.owner)) {
+      kept.delete(k);
+      releaseIfUnused(t.search);
+    }
+  }
+  for (const [k, t] of [...last]) {
+    if (owners.has(t.owner)) {
+      last.delete(k);
+      releaseIfUnused(t.search);
+    }
+  }
+  for (const [k, t] of [...stepping]) if (owners.has(t.owner)) stepEnd(k);
+  post({ type: 'result', id: msg.id, holding: kept.size + last.size + stepping.size });
+}
+
 /** The detail of one node of the tree of `player`'s last decision at `moves`. */
 function nodeDetail(msg) {
-  const t = last.get(msg.player);
+  const t = last.get(lastSlot(msg));
   if (!t || t.config !== JSON.stringify(msg.config) || t.moves.length !== msg.moves.length || !movesEqualPrefix(t.moves, msg.moves)) {
     throw new Error('that search is gone: a later decision replaced it');
   }
@@ -317,7 +375,7 @@ async function step(msg) {
     stepEnd(slot);
     for (const old of [...stepping.keys()].slice(0, Math.max(0, stepping.size + 1 - MAX_STEPPING))) stepEnd(old);
     const e = position(msg.config, msg.moves);
-    t = { key, iterations: 0, search: new wasm.Search(e, msg.player, msg.tactic, msg.seed) };
+    t = { key, owner: msg.owner ?? null, iterations: 0, search: new wasm.Search(e, msg.player, msg.tactic, msg.seed) };
     stepping.set(slot, t);
     try {
       await catchUp(t, msg);
@@ -415,14 +473,23 @@ async function matrixRuns(msg) {
   post({ type: 'result', id: msg.id, points });
 }
 
-/** A game's computer move (the widget's Goofspiel mode): the match replayed from its
- * joint actions, then searched for player 2. */
-function gameSearch(msg) {
+/** A game's position and, with `turn`, the computer's move (the widget's Goofspiel
+ * mode): the match replayed from its joint actions, player 2 searched (beating, so that
+ * the watchdog tells a long search from a hung worker) and both actions played, then
+ * the position's exact value. The exact solution is computed here, off the page's
+ * thread. */
+function gameTurn(msg) {
   const m = new wasm.GameMatch(msg.spec);
   try {
     for (const [a1, a2] of msg.history) m.play(a1, a2);
-    const r = m.search(2, msg.tactic, msg.seed);
-    post({ type: 'result', id: msg.id, action: r.action, name: r.name, iterations: r.report.iterations });
+    let answer = null;
+    if (msg.turn) {
+      const stage = m.solution();
+      const r = m.search(2, msg.turn.tactic, msg.turn.seed, beater(msg.id));
+      m.play(msg.turn.a1, r.action);
+      answer = { action: r.action, name: r.name, iterations: r.report.iterations, stage };
+    }
+    post({ type: 'result', id: msg.id, state: m.state(), value: m.value(), answer });
   } finally {
     m.free();
   }
@@ -471,6 +538,8 @@ async function handle(msg) {
       wasm = mod;
       testHooks = msg.testHooks === true;
       if (Number.isFinite(msg.heartbeatMs) && msg.heartbeatMs > 0) heartbeatMs = msg.heartbeatMs;
+      // This worker's share of the page's memory: the ceiling of every tree it builds.
+      if (msg.treeMemoryMb !== undefined) mod.setTreeMemoryCeiling(msg.treeMemoryMb);
       post({ type: 'ready', id: msg.id, version: mod.version() });
       return;
     }
@@ -488,8 +557,10 @@ async function handle(msg) {
       return;
     case 'matrix':
       return matrixRuns(msg);
-    case 'game-search':
-      return gameSearch(msg);
+    case 'game':
+      return gameTurn(msg);
+    case 'reclaim':
+      return reclaim(msg);
     case 'summarize':
       return summarize(msg);
     case 'replay': {

@@ -4,5 +4,6 @@
 
 pub mod decode;
 pub mod describe;
+pub mod page;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -77,9 +77,20 @@ pub fn is_dogfight_error(error: JsValue) -> bool {
 
 /// The names a function gives its arguments, which decoders put in front of paths
 /// (`config.rules.check`): a path is reported within its argument.
-const ARGUMENTS: [&str; 12] = [
-    "config", "study", "tactic", "options", "matrix", "report", "reports", "other", "line",
-    "results", "limits", "path",
+const ARGUMENTS: [&str; 13] = [
+    "config",
+    "study",
+    "tactic",
+    "options",
+    "matrix",
+    "report",
+    "reports",
+    "other",
+    "line",
+    "results",
+    "limits",
+    "path",
+    "attributes",
 ];
 
 /// A core field path as JS spells it: each `snake_case` segment in camelCase, within
@@ -544,6 +555,8 @@ impl Engagement {
     /// the tactic options. Time budgets (`timeMs`) read `Date.now()`. Without `seed` the
     /// engagement's own random stream for that player is used (as in a native game);
     /// with `seed`, a fresh stream from it (a worker that only sees this position).
+    /// Once the engagement is over (a win, or the draw after `kGame` maneuvers) there
+    /// is nothing to decide: `{ action: "hold", report: null }`.
     #[wasm_bindgen(unchecked_return_type = "Decision")]
     pub fn decide(
         &mut self,
@@ -554,13 +567,15 @@ impl Engagement {
         let seed = given(seed);
         let p = player_of(&player)?;
         let t = tactic_of(tactic)?;
-        let mut pilot = t.pilot(Box::new(JsClock)).map_err(js_err)?;
+        let mut pilot = within_tree_ceiling(t)
+            .pilot(Box::new(JsClock))
+            .map_err(js_err)?;
         let m = if seed.is_undefined() || seed.is_null() {
             self.m.decide(p, &mut *pilot)
         } else {
             // A worker that only sees this position: the player's stream of a fresh seed.
             let mut own = Rng::stream(seed_arg(&seed)?, streams::player(p));
-            pilot.decide(self.m.game(), self.m.state(), p, &mut own)
+            self.m.decide_from(p, &mut *pilot, &mut own)
         };
         to_js(&Decision {
             action: m.name(),
@@ -935,6 +950,7 @@ impl Search {
     /// A search for `player` (1 or 2) from `engagement`'s current state with an SMCTS
     /// `tactic` (name or `{ kind, ...options }`, as in `Engagement.decide`), seeded by
     /// `seed` (different seeds in different workers, then `merge` the reports).
+    /// Refused (path `engagement`) once the engagement is over, whatever ended it.
     #[wasm_bindgen(constructor)]
     pub fn new(
         engagement: &Engagement,
@@ -950,10 +966,11 @@ impl Search {
             ));
         };
         let seed = seed_arg(&seed)?;
+        let root = *engagement.m.search_root().map_err(js_err)?;
         let inner = crate::search::Search::new(
             engagement.m.game().clone(),
-            *engagement.m.state(),
-            config,
+            root,
+            within_page(config),
             seed,
         )
         .map_err(js_err)?;
@@ -1099,8 +1116,75 @@ impl Search {
     }
 }
 
+thread_local! {
+    /// The memory ceiling of every search tree this instance builds, MiB, once a pool
+    /// gave its worker a share of the page's (`setTreeMemoryCeiling`).
+    static TREE_CEILING_MB: core::cell::Cell<Option<u32>> = const { core::cell::Cell::new(None) };
+}
+
+/// A search configuration within this instance's tree ceiling.
+fn within_page(config: SearchConfig) -> SearchConfig {
+    super::page::within_ceiling(config, TREE_CEILING_MB.with(core::cell::Cell::get))
+}
+
+/// A tactic within this instance's tree ceiling (only search tactics have a tree).
+fn within_tree_ceiling(t: Tactic) -> Tactic {
+    match t {
+        Tactic::Smcts(config) => Tactic::Smcts(within_page(config)),
+        other => other,
+    }
+}
+
+/// The bounds of a page's pool of `workers` workers (clamped to `[1, maxWorkers]`):
+/// `{ workers, maxWorkers, pageMemoryMb, treeMemoryMb, keepMemoryMb }`. Every worker
+/// gives its instance `treeMemoryMb` (`setTreeMemoryCeiling`), so that the page's
+/// search trees hold at most `pageMemoryMb` together however many workers it runs; a
+/// worker that keeps more than `keepMemoryMb` beyond a fresh instance's memory once
+/// its work is given back is replaced (wasm memory never shrinks).
+#[wasm_bindgen(js_name = poolLimits, unchecked_return_type = "PoolLimits")]
+pub fn pool_limits(
+    #[wasm_bindgen(unchecked_param_type = "number")] workers: JsValue,
+) -> Result<JsValue, JsValue> {
+    let n = integer_of("workers", &workers, 1, MAX_SAFE_INTEGER)?;
+    to_js(&super::page::pool_limits(
+        u32::try_from(n).unwrap_or(u32::MAX),
+    ))
+}
+
+/// Caps the memory of every search tree this instance builds from now on at `mb` MiB
+/// (a tactic's own `memory-mb` applies when it is lower): a worker's share of its
+/// page's memory (`poolLimits(n).treeMemoryMb`).
+#[wasm_bindgen(js_name = setTreeMemoryCeiling)]
+pub fn set_tree_memory_ceiling(
+    #[wasm_bindgen(unchecked_param_type = "number")] mb: JsValue,
+) -> Result<(), JsValue> {
+    let r = SearchConfig::MEMORY_MB;
+    let mb = integer_of("mb", &mb, r.min as u64, r.max as u64)?;
+    TREE_CEILING_MB.with(|c| c.set(Some(mb as u32)));
+    Ok(())
+}
+
+/// The Goofspiel widget's game and the computer's search from its attributes
+/// (`{ cards, returns, p2 }`, each a string, `null` or left out), read and checked by
+/// the core: `{ spec, cards, tactic, maxCards, maxIterations, maxTimeMs }`, or the
+/// refusal naming the attribute (`cards`, `returns`, `p2`, `p2.iterations`). The game
+/// is Goofspiel with the point cards in descending order, 5 cards and the point
+/// difference unless said otherwise, at most `maxCards`; the computer's tactic is a
+/// game search tactic (as `GameMatch.search` reads it) within `maxIterations` and
+/// `maxTimeMs` a turn.
+#[wasm_bindgen(js_name = goofspielWidget, unchecked_return_type = "WidgetGame")]
+pub fn goofspiel_widget(
+    #[wasm_bindgen(unchecked_param_type = "WidgetAttributes")] attributes: JsValue,
+) -> Result<JsValue, JsValue> {
+    let a: Option<super::page::WidgetAttributes> = from_js("attributes", attributes)?;
+    to_js(&super::page::goofspiel_widget(&a.unwrap_or_default()).map_err(js_err)?)
+}
+
+/// A study from JS, its search tactics within this instance's tree ceiling.
 fn study_of(v: JsValue) -> Result<crate::study::StudyConfig, JsValue> {
-    api::study(&json_of("study", &v)?).map_err(js_err)
+    let mut cfg = api::study(&json_of("study", &v)?).map_err(js_err)?;
+    cfg.tactics = cfg.tactics.map(within_tree_ceiling);
+    Ok(cfg)
 }
 
 /// Most games one `runGames` call plays: its results stay a few MB.
@@ -1242,7 +1326,7 @@ impl Engagement {
     /// What MG or MG-k reasons from for `player` here: `{ matrix, strategy, value }`
     /// (the 3 x 3 payoff matrix from `player`'s side, rows its maneuvers left, hold,
     /// right; its maxmin mixed strategy; the matrix's value), or `null` for any other
-    /// tactic and once the engagement is over.
+    /// tactic and once the engagement is over (a win or the draw after `kGame`).
     #[wasm_bindgen(js_name = mgReasoning, unchecked_return_type = "MgReasoning | null")]
     pub fn mg_reasoning(
         &self,
@@ -1251,7 +1335,7 @@ impl Engagement {
     ) -> Result<JsValue, JsValue> {
         let p = player_of(&player)?;
         let t = tactic_of(tactic)?;
-        match t.mg_reasoning(self.m.game(), self.m.state(), p) {
+        match self.m.mg_reasoning(&t, p) {
             Some(r) => to_js(&r),
             None => Ok(JsValue::NULL),
         }
@@ -1319,7 +1403,7 @@ pub fn game_search(
         }
     }
     let spec = game_spec_of(&spec)?;
-    let config = game_search_config_of(&tactic)?;
+    let config = within_page(game_search_config_of(&tactic)?);
     let seed = seed_arg(&seed)?;
     let (iterations, nodes, ceiling_reached, nc) =
         spec.visit(Measure(config, seed)).map_err(js_err)?;
@@ -1497,17 +1581,21 @@ impl GameMatch {
     /// playouts to the end without discount, the mixed final move):
     /// `"smcts:policy=rm,iterations=5000"`; a time budget (`time-ms=`) reads
     /// `performance.now()`. Seeded by `seed`: `{ player, action, name, report }`, the
-    /// report's action names those of the position.
+    /// report's action names those of the position. `heartbeat`, if given, is called
+    /// at least every few hundred ms of the search (as in `runGames`).
     #[wasm_bindgen(unchecked_return_type = "SessionSearch")]
     pub fn search(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "string")] tactic: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+        heartbeat: Option<HeartbeatArg>,
     ) -> Result<JsValue, JsValue> {
+        let heartbeat = given(heartbeat);
         let player = player_of(&player)?;
-        let config = game_search_config_of(&tactic)?;
+        let config = within_page(game_search_config_of(&tactic)?);
         let seed = seed_arg(&seed)?;
+        let _beat = Heartbeat::set("heartbeat", heartbeat)?;
         let r = self
             .inner
             .search(player, config, seed, &JsClock)

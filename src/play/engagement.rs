@@ -2,16 +2,16 @@
 //! game of a study, and the WebAssembly `Engagement` that a page steps maneuver by
 //! maneuver. It holds the state, the maneuver count, each player's random stream and
 //! the outcome, so that the rules of a game (when it ends, which stream a player draws
-//! from) are written once.
+//! from, that nothing is decided or searched once it has ended) are written once.
 
 use crate::aircraft::{AircraftState, Maneuver};
 use crate::dogfight::{Dogfight, DogfightState};
-use crate::error::{Range, Result};
+use crate::error::{Error, Range, Result};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::rules::Status;
 use crate::runner::{MAX_K_GAME, Outcome, streams};
-use crate::tactics::Pilot;
+use crate::tactics::{MgReasoning, Pilot, Tactic};
 
 /// Allowed game lengths `K_game`, maneuvers.
 pub const K_GAME: Range = Range::integers(1, MAX_K_GAME as u64);
@@ -127,14 +127,56 @@ impl Match {
         &mut self.rngs[player.index()]
     }
 
-    /// `player`'s decision by `pilot` in the current state, from its own stream.
+    /// `player`'s decision by `pilot` in the current state, from its own stream. Once
+    /// the match is over (a win, or the draw after `K_game` maneuvers) nothing is
+    /// left to decide: the answer is [`Maneuver::Hold`] and the pilot is not asked (so
+    /// it makes no report and draws nothing).
     pub fn decide(&mut self, player: Player, pilot: &mut dyn Pilot) -> Maneuver {
-        pilot.decide(
-            &self.game,
-            &self.state,
-            player,
-            &mut self.rngs[player.index()],
-        )
+        let over = self.is_over();
+        let rng = &mut self.rngs[player.index()];
+        Self::decide_at(&self.game, &self.state, over, player, pilot, rng)
+    }
+
+    /// [`Match::decide`] from another stream than the player's own (a worker that sees
+    /// only this position draws from a stream of its own seed).
+    pub fn decide_from(&self, player: Player, pilot: &mut dyn Pilot, rng: &mut Rng) -> Maneuver {
+        Self::decide_at(&self.game, &self.state, self.is_over(), player, pilot, rng)
+    }
+
+    fn decide_at(
+        game: &Dogfight,
+        state: &DogfightState,
+        over: bool,
+        player: Player,
+        pilot: &mut dyn Pilot,
+        rng: &mut Rng,
+    ) -> Maneuver {
+        if over {
+            return Maneuver::Hold;
+        }
+        pilot.decide(game, state, player, rng)
+    }
+
+    /// What MG or MG-k reasons from for `player` now ([`Tactic::mg_reasoning`]):
+    /// `None` for other tactics and once the match is over, whatever ended it.
+    pub fn mg_reasoning(&self, tactic: &Tactic, player: Player) -> Option<MgReasoning> {
+        if self.is_over() {
+            return None;
+        }
+        tactic.mg_reasoning(&self.game, &self.state, player)
+    }
+
+    /// The state a search of the current position starts from; refused once the match
+    /// is over, whatever ended it (a win, or the draw after `K_game` maneuvers: the
+    /// state itself does not know the game length).
+    pub fn search_root(&self) -> Result<&DogfightState> {
+        match self.standing() {
+            Standing::Ongoing => Ok(&self.state),
+            Standing::Over(o) => Err(Error::Inconsistent {
+                field: "engagement".into(),
+                rule: format!("must be ongoing to be searched (it is over: {})", o.code()),
+            }),
+        }
     }
 
     /// Flies one joint maneuver (both chosen simultaneously), appending every substep

@@ -24,6 +24,9 @@ import init, {
   checkSeed,
   exploitability,
   GameMatch,
+  poolLimits,
+  setTreeMemoryCeiling,
+  goofspielWidget,
   type Decision,
   type EngagementState,
   type GameResult,
@@ -105,6 +108,15 @@ export async function demo(): Promise<number> {
   const searched: number = gameSearch("brps", "smcts:policy=rm,iterations=1000", 1).nashConv;
   const ceiling: boolean = gameSearch("brps", "smcts", 1).ceilingReached;
   const seed: number = checkSeed(3);
+  // The page's bounds: one memory ceiling shared by the pool, the widget's game.
+  const share: number = poolLimits(8).treeMemoryMb;
+  setTreeMemoryCeiling(share);
+  const beat: number = gm.search(2, "smcts", 1, () => {}).report.iterations;
+  const widget = goofspielWidget({ cards: "4", returns: null });
+  const widgetSpec: string = widget.spec;
+  const widgetCards: number = widget.cards + widget.maxCards;
+  // @ts-expect-error: the attributes are strings as the page found them
+  goofspielWidget({ cards: 4 });
   const pos = gm.state().position;
   const up: number | null | undefined = pos?.game === "goofspiel" ? pos.pointCard : undefined;
   // @ts-expect-error: the state's points are numbers

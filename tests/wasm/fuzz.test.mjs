@@ -1,6 +1,7 @@
 // Every wasm entry point against hostile values of every JS type: numbers, strings,
 // objects, arrays, undefined, null, BigInt, symbols, functions, throwing proxies. Each
-// call must return or throw an `Error` (never a wasm trap, never a non-Error), and the
+// call must return or throw, and what it throws is a refusal: a `DogfightError` with
+// `path` and `rule` (never a wasm trap, never a plain Error, never a non-Error), and the
 // instance must still work afterwards. Runs on the Node build of the package
 // (`bash scripts/build-npm.sh` makes pkg/node).
 import { test } from 'node:test';
@@ -27,13 +28,33 @@ const hostile = () => {
   ];
 };
 
-test('no hostile value traps the wasm or throws a non-Error', () => {
+/** The checks of wasm-bindgen's own glue on an object argument (a `Search` of
+ * something that is not an `Engagement`, a method of a freed object): thrown before
+ * the core sees anything, so they are plain Errors, not refusals of a value. */
+const GLUE_CHECKS = /^(expected instance of \w+|null pointer passed to rust)$/;
+
+/** Loads pkg/node once. */
+function load() {
   assert.ok(existsSync(path), 'pkg/node is not built: run bash scripts/build-npm.sh first');
-  const wasm = require(path);
+  return require(path);
+}
+
+/** A refusal as the API promises it: an instance of the package's DogfightError (the
+ * class every refusal is made from) with a string `path` and a non-empty `rule`. */
+function isRefusal(err) {
+  const wasm = load();
+  return wasm.isDogfightError(err) && err instanceof Error && err.name === 'DogfightError'
+    && typeof err.path === 'string' && typeof err.rule === 'string' && err.rule.length > 0;
+}
+
+test('no hostile value traps the wasm or throws anything but a DogfightError', () => {
+  const wasm = load();
   const values = hostile();
   let calls = 0;
   const traps = [];
   const oddThrows = [];
+  // Thrown Errors that are not refusals (a DogfightError with path and rule), by label.
+  const notRefusals = new Map();
   const healthy = () => {
     const e = new wasm.Engagement();
     e.step('left', 'hold');
@@ -48,6 +69,10 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     } catch (err) {
       if (err instanceof WebAssembly.RuntimeError) traps.push(`${label}: ${err.message}`);
       else if (!(err instanceof Error)) oddThrows.push(`${label}: ${String(err)}`);
+      else if (!isRefusal(err) && !GLUE_CHECKS.test(err.message)) {
+        const key = `${label}: ${err.name}: ${String(err.message).slice(0, 120)}`;
+        notRefusals.set(key, (notRefusals.get(key) ?? 0) + 1);
+      }
     }
     try {
       healthy();
@@ -123,6 +148,9 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['new GameMatch', (a) => new wasm.GameMatch(a[0]), ['goofspiel:cards=4']],
     ['gameSearch', (a) => wasm.gameSearch(a[0], a[1], a[2]), ['goofspiel:cards=3', 'smcts:policy=rm,iterations=200', 2]],
     ['checkSeed', (a) => wasm.checkSeed(a[0]), [7]],
+    ['poolLimits', (a) => wasm.poolLimits(a[0]), [8]],
+    ['setTreeMemoryCeiling', (a) => wasm.setTreeMemoryCeiling(a[0]), [1024]],
+    ['goofspielWidget', (a) => wasm.goofspielWidget(a[0]), [{ cards: '4', returns: 'wl', p2: 'smcts:iterations=100' }]],
     ['explainOutcome (win)', (a) => wasm.explainOutcome(a[0], a[1]), [frames, { outcome: 'win2', winSet: { dMax: 9 }, aircraft: { dt: 0.05 } }]],
   ];
   const methods = [
@@ -154,7 +182,7 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
     ['play', (m, a) => m.play(a[0], a[1]), [0, 1]],
     ['value', (m) => m.value(), []],
     ['solution', (m) => m.solution(), []],
-    ['search', (m, a) => m.search(a[0], a[1], a[2]), [2, 'smcts:policy=rm,iterations=200', 4]],
+    ['search', (m, a) => m.search(a[0], a[1], a[2], a[3]), [2, 'smcts:policy=rm,iterations=200', 4, () => {}]],
   ];
   const variants = (good) => {
     const out = [good];
@@ -194,14 +222,80 @@ test('no hostile value traps the wasm or throws a non-Error', () => {
       m.free();
     }
   }
+  // No tree ceiling for what follows (a hostile call may have set a small one).
+  wasm.setTreeMemoryCeiling(wasm.describe().searchOptions.find((o) => o.key === 'memory-mb').range.max);
   // Methods on freed objects and on objects of the wrong class.
   const e = new wasm.Engagement();
   e.free();
   attempt('freed Engagement.step', () => e.step('left', 'hold'));
   attempt('Search on a plain object', () => new wasm.Search({}, 1, 'smcts-m', 1));
   attempt('Search on a freed Engagement', () => new wasm.Search(e, 1, 'smcts-m', 1));
-  console.log(`FIGURE: ${calls} hostile calls over ${entries.length + methods.length + searchMethods.length + gameMethods.length} entry points: ${traps.length} traps, ${oddThrows.length} non-Error throws`);
+  console.log(`FIGURE: ${calls} hostile calls over ${entries.length + methods.length + searchMethods.length + gameMethods.length} entry points: ${traps.length} traps, ${oddThrows.length} non-Error throws, ${notRefusals.size} kinds of other Errors`);
   assert.deepEqual(traps, [], 'no traps');
   assert.deepEqual(oddThrows, [], 'every throw is an Error');
+  assert.deepEqual([...notRefusals.keys()], [], 'every Error thrown is a DogfightError with path and rule');
   assert.ok(calls > 2000, `${calls} calls`);
+});
+
+test('the merges refuse counts that would pass 2^53 - 1 with a DogfightError naming the count', () => {
+  const wasm = load();
+  const e = new wasm.Engagement();
+  const s = new wasm.Search(e, 1, 'smcts-m', 1);
+  s.run(200);
+  const report = s.report();
+  const detail = s.nodeDetail([]);
+  const BIG = 2 ** 53 - 1;
+  /** A copy of `r` with `edit` applied. */
+  const edited = (r, edit) => {
+    const c = structuredClone(r);
+    edit(c);
+    return c;
+  };
+  // Each a report that is fine alone but whose count, added to another's, passes 2^53
+  // - 1, or one whose count is past it already; `path` is where the refusal must point.
+  const reports = [
+    [edited(report, (r) => { r.iterations = 2 ** 53; }), /iterations$/],
+    [edited(report, (r) => { r.iterations = BIG; }), /iterations$/],
+    [edited(report, (r) => { r.nodes = BIG; }), /nodes$/],
+    [edited(report, (r) => { r.stats.visits = BIG; }), /stats\.visits$/],
+    [edited(report, (r) => { r.stats.jointVisits[0] = BIG; }), /stats\.jointVisits\[0\]$/],
+    [edited(report, (r) => { r.stats.marginals[1][2].visits = BIG; }), /stats\.marginals\[1\]\[2\]\.visits$/],
+    [edited(report, (r) => { r.players[0].visits[0] = 2 ** 53; }), /players\[0\]\.visits\[0\]$/],
+    [edited(report, (r) => { r.rootVisits[1][1] = 2 ** 53; }), /rootVisits\[1\]\[1\]$/],
+  ];
+  const refused = (what, f, path) => {
+    let thrown = null;
+    try {
+      f();
+    } catch (err) {
+      thrown = err;
+    }
+    assert.ok(thrown, `${what}: refused`);
+    assert.ok(isRefusal(thrown), `${what}: a DogfightError with path and rule, not ${thrown?.name}: ${thrown?.message}`);
+    assert.match(thrown.path, path, `${what}: the path names the count (${thrown.message})`);
+  };
+  for (const [big, path] of reports) {
+    refused(`mergeReports [${path}]`, () => wasm.mergeReports([big, big], 'smcts-m'), path);
+    refused(`mergeReports with one [${path}]`, () => wasm.mergeReports([report, big, big], 'smcts-m'), path);
+    refused(`Search.merge [${path}]`, () => {
+      const t = new wasm.Search(e, 1, 'smcts-m', 2);
+      try {
+        t.run(10);
+        // The search's own report plus twice the big one: merged one at a time.
+        return wasm.mergeReports([t.merge(big), big], 'smcts-m');
+      } finally {
+        t.free();
+      }
+    }, path);
+  }
+  // A count past 2^53 - 1 in one report alone is refused as it comes in.
+  refused('one report', () => wasm.mergeReports([reports[0][0]], 'smcts-m'), /iterations$/);
+  refused('chooseMove', () => wasm.chooseMove(reports[0][0], 1, 'smcts-m', 1), /iterations$/);
+  const bigDetail = edited(detail, (d) => { d.stats.visits = BIG; d.visits = BIG; });
+  refused('mergeNodeDetails', () => wasm.mergeNodeDetails([bigDetail, bigDetail], 'smcts-m'), /^details\[1\]\.visits$/);
+  // Just within: two halves of 2^53 - 1 merge.
+  const half = edited(report, (r) => { r.iterations = 2 ** 52 - 1; });
+  assert.equal(wasm.mergeReports([half, edited(half, (r) => { r.iterations = 2 ** 52; })], 'smcts-m').iterations, BIG);
+  s.free();
+  e.free();
 });

@@ -188,6 +188,12 @@ export class FakePool {
     return this.#task(group, () => this.wasm.replayGame(config, index));
   }
 
+  /** Records what was given back (`reclaimed`: one list of owners a call). */
+  reclaim(owners) {
+    (this.reclaimed ??= []).push(owners);
+    return Promise.resolve();
+  }
+
   cancel(group) {
     this.cancelled.push(group);
     const keep = [];

@@ -1,7 +1,8 @@
-// Tests of www/goofspiel.js: the words, the turn order against a fake match and a fake
-// search, and, when the wasm web build is in www/pkg, a whole Goofspiel(5) match on the
-// real GameMatch with the search run as the worker runs it. Run with
-// `node --test tests/www/`.
+// Tests of www/goofspiel.js: the words, the turn order against a fake worker, and,
+// when the wasm web build is in www/pkg, the widget's attributes as the core reads them
+// and a whole Goofspiel(5) match on the real GameMatch with each turn worked out as
+// www/worker.js's `game` request works it out (tests/www/worker.test.mjs runs that
+// request itself). Run with `node --test tests/www/`.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -10,12 +11,7 @@ import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { GoofspielMatch, goofspielSpec, describeValue, describeResult, describeTrick, cardOf, signed, nashBars, DEFAULT_P2 } from '../../www/goofspiel.js';
-
-test('the spec defaults to Goofspiel(5) in points and passes the attributes to the core', () => {
-  assert.equal(goofspielSpec({}), 'goofspiel:cards=5,order=descending,returns=pd');
-  assert.equal(goofspielSpec({ cards: ' 4 ', returns: 'WL' }), 'goofspiel:cards=4,order=descending,returns=wl');
-});
+import { GoofspielMatch, describeValue, describeResult, describeTrick, cardOf, signed, nashBars } from '../../www/goofspiel.js';
 
 test('values, tricks and results in words', () => {
   assert.equal(signed(1.25), '+1.25');
@@ -44,47 +40,67 @@ test('values, tricks and results in words', () => {
   assert.deepEqual(nashBars([{ index: 0, name: 'card 2' }, { index: 1, name: 'card 5' }], [0.25, 0.75]), [{ card: 2, p: 0.25 }, { card: 5, p: 0.75 }]);
 });
 
-/** A fake GameMatch of Goofspiel(2) that records what is played. */
-function fakeMatch() {
-  const played = [];
+/** A fake worker for Goofspiel(2): the position after `history` (a turn played when
+ * asked), what it was asked, and a way to hold its answers. */
+function fakeWorker() {
+  const asked = [];
   const hand = (used) => [1, 2].filter((c) => !used.includes(c)).map((c, index) => ({ index, name: `card ${c}` }));
-  const state = () => ({
+  const stateAt = (turns) => ({
     spec: 'goofspiel:cards=2,order=descending,returns=pd',
-    turn: played.length,
-    terminal: played.length > 0,
-    actions: played.length ? [[], []] : [hand([]), hand([])],
+    turn: turns,
+    terminal: turns > 0,
+    actions: turns ? [[], []] : [hand([]), hand([])],
     position: null,
     tricks: [],
     points: [0, 0],
     result: null,
   });
-  return {
-    played,
-    state,
-    play(a1, a2) { played.push([a1, a2]); return state(); },
-    value: () => played.length * 10,
-    solution: () => ({ value: 0, row: [0.5, 0.5], col: [0.5, 0.5], matrix: [] }),
+  let held = null;
+  const ask = (req) => {
+    asked.push(structuredClone(req));
+    const turns = req.history.length + (req.turn ? 1 : 0);
+    const answer = req.turn ? { action: 1, name: 'card 2', iterations: 5, stage: { value: 0, row: [0.5, 0.5], col: [0.5, 0.5], matrix: [] } } : null;
+    const position = { state: stateAt(turns), value: turns * 10, answer };
+    if (!held) return Promise.resolve(position);
+    return new Promise((resolve) => held.push(() => resolve(position)));
   };
+  return { asked, ask, hold: () => { held = []; }, answerHeld: () => held.splice(0).forEach((f) => f()) };
 }
 
-test('a turn asks the search with the history so far, plays both cards and keeps the Nash bars', async () => {
-  const m = fakeMatch();
-  const asked = [];
-  const g = new GoofspielMatch({
-    newMatch: () => m,
-    spec: 'x',
-    seed: 7,
-    search: async (req) => { asked.push(req); return { action: 1, name: 'card 2' }; },
-  });
-  assert.equal(g.view().value, 0);
+const SPEC = 'goofspiel:cards=2,order=descending,returns=pd';
+
+test('a turn is worked out in the worker: the history so far and the turn, then both cards and the Nash bars', async () => {
+  const w = fakeWorker();
+  const g = new GoofspielMatch({ spec: SPEC, tactic: 'smcts:iterations=5', seed: 7, ask: w.ask });
+  assert.throws(() => g.view(), /not started/);
+  const v0 = await g.start();
+  assert.equal(v0.value, 0);
+  assert.deepEqual(w.asked, [{ spec: SPEC, history: [] }], 'the start is asked of the worker too (its exact value)');
   await assert.rejects(() => g.play(3), /not in your hand/);
   const v = await g.play(1);
-  assert.deepEqual(m.played, [[0, 1]]);
-  assert.deepEqual(asked, [{ spec: 'goofspiel:cards=2,order=descending,returns=pd', history: [], tactic: DEFAULT_P2, seed: 7 }]);
+  assert.deepEqual(w.asked[1], { spec: SPEC, history: [], turn: { a1: 0, tactic: 'smcts:iterations=5', seed: 7 } });
+  assert.deepEqual(g.history, [[0, 1]]);
   assert.equal(v.value, 10);
   assert.deepEqual(v.lastCards, [1, 2]);
   assert.deepEqual(v.lastNash, [{ card: 1, p: 0.5 }, { card: 2, p: 0.5 }]);
   assert.equal(v.pointDifference, true);
+});
+
+test('a new game while the computer searches drops that turn', async () => {
+  const w = fakeWorker();
+  const g = new GoofspielMatch({ spec: SPEC, tactic: 'smcts:iterations=5', ask: w.ask });
+  await g.start();
+  w.hold();
+  const turn = g.play(2);
+  assert.equal(g.busy, true);
+  const again = g.restart();
+  w.answerHeld();
+  await assert.rejects(turn, (err) => err.cancelled === true, 'the old turn is superseded');
+  const v = await again;
+  assert.equal(g.busy, false);
+  assert.deepEqual(g.history, [], 'nothing of the old turn was played');
+  assert.equal(v.state.turn, 0);
+  assert.equal(v.lastCards, null);
 });
 
 const pkgDir = fileURLToPath(new URL('../../www/pkg/', import.meta.url));
@@ -97,21 +113,59 @@ async function loadWasm() {
   return wasm;
 }
 
-test('wasm: a whole Goofspiel(5) match, the value after each turn that of the solved position', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
+test('wasm: the core reads the widget\'s attributes: the card limit, the returns, a game search within a turn\'s budget', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
   const wasm = await loadWasm();
-  // The search as the worker runs it: the match replayed, then searched for player 2.
-  const search = async ({ spec, history, tactic, seed }) => {
-    const m = new wasm.GameMatch(spec);
-    for (const [a1, a2] of history) m.play(a1, a2);
-    const r = m.search(2, tactic, seed);
-    m.free();
-    return r;
+  const g = wasm.goofspielWidget({});
+  assert.equal(g.spec, 'goofspiel:cards=5,order=descending,returns=pd');
+  assert.equal(g.cards, 5);
+  assert.match(g.tactic, /^smcts/);
+  assert.equal(wasm.goofspielWidget({ cards: ' 4 ', returns: 'WL', p2: null }).spec, 'goofspiel:cards=4,order=descending,returns=wl');
+  assert.equal(wasm.goofspielWidget({ cards: '+4' }).cards, 4, 'the core reads the number');
+  /** The attribute a refusal names. */
+  const refused = (attrs) => {
+    try {
+      wasm.goofspielWidget(attrs);
+    } catch (err) {
+      assert.ok(wasm.isDogfightError(err), `a DogfightError: ${err}`);
+      return err.path;
+    }
+    return null;
   };
-  const g = new GoofspielMatch({ newMatch: (s) => new wasm.GameMatch(s), spec: goofspielSpec({}), search });
+  // Past the widget's cap, however it is spelled.
+  for (const cards of ['+16', '+8', '6', '16', ' 8 ', '0', 'x', '5,order=ascending']) assert.equal(refused({ cards }), 'cards', `cards="${cards}"`);
+  assert.match((() => { try { wasm.goofspielWidget({ cards: '+8' }); } catch (e) { return e.message; } return ''; })(), new RegExp(`at most ${g.maxCards} cards`));
+  assert.equal(refused({ returns: 'sometimes' }), 'returns');
+  // What the game mode plays: game search tactics, not the dogfight's MG.
+  for (const p2 of ['mg', 'mg2', 'greedy', 'hold']) assert.equal(refused({ p2 }), 'p2', `p2="${p2}"`);
+  assert.equal(refused({ p2: `smcts:policy=rm,iterations=${g.maxIterations + 1}` }), 'p2.iterations');
+  assert.equal(refused({ p2: 'smcts:policy=rm,iterations=10000000000' }), 'p2.iterations');
+  assert.equal(refused({ p2: `smcts:time-ms=${g.maxTimeMs + 1}` }), 'p2.time-ms');
+  assert.equal(refused({ p2: `smcts:policy=rm,iterations=${g.maxIterations}` }), null);
+});
+
+test('wasm: a whole Goofspiel(5) match, each turn worked out by the worker, the value after each turn that of the solved position', { skip: hasPkg ? false : 'www/pkg not built' }, async () => {
+  const wasm = await loadWasm();
+  const { spec, tactic } = wasm.goofspielWidget({});
+  // The turn as worker.js works it out: the match replayed, searched, played, solved.
+  const ask = async ({ spec: s, history, turn }) => {
+    const m = new wasm.GameMatch(s);
+    for (const [a1, a2] of history) m.play(a1, a2);
+    let answer = null;
+    if (turn) {
+      const stage = m.solution();
+      const r = m.search(2, turn.tactic, turn.seed);
+      m.play(turn.a1, r.action);
+      answer = { action: r.action, name: r.name, iterations: r.report.iterations, stage };
+    }
+    const position = { state: m.state(), value: m.value(), answer };
+    m.free();
+    return position;
+  };
+  const g = new GoofspielMatch({ spec, tactic, ask });
   const solved = wasm.solveGame(g.spec);
-  assert.equal(g.view().value, solved.value);
+  let v = await g.start();
+  assert.equal(v.value, solved.value);
   const theirs = [];
-  let v = g.view();
   while (!v.state.terminal) {
     const mine = cardOf(v.state.actions[0].at(-1).name);
     const before = v.state.position.hands[1];

@@ -51,7 +51,7 @@ class FakeWorker {
         // error event, never a word from the script.
         if (b.refuseModuleFrom && this.type === 'module' && this.url.startsWith(b.refuseModuleFrom)) this.onerror?.({ message: '', preventDefault() {} });
         else if (b.failStart) this.onerror?.({ message: 'no script', preventDefault() {} });
-        else this.send({ type: 'ready', id: msg.id, version: 'fake' });
+        else this.send({ type: 'ready', id: msg.id, version: 'fake', memory: b.freshMemory ?? 1 << 20 });
       } else if (msg.type === 'ping') {
         this.send({ type: 'pong', id: msg.id });
       } else if (msg.type === 'cancel') {
@@ -79,6 +79,9 @@ class FakeWorker {
         st.items.push(...msg.items);
         st.parts += 1;
         if (st.items.length >= st.need) this.send({ type: 'result', id: st.id, summary: { games: st.items.length, parts: st.parts, first: st.items[0], last: st.items.at(-1) } });
+      } else if (msg.type === 'reclaim') {
+        // What the worker says it still holds of others, and how large it grew.
+        this.send({ type: 'result', id: msg.id, holding: b.holding?.(this) ?? 0, memory: b.memory?.(this) ?? b.freshMemory ?? 1 << 20 });
       } else if (msg.type === 'decide') {
         if (b.onDecide?.(this, msg)) return;
         this.send({ type: 'result', id: msg.id, report: { seed: msg.seed, worker: this.name } });
@@ -96,6 +99,11 @@ const { Pool, Cancelled, mixSeed } = await import('../../www/pool.js');
 
 // The tactics of these tests are 'smcts-m' (searches) and 'mg' (does not).
 const fakeWasm = {
+  // The core's bounds of a pool: a page of 1024 MiB, two trees a worker, 64 workers.
+  poolLimits: (n) => {
+    const workers = Math.min(64, n);
+    return { workers, maxWorkers: 64, pageMemoryMb: 1024, treeMemoryMb: Math.floor(1024 / (2 * workers)), keepMemoryMb: 32 };
+  },
   parseTactic: (t) => ({ name: String(t), kind: String(t), search: t === 'smcts-m', options: {} }),
   mergeReports: (reports) => ({ merged: reports }),
   mergeTreeSnapshots: (trees, limits) => ({ mergedTrees: trees, limits }),
@@ -569,4 +577,51 @@ test('a task silent for longer than the watchdog, every time, gets longer on eac
   await hung.ready;
   await assert.rejects(within(hung.study({ games: 1 }), 30_000, 'the hung game'), /died 3 times .*silent/);
   hung.destroy();
+});
+
+test('each worker gets its share of the page\'s memory from the core, and the pool size its bounds', async () => {
+  fresh();
+  const pool = new Pool({ wasm: fakeWasm, size: 4 });
+  await pool.ready;
+  const inits = FakeWorker.all.map((w) => w.received.find((m) => m.type === 'init'));
+  assert.deepEqual(inits.map((m) => m.treeMemoryMb), [128, 128, 128, 128], '1024 MiB over 4 workers of 2 trees');
+  assert.equal(pool.memory().bytes, 4 << 20, 'the workers\' memory as they said it');
+  pool.destroy();
+  fresh();
+  const big = new Pool({ wasm: fakeWasm, size: 100 });
+  assert.equal(big.size, 64, 'the core\'s most workers');
+  big.destroy();
+});
+
+test('reclaim replaces the idle workers that grew and hold nothing of others; a busy one once its task ends', async () => {
+  const grown = new Set();
+  const busy = [];
+  fresh({
+    // Worker 1 grew, worker 2 grew but still holds another owner's search, worker 0 is small.
+    memory: (w) => (grown.has(w) ? 900 << 20 : 1 << 20),
+    holding: (w) => (w === FakeWorker.all[2] ? 1 : 0),
+    onGames: (w, msg) => { busy.push({ w, msg }); return true; },
+  });
+  const pool = new Pool({ wasm: fakeWasm, size: 4 });
+  await pool.ready;
+  const [w0, w1, w2, w3] = FakeWorker.all;
+  grown.add(w1).add(w2).add(w3);
+  // Worker 3 is busy with a game when the reclaim comes.
+  const game = pool.run({ type: 'games', study: {}, from: 0, to: 1 }, { prefer: 3 });
+  await until(() => busy.length === 1, 1000, 'the game started');
+  const done = pool.reclaim(['me']);
+  await until(() => w1.terminated, 1000, 'the grown idle worker replaced');
+  assert.equal(w0.terminated, false, 'a small worker stays');
+  assert.equal(w2.terminated, false, 'a worker that holds another owner\'s search stays');
+  assert.equal(w3.terminated, false, 'a busy worker finishes first');
+  assert.deepEqual(w1.received.filter((m) => m.type === 'reclaim').map((m) => m.owners), [['me']]);
+  w3.send({ type: 'result', id: busy[0].msg.id, results: [] });
+  await game;
+  await within(done, 1000, 'every worker answered');
+  assert.equal(w3.terminated, true, 'the busy one is replaced once its task ended');
+  assert.equal(pool.recycled, 2);
+  assert.equal(pool.replaced, 0, 'not deaths');
+  await until(() => pool.alive() === 4, 1000, 'the fresh workers are up');
+  assert.equal(pool.memory().bytes, 3 * (1 << 20) + (900 << 20), 'the memory went back (worker 2 keeps its own)');
+  pool.destroy();
 });

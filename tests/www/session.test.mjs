@@ -224,6 +224,19 @@ test('destroy cancels the session\'s work, frees the engagement and goes quiet',
   assert.equal(clock.pendingFrames, 0);
 });
 
+test('a reset and destroy give the session\'s searches back to the workers, and its decisions and steps say whose they are', opts, async () => {
+  const { s, pool } = open('p1=smcts-m&p2=hold&k=3&seed=2');
+  const mine = [s.groups.game, s.groups.step];
+  pool.reclaimed = [];
+  assert.equal(s.request(1).owner, s.groups.game, 'decisions are the game group\'s');
+  s.newEngagement();
+  assert.deepEqual(pool.reclaimed, [mine], 'a reset reclaims');
+  await s.stepIteration(1, 0);
+  assert.equal(pool.calls.at(-1).req.owner, s.groups.step, 'steps are the step group\'s');
+  s.destroy();
+  assert.deepEqual(pool.reclaimed, [mine, mine], 'destroy reclaims');
+});
+
 test('a search\'s progress is heard as searchprogress with its side; the decision keeps its position for opening a node', opts, async () => {
   const { s, pool } = open();
   const tree = { nodes: [{ parent: null, a1: 0, a2: 0, depth: 0, visits: 5, value: 0.5 }], treeNodes: 0, maxDepth: 0 };

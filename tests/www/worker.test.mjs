@@ -40,7 +40,7 @@ globalThis.MessageChannel = class extends NativeChannel {
 
 /** A worker.js instance in this thread: `send(msg)` delivers a message, `replies`
  * collects what it posts, `next(pred)` waits for a matching reply. */
-async function startWorker() {
+async function startWorker(init = {}) {
   const replies = [];
   const waiters = [];
   globalThis.self = globalThis;
@@ -65,7 +65,7 @@ async function startWorker() {
   };
   const module = await WebAssembly.compile(readFileSync(WASM));
   // A glue module of its own (a query makes it a separate module): a real worker has one.
-  send({ type: 'init', id: 1, module: `${pathToFileURL(GLUE).href}?instance=${fresh}`, wasmModule: module, testHooks: true, heartbeatMs: 50 });
+  send({ type: 'init', id: 1, module: `${pathToFileURL(GLUE).href}?instance=${fresh}`, wasmModule: module, testHooks: true, heartbeatMs: 50, ...init });
   await next((r) => r.type === 'ready', 'ready');
   return { send, next, replies };
 }
@@ -143,4 +143,57 @@ test('step: one traced iteration per request; a worker without that search rebui
   // Another position is another search: its first iteration, not the 13th.
   b.send({ ...STEP, id: 3, seed: 6, done: 0 });
   assert.equal((await b.next((m) => m.id === 3 && m.type !== 'beat', 'another seed')).trace.iteration, 1);
+});
+
+test('a game turn beats while its search runs, from inside GameMatch.search, and is solved in the worker', { skip }, async () => {
+  const w = await startWorker();
+  const spec = 'goofspiel:cards=5,order=descending,returns=pd';
+  // A search long enough for several heartbeats (50 ms here), in one wasm call.
+  w.send({ type: 'game', id: 2, spec, history: [], turn: { a1: 4, tactic: 'smcts:policy=rm,iterations=300000', seed: 3 } });
+  const r = await w.next((m) => m.id === 2 && m.type !== 'beat', 'the turn', 120_000);
+  assert.equal(r.type, 'result', JSON.stringify(r));
+  const beats = w.replies.filter((m) => m.type === 'beat' && m.id === 2).length;
+  assert.ok(beats >= 2, `beats during the game search: ${beats}`);
+  assert.equal(r.answer.iterations, 300000);
+  assert.equal(r.state.turn, 1, 'both cards were played');
+  assert.ok(Number.isFinite(r.value), 'the exact value of the new position');
+  assert.ok(Math.abs(r.answer.stage.row.reduce((a, b) => a + b, 0) - 1) < 1e-9, 'the solved stage game before the turn');
+  // The start of a match: its state and value, no search.
+  w.send({ type: 'game', id: 3, spec, history: [] });
+  const start = await w.next((m) => m.id === 3, 'the start');
+  assert.deepEqual([start.type, start.state.turn, start.answer], ['result', 0, null]);
+});
+
+test('the worker builds its trees within its share of the page\'s memory and says how large it is', { skip }, async () => {
+  const small = await startWorker({ treeMemoryMb: 1 });
+  const ready = small.replies.find((r) => r.type === 'ready');
+  assert.ok(ready.memory > 0, 'ready carries the wasm memory size');
+  const tactic = 'smcts-m:iterations=6000,memory-mb=1024';
+  small.send({ ...DECIDE, id: 2, tactic });
+  const r = await small.next((m) => m.id === 2 && m.type === 'result', 'the capped decision', 120_000);
+  assert.equal(r.report.ceilingReached, true, 'the share holds the tree, not the tactic\'s 1024 MiB');
+  assert.ok(r.memory >= ready.memory, 'results carry the memory size');
+  const wide = await startWorker({ treeMemoryMb: 1024 });
+  wide.send({ ...DECIDE, id: 2, tactic });
+  const free = await wide.next((m) => m.id === 2 && m.type === 'result', 'the uncapped decision', 120_000);
+  assert.equal(free.report.ceilingReached, false);
+});
+
+test('reclaim frees what its owners keep and says what others still keep', { skip }, async () => {
+  const w = await startWorker();
+  const mine = { ...DECIDE, tactic: 'smcts-m:iterations=300,reuse=true', tree: true };
+  w.send({ ...mine, id: 2, owner: 'a' });
+  await w.next((m) => m.id === 2 && m.type === 'result', 'a\'s decision');
+  w.send({ ...mine, id: 3, owner: 'b', player: 2 });
+  await w.next((m) => m.id === 3 && m.type === 'result', 'b\'s decision');
+  w.send({ type: 'reclaim', id: 4, owners: ['a'] });
+  const a = await w.next((m) => m.id === 4, 'a reclaimed');
+  assert.equal(a.holding, 2, 'b\'s reused tree and its last decision are still kept');
+  // a's tree is gone: its node detail is too, b's is not.
+  w.send({ type: 'node', id: 5, owner: 'a', config: null, player: 1, moves: [], path: [] });
+  assert.equal((await w.next((m) => m.id === 5, 'a\'s node')).type, 'error');
+  w.send({ type: 'node', id: 6, owner: 'b', config: null, player: 2, moves: [], path: [] });
+  assert.equal((await w.next((m) => m.id === 6, 'b\'s node')).type, 'result');
+  w.send({ type: 'reclaim', id: 7, owners: ['b'] });
+  assert.equal((await w.next((m) => m.id === 7, 'b reclaimed')).holding, 0);
 });

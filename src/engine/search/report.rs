@@ -9,6 +9,34 @@ use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
 use crate::rng::Rng;
 use crate::solver;
 
+/// Most visits or iterations statistics from outside may count, and what a merge of
+/// them may add up to: 2^53 - 1, exact as a JS number (a count above it could not be
+/// given back to JS).
+pub const MAX_COUNT: u64 = (1 << 53) - 1;
+
+/// The rule of a count from outside.
+const COUNT_RULE: &str = "must be an integer in [0, 2^53 - 1]";
+
+/// A count from outside, checked against [`MAX_COUNT`].
+fn check_count(field: impl Into<String>, v: u64) -> Result<()> {
+    if v > MAX_COUNT {
+        return Err(Error::range(field, v as f64, COUNT_RULE));
+    }
+    Ok(())
+}
+
+/// The sum of two counts of a merge, refused when it passes [`MAX_COUNT`].
+fn merged_count(field: impl Into<String>, a: u64, b: u64) -> Result<u64> {
+    match a.checked_add(b) {
+        Some(s) if s <= MAX_COUNT => Ok(s),
+        _ => Err(Error::range(
+            field,
+            a as f64 + b as f64,
+            "the merged count must stay within 2^53 - 1 (exact as a JS number)",
+        )),
+    }
+}
+
 /// The root's statistics: what final move selection needs, and what independent
 /// searches (root parallelism) merge by adding.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -34,7 +62,6 @@ impl RootStats {
     /// `[0, 9]`, every list as long as they say, visits within 2^53 (so sums cannot
     /// overflow) and finite sums.
     pub fn validate(&self) -> Result<()> {
-        const MAX_VISITS: u64 = (1 << 53) - 1;
         let [n1, n2] = self.actions;
         for (p, &n) in self.actions.iter().enumerate() {
             if n > MAX_ACTIONS {
@@ -75,13 +102,7 @@ impl RootStats {
                     .map(move |(a, x)| (format!("marginals[{p}][{a}].visits"), x.visits))
             }));
         for (field, v) in visits {
-            if v > MAX_VISITS {
-                return Err(Error::range(
-                    field,
-                    v as f64,
-                    "must be an integer in [0, 2^53 - 1]",
-                ));
-            }
+            check_count(field, v)?;
         }
         let sums = self
             .value
@@ -103,7 +124,8 @@ impl RootStats {
         Ok(())
     }
 
-    /// Adds another search's root statistics (same root, same action sets).
+    /// Adds another search's root statistics (same root, same action sets). Refused,
+    /// before anything is added, when a count would pass [`MAX_COUNT`].
     pub fn merge(&mut self, other: &RootStats) -> Result<()> {
         if self.actions != other.actions
             || self.marginals[0].len() != other.marginals[0].len()
@@ -119,7 +141,25 @@ impl RootStats {
                 ),
             });
         }
-        self.visits = self.visits.saturating_add(other.visits);
+        let visits = merged_count("visits", self.visits, other.visits)?;
+        for (j, (a, b)) in self
+            .joint_visits
+            .iter()
+            .zip(&other.joint_visits)
+            .enumerate()
+        {
+            merged_count(format!("jointVisits[{j}]"), *a, *b)?;
+        }
+        for p in 0..2 {
+            for (a, (x, y)) in self.marginals[p]
+                .iter()
+                .zip(&other.marginals[p])
+                .enumerate()
+            {
+                merged_count(format!("marginals[{p}][{a}].visits"), x.visits, y.visits)?;
+            }
+        }
+        self.visits = visits;
         self.value[0] += other.value[0];
         self.value[1] += other.value[1];
         for p in 0..2 {
@@ -361,7 +401,17 @@ impl SearchReport {
     /// action names match them), as any other input.
     pub fn validate(&self) -> Result<()> {
         self.stats.validate().map_err(|e| e.within("stats"))?;
+        check_count("iterations", self.iterations)?;
+        check_count("nodes", self.nodes)?;
+        for (r, row) in self.root_visits.iter().enumerate() {
+            for (c, &v) in row.iter().enumerate() {
+                check_count(format!("rootVisits[{r}][{c}]"), v)?;
+            }
+        }
         for p in 0..2 {
+            for (a, &v) in self.players[p].visits.iter().enumerate() {
+                check_count(format!("players[{p}].visits[{a}]"), v)?;
+            }
             if self.players[p].actions.len() != self.stats.actions[p] {
                 return Err(Error::Inconsistent {
                     field: format!("players[{p}].actions"),
@@ -451,8 +501,10 @@ impl SearchReport {
     /// add, sizes add, the principal line of the larger search is kept, and every view
     /// is recomputed under `config`.
     pub fn merge(&mut self, other: &SearchReport, config: &SearchConfig) -> Result<()> {
+        let iterations = merged_count("iterations", self.iterations, other.iterations)?;
+        let nodes = merged_count("nodes", self.nodes, other.nodes)?;
         let mut stats = self.stats.clone();
-        stats.merge(&other.stats)?;
+        stats.merge(&other.stats).map_err(|e| e.within("stats"))?;
         let line = if other.iterations > self.iterations {
             other.principal_line.clone()
         } else {
@@ -467,8 +519,8 @@ impl SearchReport {
             names,
             stats,
             config,
-            self.iterations + other.iterations,
-            self.nodes + other.nodes,
+            iterations,
+            nodes,
             self.max_depth.max(other.max_depth),
             line,
         );
