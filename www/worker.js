@@ -55,9 +55,9 @@
 // replayGame call back), so that the pool can tell a long task from a dead or hung
 // worker. A worker whose wasm instance trapped is poisoned for good: it sends
 // fatal { message } once and answers every later request with error { fatal: true },
-// and the pool replaces it. Every ready, pong, result and error carries `memory`, the
-// bytes of the instance's wasm memory (which never shrinks): the pool replaces a worker
-// that grew large once its searches are given back.
+// and the pool replaces it. Every ready, pong, beat, progress, result and error carries
+// `memory`, the bytes of the instance's wasm memory (which never shrinks): the pool
+// replaces a worker that grew large once its searches are given back.
 // Work is cut into slices of about 10 ms with a macrotask yield between slices, so a
 // cancel message is seen promptly and progress flows.
 
@@ -109,8 +109,9 @@ const yieldNow = (() => {
   });
 })();
 
-/** Replies that say how large the instance has grown. */
-const SIZED = new Set(['ready', 'pong', 'result', 'error']);
+/** Messages that say how large the instance has grown (beats and progress too, so
+ * that the page sees a search grow). */
+const SIZED = new Set(['ready', 'pong', 'result', 'error', 'progress', 'beat']);
 
 function post(msg, transfer) {
   if (SIZED.has(msg.type) && exports?.memory) msg.memory = exports.memory.buffer.byteLength;

@@ -1,9 +1,13 @@
-/// End-to-end tests of the widget's Goofspiel mode (issue 15, part 7) on the course
-/// page: a student plays all turns of Goofspiel(5) by clicking cards; after each turn
-/// the value shown is the exact value of that position as the page's own wasm solves
-/// it (`GameMatch.value()`, to 1e-9), the computer's card is one it still held, the
-/// points add up, and the result and "New game" show at the end. Keyboard play, the
-/// 390 px phone and axe-core too. Screenshots go to tests/artifacts/goofspiel-*.png.
+/// End-to-end tests of the widget's Goofspiel mode on the course page: a student plays
+/// all turns of Goofspiel(5) by clicking cards; after each turn the value shown is the
+/// exact value of that position as the page's own wasm solves it (`GameMatch.value()`,
+/// to 1e-9), the computer's card is one it still held, the points add up, and the
+/// result and "New game" show at the end. Keyboard play, the 390 px phone and axe-core
+/// too. On a page of its own: the core's reading of the attributes (too many cards
+/// however spelled, a tactic the game mode has not, a budget too long for a turn, all
+/// refused at the start without a stall), a long search that beats through a short
+/// watchdog, and New game during a search. Screenshots go to
+/// tests/artifacts/goofspiel-*.png.
 ///
 /// The page under test is `$E2E_WWW` when set (an old copy, to see these tests fail).
 
@@ -14,7 +18,10 @@ import path from 'node:path';
 
 import { useBrowser, figure, REPO } from './harness.mjs';
 
-const env = useBrowser({ viewport: { width: 1280, height: 900 } });
+const WWW = process.env.E2E_WWW ? path.resolve(process.env.E2E_WWW) : path.join(REPO, 'www');
+/// The course page at the root; the widget fixtures (a blank page that loads
+/// /www/widget.js) at /fixture/.
+const env = useBrowser({ viewport: { width: 1280, height: 900 }, mounts: { '/www/': WWW, '/fixture/': path.join(REPO, 'tests', 'e2e', 'fixtures', 'widget') } });
 const AXE = path.join(REPO, 'target', 'e2e-tools', 'node_modules', 'axe-core', 'axe.min.js');
 const W = 'smcts-dogfight[mode="goofspiel"]';
 
@@ -129,6 +136,8 @@ test('a whole Goofspiel(5) match by clicking cards: the exact value after each t
   assert.ok(v.newGame, 'a New game button');
   await s.screenshot('goofspiel-desk-end');
   await widget.getByTestId('goofspiel-new').click();
+  // The new match is dealt by a worker.
+  await s.waitFor((w) => document.querySelector(w).shadowRoot.querySelector('[data-testid="goofspiel-value"]').dataset.turn === '0', W, { what: 'the new game dealt' });
   const again = await shown(s);
   assert.deepEqual(again.hand, [1, 2, 3, 4, 5], 'a new game deals the cards again');
   assert.deepEqual(again.points, [0, 0]);
@@ -179,4 +188,106 @@ test('a bad seed is refused by the core and named in the widget, not replaced by
   assert.match(banner.text, /seed/);
   assert.match(banner.text, /integer/);
   assert.equal(banner.cards, 0, 'no game starts with another seed');
+});
+
+/// A Goofspiel widget with `attrs` on a blank page (`poolOptions` for its pool):
+/// resolves, once it shows either its hand or an error banner, with what it shows, and
+/// the longest main-thread gap of the while (setTimeout ticks: a solve or search on the
+/// page's thread would stall them).
+async function lone(attrs, { poolOptions } = {}) {
+  const s = await env.open('/fixture/blank.html', { poolOptions });
+  const out = await s.evaluate(async (attrs) => {
+    let last = performance.now();
+    let gap = 0;
+    let ticking = true;
+    const tick = () => {
+      const now = performance.now();
+      gap = Math.max(gap, now - last);
+      last = now;
+      if (ticking) setTimeout(tick, 0);
+    };
+    tick();
+    await customElements.whenDefined('smcts-dogfight');
+    const w = document.createElement('smcts-dogfight');
+    w.setAttribute('mode', 'goofspiel');
+    for (const [k, v] of Object.entries(attrs)) w.setAttribute(k, v);
+    document.getElementById('host').append(w);
+    await w.ready;
+    const deadline = Date.now() + 30_000;
+    while (Date.now() < deadline) {
+      const root = w.shadowRoot;
+      const banner = root.querySelector('.banner.error');
+      const cards = root.querySelectorAll('[data-testid="goofspiel-card"]').length;
+      if (banner || cards) {
+        ticking = false;
+        return { banner: banner?.textContent ?? null, cards, status: root.querySelector('[data-testid="goofspiel-status"]')?.textContent ?? null, gap };
+      }
+      await new Promise((r) => setTimeout(r, 20));
+    }
+    ticking = false;
+    return null;
+  }, attrs, 60_000, 'the lone widget');
+  assert.ok(out, `the widget with ${JSON.stringify(attrs)} showed neither a hand nor an error`);
+  return { s, ...out };
+}
+
+test('the core reads the attributes: too many cards however spelled, a tactic the game mode has not, a budget too long for a turn, all refused at the start', { timeout: 240_000 }, async () => {
+  for (const [attrs, path, rule] of [
+    [{ cards: '+8' }, 'cards', /at most 5 cards/],
+    [{ cards: '+16' }, 'cards', /at most 5 cards/],
+    [{ p2: 'mg' }, 'p2', /search tactic/],
+    [{ p2: 'smcts:policy=rm,iterations=8000000' }, 'p2.iterations', /at most 1000000 iterations/],
+  ]) {
+    const t0 = Date.now();
+    const w = await lone(attrs);
+    figure(`goofspiel_refusal_${path}_${attrs.cards ?? 'p2'}_main_thread_gap_ms`, w.gap.toFixed(0), 'ms');
+    assert.ok(w.banner, `${JSON.stringify(attrs)}: refused at the start, not at a later turn (shows ${w.cards} cards: ${w.status})`);
+    assert.match(w.banner, new RegExp(path.replace('.', '\\.')), `the banner names ${path}: ${w.banner}`);
+    assert.match(w.banner, rule);
+    assert.equal(w.cards, 0, 'no game starts');
+    // A bound that catches a solve on the page's thread (seconds for Goofspiel(8)).
+    assert.ok(w.gap < 1000, `the page's thread was never stalled for long: ${w.gap.toFixed(0)} ms`);
+    figure('goofspiel_refusal_ms', Date.now() - t0, 'ms');
+    w.s.assertClean();
+    await w.s.close();
+  }
+});
+
+test('a long search beats through a short watchdog, and New game during a search cancels it at once', { timeout: 240_000 }, async () => {
+  // A watchdog of a second; the search takes three in one wasm call (a time budget
+  // within the widget's most): only its heartbeats keep its worker alive.
+  const poolOptions = { watchdogMs: 1000, pingMs: 200, heartbeatMs: 100, cancelGraceMs: 300 };
+  const { s } = await lone({ p2: 'smcts:policy=rm,time-ms=3000' }, { poolOptions });
+  const W1 = 'smcts-dogfight[mode="goofspiel"]';
+  const q = (id) => s.evaluate(([w, id]) => document.querySelector(w).shadowRoot.querySelector(`[data-testid="${id}"]`)?.textContent ?? null, [W1, id]);
+  const replaced = () => s.evaluate(() => window.__pool.replaced);
+  // The shared pool, from the page's runtime module.
+  await s.evaluate(async () => {
+    const rt = await import('/www/runtime.js');
+    window.__pool = rt.poolState().pool;
+  });
+  const turn = async () => {
+    const t0 = Date.now();
+    await s.page.locator(W1).locator('[data-testid="goofspiel-card"][data-card="5"]').click();
+    await s.waitFor((w) => document.querySelector(w).shadowRoot.querySelector('[data-testid="goofspiel-value"]').dataset.turn === '1', W1, { timeout: 180_000, what: 'the long turn' });
+    return Date.now() - t0;
+  };
+  const ms = await turn();
+  figure('goofspiel_long_turn_ms', ms, 'ms');
+  assert.ok(ms > 2 * poolOptions.watchdogMs, `the search outlasted the watchdog (${ms} ms), or this test proves nothing`);
+  assert.equal(await replaced(), 0, 'no worker was taken for a hung one');
+  // Now New game while the computer searches: the hand is dealt again at once and the
+  // search is cancelled (its worker, deep in one wasm call, replaced after the grace).
+  await s.page.locator(W1).locator('[data-testid="goofspiel-card"]').first().click();
+  await s.waitFor((w) => /searching/.test(document.querySelector(w).shadowRoot.querySelector('[data-testid="goofspiel-status"]').textContent), W1, { what: 'the search under way' });
+  const t0 = Date.now();
+  await s.page.locator(W1).getByTestId('goofspiel-new').click();
+  await s.waitFor((w) => {
+    const root = document.querySelector(w).shadowRoot;
+    return root.querySelector('[data-testid="goofspiel-value"]').dataset.turn === '0' && root.querySelectorAll('[data-testid="goofspiel-card"]').length === 5;
+  }, W1, { timeout: 20_000, what: 'the new game' });
+  figure('goofspiel_new_game_during_search_ms', Date.now() - t0, 'ms');
+  assert.match(await q('goofspiel-status'), /Your move/);
+  assert.deepEqual(await q('goofspiel-last'), '', 'nothing of the cancelled turn is shown');
+  s.assertClean();
 });
