@@ -780,3 +780,57 @@ fn every_seed_flag_takes_the_seeds_the_browser_takes() {
     ]);
     assert_eq!(v["seed"], max, "{v}");
 }
+
+/// Payoffs near the ends of f64 print as numbers a reader can read: 1e300 in fixed
+/// notation is 301 digits, and -1e-300 printed to nine places reads as 0.
+#[test]
+fn text_output_prints_huge_and_tiny_payoffs_in_scientific_notation() {
+    let longest = |out: &str| {
+        out.split(|c: char| c.is_whitespace() || c == '(' || c == ')' || c == ',')
+            .map(str::len)
+            .max()
+            .unwrap_or(0)
+    };
+    for args in [
+        &[
+            "matrix-search",
+            "[[1e300,-1e300],[-1e300,1e300]]",
+            "--policy",
+            "exp3",
+            "--iterations",
+            "100",
+        ][..],
+        &["solve", "[[1e300,-1e300],[-1e300,1e300]]"][..],
+        &["game", "solve", "matrix:[[1e300,-1e300],[-1e300,1e300]]"][..],
+        &[
+            "game",
+            "exploitability",
+            "matrix:[[1e300,-1e300],[-1e300,1e300]]",
+            "--policy",
+            "smcts:policy=exp3,iterations=100",
+        ][..],
+        &[
+            "game",
+            "converge",
+            "matrix:[[1e300,-1e300],[-1e300,1e300]]",
+            "--policy",
+            "smcts:policy=exp3",
+            "--iterations",
+            "100",
+        ][..],
+    ] {
+        let (code, out, err) = run(args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        assert!(
+            longest(&out) <= 24,
+            "{args:?} prints a {}-character word:\n{out}",
+            longest(&out)
+        );
+    }
+    let (code, out, err) = run(&["game", "solve", "matrix:[[-1e-300]]"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("-1.000000000e-300"),
+        "the value of a tiny game is not 0:\n{out}"
+    );
+}

@@ -1,6 +1,7 @@
 //! `dogfight game converge`: NashConv of a search's strategy against iterations and
 //! seconds, at doubling checkpoints of one search.
 
+use crate::number::payoff;
 use std::io::Write;
 
 use clap::Args;
@@ -227,8 +228,11 @@ pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
         );
         for p in points {
             t.push_str(&format!(
-                "\n  {:>12} {:>10.3} {:>12.6} {:>10}",
-                p.iterations, p.seconds, p.nash_conv, p.nodes
+                "\n  {:>12} {:>10.3} {:>12} {:>10}",
+                p.iterations,
+                p.seconds,
+                payoff(p.nash_conv, 6),
+                p.nodes
             ));
         }
         if !run.skipped.is_empty() {

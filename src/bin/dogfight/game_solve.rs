@@ -1,5 +1,6 @@
 //! `dogfight game solve`: a game solved by backward induction.
 
+use crate::number::payoff;
 use std::io::Write;
 use std::time::Instant;
 
@@ -68,8 +69,8 @@ impl GameVisitor for Solve {
         };
         let per_depth = |v: &[u128]| v.iter().map(u128::to_string).collect::<Vec<_>>().join(" ");
         let text = format!(
-            "value (player 1): {:.9}\ndistinct non-terminal states: {}\ngame-tree nodes per depth: {}\nwithout a pure saddle point: {}\nat the root, player 1 plays: {}\n             player 2 plays: {}\nsolved in {:.3} s",
-            sol.value,
+            "value (player 1): {}\ndistinct non-terminal states: {}\ngame-tree nodes per depth: {}\nwithout a pure saddle point: {}\nat the root, player 1 plays: {}\n             player 2 plays: {}\nsolved in {:.3} s",
+            payoff(sol.value, 9),
             sol.states(),
             per_depth(&sol.nodes_per_depth),
             per_depth(&sol.no_saddle_per_depth),

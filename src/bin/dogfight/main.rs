@@ -29,6 +29,9 @@ mod game_tournament;
 mod matrix_search;
 #[cfg(not(target_arch = "wasm32"))]
 mod merge;
+/// Payoffs of any magnitude in text output.
+#[cfg(not(target_arch = "wasm32"))]
+mod number;
 #[cfg(not(target_arch = "wasm32"))]
 mod options;
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,5 +1,6 @@
 //! `dogfight matrix-search`: the SMCTS engine on a one-shot matrix game.
 
+use crate::number::payoff;
 use std::io::Write;
 
 use clap::Args;
@@ -67,7 +68,7 @@ pub fn run(a: MatrixSearchArgs, out: &mut dyn Write) -> CliResult {
                 .join("  ")
         };
         format!(
-            "{} after {} iterations ({} final move):\n  row player:    {}   (Nash {})\n  column player: {}   (Nash {})\n  exploitability {:.5} (game value {:.6})",
+            "{} after {} iterations ({} final move):\n  row player:    {}   (Nash {})\n  column player: {}   (Nash {})\n  exploitability {} (game value {})",
             policy.name(),
             r.iterations,
             config.final_move.name(),
@@ -75,8 +76,8 @@ pub fn run(a: MatrixSearchArgs, out: &mut dyn Write) -> CliResult {
             fmt(&r.nash_row),
             fmt(&r.col),
             fmt(&r.nash_col),
-            r.exploitability,
-            r.value
+            payoff(r.exploitability, 5),
+            payoff(r.value, 6)
         )
     };
     writeln!(out, "{text}").map_err(CliError::stdout)

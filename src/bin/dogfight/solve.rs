@@ -1,5 +1,6 @@
 //! `dogfight solve`: a zero-sum matrix game solved exactly.
 
+use crate::number::payoff;
 use std::io::Write;
 
 use clap::Args;
@@ -50,8 +51,8 @@ pub fn run(a: SolveArgs, out: &mut dyn Write) -> CliResult {
                 .join("  ")
         };
         format!(
-            "value of the game (row player's payoff): {:.9}\nrow player's maxmin strategy:    {}\ncolumn player's minmax strategy: {}",
-            sol.value,
+            "value of the game (row player's payoff): {}\nrow player's maxmin strategy:    {}\ncolumn player's minmax strategy: {}",
+            payoff(sol.value, 9),
             fmt(sol.row.as_slice()),
             fmt(sol.col.as_slice())
         )
