@@ -206,7 +206,7 @@ export class Pool extends EventTarget {
   /**
    * Sets off a fault in worker `i` (see worker.js's TEST_HOOKS): `crash` (an uncaught
    * error), `close` (the worker ends itself silently), `hang` (a busy loop that never
-   * yields), `grow-memory` (the next large allocation traps). Throws unless the pool
+   * yields), `grow-memory` (memory full: the next request's allocation traps). Throws unless the pool
    * was created with `testHooks: true`.
    */
   testHook(i, hook) {

@@ -67,6 +67,8 @@ let testHooks = false;
 let heartbeatMs = 250;
 /** Why this instance cannot be trusted any more (the first trap), or null. */
 let poisoned = null;
+/** Set by the grow-memory test hook: the next request's first allocation fails. */
+let exhausted = false;
 const cancelled = new Set();
 let engagement = null; // { key, moves, e }: the last position, stepped forward when possible
 const kept = new Map(); // key (owner, config, player, tactic) -> { owner, moves, search }: trees kept for reuse
@@ -514,9 +516,11 @@ const TEST_HOOKS = {
   hang() {
     for (;;);
   },
-  /** Grows the wasm memory to (nearly) wasm32's 4 GiB, so that the next allocation the
-   * heap cannot serve from its free lists fails and traps, as a real out-of-memory
-   * would. memory.grow only reserves address space: the pages are never touched. */
+  /** Grows the wasm memory to (nearly) wasm32's 4 GiB and has the next request start
+   * with a 1 GiB allocation, which the full memory cannot give: the allocator's refusal
+   * traps, as any allocation without a fallback does when memory runs out (a search
+   * tree's own growth has a fallback, the tree stops growing, so a big search alone no
+   * longer traps). memory.grow only reserves address space: the pages are never touched. */
   'grow-memory'() {
     const memory = exports.memory;
     for (let pages = 65536; pages >= 1; ) {
@@ -526,10 +530,15 @@ const TEST_HOOKS = {
         pages = Math.floor(pages / 2);
       }
     }
+    exhausted = true;
   },
 };
 
 async function handle(msg) {
+  if (exhausted && msg.type !== 'init') {
+    exhausted = false;
+    exports.__wbindgen_malloc(2 ** 30, 8);
+  }
   switch (msg.type) {
     case 'init': {
       const mod = await import(msg.module ?? './pkg/smcts_dogfight.js');

@@ -98,8 +98,8 @@ test('R1. a worker whose wasm traps (out of memory) is terminated and replaced, 
   const s = await openPage('p1=smcts-m%3Aiterations%3D20000&p2=mg', { poolOptions: FAST });
   await watchWorker(s, 0);
   const rss0 = chromiumRssMiB();
-  // The hook grows worker 0's memory to wasm32's 4 GiB limit; the 20,000-node tree of
-  // the decision then needs more and its allocation traps.
+  // The hook grows worker 0's memory to wasm32's 4 GiB limit; the decision's first
+  // allocation then cannot be had, and the allocator's refusal traps.
   const trapped = await s.evaluate(async () => {
     const pool = window.dogfight.pool;
     pool.testHook(0, 'grow-memory');

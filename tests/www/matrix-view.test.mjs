@@ -170,7 +170,7 @@ test('formatting helpers', () => {
   assert.equal(formatPayoff(-0), '0');
   assert.equal(formatPayoff(NaN), '\u2013');
 
-  assert.equal(policyLabel('rm'), 'RM');
+  assert.equal(policyLabel('rm'), 'RM+');
   assert.equal(policyLabel('ucb1-tuned'), 'UCB1-Tuned');
   assert.equal(policyLabel('other'), 'other');
 });
@@ -181,7 +181,7 @@ test('formatResult and the text alternatives use the last (largest budget) point
     { iterations: 10, exploitability: 0.9, row: [1, 0], col: [1, 0], value: 0.2, nashRow: [0.4, 0.6], nashCol: [0.4, 0.6] },
   ];
   const s = formatResult(points, { rows: ['H', 'T'], cols: ['h', 't'], policy: 'exp3' });
-  assert.match(s, /^Exp3, 1k iterations: /);
+  assert.match(s, /^EXP3-VR, 1k iterations: /);
   assert.match(s, /row player H 50\.0% · T 50\.0% \(Nash H 40\.0% · T 60\.0%\)/);
   assert.match(s, /column player h 90\.0% · t 10\.0% \(Nash h 40\.0% · t 60\.0%\)/);
   assert.match(s, /exploitability 0\.2;/);
@@ -542,7 +542,7 @@ test('renderMatrixView: progress and result fill the Nash cells, the charts and 
   const result = container.find('matrix-result');
   assert.equal(result.getAttribute('data-state'), 'running');
   assert.equal(result.getAttribute('data-exploitability'), '0.6');
-  assert.match(result.textContent, /^Running… RM, 10 iterations/);
+  assert.match(result.textContent, /^Running… RM\+, 10 iterations/);
   assert.ok(chart.calls.some((c) => c[0] === 'arc'), 'the point is drawn');
   assert.match(chart.getAttribute('aria-label'), /0\.6 after 10 iterations/);
 

@@ -75,7 +75,7 @@ const DECIDE = { type: 'decide', config: null, moves: [], player: 1, seed: 1 };
 test('a trap poisons the worker: the reply names the trap, and every later request is fatal', { skip }, async () => {
   const w = await startWorker();
   w.send({ type: 'test-hook', hook: 'grow-memory' });
-  // A tree of 20,000 nodes needs more memory than the heap has left: its allocation traps.
+  // The memory is full: the decision's first allocation is refused, and the refusal traps.
   w.send({ ...DECIDE, id: 2, tactic: 'smcts-m:iterations=20000' });
   const err = await w.next((r) => r.type === 'error' && r.id === 2, 'the error of the trapped decision');
   assert.equal(err.fatal, true, `fatal: ${JSON.stringify(err)}`);
