@@ -3,12 +3,12 @@
 // (a link reproduces it), keyboard shortcuts page-wide, and `window.dogfight`, the
 // page's scripting and test hooks (see tests/e2e).
 
-import { loading } from './page-loading.js';
-import { loadWasm, acquirePool, engineSize } from './runtime.js';
-import { Playground } from './playground.js';
-import { byId } from './dom.js';
-import { stateAt } from './arena.js';
-import { bindFirstVisitHint } from './first-hint.js';
+import { loading } from './dogfight/page-loading.js';
+import { loadWasm, acquirePool, engineSize } from './engine/runtime.js';
+import { Playground } from './dogfight/playground.js';
+import { byId } from './shared/dom.js';
+import { stateAt } from './dogfight/arena/arena.js';
+import { bindFirstVisitHint } from './dogfight/first-hint.js';
 
 async function main() {
   const { wasm } = await loadWasm();

@@ -32,24 +32,24 @@
 // pauses when scrolled away, resuming when it comes back unless the reader paused it;
 // "Open in the playground" links to index.html next to widget.js with the setup.
 
-import { PANELS, applyLayout } from './layout.js';
-import { showLoading } from './loading.js';
-import { playgroundLink } from './links.js';
-import { nameLandmarks } from './look-view.js';
-import { reducedMotion, INSTANT_SPEED } from './motion.js';
+import { PANELS, applyLayout } from './dogfight/layout.js';
+import { showLoading } from './dogfight/loading.js';
+import { playgroundLink } from './shared/links.js';
+import { nameLandmarks } from './dogfight/views/look-view.js';
+import { reducedMotion, INSTANT_SPEED } from './shared/motion.js';
 
 // The engine (runtime.js, the wasm's glue) and the playground's views are most of the
 // widget's code: they are fetched alongside, not before, what the element needs to
 // show its loading view.
-const runtimeLoading = import('./runtime.js');
+const runtimeLoading = import('./engine/runtime.js');
 /** The modes that are not a dogfight: no playground markup while they load. */
 const NON_DOGFIGHT = new Set(['matrix', 'goofspiel']);
-const viewsLoading = import('./playground.js');
+const viewsLoading = import('./dogfight/playground.js');
 /** runtime.js, once loaded (a widget that holds the pool has it). */
-/** @type {typeof import('./runtime.js') | null} */
+/** @type {typeof import('./engine/runtime.js') | null} */
 let runtime = null;
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'tree-view.css', 'matrix-view.css', 'matrix-lab.css', 'goofspiel.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(f, import.meta.url).href);
+const STYLES = ['playground.css', 'controls.css', 'insight.css', 'tree-view.css', 'matrix-view.css', 'matrix-lab.css', 'goofspiel.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(`styles/${f}`, import.meta.url).href);
 
 /**
  * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A
@@ -123,15 +123,15 @@ export function layoutFromAttributes(get) {
 export class SmctsDogfightElement extends HTMLElement {
   static observedAttributes = ['case', 'p1', 'p2', 'seed', 'setup', 'autoplay', 'controls', 'show', 'speed', 'width', 'height', 'mode', 'game', 'policy', 'cards', 'returns'];
 
-  /** @type {import('./playground.js').Playground | null} */
+  /** @type {import('./dogfight/playground.js').Playground | null} */
   #pg = null;
   /** The matrix or Goofspiel mode, when the widget is in one. */
-  /** @type {import('./matrix-widget.js').MatrixWidget | import('./goofspiel-widget.js').GoofspielWidget | null} */
+  /** @type {import('./matrix/matrix-widget.js').MatrixWidget | import('./goofspiel/goofspiel-widget.js').GoofspielWidget | null} */
   #modeWidget = null;
   /** @type {Promise<void> | null} */
   #starting = null;
   #generation = 0;
-  /** @type {import('./pool.js').Pool | null} */
+  /** @type {import('./engine/pool.js').Pool | null} */
   #pool = null;
   /** @type {IntersectionObserver | null} */
   #observer = null;
@@ -283,14 +283,14 @@ export class SmctsDogfightElement extends HTMLElement {
     }
     this.#pool = pool;
     if (this.getAttribute('mode') === 'matrix') {
-      const { MatrixWidget } = await import('./matrix-widget.js');
+      const { MatrixWidget } = await import('./matrix/matrix-widget.js');
       if (gen !== this.#generation) return;
       this.#modeWidget = new MatrixWidget(this.body, { wasm, pool, host: this });
       this.#unreserve();
       return;
     }
     if (this.getAttribute('mode') === 'goofspiel') {
-      const { GoofspielWidget } = await import('./goofspiel-widget.js');
+      const { GoofspielWidget } = await import('./goofspiel/goofspiel-widget.js');
       if (gen !== this.#generation) return;
       this.#modeWidget = new GoofspielWidget(this.body, { wasm, pool, host: this });
       this.#unreserve();

@@ -263,7 +263,7 @@ test('a long search beats through a short watchdog, and New game during a search
   const replaced = () => s.evaluate(() => window.__pool.replaced);
   // The shared pool, from the page's runtime module.
   await s.evaluate(async () => {
-    const rt = await import('/www/runtime.js');
+    const rt = await import('/www/engine/runtime.js');
     window.__pool = rt.poolState().pool;
   });
   const turn = async () => {

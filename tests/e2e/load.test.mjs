@@ -140,7 +140,7 @@ test('1. loading: the markup and "Loading the engine" show while the wasm is hel
     assert.equal(await s.byTestId('play').isDisabled(), false, 'Play is enabled once the engine is up');
     assert.doesNotMatch(await s.byTestId('status').textContent(), /Loading/);
     // The size the loading line gave: the wasm's bytes on the wire, compressed.
-    const bytes = await s.evaluate(() => import(new URL('runtime.js', location.href).href).then((m) => m.engineSize()));
+    const bytes = await s.evaluate(() => import(new URL('engine/runtime.js', location.href).href).then((m) => m.engineSize()));
     figure(`load_wasm_bytes_on_the_wire (${name})`, bytes, 'bytes');
     // Compressed: well under the file's own size (the wasm grows with the engine).
     const raw = statSync(path.join(WWW, 'pkg', 'smcts_dogfight_bg.wasm')).size;
@@ -252,7 +252,7 @@ test('4. a widget whose script and wasm come from another origin plays', { timeo
   await widgetManeuvers(s, 2);
   const fromOther = s.requests.filter((u) => u.startsWith(other.url)).map((u) => new URL(u).pathname);
   assert.ok(fromOther.includes('/www/pkg/smcts_dogfight_bg.wasm'), `the wasm came from the other origin: ${fromOther.join(', ')}`);
-  assert.ok(fromOther.includes('/www/worker.js'), 'so did the workers\' module');
+  assert.ok(fromOther.includes('/www/engine/worker.js'), 'so did the workers\' module');
   const link = await s.page.locator('#w [data-testid="open-in-playground"]').getAttribute('href');
   assert.ok(link.startsWith(`${other.url}index.html#`), `the playground link is next to widget.js: ${link}`);
   s.assertClean();

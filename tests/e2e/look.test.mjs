@@ -1,5 +1,5 @@
 /// End-to-end tests of how the playground explains itself and fits every screen and
-/// every person (issue 13, parts 1, 4 and 6): the arena's legend, visible help texts
+/// every person: the arena's legend, visible help texts
 /// (compared with the wasm's own description, not with copies), the Advanced toggle,
 /// the first-visit hint, no sideways overflow on phones, the one-column order, touch,
 /// typed starts, reduced motion, axe-core and keyboard-only use. Screenshots go to

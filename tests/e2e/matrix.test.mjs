@@ -1,4 +1,4 @@
-/// End-to-end tests of the playground's matrix mode, hands on (issue 14, part 6): the
+/// End-to-end tests of the playground's matrix mode, hands on: the
 /// matrix tab opens it on the page, its presets are the core's (`matrixPresets()`),
 /// editing a payoff cell changes the exact Nash point, and regret matching's path on
 /// the simplex ends at rock-paper-scissors' centre. Screenshots go to

@@ -487,7 +487,7 @@ async function assertSubnormalRefused(s, what) {
 
 test('7b. a hash value the core refuses is listed like any bad value and replaced by its default (stand-in core)', { timeout: 90_000 }, async () => {
   // The page's wiring, with a stand-in for the core change that refuses subnormal
-  // speeds (the Rust side of issue 11): the page asks the core, not its own ranges.
+  // speeds (the core's own check): the asks the core, not its own ranges.
   const s = await openPage();
   await s.evaluate(() => {
     const pg = window.dogfight.session;
@@ -507,7 +507,7 @@ test('7b. a hash value the core refuses is listed like any bad value and replace
   s.assertClean();
 });
 
-test('7c. #v1=5e-324 is refused by the real core and listed (needs the core change of issue 11)', { timeout: 90_000 }, async (t) => {
+test('7c. #v1=5e-324 is refused by the real core and listed (the core's own check)', { timeout: 90_000 }, async (t) => {
   const s = await openPage();
   const coreRefuses = await s.evaluate(() => {
     try {
@@ -518,7 +518,7 @@ test('7c. #v1=5e-324 is refused by the real core and listed (needs the core chan
     }
   });
   if (!coreRefuses) {
-    t.skip('the core accepts speed 5e-324 until the Rust change of issue 11 lands (7b tests the page with a stand-in)');
+    t.skip('the core accepts speed 5e-324 until the core checks it (7b tests the page with a stand-in)');
     return;
   }
   await assertSubnormalRefused(s, 'with the real core');

@@ -1,4 +1,4 @@
-/// End-to-end tests of the playground's resilience (www/pool.js, www/worker.js): a wasm
+/// End-to-end tests of the playground's resilience (www/engine/pool.js, www/engine/worker.js): a wasm
 /// trap, a worker that ends itself or is terminated from outside, a hang, work that
 /// does not stop when cancelled. Faults are set off through the pool's test hooks
 /// (`poolOptions.testHooks`), with short watchdog timeouts so that the tests stay

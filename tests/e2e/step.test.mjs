@@ -1,9 +1,9 @@
-/// End-to-end tests of the step mode (issue 14, part 3: "one iteration at a time"):
+/// End-to-end tests of the step mode ("one iteration at a time"):
 /// under the searching side's card, each click of "Step one iteration" runs one traced
 /// iteration of the core's search in a worker and shows its four phases in order, and
 /// the root gains exactly one visit per click; the playout is drawn as a ghost track and
-/// the backup lists the marginals it changed. Also in a widget of the course page
-/// (part 7). Screenshots go to tests/artifacts/ (step-desk, step-phone, step-course).
+/// the backup lists the marginals it changed. Also in a widget of the course page.
+/// Screenshots go to tests/artifacts/ (step-desk, step-phone, step-course).
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

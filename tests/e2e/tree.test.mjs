@@ -1,4 +1,4 @@
-/// End-to-end tests of the search tree view (issue 14, part 1): the searching side's
+/// End-to-end tests of the search tree view: the searching side's
 /// tree under its card in the insight panel, deeper than the root's joint actions at a
 /// 2,000-iteration budget, and growing while a timed search runs. Screenshots go to
 /// tests/artifacts/ (tree-desk, tree-phone).

@@ -1,4 +1,4 @@
-/// End-to-end tests of the arena's words (issue 13, parts 1, 2 and 6): the readout in
+/// End-to-end tests of the arena's words: the readout in
 /// words from the core, the outcome card with the winner's three conditions (or a
 /// draw's closest approaches), no outcome before the animation reaches it (live games
 /// and replays), a live region that speaks once per decision and a text alternative

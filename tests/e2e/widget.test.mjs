@@ -817,7 +817,8 @@ describe('7. from the packed npm package', () => {
   function stalePackage() {
     const src = path.join(REPO, 'www');
     const dst = path.join(REPO, 'pkg', 'www');
-    const copied = readdirSync(src).filter((f) => /\.(js|css)$/.test(f) || f === 'index.html' || f === 'course-example.html');
+    const copied = readdirSync(src, { recursive: true }).map(String)
+      .filter((f) => !f.startsWith('pkg') && (/\.(js|css)$/.test(f) || f === 'index.html' || f === 'course-example.html'));
     for (const f of copied) {
       const to = path.join(dst, f);
       if (!existsSync(to)) return `pkg/www/${f} is missing`;
@@ -854,7 +855,7 @@ describe('7. from the packed npm package', () => {
 
   test('7a. a page loading node_modules/smcts-dogfight/www/widget.js plays', { timeout: 90_000 }, async () => {
     const installed = path.join(project, 'node_modules', 'smcts-dogfight', 'www');
-    for (const f of ['widget.js', 'runtime.js', 'worker.js', 'pool.js', 'pkg/smcts_dogfight.js', 'pkg/smcts_dogfight_bg.wasm']) {
+    for (const f of ['widget.js', 'engine/runtime.js', 'engine/worker.js', 'engine/pool.js', 'pkg/smcts_dogfight.js', 'pkg/smcts_dogfight_bg.wasm']) {
       assert.ok(existsSync(path.join(installed, f)), `the installed package has www/${f}`);
     }
     const s = await openInstrumented(`${server.url}index.html`);

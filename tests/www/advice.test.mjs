@@ -1,11 +1,11 @@
-// Tests of www/advice.js, what a search would have flown in the person's place: the
+// Tests of www/dogfight/advice.js, what a search would have flown in the person's place: the
 // real core (the Node build of the wasm), a fake pool and a fake clock.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { Session } from '../../www/session.js';
-import { Advisor, adviceTactic } from '../../www/advice.js';
+import { Session } from '../../www/dogfight/session.js';
+import { Advisor, adviceTactic } from '../../www/dogfight/advice.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM, settle } from './fakes.mjs';
 
 const wasm = nodeWasm();
@@ -49,7 +49,7 @@ test('after a move: the search from the same position, its choice and its values
   await until(clock, () => advisor.current?.state === 'done');
   const [call] = adviceCalls(pool);
   assert.deepEqual([call.req.player, call.req.tactic, call.req.moves], [1, 'smcts-m', []], 'asked for blue before its first step');
-  const a = /** @type {import('../../www/advice.js').Advice} */ (advisor.current);
+  const a = /** @type {import('../../www/dogfight/advice.js').Advice} */ (advisor.current);
   assert.equal(a.yours, 'left');
   assert.equal(a.maneuver, 1);
   assert.ok(['left', 'hold', 'right'].includes(/** @type {string} */ (a.choice)));

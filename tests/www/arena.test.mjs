@@ -1,4 +1,4 @@
-// Tests of www/arena.js: the pure math helpers (transforms, interpolation, cones,
+// Tests of www/dogfight/arena/arena.js: the pure math helpers (transforms, interpolation, cones,
 // steps; the relative geometry and the win test are the core's, tests/wasm_node.rs) and, with a minimal fake DOM, the Arena's lifecycle (draws
 // coalesced on demand, no animation loop when idle, destroy removes everything).
 // Run: node --test tests/www/
@@ -11,7 +11,7 @@ import {
   coneGeometry, pointInCone, coneBounds, extendBounds,
   trackBounds, worldToScreen, screenToWorld, zoomAt, fitView, niceStep, timeStampStep,
   wingSpans, bankTag, Arena,
-} from '../../www/arena.js';
+} from '../../www/dogfight/arena/arena.js';
 
 const DEG = Math.PI / 180;
 /** A win set to draw cones with (the paper's, m and rad). */

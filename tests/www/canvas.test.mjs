@@ -1,10 +1,10 @@
-// Tests of www/canvas.js, what every canvas of the page shares (backing store,
+// Tests of www/canvas/canvas.js, what every canvas of the page shares (backing store,
 // theme colours), on stub canvases without a DOM: `node --test tests/www/`.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { FALLBACK_THEME, fitCanvas, pixelRatio, readTheme } from '../../www/canvas.js';
+import { FALLBACK_THEME, fitCanvas, pixelRatio, readTheme } from '../../www/canvas/canvas.js';
 import { stubCanvas } from './fakes.mjs';
 
 

@@ -1,4 +1,4 @@
-// Tests of the pure helpers of www/charts.js and www/insight.js (the canvas plumbing
+// Tests of the pure helpers of www/dogfight/charts/charts.js and www/dogfight/insight/insight.js (the canvas plumbing
 // is tested in canvas.test.mjs, the number formats in format.test.mjs), and of the draw
 // functions on a stub 2D context (no DOM): `node --test tests/www/`.
 
@@ -22,16 +22,16 @@ import {
   niceTicks,
   parseColor,
   textColorOn,
-} from '../../www/charts.js';
-import { FALLBACK_THEME } from '../../www/canvas.js';
-import { formatCount } from '../../www/format.js';
+} from '../../www/dogfight/charts/charts.js';
+import { FALLBACK_THEME } from '../../www/canvas/canvas.js';
+import { formatCount } from '../../www/shared/format.js';
 import {
   formatTactic,
   iterationsPerSecond,
   maneuverText,
   noReportNote,
   statsRows,
-} from '../../www/insight.js';
+} from '../../www/dogfight/insight/insight.js';
 import { stubCanvas } from './fakes.mjs';
 
 const names = ['left', 'hold', 'right'];

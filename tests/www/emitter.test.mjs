@@ -1,10 +1,10 @@
-// Tests of www/emitter.js and www/clock.js's `tracked`: `node --test tests/www/`.
+// Tests of www/shared/emitter.js and www/shared/clock.js's `tracked`: `node --test tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { Emitter } from '../../www/emitter.js';
-import { tracked } from '../../www/clock.js';
+import { Emitter } from '../../www/shared/emitter.js';
+import { tracked } from '../../www/shared/clock.js';
 import { FakeClock } from './fakes.mjs';
 
 test('listeners hear their type in subscription order until they unsubscribe', () => {

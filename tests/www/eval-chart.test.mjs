@@ -1,12 +1,12 @@
-// Tests of www/eval-chart.js (the evaluation chart: layout, time under a click, text
-// alternative, drawing on a recording canvas) and www/eval-chart-view.js's time axis.
+// Tests of www/dogfight/charts/eval-chart.js (the evaluation chart: layout, time under a click, text
+// alternative, drawing on a recording canvas) and www/dogfight/views/eval-chart-view.js's time axis.
 // `node --test tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { evalLayout, timeAtX, firstInWinSet, describeEval, drawEvalChart, GEOMETRY } from '../../www/eval-chart.js';
-import { axisEnd } from '../../www/eval-chart-view.js';
+import { evalLayout, timeAtX, firstInWinSet, describeEval, drawEvalChart, GEOMETRY } from '../../www/dogfight/charts/eval-chart.js';
+import { axisEnd } from '../../www/dogfight/views/eval-chart-view.js';
 import { stubCanvas } from './fakes.mjs';
 
 const DEG = Math.PI / 180;

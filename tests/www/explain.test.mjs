@@ -1,9 +1,9 @@
-// Tests of www/explain.js, the words of the outcome card: `node --test tests/www/`.
+// Tests of www/dogfight/explain.js, the words of the outcome card: `node --test tests/www/`.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { conditionText } from '../../www/explain.js';
+import { conditionText } from '../../www/dogfight/explain.js';
 
 const range = (value, holds) => ({ key: 'range', label: 'range d', unit: 'm', value, min: 0.1, max: 3, holds, shortfall: 0 });
 const bearing = (value, holds) => ({ key: 'bearing', label: 'bearing ψ', unit: '°', value, min: null, max: 30, holds, shortfall: 0 });

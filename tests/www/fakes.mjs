@@ -6,7 +6,7 @@ import { createRequire } from 'node:module';
 import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-import { Cancelled } from '../../www/pool.js';
+import { Cancelled } from '../../www/engine/pool.js';
 
 const PKG = fileURLToPath(new URL('../../pkg/node/smcts_dogfight.js', import.meta.url));
 

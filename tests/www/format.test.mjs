@@ -1,9 +1,9 @@
-// Tests of www/format.js, the page's number formats: `node --test tests/www/`.
+// Tests of www/shared/format.js, the page's number formats: `node --test tests/www/`.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { DASH, formatCount, formatInteger, formatPercent, formatValue } from '../../www/format.js';
+import { DASH, formatCount, formatInteger, formatPercent, formatValue } from '../../www/shared/format.js';
 
 test('formatPercent, formatValue, formatCount, formatInteger', () => {
   assert.equal(formatPercent(0.543), '54%');

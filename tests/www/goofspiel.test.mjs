@@ -1,7 +1,7 @@
-// Tests of www/goofspiel.js: the words, the turn order against a fake worker, and,
+// Tests of www/goofspiel/goofspiel.js: the words, the turn order against a fake worker, and,
 // when the wasm web build is in www/pkg, the widget's attributes as the core reads them
 // and a whole Goofspiel(5) match on the real GameMatch with each turn worked out as
-// www/worker.js's `game` request works it out (tests/www/worker.test.mjs runs that
+// www/engine/worker.js's `game` request works it out (tests/www/worker.test.mjs runs that
 // request itself). Run with `node --test tests/www/`.
 
 import { test } from 'node:test';
@@ -11,7 +11,7 @@ import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { GoofspielMatch, describeValue, describeResult, describeTrick, cardOf, signed, nashBars } from '../../www/goofspiel.js';
+import { GoofspielMatch, describeValue, describeResult, describeTrick, cardOf, signed, nashBars } from '../../www/goofspiel/goofspiel.js';
 
 test('values, tricks and results in words', () => {
   assert.equal(signed(1.25), '+1.25');

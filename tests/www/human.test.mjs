@@ -1,10 +1,10 @@
-// Tests of www/human.js, a person's maneuvers and score, on a fake clock:
+// Tests of www/dogfight/human.js, a person's maneuvers and score, on a fake clock:
 // `node --test tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { HumanPlayer, REALTIME_MS } from '../../www/human.js';
+import { HumanPlayer, REALTIME_MS } from '../../www/dogfight/human.js';
 import { FakeClock } from './fakes.mjs';
 
 function player(mode = 'turn') {

@@ -1,9 +1,9 @@
-// The insight panel's statistics rows (www/insight.js, the pure part): what the table
+// The insight panel's statistics rows (www/dogfight/insight/insight.js, the pure part): what the table
 // says about a search report.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { principalLineText, statsRows } from '../../www/insight.js';
+import { principalLineText, statsRows } from '../../www/dogfight/insight/insight.js';
 
 const nodesRow = (report) => statsRows(report).find(([label]) => label.startsWith('Nodes'))[1];
 

@@ -1,4 +1,4 @@
-// Tests of the step mode's DOM-free part (www/iteration-step.js): the phases' order and
+// Tests of the step mode's DOM-free part (www/dogfight/tree/iteration-step.js): the phases' order and
 // timing per click, queued clicks, reset and errors, on a clock the test drives; the
 // trace-to-text helpers on traces of the core's shape; and, when the Node build of the
 // wasm is there, the same on the core's own traced iterations: `node --test tests/www/`.
@@ -9,8 +9,8 @@ import assert from 'node:assert/strict';
 import {
   PHASES, PHASE_MS, StepMode, backupRows, expansionText, namesOf, nodeName, pathOf, phaseAnnouncement,
   playoutRows, playoutSummary, scoreMeaning, selectionLines,
-} from '../../www/iteration-step.js';
-import { Cancelled } from '../../www/pool.js';
+} from '../../www/dogfight/tree/iteration-step.js';
+import { Cancelled } from '../../www/engine/pool.js';
 import { FakeClock, NEEDS_WASM, nodeWasm, settle } from './fakes.mjs';
 
 const NAMES = [['left', 'hold', 'right'], ['left', 'hold', 'right']];

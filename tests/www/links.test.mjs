@@ -1,13 +1,13 @@
-// Links to a setup (www/links.js), the loading line (www/loading.js) and the rounding
-// of a dragged start (www/arena-view.js): the parts of sharing and loading that need
+// Links to a setup (www/shared/links.js), the loading line (www/dogfight/loading.js) and the rounding
+// of a dragged start (www/dogfight/views/arena-view.js): the parts of sharing and loading that need
 // no DOM.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { playgroundLink, embedCode } from '../../www/links.js';
-import { loadingText } from '../../www/loading.js';
-import { roundStart } from '../../www/arena-view.js';
+import { playgroundLink, embedCode } from '../../www/shared/links.js';
+import { loadingText } from '../../www/dogfight/loading.js';
+import { roundStart } from '../../www/dogfight/views/arena-view.js';
 
 const BASE = 'https://course.example/smcts/www/widget.js';
 

@@ -1,4 +1,4 @@
-// Tests of www/matrix-view.js: the pure helpers, the draw functions on a stub 2D
+// Tests of www/matrix/matrix-view.js: the pure helpers, the draw functions on a stub 2D
 // context, the panel on a minimal fake DOM (no browser, no npm dependencies) and, when
 // the wasm web build is present in www/pkg, the presets and RM's convergence through
 // the real engine. Run with `node --test tests/www/`.
@@ -35,8 +35,8 @@ import {
   normalizePoints,
   policyLabel,
   renderMatrixView,
-} from '../../www/matrix-view.js';
-import { readTheme } from '../../www/canvas.js';
+} from '../../www/matrix/matrix-view.js';
+import { readTheme } from '../../www/canvas/canvas.js';
 
 const near = (a, b, eps = 1e-9) => Math.abs(a - b) <= eps;
 
@@ -676,10 +676,10 @@ test('wasm: every preset is accepted and RM converges on rock-paper-scissors', {
 });
 
 // ----------------------------------------------------------------------------------
-// The hands-on lab: the simplex and the editable game (www/simplex.js, www/matrix-lab.js)
+// The hands-on lab: the simplex and the editable game (www/matrix/simplex.js, www/matrix/matrix-lab.js)
 
-const { simplexCorners, simplexPoint, strategyGap, drawSimplex } = await import('../../www/simplex.js');
-const { renderMatrixLab, LAB_POLICIES, LAB_ITERATIONS, parsePayoff } = await import('../../www/matrix-lab.js');
+const { simplexCorners, simplexPoint, strategyGap, drawSimplex } = await import('../../www/matrix/simplex.js');
+const { renderMatrixLab, LAB_POLICIES, LAB_ITERATIONS, parsePayoff } = await import('../../www/matrix/matrix-lab.js');
 
 test('simplex: corners are pure actions, the uniform mix is the centroid, 2 actions a segment', () => {
   const box = { x0: 0, y0: 0, x1: 200, y1: 200 };

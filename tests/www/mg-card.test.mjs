@@ -1,9 +1,9 @@
-// Tests of www/mg-card.js (MG's insight card) on a minimal fake DOM.
+// Tests of www/dogfight/insight/mg-card.js (MG's insight card) on a minimal fake DOM.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { fillMgCard } from '../../www/mg-card.js';
+import { fillMgCard } from '../../www/dogfight/insight/mg-card.js';
 
 class El {
   constructor(doc, tag) {

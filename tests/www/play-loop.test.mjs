@@ -1,10 +1,10 @@
-// Tests of www/play-loop.js, the play loop, on a fake clock and a fake flight:
+// Tests of www/dogfight/play-loop.js, the play loop, on a fake clock and a fake flight:
 // `node --test tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { PlayLoop } from '../../www/play-loop.js';
+import { PlayLoop } from '../../www/dogfight/play-loop.js';
 import { FakeClock, settle } from './fakes.mjs';
 
 /** A flight of `maneuvers` one-second maneuvers; each cycle waits for `release()` when `held`. */

@@ -1,4 +1,4 @@
-// The worker pool's bookkeeping (www/pool.js) with fake workers: tasks are queued and
+// The worker pool's bookkeeping (www/engine/pool.js) with fake workers: tasks are queued and
 // handed to free workers, a dead worker's task is redone on its replacement, cancelled
 // groups stop, a worker that cannot start is not retried forever, root-parallel
 // decisions merge one report per worker, silent deaths and hangs are caught by the
@@ -95,7 +95,7 @@ class FakeWorker {
 }
 
 globalThis.Worker = FakeWorker;
-const { Pool, Cancelled, mixSeed } = await import('../../www/pool.js');
+const { Pool, Cancelled, mixSeed } = await import('../../www/engine/pool.js');
 
 // The tactics of these tests are 'smcts-m' (searches) and 'mg' (does not).
 const fakeWasm = {
@@ -220,7 +220,7 @@ async function atPage(href, fn) {
 test('a worker script on another origin (a hot-linked widget) is started from blobs without trying a module worker', async () => {
   fresh({ refuseModuleFrom: 'http://127.0.0.2:9/' });
   await atPage('http://127.0.0.1:8/page.html', async () => {
-    const pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.2:9/www/worker.js' });
+    const pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.2:9/www/engine/worker.js' });
     try {
       await within(pool.ready, 2000, 'the pool starts');
       assert.equal(pool.alive(), 3);
@@ -238,7 +238,7 @@ test('a module worker refused after it was created (Firefox\'s error event) is s
   // The page thinks the script is its own, the browser refuses it all the same.
   fresh({ refuseModuleFrom: 'http://127.0.0.1:8/' });
   await atPage('http://127.0.0.1:8/page.html', async () => {
-    const pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.1:8/www/worker.js' });
+    const pool = new Pool({ wasm: fakeWasm, size: 3, workerUrl: 'http://127.0.0.1:8/www/engine/worker.js' });
     try {
       await within(pool.ready, 2000, 'the pool starts');
       assert.equal(pool.alive(), 3);
@@ -261,7 +261,7 @@ test('a module worker refused after it was created (Firefox\'s error event) is s
 test('a worker that cannot start from a blob either makes the pool fail clearly', async () => {
   fresh({ failStart: true });
   await atPage('http://127.0.0.1:8/page.html', async () => {
-    const pool = new Pool({ wasm: fakeWasm, size: 1, workerUrl: 'http://127.0.0.1:8/www/worker.js' });
+    const pool = new Pool({ wasm: fakeWasm, size: 1, workerUrl: 'http://127.0.0.1:8/www/engine/worker.js' });
     try {
       await assert.rejects(pool.ready, /failed to start/);
       await sleep(50);

@@ -1,14 +1,14 @@
-// Tests of www/session.js, the playground without a DOM: the real core (the Node build
+// Tests of www/dogfight/session.js, the playground without a DOM: the real core (the Node build
 // of the wasm), a fake pool and a fake clock. `node --test tests/www/` (the wasm tests
 // skip until `bash scripts/build-npm.sh` has built pkg/node).
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { Session, outcomeText } from '../../www/session.js';
-import { statusText, shownOutcome } from '../../www/status-view.js';
-import { mixSeed } from '../../www/pool.js';
-import { toEngagementConfig } from '../../www/setup.js';
+import { Session, outcomeText } from '../../www/dogfight/session.js';
+import { statusText, shownOutcome } from '../../www/dogfight/views/status-view.js';
+import { mixSeed } from '../../www/engine/pool.js';
+import { toEngagementConfig } from '../../www/dogfight/setup/setup.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM, settle } from './fakes.mjs';
 
 const wasm = nodeWasm();

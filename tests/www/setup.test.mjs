@@ -1,4 +1,4 @@
-// Tests of www/setup.js: the setup model the engine's description drives, and its
+// Tests of www/dogfight/setup/setup.js: the setup model the engine's description drives, and its
 // URL-hash codec, on the Node build of the wasm (`bash scripts/build-npm.sh`).
 // Run with `node --test tests/www/`.
 
@@ -9,7 +9,7 @@ import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
-import { cloneSetup, createSetupModel, toEngagementConfig, toStudyConfig, HASH_KEYS } from '../../www/setup.js';
+import { cloneSetup, createSetupModel, toEngagementConfig, toStudyConfig, HASH_KEYS } from '../../www/dogfight/setup/setup.js';
 import { nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 const wasm = nodeWasm();
@@ -653,7 +653,7 @@ test('the numeric limits agree with the core (native CLI)', { timeout: 900000, s
 });
 
 // ---------------------------------------------------------------------------------
-// The form, the hash and the checks are the description's (issue 12)
+// The form, the hash and the checks are the description's
 
 /** Degrees for an angle field's range, as the form shows it. */
 const shownBound = (x, angle) => (angle ? Number((x * (180 / Math.PI)).toPrecision(12)) : x);

@@ -1,11 +1,11 @@
-// Tests of the text of www/status-view.js and www/study-view.js (their DOM is tested
+// Tests of the text of www/dogfight/views/status-view.js and www/dogfight/views/study-view.js (their DOM is tested
 // end to end): `node --test tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { statusText, shownOutcome } from '../../www/status-view.js';
-import { progressText, gamesPage, PAGE_ROWS } from '../../www/study-view.js';
+import { statusText, shownOutcome } from '../../www/dogfight/views/status-view.js';
+import { progressText, gamesPage, PAGE_ROWS } from '../../www/dogfight/views/study-view.js';
 
 const info = (o) => ({ outcome: 'ongoing', maneuvers: 0, shown: 0, time: 0, deciding: false, kGame: 70, replay: null, ...o });
 

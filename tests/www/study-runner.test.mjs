@@ -1,14 +1,14 @@
-// Tests of www/study-runner.js, a Monte Carlo study across the pool, on a fake core
+// Tests of www/dogfight/study-runner.js, a Monte Carlo study across the pool, on a fake core
 // and a fake pool (no wasm needed, but for the core's own refusals): `node --test
 // tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { StudyRunner, HISTORY } from '../../www/study-runner.js';
+import { StudyRunner, HISTORY } from '../../www/dogfight/study-runner.js';
 import { readFileSync } from 'node:fs';
 
-import { cloneSetup, createSetupModel, toStudyConfig } from '../../www/setup.js';
+import { cloneSetup, createSetupModel, toStudyConfig } from '../../www/dogfight/setup/setup.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 // The engine's description is the JSON the wasm's describe() returns; these tests need

@@ -1,15 +1,15 @@
-// Tests of the timeline: www/timeline-view.js (stepping by maneuvers), the seek of
-// www/play-loop.js and www/session.js, and the arena's trail choice and thinned time
-// labels (www/arena.js). `node --test tests/www/`.
+// Tests of the timeline: www/dogfight/views/timeline-view.js (stepping by maneuvers), the seek of
+// www/dogfight/play-loop.js and www/dogfight/session.js, and the arena's trail choice and thinned time
+// labels (www/dogfight/arena/arena.js). `node --test tests/www/`.
 
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { stepTime, timelineText } from '../../www/timeline-view.js';
-import { PlayLoop } from '../../www/play-loop.js';
-import { Session } from '../../www/session.js';
-import { statusText } from '../../www/status-view.js';
-import { Arena, labelStep, STRIDE } from '../../www/arena.js';
+import { stepTime, timelineText } from '../../www/dogfight/views/timeline-view.js';
+import { PlayLoop } from '../../www/dogfight/play-loop.js';
+import { Session } from '../../www/dogfight/session.js';
+import { statusText } from '../../www/dogfight/views/status-view.js';
+import { Arena, labelStep, STRIDE } from '../../www/dogfight/arena/arena.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM, settle } from './fakes.mjs';
 
 const wasm = nodeWasm();

@@ -1,12 +1,12 @@
-// Tests of the tree view's layout (www/tree-layout.js) and of the view on a stub
-// canvas (www/tree-view.js), from fake snapshots of the shape the core's
+// Tests of the tree view's layout (www/dogfight/tree/tree-layout.js) and of the view on a stub
+// canvas (www/dogfight/tree/tree-view.js), from fake snapshots of the shape the core's
 // `Search.treeSnapshot` gives: `node --test tests/www/`.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { cellAt, jointLabel, layoutTree, pathTo } from '../../www/tree-layout.js';
-import { createTreeView, shownOf, treeStatsText } from '../../www/tree-view.js';
+import { cellAt, jointLabel, layoutTree, pathTo } from '../../www/dogfight/tree/tree-layout.js';
+import { createTreeView, shownOf, treeStatsText } from '../../www/dogfight/tree/tree-view.js';
 import { stubCanvas } from './fakes.mjs';
 
 /**
@@ -194,8 +194,8 @@ function bigSnapshot() {
 
 test('view: a tree of hundreds of cells sets each colour once and measures each glyph once', () => {
   // A frame of the tree view is one task of the main thread: at 2,000 cells a colour
-  // parsed and a label measured per cell cost it tens of milliseconds (issue 14's
-  // 50 ms bound). Cells of one colour are filled together, labels are measured from
+  // parsed and a label measured per cell cost it tens of milliseconds (the
+  // 50 ms bound of a main-thread task). Cells of one colour are filled together, labels are measured from
   // cached glyph widths.
   const doc = fakeDocument({ clientWidth: 1400, clientHeight: 224 });
   const frames = [];
@@ -251,7 +251,7 @@ test('view: a large tree is painted over several frames, shown whole, and finish
 });
 
 test('node detail: the columns are those the policy fills; an untried action says so', async () => {
-  const { termColumns, termText, lineTitle } = await import('../../www/tree-detail.js');
+  const { termColumns, termText, lineTitle } = await import('../../www/dogfight/tree/tree-detail.js');
   const ucb = [{ visits: 10, mean: 0.6, score: 0.7, exploration: 0.1, variance: null }, { visits: 0, mean: 0, score: null, exploration: null }];
   assert.deepEqual(termColumns(ucb).map(([k]) => k), ['visits', 'mean', 'score', 'exploration']);
   const rm = [{ visits: 3, mean: 0.5, score: 0.2, regret: 1.5, probability: 0.2, average: 0.3 }];

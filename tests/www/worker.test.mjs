@@ -1,4 +1,4 @@
-// The worker's own bookkeeping (www/worker.js) with the real wasm, in this thread: a
+// The worker's own bookkeeping (www/engine/worker.js) with the real wasm, in this thread: a
 // trap poisons the instance for good (the error reply names the trap, not what the
 // cleanup threw after it), every later request and ping answers fatal, and an ordinary
 // error (a refused tactic) leaves the instance in use. Needs the web package in
@@ -48,7 +48,7 @@ async function startWorker(init = {}) {
     replies.push(msg);
     for (const w of waiters.splice(0)) w();
   };
-  await import(`../../www/worker.js?instance=${++fresh}`);
+  await import(`../../www/engine/worker.js?instance=${++fresh}`);
   const onmessage = globalThis.onmessage;
   const send = (msg) => onmessage({ data: msg });
   const next = async (pred, what, ms = 20_000) => {

@@ -1,0 +1,45 @@
+// @ts-check
+/**
+ * The playground's keyboard shortcuts: space play / pause, n step, r reset; when a
+ * person flies, ← ↓ → or A S D (the arena handles its own keys: 0 fit, arrows pan).
+ */
+
+const FLY = /** @type {Record<string, import('../pkg/smcts_dogfight.js').Maneuver>} */ ({
+  ArrowLeft: 'left', a: 'left', A: 'left',
+  ArrowDown: 'hold', s: 'hold', S: 'hold',
+  ArrowRight: 'right', d: 'right', D: 'right',
+});
+
+/**
+ * Listens on `target` (capturing, so that the flying keys win over scrolling).
+ * @param {object} o
+ * @param {EventTarget} o.target where keys are heard (the page: window)
+ * @param {Node} o.container the playground: without `globalKeys`, only keys from inside it count
+ * @param {boolean} o.globalKeys
+ * @param {import('./session.js').Session} o.session
+ * @param {AbortSignal} o.signal
+ */
+export function bindKeys({ target, container, globalKeys, session, signal }) {
+  target.addEventListener('keydown', (e) => {
+    const ev = /** @type {KeyboardEvent} */ (e);
+    const path = ev.composedPath?.() ?? [ev.target];
+    const t = path[0];
+    if (!globalKeys && !path.includes(container)) return;
+    // Typing in a field is not a shortcut.
+    if (t instanceof HTMLElement && (t.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(t.tagName))) return;
+    if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
+    if (session.human.side && Object.hasOwn(FLY, ev.key)) {
+      ev.preventDefault();
+      ev.stopPropagation();
+      session.humanInput(FLY[ev.key]);
+      return;
+    }
+    // A focused button or link already acts on space and Enter.
+    if (t instanceof HTMLElement && ['BUTTON', 'A', 'SUMMARY'].includes(t.tagName) && (ev.key === ' ' || ev.key === 'Enter')) return;
+    if (ev.key === ' ') {
+      ev.preventDefault();
+      session.toggle();
+    } else if (ev.key === 'n') session.step();
+    else if (ev.key === 'r') session.reset();
+  }, { capture: true, signal });
+}

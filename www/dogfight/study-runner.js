@@ -1,0 +1,248 @@
+// @ts-check
+/**
+ * A Monte Carlo study of the setup, played across the worker pool: its choice (which
+ * setup, how many games, which seed), its progress and cancel, its results and their
+ * summary, the last few studies side by side (the paper's Figures 2-3), and its files
+ * (JSON, and the CLI's own CSV written by the core).
+ */
+
+import { Cancelled } from '../engine/pool.js';
+import { toStudyConfig } from './setup/setup.js';
+import { Emitter } from '../shared/emitter.js';
+
+/** Studies kept side by side in the chart. */
+export const HISTORY = 6;
+/** The paper's cases, in the order "Cases I-IV" plays them. */
+
+/**
+ * A choice's text as the core reads it: a number where it is one (the core then
+ * says which numbers it takes), else the text itself (refused, and quoted, by the core).
+ * @param {string} text
+ * @returns {any}
+ */
+function numberOrText(text) {
+  const t = String(text).trim();
+  const n = Number(t);
+  return t !== '' && Number.isFinite(n) ? n : t;
+}
+
+/**
+ * Which study: a paper case, `current` (the setup itself) or `all` (the four cases one
+ * after the other); games and seed as the form holds them (text or numbers).
+ * @typedef {{ which: string, games: string, seed: string }} StudyChoice
+ */
+/**
+ * A finished study.
+ * @typedef {{ config: import('../pkg/smcts_dogfight.js').StudyConfig, summary: import('../pkg/smcts_dogfight.js').Summary, results: import('../pkg/smcts_dogfight.js').GameResult[], wallSeconds: number }} Study
+ */
+/** One bar group of the chart (`caseName` the paper's case it plays, or null). @typedef {import('../pkg/smcts_dogfight.js').Summary & { label: string, caseName: string | null }} HistoryEntry */
+
+/**
+ * Events: `studychoice` (the choice changed), `studystart` `{ config, caseName }`,
+ * `studyprogress` `{ done, games, elapsedMs }` (at every report of the pool),
+ * `studyfinished` `{ games, wallSeconds, workers }` (all games played),
+ * `studyresults` (a Study: the last study and `history` are updated), `studydone`
+ * `{ config, summary, wallSeconds }`, `studyset` `{ cases }` (the four cases of "Cases
+ * I-IV" are all in: `cases`), `studycancelled`, `studyfailed` `{ message }`
+ * (the choice or the core refused it, or the pool failed), `studyidle` (the run is
+ * over, whatever its end).
+ */
+export class StudyRunner extends Emitter {
+  /** @type {StudyChoice} */
+  choice = { which: 'II', games: '100', seed: '1' };
+  /** The run in flight. @type {Promise<Study | null> | null} */
+  running = null;
+  /** @type {Study | null} */
+  lastStudy = null;
+  /** @type {HistoryEntry[]} */
+  history = [];
+  /** The studies of the last "Cases I-IV" run, in the description's order; empty
+   * once a single study has run since. @type {Study[]} */
+  cases = [];
+  #pool;
+  #group;
+  #clock;
+  #wasm;
+  #setup;
+  #destroyed = false;
+
+  /**
+   * @param {object} o
+   * @param {import('../engine/pool.js').Pool} o.pool
+   * @param {string} o.group the pool group its work runs in (cancelled together)
+   * @param {import('../shared/clock.js').Clock} o.clock
+   * @param {() => typeof import('../pkg/smcts_dogfight.js')} o.wasm the core (asked at each use)
+   * @param {() => import('./setup/setup.js').Setup} o.setup the setup that `current` plays
+   */
+  constructor({ pool, group, clock, wasm, setup }) {
+    super();
+    this.#pool = pool;
+    this.#group = group;
+    this.#clock = clock;
+    this.#wasm = wasm;
+    this.#setup = setup;
+  }
+
+  /**
+   * Changes some of the choice.
+   * @param {Partial<StudyChoice>} choice
+   */
+  setChoice(choice) {
+    for (const k of /** @type {const} */ (['which', 'games', 'seed'])) {
+      if (choice[k] !== undefined) this.choice[k] = String(choice[k]);
+    }
+    this.emit('studychoice', { ...this.choice });
+  }
+
+  /**
+   * The choice follows the setup (its case, or the setup itself) unless a study runs.
+   * @param {import('./setup/setup.js').Setup} setup
+   */
+  follow(setup) {
+    if (!this.running) this.setChoice({ which: setup.case ?? 'current' });
+  }
+
+  /**
+   * Plays the chosen study (`games` overrides the choice's); resolves with the Study,
+   * or null when it was refused, failed or cancelled. For "Cases I-IV", the last
+   * case's, after all four are in `history`.
+   * @param {number} [games]
+   * @returns {Promise<Study | null>}
+   */
+  run(games) {
+    if (this.running) return this.running;
+    if (this.choice.which !== 'all') {
+      this.cases = [];
+      return this.#runOne(games);
+    }
+    /** @type {Promise<Study | null>} */
+    let all;
+    const cases = async () => {
+      this.history = [];
+      this.cases = [];
+      /** @type {Study | null} */
+      let last = null;
+      for (const c of this.#wasm().describe().cases.map((x) => x.name)) {
+        last = await this.#runOne(games, c);
+        if (!last || this.#destroyed) return null;
+        this.cases = [...this.cases, last];
+        this.running = all;
+      }
+      this.emit('studyset', { cases: this.cases });
+      return last;
+    };
+    all = cases();
+    this.running = all;
+    return all.finally(() => { if (this.running === all) this.running = null; });
+  }
+
+  /** Stops the running study (it resolves null). */
+  cancel() {
+    this.#pool.cancel(this.#group);
+  }
+
+  /**
+   * @param {number} [gamesOverride]
+   * @param {string} [caseName]
+   * @returns {import('../pkg/smcts_dogfight.js').StudyConfig}
+   */
+  #config(gamesOverride, caseName) {
+    const which = caseName ?? this.choice.which;
+    // The core judges games and seed (and names the one at fault); text that is not a
+    // number goes as text, so that its refusal quotes what was typed.
+    const games = gamesOverride ?? numberOrText(this.choice.games);
+    const seed = numberOrText(this.choice.seed);
+    const setup = this.#setup();
+    if (which === 'current') return { ...toStudyConfig(setup, games), seed };
+    return { case: /** @type {'I' | 'II' | 'III' | 'IV'} */ (which), games, seed, check: setup.check };
+  }
+
+  /**
+   * @param {number} [games]
+   * @param {string} [caseName]
+   * @returns {Promise<Study | null>}
+   */
+  async #runOne(games, caseName) {
+    let config;
+    try {
+      config = this.#config(games, caseName);
+      this.#wasm().runGames(config, 0, 0); // the core's verdict on the whole config; plays nothing
+    } catch (e) {
+      this.emit('studyfailed', { message: e.message });
+      return null;
+    }
+    this.emit('studystart', { config, caseName: caseName ?? null });
+    const t0 = this.#clock.now();
+    const run = (async () => {
+      try {
+        const results = await this.#pool.study(config, {
+          group: this.#group,
+          onProgress: ({ done, games: total }) => {
+            this.emit('studyprogress', { done, games: total, elapsedMs: this.#clock.now() - t0 });
+          },
+        });
+        const wallSeconds = (this.#clock.now() - t0) / 1000;
+        this.emit('studyfinished', { games: config.games, wallSeconds, workers: this.#pool.size });
+        return await this.show({ config, results, wallSeconds });
+      } catch (e) {
+        if (e instanceof Cancelled) {
+          this.emit('studycancelled');
+          return null;
+        }
+        this.emit('studyfailed', { message: e.message });
+        return null;
+      } finally {
+        if (!this.#destroyed) this.emit('studyidle');
+        this.running = null;
+      }
+    })();
+    this.running = run;
+    return run;
+  }
+
+  /**
+   * Makes `results` of `config` (in index order, as `runGames` returns them) the last
+   * study, summarised in the workers, as at the end of a run. Also the seam through
+   * which tests show big studies without playing them.
+   * @param {{ config: import('../pkg/smcts_dogfight.js').StudyConfig, results: import('../pkg/smcts_dogfight.js').GameResult[], wallSeconds?: number }} study
+   * @returns {Promise<Study | null>}
+   */
+  async show({ config, results, wallSeconds = NaN }) {
+    const summary = await this.#pool.summarize(results, { group: this.#group });
+    if (this.#destroyed) return null;
+    this.lastStudy = { config, summary, results, wallSeconds };
+    const label = config.case ? `Case ${config.case}` : `${config.p1} vs ${config.p2}`;
+    this.history = [...this.history, { label, caseName: config.case ?? null, ...summary }].slice(-HISTORY);
+    this.emit('studyresults', this.lastStudy);
+    this.emit('studydone', { config, summary, wallSeconds });
+    return this.lastStudy;
+  }
+
+  /** The stem of the last study's file names ("case-II-100"), or null. */
+  fileStem() {
+    const s = this.lastStudy;
+    if (!s) return null;
+    return `${s.config.case ? `case-${s.config.case}` : 'study'}-${s.config.games}`;
+  }
+
+  /**
+   * The last study as a file: `json` (config, summary, results) or `csv` (the core's:
+   * the same file as `dogfight study --csv`); null before any study.
+   * @param {'json' | 'csv'} kind
+   * @returns {{ name: string, type: string, text: string } | null}
+   */
+  file(kind) {
+    const s = this.lastStudy;
+    if (!s) return null;
+    if (kind === 'json') {
+      return { name: `${this.fileStem()}.json`, type: 'application/json', text: JSON.stringify({ config: s.config, summary: s.summary, results: s.results }, null, 2) };
+    }
+    return { name: `${this.fileStem()}.csv`, type: 'text/csv', text: this.#wasm().studyCsv(s.results) };
+  }
+
+  destroy() {
+    this.#destroyed = true;
+    this.cancel();
+    this.clearListeners();
+  }
+}
