@@ -17,30 +17,10 @@
 // than the core's `keepMemoryMb` beyond a fresh one, and holds nothing of anyone else,
 // is replaced by a fresh one.
 
-/** A 32-bit mix of a few integers: decorrelated seeds for workers and decisions. */
-export function mixSeed(...parts) {
-  let h = 0x9e3779b9;
-  for (const p of parts) {
-    let x = Math.floor(Math.abs(Number(p) || 0));
-    // fold in the high bits of numbers above 2^32 too
-    for (const word of [x % 0x100000000, Math.floor(x / 0x100000000)]) {
-      h = Math.imul(h ^ word, 0x85ebca6b);
-      h ^= h >>> 13;
-      h = Math.imul(h, 0xc2b2ae35);
-      h ^= h >>> 16;
-    }
-  }
-  return h >>> 0;
-}
+import { mixSeed, Cancelled } from './protocol.js';
+import { decide, study } from './tasks.js';
 
-/** An error that means the work was cancelled, not that it failed. */
-export class Cancelled extends Error {
-  constructor() {
-    super('cancelled');
-    this.name = 'Cancelled';
-    this.cancelled = true;
-  }
-}
+export { mixSeed, Cancelled };
 
 const MAX_ATTEMPTS = 3;
 /** How much longer a task may stay silent on each attempt after one the watchdog
@@ -549,61 +529,7 @@ export class Pool extends EventTarget {
     }
   }
 
-  /**
-   * One decision. `req`: `{ config, moves, player, tactic, seed, workers? }` (moves =
-   * the joint maneuvers flown so far). A search tactic runs on `workers` workers (all
-   * by default) from seeds derived from `seed`, and their reports are merged.
-   * Resolves with `{ action, report, parsed, elapsedMs, workers }` (`parsed`: the
-   * tactic as the core reads it, `parseTactic`).
-   */
-  /**
-   * @param {{ owner?: string, config: unknown, moves: unknown, player: 1 | 2, tactic: string, seed: number, workers?: number }} req
-   * @param {{ onProgress?: (p: { iterations: number, tree?: import('../pkg/smcts_dogfight.js').TreeSnapshot, elapsedMs: number, workers: number }) => void, group?: string }} [opts]
-   * @returns {Promise<{ action: import('../pkg/smcts_dogfight.js').Maneuver, report: import('../pkg/smcts_dogfight.js').SearchReport | null, parsed: import('../pkg/smcts_dogfight.js').ParsedTactic, elapsedMs: number, workers: number, tree?: import('../pkg/smcts_dogfight.js').TreeSnapshot }>}
-   */
-  async decide(req, { onProgress, group } = {}) {
-    const t0 = performance.now();
-    const parsed = this.wasm.parseTactic(req.tactic);
-    const base = { type: 'decide', owner: req.owner, config: req.config, moves: req.moves, player: req.player, tactic: req.tactic };
-    if (!parsed.search) {
-      const r = await this.#run({ ...base, seed: req.seed }, { group, urgent: true });
-      return { ...r.decision, parsed, elapsedMs: performance.now() - t0, workers: 1 };
-    }
-    const n = Math.max(1, Math.min(this.size, req.workers ?? this.size));
-    const seen = new Array(n).fill(0);
-    /** Each worker's latest tree snapshot: merged into one tree (wasm mergeTreeSnapshots). */
-    const trees = new Array(n).fill(undefined);
-    const parts = await Promise.all(Array.from({ length: n }, (_, i) => this.#run(
-      { ...base, seed: mixSeed(req.seed, i), tree: true },
-      {
-        group,
-        urgent: true,
-        prefer: i, // the same worker each time, so that a reused tree is found again
-        onProgress: (p) => {
-          seen[i] = p.iterations;
-          if (p.tree) trees[i] = p.tree;
-          // The first worker's snapshots set the pace: the others' latest are merged
-          // into each of its, so the merge runs once per snapshot interval whatever n.
-          const tree = i === 0 && p.tree ? this.#mergeTrees(trees) : undefined;
-          onProgress?.({ iterations: seen.reduce((a, b) => a + b, 0), tree, elapsedMs: performance.now() - t0, workers: n });
-        },
-        onRestart: () => { seen[i] = 0; trees[i] = undefined; },
-      },
-    )));
-    const reports = parts.map((p) => p.report);
-    const report = n > 1 ? this.wasm.mergeReports(reports, req.tactic) : reports[0];
-    const action = this.wasm.chooseMove(report, req.player, req.tactic, mixSeed(req.seed, 0xfeed));
-    const tree = this.#mergeTrees(parts.map((p) => p.tree));
-    return { action, report, parsed, elapsedMs: performance.now() - t0, workers: n, tree };
-  }
 
-  /** One tree (a TreeSnapshot) from the workers' packed snapshots of the same
-   * position, those they have: merged and unpacked by the core (one alone is
-   * unpacked), cut to the core's default bound as the workers cut theirs. */
-  #mergeTrees(trees) {
-    const have = trees.filter(Boolean);
-    return have.length ? this.wasm.mergeTreeSnapshots(have) : undefined;
-  }
 
   /**
    * The detail of one node of the tree shown for `player`'s last decision (each of its
@@ -649,42 +575,21 @@ export class Pool extends EventTarget {
   }
 
   /**
-   * A Monte Carlo study across the pool: resolves with every game's result in index
-   * order. `onProgress({ done, games })` after each game.
+   * A root-parallel decision over the workers (tasks.js `decide`).
+   * @param {Parameters<typeof decide>[1]} req
+   * @param {Parameters<typeof decide>[2]} [opts]
    */
+  decide(req, opts) {
+    return decide(this, req, opts);
+  }
+
   /**
-   * @param {import('../pkg/smcts_dogfight.js').StudyConfig} config
-   * @param {{ onProgress?: (p: { done: number, games: number }) => void, group?: string }} [opts]
-   * @returns {Promise<import('../pkg/smcts_dogfight.js').GameResult[]>}
+   * A Monte Carlo study across the pool (tasks.js `study`): every game's result in
+   * index order.
+   * @param {Parameters<typeof study>[1]} config
+   * @param {Parameters<typeof study>[2]} [opts]
    */
-  async study(config, { onProgress, group } = {}) {
-    const games = config.games;
-    // Small slices balance the load and lose little when a worker dies; big studies
-    // get bigger ones, so that the page is not flooded with messages.
-    const most = Math.max(5, Math.ceil(games / 2000));
-    const slice = Math.max(1, Math.min(most, Math.ceil(games / (this.size * 6))));
-    // A running total: summing every slice on each update would cost O(slices) each.
-    let done = 0;
-    const doneBy = new Map();
-    const report = (from, n) => {
-      done += n - (doneBy.get(from) ?? 0);
-      doneBy.set(from, n);
-      onProgress?.({ done, games });
-    };
-    const slices = [];
-    for (let from = 0; from < games; from += slice) {
-      const to = Math.min(games, from + slice);
-      slices.push(this.#run({ type: 'games', study: config, from, to }, {
-        group,
-        onProgress: (p) => report(from, p.done),
-        onRestart: () => report(from, 0),
-      }).then((r) => { report(from, to - from); return r.results; }));
-    }
-    try {
-      return (await Promise.all(slices)).flat();
-    } catch (err) {
-      this.cancel(group);
-      throw err;
-    }
+  study(config, opts) {
+    return study(this, config, opts);
   }
 }

@@ -1,65 +1,10 @@
 // @ts-check
 // A module Web Worker that owns one wasm instance and runs searches, decisions and
-// study slices for the page's pool (www/engine/pool.js). Protocol: every request is
-// `{ type, id, ... }`; every reply carries the request's `id`:
-//   init { heartbeatMs?, testHooks?, treeMemoryMb? }
-//                                          -> ready { version } (treeMemoryMb: this
-//                                             worker's share of the page's memory, the
-//                                             ceiling of every tree it builds)
-//   ping                                   -> pong (while idle; the pool's liveness check)
-//   decide { owner, config, moves, player, tactic, seed, search }
-//                                          -> progress { iterations, nodes, tree? }* then
-//                                             result { decision } (non-search tactic) or
-//                                             result { report, progress, tree? } (SMCTS)
-//                                             (tree: a packed snapshot of the top of the
-//                                             tree, at most every TREE_MS, when decide has
-//                                             `tree: true` and the core can take one)
-//   node { owner, config, player, moves, path }
-//                                          -> result { detail } (wasm Search.nodeDetail of
-//                                             the node at `path` in the tree of `owner`'s
-//                                             `player`'s last decision with `tree: true`
-//                                             at `moves`)
-//   step { owner, config, moves, player, tactic, seed, done }
-//                                          -> result { trace, tree, report } (one more
-//                                             iteration of the step search of `player`,
-//                                             wasm Search.iterateTraced, with the tree
-//                                             after it; a worker that does not hold that
-//                                             search at `done` iterations rebuilds it
-//                                             from the seed first: the same iterations)
-//   step-end { owner, player }             -> result {} (the step search is freed)
-//   games { study, from, to }              -> progress { done }* then result { results }
-//   matrix { matrix, policy, schedule, final?, seed? }
-//                                          -> progress { points }* then result { points }
-//   replay { study, index }                -> result { replay } (one study game's frames)
-//   summarize { count } then part { items }* (until count items have come)
-//                                          -> result { summary } (wasm summarize)
-//   game { spec, history, turn? { a1, tactic, seed } }
-//                                          -> result { state, value, answer? } (a match
-//                                             of a game spec replayed from its joint
-//                                             actions; with `turn`, player 2's action
-//                                             searched (GameMatch.search, beating) and
-//                                             played with a1, `answer` { action, name,
-//                                             iterations, stage } where stage is the
-//                                             solved stage game before the turn; then
-//                                             the state and its exact value)
-//   reclaim { owners }                     -> result { holding } (frees the searches the
-//                                             owners' decisions and steps keep; holding:
-//                                             how many searches of others are still kept)
-//   cancel { target }                      -> the running request `target` stops and
-//                                             replies error { cancelled: true }
-//   test-hook { hook }                     -> a fault on purpose, for the tests of the
-//                                             pool's recovery; ignored unless init had
-//                                             `testHooks: true` (see TEST_HOOKS)
-// While a request runs the worker also sends beat { id } at least every `heartbeatMs`
-// (progress counts as a beat), from inside long wasm calls too (runGames and
-// replayGame call back), so that the pool can tell a long task from a dead or hung
-// worker. A worker whose wasm instance trapped is poisoned for good: it sends
-// fatal { message } once and answers every later request with error { fatal: true },
-// and the pool replaces it. Every ready, pong, beat, progress, result and error carries
-// `memory`, the bytes of the instance's wasm memory (which never shrinks): the pool
-// replaces a worker that grew large once its searches are given back.
-// Work is cut into slices of about 10 ms with a macrotask yield between slices, so a
-// cancel message is seen promptly and progress flows.
+// study slices for the page's pool (www/engine/pool.js). Its messages, requests and
+// replies, are protocol.js's typedefs; every request is `{ type, id, ... }` and every
+// reply carries the request's `id`. Work is cut into slices of about 10 ms with a
+// macrotask yield between slices, so a cancel message is seen promptly and progress
+// flows.
 
 let wasm = null;
 let exports = null; // the instance's exports (its memory, for the grow-memory hook)

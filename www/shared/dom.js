@@ -38,3 +38,21 @@ export function partOf(root, name) {
 export function listener(signal) {
   return (el, type, fn, opts) => el.addEventListener(type, fn, { ...opts, signal });
 }
+
+/**
+ * The panels' element factory: `el(tag, { class, ...attributes }, text)`, text by
+ * `textContent` only (so no markup is ever parsed, as the CSP wants).
+ * @param {Document} doc
+ * @returns {(tag: string, attrs?: Record<string, string>, text?: string | null) => any}
+ */
+export function elementMaker(doc) {
+  return (tag, attrs = {}, text) => {
+    const e = doc.createElement(tag);
+    for (const [k, v] of Object.entries(attrs)) {
+      if (k === 'class') e.className = v;
+      else e.setAttribute(k, v);
+    }
+    if (text != null) e.textContent = text;
+    return e;
+  };
+}

@@ -11,7 +11,7 @@
  */
 
 import { fitCanvas, readTheme } from '../../canvas/canvas.js';
-import { niceTicks } from './charts.js';
+import { niceTicks } from '../../canvas/ticks.js';
 import { formatValue } from '../../shared/format.js';
 
 /**

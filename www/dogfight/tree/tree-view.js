@@ -20,7 +20,7 @@
  */
 
 import { readTheme, fitCanvas } from '../../canvas/canvas.js';
-import { divergingScale, textColorOn } from '../charts/charts.js';
+import { divergingScale, textColorOn } from '../../canvas/colour.js';
 import { formatCount, formatInteger } from '../../shared/format.js';
 import { cellAt, layoutTree, nodesOnPath, pathTo } from './tree-layout.js';
 import { createNodeDetail, lineTitle } from './tree-detail.js';
