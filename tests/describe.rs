@@ -3,12 +3,14 @@
 //! choice and alias is read, every default is what the core uses.
 #![cfg(not(target_arch = "wasm32"))]
 
+use serde_json::json;
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState};
-use smcts_dogfight::boundary::describe::{FieldInfo, describe, parse_tactic};
+use smcts_dogfight::boundary::describe::{FieldInfo, describe, js_key, parse_tactic, typescript};
 use smcts_dogfight::error::Range;
 use smcts_dogfight::rules::{Rules, Shaping, WinSet};
 use smcts_dogfight::runner::InitialConditions;
 use smcts_dogfight::search::SearchConfig;
+use smcts_dogfight::search::options::{self, OPTIONS, OptionKind, OptionSpec};
 use smcts_dogfight::{Dogfight, Tactic};
 
 /// The ends of a range and the numbers just outside it.
@@ -236,20 +238,114 @@ fn every_field_range_is_what_validation_checks() {
     assert_eq!(d.cases.len(), 4);
 }
 
+/// The values an option's round trip is tried at: its default (or, unset by default,
+/// its value where it applies) and the ends of its range, or each of its choices.
+fn probe_values(o: &OptionSpec) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    if let Some(v) = options::default_of(o) {
+        out.push(v.text());
+    }
+    if let Some(r) = o.range {
+        let max = r.max.min(1e9);
+        for x in [r.min, max] {
+            let x = if x == r.min && r.min_open {
+                x + 1e-3
+            } else {
+                x
+            };
+            let x = if x == max && r.max_open { x - 1e-3 } else { x };
+            out.push(if o.kind == OptionKind::Integer {
+                (x as u64).to_string()
+            } else {
+                x.to_string()
+            });
+        }
+    }
+    out.extend((o.choices)().iter().map(|c| c.value.to_string()));
+    if o.kind == OptionKind::Boolean {
+        out.extend(["true".into(), "false".into()]);
+    }
+    out
+}
+
 #[test]
-fn the_tactic_object_type_has_exactly_the_option_keys() {
-    use smcts_dogfight::boundary::describe::{TacticOptions, js_key};
-    use smcts_dogfight::tactics::OPTION_KEYS;
-    let v = serde_json::to_value(TacticOptions::default()).unwrap();
-    let mut fields: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
-    fields.retain(|k| k != "kind");
-    fields.sort();
-    let mut keys: Vec<String> = OPTION_KEYS.iter().map(|(k, _)| js_key(k)).collect();
-    keys.sort();
+fn every_option_row_is_in_the_description_the_typescript_and_the_parser() {
+    // Adding an option is adding one row of OPTIONS: this holds every reader to it.
+    let d = describe();
+    let keys: Vec<&str> = d.search_options.iter().map(|o| o.key).collect();
     assert_eq!(
-        fields, keys,
-        "TacticOptions (the TypeScript type) against the parser's keys"
+        keys,
+        options::keys(),
+        "describe() lists the table, in order"
     );
+    let ts = typescript();
+    for o in &OPTIONS {
+        let info = d.search_options.iter().find(|i| i.key == o.key).unwrap();
+        assert_eq!(
+            (info.kind, info.range),
+            (o.kind.name(), o.range),
+            "{}",
+            o.key
+        );
+        assert_eq!((info.label, info.help), (o.label, o.help), "{}", o.key);
+        assert!(
+            ts.contains(&format!("  {}?: ", js_key(o.key))),
+            "TacticOptions lacks {}",
+            o.key
+        );
+        for alias in o.aliases {
+            assert_eq!(options::canonical_key(alias), o.key);
+        }
+        // Where the option applies: the paper's preset, or the other option's value it
+        // depends on.
+        let start = match options::dependence(o) {
+            Some((on, under)) => format!("smcts-m:{on}={},", under[0].0),
+            None => "smcts-m:".to_string(),
+        };
+        let probes = probe_values(o);
+        assert!(!probes.is_empty(), "{}", o.key);
+        for v in probes {
+            let text = format!("{start}{}={v}", o.key);
+            let t: Tactic = text.parse().unwrap_or_else(|e| panic!("{text}: {e}"));
+            let Tactic::Smcts(c) = t else { unreachable!() };
+            assert_eq!(
+                (o.get)(&c).map(|x| x.text()),
+                Some(v.clone()),
+                "{text}: the row reads back what it set"
+            );
+            // parse(write(config)) == config.
+            let back: Tactic = t.name().parse().unwrap();
+            assert_eq!(back, t, "{text} written as {}", t.name());
+            // And as a JS object with the option's object key.
+            let mut obj = serde_json::Map::new();
+            obj.insert("kind".into(), json!("smcts-m"));
+            if let Some((on, under)) = options::dependence(o) {
+                obj.insert(js_key(on), json!(under[0].0));
+            }
+            obj.insert(js_key(o.key), json!(v));
+            let from_js = smcts_dogfight::api::tactic(&serde_json::Value::Object(obj).to_string())
+                .unwrap_or_else(|e| panic!("{text} as an object: {e}"));
+            assert_eq!(from_js, t, "{text} as an object");
+        }
+    }
+}
+
+#[test]
+fn the_typescript_of_tactics_is_generated_from_the_tables() {
+    let now = typescript();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/boundary/tactics.d.ts");
+    if std::env::var("DOGFIGHT_BLESS").is_ok() {
+        std::fs::write(path, &now).unwrap();
+    }
+    let file = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        file == now,
+        "src/boundary/tactics.d.ts is not what describe::typescript() writes: run \
+         DOGFIGHT_BLESS=1 cargo test --test describe"
+    );
+    for t in smcts_dogfight::tactics::TACTICS {
+        assert!(now.contains(&format!("\"{}\"", t.name)), "{}", t.name);
+    }
 }
 
 #[test]

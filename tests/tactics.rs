@@ -193,9 +193,9 @@ fn greedy_ignores_the_opponent_move_and_breaks_ties_at_random() {
 
 #[test]
 fn tactic_names_parse_and_round_trip() {
-    for name in Tactic::NAMES {
+    for name in Tactic::names() {
         let t: Tactic = name.parse().unwrap();
-        assert_eq!(&t.name(), name);
+        assert_eq!(t.name(), name);
     }
     assert_eq!("MG-2".parse::<Tactic>().unwrap(), Tactic::MgK(2));
     assert_eq!("mg1".parse::<Tactic>().unwrap(), Tactic::MgK(1));

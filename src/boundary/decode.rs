@@ -194,9 +194,9 @@ pub fn tactic(json: &str) -> Result<Tactic> {
     // before its parameters, a playout before its epsilon, a final move before its width.
     let rank = |k: &str| {
         let key = crate::boundary::describe::kebab_case(k);
-        crate::tactics::OPTION_KEYS
+        crate::search::options::OPTIONS
             .iter()
-            .position(|(o, aliases)| *o == key || aliases.contains(&key.as_str()))
+            .position(|o| o.key == key || o.aliases.contains(&key.as_str()))
             .unwrap_or(usize::MAX)
     };
     let mut keys: Vec<&String> = map.keys().filter(|k| *k != "kind").collect();
@@ -207,7 +207,7 @@ pub fn tactic(json: &str) -> Result<Tactic> {
     for k in keys {
         let v = &map[k];
         let key = crate::boundary::describe::kebab_case(k);
-        let canonical = crate::tactics::canonical_key(&key);
+        let canonical = crate::search::options::canonical_key(&key);
         if seen.contains(&canonical) {
             return Err(Error::repeated(k.as_str()));
         }

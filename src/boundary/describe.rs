@@ -13,13 +13,12 @@ use serde_json::{Value, json};
 use crate::aircraft::{AircraftParams, AircraftState};
 use crate::engagement::K_GAME;
 use crate::error::Range;
-use crate::rules::{Discount, Rules, Shaping, TerminalCheck, WinSet};
+use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
 use crate::runner::{InitialConditions, K_GAME_PAPER};
-use crate::search::{
-    Budget, DEFAULT_MEMORY_MB, FinalMove, PlayoutPolicy, SearchConfig, SelectionPolicy,
-};
+use crate::search::options::{self, ChoiceSpec, OPTIONS, OptionValue};
+use crate::search::{Budget, DEFAULT_MEMORY_MB, SearchConfig, SelectionPolicy};
 use crate::study::{Case, GAMES};
-use crate::tactics::{OPTION_KEYS, Tactic};
+use crate::tactics::Tactic;
 
 /// [`describe`]'s result as JSON, what the wasm `describe()` returns: generated from
 /// it, and held to it by `tests/describe.rs` (`DOGFIGHT_BLESS=1 cargo test --test
@@ -41,6 +40,8 @@ pub struct Description {
     pub tactics: Vec<TacticInfo>,
     /// Every SMCTS option, in the canonical order of tactic names.
     pub search_options: Vec<OptionInfo>,
+    /// What a page says of each selection policy (menus, legends, a selection step).
+    pub policies: Vec<PolicyLabel>,
     /// One aircraft's parameters (`aircraft1`, `aircraft2`).
     pub aircraft: Vec<FieldInfo>,
     /// A start (`start1`, `start2`).
@@ -83,6 +84,25 @@ pub struct TacticInfo {
     pub playout: Option<&'static str>,
     /// One line of help.
     pub help: &'static str,
+}
+
+/// What a page says of one selection policy.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PolicyLabel {
+    /// The policy's name (`"rm"`).
+    pub value: &'static str,
+    /// Its name in a menu of its own (`"Regret matching plus (RM+)"`).
+    pub label: &'static str,
+    /// Its short name in legends and beside other options (`"RM+"`).
+    pub short: &'static str,
+    /// What its per-action score is, in a view of one selection.
+    pub score: &'static str,
+    /// How the score becomes the action.
+    pub rule: &'static str,
+    /// Whether the action is drawn at random from the scores.
+    pub random: bool,
 }
 
 /// One value of a choice.
@@ -268,6 +288,8 @@ pub fn bigger_search() -> SearchPreset {
 pub struct CaseInfo {
     /// `"I"` to `"IV"`.
     pub name: &'static str,
+    /// Its menu label (`"Case III: SMCTS-M vs MG, red rolls slower"`).
+    pub label: String,
     /// Both tactics' names.
     pub tactics: [String; 2],
     /// Both aircraft.
@@ -278,6 +300,29 @@ pub struct CaseInfo {
     pub aircraft: [AircraftParams; 2],
     /// What the paper reports.
     pub finding: &'static str,
+}
+
+/// A case's menu label from its tactics and aircraft: "Case III: SMCTS-M vs MG, red
+/// rolls slower".
+fn case_label(name: &str, tactics: &[Tactic; 2], aircraft: &[AircraftParams; 2]) -> String {
+    let label = |t: &Tactic| {
+        let n = t.name();
+        crate::tactics::TACTICS
+            .iter()
+            .find(|k| k.name == n)
+            .map_or(n.clone(), |k| k.label.to_string())
+    };
+    let [blue, red] = crate::explain::PLAYER_NAMES;
+    let slower = match aircraft[0].roll_rate.total_cmp(&aircraft[1].roll_rate) {
+        core::cmp::Ordering::Less => format!(", {blue} rolls slower"),
+        core::cmp::Ordering::Greater => format!(", {red} rolls slower"),
+        core::cmp::Ordering::Equal => String::new(),
+    };
+    format!(
+        "Case {name}: {} vs {}{slower}",
+        label(&tactics[0]),
+        label(&tactics[1])
+    )
 }
 
 fn field(
@@ -336,359 +381,132 @@ pub fn js_key(key: &str) -> String {
     camel_case(key, &['-', '_'])
 }
 
-const TACTICS: [(&str, &str, &str); 10] = [
-    (
-        "hold",
-        "Hold",
-        "Never rolls: keeps its bank (a fixed turn or a straight line).",
-    ),
-    (
-        "random",
-        "Random",
-        "Picks left, hold or right uniformly at random.",
-    ),
-    (
-        "greedy",
-        "Greedy",
-        "Best shaped reward one maneuver ahead, the other aircraft held still.",
-    ),
-    (
-        "mg",
-        "MG",
-        "The paper's one-step matrix game, solved exactly; samples its maxmin strategy.",
-    ),
-    (
-        "mg2",
-        "MG-2",
-        "Two-step recursive matrix game (9^2 leaves per decision).",
-    ),
-    (
-        "mg3",
-        "MG-3",
-        "Three-step recursive matrix game (9^3 leaves per decision).",
-    ),
-    (
-        "smcts",
-        "SMCTS",
-        "Simultaneous-move MCTS with random playouts.",
-    ),
-    (
-        "smcts-g",
-        "SMCTS-G",
-        "Simultaneous-move MCTS with greedy playouts.",
-    ),
-    (
-        "smcts-m",
-        "SMCTS-M",
-        "Simultaneous-move MCTS with matrix-game playouts (the paper).",
-    ),
-    (
-        "smcts-eg",
-        "SMCTS-EG",
-        "Simultaneous-move MCTS with epsilon-greedy playouts.",
-    ),
-];
-
-/// The menu of one alias table (`SelectionPolicy::ALL` and the like): each value as the
-/// core writes it, the spellings it also reads, and its label and help.
-fn choices<T>(
-    all: &[(T, &'static [&'static str])],
-    name: impl Fn(&T) -> &'static str,
-    label: fn(&T) -> (&'static str, &'static str),
-) -> Vec<Choice> {
-    all.iter()
-        .map(|(v, aliases)| {
-            let (label, help) = label(v);
-            Choice {
-                value: name(v),
-                aliases,
-                label,
-                help,
-            }
-        })
-        .collect()
-}
-
-fn policy_label(p: &SelectionPolicy) -> (&'static str, &'static str) {
-    match p {
-        SelectionPolicy::Ucb1 { .. } => (
-            "UCB1",
-            "The mean plus c times an exploration bonus (DUCT; the paper's).",
-        ),
-        SelectionPolicy::Thompson { .. } => (
-            "Thompson sampling",
-            "Each action scored by a draw from a Beta posterior of its mean.",
-        ),
-        SelectionPolicy::Ucb1Tuned { .. } => (
-            "UCB1-Tuned",
-            "UCB1 with the bonus scaled by each action's observed variance.",
-        ),
-        // This project's variants, named as such: neither is the published algorithm.
-        SelectionPolicy::Exp3 { .. } => (
-            "EXP3-VR",
-            "This project's variance-reduced EXP3: exponential weights of importance-weighted rewards, each action with a running-mean baseline.",
-        ),
-        SelectionPolicy::RegretMatching { .. } => (
-            "RM+",
-            "This project's regret matching plus: samples in proportion to positive, baseline-corrected regrets; its t-weighted average strategy converges to a Nash equilibrium.",
-        ),
+/// A choice of the option table as the description lists it.
+fn choice(c: &ChoiceSpec) -> Choice {
+    Choice {
+        value: c.value,
+        aliases: c.aliases,
+        label: c.label,
+        help: c.help,
     }
 }
 
-fn playout_label(p: &PlayoutPolicy) -> (&'static str, &'static str) {
-    match p {
-        PlayoutPolicy::Random => ("Random", "Both aircraft maneuver at random (SMCTS)."),
-        PlayoutPolicy::EpsilonGreedy { .. } => (
-            "Epsilon-greedy",
-            "Greedy, but a random maneuver with probability epsilon.",
-        ),
-        PlayoutPolicy::Greedy => (
-            "Greedy",
-            "Each aircraft takes the best shaped reward one maneuver ahead (SMCTS-G).",
-        ),
-        PlayoutPolicy::Matrix => (
-            "Matrix game",
-            "Each aircraft samples the one-step matrix game's maxmin strategy (SMCTS-M).",
-        ),
-    }
-}
-
-fn final_label(f: &FinalMove) -> (&'static str, &'static str) {
-    match f {
-        FinalMove::Max => (
-            "Max child",
-            "The action with the highest mean (the paper's).",
-        ),
-        FinalMove::Robust => ("Robust child", "The most visited action."),
-        FinalMove::RobustMax => (
-            "Robust-max child",
-            "An action both best and most visited; the search goes on until there is one.",
-        ),
-        FinalMove::Secure { .. } => (
-            "Secure child",
-            "The highest lower confidence bound, q - a / sqrt(n).",
-        ),
-        FinalMove::Mixed => (
-            "Mixed (visit counts)",
-            "A sample from the visits (EXP3 without its exploration; regret matching's average).",
-        ),
-        FinalMove::Nash => (
-            "Nash of root matrix",
-            "A sample from the Nash strategy of the root's joint-action values.",
-        ),
+/// One option value as JSON.
+fn json_of(v: Option<OptionValue>) -> Value {
+    match v {
+        None => Value::Null,
+        Some(OptionValue::Text(t)) => json!(t),
+        Some(OptionValue::Number(x)) => json!(x),
+        Some(OptionValue::Integer(n)) => json!(n),
+        Some(OptionValue::Bool(b)) => json!(b),
     }
 }
 
 /// The value of one SMCTS option in `c`, as a tactic object holds it (`null`: not set,
 /// or not applicable to the current policy, playout or final move).
 pub fn option_value(c: &SearchConfig, key: &str) -> Value {
-    match key {
-        "policy" => json!(c.policy.name()),
-        "c" => match c.policy {
-            SelectionPolicy::Ucb1 { c, .. } | SelectionPolicy::Ucb1Tuned { c, .. } => json!(c),
-            _ => Value::Null,
-        },
-        "ties" => match c.policy {
-            SelectionPolicy::Ucb1 { ties, .. } | SelectionPolicy::Ucb1Tuned { ties, .. } => {
-                json!(ties)
-            }
-            _ => Value::Null,
-        },
-        "c1" | "c2" => match c.policy {
-            SelectionPolicy::Thompson { c1, c2 } => json!(if key == "c1" { c1 } else { c2 }),
-            _ => Value::Null,
-        },
-        "explore" => match c.policy {
-            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                json!(gamma)
-            }
-            _ => Value::Null,
-        },
-        "playout" => json!(c.playout.name()),
-        "epsilon" => match c.playout {
-            PlayoutPolicy::EpsilonGreedy { epsilon } => json!(epsilon),
-            _ => Value::Null,
-        },
-        "final" => json!(c.final_move.name()),
-        "a" => match c.final_move {
-            FinalMove::Secure { a } => json!(a),
-            _ => Value::Null,
-        },
-        "iterations" => json!(c.budget.iterations),
-        "time-ms" => json!(c.budget.time_ms),
-        "nodes" => json!(c.budget.nodes),
-        "discount" => json!(c.discount.gamma),
-        "horizon" => json!(c.discount.horizon),
-        "reuse" => json!(c.reuse),
-        "memory-mb" => json!(c.memory_mb),
-        _ => Value::Null,
-    }
+    json_of(options::option(key).and_then(|o| (o.get)(c)))
 }
 
+/// Every row of the option table, as the description lists it.
 fn search_options() -> Vec<OptionInfo> {
-    let paper = SearchConfig::PAPER_M;
-    let mut out = Vec::new();
-    for (key, aliases) in OPTION_KEYS {
-        let mut o = OptionInfo {
-            key,
-            js_key: js_key(key),
-            aliases,
-            kind: "number",
-            choices: Vec::new(),
-            range: None,
-            default: option_value(&paper, key),
-            defaults: Vec::new(),
-            when: BTreeMap::new(),
-            group: "",
-            label: "",
-            unit: "",
-            help: "",
-        };
-        let per_policy = |k: &str| -> Vec<(&'static str, Value)> {
-            SelectionPolicy::ALL
-                .iter()
-                .map(|(p, _)| {
-                    let cfg = SearchConfig {
-                        policy: *p,
-                        ..paper
-                    };
-                    (p.name(), option_value(&cfg, k))
-                })
-                .filter(|(_, v)| !v.is_null())
-                .collect()
-        };
-        let policies_with =
-            |k: &str| -> Vec<&'static str> { per_policy(k).into_iter().map(|(p, _)| p).collect() };
-        match key {
-            "policy" => {
-                o.kind = "choice";
-                o.choices = choices(&SelectionPolicy::ALL, |p| p.name(), policy_label);
-                (o.group, o.label) = ("policy", "Selection policy");
-                o.help = "How each player picks its action at a tree node from its own statistics (the paper: UCB1).";
-            }
-            "c" | "ties" | "c1" | "c2" | "explore" => {
-                o.range = Some(match key {
-                    "c" => SelectionPolicy::C,
-                    "ties" => SelectionPolicy::TIES,
-                    "explore" => SelectionPolicy::EXPLORE,
-                    _ => SelectionPolicy::PRIOR,
-                });
-                o.defaults = per_policy(key)
-                    .into_iter()
-                    .map(|(value, default)| DependentDefault {
-                        option: "policy",
+    OPTIONS
+        .iter()
+        .map(|o| {
+            let dependence = options::dependence(o);
+            let mut when = BTreeMap::new();
+            let mut defaults = Vec::new();
+            if let Some((on, under)) = &dependence {
+                when.insert(*on, under.iter().map(|(v, _)| *v).collect());
+                defaults = under
+                    .iter()
+                    .map(|(value, d)| DependentDefault {
+                        option: on,
                         value,
-                        default,
+                        default: json_of(Some(*d)),
                     })
                     .collect();
-                o.when.insert("policy", policies_with(key));
-                o.group = "policy";
-                (o.label, o.help) = match key {
-                    "c" => (
-                        "Exploration c",
-                        "UCB1's exploration constant on rewards in [0, 1] (the paper's 0.2); UCB1-Tuned's multiplier (1).",
-                    ),
-                    "ties" => (
-                        "Tie window",
-                        "UCB1 and UCB1-Tuned: actions whose index is within this of the best (rewards in [0, 1]) count as tied and one is drawn at random; 0, the paper's, breaks only exact ties.",
-                    ),
-                    "c1" => (
-                        "Prior c1",
-                        "First Beta prior parameter of Thompson sampling.",
-                    ),
-                    "c2" => (
-                        "Prior c2",
-                        "Second Beta prior parameter of Thompson sampling.",
-                    ),
-                    _ => (
-                        "Exploration gamma",
-                        "Probability of a uniformly random action mixed into EXP3 or regret matching.",
-                    ),
-                };
             }
-            "playout" => {
-                o.kind = "choice";
-                o.choices = choices(&PlayoutPolicy::ALL, |p| p.name(), playout_label);
-                (o.group, o.label) = ("playout", "Playout");
-                o.help = "How a playout picks moves; it also names the kind (smcts, smcts-eg, smcts-g, smcts-m).";
+            OptionInfo {
+                key: o.key,
+                js_key: js_key(o.key),
+                aliases: o.aliases,
+                kind: o.kind.name(),
+                choices: (o.choices)().iter().map(choice).collect(),
+                range: o.range,
+                default: json_of(options::default_of(o)),
+                defaults,
+                when,
+                group: o.group,
+                label: o.label,
+                unit: o.unit,
+                help: o.help,
             }
-            "epsilon" => {
-                o.range = Some(PlayoutPolicy::EPSILON);
-                o.default = json!(0.1);
-                o.when.insert("playout", vec!["epsilon-greedy"]);
-                (o.group, o.label) = ("playout", "Epsilon");
-                o.help = "Probability of a random move instead of the greedy one in a playout.";
+        })
+        .collect()
+}
+
+/// What a page says of each selection policy, in the order of `SelectionPolicy::ALL`.
+fn policies() -> Vec<PolicyLabel> {
+    SelectionPolicy::ALL
+        .iter()
+        .map(|(p, _)| {
+            let i = options::policy_info(p);
+            PolicyLabel {
+                value: p.name(),
+                label: i.label,
+                short: i.short,
+                score: i.score,
+                rule: i.rule,
+                random: i.random,
             }
-            "final" => {
-                o.kind = "choice";
-                o.choices = choices(&FinalMove::ALL, |f| f.name(), final_label);
-                (o.group, o.label) = ("final", "Final move");
-                o.help = "How the root's statistics become the move (the paper: max child).";
+        })
+        .collect()
+}
+
+/// The TypeScript declarations of tactic names and tactic objects, generated from the
+/// tactic and option tables (`src/boundary/tactics.d.ts` holds them for the wasm
+/// module's declarations; `tests/describe.rs` holds the file to this).
+pub fn typescript() -> String {
+    use crate::search::options::OptionKind;
+    let names: Vec<String> = crate::tactics::TACTICS
+        .iter()
+        .map(|t| format!("\"{}\"", t.name))
+        .collect();
+    let mut out = String::from(
+        "// Generated from the tactic and option tables (src/play/tactics.rs,\n\
+         // src/engine/search/options.rs) by `describe::typescript()`: do not edit.\n\
+         // `DOGFIGHT_BLESS=1 cargo test --test describe` writes it anew.\n\n",
+    );
+    out +=
+        "/** A tactic's name, optionally with options: \"smcts-m:policy=rm,iterations=500\". */\n";
+    out += &format!(
+        "export type TacticName = {} | (string & {{}});\n\n",
+        names.join(" | ")
+    );
+    out += "/** A tactic as an object: its kind and any SMCTS options by their object keys. */\n";
+    out += "export interface TacticOptions {\n";
+    out += "  /** The tactic's name (\"smcts-m\"). */\n  kind: TacticName;\n";
+    for o in &OPTIONS {
+        let ty = match o.kind {
+            OptionKind::Choice => {
+                let v: Vec<String> = (o.choices)()
+                    .iter()
+                    .map(|c| format!("\"{}\"", c.value))
+                    .collect();
+                v.join(" | ")
             }
-            "a" => {
-                o.range = Some(FinalMove::SECURE_A);
-                o.default = json!(1.0);
-                o.when.insert("final", vec!["secure"]);
-                (o.group, o.label) = ("final", "Secure width a");
-                o.help = "The secure child maximises q - a / sqrt(n).";
-            }
-            "iterations" => {
-                o.kind = "integer";
-                o.range = Some(Budget::ITERATIONS);
-                (o.group, o.label) = ("budget", "Iterations");
-                o.help = "Iteration budget per decision (empty: not set).";
-            }
-            "time-ms" => {
-                o.range = Some(Budget::TIME_MS);
-                (o.group, o.label, o.unit) = ("budget", "Time", "ms");
-                o.help = "Wall-time budget per decision (empty: not set); results then depend on the machine.";
-            }
-            "nodes" => {
-                o.kind = "integer";
-                o.range = Some(Budget::NODES);
-                (o.group, o.label) = ("budget", "Nodes (M_tree)");
-                o.help = "Tree size cap below the root. With every budget empty the paper's M_tree = 9 applies; setting any budget replaces it.";
-            }
-            "discount" => {
-                o.range = Some(Discount::GAMMA);
-                (o.group, o.label) = ("discount", "Discount gamma");
-                o.help = "Playout discount per maneuver (the paper's 0.8).";
-            }
-            "horizon" => {
-                o.kind = "integer";
-                o.range = Some(Discount::HORIZON);
-                (o.group, o.label, o.unit) = ("discount", "Horizon K_sim", "maneuvers");
-                o.help = "Playout length (the paper's 10).";
-            }
-            "reuse" => {
-                o.kind = "boolean";
-                (o.group, o.label) = ("reuse", "Reuse tree");
-                o.help = "Keep the subtree of the joint maneuver flown as the next root.";
-            }
-            "memory-mb" => {
-                o.kind = "integer";
-                o.range = Some(SearchConfig::MEMORY_MB);
-                o.default = json!(DEFAULT_MEMORY_MB);
-                (o.group, o.label, o.unit) = ("budget", "Memory ceiling", "MiB");
-                o.help =
-                    "The tree stops growing at this size and the search goes on without expanding.";
-            }
-            _ => {}
-        }
-        // The paper's nodes = 9 is the budget when none is set: not an option's default.
-        if key == "nodes" {
-            o.default = Value::Null;
-        }
-        // An option that applies only under another's value: its default there.
-        if let Some((dep, values)) = o.when.iter().next()
-            && o.default.is_null()
-            && let Ok(t) = format!("smcts-m:{dep}={}", values[0]).parse::<Tactic>()
-            && let Tactic::Smcts(c) = t
-        {
-            o.default = option_value(&c, key);
-        }
-        out.push(o);
+            OptionKind::Number | OptionKind::Integer => "number".into(),
+            OptionKind::Boolean => "boolean".into(),
+        };
+        out += &format!(
+            "  /** {}: {} */\n  {}?: {ty};\n",
+            o.label,
+            o.help,
+            js_key(o.key)
+        );
     }
+    out += "}\n";
     out
 }
 
@@ -698,20 +516,19 @@ pub fn describe() -> Description {
     let w = WinSet::PAPER;
     let sh = Shaping::PAPER;
     let ic = InitialConditions::DEFAULT;
-    let tactics = TACTICS
+    let tactics = crate::tactics::TACTICS
         .iter()
-        .map(|&(name, label, help)| {
-            let t: Option<Tactic> = name.parse().ok();
-            let playout = match t {
-                Some(Tactic::Smcts(c)) => Some(c.playout.name()),
+        .map(|k| {
+            let playout = match k.tactic {
+                Tactic::Smcts(c) => Some(c.playout.name()),
                 _ => None,
             };
             TacticInfo {
-                name,
-                label,
+                name: k.name,
+                label: k.label,
                 search: playout.is_some(),
                 playout,
-                help,
+                help: k.help,
             }
         })
         .collect();
@@ -720,6 +537,7 @@ pub fn describe() -> Description {
         snapshot_stride: SNAPSHOT_STRIDE,
         tactics,
         search_options: search_options(),
+        policies: policies(),
         aircraft: vec![
             field(
                 "speed",
@@ -958,6 +776,7 @@ pub fn describe() -> Description {
                 let cfg = c.config(100, 0, TerminalCheck::Substep);
                 CaseInfo {
                     name: c.name(),
+                    label: case_label(c.name(), &cfg.tactics, &cfg.aircraft),
                     tactics: cfg.tactics.map(|t| t.name()),
                     aircraft: cfg.aircraft,
                     finding: c.paper_finding(),
@@ -965,88 +784,6 @@ pub fn describe() -> Description {
             })
             .collect(),
     }
-}
-
-/// A tactic as a JS object: its kind and any SMCTS options by their object keys (what
-/// `decide`, `Search` and `checkTactic` take beside a tactic string). Only its shape
-/// matters (for the generated TypeScript); the decoder reads the keys of
-/// [`OPTION_KEYS`], which a test holds this struct to.
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-#[derive(Clone, Debug, Default, Serialize)]
-#[serde(rename_all = "camelCase")]
-pub struct TacticOptions {
-    /// The tactic's name (`"smcts-m"`).
-    #[cfg_attr(target_arch = "wasm32", tsify(type = "TacticName"))]
-    pub kind: String,
-    /// Selection policy.
-    #[cfg_attr(
-        target_arch = "wasm32",
-        tsify(
-            optional,
-            type = "\"ucb1\" | \"thompson\" | \"ucb1-tuned\" | \"exp3\" | \"rm\""
-        )
-    )]
-    pub policy: Option<String>,
-    /// UCB1's exploration constant.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub c: Option<f64>,
-    /// UCB1's tie window.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub ties: Option<f64>,
-    /// Thompson prior c1.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub c1: Option<f64>,
-    /// Thompson prior c2.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub c2: Option<f64>,
-    /// EXP3 / regret-matching exploration.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub explore: Option<f64>,
-    /// Playout.
-    #[cfg_attr(
-        target_arch = "wasm32",
-        tsify(
-            optional,
-            type = "\"random\" | \"epsilon-greedy\" | \"greedy\" | \"matrix\""
-        )
-    )]
-    pub playout: Option<String>,
-    /// Epsilon of the epsilon-greedy playout.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub epsilon: Option<f64>,
-    /// Final move.
-    #[cfg_attr(
-        target_arch = "wasm32",
-        tsify(
-            optional,
-            type = "\"max\" | \"robust\" | \"robust-max\" | \"secure\" | \"mixed\" | \"nash\""
-        )
-    )]
-    pub r#final: Option<String>,
-    /// The secure child's width.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub a: Option<f64>,
-    /// Iteration budget.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub iterations: Option<f64>,
-    /// Time budget, ms.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub time_ms: Option<f64>,
-    /// Tree-size budget.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub nodes: Option<f64>,
-    /// Playout discount.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub discount: Option<f64>,
-    /// Playout horizon.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub horizon: Option<f64>,
-    /// Tree reuse.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub reuse: Option<bool>,
-    /// Memory ceiling, MiB.
-    #[cfg_attr(target_arch = "wasm32", tsify(optional))]
-    pub memory_mb: Option<f64>,
 }
 
 /// A tactic in its canonical parsed form: what a page reads instead of parsing tactic
@@ -1068,6 +805,9 @@ pub struct ParsedTactic {
         tsify(type = "Partial<Record<keyof TacticOptions, OptionValue>>")
     )]
     pub options: BTreeMap<String, Value>,
+    /// The options of `name` after its `:` as `[key, value]` pairs (tactic-string keys,
+    /// empty for a preset): the fewest that read back to the tactic, what a link writes.
+    pub short_pairs: Vec<(String, String)>,
 }
 
 /// The canonical parsed form of `t`.
@@ -1075,9 +815,9 @@ pub fn parse_tactic(t: &Tactic) -> ParsedTactic {
     let name = t.name();
     let kind = name.split(':').next().unwrap_or(&name).to_string();
     let options = match t {
-        Tactic::Smcts(c) => OPTION_KEYS
+        Tactic::Smcts(c) => OPTIONS
             .iter()
-            .map(|(k, _)| (js_key(k), option_value(c, k)))
+            .map(|o| (js_key(o.key), json_of((o.get)(c))))
             .collect(),
         _ => BTreeMap::new(),
     };
@@ -1086,5 +826,10 @@ pub fn parse_tactic(t: &Tactic) -> ParsedTactic {
         kind,
         search: t.is_search(),
         options,
+        short_pairs: t
+            .option_pairs()
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect(),
     }
 }

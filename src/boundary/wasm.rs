@@ -26,8 +26,6 @@ const TS_TYPES: &'static str = r#"
 export type Outcome = "ongoing" | FinalOutcome;
 /** How a game ended: study results, replays, CSV. */
 export type FinalOutcome = "win1" | "win2" | "draw";
-/** A tactic's name, optionally with options: "smcts-m:policy=rm,iterations=500". */
-export type TacticName = "hold" | "random" | "greedy" | "mg" | "mg2" | "mg3" | "smcts" | "smcts-g" | "smcts-m" | "smcts-eg" | (string & {});
 /** A tactic: a name or an options object. */
 export type TacticSpec = TacticName | TacticOptions;
 /** One option's value in a description or a parsed tactic. */
@@ -40,6 +38,11 @@ export interface DogfightError extends Error { name: "DogfightError"; path: stri
 /** The paper's presets (as `describe().presets`). */
 export type PaperPresets = Presets;
 "#;
+
+/// `TacticName` and `TacticOptions`, generated from the tactic and option tables
+/// (`describe::typescript()`; `tests/describe.rs` holds the file to it).
+#[wasm_bindgen(typescript_custom_section)]
+const TACTIC_TYPES: &'static str = include_str!("tactics.d.ts");
 
 /// Installs the panic hook (when the `console_error_panic_hook` feature is on) once,
 /// when the module is instantiated.
@@ -1602,4 +1605,16 @@ impl GameMatch {
             .map_err(js_err)?;
         to_js(&r)
     }
+}
+
+/// The core's verdict on a whole study, playing nothing: returns its number of games,
+/// or throws what `runGames` would throw for it (lets a page check a study before
+/// handing its slices to workers).
+#[wasm_bindgen(js_name = checkStudy)]
+pub fn check_study(
+    #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
+) -> Result<u32, JsValue> {
+    let cfg = study_of(study)?;
+    cfg.validate().map_err(js_err)?;
+    Ok(cfg.games)
 }

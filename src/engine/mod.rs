@@ -3,6 +3,7 @@
 //! dogfight.
 
 pub mod game;
+pub mod grammar;
 pub mod lp;
 pub mod rng;
 pub mod search;

@@ -88,7 +88,8 @@ pub fn search_config(field: &str, text: &str) -> Result<SearchConfig> {
 ///
 /// As [`search_config`], but for the time budget.
 pub fn search_config_timed(field: &str, text: &str) -> Result<SearchConfig> {
-    let (name, options) = text.trim().split_once(':').unwrap_or((text.trim(), ""));
+    let (name, options) = crate::engine::grammar::Spec::split(text);
+    let options = options.unwrap_or("");
     let not_search = || {
         Error::parse(
             field,
@@ -109,11 +110,9 @@ pub fn search_config_timed(field: &str, text: &str) -> Result<SearchConfig> {
     };
     // `time-ms=500` alone means 500 ms, not the default iterations or 500 ms, whichever
     // comes first.
-    let names_iterations = options.split(',').any(|kv| {
-        kv.split('=')
-            .next()
-            .is_some_and(|k| k.trim().eq_ignore_ascii_case("iterations"))
-    });
+    let names_iterations =
+        crate::engine::grammar::options(options, "", crate::search::options::canonical_key)
+            .is_ok_and(|pairs| pairs.iter().any(|p| p.canonical == "iterations"));
     if config.budget.time_ms.is_some() && !names_iterations {
         config.budget.iterations = None;
     }

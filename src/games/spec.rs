@@ -1,5 +1,6 @@
 //! Game spec strings, for the CLI and JavaScript: a name, then optionally `:` and
-//! comma-separated `key=value` options, each key at most once:
+//! comma-separated `key=value` options, each key at most once, by the one spec
+//! grammar of [`crate::engine::grammar`] (a bare key is `key=true`):
 //!
 //! | spec | options (default) |
 //! |---|---|
@@ -18,6 +19,7 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::boundary::decode::SEED;
+use crate::engine::grammar;
 use crate::error::{Error, Result};
 use crate::game::MatrixGame;
 
@@ -43,32 +45,28 @@ pub enum GameSpec {
 /// The spec names.
 pub const NAMES: [&str; 5] = ["brps", "matrix", "oshi-zumo", "goofspiel", "random"];
 
+/// A game's options, read by the one spec grammar ([`crate::engine::grammar`]): keys
+/// case-blind, each at most once, a bare key a flag set to true.
 struct Options<'a> {
     pairs: Vec<(String, &'a str)>,
 }
 
 impl<'a> Options<'a> {
     fn parse(text: &'a str, allowed: &[&str]) -> Result<Options<'a>> {
-        let mut pairs: Vec<(String, &str)> = Vec::new();
-        for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-            let (k, v) = part
-                .split_once('=')
-                .ok_or_else(|| Error::parse("game", part, "an option key=value, e.g. coins=10"))?;
-            let k = k.trim().to_ascii_lowercase();
-            if !allowed.contains(&k.as_str()) {
+        let pairs = grammar::options(text, "game.", |k| k.to_ascii_lowercase())?;
+        for p in &pairs {
+            if !allowed.contains(&p.canonical.as_str()) {
                 let expected = if allowed.is_empty() {
                     "nothing: this game takes no options".to_string()
                 } else {
                     format!("one of the options {}", allowed.join(", "))
                 };
-                return Err(Error::parse("game", k, expected));
+                return Err(Error::parse("game", &p.canonical, expected));
             }
-            if pairs.iter().any(|(seen, _)| *seen == k) {
-                return Err(Error::repeated(format!("game.{k}")));
-            }
-            pairs.push((k, v.trim()));
         }
-        Ok(Options { pairs })
+        Ok(Options {
+            pairs: pairs.into_iter().map(|p| (p.canonical, p.value)).collect(),
+        })
     }
 
     fn get(&self, key: &str) -> Option<&'a str> {
@@ -192,8 +190,9 @@ impl FromStr for GameSpec {
     type Err = Error;
     fn from_str(s: &str) -> Result<GameSpec> {
         let s = s.trim();
-        let (name, opts) = s.split_once(':').unwrap_or((s, ""));
-        let name = name.trim().to_ascii_lowercase();
+        let (name, opts) = grammar::Spec::split(s);
+        let opts = opts.unwrap_or("");
+        let name = name.to_ascii_lowercase();
         let options = |allowed: &[&str]| Options::parse(opts, allowed);
         match name.as_str() {
             "brps" => {

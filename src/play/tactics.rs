@@ -24,37 +24,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::aircraft::Maneuver;
 use crate::dogfight::{Dogfight, DogfightState};
+use crate::engine::grammar;
 use crate::error::{Error, Result, excerpt};
 use crate::game::Player;
 use crate::rng::Rng;
 use crate::search::{
-    Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SearchReport,
-    SelectionPolicy,
+    Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SearchReport, options,
 };
 use crate::solver::{Strategy, solve_3x3};
-
-/// Every SMCTS option key [`Tactic::with_option`] reads, in the canonical order of
-/// [`Tactic::name`], with the other names it is read by: one table for the parser and
-/// the description JavaScript reads.
-pub const OPTION_KEYS: [(&str, &[&str]); 17] = [
-    ("policy", &[]),
-    ("c", &[]),
-    ("ties", &[]),
-    ("c1", &[]),
-    ("c2", &[]),
-    ("explore", &["exploration"]),
-    ("playout", &[]),
-    ("epsilon", &[]),
-    ("final", &["final-move"]),
-    ("a", &[]),
-    ("iterations", &[]),
-    ("time-ms", &[]),
-    ("nodes", &[]),
-    ("discount", &["gamma"]),
-    ("horizon", &["k-sim"]),
-    ("reuse", &[]),
-    ("memory-mb", &["memory"]),
-];
 
 /// Deepest MG-k recursion accepted (9^k leaf evaluations per decision).
 pub const MAX_MG_DEPTH: u8 = 3;
@@ -77,19 +54,111 @@ pub enum Tactic {
     Smcts(SearchConfig),
 }
 
+/// A tactic of the menu: its name, label and help, and the tactic the name stands for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TacticKind {
+    /// Its name (`"smcts-m"`).
+    pub name: &'static str,
+    /// A short label (`"SMCTS-M"`).
+    pub label: &'static str,
+    /// One line of help.
+    pub help: &'static str,
+    /// The tactic (a search tactic with the paper's preset).
+    pub tactic: Tactic,
+}
+
+const fn smcts_with(playout: PlayoutPolicy) -> Tactic {
+    Tactic::Smcts(SearchConfig {
+        playout,
+        ..SearchConfig::PAPER_M
+    })
+}
+
+/// Every tactic name, in menu order: the one list the parser, the writer, the
+/// description, the TypeScript `TacticName` type and help texts read.
+pub const TACTICS: [TacticKind; 10] = [
+    TacticKind {
+        name: "hold",
+        label: "Hold",
+        help: "Never rolls: keeps its bank (a fixed turn or a straight line).",
+        tactic: Tactic::Hold,
+    },
+    TacticKind {
+        name: "random",
+        label: "Random",
+        help: "Picks left, hold or right uniformly at random.",
+        tactic: Tactic::Random,
+    },
+    TacticKind {
+        name: "greedy",
+        label: "Greedy",
+        help: "Best shaped reward one maneuver ahead, the other aircraft held still.",
+        tactic: Tactic::Greedy,
+    },
+    TacticKind {
+        name: "mg",
+        label: "MG",
+        help: "The paper's one-step matrix game, solved exactly; samples its maxmin strategy.",
+        tactic: Tactic::Mg,
+    },
+    TacticKind {
+        name: "mg2",
+        label: "MG-2",
+        help: "Two-step recursive matrix game (9^2 leaves per decision).",
+        tactic: Tactic::MgK(2),
+    },
+    TacticKind {
+        name: "mg3",
+        label: "MG-3",
+        help: "Three-step recursive matrix game (9^3 leaves per decision).",
+        tactic: Tactic::MgK(3),
+    },
+    TacticKind {
+        name: "smcts",
+        label: "SMCTS",
+        help: "Simultaneous-move MCTS with random playouts.",
+        tactic: smcts_with(PlayoutPolicy::Random),
+    },
+    TacticKind {
+        name: "smcts-g",
+        label: "SMCTS-G",
+        help: "Simultaneous-move MCTS with greedy playouts.",
+        tactic: smcts_with(PlayoutPolicy::Greedy),
+    },
+    TacticKind {
+        name: "smcts-m",
+        label: "SMCTS-M",
+        help: "Simultaneous-move MCTS with matrix-game playouts (the paper).",
+        tactic: smcts_with(PlayoutPolicy::Matrix),
+    },
+    TacticKind {
+        name: "smcts-eg",
+        label: "SMCTS-EG",
+        help: "Simultaneous-move MCTS with epsilon-greedy playouts.",
+        tactic: smcts_with(PlayoutPolicy::EpsilonGreedy { epsilon: 0.1 }),
+    },
+];
+
 impl Tactic {
-    /// Every name [`Tactic::from_str`] accepts, for help texts and errors.
-    pub const NAMES: &'static [&'static str] = &[
-        "hold", "random", "greedy", "mg", "mg2", "mg3", "smcts", "smcts-g", "smcts-m",
-    ];
+    /// Every name [`Tactic::from_str`] accepts (besides `mg-k`), for help texts and
+    /// errors: the names of [`TACTICS`].
+    pub fn names() -> Vec<&'static str> {
+        TACTICS.iter().map(|t| t.name).collect()
+    }
+
+    /// The names of the search tactics.
+    pub fn search_names() -> Vec<&'static str> {
+        TACTICS
+            .iter()
+            .filter(|t| t.tactic.is_search())
+            .map(|t| t.name)
+            .collect()
+    }
 
     /// The paper's SMCTS with the given playout (M_tree = 9, UCB1 c = 0.2, K_sim = 10,
     /// gamma = 0.8, max child).
     pub fn smcts(playout: PlayoutPolicy) -> Tactic {
-        Tactic::Smcts(SearchConfig {
-            playout,
-            ..SearchConfig::PAPER_M
-        })
+        smcts_with(playout)
     }
 
     /// Checks an SMCTS configuration (other tactics are always valid).
@@ -120,103 +189,22 @@ impl Tactic {
     /// `iterations=5000` alone means 5000 iterations with no node cap); budget keys set
     /// together combine. Errors name the key as it was written.
     pub fn with_option(self, key: &str, value: &str) -> Result<Tactic> {
-        let Tactic::Smcts(mut c) = self else {
+        let Tactic::Smcts(c) = self else {
             return Err(Error::Inconsistent {
                 field: excerpt(key),
                 rule: format!("is an SMCTS option; tactic {} has no options", self.name()),
             });
         };
-        let num = |v: &str| -> Result<f64> {
-            v.trim()
-                .parse::<f64>()
-                .map_err(|_| Error::parse(key, v, "a number"))
+        let Some(spec) = options::option(key) else {
+            return Err(Error::Inconsistent {
+                field: excerpt(key.trim()),
+                rule: format!(
+                    "is not an SMCTS option (one of {})",
+                    options::keys().join(", ")
+                ),
+            });
         };
-        let int = |v: &str| -> Result<u64> {
-            v.trim()
-                .parse::<u64>()
-                .map_err(|_| Error::parse(key, v, "a non-negative integer"))
-        };
-        let typed = key.trim().to_ascii_lowercase().replace('_', "-");
-        let key_norm = option_key(&typed).unwrap_or(typed.as_str());
-        match key_norm {
-            "policy" => {
-                c.policy = SelectionPolicy::from_name(value)?;
-            }
-            "c" => match &mut c.policy {
-                SelectionPolicy::Ucb1 { c, .. } | SelectionPolicy::Ucb1Tuned { c, .. } => {
-                    *c = num(value)?
-                }
-                _ => return Err(wrong_policy(key, &c.policy)),
-            },
-            "ties" => match &mut c.policy {
-                SelectionPolicy::Ucb1 { ties, .. } | SelectionPolicy::Ucb1Tuned { ties, .. } => {
-                    *ties = num(value)?
-                }
-                _ => return Err(wrong_policy(key, &c.policy)),
-            },
-            "c1" | "c2" => match &mut c.policy {
-                SelectionPolicy::Thompson { c1, c2 } => {
-                    let v = num(value)?;
-                    if key_norm == "c1" { *c1 = v } else { *c2 = v }
-                }
-                _ => return Err(wrong_policy(key, &c.policy)),
-            },
-            "explore" => match &mut c.policy {
-                SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                    *gamma = num(value)?
-                }
-                _ => return Err(wrong_policy(key, &c.policy)),
-            },
-            "playout" => c.playout = PlayoutPolicy::from_name(value)?,
-            "epsilon" => {
-                c.playout = PlayoutPolicy::EpsilonGreedy {
-                    epsilon: num(value)?,
-                }
-            }
-            "final" => c.final_move = FinalMove::from_name(value)?,
-            "a" => c.final_move = FinalMove::Secure { a: num(value)? },
-            "nodes" | "iterations" | "time-ms" => {
-                if c.budget == Budget::PAPER {
-                    c.budget = Budget::default();
-                }
-                match key_norm {
-                    "nodes" => {
-                        let n = int(value)?;
-                        c.budget.nodes = Some(u32::try_from(n).unwrap_or(u32::MAX));
-                    }
-                    "iterations" => c.budget.iterations = Some(int(value)?),
-                    _ => c.budget.time_ms = Some(num(value)?),
-                }
-            }
-            "discount" => c.discount.gamma = num(value)?,
-            "horizon" => {
-                let n = int(value)?;
-                c.discount.horizon = u32::try_from(n).unwrap_or(u32::MAX);
-            }
-            "memory-mb" => {
-                let n = int(value)?;
-                c.memory_mb = u32::try_from(n).unwrap_or(u32::MAX);
-            }
-            "reuse" => {
-                c.reuse = match value.trim().to_ascii_lowercase().as_str() {
-                    "true" | "yes" | "1" | "on" | "" => true,
-                    "false" | "no" | "0" | "off" => false,
-                    _ => return Err(Error::parse(key, value, "true or false")),
-                }
-            }
-            _ => {
-                let keys: Vec<&str> = OPTION_KEYS.iter().map(|(k, _)| *k).collect();
-                return Err(Error::Inconsistent {
-                    field: excerpt(key.trim()),
-                    rule: format!("is not an SMCTS option (one of {})", keys.join(", ")),
-                });
-            }
-        }
-        let t = Tactic::Smcts(c);
-        // Every earlier option was checked when it was set, so whatever fails now is
-        // this key's value: name it as the user wrote it, not as the field is called.
-        t.validate().map_err(|e| e.with_field(key.trim()))?;
-        Ok(t)
+        Ok(Tactic::Smcts(spec.apply(&c, key, value)?))
     }
 
     /// Sets the options of a `key=value,key=value` list in order (what follows the `:`
@@ -225,15 +213,8 @@ impl Tactic {
     /// game spec.
     pub fn with_options(self, list: &str) -> Result<Tactic> {
         let mut t = self;
-        let mut seen: Vec<String> = Vec::new();
-        for kv in list.split(',').filter(|x| !x.trim().is_empty()) {
-            let (k, v) = kv.split_once('=').unwrap_or((kv, ""));
-            let canonical = canonical_key(k);
-            if seen.contains(&canonical) {
-                return Err(Error::repeated(k.trim()));
-            }
-            t = t.with_option(k, v)?;
-            seen.push(canonical);
+        for pair in grammar::options(list, "", options::canonical_key)? {
+            t = t.with_option(pair.key, pair.value)?;
         }
         Ok(t)
     }
@@ -329,168 +310,47 @@ impl Tactic {
         })
     }
 
-    /// The canonical name (`"mg2"` etc.).
+    /// The canonical name (`"mg2"` etc.): the menu's name of the tactic, then for a
+    /// search tactic the fewest options that read back to it.
     pub fn name(&self) -> String {
-        match self {
-            Tactic::Hold => "hold".into(),
-            Tactic::Random => "random".into(),
-            Tactic::Greedy => "greedy".into(),
-            Tactic::Mg => "mg".into(),
-            Tactic::MgK(k) => format!("mg{k}"),
-            Tactic::Smcts(c) => {
-                let base = match c.playout {
-                    PlayoutPolicy::Random => "smcts",
-                    PlayoutPolicy::Greedy => "smcts-g",
-                    PlayoutPolicy::Matrix => "smcts-m",
-                    PlayoutPolicy::EpsilonGreedy { .. } => "smcts-eg",
-                };
-                match short_options(c, base) {
-                    Some(o) if o.is_empty() => base.to_string(),
-                    Some(o) => format!("{base}:{o}"),
-                    None => format!("{base}:{}", options_text(c)),
-                }
+        let kind = TACTICS.iter().find(|k| match (k.tactic, self) {
+            (Tactic::Smcts(a), Tactic::Smcts(b)) => {
+                core::mem::discriminant(&a.playout) == core::mem::discriminant(&b.playout)
             }
+            (a, b) => a == *b,
+        });
+        let Some(kind) = kind else {
+            return match self {
+                Tactic::MgK(k) => format!("mg{k}"),
+                _ => "hold".into(),
+            };
+        };
+        let pairs = self.option_pairs();
+        if pairs.is_empty() {
+            return kind.name.to_string();
         }
+        let text: Vec<String> = pairs.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        format!("{}:{}", kind.name, text.join(","))
     }
-}
 
-/// The canonical name of an option key (`exploration` is `explore`), if it is one.
-fn option_key(typed: &str) -> Option<&'static str> {
-    OPTION_KEYS
-        .iter()
-        .find(|(k, aliases)| *k == typed || aliases.contains(&typed))
-        .map(|(k, _)| *k)
-}
-
-/// An option key as the parser reads it (case-blind, `_` as `-`, aliases as their
-/// key): two spellings of one option compare equal.
-pub fn canonical_key(key: &str) -> String {
-    let typed = key.trim().to_ascii_lowercase().replace('_', "-");
-    option_key(&typed).map_or(typed, str::to_string)
-}
-
-fn wrong_policy(key: &str, p: &SelectionPolicy) -> Error {
-    Error::Inconsistent {
-        field: excerpt(key),
-        rule: format!("does not apply to policy {}", p.name()),
-    }
-}
-
-/// One option's value in `c` as a tactic string writes it (`None` where it does not
-/// apply).
-fn option_text(c: &SearchConfig, key: &str) -> Option<String> {
-    Some(match key {
-        "policy" => c.policy.name().to_string(),
-        "c" => match c.policy {
-            SelectionPolicy::Ucb1 { c, .. } | SelectionPolicy::Ucb1Tuned { c, .. } => c.to_string(),
-            _ => return None,
-        },
-        "ties" => match c.policy {
-            SelectionPolicy::Ucb1 { ties, .. } | SelectionPolicy::Ucb1Tuned { ties, .. } => {
-                ties.to_string()
+    /// The options of the tactic's name as `(key, value)` pairs, what follows its `:`
+    /// (empty for a preset and for tactics without options): the fewest that, read
+    /// after the name's preset, give this tactic, else every option that applies.
+    pub fn option_pairs(&self) -> Vec<(&'static str, String)> {
+        let Tactic::Smcts(c) = self else {
+            return Vec::new();
+        };
+        let base = TACTICS.iter().find_map(|k| match k.tactic {
+            Tactic::Smcts(b)
+                if core::mem::discriminant(&b.playout) == core::mem::discriminant(&c.playout) =>
+            {
+                Some(b)
             }
-            _ => return None,
-        },
-        "c1" | "c2" => match c.policy {
-            SelectionPolicy::Thompson { c1, c2 } => if key == "c1" { c1 } else { c2 }.to_string(),
-            _ => return None,
-        },
-        "explore" => match c.policy {
-            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                gamma.to_string()
-            }
-            _ => return None,
-        },
-        "playout" => c.playout.name().to_string(),
-        "epsilon" => match c.playout {
-            PlayoutPolicy::EpsilonGreedy { epsilon } => epsilon.to_string(),
-            _ => return None,
-        },
-        "final" => c.final_move.name().to_string(),
-        "a" => match c.final_move {
-            FinalMove::Secure { a } => a.to_string(),
-            _ => return None,
-        },
-        "iterations" => c.budget.iterations?.to_string(),
-        "time-ms" => c.budget.time_ms?.to_string(),
-        "nodes" => c.budget.nodes?.to_string(),
-        "discount" => c.discount.gamma.to_string(),
-        "horizon" => c.discount.horizon.to_string(),
-        "reuse" => c.reuse.to_string(),
-        "memory-mb" => c.memory_mb.to_string(),
-        _ => return None,
-    })
-}
-
-/// The fewest options that, read after `base`, give `c`: each option in the parser's
-/// order, written only where it differs from what the base and the options so far give.
-/// `None` if that does not read back to `c` (then every option is written).
-fn short_options(c: &SearchConfig, base: &str) -> Option<String> {
-    let Ok(Tactic::Smcts(mut cur)) = base.parse::<Tactic>() else {
-        return None;
-    };
-    let mut out = Vec::new();
-    for (key, _) in OPTION_KEYS {
-        let want = option_text(c, key);
-        if want.is_some() && want != option_text(&cur, key) {
-            let text = want.unwrap_or_default();
-            match Tactic::Smcts(cur).with_option(key, &text) {
-                Ok(Tactic::Smcts(next)) => cur = next,
-                _ => return None,
-            }
-            out.push(format!("{key}={text}"));
-        }
+            _ => None,
+        });
+        base.and_then(|b| options::short_pairs(c, &b))
+            .unwrap_or_else(|| options::all_pairs(c))
     }
-    (cur == *c).then(|| out.join(","))
-}
-
-/// The options of an SMCTS configuration as `key=value,...` (what [`Tactic::from_str`]
-/// reads back).
-fn options_text(c: &SearchConfig) -> String {
-    let mut o = vec![format!("policy={}", c.policy.name())];
-    match c.policy {
-        SelectionPolicy::Ucb1 { c, ties } | SelectionPolicy::Ucb1Tuned { c, ties } => {
-            o.push(format!("c={c}"));
-            if ties != 0.0 {
-                o.push(format!("ties={ties}"));
-            }
-        }
-        SelectionPolicy::Thompson { c1, c2 } => {
-            o.push(format!("c1={c1}"));
-            o.push(format!("c2={c2}"));
-        }
-        SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-            o.push(format!("explore={gamma}"))
-        }
-    }
-    match c.playout {
-        PlayoutPolicy::EpsilonGreedy { epsilon } => o.push(format!("epsilon={epsilon}")),
-        p => o.push(format!("playout={}", p.name())),
-    }
-    match c.final_move {
-        FinalMove::Secure { a } => o.push(format!("a={a}")),
-        f => o.push(format!("final={}", f.name())),
-    }
-    // Nodes last: the first budget key read replaces the paper's nodes = 9, and a
-    // leading `nodes=9` would be that budget and so be undone by the next key.
-    if let Some(n) = c.budget.iterations {
-        o.push(format!("iterations={n}"));
-    }
-    if let Some(t) = c.budget.time_ms {
-        o.push(format!("time-ms={t}"));
-    }
-    if let Some(n) = c.budget.nodes {
-        o.push(format!("nodes={n}"));
-    }
-    o.push(format!("discount={}", c.discount.gamma));
-    o.push(format!("horizon={}", c.discount.horizon));
-    if c.reuse {
-        o.push("reuse=true".into());
-    }
-    if c.memory_mb != crate::search::DEFAULT_MEMORY_MB {
-        o.push(format!("memory-mb={}", c.memory_mb));
-    }
-    o.join(",")
 }
 
 impl fmt::Display for Tactic {
@@ -503,37 +363,35 @@ impl FromStr for Tactic {
     type Err = Error;
     fn from_str(s: &str) -> Result<Tactic> {
         // Options keep their spelling (for messages); each key is read case-blind.
-        if let Some((name, opts)) = s.trim().split_once(':') {
+        let (name, opts) = grammar::Spec::split(s);
+        if let Some(opts) = opts {
             let tactic: Tactic = name.parse()?;
             return tactic.with_options(opts);
         }
-        let t = s.trim().to_ascii_lowercase();
-        let unknown = || Error::parse("tactic", s, format!("one of {}", Tactic::NAMES.join(", ")));
-        match t.as_str() {
-            "smcts" => Ok(Tactic::smcts(PlayoutPolicy::Random)),
-            "smcts-g" => Ok(Tactic::smcts(PlayoutPolicy::Greedy)),
-            "smcts-m" => Ok(Tactic::smcts(PlayoutPolicy::Matrix)),
-            "smcts-eg" => Ok(Tactic::smcts(PlayoutPolicy::EpsilonGreedy { epsilon: 0.1 })),
-            "hold" => Ok(Tactic::Hold),
-            "random" => Ok(Tactic::Random),
-            "greedy" => Ok(Tactic::Greedy),
-            "mg" => Ok(Tactic::Mg),
-            _ => {
-                let k = t
-                    .strip_prefix("mg-")
-                    .or_else(|| t.strip_prefix("mg"))
-                    .ok_or_else(unknown)?;
-                let k: u8 = k.parse().map_err(|_| unknown())?;
-                if k == 0 || k > MAX_MG_DEPTH {
-                    return Err(Error::range(
-                        "tactic mg-k depth",
-                        f64::from(k),
-                        format!("k must be in [1, {MAX_MG_DEPTH}]"),
-                    ));
-                }
-                Ok(Tactic::MgK(k))
-            }
+        let t = name.to_ascii_lowercase();
+        if let Some(kind) = TACTICS.iter().find(|k| k.name == t) {
+            return Ok(kind.tactic);
         }
+        let unknown = || {
+            Error::parse(
+                "tactic",
+                s,
+                format!("one of {}", Tactic::names().join(", ")),
+            )
+        };
+        let k = t
+            .strip_prefix("mg-")
+            .or_else(|| t.strip_prefix("mg"))
+            .ok_or_else(unknown)?;
+        let k: u8 = k.parse().map_err(|_| unknown())?;
+        if k == 0 || k > MAX_MG_DEPTH {
+            return Err(Error::range(
+                "tactic mg-k depth",
+                f64::from(k),
+                format!("k must be in [1, {MAX_MG_DEPTH}]"),
+            ));
+        }
+        Ok(Tactic::MgK(k))
     }
 }
 

@@ -135,6 +135,7 @@ test('no hostile value traps the wasm or throws anything but a DogfightError', (
     ['chooseMove', (a) => wasm.chooseMove(a[0], a[1], a[2], a[3]), [report, 1, 'smcts-m', 5]],
     ['matrixSearch', (a) => wasm.matrixSearch(a[0], a[1]), [[[0, -1], [1, 0]], { iterations: 100 }]],
     ['runGames', (a) => wasm.runGames(a[0], a[1], a[2], a[3]), [study, 0, 1, undefined]],
+    ['checkStudy', (a) => wasm.checkStudy(a[0]), [study]],
     ['replayGame', (a) => wasm.replayGame(a[0], a[1], a[2]), [study, 0, undefined]],
     ['summarize', (a) => wasm.summarize(a[0]), [[]]],
     ['studyCsv', (a) => wasm.studyCsv(a[0]), [[]]],

@@ -3,10 +3,11 @@
 
 use std::io::Write as _;
 
-use clap::Args;
+use clap::{Arg, ArgAction, ArgMatches, Args, Command};
 
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState};
 use smcts_dogfight::search::Clock;
+use smcts_dogfight::search::options::{OPTIONS, OptionKind, OptionSpec};
 use smcts_dogfight::{Error, Tactic};
 
 use crate::error::CliResult;
@@ -71,111 +72,74 @@ pub fn threads(requested: Option<usize>) -> CliResult<usize> {
 }
 
 /// SMCTS knobs shared by both players' search tactics (a tactic string such as
-/// `smcts-m:policy=rm,iterations=5000` sets them per player and wins over these).
-#[derive(Args, Debug, Clone, Default)]
+/// `smcts-m:policy=rm,iterations=5000` sets them per player and wins over these): one
+/// flag per row of the core's option table (`--c`, `--ties`, `--secure-a`, ...), with
+/// its help, choices and type read from the row.
+#[derive(Debug, Clone, Default)]
 pub struct SearchOpts {
-    /// Selection policy: ucb1, thompson, ucb1-tuned, exp3, rm.
-    #[arg(long)]
-    policy: Option<String>,
-    /// Playout: random, epsilon-greedy, greedy, matrix.
-    #[arg(long)]
-    playout: Option<String>,
-    /// Final move: max, robust, robust-max, secure, mixed, nash.
-    #[arg(long = "final")]
-    final_move: Option<String>,
-    /// Tree-size budget M_tree (nodes below the root).
-    #[arg(long)]
-    nodes: Option<u64>,
-    /// Iteration budget.
-    #[arg(long)]
-    iterations: Option<u64>,
-    /// Time budget per decision, ms (wall clock).
-    #[arg(long, allow_hyphen_values = true)]
-    time_ms: Option<f64>,
-    /// Keep the subtree of the joint maneuver flown as the next root.
-    #[arg(long)]
-    reuse: bool,
-    /// UCB1 / UCB1-Tuned exploration constant c.
-    #[arg(long, allow_hyphen_values = true)]
-    c: Option<f64>,
-    /// UCB1 / UCB1-Tuned tie window W in [0, 1]: indices within W of the best count as
-    /// tied and one is drawn at random (default 0: only exact ties, the paper's).
-    #[arg(long, allow_hyphen_values = true)]
-    ties: Option<f64>,
-    /// Thompson prior c1.
-    #[arg(long, allow_hyphen_values = true)]
-    c1: Option<f64>,
-    /// Thompson prior c2.
-    #[arg(long, allow_hyphen_values = true)]
-    c2: Option<f64>,
-    /// EXP3 / regret-matching exploration gamma.
-    #[arg(long, allow_hyphen_values = true)]
-    explore: Option<f64>,
-    /// Epsilon of the epsilon-greedy playout.
-    #[arg(long, allow_hyphen_values = true)]
-    epsilon: Option<f64>,
-    /// Width a of the secure final move's bound.
-    #[arg(long, allow_hyphen_values = true)]
-    secure_a: Option<f64>,
-    /// Playout discount gamma.
-    #[arg(long, allow_hyphen_values = true)]
-    discount: Option<f64>,
-    /// Playout horizon K_sim, maneuvers.
-    #[arg(long)]
-    horizon: Option<u64>,
-    /// Memory ceiling of each search tree, MiB (default 128): the tree stops growing
-    /// there and the search goes on without expanding. Refused when the trees held at
-    /// once (both players', on every thread) could outgrow the memory this machine can
-    /// give now.
-    #[arg(long)]
-    memory_mb: Option<u64>,
+    /// The flags given, as tactic options in the table's order (a policy before its
+    /// parameters, a playout before its epsilon).
+    given: Vec<(&'static str, String)>,
+}
+
+/// A row's flag for clap.
+fn flag(o: &'static OptionSpec) -> Arg {
+    let mut help = o.help.to_string();
+    let choices: Vec<&str> = (o.choices)().iter().map(|c| c.value).collect();
+    if !choices.is_empty() {
+        help = format!("{} ({}): {help}", o.label, choices.join(", "));
+    } else {
+        help = format!("{}: {help}", o.label);
+    }
+    let arg = Arg::new(o.flag).long(o.flag).help(help);
+    match o.kind {
+        OptionKind::Boolean => arg.action(ArgAction::SetTrue),
+        OptionKind::Choice => arg.value_name("NAME"),
+        OptionKind::Number => arg
+            .value_parser(clap::value_parser!(f64))
+            .allow_hyphen_values(true),
+        OptionKind::Integer => arg.value_parser(clap::value_parser!(u64)),
+    }
+}
+
+impl clap::Args for SearchOpts {
+    fn augment_args(cmd: Command) -> Command {
+        OPTIONS.iter().fold(cmd, |cmd, o| cmd.arg(flag(o)))
+    }
+    fn augment_args_for_update(cmd: Command) -> Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl clap::FromArgMatches for SearchOpts {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut s = SearchOpts::default();
+        s.update_from_arg_matches(m)?;
+        Ok(s)
+    }
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        for o in &OPTIONS {
+            let text = match o.kind {
+                OptionKind::Boolean => m.get_flag(o.flag).then(|| "true".to_string()),
+                OptionKind::Choice => m.get_one::<String>(o.flag).cloned(),
+                OptionKind::Number => m.get_one::<f64>(o.flag).map(f64::to_string),
+                OptionKind::Integer => m.get_one::<u64>(o.flag).map(u64::to_string),
+            };
+            if let Some(text) = text {
+                self.given.retain(|(k, _)| *k != o.key);
+                self.given.push((o.key, text));
+            }
+        }
+        let order = |k: &str| OPTIONS.iter().position(|o| o.key == k);
+        self.given.sort_by_key(|(k, _)| order(k));
+        Ok(())
+    }
 }
 
 impl SearchOpts {
     /// The knobs given, as tactic options in the order they must be applied.
     pub fn pairs(&self) -> Vec<(&'static str, String)> {
-        let mut o: Vec<(&'static str, String)> = Vec::new();
-        // Order matters: the policy before its parameters, the playout before epsilon.
-        if let Some(v) = &self.policy {
-            o.push(("policy", v.clone()));
-        }
-        if let Some(v) = &self.playout {
-            o.push(("playout", v.clone()));
-        }
-        if let Some(v) = &self.final_move {
-            o.push(("final", v.clone()));
-        }
-        let nums: [(&'static str, Option<f64>); 9] = [
-            ("c", self.c),
-            ("ties", self.ties),
-            ("c1", self.c1),
-            ("c2", self.c2),
-            ("explore", self.explore),
-            ("epsilon", self.epsilon),
-            ("a", self.secure_a),
-            ("discount", self.discount),
-            ("time-ms", self.time_ms),
-        ];
-        for (k, v) in nums {
-            if let Some(v) = v {
-                o.push((k, v.to_string()));
-            }
-        }
-        let ints: [(&'static str, Option<u64>); 4] = [
-            ("nodes", self.nodes),
-            ("iterations", self.iterations),
-            ("horizon", self.horizon),
-            ("memory-mb", self.memory_mb),
-        ];
-        for (k, v) in ints {
-            if let Some(v) = v {
-                o.push((k, v.to_string()));
-            }
-        }
-        if self.reuse {
-            o.push(("reuse", "true".into()));
-        }
-        o
+        self.given.clone()
     }
 
     /// Applies the shared knobs to a search tactic, then the tactic's own options.
@@ -203,9 +167,10 @@ impl SearchOpts {
         if !tactics.iter().any(Tactic::is_search) && !self.pairs().is_empty() {
             return Err(Error::Inconsistent {
                 field: "search options".into(),
-                rule:
-                    "apply to SMCTS tactics only (smcts, smcts-g, smcts-m), and neither player uses one"
-                        .into(),
+                rule: format!(
+                    "apply to SMCTS tactics only ({}), and neither player uses one",
+                    Tactic::search_names().join(", ")
+                ),
             });
         }
         Ok(())

@@ -43,6 +43,7 @@
 mod config;
 mod discount;
 pub mod matrix;
+pub mod options;
 mod playout;
 pub mod policy;
 mod report;
