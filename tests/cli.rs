@@ -780,3 +780,52 @@ fn every_seed_flag_takes_the_seeds_the_browser_takes() {
     ]);
     assert_eq!(v["seed"], max, "{v}");
 }
+
+#[test]
+fn every_search_option_is_a_flag_of_play_and_study() {
+    // One row of the core's option table is one flag: its help, choices and value.
+    use smcts_dogfight::search::options::{OPTIONS, OptionKind, default_of, dependence};
+    for cmd in ["play", "study"] {
+        let (code, out, err) = run(&[cmd, "--help"]);
+        assert_eq!(code, 0, "{err}");
+        for o in &OPTIONS {
+            assert!(
+                out.contains(&format!("--{}", o.flag)),
+                "{cmd} --help lacks --{}",
+                o.flag
+            );
+            assert!(out.contains(o.label), "{cmd} --help lacks {}", o.label);
+        }
+    }
+    // Each flag sets its option: the tactic's name says so.
+    for o in &OPTIONS {
+        let mut args: Vec<String> = ["play", "--p1", "smcts", "--p2", "mg", "--k-game", "1"]
+            .map(String::from)
+            .to_vec();
+        if let Some((on, under)) = dependence(o) {
+            let flag = OPTIONS.iter().find(|x| x.key == on).unwrap().flag;
+            args.extend([format!("--{flag}"), under[0].0.to_string()]);
+        }
+        args.push(format!("--{}", o.flag));
+        let value = match (o.kind, default_of(o)) {
+            (OptionKind::Boolean, _) => None,
+            (OptionKind::Choice, _) => Some((o.choices)().last().unwrap().value.to_string()),
+            (_, _) => Some(format!("{}", o.range.unwrap().min.max(0.0) + 1.0)),
+        };
+        args.extend(value.clone());
+        args.push("--json".into());
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let v = json(&args);
+        let p1: smcts_dogfight::Tactic = v["p1"].as_str().unwrap().parse().unwrap();
+        let smcts_dogfight::Tactic::Smcts(c) = p1 else {
+            panic!("{args:?}")
+        };
+        let want = value.unwrap_or_else(|| "true".into());
+        assert_eq!(
+            (o.get)(&c).map(|x| x.text()),
+            Some(want.clone()),
+            "{args:?} gave {}",
+            v["p1"]
+        );
+    }
+}

@@ -377,7 +377,10 @@ fn specs_read_back_and_errors_name_the_field() {
             "game.coins is not allowed: given more than once (each option at most once)",
         ),
         // A bare key is a flag set to true (the one spec grammar), which coins refuses.
-        ("oshi-zumo:coins", "game.coins: cannot read \"true\": a whole number"),
+        (
+            "oshi-zumo:coins",
+            "game.coins: cannot read \"true\": a whole number",
+        ),
         (
             "goofspiel:cards=17",
             "game.cards = 17 is not allowed: must be an integer in [1, 16]",
