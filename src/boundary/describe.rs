@@ -63,6 +63,8 @@ pub struct Description {
     pub engagement: Vec<FieldInfo>,
     /// A study's own fields (`games`, `seed`, `kGame`).
     pub study: Vec<FieldInfo>,
+    /// Most games a page's study plays (the core takes more natively: `study.games`).
+    pub study_games_max: u32,
     /// The paper's presets.
     pub presets: Presets,
     /// The paper's cases (Table 3).
@@ -253,6 +255,10 @@ pub struct SearchPreset {
     /// What it is for, and what the paper's `M_tree = 9` means next to it.
     pub note: String,
 }
+
+/// Most games a page's study plays: the page keeps every game's result for its table,
+/// replays and exports (a few MB at this size); the CLI takes up to `GAMES`.
+pub const PAGE_STUDY_GAMES: u32 = 100_000;
 
 /// The bigger search's iterations: enough for a tree several levels deep (with the
 /// paper's matrix playouts, in well under a second).
@@ -761,6 +767,7 @@ pub fn describe() -> Description {
                 "Maneuvers before a draw (the paper's 70).",
             ),
         ],
+        study_games_max: PAGE_STUDY_GAMES,
         presets: Presets {
             aircraft: AircraftParams::PAPER,
             slow_roll: AircraftParams::PAPER_SLOW_ROLL,

@@ -94,7 +94,10 @@ pub fn search_config_timed(field: &str, text: &str) -> Result<SearchConfig> {
         Error::parse(
             field,
             text,
-            "a search tactic (smcts, smcts-g or smcts-m, with options such as smcts:policy=rm)",
+            format!(
+                "a search tactic ({}, with options such as smcts:policy=rm)",
+                Tactic::search_names().join(", ")
+            ),
         )
     };
     let Ok(Tactic::Smcts(preset)) = name.parse::<Tactic>() else {

@@ -7,7 +7,7 @@ use clap::{Arg, ArgAction, ArgMatches, Args, Command};
 
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState};
 use smcts_dogfight::search::Clock;
-use smcts_dogfight::search::options::{OPTIONS, OptionKind, OptionSpec};
+use smcts_dogfight::search::options::{OPTIONS, OptionKind, OptionSpec, default_of};
 use smcts_dogfight::{Error, Tactic};
 
 use crate::error::CliResult;
@@ -82,6 +82,14 @@ pub struct SearchOpts {
     given: Vec<(&'static str, String)>,
 }
 
+/// A tactic flag's help: `what`, then the core's tactic names.
+pub fn tactic_help(what: &str) -> String {
+    format!(
+        "{what}: {} (with options: smcts-m:policy=rm,iterations=500)",
+        Tactic::names().join(", ")
+    )
+}
+
 /// A row's flag for clap.
 fn flag(o: &'static OptionSpec) -> Arg {
     let mut help = o.help.to_string();
@@ -90,6 +98,11 @@ fn flag(o: &'static OptionSpec) -> Arg {
         help = format!("{} ({}): {help}", o.label, choices.join(", "));
     } else {
         help = format!("{}: {help}", o.label);
+    }
+    if let Some(d) = default_of(o)
+        && o.kind != OptionKind::Boolean
+    {
+        help = format!("{help} [preset: {}]", d.text());
     }
     let arg = Arg::new(o.flag).long(o.flag).help(help);
     match o.kind {

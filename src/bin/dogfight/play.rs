@@ -11,14 +11,14 @@ use smcts_dogfight::runner::{self, InitialConditions, Outcome, PlayOptions, stre
 use smcts_dogfight::{Dogfight, DogfightState, Error, Player, Rng};
 
 use crate::error::{CliError, CliResult};
-use crate::options::{SearchOpts, clock, parse_init, parse_seed};
+use crate::options::{SearchOpts, clock, parse_init, parse_seed, tactic_help};
 
 /// Arguments of `dogfight play`.
 #[derive(Args, Debug)]
 pub struct PlayArgs {
-    /// Tactic of aircraft 1 (blue): hold, random, greedy, mg, mg2, mg3, smcts, smcts-g,
-    /// smcts-m (with options: smcts-m:policy=rm,iterations=500).
-    #[arg(long, default_value = "mg")]
+    /// Tactic of aircraft 1 (blue), one of the core's tactic names (with options:
+    /// smcts-m:policy=rm,iterations=500).
+    #[arg(long, default_value = "mg", help = tactic_help("Tactic of aircraft 1 (blue)"))]
     pub p1: String,
     /// Tactic of aircraft 2 (red).
     #[arg(long, default_value = "mg")]
