@@ -265,3 +265,43 @@ fn mg_reasoning_is_the_matrix_mg_solves_and_the_strategy_it_samples() {
             .is_none()
     );
 }
+
+#[test]
+fn tactics_and_game_specs_share_one_grammar_for_repeats_and_bare_keys() {
+    use smcts_dogfight::games::spec::GameSpec;
+    let repeat = "given more than once";
+    // A key given twice is refused, in any spelling: case, `_` for `-`, an alias.
+    for text in [
+        "smcts-m:iterations=5,iterations=6",
+        "smcts-m:Iterations=5,ITERATIONS=6",
+        "smcts-m:time-ms=5,time_ms=6",
+        "smcts-m:policy=rm,explore=0.1,exploration=0.2",
+    ] {
+        let e = text.parse::<Tactic>().unwrap_err().to_string();
+        assert!(e.contains(repeat), "{text}: {e}");
+    }
+    let e = "oshi-zumo:coins=3,COINS=4"
+        .parse::<GameSpec>()
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains(repeat) && e.contains("game.COINS"), "{e}");
+    // A bare key is the key set to true: a flag reads it, a number refuses `true`.
+    let bare: Tactic = "smcts-m:reuse".parse().unwrap();
+    assert_eq!(bare, "smcts-m:reuse=true".parse().unwrap());
+    let e = "smcts-m:iterations"
+        .parse::<Tactic>()
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("\"true\""), "{e}");
+    let e = "oshi-zumo:coins"
+        .parse::<GameSpec>()
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("game.coins") && e.contains("\"true\""), "{e}");
+    // Empty parts are skipped in both.
+    assert_eq!(
+        "smcts-m:,iterations=5,".parse::<Tactic>().unwrap(),
+        "smcts-m:iterations=5".parse().unwrap()
+    );
+    assert!("oshi-zumo:,coins=3,".parse::<GameSpec>().is_ok());
+}

@@ -22,6 +22,7 @@ import init, {
   solveGame,
   gameSearch,
   checkSeed,
+  checkStudy,
   exploitability,
   GameMatch,
   poolLimits,
@@ -66,7 +67,17 @@ export function typed(results: GameResult[]): number {
   }
   // @ts-expect-error: an outcome of a finished game is one of three words
   const o: GameResult["outcome"] = "ongoing";
-  return lo + kind.length + Number(it) + c + visits + studyCsv(results).length + o.length;
+  // What a page reads instead of its own copies: policy words, case labels, the
+  // study limit, a tactic's short options, the core's check of a study.
+  const words: string = d.policies[0].label + d.policies[0].short + d.policies[0].score + d.cases[0].label;
+  const random: boolean = d.policies[0].random;
+  const pairs: [string, string][] = p.shortPairs;
+  const games: number = checkStudy({ case: "II", games: 10 }) + d.studyGamesMax;
+  // @ts-expect-error: a study needs games
+  checkStudy({ case: "I" });
+  // @ts-expect-error: not a tactic option
+  e.decide(1, { kind: "smcts-m", iterationz: 5 });
+  return lo + kind.length + Number(it) + c + visits + studyCsv(results).length + o.length + words.length + Number(random) + pairs.length + games;
 }
 
 export async function demo(): Promise<number> {
