@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-/// What the tree view and the search's progress cost the search and the page (issue 14):
+/// What the tree view and the search's progress cost the search and the page:
 /// one long timed search of the playground (headless chromium, as the e2e tests use it)
 /// with the insight panel and its tree view shown, then hidden, alternating, several
 /// times. For each run it prints the search's iterations/s (the decision's report) and

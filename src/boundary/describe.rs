@@ -22,8 +22,8 @@ use crate::study::{Case, GAMES};
 use crate::tactics::{OPTION_KEYS, Tactic};
 
 /// [`describe`]'s result as JSON, what the wasm `describe()` returns: generated from
-/// it, and held to it by `tests/describe.rs` (`DOGFIGHT_BLESS=1 cargo test --test
-/// describe` writes it anew).
+/// it, and held to it by `tests/it/describe.rs` (`DOGFIGHT_BLESS=1 cargo test --test
+/// it describe::` writes it anew).
 pub const DESCRIPTION_JSON: &str = include_str!("description.json");
 
 pub use crate::explain::SNAPSHOT_STRIDE;

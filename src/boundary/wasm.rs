@@ -722,7 +722,7 @@ pub fn check_seed(
 #[wasm_bindgen(unchecked_return_type = "Description")]
 pub fn describe() -> Result<JsValue, JsValue> {
     // The description is constant: kept as the JSON that `describe::describe()` makes
-    // (tests/describe.rs holds the file to it), it costs the module 15 kB of text
+    // (tests/it/describe.rs holds the file to it), it costs the module 15 kB of text
     // instead of 50 kB of serialisers.
     let d = js_sys::JSON::parse(super::describe::DESCRIPTION_JSON)?;
     // The one limit that depends on the platform: the JSON is written natively.

@@ -14,10 +14,10 @@
 //!
 //! | path | runs when | pinned by |
 //! |---|---|---|
-//! | tabulated pair (`step_both`, via [`Dogfight::step`]) | both banks on the tabulated lattice (always from a wings-level start with the paper's aircraft) | `tests/fast_path.rs` `fast_path_agrees_with_reference_*`; the native/wasm fixture (`tests/determinism.rs`, `tests/wasm_node.rs`) |
-//! | shared tracks ([`Dogfight::successors`], the matrix players and playouts) | both lattices hit and at most 64 substeps a maneuver: 6 tracks placed once, paired 9 ways | `tests/fast_path.rs` `successors_are_the_nine_transitions` |
-//! | one moving ([`Dogfight::step_one_moving`], greedy look-ahead) | the mover's bank on its lattice; the other held still | `tests/fast_path.rs` `one_moving_fast_path_agrees_with_reference` |
-//! | reference integrator ([`Dogfight::step_reference`], Algorithm 2 substep by substep) | any bank off the lattice (a start banked at an odd angle), and as the oracle of the others | `tests/fast_path.rs` `off_lattice_banks_fall_back_to_the_reference`; `tests/dynamics.rs` (turn rate, radius, roll clamp); `tests/finite.rs` (every accepted parameter) |
+//! | tabulated pair (`step_both`, via [`Dogfight::step`]) | both banks on the tabulated lattice (always from a wings-level start with the paper's aircraft) | `tests/it/fast_path.rs` `fast_path_agrees_with_reference_*`; the native/wasm fixture (`tests/it/determinism.rs`, `tests/it/wasm_node.rs`) |
+//! | shared tracks ([`Dogfight::successors`], the matrix players and playouts) | both lattices hit and at most 64 substeps a maneuver: 6 tracks placed once, paired 9 ways | `tests/it/fast_path.rs` `successors_are_the_nine_transitions` |
+//! | one moving ([`Dogfight::step_one_moving`], greedy look-ahead) | the mover's bank on its lattice; the other held still | `tests/it/fast_path.rs` `one_moving_fast_path_agrees_with_reference` |
+//! | reference integrator ([`Dogfight::step_reference`], Algorithm 2 substep by substep) | any bank off the lattice (a start banked at an odd angle), and as the oracle of the others | `tests/it/fast_path.rs` `off_lattice_banks_fall_back_to_the_reference`; `tests/it/dynamics.rs` (turn rate, radius, roll clamp); `tests/it/finite.rs` (every accepted parameter) |
 //!
 //! [`Dogfight::step_recording`] is the first or the last of these with every substep
 //! kept (`recorded_substeps_end_where_the_step_ends`).

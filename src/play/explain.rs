@@ -519,7 +519,7 @@ mod tests {
     }
 
     /// The frames and outcome of a game of the determinism fixture
-    /// (tests/common/fixture.rs: tactics, seed, check, K_game).
+    /// (tests/it/common/fixture.rs: tactics, seed, check, K_game).
     fn fixture_game(
         p1: &str,
         p2: &str,

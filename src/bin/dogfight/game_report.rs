@@ -58,7 +58,7 @@ struct Reference {
 }
 
 /// A benchmark game of the literature: the spec prefix its runs carry, its name and the
-/// published figures on it (as issue 15 quotes them from Lisý et al. 2013 and
+/// published figures on it (as quoted from Lisý et al. 2013 and
 /// Bošanský et al. 2016).
 struct Benchmark {
     spec_prefix: &'static str,

@@ -1,12 +1,18 @@
-//! What the CLI's test files share: running the `dogfight` binary.
-#![allow(dead_code)] // each test crate uses its own part of it
+//! What several test modules share: the seeded engagements compared between native and
+//! wasm (`fixture`), and running the `dogfight` binary (native only: there is no binary
+//! to run under wasm).
 
+pub mod fixture;
+
+#[cfg(not(target_arch = "wasm32"))]
 use std::process::Command;
 
+#[cfg(not(target_arch = "wasm32"))]
 use serde_json::Value;
 
 /// `dogfight ARGS`: the exit code, stdout and stderr (invalid UTF-8 replaced, so that a
 /// test can show what was printed whatever it was).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_dogfight"))
         .args(args)
@@ -20,6 +26,7 @@ pub fn run(args: &[&str]) -> (i32, String, String) {
 }
 
 /// `dogfight ARGS` that must succeed and print JSON: the JSON.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn json(args: &[&str]) -> Value {
     let (code, out, err) = run(args);
     assert_eq!(code, 0, "{args:?}: {err}");

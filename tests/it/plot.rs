@@ -1072,7 +1072,7 @@ fn png_needs_a_font_svg_does_not() {
         let out = std::process::Command::new(std::env::current_exe().unwrap())
             .args([
                 "--exact",
-                "png_needs_a_font_svg_does_not",
+                "plot::png_needs_a_font_svg_does_not",
                 "--test-threads=1",
             ])
             .env(CHILD_ENV, expected)

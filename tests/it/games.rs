@@ -426,7 +426,7 @@ fn goofspiel_cards_are_named_by_the_hand() {
 fn a_highly_degenerate_stage_game_is_solved_exactly() {
     // A 26 x 40 stage game of Oshi-Zumo(50, 3, 1) (successor values, many equal to 1)
     // on which pivots of round-off size (1e-12) once left a bracket of 0.69.
-    let text = include_str!("fixtures/lp-degenerate-26x40.txt");
+    let text = include_str!("../fixtures/lp-degenerate-26x40.txt");
     let (dims, rest) = text.split_once(" [").unwrap();
     let d: Vec<usize> = dims.split(' ').map(|x| x.parse().unwrap()).collect();
     let a: Vec<f64> = rest

@@ -24,7 +24,7 @@ fn rps() -> Vec<Vec<f64>> {
 }
 
 /// Biased RPS: its Nash equilibrium (1/4, 1/2, 1/4) for both is derived in
-/// tests/solver.rs and checked here by the exact solver.
+/// tests/it/solver.rs and checked here by the exact solver.
 fn biased_rps() -> Vec<Vec<f64>> {
     vec![
         vec![0.0, -1.0, 2.0],
@@ -1063,7 +1063,7 @@ fn the_memory_ceiling_is_a_node_cap_from_the_bytes_a_node_costs() {
     assert!(!s.ceiling_reached());
 }
 
-/// The biased rock-paper-scissors: row payoffs in [-0.5, 0.5] (a range of 1, so
+/// The biased rock-paper-scissors benchmark: row payoffs in [-0.5, 0.5] (a range of 1, so
 /// the normalised [0, 1] scale of the index and of the tie window is the payoff scale),
 /// Nash (1/16, 10/16, 5/16).
 fn biased_rps_100() -> Vec<Vec<f64>> {
@@ -1092,7 +1092,7 @@ fn ucb1_with_stochastic_ties_beats_deterministic_ucb1_on_biased_rps() {
         "FIGURE: biased RPS, UCB1 c = 0.2, 1e5 iterations: NashConv {exact:.4} without ties, {tied:.4} with 0.01 ties"
     );
     // Deterministic UCB1 stays near the centre of the simplex, a third of each (the
-    // issue's 0.166); with ties it comes within the published curve (0.05 at 1e5).
+    // 0.166 of uniform play); with ties it comes within the published curve (0.05 at 1e5).
     assert!(exact > 0.15, "{exact}");
     assert!(tied <= 0.05, "{tied}");
     assert!(tied < exact / 3.0, "{tied} vs {exact}");

@@ -3,18 +3,14 @@
 #![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(target_arch = "wasm32")]
 
-mod common {
-    pub mod fixture;
-}
-
 use wasm_bindgen_test::*;
 
-const FIXTURE: &str = include_str!("fixtures/engagements.json");
+const FIXTURE: &str = include_str!("../fixtures/engagements.json");
 
 #[wasm_bindgen_test]
 fn wasm_engagements_match_the_native_fixture_bit_for_bit() {
     let saved: serde_json::Value = serde_json::from_str(FIXTURE).unwrap();
-    let now = common::fixture::fingerprint();
+    let now = crate::common::fixture::fingerprint();
     assert_eq!(
         saved["rng"], now["rng"],
         "PRNG draws differ between native and wasm"
@@ -696,7 +692,7 @@ mod api_playground {
     }
 }
 
-/// Issue 11: every accepted input fits in memory, every bad one is refused by name and
+/// Every accepted input fits in memory, every bad one is refused by name and
 /// leaves the instance usable.
 mod api_bounds {
     use super::conv::{err_text, js, rs};
@@ -971,7 +967,7 @@ mod api_bounds {
     }
 }
 
-/// Issue 12: one JS contract. Every key of every object the API returns is camelCase;
+/// One JS contract. Every key of every object the API returns is camelCase;
 /// an outcome has one encoding; errors carry the JS spelling of their field.
 mod api_contract {
     use super::conv::{js, rs};

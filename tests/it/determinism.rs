@@ -3,10 +3,6 @@
 #![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common {
-    pub mod fixture;
-}
-
 use smcts_dogfight::runner::{InitialConditions, PlayOptions, play, streams};
 use smcts_dogfight::{Dogfight, GameRecord, Rng, Tactic};
 
@@ -93,17 +89,17 @@ fn player_streams_are_independent() {
 
 #[test]
 fn native_fingerprint_matches_the_fixture() {
-    let now = common::fixture::fingerprint();
+    let now = crate::common::fixture::fingerprint();
     let text = serde_json::to_string_pretty(&now).unwrap() + "\n";
     if std::env::var_os("UPDATE_FIXTURES").is_some() {
         std::fs::write(FIXTURE, &text).unwrap();
     }
     let saved = std::fs::read_to_string(FIXTURE)
-        .expect("fixture missing: run UPDATE_FIXTURES=1 cargo test --test determinism");
+        .expect("fixture missing: run UPDATE_FIXTURES=1 cargo test --test it determinism::");
     let saved: serde_json::Value = serde_json::from_str(&saved).unwrap();
     assert_eq!(
         saved, now,
-        "native results changed; if intended, regenerate with UPDATE_FIXTURES=1 cargo test --test determinism"
+        "native results changed; if intended, regenerate with UPDATE_FIXTURES=1 cargo test --test it determinism::"
     );
     // The fixture is not trivial: games of several lengths and outcomes.
     let games = now["games"].as_array().unwrap();

@@ -3,12 +3,10 @@
 //! and `study` / `merge` / `results` check their inputs and outputs before long work.
 #![cfg(all(not(target_arch = "wasm32"), target_os = "linux"))]
 
-mod common;
-
 use std::io::Read;
 use std::process::{Command, Stdio};
 
-use common::run;
+use crate::common::run;
 
 const BIN: &str = env!("CARGO_BIN_EXE_dogfight");
 

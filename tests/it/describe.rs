@@ -263,7 +263,7 @@ fn the_description_file_the_wasm_returns_is_current() {
     }
     assert!(
         now == DESCRIPTION_JSON,
-        "src/boundary/description.json is stale: run DOGFIGHT_BLESS=1 cargo test --test describe"
+        "src/boundary/description.json is stale: run DOGFIGHT_BLESS=1 cargo test --test it describe::"
     );
 }
 

@@ -2,9 +2,7 @@
 //! tournament`: the search's strategies measured from the command line.
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common;
-
-use common::{json, run};
+use crate::common::{json, run};
 use serde_json::Value;
 
 fn nash_conv(v: &Value) -> f64 {

@@ -2,9 +2,7 @@
 #![allow(clippy::needless_range_loop)] // index loops read like the maths
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common;
-
-use common::{json, run};
+use crate::common::{json, run};
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver, fly_sequence};
 
 #[test]
@@ -659,7 +657,7 @@ fn game_solve_and_exploitability() {
 
 #[test]
 fn the_tie_window_flag_is_read_by_play_study_and_matrix_search_and_checked() {
-    // matrix-search: UCB1 with 0.01 ties on the biased RPS beats plain UCB1.
+    // matrix-search: UCB1 with 0.01 ties on the biased RPS benchmark beats plain UCB1.
     let brps = "[[0,-0.25,0.5],[0.25,0,-0.05],[-0.5,0.05,0]]";
     let ucb = |ties: &str| {
         json(&[
