@@ -5,11 +5,13 @@
 # needs only when it is missing (chromium and firefox-esr from Debian, playwright-core,
 # puppeteer-core and axe-core at pinned versions), rebuilds the wasm web package when
 # its sources are newer, builds the native CLI (the studies are compared with it), then
-# runs tests/e2e/ in each browser under one time bound each.
+# runs tests/e2e/ in both browsers at the same time, each under one time bound.
 #
 #   bash scripts/e2e.sh                      # every e2e test, in Chromium and in Firefox ESR
 #   bash scripts/e2e.sh tests/e2e/serve.test.mjs   # some files only
 #   E2E_BROWSERS=firefox bash scripts/e2e.sh ...   # one browser only
+#   E2E_PARALLEL=0 bash scripts/e2e.sh             # the browsers one after the other
+#   E2E_JOBS=2 bash scripts/e2e.sh                 # two files at a time in each browser
 #
 # Exit code: non-zero when anything fails (124 when the time bound ran out).
 set -euo pipefail
@@ -70,9 +72,40 @@ cargo build --release --bin dogfight
 
 mkdir -p tests/artifacts
 if [ "$#" -eq 0 ]; then set -- tests/e2e/; fi
-# The same files in each browser (E2E_BROWSERS="chromium" for one), each under the bound.
-for browser in ${E2E_BROWSERS:-chromium firefox}; do
-  step "end-to-end tests in $browser (bound: ${TIME_BOUND} s): $*"
+# The same files in each browser (E2E_BROWSERS="chromium" for one), each browser under
+# the bound. The browsers run at the same time (E2E_PARALLEL=0: one after the other):
+# much of an e2e test is waiting (animations, time budgets, real-time play, watchdogs),
+# so two suites on 2 cores take much less than the two one after the other. Within a
+# browser the files run one at a time (E2E_JOBS files at a time, default 1), each with
+# its own server on a free port and its own browser. Each line of a browser's output is
+# prefixed with its name.
+BROWSERS=${E2E_BROWSERS:-chromium firefox}
+JOBS=${E2E_JOBS:-1}
+run_browser() {
+  local browser=$1
+  shift
+  step "end-to-end tests in $browser (bound: ${TIME_BOUND} s, $JOBS file(s) at a time): $*"
   # --kill-after: a test process that ignores SIGTERM (or a stuck browser) still ends.
-  E2E_BROWSER=$browser timeout --kill-after=20 "$TIME_BOUND" node --test --test-concurrency=1 "$@"
+  E2E_BROWSER=$browser timeout --kill-after=20 "$TIME_BOUND" node --test --test-concurrency="$JOBS" "$@"
+}
+if [ "${E2E_PARALLEL:-1}" = 0 ] || [ "$(echo "$BROWSERS" | wc -w)" -eq 1 ]; then
+  for browser in $BROWSERS; do run_browser "$browser" "$@"; done
+  exit 0
+fi
+pids=()
+for browser in $BROWSERS; do
+  # Line-buffered and prefixed; the exit code of the node run is kept in a file
+  # (a pipeline's status would be sed's).
+  ( set +e; run_browser "$browser" "$@" 2>&1; echo $? > "tests/artifacts/e2e-$browser.rc" ) \
+    | sed -u "s/^/[$browser] /" &
+  pids+=($!)
 done
+for pid in "${pids[@]}"; do wait "$pid"; done
+status=0
+for browser in $BROWSERS; do
+  rc=$(cat "tests/artifacts/e2e-$browser.rc" 2>/dev/null || echo 1)
+  rm -f "tests/artifacts/e2e-$browser.rc"
+  echo "==> end-to-end tests in $browser: $([ "$rc" = 0 ] && echo passed || echo "FAILED (exit $rc)")"
+  [ "$rc" = 0 ] || status=$rc
+done
+exit "$status"

@@ -775,3 +775,26 @@ test('renderMatrixLab: core presets, editable cells re-solve, one search per pol
   lab.destroy();
   assert.equal(box.children.length, 0);
 });
+
+test('the lab and the panel: every chart has a text alternative from the start, also while its search runs', async () => {
+  const doc = fakeDocument();
+  const labelled = (box) => [...box.walk()].filter((e) => e.tagName?.toLowerCase?.() === 'canvas' || e.getAttribute?.('role') === 'img')
+    .filter((e) => e.getAttribute('role') === 'img')
+    .map((e) => [e.getAttribute('data-testid'), e.getAttribute('data-policy'), e.getAttribute('aria-label')]);
+  // Searches that never end: what a reader meets while they run.
+  const never = () => new Promise(() => {});
+  const box = doc.createElement('div');
+  const lab = renderMatrixLab(box, { presets: PRESETS, solve: () => ({ value: 0, row: [1, 0, 0], col: [1, 0, 0] }), runPath: never });
+  await new Promise((r) => setTimeout(r, 0));
+  const charts = labelled(box);
+  assert.equal(charts.length, 3);
+  for (const [id, policy, label] of charts) assert.ok(label && label.length > 10, `${id} ${policy}: aria-label ${JSON.stringify(label)}`);
+  lab.destroy();
+  const panelBox = doc.createElement('div');
+  const panel = renderMatrixView(panelBox, { presets: PRESETS, onRun: never });
+  await new Promise((r) => setTimeout(r, 0));
+  const panelCharts = labelled(panelBox);
+  assert.equal(panelCharts.length, 2);
+  for (const [id, , label] of panelCharts) assert.ok(label && label.length > 10, `${id}: aria-label ${JSON.stringify(label)}`);
+  panel.destroy();
+});

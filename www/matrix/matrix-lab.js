@@ -132,10 +132,18 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
     table.replaceChildren(el('caption', {}, 'Payoff to the row player (the column player gets minus it); edit any cell'), thead, body);
   }
 
+  /** @param {{ label: string }} policy */
+  function searchingLabel(policy) {
+    return `${policy.label}: the row player's mixed strategy on the simplex, searching`;
+  }
+
   function buildSimplexes() {
     cards = LAB_POLICIES.map((policy) => {
       const fig = el('figure', { class: 'ml-simplex' });
-      const canvas = /** @type {HTMLCanvasElement} */ (el('canvas', { 'data-testid': 'simplex', 'data-policy': policy.value, role: 'img' }));
+      // A reader meets the chart before its search ends: it says so until the result replaces it.
+      const canvas = /** @type {HTMLCanvasElement} */ (el('canvas', {
+        'data-testid': 'simplex', 'data-policy': policy.value, role: 'img', 'aria-label': searchingLabel(policy),
+      }));
       const caption = el('figcaption', {}, policy.label);
       fig.append(canvas, caption);
       return { policy, canvas, caption, path: [] };
@@ -171,6 +179,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
     await Promise.all(cards.map(async (card) => {
       card.path = [];
       card.canvas.removeAttribute('data-end');
+      card.canvas.setAttribute('aria-label', searchingLabel(card.policy));
       draw(card);
       try {
         const r = await runPath({ matrix, policy: card.policy.value, iterations: LAB_ITERATIONS });
@@ -186,6 +195,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
       } catch (e) {
         if (mine !== generation || /** @type {any} */ (e)?.cancelled) return;
         card.caption.textContent = `${card.policy.label}: ${e instanceof Error ? e.message : String(e)}`;
+        card.canvas.setAttribute('aria-label', card.caption.textContent);
       }
     }));
     if (mine === generation) root.setAttribute('data-state', 'done');
