@@ -289,6 +289,8 @@ export class Session {
         const timeout = maxGap(probe.timeoutTicks);
         const raf = maxGap(probe.rafTicks);
         return {
+          t0,
+          t1,
           maxTimeoutGapMs: timeout.gap,
           timeoutTicks: timeout.ticks,
           maxRafGapMs: raf.gap,

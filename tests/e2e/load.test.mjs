@@ -110,9 +110,13 @@ async function playToEnd(s, which) {
 test('1. loading: the markup and "Loading the engine" show while the wasm is held back; Play enables when it is up', { timeout: 120_000 }, async () => {
   for (const [name, viewport] of [['desk', DESK], ['phone', PHONE]]) {
     const s = await env.open(null, { viewport });
+    // The wasm is held until the markup has been seen (not for a fixed time: on a loaded
+    // machine the first paint can take longer than any fixed hold).
     let answered = false;
+    let release = () => {};
+    const held = new Promise((r) => { release = r; });
     await s.page.route(WASM, async (route) => {
-      await sleep(3000);
+      await Promise.race([held, sleep(30_000)]);
       answered = true;
       await route.continue();
     });
@@ -128,13 +132,14 @@ test('1. loading: the markup and "Loading the engine" show while the wasm is hel
         return shown && performance.now();
       },
       undefined,
-      { timeout: 2500, what: 'the markup, the arena and "Loading the engine" visible', polling: 20 },
+      { timeout: 15_000, what: 'the markup, the arena and "Loading the engine" visible', polling: 20 },
     );
-    figure(`load_markup_visible_ms (${name}, wasm held 3 s)`, shownMs, 'ms');
+    figure(`load_markup_visible_ms (${name}, wasm held until then)`, shownMs, 'ms');
     assert.equal(answered, false, 'the markup showed before the wasm was answered');
     assert.equal(await s.byTestId('play').isDisabled(), true, 'Play is disabled while the engine loads');
     assert.equal(await s.byTestId('copy-embed').isDisabled(), true, 'so are the other controls');
     await s.screenshot(`loading-${name}`);
+    release();
     await s.ready();
     assert.equal(answered, true);
     assert.equal(await s.byTestId('play').isDisabled(), false, 'Play is enabled once the engine is up');
@@ -153,8 +158,10 @@ test('1. loading: the markup and "Loading the engine" show while the wasm is hel
   // The widget too: its markup (with Play off) before the engine.
   const s = await env.open(null, { viewport: DESK });
   let answered = false;
+  let release = () => {};
+  const held = new Promise((r) => { release = r; });
   await s.page.route(WASM, async (route) => {
-    await sleep(3000);
+    await Promise.race([held, sleep(30_000)]);
     answered = true;
     await route.continue();
   });
@@ -167,10 +174,11 @@ test('1. loading: the markup and "Loading the engine" show while the wasm is hel
       return !!play && play.disabled && /Loading the engine/.test(st?.textContent ?? '') && st.checkVisibility();
     },
     undefined,
-    { timeout: 2500, what: 'the first widget shows its markup and "Loading the engine"', polling: 20 },
+    { timeout: 15_000, what: 'the first widget shows its markup and "Loading the engine"', polling: 20 },
   );
   assert.equal(answered, false, 'the widget showed before the wasm was answered');
   await s.screenshot('loading-widget-desk');
+  release();
   await allWidgetsReady(s);
   assert.equal(await s.page.locator('smcts-dogfight >> nth=0 >> [data-testid="play"]').isDisabled(), false);
   s.assertClean();

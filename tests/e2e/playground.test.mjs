@@ -195,6 +195,10 @@ test('3. a decision runs in a worker while the main thread stays responsive', { 
   const LONG = 50;
   const longest = (p) => Math.max(0, ...p.longTasks.map((lt) => lt.duration));
   const stall = (p) => Math.max(p.maxTimeoutGapMs, p.maxRafGapMs, longest(p));
+  // A clean stretch: no long task, no gap over LONG, and the heartbeat (every 10 ms or
+  // so) ticking at least 50 times a second: a starved main thread ticks less.
+  const clean = (p) => p.longTasks.length === 0 && Math.max(p.maxTimeoutGapMs, p.maxRafGapMs) <= LONG
+    && p.timeoutTicks > (50 * (p.t1 - p.t0)) / 1000;
   let run;
   let probe;
   let passed = false;
@@ -225,8 +229,8 @@ test('3. a decision runs in a worker while the main thread stays responsive', { 
     assert.ok(run.iterations > 0, `report.iterations = ${run.iterations}`);
     assert.ok(run.workers >= 1, `decision.workers = ${run.workers}`);
     assert.equal(probe.longTaskUnsupported, false);
-    assert.ok(probe.timeoutTicks > 50, `only ${probe.timeoutTicks} heartbeats in ${took} ms`);
-    if (probe.longTasks.length === 0 && gap <= LONG) {
+    assert.ok(probe.timeoutTicks > 0, `no heartbeat in ${took} ms`);
+    if (clean(probe)) {
       passed = true;
       break;
     }
@@ -245,8 +249,11 @@ test('3. a decision runs in a worker while the main thread stays responsive', { 
     );
     const idleProbe = await s.stopProbe(idle.t0, idle.t1);
     figure(`decide_time_ms_1000_idle_max_main_stall_ms (attempt ${attempt})`, stall(idleProbe), 'ms');
-    seen.push({ attempt, decision: { gap, longTasks: probe.longTasks }, idleStall: stall(idleProbe) });
-    if (stall(idleProbe) > LONG && stall(probe) < stall(idleProbe) + LONG) passed = true;
+    seen.push({
+      attempt, decision: { gap, longTasks: probe.longTasks, ticks: probe.timeoutTicks },
+      idle: { stall: stall(idleProbe), ticks: idleProbe.timeoutTicks },
+    });
+    if (!clean(idleProbe) && stall(probe) < stall(idleProbe) + LONG && probe.timeoutTicks >= 0.8 * idleProbe.timeoutTicks) passed = true;
   }
   assert.ok(
     passed,
