@@ -25,7 +25,7 @@ export const MAX_TOP_FILES = 12;
  * Modules not yet split along their seams, each held to its length today: they may
  * shrink, never grow, and one that fits MAX_LINES must leave this list.
  */
-export const NOT_YET_SPLIT = Object.freeze({ 'dogfight/session.js': 715, 'dogfight/setup/controls.js': 715, 'dogfight/setup/setup.js': 953 });
+export const NOT_YET_SPLIT = Object.freeze({});
 const LAYERS = { dogfight: 3, matrix: 3, goofspiel: 3, engine: 2, canvas: 2, shared: 1, pkg: 0, styles: 0 };
 
 /** A file's layer and group (its first folder, or 'top'), or null for an unknown folder. */

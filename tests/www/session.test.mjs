@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { Session, outcomeText } from '../../www/dogfight/session.js';
 import { statusText, shownOutcome } from '../../www/dogfight/views/status-view.js';
 import { mixSeed } from '../../www/engine/pool.js';
-import { toEngagementConfig } from '../../www/dogfight/setup/setup.js';
+import { toEngagementConfig } from '../../www/dogfight/setup/configs.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM, settle } from './fakes.mjs';
 
 const wasm = nodeWasm();
@@ -231,7 +231,7 @@ test('a reset and destroy give the session\'s searches back to the workers, and 
   assert.equal(s.request(1).owner, s.groups.game, 'decisions are the game group\'s');
   s.newEngagement();
   assert.deepEqual(pool.reclaimed, [mine], 'a reset reclaims');
-  await s.stepIteration(1, 0);
+  await s.trees.stepIteration(1, 0);
   assert.equal(pool.calls.at(-1).req.owner, s.groups.step, 'steps are the step group\'s');
   s.destroy();
   assert.deepEqual(pool.reclaimed, [mine, mine], 'destroy reclaims');
@@ -251,17 +251,17 @@ test('a search\'s progress is heard as searchprogress with its side; the decisio
   await s.step();
   assert.deepEqual(heard.map((p) => [p.player, p.iterations, p.tree === tree]), [[1, 5, true], [2, 5, true]]);
   assert.deepEqual(s.lastDecision[0].moves, [], 'decided at the start');
-  const detail = await s.nodeDetail(1, [[0, 2]]);
+  const detail = await s.trees.nodeDetail(1, [[0, 2]]);
   assert.deepEqual(detail, { path: [[0, 2]] });
   assert.deepEqual(nodeAsks.map((r) => [r.player, r.moves.length, r.config === s.lastDecision[0].config]), [[1, 0, true]]);
 });
 
 test('the step mode: one traced iteration of the side\'s search at the current position, in the step group, from its first worker\'s seed', opts, async () => {
   const { s, pool } = open('p1=smcts-m%3Aiterations%3D2000&p2=hold&seed=3');
-  assert.deepEqual(s.stepState(1), { searches: true, why: null });
-  assert.equal(s.stepState(2).searches, false, 'hold does not search');
-  const a = await s.stepIteration(1, 0);
-  const b = await s.stepIteration(1, 1);
+  assert.deepEqual(s.trees.stepState(1), { searches: true, why: null });
+  assert.equal(s.trees.stepState(2).searches, false, 'hold does not search');
+  const a = await s.trees.stepIteration(1, 0);
+  const b = await s.trees.stepIteration(1, 1);
   assert.deepEqual([a.trace.iteration, b.trace.iteration], [1, 2]);
   assert.equal(b.tree.rootVisits - a.tree.rootVisits, 1);
   const asks = pool.calls.filter((c) => c.type === 'step');
@@ -269,14 +269,14 @@ test('the step mode: one traced iteration of the side\'s search at the current p
   assert.equal(asks[0].req.seed, mixSeed(s.request(1).seed, 0), 'the seed of the first worker of the next decision');
   assert.equal(asks[0].req.tactic, 'smcts-m:iterations=2000');
   // A search stepped from scratch again gives the same first iteration: the core's own.
-  const again = await s.stepIteration(1, 0);
+  const again = await s.trees.stepIteration(1, 0);
   assert.deepEqual(again.trace, a.trace);
   // The playout's line is flown from the current position as the ghost track.
   const ghosts = [];
   s.on('ghosts', (g) => ghosts.push(g.ghosts.length));
-  s.showPlayout(a.trace.line);
+  s.trees.showPlayout(a.trace.line);
   assert.deepEqual(ghosts, [1]);
-  s.stepEnd(1);
+  s.trees.stepEnd(1);
   assert.equal(pool.calls.at(-1).type, 'step-end');
   // A new engagement cancels the step group.
   s.reset();

@@ -9,7 +9,9 @@ import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
-import { cloneSetup, createSetupModel, toEngagementConfig, toStudyConfig, HASH_KEYS } from '../../www/dogfight/setup/setup.js';
+import { createSetupModel } from '../../www/dogfight/setup/setup.js';
+import { cloneSetup, toEngagementConfig, toStudyConfig } from '../../www/dogfight/setup/configs.js';
+import { HASH_KEYS } from '../../www/dogfight/setup/fields.js';
 import { nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 const wasm = nodeWasm();
@@ -739,6 +741,8 @@ function coreWithKnob() {
         ...p,
         name: v === KNOB.default ? p.name : `${p.name}${p.name.includes(':') ? ',' : ':'}test-knob=${v}`,
         options: { ...p.options, testKnob: v },
+        // A core that knows the knob writes it when it is not its default.
+        shortPairs: v === KNOB.default ? p.shortPairs : [...p.shortPairs, ['test-knob', String(v)]],
       };
     },
     randomSeed: () => wasm.randomSeed(),

@@ -8,7 +8,8 @@ import assert from 'node:assert/strict';
 import { StudyRunner, HISTORY } from '../../www/dogfight/study-runner.js';
 import { readFileSync } from 'node:fs';
 
-import { cloneSetup, createSetupModel, toStudyConfig } from '../../www/dogfight/setup/setup.js';
+import { createSetupModel } from '../../www/dogfight/setup/setup.js';
+import { cloneSetup, toStudyConfig } from '../../www/dogfight/setup/configs.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 // The engine's description is the JSON the wasm's describe() returns; these tests need

@@ -28,18 +28,19 @@
  */
 
 import { Cancelled, mixSeed } from '../engine/pool.js';
-import { createSetupModel, toEngagementConfig, toStudyConfig, cloneSetup } from './setup/setup.js';
+import { createSetupModel } from './setup/setup.js';
+import { toEngagementConfig, cloneSetup } from './setup/configs.js';
 import { Emitter } from '../shared/emitter.js';
 import { browserClock, tracked } from '../shared/clock.js';
 import { PlayLoop } from './play-loop.js';
 import { HumanPlayer } from './human.js';
 import { StudyRunner } from './study-runner.js';
 import { outcomeText } from './outcome.js';
+import { Trees } from './trees.js';
+import { coreRefusal } from './setup/verdict.js';
 
 export { outcomeText };
 
-/** Numbers per frame of a trajectory (`snapshotStride()`): t, then both aircraft. */
-const STRIDE = 9;
 let instances = 0;
 
 /** The setup model of each core, built once from its description (one per page). */
@@ -88,7 +89,7 @@ export class Session extends Emitter {
   engagement = null;
   /** @type {import('../pkg/smcts_dogfight.js').EngagementConfig | null} */
   config = null;
-  /** The flown trajectory (STRIDE numbers a frame), or the replayed game's. @type {Float64Array<ArrayBufferLike>} */
+  /** The flown trajectory (`stride` numbers a frame), or the replayed game's. @type {Float64Array<ArrayBufferLike>} */
   frames = new Float64Array(0);
   /** @type {Array<[Maneuver, Maneuver]>} */
   moves = [];
@@ -105,8 +106,6 @@ export class Session extends Emitter {
   #current = null;
   /** A seek is being shown (not the animation). */
   #seeking = false;
-  /** Whether a tactic searches, by tactic string (stepState). @type {Map<string, boolean>} */
-  #searches = new Map();
 
   /**
    * @param {object} o
@@ -121,12 +120,16 @@ export class Session extends Emitter {
     this.wasm = wasm;
     /** The setup, its hash and its form as the core describes them. */
     this.model = setupModelOf(wasm);
+    /** Numbers per frame of a trajectory: the core's `snapshotStride`. */
+    this.stride = this.model.description.snapshotStride;
     this.setup = cloneSetup(this.model.defaultSetup);
     this.pool = pool;
     const uid = `pg${++instances}`;
     this.groups = { game: `${uid}:game`, study: `${uid}:study`, replay: `${uid}:replay`, step: `${uid}:step` };
     this.clock = tracked(clock);
     this.human = new HumanPlayer({ clock: this.clock });
+    /** What the tree views ask: a decided tree's nodes and lines, the step mode's search. */
+    this.trees = new Trees(this);
     this.study = new StudyRunner({ pool, group: this.groups.study, clock: this.clock, wasm: () => this.wasm, setup: () => this.setup });
     this.loop = new PlayLoop({
       clock: this.clock,
@@ -150,38 +153,13 @@ export class Session extends Emitter {
   // ------------------------------------------------------------ setup
 
   /**
-   * The core's verdict on a whole setup, as everything that will use it asks: the
-   * tactics, the engagement and a study of it. Its refusal (`path` the field in JS
-   * spelling, `p1.time-ms` for a tactic's option; `message` naming it), or null.
-   * @param {import('./setup/setup.js').Setup} setup
-   * @returns {{ path: string, message: string } | null}
-   */
-  #coreRefusal(setup) {
-    try {
-      for (const p of /** @type {const} */ (['p1', 'p2'])) {
-        try {
-          this.wasm.checkTactic(setup[p]);
-        } catch (e) {
-          const inner = String(e?.path ?? '');
-          return { path: inner && inner !== 'tactic' ? `${p}.${inner}` : p, message: `${p}: ${e?.message ?? e}` };
-        }
-      }
-      new this.wasm.Engagement(toEngagementConfig(setup)).free();
-      this.wasm.runGames(toStudyConfig(setup, 1), 0, 0); // validates, plays nothing
-      return null;
-    } catch (e) {
-      return { path: String(e?.path ?? ''), message: String(e?.message ?? e) };
-    }
-  }
-
-  /**
    * The core's verdict on a setup, placed on the form: the field (hash key) its path
    * names and, for a tactic, the option; `key` is "setup" when no field holds it.
    * @param {import('./setup/setup.js').Setup} setup
    * @returns {{ key: string, option: string | null, value: string, message: string } | null}
    */
   verdict(setup) {
-    const why = this.#coreRefusal(setup);
+    const why = coreRefusal(this.wasm, setup);
     if (why === null) return null;
     const at = this.model.fieldOfPath(why.path);
     return { key: at?.key ?? 'setup', option: at?.option ?? null, value: '', message: why.message };
@@ -193,7 +171,7 @@ export class Session extends Emitter {
    * @param {string | null | undefined} text
    */
   applySetupString(text) {
-    const { setup, errors } = this.model.decodeHash(text ?? '', { check: (s) => this.#coreRefusal(s) });
+    const { setup, errors } = this.model.decodeHash(text ?? '', { check: (s) => coreRefusal(this.wasm, s) });
     this.hashErrors = errors;
     this.setup = setup;
     this.emit('setuperrors', { errors: this.hashErrors, title: null });
@@ -306,7 +284,7 @@ export class Session extends Emitter {
 
   /** The time of the last frame: the engagement's time, or the replay's end. */
   #end() {
-    return this.frames.length >= STRIDE ? this.frames[this.frames.length - STRIDE] : 0;
+    return this.frames.length >= this.stride ? this.frames[this.frames.length - this.stride] : 0;
   }
 
   #outcome() {
@@ -377,99 +355,6 @@ export class Session extends Emitter {
     const req = this.request(player);
     return this.pool.decide(req, { group: this.groups.game, onProgress })
       .then((d) => ({ ...d, tactic: this.setup[`p${player}`], config: req.config, moves: req.moves }));
-  }
-
-  /**
-   * The detail of node `path` (joint actions from the root) of the tree shown for
-   * `player`'s last decision, merged from the workers that still hold that search;
-   * null when the decision had no tree.
-   * @param {1 | 2} player
-   * @param {Array<[number, number]>} path
-   * @returns {Promise<unknown>}
-   */
-  nodeDetail(player, path) {
-    const d = this.lastDecision[player - 1];
-    if (!d?.tree) return Promise.resolve(null);
-    return this.pool.nodeDetail({ owner: this.groups.game, config: d.config, moves: d.moves, player, path, workers: d.workers, tactic: d.tactic }, { group: this.groups.game });
-  }
-
-  /**
-   * Flies `line` (joint actions) from the position of `player`'s last decision as the
-   * arena's ghost track.
-   * @param {1 | 2} player
-   * @param {Array<[number, number]>} line
-   */
-  showLine(player, line) {
-    const d = this.lastDecision[player - 1];
-    if (!d?.moves || !line.length) return;
-    const e = new this.wasm.Engagement(/** @type {any} */ (d.config));
-    try {
-      for (const [a1, a2] of d.moves) e.step(a1, a2);
-      this.emit('ghosts', { ghosts: [e.preview(line)], labels: [e.spellLine(line).steps] });
-    } finally {
-      e.free();
-    }
-  }
-
-  // ------------------------------------------------------------ one iteration at a time
-
-  /**
-   * Whether `player`'s tactic searches (the step mode has a search to step) and, if
-   * it cannot be stepped now, why (`why` null when it can): nobody flies it by hand, no
-   * study game is replayed and the engagement is not over.
-   * @param {1 | 2} player
-   * @returns {{ searches: boolean, why: string | null }}
-   */
-  stepState(player) {
-    const tactic = this.setup[`p${player}`];
-    let searches = this.#searches.get(tactic);
-    if (searches === undefined) {
-      try {
-        searches = this.wasm.parseTactic(tactic).search === true;
-      } catch {
-        searches = false;
-      }
-      // Read at every change (every animation frame while playing): asked once a tactic.
-      if (this.#searches.size > 16) this.#searches.clear();
-      this.#searches.set(tactic, searches);
-    }
-    if (!searches || this.human.side === player) return { searches: false, why: 'This side does not search.' };
-    if (this.replayed) return { searches, why: 'A study game is replayed: reset to step a search.' };
-    if (!this.engagement || this.engagement.outcome() !== 'ongoing') return { searches, why: 'The engagement is over: there is nothing left to search.' };
-    return { searches, why: null };
-  }
-
-  /**
-   * One more iteration of the search `player` would run at the current position (its
-   * tactic, the seed of the first worker of its next decision), traced phase by phase
-   * by the core (`Search.iterateTraced` in a worker); `done` is how many iterations of
-   * it were seen so far (0: a fresh search). Resolves with `{ trace, tree, report }`.
-   * @param {1 | 2} player
-   * @param {number} done
-   */
-  stepIteration(player, done) {
-    const r = this.request(player);
-    const req = { owner: this.groups.step, config: r.config, moves: r.moves, player, tactic: r.tactic, seed: mixSeed(r.seed, 0), done };
-    return this.pool.step(req, { group: this.groups.step });
-  }
-
-  /**
-   * Frees `player`'s stepped search in its worker.
-   * @param {1 | 2} player
-   */
-  stepEnd(player) {
-    this.pool.stepEnd(player, this.groups.step);
-  }
-
-  /**
-   * Flies `line` (a traced iteration's joint actions from the current position) as the
-   * arena's ghost track.
-   * @param {Array<[number, number]>} line
-   */
-  showPlayout(line) {
-    if (!this.engagement || this.replayed) return;
-    const e = this.engagement;
-    this.emit('ghosts', line.length ? { ghosts: [e.preview(line)], labels: [e.spellLine(line).steps] } : { ghosts: [] });
   }
 
   /**
@@ -669,7 +554,7 @@ export class Session extends Emitter {
       this.pool.cancel(this.groups.step);
       this.#current = null;
       this.human.cancel();
-      const end = r.frames[r.frames.length - STRIDE];
+      const end = r.frames[r.frames.length - this.stride];
       this.replayed = { index, outcome: r.outcome, maneuvers: r.maneuvers.length, text: /** @type {string} */ (outcomeText(r.outcome, r.winTime ?? end, config.kGame ?? this.setup.kGame)), config };
       this.frames = r.frames;
       this.emit('frames', { frames: r.frames });
@@ -691,13 +576,13 @@ export class Session extends Emitter {
     }
   }
 
-  /** Stops everything this session runs and frees what it holds. */
   /** Frees this session's searches in the workers (decisions' trees, step searches);
    * a worker that grew large is then replaced, which gives its memory back. */
   #reclaim() {
     this.pool.reclaim([this.groups.game, this.groups.step]).catch(() => {});
   }
 
+  /** Stops everything this session runs and frees what it holds. */
   destroy() {
     if (this.destroyed) return;
     this.destroyed = true;

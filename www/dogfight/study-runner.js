@@ -7,7 +7,7 @@
  */
 
 import { Cancelled } from '../engine/pool.js';
-import { toStudyConfig } from './setup/setup.js';
+import { toStudyConfig } from './setup/configs.js';
 import { Emitter } from '../shared/emitter.js';
 
 /** Studies kept side by side in the chart. */

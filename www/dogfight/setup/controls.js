@@ -31,101 +31,16 @@
  * `new-seed`, `draw-from-seed`, `start-mode`.
  */
 
-import { cloneSetup } from './setup.js';
+import { cloneSetup } from './configs.js';
+import { CONTROLS_CSS_CLASSES, caseHelp, h, whenHolds } from './form-kit.js';
+import { startFields } from './start-fields.js';
 
-/** The CSS classes the form uses, by role (all prefixed `sc-`). */
-export const CONTROLS_CSS_CLASSES = Object.freeze({
-  root: 'sc-form',
-  cases: 'sc-cases',
-  caseButton: 'sc-case',
-  fieldset: 'sc-fieldset',
-  aircraft: 'sc-aircraft',
-  aircraft1: 'sc-aircraft-1',
-  aircraft2: 'sc-aircraft-2',
-  rules: 'sc-rules',
-  start: 'sc-start',
-  field: 'sc-field',
-  checkboxField: 'sc-field-checkbox',
-  label: 'sc-label',
-  control: 'sc-control',
-  unit: 'sc-unit',
-  error: 'sc-error',
-  help: 'sc-help',
-  visuallyHidden: 'sc-visually-hidden',
-  advanced: 'sc-advanced',
-  advancedToggle: 'sc-advanced-toggle',
-  basic: 'sc-basic',
-  typedStart: 'sc-typed-start',
-  search: 'sc-search',
-  group: 'sc-group',
-  button: 'sc-button',
-  startMode: 'sc-start-mode',
-  readonly: 'sc-readonly',
-  note: 'sc-note',
-});
+export { CONTROLS_CSS_CLASSES } from './form-kit.js';
+
 const C = CONTROLS_CSS_CLASSES;
 
 /** Distinct ids per form, so that two forms on a page keep their labels apart. */
 let formCount = 0;
-
-/**
- * A new element with a class, attributes and text (never markup).
- * @template {keyof HTMLElementTagNameMap} K
- * @param {K} tag
- * @param {{ cls?: string, text?: string, attrs?: Record<string, unknown> }} [o]
- * @param {...(Node | string)} children
- * @returns {HTMLElementTagNameMap[K]}
- */
-function h(tag, { cls, text, attrs } = {}, ...children) {
-  const el = document.createElement(tag);
-  if (cls) el.className = cls;
-  if (text !== undefined) el.textContent = text;
-  for (const [k, v] of Object.entries(attrs ?? {})) {
-    if (v !== undefined && v !== null && v !== false) el.setAttribute(k, v === true ? '' : String(v));
-  }
-  el.append(...children);
-  return el;
-}
-
-function whenHolds(when, enums) {
-  return !when || Object.entries(when).every(([k, allowed]) => allowed.includes(enums[k]));
-}
-
-/** A position or angle for the read-only start display. */
-function short(x, digits = 2) {
-  return Number.isFinite(x) ? x.toFixed(digits).replace(/\.?0+$/, '') || '0' : String(x);
-}
-
-/** An angle (rad) in degrees for a description, as people read it. */
-const degrees = (rad) => String(Number((rad * (180 / Math.PI)).toPrecision(6)));
-
-/**
- * What a paper case is, for its button's tooltip: its tactics, both aircraft's roll
- * rates and what the paper found, all from the description.
- * @param {import('./setup.js').SetupModel} model
- * @param {string} name
- */
-function caseHelp(model, name) {
-  const c = model.description.cases.find((x) => x.name === name);
-  if (!c) return `Case ${name}`;
-  const m = caseMatchup(model, c);
-  return `Case ${name}: ${m.tactics}; ${m.roll}. The paper: ${c.finding}.`;
-}
-
-/**
- * A paper case's tactics and roll rates in words, from the description.
- * @param {import('./setup.js').SetupModel} model
- * @param {import('../../pkg/smcts_dogfight.js').CaseInfo} c
- * @returns {{ tactics: string, roll: string }}
- */
-export function caseMatchup(model, c) {
-  const label = (/** @type {string} */ t) => model.form.tactics.find((x) => x.name === t)?.label ?? t;
-  const [a1, a2] = c.aircraft;
-  return {
-    tactics: `${label(c.tactics[0])} (blue) vs ${label(c.tactics[1])} (red)`,
-    roll: `roll rates ${degrees(a1.rollRate)} and ${degrees(a2.rollRate)} deg/s`,
-  };
-}
 
 /**
  * Builds the setup form inside `container` (which it appends to) and returns
@@ -521,121 +436,10 @@ export function renderControls(container, setup, { model, check, onChange, drawn
   root.append(rules);
 
   // ---- seed and starts
-  const start = h('fieldset', { cls: `${C.fieldset} ${C.start}` }, h('legend', { text: 'Start' }));
-  const seedField = setupField('seed', start);
-  const newSeed = h('button', { cls: C.button, text: 'New seed', attrs: { type: 'button', 'data-testid': 'new-seed' } });
-  seedField.input.closest(`.${C.control}`)?.append(newSeed);
-  const mode = h('p', { cls: C.startMode, attrs: { 'data-testid': 'start-mode', 'aria-live': 'polite' } });
-  const readouts = {};
-  const custom = h('div', { cls: C.readonly });
-  for (const p of [1, 2]) {
-    const id = `${idp}-start${p}`;
-    const out = h('output', { attrs: { id, 'data-testid': `start${p}` } });
-    custom.append(h('div', { cls: C.field }, h('label', { cls: C.label, text: p === 1 ? 'Blue start' : 'Red start', attrs: { for: id } }), out));
-    readouts[p] = out;
-  }
-  const drawBtn = h('button', { cls: C.button, text: 'Draw from seed', attrs: { type: 'button', 'data-testid': 'draw-from-seed' } });
-  custom.append(drawBtn);
-  start.append(mode, custom);
-
-  // Typed starts (the keyboard's way to do what a drag does): x, y and heading per
-  // aircraft, with the description's labels, units and help; the bank is kept.
-  const parts = (model.description.start ?? []).filter((q) => q.key !== 'bank');
-  const typed = h('div', { cls: C.typedStart });
-  for (const p of /** @type {const} */ ([1, 2])) {
-    const fs = h('fieldset', { cls: `${C.fieldset} ${p === 1 ? C.aircraft1 : C.aircraft2}` },
-      h('legend', { text: p === 1 ? 'Blue start' : 'Red start' }));
-    for (const q of parts) {
-      const key = `s${p}.${q.key}`;
-      const input = numberInput(`start${p}-${q.key}`);
-      const unit = q.angle ? 'deg' : q.unit;
-      const r = row(key, q.label, input, { unit, help: q.help });
-      fs.append(r.el);
-      const t = { key, player: p, part: q.key, input, err: r.err };
-      typedStarts.push(t);
-      on(input, 'change', () => startTyped(t));
-    }
-    typed.append(fs);
-  }
-  start.append(typed);
-  root.append(start);
-
-  /** Both starts (rad): the setup's, else the drawn ones; null when there are none yet. */
-  function startsNow() {
-    const drawn = drawnStarts?.() ?? null;
-    const pick = (p) => current[`start${p}`] ?? drawn?.[p - 1] ?? null;
-    const both = [pick(1), pick(2)];
-    return both[0] && both[1] ? both.map((a) => ({ x: a.x, y: a.y, heading: a.heading, bank: a.bank })) : null;
-  }
-
-  /**
-   * A typed part of a start: both starts become custom (the other one where it is),
-   * read by the model and then put to the core, as any other field.
-   * @param {{ key: string, player: 1 | 2, part: string, input: HTMLInputElement, err: HTMLElement }} t
-   */
-  function startTyped(t) {
-    for (const x of typedStarts.filter((y) => y.player === t.player)) clearError(x.key, x.input, x.err);
-    if (t.input.validity?.badInput || t.input.value.trim() === '') {
-      showError(t.key, t.input, t.err, `${t.key} is not allowed: must be a number`, t.input.value);
-      return;
-    }
-    const now = startsNow();
-    if (!now) return;
-    // Both starts become custom, the other one exactly where it is (as a drag does);
-    // the typed one is read by the model from its text, as a link's would be.
-    const base = cloneSetup(current);
-    base.start1 = now[0];
-    base.start2 = now[1];
-    const own = model.fieldText(base, `s${t.player}`).split(',');
-    own[{ x: 0, y: 1, heading: 2 }[t.part]] = t.input.value.trim();
-    const r = model.setField(base, `s${t.player}`, own.join(','));
-    if (r.error) {
-      showError(t.key, t.input, t.err, r.error.message, t.input.value);
-      return;
-    }
-    commit(r.setup, t.key, t.input.value);
-  }
-
-  on(newSeed, 'click', () => {
-    let seed = model.randomSeed();
-    // A fresh seed should look fresh: one more draw on the (rare) same value.
-    if (seed === current.seed) seed = model.randomSeed();
-    const r = model.setField(current, 'seed', String(seed));
-    clearError('seed', seedField.input, seedField.err);
-    if (!r.error) commit(r.setup, 'seed', String(seed));
+  const starts = startFields({
+    model, idp, on, current: () => current, drawnStarts, setupField, numberInput, row, showError, clearError, commit, pending, typedStarts,
   });
-  on(drawBtn, 'click', () => {
-    const r = model.setField(current, 's1', '');
-    if (!r.error) commit(r.setup, 's1', '');
-  });
-
-  function refreshStart() {
-    refreshTypedStarts();
-    const s1 = current.start1;
-    const s2 = current.start2;
-    const isCustom = Boolean(s1 && s2);
-    mode.textContent = isCustom
-      ? 'Custom starts (drag the aircraft on the canvas, or type below, to move them).'
-      : 'Starts drawn from the seed (drag an aircraft on the canvas, or type a start below, to set custom starts).';
-    custom.hidden = !isCustom;
-    drawBtn.disabled = !isCustom;
-    for (const [p, s] of /** @type {const} */ ([[1, s1], [2, s2]])) {
-      readouts[p].textContent = s
-        ? `x ${short(s.x)} m, y ${short(s.y)} m, heading ${short(s.heading * (180 / Math.PI), 1)}°, bank ${short(s.bank * (180 / Math.PI), 1)}°`
-        : '';
-    }
-  }
-
-  /** The typed starts show the setup's starts, else the drawn ones (1 mm, 0.01 deg). */
-  function refreshTypedStarts() {
-    const now = startsNow();
-    for (const t of typedStarts) {
-      if (pending.has(t.key)) continue;
-      const a = now?.[t.player - 1];
-      const v = a ? (t.part === 'heading' ? a.heading * (180 / Math.PI) : a[t.part]) : NaN;
-      t.input.value = Number.isFinite(v) ? String(Number(v.toFixed(t.part === 'heading' ? 2 : 3))) : '';
-    }
-  }
+  root.append(starts.el);
 
   function refreshCases() {
     const c = model.matchCase(current);
@@ -667,7 +471,7 @@ export function renderControls(container, setup, { model, check, onChange, drawn
       clearTacticErrors(p);
       refreshPlayer(p);
     }
-    refreshStart();
+    starts.refresh();
     refreshCases();
   }
 
@@ -699,7 +503,7 @@ export function renderControls(container, setup, { model, check, onChange, drawn
     },
     /** Shows the drawn starts again (a new engagement drew them). */
     refreshStarts() {
-      refreshTypedStarts();
+      starts.refreshTyped();
     },
     /** Removes the form and its listeners. */
     destroy() {

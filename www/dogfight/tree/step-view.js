@@ -143,7 +143,7 @@ export function createStepPanel(doc, session, player, { say } = {}) {
   shown.append(tabs, phaseName, explain, body);
   element.append(heading, intro, buttons, status, why, tree.element, shown);
 
-  const mode = new StepMode({ player, source: session, clock: session.clock, reduced: reducedMotion });
+  const mode = new StepMode({ player, source: session.trees, clock: session.clock, reduced: reducedMotion });
 
   const names = () => namesOf(mode.report);
   const gamma = () => {
@@ -185,7 +185,7 @@ export function createStepPanel(doc, session, player, { say } = {}) {
       body.replaceChildren(p);
     } else if (phase === 'playout') {
       tree.mark({ path, strong: added });
-      session.showPlayout(trace.line);
+      session.trees.showPlayout(trace.line);
       element.dataset.ghost = String(trace.line.length);
       const g = gamma();
       const rows = playoutRows(trace, n, g).map((r) => [r.k, r.blue, r.red, r.weight, r.flown]);
@@ -250,13 +250,13 @@ export function createStepPanel(doc, session, player, { say } = {}) {
   stepButton.addEventListener('click', () => mode.click());
   resetButton.addEventListener('click', () => {
     mode.reset();
-    session.showPlayout([]);
+    session.trees.showPlayout([]);
   });
   for (const [phase, b] of tabOf) b.addEventListener('click', () => mode.show(phase));
 
   /** Shows or hides the panel and enables its button as the session allows. */
   const refresh = () => {
-    const state = session.stepState(player);
+    const state = session.trees.stepState(player);
     element.hidden = !state.searches;
     stepButton.disabled = state.why !== null;
     why.hidden = state.why === null || !state.searches;

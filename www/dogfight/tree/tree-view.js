@@ -444,8 +444,8 @@ export function bindTreeViews(root, session) {
     view.onSelect((cell, snapshot) => {
       if (cell.node === null) return;
       const line = pathTo(snapshot, cell.node);
-      session.showLine(player, line);
-      session.nodeDetail(player, line).then((d) => {
+      session.trees.showLine(player, line);
+      session.trees.nodeDetail(player, line).then((d) => {
         if (view.snapshot !== snapshot) return; // a later decision's tree is shown
         if (d) detail.show(shownOf(/** @type {import('../../pkg/smcts_dogfight.js').NodeDetail} */ (d), line));
       }, (err) => detail.showError(String(err?.message ?? err)));

@@ -13,7 +13,7 @@ import { canvasToPNG } from '../../canvas/canvas.js';
 import { downloadBlob } from '../../shared/download.js';
 import { DASH, formatInteger } from '../../shared/format.js';
 import { byId, listener } from '../../shared/dom.js';
-import { caseMatchup } from '../setup/controls.js';
+import { caseMatchup } from '../setup/form-kit.js';
 /** Rows of the games table at a time: a study of 100,000 games as rows would be
  * 700,000 DOM nodes. */
 export const PAGE_ROWS = 100;
