@@ -10,10 +10,14 @@ import {
   PHASES, PHASE_MS, StepMode, backupRows, expansionText, namesOf, nodeName, pathOf, phaseAnnouncement,
   playoutRows, playoutSummary, scoreMeaning, selectionLines,
 } from '../../www/dogfight/tree/iteration-step.js';
+import { readFileSync } from 'node:fs';
+
 import { Cancelled } from '../../www/engine/pool.js';
 import { FakeClock, NEEDS_WASM, nodeWasm, settle } from './fakes.mjs';
 
 const NAMES = [['left', 'hold', 'right'], ['left', 'hold', 'right']];
+// The core's words for each policy, as its describe() gives them.
+const POLICIES = JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')).policies;
 
 /** A trace of the core's shape: a two-level path whose last step expanded a node. */
 function fakeTrace(iteration = 1) {
@@ -193,7 +197,7 @@ test('a failed iteration is reported and drops the queued clicks; a cancelled on
 });
 
 test('selection: each level\'s node, visits and both choices with the scores and the rule', () => {
-  const lines = selectionLines(fakeTrace(), { names: NAMES, policy: 'ucb1' });
+  const lines = selectionLines(fakeTrace(), { names: NAMES, policy: 'ucb1', policies: POLICIES });
   assert.equal(lines.length, 2);
   assert.equal(lines[0].node, 'the root');
   assert.equal(lines[0].visits, '9');
@@ -203,8 +207,9 @@ test('selection: each level\'s node, visits and both choices with the scores and
   assert.equal(lines[1].node, 'R/L');
   assert.equal(lines[1].untried, true);
   assert.deepEqual(lines[1].choices, ['Blue hold', 'Red hold']);
-  assert.equal(scoreMeaning('rm').random, true);
-  assert.match(selectionLines(fakeTrace(), { names: NAMES, policy: 'exp3' })[0].choices[0], /drawn at random with these probabilities; probability: /);
+  assert.equal(scoreMeaning('rm', POLICIES).random, true);
+  assert.equal(scoreMeaning('rm').rule, 'the policy\u2019s choice', 'no words of its own');
+  assert.match(selectionLines(fakeTrace(), { names: NAMES, policy: 'exp3', policies: POLICIES })[0].choices[0], /drawn at random with these probabilities; probability: /);
 });
 
 test('expansion: the new node, the budget, or a terminal path', () => {
@@ -277,7 +282,7 @@ test('on the core\'s own traced iterations: four clicks, four iterations, the ro
   assert.deepEqual(visits.slice(1).map((v, k) => v - visits[k]), [1, 1, 1], `root visits ${visits}`);
   // The helpers read the core's fields: every level and node has its words.
   const t = mode.trace;
-  const lines = selectionLines(t, { names: namesOf(mode.report), policy: mode.report.policy });
+  const lines = selectionLines(t, { names: namesOf(mode.report), policy: mode.report.policy, policies: POLICIES });
   assert.equal(lines.length, t.selection.length);
   const rows = backupRows(t, namesOf(mode.report));
   assert.ok(rows.length >= 1 && rows.at(-1).node === 'the root', JSON.stringify(rows));

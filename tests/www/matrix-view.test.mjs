@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 import {
   LOG_FLOOR,
   MATRIX_ITERATIONS,
-  MATRIX_POLICIES,
+  policyChoices,
   presetTable,
   actionColor,
   checkMatrix,
@@ -39,6 +39,9 @@ import {
 import { readTheme } from '../../www/canvas/canvas.js';
 
 const near = (a, b, eps = 1e-9) => Math.abs(a - b) <= eps;
+
+// The core's policy words, as its describe() gives them (description.json is that JSON).
+const POLICIES = JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')).policies;
 
 // A few games in the shape of the core's matrixPresets() (the real list is checked
 // against the views in the wasm test at the end).
@@ -170,9 +173,10 @@ test('formatting helpers', () => {
   assert.equal(formatPayoff(-0), '0');
   assert.equal(formatPayoff(NaN), '\u2013');
 
-  assert.equal(policyLabel('rm'), 'RM+');
-  assert.equal(policyLabel('ucb1-tuned'), 'UCB1-Tuned');
-  assert.equal(policyLabel('other'), 'other');
+  assert.equal(policyLabel('rm', POLICIES), 'RM+');
+  assert.equal(policyLabel('ucb1-tuned', POLICIES), 'UCB1-Tuned');
+  assert.equal(policyLabel('other', POLICIES), 'other');
+  assert.equal(policyLabel('rm'), 'rm', 'no words of its own');
 });
 
 test('formatResult and the text alternatives use the last (largest budget) point', () => {
@@ -180,7 +184,7 @@ test('formatResult and the text alternatives use the last (largest budget) point
     { iterations: 1000, exploitability: 0.2, row: [0.5, 0.5], col: [0.9, 0.1], value: 0.2, nashRow: [0.4, 0.6], nashCol: [0.4, 0.6] },
     { iterations: 10, exploitability: 0.9, row: [1, 0], col: [1, 0], value: 0.2, nashRow: [0.4, 0.6], nashCol: [0.4, 0.6] },
   ];
-  const s = formatResult(points, { rows: ['H', 'T'], cols: ['h', 't'], policy: 'exp3' });
+  const s = formatResult(points, { rows: ['H', 'T'], cols: ['h', 't'], policy: 'exp3', policies: POLICIES });
   assert.match(s, /^EXP3-VR, 1k iterations: /);
   assert.match(s, /row player H 50\.0% · T 50\.0% \(Nash H 40\.0% · T 60\.0%\)/);
   assert.match(s, /column player h 90\.0% · t 10\.0% \(Nash h 40\.0% · t 60\.0%\)/);
@@ -230,7 +234,9 @@ test('presetTable: the core\'s list by key, refused when missing; the policies a
   assert.equal(KNOWN.rps, PRESETS[0]);
   assert.throws(() => presetTable(undefined), /matrixPresets/);
   assert.throws(() => presetTable([]), /matrixPresets/);
-  assert.deepEqual(MATRIX_POLICIES.map((p) => p.value), ['rm', 'exp3', 'ucb1', 'thompson', 'ucb1-tuned']);
+  // The core's policies, regret matching (the default) first.
+  assert.deepEqual(policyChoices(POLICIES).map((p) => p.value), ['rm', 'ucb1', 'thompson', 'ucb1-tuned', 'exp3']);
+  assert.throws(() => policyChoices(undefined), /describe\(\)\.policies/);
   assert.deepEqual([...MATRIX_ITERATIONS], [1000, 10000, 100000]);
 });
 
@@ -462,7 +468,7 @@ function mount(opts) {
   const doc = fakeDocument();
   const container = doc.createElement('div');
   const runs = [];
-  const view = renderMatrixView(container, { presets: PRESETS, onRun: (r) => { runs.push(r); }, ...opts });
+  const view = renderMatrixView(container, { presets: PRESETS, policies: POLICIES, onRun: (r) => { runs.push(r); }, ...opts });
   return { container, view, runs };
 }
 
@@ -475,7 +481,7 @@ test('renderMatrixView: controls, payoff table and charts are built', () => {
   assert.equal(policy.value, 'rm', 'rm is the default policy');
   assert.equal(iters.value, '100000', '1e5 is the default budget');
   assert.deepEqual(game.children.map((o) => o.getAttribute('value')), Object.keys(KNOWN));
-  assert.deepEqual(policy.children.map((o) => o.getAttribute('value')), ['rm', 'exp3', 'ucb1', 'thompson', 'ucb1-tuned']);
+  assert.deepEqual(policy.children.map((o) => o.getAttribute('value')), policyChoices(POLICIES).map((p) => p.value));
   assert.deepEqual(iters.children.map((o) => o.getAttribute('value')), ['1000', '10000', '100000']);
   assert.equal(container.find('matrix-run').tagName, 'BUTTON');
   assert.equal(container.find('matrix-chart').tagName, 'CANVAS');
@@ -583,7 +589,7 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   const doc = fakeDocument();
   const box = doc.createElement('div');
   let rejectRun;
-  const v2 = renderMatrixView(box, { presets: PRESETS, onRun: () => new Promise((_, rej) => { rejectRun = rej; }) });
+  const v2 = renderMatrixView(box, { presets: PRESETS, policies: POLICIES, onRun: () => new Promise((_, rej) => { rejectRun = rej; }) });
   box.find('matrix-run').fire('click');
   rejectRun(new Error('worker died'));
   await new Promise((r) => setTimeout(r, 0));
@@ -591,7 +597,7 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   assert.match(box.find('matrix-result').textContent, /worker died/);
 
   const v3box = doc.createElement('div');
-  const v3 = renderMatrixView(v3box, { presets: PRESETS, onRun: () => { throw new Error('sync boom'); } });
+  const v3 = renderMatrixView(v3box, { presets: PRESETS, policies: POLICIES, onRun: () => { throw new Error('sync boom'); } });
   v3box.find('matrix-run').fire('click');
   assert.match(v3box.find('matrix-result').textContent, /sync boom/);
 
@@ -669,7 +675,7 @@ test('wasm: every preset is accepted and RM converges on rock-paper-scissors', {
   // Every core game is one the view shows.
   const doc = fakeDocument();
   const box = doc.createElement('div');
-  const view = renderMatrixView(box, { presets: core });
+  const view = renderMatrixView(box, { presets: core, policies: POLICIES });
   for (const p of core) view.showGame(p.key);
   assert.deepEqual(box.find('matrix-game').children.map((o) => o.getAttribute('value')), core.map((p) => p.key));
   view.destroy();
@@ -740,7 +746,7 @@ test('renderMatrixLab: core presets, editable cells re-solve, one search per pol
     const u = Array.from({ length: k }, () => 1 / k);
     return { path: [{ iterations: 1, row: u.map((_, i) => (i === 0 ? 1 : 0)), col: u, exploitability: 1 }, { iterations: req.iterations, row: u, col: u, exploitability: 0.01 }] };
   };
-  const lab = renderMatrixLab(box, { presets: PRESETS, solve, runPath });
+  const lab = renderMatrixLab(box, { presets: PRESETS, policies: POLICIES, solve, runPath });
   await new Promise((r) => setTimeout(r, 0));
   assert.deepEqual(box.find('matrix-preset').children.map((o) => o.getAttribute('value')), PRESETS.map((p) => p.key));
   const cells = [...box.walk()].filter((e) => e.getAttribute('data-testid') === 'payoff-cell');

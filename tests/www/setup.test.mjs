@@ -32,7 +32,7 @@ function coreCheck(setup) {
   try {
     for (const p of ['p1', 'p2']) wasm.checkTactic(setup[p]);
     new wasm.Engagement(toEngagementConfig(setup)).free();
-    wasm.runGames(toStudyConfig(setup, 1), 0, 0);
+    wasm.checkStudy(toStudyConfig(setup, 1));
     return null;
   } catch (e) {
     return String(e.message);

@@ -23,6 +23,10 @@ const OUTCOMES = ['win1', 'win2', 'draw'];
 
 /** A core that plays nothing: game i ends as OUTCOMES[i % 3]; it refuses seed 13. */
 const fakeCore = {
+  checkStudy(config) {
+    if (config.seed === 13) throw new Error('seed: 13 is refused (fake core)');
+    return config.games;
+  },
   runGames(config, from, to) {
     if (config.seed === 13) throw new Error('seed: 13 is refused (fake core)');
     return Array.from({ length: to - from }, (_, k) => ({ index: from + k, draw: (from + k) >> 1, swapped: (from + k) % 2 === 1, outcome: OUTCOMES[(from + k) % 3], winTime: 1, maneuvers: 2 }));
@@ -73,16 +77,12 @@ test('"the current setup" studies the setup itself, with the chosen seed', async
 test('a refused choice plays nothing: the core judges games and seed, and its message is shown', { skip: NEEDS_WASM }, async () => {
   const real = nodeWasm();
   const asked = [];
-  // The fake core, but its verdict on a config (runGames with no games to play) is the
-  // real core's.
+  // The fake core, but its verdict on a config (checkStudy) is the real core's.
   const core = {
     ...fakeCore,
-    runGames(config, from, to) {
-      if (from === 0 && to === 0) {
-        asked.push(config);
-        return real.runGames(config, 0, 0);
-      }
-      return fakeCore.runGames(config, from, to);
+    checkStudy(config) {
+      asked.push(config);
+      return real.checkStudy(config);
     },
   };
   const clock = new FakeClock();

@@ -1,7 +1,9 @@
 // @ts-check
 // The playground's markup, shared by the page (index.html) and the widget
 // (widget.js): one static template, no data in it (everything dynamic is set through
-// textContent and attributes by playground.js), so it is safe to parse.
+// textContent and attributes by playground.js and the views), so it is safe to parse.
+// What the core knows (the paper's cases, the page's study limit) is not written
+// here: the views fill it in from the core's description.
 
 /** The static markup of one playground (ids are unique within its root). */
 export const PLAYGROUND_HTML = `
@@ -107,16 +109,9 @@ export const PLAYGROUND_HTML = `
     <p class="hint">Many games from random starts (each start is played twice, the second time with the aircraft swapped), spread over the worker pool: the paper's Figures 2–3.</p>
     <div class="study-form">
       <label class="inline">Setup
-        <select id="study-case" data-testid="study-case">
-          <option value="current">the current setup</option>
-          <option value="I">Case I: MG vs MG</option>
-          <option value="II" selected>Case II: SMCTS-M vs MG</option>
-          <option value="III">Case III: SMCTS-M vs MG, red rolls slower</option>
-          <option value="IV">Case IV: SMCTS-M vs MG, blue rolls slower</option>
-          <option value="all">Cases I–IV side by side (the paper's Figures 2–3)</option>
-        </select>
+        <select id="study-case" data-testid="study-case"></select>
       </label>
-      <label class="inline">Games <input id="study-games" data-testid="study-games" type="number" min="1" max="100000" step="1" value="100" inputmode="numeric"></label>
+      <label class="inline">Games <input id="study-games" data-testid="study-games" type="number" min="1" step="1" value="100" inputmode="numeric"></label>
       <label class="inline">Seed <input id="study-seed" data-testid="study-seed" type="number" min="0" step="1" value="1" inputmode="numeric"></label>
       <button type="button" id="study-run" data-testid="study-run">Run study</button>
       <button type="button" id="study-cancel" data-testid="study-cancel" disabled>Cancel</button>

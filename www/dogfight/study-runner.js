@@ -166,7 +166,7 @@ export class StudyRunner extends Emitter {
     let config;
     try {
       config = this.#config(games, caseName);
-      this.#wasm().runGames(config, 0, 0); // the core's verdict on the whole config; plays nothing
+      this.#wasm().checkStudy(config); // the core's verdict on the whole config; plays nothing
     } catch (e) {
       this.emit('studyfailed', { message: e.message });
       return null;

@@ -10,15 +10,18 @@
  * and `textContent` only, no inline styles (the layout is matrix-lab.css).
  */
 
-import { formatPayoff, formatStrategy, formatExploitability, elementMaker } from './matrix-view.js';
+import { formatPayoff, formatStrategy, formatExploitability, elementMaker, policyLabel } from './matrix-view.js';
 import { readTheme } from '../canvas/canvas.js';
 import { drawSimplex, strategyGap } from './simplex.js';
 
-/** The policies compared, in the order of the simplexes. `color` names a theme colour. */
+/**
+ * The policies compared, in the order of the simplexes (their labels are the core's).
+ * `color` names a theme colour.
+ */
 export const LAB_POLICIES = Object.freeze([
-  Object.freeze({ value: 'ucb1', label: 'UCB1 (DUCT)', color: 'blue' }),
-  Object.freeze({ value: 'rm', label: 'RM+', color: 'accent' }),
-  Object.freeze({ value: 'exp3', label: 'EXP3-VR', color: 'red' }),
+  Object.freeze({ value: 'ucb1', color: 'blue' }),
+  Object.freeze({ value: 'rm', color: 'accent' }),
+  Object.freeze({ value: 'exp3', color: 'red' }),
 ]);
 
 /** Iterations of each search; enough for regret matching to settle on small games. */
@@ -71,12 +74,15 @@ export function parsePayoff(text) {
  * @param {HTMLElement} container
  * @param {{
  *   presets: { key: string, label: string, rows: string[], cols: string[], matrix: number[][], note: string }[],
+ *   policies: readonly import('./model.js').PolicyLabel[],
  *   solve: (matrix: number[][]) => { value: number, row: number[], col: number[] },
  *   runPath: (req: { matrix: number[][], policy: string, iterations: number }) => Promise<{ path: { iterations: number, row: number[], col: number[], exploitability: number }[] }>,
  *   preset?: string,
  * }} options
  */
-export function renderMatrixLab(container, { presets, solve, runPath, preset }) {
+export function renderMatrixLab(container, { presets, policies, solve, runPath, preset }) {
+  const compared = LAB_POLICIES.map((p) => ({ ...p, label: policyLabel(p.value, policies) }));
+  const names = compared.map((p) => p.label);
   const el = elementMaker(container.ownerDocument ?? globalThis.document);
   const uid = `ml${Math.random().toString(36).slice(2, 8)}`;
   const root = el('section', { class: 'ml-panel', 'data-testid': 'matrix-lab', 'aria-label': 'Matrix game lab' });
@@ -93,7 +99,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
   const hint = el('p', { class: 'ml-hint' },
     'Each triangle is the row player\u2019s mixed strategies: a corner plays one action, the centre mixes evenly (for two actions, the bottom segment, with the path coming down it in time). '
     + `The line is the policy\u2019s mean strategy from its first iteration (hollow dot) to ${LAB_ITERATIONS.toLocaleString('en-US')} (filled dot); the cross is the exact Nash point.`);
-  const heading = el('h2', { class: 'ml-title' }, 'Hands on: edit the payoffs, compare UCB1, regret matching and EXP3 on the simplex');
+  const heading = el('h2', { class: 'ml-title' }, `Hands on: edit the payoffs, compare ${names.slice(0, -1).join(', ')} and ${names.at(-1)} on the simplex`);
   root.append(heading, pickWrap, note, tableWrap, nashLine, simplexes, hint);
   container.appendChild(root);
 
@@ -102,7 +108,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
   /** @type {{ value: number, row: number[], col: number[] } | null} */
   let nash = null;
   let generation = 0;
-  /** @type {{ policy: typeof LAB_POLICIES[number], canvas: HTMLCanvasElement, caption: HTMLElement, path: number[][] }[]} */
+  /** @type {{ policy: typeof compared[number], canvas: HTMLCanvasElement, caption: HTMLElement, path: number[][] }[]} */
   let cards = [];
 
   function buildTable() {
@@ -133,7 +139,7 @@ export function renderMatrixLab(container, { presets, solve, runPath, preset }) 
   }
 
   function buildSimplexes() {
-    cards = LAB_POLICIES.map((policy) => {
+    cards = compared.map((policy) => {
       const fig = el('figure', { class: 'ml-simplex' });
       const canvas = /** @type {HTMLCanvasElement} */ (el('canvas', { 'data-testid': 'simplex', 'data-policy': policy.value, role: 'img' }));
       const caption = el('figcaption', {}, policy.label);

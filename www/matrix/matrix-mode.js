@@ -19,6 +19,7 @@ async function openLab() {
   box.replaceChildren();
   lab = renderMatrixLab(box, {
     presets: wasm.matrixPresets(),
+    policies: wasm.describe().policies,
     solve: (m) => wasm.solveMatrixGame(m),
     runPath: poolPaths(pool, 'matrix-tab').runPath,
   });

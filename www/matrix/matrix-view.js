@@ -24,8 +24,8 @@
 import { elementMaker } from '../shared/dom.js';
 import { DASH, formatPercent } from '../shared/format.js';
 import {
-  DEFAULT_PRESET, MATRIX_POLICIES, MATRIX_ITERATIONS, checkMatrix, convergenceSchedule, describeConvergence, describeStrategy,
-  formatIterations, formatPayoff, formatResult, normalizePoints, policyLabel, presetTable,
+  DEFAULT_POLICY, DEFAULT_PRESET, MATRIX_ITERATIONS, checkMatrix, convergenceSchedule, describeConvergence, describeStrategy,
+  formatIterations, formatPayoff, formatResult, normalizePoints, policyChoices, presetTable,
 } from './model.js';
 
 /** @typedef {import('./model.js').MatrixPreset} MatrixPreset */
@@ -80,14 +80,17 @@ function resolvePreset(preset, known) {
  * shown in the result line (`data-state="error"`).
  *
  * @param {HTMLElement} container
- * @param {{ presets?: MatrixPreset[], onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
+ * `presets` are the core's `matrixPresets()`, `policies` its `describe().policies`.
+ *
+ * @param {{ presets?: MatrixPreset[], policies?: import('./model.js').PolicyLabel[], onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
  * @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
  */
-export function renderMatrixView(container, { presets, onRun, preset = DEFAULT_PRESET, policy = 'rm', iterations = 100000 } = {}) {
+export function renderMatrixView(container, { presets, policies, onRun, preset = DEFAULT_PRESET, policy = DEFAULT_POLICY, iterations = 100000 } = {}) {
   if (!container || typeof container.appendChild !== 'function') {
     throw new TypeError('renderMatrixView: container must be an element');
   }
   const known = presetTable(/** @type {MatrixPreset[]} */ (presets));
+  const choices = policyChoices(/** @type {import('./model.js').PolicyLabel[]} */ (policies));
   const el = elementMaker(container.ownerDocument ?? globalThis.document);
   const uid = `mv${Math.random().toString(36).slice(2, 8)}`;
 
@@ -106,8 +109,8 @@ export function renderMatrixView(container, { presets, onRun, preset = DEFAULT_P
   for (const [k, p] of Object.entries(known)) gameSelect.append(el('option', { value: k }, p.label));
   let customOption = null;
   const policySelect = el('select', { 'data-testid': 'matrix-policy' });
-  for (const p of MATRIX_POLICIES) policySelect.append(el('option', { value: p.value }, p.label));
-  policySelect.value = MATRIX_POLICIES.some((p) => p.value === policy) ? policy : 'rm';
+  for (const p of choices) policySelect.append(el('option', { value: p.value }, p.label));
+  policySelect.value = choices.some((p) => p.value === policy) ? policy : choices[0].value;
   const iterSelect = el('select', { 'data-testid': 'matrix-iterations' });
   for (const n of MATRIX_ITERATIONS) iterSelect.append(el('option', { value: String(n) }, n.toLocaleString('en-US')));
   iterSelect.value = String(MATRIX_ITERATIONS.includes(iterations) ? iterations : 100000);
@@ -198,7 +201,7 @@ export function renderMatrixView(container, { presets, onRun, preset = DEFAULT_P
 
   function updateResult(state) {
     result.textContent = formatResult(points, {
-      rows: game.rows, cols: game.cols, policy: runPolicy, running: state === 'running',
+      rows: game.rows, cols: game.cols, policy: runPolicy, policies: choices, running: state === 'running',
     });
     result.setAttribute('data-state', state);
     const last = points[points.length - 1];

@@ -3,7 +3,7 @@
 // SMCTS engine on a one-shot matrix game at growing budgets, run in the shared worker
 // pool, drawn by matrix-view.js as a convergence curve.
 
-import { renderMatrixView, presetTable, DEFAULT_PRESET, MATRIX_POLICIES } from './matrix-view.js';
+import { renderMatrixView, presetTable, DEFAULT_POLICY, DEFAULT_PRESET } from './matrix-view.js';
 import { renderMatrixLab, poolPaths } from './matrix-lab.js';
 
 let runs = 0;
@@ -21,14 +21,16 @@ export class MatrixWidget {
     const presets = wasm.matrixPresets();
     const games = presetTable(presets);
     const preset = Object.hasOwn(games, game) ? game : DEFAULT_PRESET;
-    const known = MATRIX_POLICIES.some((p) => p.value === policy);
+    const { policies } = wasm.describe();
+    const known = policies.some((p) => p.value === policy);
     this.box = document.createElement('div');
     container.replaceChildren(this.box);
     /** @type {ReturnType<typeof renderMatrixView> | null} */
     this.view = renderMatrixView(this.box, {
       presets,
+      policies,
       preset,
-      policy: known ? policy : 'rm',
+      policy: known ? policy : DEFAULT_POLICY,
       onRun: (req) => this.run(req),
     });
     // Under the convergence curve, the hands-on lab on the same game.
@@ -36,11 +38,11 @@ export class MatrixWidget {
     const labBox = document.createElement('div');
     this.box.after(labBox);
     /** @type {ReturnType<typeof renderMatrixLab> | null} */
-    this.lab = renderMatrixLab(labBox, { presets, preset, solve: (m) => wasm.solveMatrixGame(m), runPath: this.paths.runPath });
+    this.lab = renderMatrixLab(labBox, { presets, policies, preset, solve: (m) => wasm.solveMatrixGame(m), runPath: this.paths.runPath });
     if (game && !Object.hasOwn(games, game)) {
       this.view?.showError(new Error(`game = "${game}" is not allowed: must be one of ${Object.keys(games).join(', ')}`));
     } else if (policy && !known) {
-      this.view?.showError(new Error(`policy = "${policy}" is not allowed: must be one of ${MATRIX_POLICIES.map((p) => p.value).join(', ')}`));
+      this.view?.showError(new Error(`policy = "${policy}" is not allowed: must be one of ${policies.map((p) => p.value).join(', ')}`));
     }
   }
 

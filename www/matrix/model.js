@@ -1,7 +1,7 @@
 // @ts-check
 /**
- * The matrix view's numbers and words, no DOM: the policies and budgets of the
- * pickers, the presets' table, the log-spaced schedule of budgets, log-scale ticks,
+ * The matrix view's numbers and words, no DOM: the policies (the core's) and budgets
+ * of the pickers, the presets' table, the log-spaced schedule of budgets, log-scale ticks,
  * the formats of strategies, payoffs and exploitability, the points' normalisation
  * and domains, and the text alternatives of the charts.
  */
@@ -14,17 +14,24 @@ import { DASH, formatPercent } from '../shared/format.js';
  */
 export const LOG_FLOOR = 1e-6;
 
+/** @typedef {import('../pkg/smcts_dogfight.js').PolicyLabel} PolicyLabel */
+
 /**
- * The selection policies of `matrixSearch`, in the order of the picker (regret
- * matching first: it is the one that provably converges to a Nash equilibrium).
+ * The policy the picker starts on: regret matching, the one that provably converges to
+ * a Nash equilibrium.
  */
-export const MATRIX_POLICIES = Object.freeze([
-  Object.freeze({ value: 'rm', label: 'Regret matching plus (RM+)', short: 'RM+' }),
-  Object.freeze({ value: 'exp3', label: 'Variance-reduced EXP3 (EXP3-VR)', short: 'EXP3-VR' }),
-  Object.freeze({ value: 'ucb1', label: 'UCB1 (DUCT)', short: 'UCB1' }),
-  Object.freeze({ value: 'thompson', label: 'Thompson sampling', short: 'Thompson' }),
-  Object.freeze({ value: 'ucb1-tuned', label: 'UCB1-Tuned', short: 'UCB1-Tuned' }),
-]);
+export const DEFAULT_POLICY = 'rm';
+
+/**
+ * The picker's policies: the core's (`describe().policies`, with their labels), the
+ * default first.
+ * @param {readonly PolicyLabel[]} policies
+ * @returns {PolicyLabel[]}
+ */
+export function policyChoices(policies) {
+  if (!Array.isArray(policies) || policies.length === 0) throw new TypeError('policies: expected the core\'s describe().policies list');
+  return [...policies.filter((p) => p.value === DEFAULT_POLICY), ...policies.filter((p) => p.value !== DEFAULT_POLICY)];
+}
 
 /** The iteration budgets of the picker; the default is the last (1e5). */
 export const MATRIX_ITERATIONS = Object.freeze([1000, 10000, 100000]);
@@ -214,12 +221,14 @@ export function formatPayoff(v) {
 }
 
 /**
- * The label of a policy value ("rm" -> "RM"); the value itself when unknown.
+ * The short label of a policy value among the core's policies ("rm" -> "RM+"); the
+ * value itself when unknown.
  * @param {string} policy
+ * @param {readonly PolicyLabel[]} [policies] `describe().policies`
  * @returns {string}
  */
-export function policyLabel(policy) {
-  return MATRIX_POLICIES.find((p) => p.value === policy)?.short ?? String(policy ?? '');
+export function policyLabel(policy, policies = []) {
+  return policies.find((p) => p.value === policy)?.short ?? String(policy ?? '');
 }
 
 /**
@@ -310,14 +319,14 @@ export function exploitabilityDomain(points) {
  * Nash strategy, the exploitability and the game's value, for the last (largest
  * budget) of `points`. `running` marks an unfinished run.
  * @param {unknown} points
- * @param {{ rows?: string[], cols?: string[], policy?: string, running?: boolean }} [opts]
+ * @param {{ rows?: string[], cols?: string[], policy?: string, policies?: readonly PolicyLabel[], running?: boolean }} [opts]
  * @returns {string}
  */
-export function formatResult(points, { rows = [], cols = [], policy = '', running = false } = {}) {
+export function formatResult(points, { rows = [], cols = [], policy = '', policies = [], running = false } = {}) {
   const pts = normalizePoints(points);
   if (pts.length === 0) return running ? 'Running\u2026' : 'Press Run to watch the search converge.';
   const last = pts[pts.length - 1];
-  const head = `${policy ? `${policyLabel(policy)}, ` : ''}${formatIterations(last.iterations)} iterations`;
+  const head = `${policy ? `${policyLabel(policy, policies)}, ` : ''}${formatIterations(last.iterations)} iterations`;
   const parts = [
     `${running ? 'Running\u2026 ' : ''}${head}: row player ${formatStrategy(last.row, rows)} `
       + `(Nash ${formatStrategy(last.nashRow, rows)})`,

@@ -66,24 +66,15 @@ export function namesOf(report) {
 }
 
 /**
- * What a selection policy's scores are and how the choice is made from them, by the
- * core's policy name (`report.policy`).
+ * What a selection policy's scores are and how the choice is made from them: the
+ * core's words for its policy name (`report.policy`), from `describe().policies`.
  * @param {string | undefined} policy
+ * @param {ReadonlyArray<{ value: string, score: string, rule: string, random: boolean }>} [policies]
  * @returns {{ score: string, rule: string, random: boolean }}
  */
-export function scoreMeaning(policy) {
-  switch (policy) {
-    case 'ucb1':
-    case 'ucb1-tuned':
-      return { score: 'UCB index (mean q + exploration bonus)', rule: 'the highest index', random: false };
-    case 'thompson':
-      return { score: 'draw from its Beta posterior', rule: 'the highest draw', random: false };
-    case 'exp3':
-    case 'rm':
-      return { score: 'probability', rule: 'drawn at random with these probabilities', random: true };
-    default:
-      return { score: 'score', rule: 'the policy\u2019s choice', random: false };
-  }
+export function scoreMeaning(policy, policies = []) {
+  const p = policies.find((x) => x.value === policy);
+  return p ? { score: p.score, rule: p.rule, random: p.random } : { score: 'score', rule: 'the policy\u2019s choice', random: false };
 }
 
 /**
@@ -109,11 +100,12 @@ export function nodeName(line, names) {
  * The selection of `trace`, level by level: each player's choice and why (the scores
  * it chose among, as the policy reads them).
  * @param {IterationTrace} trace
- * @param {{ names: [string[], string[]], policy?: string }} o
+ * @param {{ names: [string[], string[]], policy?: string, policies?: ReadonlyArray<{ value: string, score: string, rule: string, random: boolean }> }} o
+ *   `policies` the core's words for each policy (`describe().policies`)
  * @returns {SelectionLine[]}
  */
-export function selectionLines(trace, { names, policy }) {
-  const meaning = scoreMeaning(policy);
+export function selectionLines(trace, { names, policy, policies }) {
+  const meaning = scoreMeaning(policy, policies);
   /** @type {Array<[number, number]>} */
   const line = [];
   return (trace.selection ?? []).map((s) => {

@@ -168,7 +168,7 @@ export function createStepPanel(doc, session, player, { say } = {}) {
       tree.mark({ path: added ? path.slice(0, -1) : path });
       const list = el(doc, 'ol', 'step-list');
       list.setAttribute('data-testid', 'iteration-selection');
-      for (const s of selectionLines(trace, { names: n, policy: mode.report?.policy })) {
+      for (const s of selectionLines(trace, { names: n, policy: mode.report?.policy, policies: session.model.description.policies })) {
         const li = el(doc, 'li');
         li.append(el(doc, 'strong', '', `At ${s.node} (depth ${s.depth}, ${s.visits} visits before):`));
         if (s.untried) li.append(el(doc, 'span', '', ' not every joint maneuver tried here yet, so Algorithm 1 expands an untried one drawn at random:'));

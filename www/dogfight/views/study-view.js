@@ -12,7 +12,7 @@ import { drawOutcomeBars } from '../charts/charts.js';
 import { canvasToPNG } from '../../canvas/canvas.js';
 import { downloadBlob } from '../../shared/download.js';
 import { DASH, formatInteger } from '../../shared/format.js';
-import { byId, listener } from '../../shared/dom.js';
+import { byId, elementMaker, listener } from '../../shared/dom.js';
 import { caseMatchup } from '../setup/form-kit.js';
 /** Rows of the games table at a time: a study of 100,000 games as rows would be
  * 700,000 DOM nodes. */
@@ -87,6 +87,16 @@ export function bindStudy(root, session, { signal }) {
   const gamesCase = byId(root, 'study-games-case', HTMLSelectElement);
   const gamesCaption = /** @type {HTMLTableCaptionElement} */ (byId(root, 'study-games-table', HTMLTableElement).caption);
   const description = session.model.description;
+  // The paper's cases and the page's study limit are the core's.
+  const names = description.cases.map((c) => c.name);
+  const el = elementMaker(caseSel.ownerDocument);
+  caseSel.replaceChildren(
+    el('option', { value: 'current' }, 'the current setup'),
+    ...description.cases.map((c) => el('option', { value: c.name }, c.label)),
+    el('option', { value: 'all' }, `Cases ${names[0]}–${names.at(-1)} side by side (the paper's Figures 2–3)`),
+  );
+  caseSel.value = study.choice.which;
+  gamesIn.max = String(description.studyGamesMax);
   const gamesBody = byId(root, 'study-games-table', HTMLTableElement).tBodies[0];
   const pageBtns = {
     first: byId(root, 'study-page-first', HTMLButtonElement),
