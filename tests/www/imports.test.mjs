@@ -178,3 +178,39 @@ test('each planted breach is caught', () => {
     rmSync(root, { recursive: true, force: true });
   }
 });
+
+/**
+ * The folders of www/ (pkg/'s own excepted) that the README's Layout section does not
+ * name as `name/`.
+ * @param {string} root
+ * @param {string} readme
+ */
+export function unnamedFolders(root, readme) {
+  const start = readme.indexOf('\n## Layout');
+  const end = readme.indexOf('\n## ', start + 1);
+  const layout = readme.slice(start, end < 0 ? undefined : end);
+  const out = [];
+  const walk = (dir) => {
+    for (const e of readdirSync(path.join(root, dir), { withFileTypes: true })) {
+      if (!e.isDirectory() || e.name === 'node_modules') continue;
+      const rel = dir ? `${dir}/${e.name}` : e.name;
+      if (!layout.includes(`\`${e.name}/\``)) out.push(rel);
+      if (rel !== 'pkg') walk(rel);
+    }
+  };
+  walk('');
+  return out;
+}
+
+test('the README\'s Layout section names every folder of www/', () => {
+  const readme = readFileSync(new URL('../../README.md', import.meta.url), 'utf8');
+  assert.deepEqual(unnamedFolders(WWW, readme), []);
+  // And it can fail: a folder the Layout does not name is caught.
+  const root = mkdtempSync(path.join(os.tmpdir(), 'www-folders-'));
+  try {
+    mkdirSync(path.join(root, 'dogfight', 'unnamed-folder'), { recursive: true });
+    assert.deepEqual(unnamedFolders(root, readme), ['dogfight/unnamed-folder']);
+  } finally {
+    rmSync(path.join(root), { recursive: true, force: true });
+  }
+});
