@@ -62,7 +62,7 @@ const session = () => /** @type {Playground} */ (pg).session;
   setup: () => session().setup && JSON.parse(JSON.stringify(session().setup)),
   state: () => session().engagement?.state(),
   /** The shown time and both aircraft there (what the arena draws). */
-  shown: () => stateAt(session().frames, session().shownTime),
+  shown: () => stateAt(session().frames, session().shownTime, session().stride),
   decide: (/** @type {1 | 2} */ player) => session().decide(player),
   lastDecision: (/** @type {1 | 2} */ player) => session().lastDecision[player - 1],
   get pool() { return pg?.session.pool; },

@@ -4,15 +4,18 @@
 // Run: node --test tests/www/
 import test from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 
 import {
-  STRIDE, MIN_SCALE, MAX_SCALE,
+  MIN_SCALE, MAX_SCALE,
   wrapAngle, lerpAngle, frameCount, frameIndexAt, aircraftAtFrame, stateAt,
   coneGeometry, pointInCone, coneBounds, extendBounds,
   trackBounds, worldToScreen, screenToWorld, zoomAt, fitView, niceStep, timeStampStep,
   wingSpans, bankTag, Arena,
 } from '../../www/dogfight/arena/arena.js';
 
+// The core's numbers a frame (describe().snapshotStride, as description.json holds it).
+const STRIDE = JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')).snapshotStride;
 const DEG = Math.PI / 180;
 /** A win set to draw cones with (the paper's, m and rad). */
 const PAPER_RULES = Object.freeze({ dMin: 0.1, dMax: 3, bearingMax: 30 * DEG, angleOffMax: 60 * DEG });
@@ -85,41 +88,41 @@ test('lerpAngle takes the short arc, also across +-pi', () => {
 
 test('frameIndexAt finds the last frame at or before t, clamped', () => {
   const f = makeTrack(3);
-  const n = frameCount(f);
+  const n = frameCount(f, STRIDE);
   assert.equal(n, 61);
-  assert.equal(frameIndexAt(f, -1), 0);
-  assert.equal(frameIndexAt(f, NaN), 0);
-  assert.equal(frameIndexAt(f, 0), 0);
-  assert.equal(frameIndexAt(f, 0.049), 0);
-  assert.equal(frameIndexAt(f, 0.05), 1);
-  assert.equal(frameIndexAt(f, 1.5), 30);
-  assert.equal(frameIndexAt(f, 99), n - 1);
-  assert.equal(frameIndexAt(new Float64Array(0), 1), -1);
+  assert.equal(frameIndexAt(f, -1, STRIDE), 0);
+  assert.equal(frameIndexAt(f, NaN, STRIDE), 0);
+  assert.equal(frameIndexAt(f, 0, STRIDE), 0);
+  assert.equal(frameIndexAt(f, 0.049, STRIDE), 0);
+  assert.equal(frameIndexAt(f, 0.05, STRIDE), 1);
+  assert.equal(frameIndexAt(f, 1.5, STRIDE), 30);
+  assert.equal(frameIndexAt(f, 99, STRIDE), n - 1);
+  assert.equal(frameIndexAt(new Float64Array(0), 1, STRIDE), -1);
   // Agrees with a linear scan.
   for (let t = 0; t < 3.2; t += 0.0137) {
     let j = 0;
     for (let i = 0; i < n; i++) if (f[i * STRIDE] <= t) j = i;
-    assert.equal(frameIndexAt(f, t), j, `t=${t}`);
+    assert.equal(frameIndexAt(f, t, STRIDE), j, `t=${t}`);
   }
 });
 
 test('stateAt returns frames exactly and interpolates between them', () => {
   const f = makeTrack(2);
-  assert.equal(stateAt(new Float64Array(0), 0), null);
-  const s0 = stateAt(f, 0);
-  assert.deepEqual(s0.aircraft[0], aircraftAtFrame(f, 0, 1));
-  assert.deepEqual(s0.aircraft[1], aircraftAtFrame(f, 0, 2));
-  const s10 = stateAt(f, f[10 * STRIDE]);
+  assert.equal(stateAt(new Float64Array(0), 0, STRIDE), null);
+  const s0 = stateAt(f, 0, STRIDE);
+  assert.deepEqual(s0.aircraft[0], aircraftAtFrame(f, 0, 1, STRIDE));
+  assert.deepEqual(s0.aircraft[1], aircraftAtFrame(f, 0, 2, STRIDE));
+  const s10 = stateAt(f, f[10 * STRIDE], STRIDE);
   assert.equal(s10.index, 10);
   assert.equal(s10.aircraft[1].x, f[10 * STRIDE + 5]);
   // Beyond the ends: clamped to the first/last frame.
-  const last = frameCount(f) - 1;
-  assert.deepEqual(stateAt(f, 50).aircraft[0], aircraftAtFrame(f, last, 1));
-  assert.equal(stateAt(f, 50).t, f[last * STRIDE]);
-  assert.deepEqual(stateAt(f, -3).aircraft[0], aircraftAtFrame(f, 0, 1));
+  const last = frameCount(f, STRIDE) - 1;
+  assert.deepEqual(stateAt(f, 50, STRIDE).aircraft[0], aircraftAtFrame(f, last, 1, STRIDE));
+  assert.equal(stateAt(f, 50, STRIDE).t, f[last * STRIDE]);
+  assert.deepEqual(stateAt(f, -3, STRIDE).aircraft[0], aircraftAtFrame(f, 0, 1, STRIDE));
   // A quarter of the way between frames 7 and 8.
   const t = f[7 * STRIDE] + 0.25 * (f[8 * STRIDE] - f[7 * STRIDE]);
-  const s = stateAt(f, t);
+  const s = stateAt(f, t, STRIDE);
   assert.equal(s.index, 7);
   close(s.t, t);
   for (const [k, off] of [[0, 1], [1, 5]]) {
@@ -141,10 +144,10 @@ test('stateAt interpolates the heading on the circle', () => {
     0, 0, 0, 179 * DEG, 0, 1, 1, -179 * DEG, 0,
     0.05, 0, 0, -179 * DEG, 0, 1, 1, 179 * DEG, 0,
   ]);
-  const s = stateAt(f, 0.025);
+  const s = stateAt(f, 0.025, STRIDE);
   close(Math.abs(s.aircraft[0].heading), Math.PI, 1e-12);
   close(Math.abs(s.aircraft[1].heading), Math.PI, 1e-12);
-  close(Math.cos(stateAt(f, 0.0125).aircraft[0].heading), Math.cos(179.5 * DEG), 1e-12);
+  close(Math.cos(stateAt(f, 0.0125, STRIDE).aircraft[0].heading), Math.cos(179.5 * DEG), 1e-12);
 });
 
 test('the cone holds the positions within the range limits and the bearing limit', () => {
@@ -195,16 +198,16 @@ test('coneBounds contains the sector and is tight', () => {
 
 test('trackBounds covers both aircraft and merges', () => {
   const f = makeTrack(4);
-  const b = trackBounds(f);
-  for (let i = 0; i < frameCount(f); i++) {
+  const b = trackBounds(f, STRIDE);
+  for (let i = 0; i < frameCount(f, STRIDE); i++) {
     for (const p of [1, 2]) {
-      const a = aircraftAtFrame(f, i, p);
+      const a = aircraftAtFrame(f, i, p, STRIDE);
       assert.ok(a.x >= b.minX && a.x <= b.maxX && a.y >= b.minY && a.y <= b.maxY);
     }
   }
-  assert.equal(b.minX, Math.min(...Array.from({ length: frameCount(f) }, (_, i) => Math.min(f[i * 9 + 1], f[i * 9 + 5]))));
-  assert.equal(trackBounds(new Float64Array(0)), null);
-  const m = trackBounds(new Float64Array([0, 100, 100, 0, 0, 100, 100, 0, 0]), { ...b });
+  assert.equal(b.minX, Math.min(...Array.from({ length: frameCount(f, STRIDE) }, (_, i) => Math.min(f[i * 9 + 1], f[i * 9 + 5]))));
+  assert.equal(trackBounds(new Float64Array(0), STRIDE), null);
+  const m = trackBounds(new Float64Array([0, 100, 100, 0, 0, 100, 100, 0, 0]), STRIDE, { ...b });
   assert.equal(m.maxX, 100);
   assert.equal(m.minX, b.minX);
 });
@@ -379,7 +382,7 @@ function fakeDom() {
 test('a ghost track is marked at each maneuver end with the core\'s labels, up to its end', () => {
   const dom = fakeDom();
   try {
-    const arena = new Arena(dom.canvas, {});
+    const arena = new Arena(dom.canvas, { stride: STRIDE });
     arena.setFrames(makeTrack(1));
     // A ghost of 3 s from t = 1 s; the third mark lies past its end (a win came first).
     const ghost = makeTrack(3).map((v, i) => (i % STRIDE === 0 ? v + 1 : v));
@@ -403,7 +406,7 @@ test('Arena draws on demand, coalesces calls and owns nothing after destroy', ()
   const dom = fakeDom();
   try {
     let changes = 0;
-    const arena = new Arena(dom.canvas, { onStartChange: () => changes++ });
+    const arena = new Arena(dom.canvas, { stride: STRIDE, onStartChange: () => changes++ });
     assert.ok(dom.listeners.size >= 8, `listeners registered (${dom.listeners.size})`);
     assert.equal(dom.observers(), 1);
     assert.equal(dom.attrs.get('tabindex'), '0', 'focusable for the keyboard');
@@ -415,7 +418,7 @@ test('Arena draws on demand, coalesces calls and owns nothing after destroy', ()
     for (let t = 0; t < 3; t += 0.1) arena.setTime(t);
     arena.setHighlight('Blue wins at 7.35 s');
     assert.equal(dom.frames.size, 1, 'many calls, one pending frame');
-    close(arena.duration, f[(frameCount(f) - 1) * STRIDE]);
+    close(arena.duration, f[(frameCount(f, STRIDE) - 1) * STRIDE]);
     assert.equal(dom.runFrames(), 1);
     assert.equal(dom.canvas.width, 1280, 'backing store = CSS size x DPR');
     assert.equal(dom.canvas.height, 960);
@@ -445,7 +448,7 @@ test('Arena editing: dragging the body moves the start and reports it', async ()
   const dom = fakeDom();
   try {
     const seen = [];
-    const arena = new Arena(dom.canvas, { onStartChange: (p, s) => seen.push([p, s]) });
+    const arena = new Arena(dom.canvas, { stride: STRIDE, onStartChange: (p, s) => seen.push([p, s]) });
     const f = new Float64Array([0, 0, 0, 0, 0.1, 2, 2, 1, 0]);
     arena.setFrames(f);
     arena.setEditable(true);
@@ -477,7 +480,7 @@ test('Arena editing: dragging the body moves the start and reports it', async ()
     assert.equal(seen.length, 2, 'reported on pointerup');
     const [player, start] = seen[1];
     assert.ok(player === 1 || player === 2);
-    const orig = aircraftAtFrame(f, 0, player);
+    const orig = aircraftAtFrame(f, 0, player, STRIDE);
     // Moved right and down on screen = north and east in the world; heading/bank kept.
     assert.ok(start.x > orig.x + 0.1, `moved north: ${start.x}`);
     assert.ok(start.y > orig.y + 0.01, `moved east: ${start.y}`);
@@ -490,4 +493,15 @@ test('Arena editing: dragging the body moves the start and reports it', async ()
   } finally {
     dom.restore();
   }
+});
+
+test('the arena draws tracks of the stride it is given (the core\'s snapshotStride), and refuses to guess one', () => {
+  assert.throws(() => new Arena(/** @type {any} */ ({}), /** @type {any} */ ({})), /snapshotStride/);
+  assert.throws(() => new Arena(/** @type {any} */ ({}), /** @type {any} */ ({ stride: 4 })), /snapshotStride/);
+  // A wider frame (a field the core might add at its end) moves nothing the arena reads.
+  const wide = new Float64Array([0, 1, 2, 0.5, 0.1, 3, 4, 0.7, 0.2, 99, 1, 5, 6, 0.6, 0.1, 7, 8, 0.8, 0.2, 99]);
+  assert.equal(frameCount(wide, 10), 2);
+  assert.deepEqual(aircraftAtFrame(wide, 1, 2, 10), { x: 7, y: 8, heading: 0.8, bank: 0.2 });
+  assert.equal(stateAt(wide, 0.5, 10).aircraft[0].x, 3);
+  assert.deepEqual(trackBounds(wide, 10), { minX: 1, minY: 2, maxX: 7, maxY: 8 });
 });

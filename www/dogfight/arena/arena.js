@@ -19,7 +19,7 @@
 
 import { pixelRatio } from '../../canvas/canvas.js';
 import {
-  STRIDE, aircraftAtFrame, coneBounds, coneGeometry, extendBounds, fitView, frameCount, stateAt, trackBounds,
+  aircraftAtFrame, coneBounds, coneGeometry, extendBounds, fitView, frameCount, stateAt, trackBounds,
 } from './geometry.js';
 import { MAX_BACKING, paintArena } from './paint.js';
 import { onKey, onPointerDown, onPointerMove, onPointerUp, onWheel } from './input.js';
@@ -98,9 +98,16 @@ export class Arena {
 
   /**
    * @param {HTMLCanvasElement} canvas the canvas to draw on (sized by CSS)
-   * @param {{onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} [options]
+   * @param {{stride: number, onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} options
+   *   `stride` the numbers a frame of the tracks it is given (the core's `snapshotStride`)
    */
-  constructor(canvas, options = {}) {
+  constructor(canvas, options) {
+    const stride = options?.stride;
+    if (!Number.isInteger(stride) || /** @type {number} */ (stride) < 9) {
+      throw new RangeError(`arena: stride ${stride} is not the core's snapshotStride (an integer, at least 9)`);
+    }
+    /** Numbers a frame of the tracks drawn. */
+    this.stride = /** @type {number} */ (stride);
     this.#canvas = canvas;
     this.#ctx = canvas.getContext('2d');
     this.#onStartChange = options.onStartChange ?? null;
@@ -171,16 +178,17 @@ export class Arena {
 
   /**
    * Replaces the whole history. The arena keeps a reference: call it again after
-   * changing the array. Throws a RangeError when the length is not a multiple of 9.
-   * @param {Float64Array|ArrayLike<number>} frames stride-9 track (see `STRIDE`)
+   * changing the array. Throws a RangeError when the length is not a multiple of the
+   * stride.
+   * @param {Float64Array|ArrayLike<number>} frames a track (`stride` numbers a frame)
    */
   setFrames(frames) {
     const f = frames instanceof Float64Array ? frames : Float64Array.from(frames ?? []);
-    if (f.length % STRIDE !== 0) {
-      throw new RangeError(`arena.setFrames: length ${f.length} is not a multiple of ${STRIDE}`);
+    if (f.length % this.stride !== 0) {
+      throw new RangeError(`arena.setFrames: length ${f.length} is not a multiple of ${this.stride}`);
     }
     this.#frames = f;
-    this.#speed = estimateSpeed(f);
+    this.#speed = estimateSpeed(f, this.stride);
     if (!this.#isEditing()) this.#override = [null, null];
     if (this.#autoFit && !this.#isEditing()) this.#fitNow();
     this.#requestDraw();
@@ -216,8 +224,8 @@ export class Arena {
    * @returns {number}
    */
   get duration() {
-    const n = frameCount(this.#frames);
-    return n ? this.#frames[(n - 1) * STRIDE] : 0;
+    const n = frameCount(this.#frames, this.stride);
+    return n ? this.#frames[(n - 1) * this.stride] : 0;
   }
 
   /**
@@ -230,7 +238,7 @@ export class Arena {
    */
   setGhosts(list, marks = []) {
     const all = Array.isArray(list) ? list : [];
-    const kept = all.map((g, i) => ({ g, m: Array.isArray(marks) ? marks[i] ?? [] : [] })).filter(({ g }) => frameCount(g) > 0);
+    const kept = all.map((g, i) => ({ g, m: Array.isArray(marks) ? marks[i] ?? [] : [] })).filter(({ g }) => frameCount(g, this.stride) > 0);
     this.#ghosts = kept.map(({ g }) => g);
     this.#ghostMarks = kept.map(({ m }) => m);
     this.#requestDraw();
@@ -422,11 +430,11 @@ export class Arena {
    */
   #contentBounds() {
     const b = emptyBounds();
-    trackBounds(this.#frames, b);
-    for (const g of this.#ghosts) trackBounds(g, b);
-    const n = frameCount(this.#frames);
+    trackBounds(this.#frames, this.stride, b);
+    for (const g of this.#ghosts) trackBounds(g, this.stride, b);
+    const n = frameCount(this.#frames, this.stride);
     if (n > 0) {
-      const states = [this.#startState(), this.#currentState()?.aircraft, [aircraftAtFrame(this.#frames, n - 1, 1), aircraftAtFrame(this.#frames, n - 1, 2)]];
+      const states = [this.#startState(), this.#currentState()?.aircraft, [aircraftAtFrame(this.#frames, n - 1, 1, this.stride), aircraftAtFrame(this.#frames, n - 1, 2, this.stride)]];
       for (const pair of states) {
         if (!pair) continue;
         for (const a of pair) {
@@ -446,8 +454,8 @@ export class Arena {
    * @returns {[Start, Start] | null}
    */
   #startState() {
-    if (frameCount(this.#frames) === 0) return null;
-    return [this.#override[0] ?? aircraftAtFrame(this.#frames, 0, 1), this.#override[1] ?? aircraftAtFrame(this.#frames, 0, 2)];
+    if (frameCount(this.#frames, this.stride) === 0) return null;
+    return [this.#override[0] ?? aircraftAtFrame(this.#frames, 0, 1, this.stride), this.#override[1] ?? aircraftAtFrame(this.#frames, 0, 2, this.stride)];
   }
 
   /**
@@ -455,7 +463,7 @@ export class Arena {
    * time is still the start.
    */
   #currentState() {
-    const s = stateAt(this.#frames, this.#time);
+    const s = stateAt(this.#frames, this.#time, this.stride);
     if (!s) return null;
     if (this.#time <= this.#frames[0]) {
       s.aircraft = [this.#override[0] ?? s.aircraft[0], this.#override[1] ?? s.aircraft[1]];
@@ -507,6 +515,7 @@ export class Arena {
       dpr: this.#dpr,
       view: this.#view,
       frames: this.#frames,
+      stride: this.stride,
       rules: this.#rules,
       inWinSet: this.#inWinSet,
       time: this.#time,
@@ -538,16 +547,16 @@ function emptyBounds() {
  * Mean ground speed over the track (path length / duration), the larger of the two
  * aircraft; used to space the time stamps. 2.5 m/s (the paper's) without motion.
  */
-function estimateSpeed(frames) {
-  const n = frameCount(frames);
+function estimateSpeed(frames, stride) {
+  const n = frameCount(frames, stride);
   if (n < 2) return 2.5;
-  const dur = frames[(n - 1) * STRIDE] - frames[0];
+  const dur = frames[(n - 1) * stride] - frames[0];
   if (!(dur > 0)) return 2.5;
   let best = 0;
   for (const o of [1, 5]) {
     let len = 0;
-    for (let i = 1, p = STRIDE + o; i < n; i++, p += STRIDE) {
-      len += Math.hypot(frames[p] - frames[p - STRIDE], frames[p + 1] - frames[p + 1 - STRIDE]);
+    for (let i = 1, p = stride + o; i < n; i++, p += stride) {
+      len += Math.hypot(frames[p] - frames[p - stride], frames[p + 1] - frames[p + 1 - stride]);
     }
     best = Math.max(best, len / dur);
   }

@@ -10,8 +10,11 @@
  * (positive bank) looks like a right turn.
  */
 
-/** Numbers per substep in a track: `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`. */
-export const STRIDE = 9;
+/**
+ * A track is `stride` numbers a substep (the core's `snapshotStride`, passed in: the
+ * page keeps no copy), each frame beginning `t, x1, y1, heading1, bank1, x2, y2,
+ * heading2, bank2`.
+ */
 
 /**
  * Zoom limits, CSS pixels per metre: a 70 s game at 2.5 m/s spans < 200 m, and
@@ -47,30 +50,32 @@ export function lerpAngle(a, b, u) {
 }
 
 /**
- * Number of whole frames in a stride-9 track.
+ * Number of whole frames in a track.
  * @param {ArrayLike<number>|null|undefined} frames
+ * @param {number} stride numbers a frame
  * @returns {number}
  */
-export function frameCount(frames) {
-  return frames ? Math.floor(frames.length / STRIDE) : 0;
+export function frameCount(frames, stride) {
+  return frames && stride > 0 ? Math.floor(frames.length / stride) : 0;
 }
 
 /**
  * Index of the last frame whose time is <= t, clamped to [0, n - 1]; -1 for an empty
  * track. Binary search: tracks hold thousands of frames and this runs every draw.
- * @param {ArrayLike<number>} frames stride-9 track, times non-decreasing
+ * @param {ArrayLike<number>} frames a track, times non-decreasing
  * @param {number} t time, s
+ * @param {number} stride numbers a frame
  * @returns {number}
  */
-export function frameIndexAt(frames, t) {
-  const n = frameCount(frames);
+export function frameIndexAt(frames, t, stride) {
+  const n = frameCount(frames, stride);
   if (n === 0) return -1;
   if (!(t >= frames[0])) return 0; // also catches NaN
   let lo = 0;
   let hi = n - 1;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
-    if (frames[mid * STRIDE] <= t) lo = mid;
+    if (frames[mid * stride] <= t) lo = mid;
     else hi = mid - 1;
   }
   return lo;
@@ -81,38 +86,40 @@ export function frameIndexAt(frames, t) {
  * @param {ArrayLike<number>} frames
  * @param {number} i frame index
  * @param {1|2} player
+ * @param {number} stride numbers a frame
  * @returns {{x: number, y: number, heading: number, bank: number}}
  */
-export function aircraftAtFrame(frames, i, player) {
-  const o = i * STRIDE + (player === 1 ? 1 : 5);
+export function aircraftAtFrame(frames, i, player, stride) {
+  const o = i * stride + (player === 1 ? 1 : 5);
   return { x: frames[o], y: frames[o + 1], heading: frames[o + 2], bank: frames[o + 3] };
 }
 
 /**
  * The state at time t: linear interpolation between the two surrounding substeps
  * (heading along the shorter arc), clamped to the first and last frames.
- * @param {ArrayLike<number>} frames stride-9 track
+ * @param {ArrayLike<number>} frames a track
  * @param {number} t time, s
+ * @param {number} stride numbers a frame
  * @returns {{t: number, index: number, aircraft: [{x:number,y:number,heading:number,bank:number}, {x:number,y:number,heading:number,bank:number}]} | null}
  *   `index` is the frame at or before t; null for an empty track.
  */
-export function stateAt(frames, t) {
-  const n = frameCount(frames);
+export function stateAt(frames, t, stride) {
+  const n = frameCount(frames, stride);
   if (n === 0) return null;
-  const i = frameIndexAt(frames, t);
-  const ti = frames[i * STRIDE];
+  const i = frameIndexAt(frames, t, stride);
+  const ti = frames[i * stride];
   if (i >= n - 1 || !(t > ti)) {
     return {
       t: ti,
       index: i,
-      aircraft: [aircraftAtFrame(frames, i, 1), aircraftAtFrame(frames, i, 2)],
+      aircraft: [aircraftAtFrame(frames, i, 1, stride), aircraftAtFrame(frames, i, 2, stride)],
     };
   }
-  const tj = frames[(i + 1) * STRIDE];
+  const tj = frames[(i + 1) * stride];
   const u = tj > ti ? (t - ti) / (tj - ti) : 0;
   const lerp = (player) => {
-    const a = aircraftAtFrame(frames, i, player);
-    const b = aircraftAtFrame(frames, i + 1, player);
+    const a = aircraftAtFrame(frames, i, player, stride);
+    const b = aircraftAtFrame(frames, i + 1, player, stride);
     return {
       x: a.x + (b.x - a.x) * u,
       y: a.y + (b.y - a.y) * u,
@@ -199,15 +206,16 @@ export function extendBounds(b, x, y) {
 /**
  * Bounding box of both aircraft's positions over a track, merged into `into` when
  * given; null when both are empty.
- * @param {ArrayLike<number>} frames stride-9 track
+ * @param {ArrayLike<number>} frames a track
+ * @param {number} stride numbers a frame
  * @param {{minX:number,minY:number,maxX:number,maxY:number}|null} [into]
  * @returns {{minX:number,minY:number,maxX:number,maxY:number}|null}
  */
-export function trackBounds(frames, into = null) {
-  const n = frameCount(frames);
+export function trackBounds(frames, stride, into = null) {
+  const n = frameCount(frames, stride);
   if (n === 0) return into;
   const b = into ?? { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
-  for (let i = 0, o = 0; i < n; i++, o += STRIDE) {
+  for (let i = 0, o = 0; i < n; i++, o += stride) {
     extendBounds(b, frames[o + 1], frames[o + 2]);
     extendBounds(b, frames[o + 5], frames[o + 6]);
   }

@@ -54,14 +54,15 @@ function throttled(el, clock) {
 /**
  * The arena's description at one frame.
  * @param {Float64Array} frames
+ * @param {number} stride numbers a frame of `frames` (the core's `snapshotStride`)
  * @param {number} index
  * @param {NonNullable<ReturnType<typeof geometryAt>>} g
  * @param {string | null} outcome the outcome in words, once shown
  * @returns {string}
  */
-export function arenaDescription(frames, index, g, outcome) {
+export function arenaDescription(frames, stride, index, g, outcome) {
   const at = (/** @type {1 | 2} */ p) => {
-    const a = aircraftAtFrame(frames, index, p);
+    const a = aircraftAtFrame(frames, index, p, stride);
     const heading = ((a.heading * 180) / Math.PI).toFixed(0);
     return `${NAMES[p - 1].toLowerCase()} at x ${a.x.toFixed(1)} m, y ${a.y.toFixed(1)} m, heading ${heading}°`;
   };
@@ -108,12 +109,12 @@ export function bindAnnouncer({ live, description }, session) {
     let g;
     try {
       const geometry = geometryOf(session.wasm, frames, rulesShown(session).winSet);
-      const index = Math.max(0, frameIndexAt(frames, t));
+      const index = Math.max(0, frameIndexAt(frames, t, session.stride));
       g = geometryAt(geometry, index, layoutOf(session.wasm).geometry);
       if (!g) return;
       describedSecond = second;
       describedOutcome = outcome;
-      describe.write(arenaDescription(frames, index, g, outcome));
+      describe.write(arenaDescription(frames, session.stride, index, g, outcome));
     } catch (err) {
       session.reportError(err);
     }

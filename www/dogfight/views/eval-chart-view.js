@@ -91,7 +91,7 @@ export function bindEvalChart(root, session, { signal }) {
     const frames = session.frames;
     if (!frames.length) return;
     const g = frameGeometry();
-    const count = frameIndexAt(frames, revealed) + 1;
+    const count = frameIndexAt(frames, revealed, session.stride) + 1;
     const shownValues = values.filter((v) => v.t <= revealed + 1e-9);
     duration = axisEnd(session.flownTime, over(), session.maneuverSeconds);
     /** @type {import('../charts/eval-chart.js').EvalData} */

@@ -63,7 +63,7 @@ export function bindReadout(el, session) {
   /** @param {number} [t] the shown time (s): the event's, else the session's */
   const render = (t = session.shownTime) => {
     if (!geometry) return;
-    const index = Math.max(0, frameIndexAt(session.frames, t));
+    const index = Math.max(0, frameIndexAt(session.frames, t, session.stride));
     if (index === shownIndex) return;
     shownIndex = index;
     const layout = layoutOf(session.wasm);

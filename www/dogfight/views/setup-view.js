@@ -28,7 +28,7 @@ export function bindSetup(root, session) {
     // its field rather than in the alert box.
     check: (setup) => session.verdict(setup),
     // The starts the seed drew, for the typed start fields while the setup gives none.
-    drawnStarts: () => (session.frames?.length ? [aircraftAtFrame(session.frames, 0, 1), aircraftAtFrame(session.frames, 0, 2)] : null),
+    drawnStarts: () => (session.frames?.length ? [aircraftAtFrame(session.frames, 0, 1, session.stride), aircraftAtFrame(session.frames, 0, 2, session.stride)] : null),
     onChange: (setup) => {
       fromForm = true;
       try {
