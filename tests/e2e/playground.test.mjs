@@ -507,7 +507,7 @@ test('7b. a hash value the core refuses is listed like any bad value and replace
   s.assertClean();
 });
 
-test('7c. #v1=5e-324 is refused by the real core and listed (the core's own check)', { timeout: 90_000 }, async (t) => {
+test('7c. #v1=5e-324 is refused by the real core and listed (the core\'s own check)', { timeout: 90_000 }, async (t) => {
   const s = await openPage();
   const coreRefuses = await s.evaluate(() => {
     try {
