@@ -178,3 +178,11 @@ test('history keeps the last studies; files are the last study\'s', async () => 
   assert.deepEqual(Object.keys(JSON.parse(json.text)), ['config', 'summary', 'results']);
   assert.deepEqual(r.file('csv'), { name: `case-II-${HISTORY + 2}.csv`, type: 'text/csv', text: `csv of ${HISTORY + 2}` });
 });
+
+test('a study starts at the core\'s default number of games', () => {
+  const { r } = runner();
+  assert.equal(r.choice.games, String(DESCRIPTION.study.find((f) => f.key === 'games').default));
+  const core = { ...fakeCore, describe: () => ({ ...DESCRIPTION, study: DESCRIPTION.study.map((f) => (f.key === 'games' ? { ...f, default: 40 } : f)) }) };
+  const other = new StudyRunner({ pool: new FakePool(core), group: 'g', clock: new FakeClock(), wasm: () => core, setup: () => cloneSetup(DEFAULT_SETUP) });
+  assert.equal(other.choice.games, '40');
+});

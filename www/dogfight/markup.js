@@ -2,8 +2,8 @@
 // The playground's markup, shared by the page (index.html) and the widget
 // (widget.js): one static template, no data in it (everything dynamic is set through
 // textContent and attributes by playground.js and the views), so it is safe to parse.
-// What the core knows (the paper's cases, the page's study limit) is not written
-// here: the views fill it in from the core's description.
+// What the core knows (the paper's cases, a study's default size and the page's
+// limit) is not written here: the views fill it in from the core's description.
 
 /** The static markup of one playground (ids are unique within its root). */
 export const PLAYGROUND_HTML = `
@@ -111,7 +111,7 @@ export const PLAYGROUND_HTML = `
       <label class="inline">Setup
         <select id="study-case" data-testid="study-case"></select>
       </label>
-      <label class="inline">Games <input id="study-games" data-testid="study-games" type="number" min="1" step="1" value="100" inputmode="numeric"></label>
+      <label class="inline">Games <input id="study-games" data-testid="study-games" type="number" min="1" step="1" inputmode="numeric"></label>
       <label class="inline">Seed <input id="study-seed" data-testid="study-seed" type="number" min="0" step="1" value="1" inputmode="numeric"></label>
       <button type="button" id="study-run" data-testid="study-run">Run study</button>
       <button type="button" id="study-cancel" data-testid="study-cancel" disabled>Cancel</button>

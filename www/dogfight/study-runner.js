@@ -48,8 +48,8 @@ function numberOrText(text) {
  * over, whatever its end).
  */
 export class StudyRunner extends Emitter {
-  /** @type {StudyChoice} */
-  choice = { which: 'II', games: '100', seed: '1' };
+  /** The games start at the core's default for a study (set in the constructor). @type {StudyChoice} */
+  choice = { which: 'II', games: '', seed: '1' };
   /** The run in flight. @type {Promise<Study | null> | null} */
   running = null;
   /** @type {Study | null} */
@@ -81,6 +81,8 @@ export class StudyRunner extends Emitter {
     this.#clock = clock;
     this.#wasm = wasm;
     this.#setup = setup;
+    const games = wasm().describe().study.find((f) => f.key === 'games')?.default;
+    if (games !== undefined && games !== null) this.choice.games = String(games);
   }
 
   /**

@@ -97,6 +97,7 @@ export function bindStudy(root, session, { signal }) {
   );
   caseSel.value = study.choice.which;
   gamesIn.max = String(description.studyGamesMax);
+  gamesIn.value = study.choice.games;
   const gamesBody = byId(root, 'study-games-table', HTMLTableElement).tBodies[0];
   const pageBtns = {
     first: byId(root, 'study-page-first', HTMLButtonElement),
