@@ -3,7 +3,8 @@
 // (widget.js): one static template, no data in it (everything dynamic is set through
 // textContent and attributes by playground.js and the views), so it is safe to parse.
 // What the core knows (the paper's cases, a study's default size and the page's
-// limit) is not written here: the views fill it in from the core's description.
+// limit, the numbers of "How it works") is not written here: the views fill it in
+// from the core's description.
 
 /** The static markup of one playground (ids are unique within its root). */
 export const PLAYGROUND_HTML = `
@@ -166,17 +167,17 @@ export const PLAYGROUND_HTML = `
 
   <section class="panel about" id="about" data-part="about" aria-labelledby="about-title">
     <h2 id="about-title">How it works</h2>
-    <p>This is the game of Srivastava &amp; Surana, <cite>Monte Carlo Tree Search Based Tactical Maneuvering</cite>. Two aircraft fly at a constant 2.5 m/s in a plane.
-      Every second each one picks a <strong>maneuver</strong>: roll <em>left</em>, <em>hold</em> the bank, or roll <em>right</em> (45°/s, up to 23° of bank; §4, Algorithm 2).
+    <p>This is the game of Srivastava &amp; Surana, <cite>Monte Carlo Tree Search Based Tactical Maneuvering</cite>. Two aircraft fly at a constant <span data-fact="speed"></span> in a plane.
+      Every <span data-fact="maneuver"></span> each one picks a <strong>maneuver</strong>: roll <em>left</em>, <em>hold</em> the bank, or roll <em>right</em> (<span data-fact="rollRate"></span>, up to <span data-fact="bankMax"></span> of bank; §4, Algorithm 2).
       Both choose <strong>at the same time</strong>, without seeing the other's choice: a simultaneous-move game.</p>
-    <p>An aircraft <strong>wins</strong> when the other is in its <em>win set</em> (§4, Table 1): between 0.1 m and 3 m away, within 30° of its nose (the <em>bearing</em> ψ),
-      and flying away from it (the <em>angle-off</em> φ under 60°): behind the other's tail, pointing at it. The shaded sectors in the arena are the win cones. After 70 maneuvers with no win the game is a draw.</p>
+    <p>An aircraft <strong>wins</strong> when the other is in its <em>win set</em> (§4, Table 1): between <span data-fact="dMin"></span> and <span data-fact="dMax"></span> away, within <span data-fact="bearingMax"></span> of its nose (the <em>bearing</em> ψ),
+      and flying away from it (the <em>angle-off</em> φ under <span data-fact="angleOffMax"></span>): behind the other's tail, pointing at it. The shaded sectors in the arena are the win cones. After <span data-fact="kGame"></span> maneuvers with no win the game is a draw.</p>
     <p><strong>MG</strong> (§3) looks one maneuver ahead: it scores the 3 × 3 joint maneuvers with a shaped reward (range and angles, Eqs. 8–9), solves that matrix game and plays its mixed Nash strategy.
-      <strong>SMCTS</strong> (§5, Algorithm 1) grows a tree whose children are joint maneuvers; each aircraft keeps its own statistics per maneuver (decoupled UCT) and picks by UCB1; leaves are scored by <em>playouts</em> of 10 s (random, greedy or MG moves: SMCTS-M uses MG).
+      <strong>SMCTS</strong> (§5, Algorithm 1) grows a tree whose children are joint maneuvers; each aircraft keeps its own statistics per maneuver (decoupled UCT) and picks by UCB1; leaves are scored by <em>playouts</em> of <span data-fact="playout"></span> (random, greedy or MG moves: SMCTS-M uses MG).
       The insight panel shows those statistics, the root's 3 × 3 value matrix with its Nash strategy and the principal line (ghost tracks in the arena);
       its "Step one iteration" button runs a searching side's search one iteration at a time, phase by phase (selection, expansion, playout, backup).</p>
     <p>The paper's <strong>Cases I–IV</strong> (§6, Table 3) compare MG against itself and SMCTS-M against MG, with equal or unequal roll rates; the study panel reproduces them.
-      Wins are checked after every 0.05 s substep by default (the aircraft close at up to 5 m/s and could otherwise fly through the win set between two checks); the paper's check between maneuvers is an option.
+      Wins are checked after every <span data-fact="substep"></span> substep by default (the aircraft close at up to <span data-fact="closing"></span> and could otherwise fly through the win set between two checks); the paper's check between maneuvers is an option.
       Every modelling choice is argued in <a href="https://github.com/smcts-dogfight/smcts-dogfight/blob/main/docs/model.md">docs/model.md</a>, the reproduced cases in <a href="https://github.com/smcts-dogfight/smcts-dogfight/blob/main/docs/results.md">docs/results.md</a>.</p>
     <p class="hint">Keys: space play/pause, n step, r reset, 0 fit; when flying: ← ↓ → or A S D. Frame: x north to the right, y east downwards, so a right turn looks right.</p>
   </section>

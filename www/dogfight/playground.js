@@ -27,6 +27,7 @@ import { bindEvalChart } from './views/eval-chart-view.js';
 import { bindShare } from './views/share-view.js';
 import { bindKeys } from './keys.js';
 import { bindLook } from './views/look-view.js';
+import { bindAbout } from './views/about-view.js';
 import { scrollBehavior } from '../shared/motion.js';
 import { byId } from '../shared/dom.js';
 import { PANELS, applyLayout } from './layout.js';
@@ -86,6 +87,7 @@ export class Playground {
       bindEvalChart(container, session, { signal }),
       bindLook(container, session),
       bindShare(container, session, { signal }),
+      bindAbout(container, session),
     ];
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
