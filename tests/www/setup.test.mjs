@@ -9,7 +9,9 @@ import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
-import { cloneSetup, createSetupModel, toEngagementConfig, toStudyConfig, HASH_KEYS } from '../../www/dogfight/setup/setup.js';
+import { createSetupModel } from '../../www/dogfight/setup/setup.js';
+import { cloneSetup, toEngagementConfig, toStudyConfig } from '../../www/dogfight/setup/configs.js';
+import { HASH_KEYS } from '../../www/dogfight/setup/fields.js';
 import { nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 const wasm = nodeWasm();
@@ -30,7 +32,7 @@ function coreCheck(setup) {
   try {
     for (const p of ['p1', 'p2']) wasm.checkTactic(setup[p]);
     new wasm.Engagement(toEngagementConfig(setup)).free();
-    wasm.runGames(toStudyConfig(setup, 1), 0, 0);
+    wasm.checkStudy(toStudyConfig(setup, 1));
     return null;
   } catch (e) {
     return String(e.message);
@@ -739,6 +741,8 @@ function coreWithKnob() {
         ...p,
         name: v === KNOB.default ? p.name : `${p.name}${p.name.includes(':') ? ',' : ':'}test-knob=${v}`,
         options: { ...p.options, testKnob: v },
+        // A core that knows the knob writes it when it is not its default.
+        shortPairs: v === KNOB.default ? p.shortPairs : [...p.shortPairs, ['test-knob', String(v)]],
       };
     },
     randomSeed: () => wasm.randomSeed(),

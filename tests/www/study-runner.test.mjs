@@ -8,7 +8,8 @@ import assert from 'node:assert/strict';
 import { StudyRunner, HISTORY } from '../../www/dogfight/study-runner.js';
 import { readFileSync } from 'node:fs';
 
-import { cloneSetup, createSetupModel, toStudyConfig } from '../../www/dogfight/setup/setup.js';
+import { createSetupModel } from '../../www/dogfight/setup/setup.js';
+import { cloneSetup, toStudyConfig } from '../../www/dogfight/setup/configs.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 // The engine's description is the JSON the wasm's describe() returns; these tests need
@@ -22,6 +23,10 @@ const OUTCOMES = ['win1', 'win2', 'draw'];
 
 /** A core that plays nothing: game i ends as OUTCOMES[i % 3]; it refuses seed 13. */
 const fakeCore = {
+  checkStudy(config) {
+    if (config.seed === 13) throw new Error('seed: 13 is refused (fake core)');
+    return config.games;
+  },
   runGames(config, from, to) {
     if (config.seed === 13) throw new Error('seed: 13 is refused (fake core)');
     return Array.from({ length: to - from }, (_, k) => ({ index: from + k, draw: (from + k) >> 1, swapped: (from + k) % 2 === 1, outcome: OUTCOMES[(from + k) % 3], winTime: 1, maneuvers: 2 }));
@@ -72,16 +77,12 @@ test('"the current setup" studies the setup itself, with the chosen seed', async
 test('a refused choice plays nothing: the core judges games and seed, and its message is shown', { skip: NEEDS_WASM }, async () => {
   const real = nodeWasm();
   const asked = [];
-  // The fake core, but its verdict on a config (runGames with no games to play) is the
-  // real core's.
+  // The fake core, but its verdict on a config (checkStudy) is the real core's.
   const core = {
     ...fakeCore,
-    runGames(config, from, to) {
-      if (from === 0 && to === 0) {
-        asked.push(config);
-        return real.runGames(config, 0, 0);
-      }
-      return fakeCore.runGames(config, from, to);
+    checkStudy(config) {
+      asked.push(config);
+      return real.checkStudy(config);
     },
   };
   const clock = new FakeClock();
@@ -176,4 +177,12 @@ test('history keeps the last studies; files are the last study\'s', async () => 
   assert.equal(json.name, `case-II-${HISTORY + 2}.json`);
   assert.deepEqual(Object.keys(JSON.parse(json.text)), ['config', 'summary', 'results']);
   assert.deepEqual(r.file('csv'), { name: `case-II-${HISTORY + 2}.csv`, type: 'text/csv', text: `csv of ${HISTORY + 2}` });
+});
+
+test('a study starts at the core\'s default number of games', () => {
+  const { r } = runner();
+  assert.equal(r.choice.games, String(DESCRIPTION.study.find((f) => f.key === 'games').default));
+  const core = { ...fakeCore, describe: () => ({ ...DESCRIPTION, study: DESCRIPTION.study.map((f) => (f.key === 'games' ? { ...f, default: 40 } : f)) }) };
+  const other = new StudyRunner({ pool: new FakePool(core), group: 'g', clock: new FakeClock(), wasm: () => core, setup: () => cloneSetup(DEFAULT_SETUP) });
+  assert.equal(other.choice.games, '40');
 });

@@ -7,7 +7,7 @@
  */
 
 import { Cancelled } from '../engine/pool.js';
-import { toStudyConfig } from './setup/setup.js';
+import { toStudyConfig } from './setup/configs.js';
 import { Emitter } from '../shared/emitter.js';
 
 /** Studies kept side by side in the chart. */
@@ -48,8 +48,8 @@ function numberOrText(text) {
  * over, whatever its end).
  */
 export class StudyRunner extends Emitter {
-  /** @type {StudyChoice} */
-  choice = { which: 'II', games: '100', seed: '1' };
+  /** The games start at the core's default for a study (set in the constructor). @type {StudyChoice} */
+  choice = { which: 'II', games: '', seed: '1' };
   /** The run in flight. @type {Promise<Study | null> | null} */
   running = null;
   /** @type {Study | null} */
@@ -81,6 +81,8 @@ export class StudyRunner extends Emitter {
     this.#clock = clock;
     this.#wasm = wasm;
     this.#setup = setup;
+    const games = wasm().describe().study.find((f) => f.key === 'games')?.default;
+    if (games !== undefined && games !== null) this.choice.games = String(games);
   }
 
   /**
@@ -166,7 +168,7 @@ export class StudyRunner extends Emitter {
     let config;
     try {
       config = this.#config(games, caseName);
-      this.#wasm().runGames(config, 0, 0); // the core's verdict on the whole config; plays nothing
+      this.#wasm().checkStudy(config); // the core's verdict on the whole config; plays nothing
     } catch (e) {
       this.emit('studyfailed', { message: e.message });
       return null;
