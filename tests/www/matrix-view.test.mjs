@@ -790,14 +790,14 @@ test('the lab and the panel: every chart has a text alternative from the start, 
   // Searches that never end: what a reader meets while they run.
   const never = () => new Promise(() => {});
   const box = doc.createElement('div');
-  const lab = renderMatrixLab(box, { presets: PRESETS, solve: () => ({ value: 0, row: [1, 0, 0], col: [1, 0, 0] }), runPath: never });
+  const lab = renderMatrixLab(box, { presets: PRESETS, policies: POLICIES, solve: () => ({ value: 0, row: [1, 0, 0], col: [1, 0, 0] }), runPath: never });
   await new Promise((r) => setTimeout(r, 0));
   const charts = labelled(box);
   assert.equal(charts.length, 3);
   for (const [id, policy, label] of charts) assert.ok(label && label.length > 10, `${id} ${policy}: aria-label ${JSON.stringify(label)}`);
   lab.destroy();
   const panelBox = doc.createElement('div');
-  const panel = renderMatrixView(panelBox, { presets: PRESETS, onRun: never });
+  const panel = renderMatrixView(panelBox, { presets: PRESETS, policies: POLICIES, onRun: never });
   await new Promise((r) => setTimeout(r, 0));
   const panelCharts = labelled(panelBox);
   assert.equal(panelCharts.length, 2);
