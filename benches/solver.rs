@@ -11,21 +11,10 @@ use smcts_dogfight::solver::{solve, solve_3x3};
 
 const POOL: usize = 1024;
 
-/// SplitMix64, so every run benchmarks the same games.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+// SplitMix64, so every run benchmarks the same games.
+#[path = "../tests/it/common/splitmix.rs"]
+mod splitmix;
+use splitmix::SplitMix64;
 
 /// Whether a row-major game has a pure saddle point (maxmin == minmax).
 fn has_saddle(a: &[f64], m: usize, n: usize) -> bool {

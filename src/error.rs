@@ -47,7 +47,7 @@ pub enum Error {
     },
     /// A matrix game that the solver refuses.
     #[error(transparent)]
-    Solver(#[from] crate::solver::SolverError),
+    Solver(#[from] crate::engine::solver::SolverError),
 }
 
 impl Error {

@@ -4,16 +4,20 @@
 //! Srivastava & Surana, "Monte Carlo Tree Search Based Tactical Maneuvering", with the
 //! paper's one-step matrix-game (MG) player, natively and in WebAssembly.
 //!
-//! The crate is the *pure core*, in four parts:
+//! The crate is the *pure core*, in layers, each naming only the ones above it in this
+//! table (`model` and `games` side by side; `tests/layers.rs` checks it):
 //!
 //! | folder | what | modules |
 //! |---|---|---|
+//! | [`engine`] | the generic engine, blind to the dogfight (with [`error`] and [`input`] at its level) | [`game`] (the simultaneous-move trait), [`solver`], [`lp`], [`rng`], [`search`] (SMCTS), [`engine::stats`] |
 //! | [`model`] | the paper's engagement model | [`aircraft`] (Algorithm 2), [`geometry`], [`rules`] (win sets, rewards), `tables` (the fast path, internal), [`dogfight`] (the game) |
-//! | [`engine`] | the generic engine, blind to the dogfight | [`game`] (the simultaneous-move trait), [`solver`], [`rng`], [`search`] (SMCTS) |
-//! | [`play`] | playing games | [`tactics`], [`engagement`] (one game's state machine), [`runner`] (Algorithm 3), [`study`] |
-//! | [`boundary`] | JSON and JavaScript | [`api`] (decoding), `wasm` (the bindings, wasm32 only) |
+//! | [`games`] | the benchmark games, solved exactly and searched | [`games::spec`], [`games::exact`], [`games::searched`], [`games::session`] |
+//! | [`play`] | playing games | [`tactics`], [`engagement`] (one game's state machine), [`runner`] (Algorithm 3), [`study`], [`play::game_search`] (search tactics on the games) |
+//! | `plot` | the figures (native, `plot` feature) | one file per figure |
+//! | [`boundary`] | JSON and JavaScript | [`api`] (decoding), `describe`, `wasm` (the bindings, wasm32 only) |
 //!
-//! Every module keeps its path at the crate root (`smcts_dogfight::aircraft`). The core
+//! Every module keeps its path at the crate root (`smcts_dogfight::aircraft`) for users;
+//! inside the crate, paths name the folder (`crate::play::tactics::Tactic`). The core
 //! reads no clock and no OS entropy: seeds are passed in, and all transcendental math
 //! goes through `libm`, so a seeded engagement gives the same bits on x86_64 and
 //! wasm32.
@@ -68,6 +72,7 @@ pub mod boundary;
 pub mod engine;
 pub mod error;
 pub mod games;
+pub mod input;
 pub mod model;
 pub mod play;
 #[cfg(all(feature = "plot", not(target_arch = "wasm32")))]

@@ -9,49 +9,17 @@
 use std::collections::BTreeMap;
 
 use serde::Deserialize;
-use serde::de::DeserializeOwned;
 
-use crate::aircraft::{AircraftParams, AircraftState};
-use crate::dogfight::{Dogfight, DogfightState};
+use crate::engine::rng::Rng;
+use crate::engine::search::SearchConfig;
 use crate::error::{Error, Result};
-use crate::rng::Rng;
-use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
-use crate::runner::{InitialConditions, K_GAME_PAPER, streams};
-use crate::search::SearchConfig;
-use crate::tactics::Tactic;
+use crate::model::aircraft::{AircraftParams, AircraftState};
+use crate::model::dogfight::{Dogfight, DogfightState};
+use crate::model::rules::{Rules, Shaping, TerminalCheck, WinSet};
+use crate::play::runner::{InitialConditions, K_GAME_PAPER, streams};
+use crate::play::tactics::Tactic;
 
-/// Decodes `json` into `T`; errors carry the path below `field`.
-pub fn decode<T: DeserializeOwned>(field: &str, json: &str) -> Result<T> {
-    let mut de = serde_json::Deserializer::from_str(json);
-    let value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
-        Error::decode(
-            if path == "." {
-                field.to_string()
-            } else {
-                format!("{field}.{path}")
-            },
-            e.inner().to_string(),
-        )
-    })?;
-    // Whatever follows the value (`[[1]]garbage`, `[[1]],x=1`) is refused, not ignored.
-    de.end()
-        .map_err(|e| Error::decode(field, format!("{e}: nothing may follow the value")))?;
-    Ok(value)
-}
-
-/// The largest seed: `2^53 - 1`, the largest integer a JS number holds exactly.
-pub const MAX_SEED: u64 = (1 << 53) - 1;
-
-/// Allowed seeds (and other integers given as JS numbers): whole, in `[0, 2^53 - 1]`,
-/// where JS numbers are exact. The one range of every seed, the CLI's flags and the
-/// page's `checkSeed` alike, so that any run can be replayed in the browser.
-pub const SEED: crate::error::Range = crate::error::Range::integers(0, MAX_SEED);
-
-/// An integer given as a JS number: finite, whole, in `[0, 2^53 - 1]`.
-pub fn whole_number(field: &str, x: f64) -> Result<u64> {
-    SEED.check(field, x).map(|x| x as u64)
-}
+pub use crate::input::{MAX_SEED, SEED, decode, whole_number};
 
 /// Where an aircraft starts: position (m), heading and bank (rad).
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -126,7 +94,7 @@ pub fn engagement(json: &str) -> Result<EngagementSetup> {
     } else {
         decode("config", json)?
     };
-    crate::engagement::check_k_game("kGame", cfg.k_game)?;
+    crate::play::engagement::check_k_game("kGame", cfg.k_game)?;
     let game = Dogfight::new([cfg.aircraft1, cfg.aircraft2], cfg.rules)?;
     let seed = whole_number("seed", cfg.seed)?;
     let initial = match (cfg.start1, cfg.start2) {
@@ -194,7 +162,7 @@ pub fn tactic(json: &str) -> Result<Tactic> {
     // before its parameters, a playout before its epsilon, a final move before its width.
     let rank = |k: &str| {
         let key = crate::boundary::describe::kebab_case(k);
-        crate::search::options::OPTIONS
+        crate::engine::search::options::OPTIONS
             .iter()
             .position(|o| o.key == key || o.aliases.contains(&key.as_str()))
             .unwrap_or(usize::MAX)
@@ -207,7 +175,7 @@ pub fn tactic(json: &str) -> Result<Tactic> {
     for k in keys {
         let v = &map[k];
         let key = crate::boundary::describe::kebab_case(k);
-        let canonical = crate::search::options::canonical_key(&key);
+        let canonical = crate::engine::search::options::canonical_key(&key);
         if seen.contains(&canonical) {
             return Err(Error::repeated(k.as_str()));
         }
@@ -258,7 +226,7 @@ pub struct StudyConfig {
 /// Decodes and validates a study: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?,
 /// aircraft1?, aircraft2?, winSet?, shaping?, check?, initialConditions?, kGame?, games,
 /// seed? }`.
-pub fn study(json: &str) -> Result<crate::study::StudyConfig> {
+pub fn study(json: &str) -> Result<crate::play::study::StudyConfig> {
     let d: StudyConfig = decode("study", json)?;
     let check: TerminalCheck = match &d.check {
         Some(c) => c.parse()?,
@@ -272,7 +240,7 @@ pub fn study(json: &str) -> Result<crate::study::StudyConfig> {
     };
     let tactics = [named("p1", &d.p1)?, named("p2", &d.p2)?];
     let mut cfg =
-        crate::study::StudyConfig::named(d.case.as_deref(), tactics, d.games, seed, check)?;
+        crate::play::study::StudyConfig::named(d.case.as_deref(), tactics, d.games, seed, check)?;
     if let Some(a) = d.aircraft1 {
         cfg.aircraft[0] = a;
     }
@@ -337,7 +305,12 @@ pub fn matrix_search(matrix: &str, options: &str) -> Result<(Vec<Vec<f64>>, Sear
         decode("options", options)?
     };
     let iterations = whole_number("iterations", o.iterations)?;
-    let config =
-        crate::search::matrix::config(&o.policy, o.explore, o.ties, &o.final_move, iterations)?;
+    let config = crate::engine::search::matrix::config(
+        &o.policy,
+        o.explore,
+        o.ties,
+        &o.final_move,
+        iterations,
+    )?;
     Ok((rows, config, whole_number("seed", o.seed)?))
 }

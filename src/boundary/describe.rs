@@ -10,22 +10,22 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 use serde_json::{Value, json};
 
-use crate::aircraft::{AircraftParams, AircraftState};
-use crate::engagement::K_GAME;
+use crate::engine::search::options::{self, ChoiceSpec, OPTIONS, OptionValue};
+use crate::engine::search::{Budget, DEFAULT_MEMORY_MB, SearchConfig, SelectionPolicy};
 use crate::error::Range;
-use crate::rules::{Rules, Shaping, TerminalCheck, WinSet};
-use crate::runner::{InitialConditions, K_GAME_PAPER};
-use crate::search::options::{self, ChoiceSpec, OPTIONS, OptionValue};
-use crate::search::{Budget, DEFAULT_MEMORY_MB, SearchConfig, SelectionPolicy};
-use crate::study::{Case, GAMES};
-use crate::tactics::Tactic;
+use crate::model::aircraft::{AircraftParams, AircraftState};
+use crate::model::rules::{Rules, Shaping, TerminalCheck, WinSet};
+use crate::play::engagement::K_GAME;
+use crate::play::runner::{InitialConditions, K_GAME_PAPER};
+use crate::play::study::{Case, GAMES};
+use crate::play::tactics::Tactic;
 
 /// [`describe`]'s result as JSON, what the wasm `describe()` returns: generated from
 /// it, and held to it by `tests/it/describe.rs` (`DOGFIGHT_BLESS=1 cargo test --test
 /// it describe::` writes it anew).
 pub const DESCRIPTION_JSON: &str = include_str!("description.json");
 
-pub use crate::explain::SNAPSHOT_STRIDE;
+pub use crate::play::explain::SNAPSHOT_STRIDE;
 
 /// The whole description.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -274,7 +274,7 @@ pub fn bigger_search() -> SearchPreset {
         },
         ..SearchConfig::PAPER_M
     };
-    let n = crate::explain::group_digits(BIGGER_SEARCH_ITERATIONS);
+    let n = crate::play::explain::group_digits(BIGGER_SEARCH_ITERATIONS);
     SearchPreset {
         label: format!("Bigger search: {n} iterations"),
         tactic: Tactic::Smcts(config).name(),
@@ -313,12 +313,12 @@ pub struct CaseInfo {
 fn case_label(name: &str, tactics: &[Tactic; 2], aircraft: &[AircraftParams; 2]) -> String {
     let label = |t: &Tactic| {
         let n = t.name();
-        crate::tactics::TACTICS
+        crate::play::tactics::TACTICS
             .iter()
             .find(|k| k.name == n)
             .map_or(n.clone(), |k| k.label.to_string())
     };
-    let [blue, red] = crate::explain::PLAYER_NAMES;
+    let [blue, red] = crate::play::explain::PLAYER_NAMES;
     let slower = match aircraft[0].roll_rate.total_cmp(&aircraft[1].roll_rate) {
         core::cmp::Ordering::Less => format!(", {blue} rolls slower"),
         core::cmp::Ordering::Greater => format!(", {red} rolls slower"),
@@ -474,8 +474,8 @@ fn policies() -> Vec<PolicyLabel> {
 /// tactic and option tables (`src/boundary/tactics.d.ts` holds them for the wasm
 /// module's declarations; `tests/describe.rs` holds the file to this).
 pub fn typescript() -> String {
-    use crate::search::options::OptionKind;
-    let names: Vec<String> = crate::tactics::TACTICS
+    use crate::engine::search::options::OptionKind;
+    let names: Vec<String> = crate::play::tactics::TACTICS
         .iter()
         .map(|t| format!("\"{}\"", t.name))
         .collect();
@@ -522,7 +522,7 @@ pub fn describe() -> Description {
     let w = WinSet::PAPER;
     let sh = Shaping::PAPER;
     let ic = InitialConditions::DEFAULT;
-    let tactics = crate::tactics::TACTICS
+    let tactics = crate::play::tactics::TACTICS
         .iter()
         .map(|k| {
             let playout = match k.tactic {
@@ -654,8 +654,8 @@ pub fn describe() -> Description {
                 "The win needs the angle-off (the difference of headings) below this (the paper's 60 deg); with the bearing limit at most 180 deg.",
             ),
         ],
-        geometry_stride: crate::explain::GEOMETRY_STRIDE,
-        win_conditions: crate::explain::CONDITIONS
+        geometry_stride: crate::play::explain::GEOMETRY_STRIDE,
+        win_conditions: crate::play::explain::CONDITIONS
             .iter()
             .map(|&(key, label, limits)| ConditionInfo {
                 key,
@@ -728,7 +728,7 @@ pub fn describe() -> Description {
                 "seed",
                 "Seed",
                 "",
-                crate::api::SEED,
+                crate::boundary::decode::SEED,
                 0.0,
                 "Seeds the drawn start and both tactics' random streams.",
             ),
@@ -754,7 +754,7 @@ pub fn describe() -> Description {
                 "seed",
                 "Seed",
                 "",
-                crate::api::SEED,
+                crate::boundary::decode::SEED,
                 0.0,
                 "Seeds every game (results do not depend on threads or order).",
             ),

@@ -5,12 +5,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::engine::search::SearchConfig;
 use crate::error::{Error, Result};
 use crate::games::GameSpec;
-use crate::search::SearchConfig;
 
 /// Most workers a page's pool runs (as many snapshots as one merge reads).
-pub const MAX_WORKERS: u32 = crate::search::MAX_MERGED_SNAPSHOTS as u32;
+pub const MAX_WORKERS: u32 = crate::engine::search::MAX_MERGED_SNAPSHOTS as u32;
 
 /// The memory all the search trees of one page may hold at once, MiB, whatever the
 /// number of workers: each worker's trees get their share of it, so that a page on a
@@ -55,7 +55,7 @@ pub fn pool_limits(workers: u32) -> PoolLimits {
         workers,
         max_workers: MAX_WORKERS,
         page_memory_mb: PAGE_MEMORY_MB,
-        tree_memory_mb: share.clamp(1, crate::search::MAX_MEMORY_MB),
+        tree_memory_mb: share.clamp(1, crate::engine::search::MAX_MEMORY_MB),
         keep_memory_mb: KEEP_MEMORY_MB,
     }
 }
@@ -181,7 +181,7 @@ pub fn goofspiel_widget(a: &WidgetAttributes) -> Result<WidgetGame> {
         ));
     }
     let tactic = given(&a.p2).unwrap_or(WIDGET_DEFAULT_P2).to_string();
-    let config = crate::games::searched::search_config_timed("p2", &tactic)?;
+    let config = crate::play::game_search::search_config_timed("p2", &tactic)?;
     if let Some(i) = config.budget.iterations
         && i > WIDGET_MAX_ITERATIONS
     {

@@ -4,7 +4,7 @@
 //! Actions are indices `0..num_actions(state, player)` (at most [`MAX_ACTIONS`]), so
 //! that a search can keep per-player marginal statistics in small fixed arrays; a game
 //! maps indices to its own action type for display. Two games implement it: the
-//! dogfight ([`crate::dogfight::Dogfight`]) and a one-shot zero-sum matrix game
+//! dogfight ([`crate::model::dogfight::Dogfight`]) and a one-shot zero-sum matrix game
 //! ([`MatrixGame`]).
 
 use serde::{Deserialize, Serialize};
@@ -14,7 +14,7 @@ use crate::error::{Error, Result};
 /// Most actions a player can have in one state: what a search's node tables and its
 /// selection's stack arrays hold (Oshi-Zumo(50, 3, 1) bids up to 50 coins; a joint
 /// action `a1 * n2 + a2` below 64 * 64 fits a node's `u16`). The exact matrix solver
-/// takes fewer ([`crate::solver::MAX_ACTIONS`], 9): what solves stage matrices with it
+/// takes fewer ([`crate::engine::solver::MAX_ACTIONS`], 9): what solves stage matrices with it
 /// (the matrix playout, the Nash final move) refuses a game whose root has more.
 pub const MAX_ACTIONS: usize = 64;
 
@@ -151,7 +151,7 @@ impl MatrixGame {
     pub fn new(rows: &[Vec<f64>]) -> Result<MatrixGame> {
         // The solver's validation (empty, ragged, too large, non-finite) gives the same
         // messages everywhere.
-        crate::solver::solve_rows(rows)?;
+        crate::engine::solver::solve_rows(rows)?;
         let r = rows.len();
         let c = rows[0].len();
         let mut payoff = Vec::with_capacity(r * c);

@@ -1,9 +1,9 @@
 //! A zero-sum matrix game of any size `m x n`, solved by linear programming on the
 //! heap: the stage games of Oshi-Zumo (one action per bid) and Goofspiel (one per
-//! card) exceed the 9 x 9 stack arrays of [`crate::solver`], whose speed matters in
+//! card) exceed the 9 x 9 stack arrays of [`crate::engine::solver`], whose speed matters in
 //! matrix playouts but whose size limit does not fit these games.
 //!
-//! The method follows [`crate::solver`]'s, without its unrolled special cases: an
+//! The method follows [`crate::engine::solver`]'s, without its unrolled special cases: an
 //! exact pure-saddle-point test, the affine map of the entries onto `[1, 2]` (so the
 //! value is positive and the slack basis feasible), then the simplex method on the
 //! compact (Tucker) tableau of `max 1^T y s.t. A' y <= 1, y >= 0`, with Dantzig's

@@ -1,6 +1,6 @@
 //! The generic engine: the simultaneous-move game trait, the exact matrix-game solver,
-//! the one pseudo-random generator and the SMCTS search. Nothing here knows the
-//! dogfight.
+//! the one pseudo-random generator, the SMCTS search and the statistics of counted
+//! outcomes. Nothing here knows the dogfight.
 
 pub mod game;
 pub mod grammar;
@@ -8,3 +8,4 @@ pub mod lp;
 pub mod rng;
 pub mod search;
 pub mod solver;
+pub mod stats;

@@ -21,9 +21,9 @@
 
 use std::collections::HashMap;
 
+use crate::engine::game::Player;
 use crate::engine::lp;
 use crate::error::{Error, Result};
-use crate::game::Player;
 
 use super::ExactGame;
 
@@ -649,13 +649,18 @@ impl Baseline {
     /// When the game is too large to solve (for [`Baseline::Solved`]) or to best
     /// respond in.
     pub fn nash_conv<G: ExactGame>(self, game: &G) -> Result<NashConv> {
-        match self {
-            Baseline::Uniform => nash_conv(game, uniform(game)),
-            Baseline::First => nash_conv(game, first_action(game)),
+        // One boxed strategy type, so that the best response is compiled once per game
+        // rather than once per baseline (the .wasm stays within its budget).
+        type Strategy<'a, S> = Box<dyn FnMut(&S) -> [Vec<f64>; 2] + 'a>;
+        let solution;
+        let strategy: Strategy<'_, G::State> = match self {
+            Baseline::Uniform => Box::new(uniform(game)),
+            Baseline::First => Box::new(first_action(game)),
             Baseline::Solved => {
-                let solution = solve(game)?;
-                nash_conv(game, solved(game, &solution))
+                solution = solve(game)?;
+                Box::new(solved(game, &solution))
             }
-        }
+        };
+        nash_conv(game, strategy)
     }
 }

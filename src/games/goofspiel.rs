@@ -7,10 +7,10 @@
 //! turn, where each player has one card left, is played at once: the game tree has
 //! N - 1 levels of decisions.
 
+use crate::engine::game::{Player, SimultaneousGame};
 use crate::error::{Error, Range, Result};
-use crate::game::{Player, SimultaneousGame};
 
-use super::{ExactGame, Position, Trick};
+use super::{ExactGame, Position, Presentation, Trick};
 
 /// How a finished game pays player 1 (player 2 the negation).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -182,18 +182,24 @@ impl ExactGame for Goofspiel {
         format!("card {}", Self::card(state.hands[player.index()], action))
     }
 
-    fn position(&self, state: &GoofspielState) -> Option<Position> {
+    fn presentation(&self) -> Option<&dyn Presentation<GoofspielState>> {
+        Some(self)
+    }
+}
+
+impl Presentation<GoofspielState> for Goofspiel {
+    fn position(&self, state: &GoofspielState) -> Position {
         let turn = usize::from(state.turn).min(self.order.len());
         let hand = |h: u16| {
             (1..=self.cards())
                 .filter(|c| h & (1 << (c - 1)) != 0)
                 .collect()
         };
-        Some(Position::Goofspiel {
+        Position::Goofspiel {
             point_card: self.order.get(turn).copied(),
             point_cards_later: self.order[(turn + 1).min(self.order.len())..].to_vec(),
             hands: state.hands.map(hand),
-        })
+        }
     }
 
     fn tricks(&self, state: &GoofspielState, a1: usize, a2: usize) -> Vec<Trick> {

@@ -1,7 +1,7 @@
 //! One-shot matrix games as benchmark games: biased rock-paper-scissors (Lisý et al.
 //! 2013's Figure 1 game, Nash (1/16, 10/16, 5/16)) and any matrix given by rows.
 
-use crate::game::{MatrixGame, MatrixState};
+use crate::engine::game::{MatrixGame, MatrixState};
 
 use super::ExactGame;
 

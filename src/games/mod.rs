@@ -8,7 +8,7 @@
 
 use std::hash::Hash;
 
-use crate::game::{Player, SimultaneousGame};
+use crate::engine::game::{Player, SimultaneousGame};
 
 pub mod exact;
 pub mod goofspiel;
@@ -29,7 +29,7 @@ pub use spec::GameSpec;
 /// Most actions of one player in any game of this group (Oshi-Zumo's 64 bids of 63
 /// coins and a minimum bid of 0): the search's own per-player limit, so that every
 /// game accepted here can be searched.
-pub const MAX_GAME_ACTIONS: usize = crate::game::MAX_ACTIONS;
+pub const MAX_GAME_ACTIONS: usize = crate::engine::game::MAX_ACTIONS;
 
 /// A game that can be solved exactly: it has an initial state, and states can key a
 /// transposition table (equal states have equal subgames); it can be copied into a
@@ -45,20 +45,24 @@ pub trait ExactGame: SimultaneousGame<State: Hash + Eq> + Clone + 'static {
         self.action_name(player, action)
     }
 
-    /// What a person sees of `state` beyond the actions (Goofspiel: the point card
-    /// up, both hands); `None` for games without such a view.
-    fn position(&self, state: &Self::State) -> Option<Position> {
-        let _ = state;
+    /// How a person is shown the game beyond its actions, for games that have such a
+    /// view ([`Presentation`]); `None` (the default) for the others. An optional part,
+    /// as OpenSpiel's observers, so the trait every game implements stays about play.
+    fn presentation(&self) -> Option<&dyn Presentation<Self::State>> {
         None
     }
+}
+
+/// What a person sees of a game beyond its actions (Goofspiel's cards), for the
+/// browser's match ([`session`]).
+pub trait Presentation<S> {
+    /// What a person sees of `state` beyond the actions (Goofspiel: the point card
+    /// up, both hands).
+    fn position(&self, state: &S) -> Position;
 
     /// The tricks that the joint action `(a1, a2)` plays from `state` (Goofspiel: one
-    /// point card and both bids, two when the forced last cards follow); empty for
-    /// games without tricks.
-    fn tricks(&self, state: &Self::State, a1: usize, a2: usize) -> Vec<Trick> {
-        let _ = (state, a1, a2);
-        Vec::new()
-    }
+    /// point card and both bids, two when the forced last cards follow).
+    fn tricks(&self, state: &S, a1: usize, a2: usize) -> Vec<Trick>;
 }
 
 /// Something to do with a game of any type (the spec's dispatch, [`GameSpec::visit`]).

@@ -7,8 +7,8 @@
 //! coins, or after the horizon's rounds. As in OpenSpiel with `alesia = false`, the
 //! wrestler on the opponent's half wins otherwise.
 
+use crate::engine::game::{Player, SimultaneousGame};
 use crate::error::{Range, Result};
-use crate::game::{Player, SimultaneousGame};
 
 use super::ExactGame;
 

@@ -5,9 +5,9 @@
 //! generator, keyed by the seed and the leaf's index, so the game is the same
 //! wherever it is built and costs no memory.
 
+use crate::engine::game::{Player, SimultaneousGame};
+use crate::engine::rng::Rng;
 use crate::error::{Error, Range, Result};
-use crate::game::{Player, SimultaneousGame};
-use crate::rng::Rng;
 
 use super::ExactGame;
 

@@ -10,9 +10,9 @@ use serde::Serialize;
 
 use super::exact::{ExactSolution, solve};
 use super::{ExactGame, GameSpec, GameVisitor};
+use crate::engine::game::Player;
+use crate::engine::search::{Clock, Search, SearchConfig, SearchReport};
 use crate::error::{Error, Result};
-use crate::game::Player;
-use crate::search::{Clock, Search, SearchConfig, SearchReport};
 
 /// Most joint actions a session plays: far beyond any accepted game's length
 /// (Oshi-Zumo's horizon is 1000), so that its history stays bounded.
@@ -221,7 +221,7 @@ impl<G: ExactGame> GameSession for Session<G> {
             turn: self.turn,
             terminal,
             actions,
-            position: self.game.position(&self.state),
+            position: self.game.presentation().map(|p| p.position(&self.state)),
             tricks: self.tricks.clone(),
             points,
             result: terminal.then(|| self.game.rewards(&self.state)),
@@ -245,7 +245,9 @@ impl<G: ExactGame> GameSession for Session<G> {
                 });
             }
         }
-        self.tricks.extend(self.game.tricks(&self.state, a1, a2));
+        if let Some(p) = self.game.presentation() {
+            self.tricks.extend(p.tricks(&self.state, a1, a2));
+        }
         self.state = self.game.transition(&self.state, a1, a2);
         self.turn += 1;
         Ok(())
@@ -301,7 +303,7 @@ impl<G: ExactGame> GameSession for Session<G> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::search::NoClock;
+    use crate::engine::search::NoClock;
 
     fn goofspiel(cards: u8) -> Box<dyn GameSession> {
         let spec: GameSpec = format!("goofspiel:cards={cards},returns=pd")
@@ -358,12 +360,12 @@ mod tests {
         let child = stage.matrix[3][0];
         m.play(3, 0).unwrap();
         assert_eq!(m.value().unwrap(), child);
-        let c = crate::search::SearchConfig {
-            budget: crate::search::Budget {
+        let c = crate::engine::search::SearchConfig {
+            budget: crate::engine::search::Budget {
                 iterations: Some(500),
-                ..crate::search::Budget::default()
+                ..crate::engine::search::Budget::default()
             },
-            ..crate::search::SearchConfig::default()
+            ..crate::engine::search::SearchConfig::default()
         };
         let r = m.search(Player::Two, c, 7, &NoClock).unwrap();
         assert!(r.action < 3 && r.name.starts_with("card "));

@@ -18,10 +18,10 @@
 use std::fmt;
 use std::str::FromStr;
 
-use crate::boundary::decode::SEED;
+use crate::engine::game::MatrixGame;
 use crate::engine::grammar;
 use crate::error::{Error, Result};
-use crate::game::MatrixGame;
+use crate::input::SEED;
 
 use super::{
     GameVisitor, Goofspiel, GoofspielReturns, OshiZumo, OshiZumoUtility, RandomGame, matrix,
@@ -200,7 +200,7 @@ impl FromStr for GameSpec {
                 Ok(GameSpec::BiasedRps(matrix::biased_rps()))
             }
             "matrix" => {
-                let rows = crate::api::decode::<Vec<Vec<f64>>>("game.matrix", opts)?;
+                let rows = crate::input::decode::<Vec<Vec<f64>>>("game.matrix", opts)?;
                 let game = MatrixGame::new(&rows)?;
                 check_span(&game)?;
                 Ok(GameSpec::Matrix(game))

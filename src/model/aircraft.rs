@@ -97,7 +97,7 @@ impl Maneuver {
             .filter(|c| !c.is_whitespace() && *c != ',')
             .map(|c| {
                 Maneuver::from_letter(c).ok_or_else(|| {
-                    crate::Error::parse(
+                    crate::error::Error::parse(
                         "maneuvers",
                         c.to_string(),
                         "one letter per maneuver: L (left), H or S (hold), R (right)",
@@ -109,13 +109,13 @@ impl Maneuver {
 }
 
 impl core::str::FromStr for Maneuver {
-    type Err = crate::Error;
+    type Err = crate::error::Error;
     fn from_str(s: &str) -> Result<Self> {
         match s.trim().to_ascii_lowercase().as_str() {
             "left" | "l" => Ok(Maneuver::Left),
             "hold" | "h" | "straight" | "s" => Ok(Maneuver::Hold),
             "right" | "r" => Ok(Maneuver::Right),
-            _ => Err(crate::Error::parse(
+            _ => Err(crate::error::Error::parse(
                 "maneuver",
                 s,
                 "one of left, hold (or straight), right",

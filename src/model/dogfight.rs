@@ -27,11 +27,11 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::tables::{AircraftTables, ManeuverTable, SharedTables};
-use crate::aircraft::{AircraftParams, AircraftState, Maneuver, substep};
+use crate::engine::game::{Player, SimultaneousGame};
 use crate::error::{Error, Result};
-use crate::game::{Player, SimultaneousGame};
-use crate::geometry::{Relative, relative_cos_dirs};
-use crate::rules::{Rules, Status, TerminalCheck, WinTest, shaping_term, terminal_reward};
+use crate::model::aircraft::{AircraftParams, AircraftState, Maneuver, substep};
+use crate::model::geometry::{Relative, relative_cos_dirs};
+use crate::model::rules::{Rules, Status, TerminalCheck, WinTest, shaping_term, terminal_reward};
 
 /// Longest maneuver (in substeps) whose tracks [`Dogfight::successors`] keeps on the
 /// stack; longer ones take the per-pair path.

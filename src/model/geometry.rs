@@ -12,7 +12,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::AircraftState;
+use crate::model::aircraft::AircraftState;
 
 /// Bearing, angle-off and range of one aircraft relative to the other.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]

@@ -21,9 +21,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Range, Result};
 // The playout discount is the generic engine's; its public path stays here too.
-use crate::game::Player;
-use crate::geometry::{Relative, RelativeCos};
-pub use crate::search::{Discount, normalise_mean};
+use crate::engine::game::Player;
+pub use crate::engine::search::{Discount, normalise_mean};
+use crate::model::geometry::{Relative, RelativeCos};
 
 /// Largest distance accepted in a rule (win-set ranges, shaping), m: ten times the
 /// largest start position, so every rule still bites somewhere on the map.

@@ -5,14 +5,14 @@
 //! paper's aircraft reach only 0, +-22 and +-23 degrees). So a maneuver flown from a
 //! given bank is one fixed rigid motion: its substep offsets, heading changes and banks
 //! in the aircraft's own frame can be computed once with the reference integrator
-//! ([`crate::aircraft::substep`]'s arithmetic, from the origin heading north) and then
+//! ([`crate::model::aircraft::substep`]'s arithmetic, from the origin heading north) and then
 //! rotated and translated onto any state. That replaces a `tan`, `cos` and `sin` per
 //! substep with a few multiplications. Banks outside the lattice (an unusual initial
 //! bank) fall back to the reference integrator; the two agree to ~1e-13 (tested to 1e-9).
 
 use std::sync::Arc;
 
-use crate::aircraft::{AircraftParams, AircraftState, GRAVITY, Maneuver, wrap_angle};
+use crate::model::aircraft::{AircraftParams, AircraftState, GRAVITY, Maneuver, wrap_angle};
 
 /// Most decision-point banks tabulated per aircraft; parameter sets whose bank lattice
 /// is larger use the reference integrator for the rest.

@@ -1,17 +1,17 @@
-//! One engagement being played: the state machine behind [`crate::runner::play`], each
+//! One engagement being played: the state machine behind [`crate::play::runner::play`], each
 //! game of a study, and the WebAssembly `Engagement` that a page steps maneuver by
 //! maneuver. It holds the state, the maneuver count, each player's random stream and
 //! the outcome, so that the rules of a game (when it ends, which stream a player draws
 //! from, that nothing is decided or searched once it has ended) are written once.
 
-use crate::aircraft::{AircraftState, Maneuver};
-use crate::dogfight::{Dogfight, DogfightState};
+use crate::engine::game::Player;
+use crate::engine::rng::Rng;
 use crate::error::{Error, Range, Result};
-use crate::game::Player;
-use crate::rng::Rng;
-use crate::rules::Status;
-use crate::runner::{MAX_K_GAME, Outcome, streams};
-use crate::tactics::{MgReasoning, Pilot, Tactic};
+use crate::model::aircraft::{AircraftState, Maneuver};
+use crate::model::dogfight::{Dogfight, DogfightState};
+use crate::model::rules::Status;
+use crate::play::runner::{MAX_K_GAME, Outcome, streams};
+use crate::play::tactics::{MgReasoning, Pilot, Tactic};
 
 /// Allowed game lengths `K_game`, maneuvers.
 pub const K_GAME: Range = Range::integers(1, MAX_K_GAME as u64);

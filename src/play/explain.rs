@@ -20,13 +20,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::{AircraftParams, AircraftState};
-use crate::engagement::check_k_game;
+use crate::engine::game::Player;
 use crate::error::{Error, Range, Result};
-use crate::game::Player;
-use crate::geometry::{RelativeCos, relative_cos_dirs};
-use crate::rules::{TerminalCheck, WinSet};
-use crate::runner::K_GAME_PAPER;
+use crate::model::aircraft::{AircraftParams, AircraftState};
+use crate::model::geometry::{RelativeCos, relative_cos_dirs};
+use crate::model::rules::{TerminalCheck, WinSet};
+use crate::play::engagement::check_k_game;
+use crate::play::runner::K_GAME_PAPER;
 
 /// Numbers per frame of a flown trajectory (`Engagement.snapshot()`, `preview()` and
 /// replays): `t, x1, y1, heading1, bank1, x2, y2, heading2, bank2`. The layout belongs
@@ -38,7 +38,7 @@ pub const SNAPSHOT_STRIDE: usize = 9;
 pub const GEOMETRY_STRIDE: usize = 8;
 
 /// Most frames one call reads: a replay's frames (at most
-/// [`crate::study::MAX_REPLAY_FRAMES`] substeps) with room to spare; a longer live game
+/// [`crate::play::study::MAX_REPLAY_FRAMES`] substeps) with room to spare; a longer live game
 /// is passed in slices.
 pub const MAX_FRAMES: usize = 1_000_000;
 
@@ -397,7 +397,7 @@ pub fn explain_outcome(frames: &[f64], o: &ExplainOptions) -> Result<Explanation
 pub const PLAYER_NAMES: [&str; 2] = ["blue", "red"];
 
 /// Most joint maneuvers a spelled-out line reads (a search's deepest node path).
-pub const MAX_LINE_STEPS: usize = crate::search::MAX_PATH;
+pub const MAX_LINE_STEPS: usize = crate::engine::search::MAX_PATH;
 
 /// One joint maneuver of a line, spelled out.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
@@ -454,7 +454,7 @@ fn seconds(t: f64) -> String {
 /// (from 1) ends `k * maneuver_time` s after the start. An index that is no maneuver
 /// is refused by its place (`line[2]`).
 pub fn spell_line(line: &[[usize; 2]], maneuver_time: f64, start: f64) -> Result<SpelledLine> {
-    use crate::aircraft::Maneuver;
+    use crate::model::aircraft::Maneuver;
     if line.len() > MAX_LINE_STEPS {
         return Err(Error::range(
             "line",
@@ -502,13 +502,13 @@ pub fn spell_line(line: &[[usize; 2]], maneuver_time: f64, start: f64) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dogfight::{Dogfight, DogfightState};
-    use crate::game::SimultaneousGame;
-    use crate::rng::Rng;
-    use crate::rules::Rules;
-    use crate::runner::{InitialConditions, PlayOptions, play, streams};
-    use crate::search::NoClock;
-    use crate::tactics::Tactic;
+    use crate::engine::game::SimultaneousGame;
+    use crate::engine::rng::Rng;
+    use crate::engine::search::NoClock;
+    use crate::model::dogfight::{Dogfight, DogfightState};
+    use crate::model::rules::Rules;
+    use crate::play::runner::{InitialConditions, PlayOptions, play, streams};
+    use crate::play::tactics::Tactic;
 
     /// A frame of a state, as `Engagement.snapshot()` lays it out.
     fn push_frame(out: &mut Vec<f64>, t: f64, a: &[AircraftState; 2]) {
@@ -604,7 +604,7 @@ mod tests {
             }
             let won = |p| {
                 f64::from(u8::from(
-                    game.status_of(&s.aircraft) == crate::Status::Won(p),
+                    game.status_of(&s.aircraft) == crate::model::rules::Status::Won(p),
                 ))
             };
             assert_eq!([g[6], g[7]], [won(Player::One), won(Player::Two)]);

@@ -1,8 +1,9 @@
-//! Playing: the tactics (pilots), the game runner (Algorithm 3) and Monte Carlo
-//! studies.
+//! Playing: the tactics (pilots), the game runner (Algorithm 3), Monte Carlo studies
+//! and search tactic strings on the benchmark games.
 
 pub mod engagement;
 pub mod explain;
+pub mod game_search;
 pub mod runner;
 pub mod study;
 pub mod tactics;

@@ -11,14 +11,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::{AircraftState, Maneuver};
-use crate::dogfight::{Dogfight, DogfightState};
-use crate::engagement::{Match, Standing};
+use crate::engine::game::Player;
+use crate::engine::rng::Rng;
+use crate::engine::search::SearchReport;
 use crate::error::{Error, Range, Result};
-use crate::game::Player;
-use crate::rng::Rng;
-use crate::search::SearchReport;
-use crate::tactics::Pilot;
+use crate::model::aircraft::{AircraftState, Maneuver};
+use crate::model::dogfight::{Dogfight, DogfightState};
+use crate::play::engagement::{Match, Standing};
+use crate::play::tactics::Pilot;
 
 /// The paper's game length `K_game`, maneuvers.
 pub const K_GAME_PAPER: u32 = 70;
@@ -29,7 +29,7 @@ pub const MAX_K_GAME: u32 = 100_000;
 /// Random stream of a game seed used by each source of randomness: every stream id
 /// in one place.
 pub mod streams {
-    use crate::game::Player;
+    use crate::engine::game::Player;
 
     /// The initial conditions.
     pub const INITIAL: u64 = 0;
@@ -121,7 +121,7 @@ impl InitialConditions {
     };
 
     /// Allowed half-widths of the start square, m.
-    pub const HALF_WIDTH: Range = Range::open_closed(0.0, crate::aircraft::MAX_POSITION);
+    pub const HALF_WIDTH: Range = Range::open_closed(0.0, crate::model::aircraft::MAX_POSITION);
     /// Allowed start banks, rad.
     pub const BANK: Range = Range::closed(-1.5, 1.5);
 

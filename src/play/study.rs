@@ -10,15 +10,17 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::{AircraftParams, AircraftState};
-use crate::dogfight::Dogfight;
+use crate::engine::game::Player;
+use crate::engine::rng::{Rng, derive_seed};
+use crate::engine::search::{Clock, NoClock, PlayoutPolicy};
 use crate::error::{Error, Result};
-use crate::game::Player;
-use crate::rng::{Rng, derive_seed};
-use crate::rules::{Rules, TerminalCheck};
-use crate::runner::{self, InitialConditions, K_GAME_PAPER, Outcome, PlayOptions, streams};
-use crate::search::{Clock, NoClock, PlayoutPolicy};
-use crate::tactics::Tactic;
+use crate::model::aircraft::{AircraftParams, AircraftState};
+use crate::model::dogfight::Dogfight;
+use crate::model::rules::{Rules, TerminalCheck};
+use crate::play::runner::{self, InitialConditions, K_GAME_PAPER, Outcome, PlayOptions, streams};
+use crate::play::tactics::Tactic;
+
+pub use crate::engine::stats::wilson;
 
 /// Largest number of games in one study.
 pub const MAX_GAMES: u32 = 100_000_000;
@@ -182,8 +184,8 @@ impl StudyConfig {
     /// Checks every part and builds the engagement.
     pub fn validate(&self) -> Result<Dogfight> {
         GAMES.check_int("games", u64::from(self.games))?;
-        crate::api::SEED.check_int("seed", self.seed)?;
-        crate::engagement::check_k_game("k_game", self.k_game)?;
+        crate::input::SEED.check_int("seed", self.seed)?;
+        crate::play::engagement::check_k_game("k_game", self.k_game)?;
         self.tactics[0].validate().map_err(|e| e.within("p1"))?;
         self.tactics[1].validate().map_err(|e| e.within("p2"))?;
         self.initial.validate().map_err(|e| e.within("initial"))?;
@@ -229,7 +231,11 @@ pub struct GameResult {
 }
 
 /// The initial state and tactic seed of game `index`.
-fn setup(cfg: &StudyConfig, game: &Dogfight, index: u32) -> Result<(crate::DogfightState, u64)> {
+fn setup(
+    cfg: &StudyConfig,
+    game: &Dogfight,
+    index: u32,
+) -> Result<(crate::model::dogfight::DogfightState, u64)> {
     let draw = index / 2;
     let swapped = index % 2 == 1;
     let draw_seed = derive_seed(cfg.seed, u64::from(draw));
@@ -299,13 +305,13 @@ pub const MAX_REPLAY_FRAMES: u64 = 200_000;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Replay {
     /// The joint maneuver flown at each decision.
-    pub maneuvers: Vec<[crate::aircraft::Maneuver; 2]>,
+    pub maneuvers: Vec<[crate::model::aircraft::Maneuver; 2]>,
     /// Win of an aircraft, or draw.
     pub outcome: Outcome,
     /// Time of the win, s.
     pub win_time: Option<f64>,
     /// The initial state.
-    pub initial: crate::DogfightState,
+    pub initial: crate::model::dogfight::DogfightState,
     /// Substeps per frame: 1 (every substep) unless the game could be longer than
     /// [`MAX_REPLAY_FRAMES`] substeps.
     pub stride: u32,
@@ -385,20 +391,6 @@ pub fn run_range(cfg: &StudyConfig, from: u32, to: u32) -> Result<Vec<GameResult
     (from..to.min(cfg.games))
         .map(|g| play_game(cfg, &game, g))
         .collect()
-}
-
-/// The Wilson score interval for `k` successes in `n` trials at 95% (z = 1.959964).
-pub fn wilson(k: u64, n: u64) -> [f64; 2] {
-    if n == 0 {
-        return [0.0, 1.0];
-    }
-    const Z: f64 = 1.959_963_984_540_054;
-    let n = n as f64;
-    let p = k as f64 / n;
-    let z2 = Z * Z;
-    let centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-    let half = Z / (1.0 + z2 / n) * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
-    [(centre - half).max(0.0), (centre + half).min(1.0)]
 }
 
 /// The 95% intervals of the three proportions.

@@ -22,16 +22,16 @@ use core::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
-use crate::aircraft::Maneuver;
-use crate::dogfight::{Dogfight, DogfightState};
+use crate::engine::game::Player;
 use crate::engine::grammar;
-use crate::error::{Error, Result, excerpt};
-use crate::game::Player;
-use crate::rng::Rng;
-use crate::search::{
+use crate::engine::rng::Rng;
+use crate::engine::search::{
     Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SearchReport, options,
 };
-use crate::solver::{Strategy, solve_3x3};
+use crate::engine::solver::{Strategy, solve_3x3};
+use crate::error::{Error, Result, excerpt};
+use crate::model::aircraft::Maneuver;
+use crate::model::dogfight::{Dogfight, DogfightState};
 
 /// Deepest MG-k recursion accepted (9^k leaf evaluations per decision).
 pub const MAX_MG_DEPTH: u8 = 3;

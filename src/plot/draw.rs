@@ -57,7 +57,7 @@ pub(super) fn put<DB: DrawingBackend>(
     area.draw_text(s, style, at).map_err(draw_err)
 }
 
-pub(super) use crate::explain::group_digits;
+pub(super) use crate::play::explain::group_digits;
 
 /// A short label for an axis tick or a time stamp: no float noise, thousands grouped.
 pub(super) fn fmt_num(v: f64) -> String {

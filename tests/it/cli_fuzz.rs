@@ -97,26 +97,14 @@ const FLAGS: &[(&str, &[&str])] = &[
     ),
 ];
 
-struct SplitMix(u64);
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn pick<'a>(&mut self, xs: &[&'a str]) -> &'a str {
-        xs[(self.next() % xs.len() as u64) as usize]
-    }
-}
+use crate::common::splitmix::SplitMix64;
 
 #[test]
 fn random_arguments_never_panic() {
-    let mut rng = SplitMix(20261213);
+    let mut rng = SplitMix64(20261213);
     let mut codes = [0u32; 2];
     for _ in 0..300 {
-        let (cmd, flags) = FLAGS[(rng.next() % FLAGS.len() as u64) as usize];
+        let (cmd, flags) = FLAGS[(rng.next_u64() % FLAGS.len() as u64) as usize];
         let mut args: Vec<String> = vec![cmd.to_string()];
         if cmd == "solve" || cmd == "matrix-search" {
             args.push(rng.pick(VALUES).to_string());
@@ -128,13 +116,13 @@ fn random_arguments_never_panic() {
         if cmd == "play" {
             args.extend(["--k-game".into(), "6".into()]);
         }
-        for _ in 0..(rng.next() % 5) {
+        for _ in 0..(rng.next_u64() % 5) {
             if !flags.is_empty() {
                 args.push(rng.pick(flags).to_string());
                 args.push(rng.pick(VALUES).to_string());
             }
         }
-        if rng.next().is_multiple_of(2) {
+        if rng.next_u64().is_multiple_of(2) {
             args.push("--json".into());
         }
         let out = Command::new(env!("CARGO_BIN_EXE_dogfight"))

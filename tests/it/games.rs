@@ -528,7 +528,8 @@ fn a_tree_strategy_is_measured_by_history_not_by_state() {
 
 #[test]
 fn a_search_of_a_matrix_game_is_measured_by_its_root_strategy() {
-    use smcts_dogfight::games::searched::{game_search, search_config, search_nash_conv};
+    use smcts_dogfight::games::searched::{game_search, search_nash_conv};
+    use smcts_dogfight::play::game_search::search_config;
     use smcts_dogfight::search::{NoClock, matrix};
     let g = smcts_dogfight::games::matrix::biased_rps();
     for policy in ["smcts:policy=rm", "smcts:policy=exp3", "smcts:ties=0.01"] {
@@ -549,7 +550,8 @@ fn a_search_of_a_matrix_game_is_measured_by_its_root_strategy() {
 
 /// NashConv of a search of Oshi-Zumo(5, 2, 1) after `iterations`.
 fn oshi_zumo_search(policy: &str, iterations: u64, seed: u64) -> f64 {
-    use smcts_dogfight::games::searched::{game_search, search_config, search_nash_conv};
+    use smcts_dogfight::games::searched::{game_search, search_nash_conv};
+    use smcts_dogfight::play::game_search::search_config;
     let GameSpec::OshiZumo(g) = spec("oshi-zumo:coins=5,size=2,min-bid=1") else {
         unreachable!()
     };

@@ -22,6 +22,7 @@ mod finite;
 mod game_cli;
 mod games;
 mod geometry_rules;
+mod layers;
 mod page;
 mod payoffs;
 mod plot;

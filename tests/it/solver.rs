@@ -19,28 +19,11 @@ use smcts_dogfight::solver::{
 /// Accuracy asked of the solver, relative to `max(1, max |entry|)`.
 const TOL: f64 = 1e-9;
 
-/// SplitMix64: tiny, seeded, reproducible.
-struct SplitMix64(u64);
+use crate::common::splitmix::SplitMix64;
 
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform integer in lo..=hi.
-    fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + (self.next_u64() % (hi - lo + 1) as u64) as i64
-    }
-    fn size(&mut self) -> usize {
-        self.int(1, MAX_ACTIONS as i64) as usize
-    }
+/// A game's number of rows or columns: 1 to [`MAX_ACTIONS`].
+fn size(rng: &mut SplitMix64) -> usize {
+    rng.int(1, MAX_ACTIONS as i64) as usize
 }
 
 fn scale_of(a: &[f64]) -> f64 {
@@ -420,7 +403,7 @@ fn deterministic_bits() {
 fn random_game(rng: &mut SplitMix64, kind: u64) -> (Vec<f64>, usize, usize) {
     let (m, n) = match kind % 4 {
         0 | 1 => (3, 3),
-        _ => (rng.size(), rng.size()),
+        _ => (size(rng), size(rng)),
     };
     let mut a = vec![0.0; m * n];
     match kind % 6 {
@@ -508,7 +491,7 @@ fn guarantees_of_known_strategies() {
 fn guarantees_match_independent_computation() {
     let mut rng = SplitMix64(99);
     for _ in 0..500 {
-        let (m, n) = (rng.size(), rng.size());
+        let (m, n) = (size(&mut rng), size(&mut rng));
         let a: Vec<f64> = (0..m * n).map(|_| rng.unit() * 4.0 - 2.0).collect();
         let p: Vec<f64> = (0..m).map(|_| rng.unit()).collect();
         let q: Vec<f64> = (0..n).map(|_| rng.unit()).collect();

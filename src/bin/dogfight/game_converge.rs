@@ -15,7 +15,7 @@ use smcts_dogfight::search::SelectionPolicy;
 use smcts_dogfight::search::{MAX_ITERATIONS, SearchConfig};
 
 use crate::error::{CliError, CliResult};
-use crate::game::{SearchArgs, SearchJson};
+use crate::game_args::{SearchArgs, SearchJson};
 use crate::options::WallClock;
 
 /// Arguments of `dogfight game converge`.
@@ -110,8 +110,8 @@ impl ConvergeJson {
     /// `converge` accepts, checkpoints at increasing iteration counts with finite
     /// numbers and non-negative, non-decreasing seconds.
     pub fn validate(mut self) -> Result<ConvergeJson, Error> {
-        self.game = crate::game::spec_field(&self.game)?;
-        searched::search_config_timed("policy", &self.policy)?;
+        self.game = crate::game_args::spec_field(&self.game)?;
+        smcts_dogfight::play::game_search::search_config_timed("policy", &self.policy)?;
         self.search
             .config()
             .validate()
@@ -133,7 +133,7 @@ impl ConvergeJson {
                 ("nash_conv", c.nash_conv),
                 ("exploitability", c.exploitability),
             ] {
-                crate::game::finite(&field(f), x)?;
+                crate::game_args::finite(&field(f), x)?;
             }
             let rising = before.is_none_or(|b| c.iterations > b.iterations);
             if c.iterations == 0 || !rising {
@@ -153,7 +153,7 @@ impl ConvergeJson {
             before = Some(*c);
         }
         if let Some(w) = self.wall_seconds {
-            crate::game::finite("wall_seconds", w)?;
+            crate::game_args::finite("wall_seconds", w)?;
         }
         Ok(self)
     }
@@ -180,7 +180,7 @@ impl GameVisitor for Converge {
 
 /// Runs the search and writes the curve.
 pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
-    let spec = crate::game::parse_spec(&a.spec)?;
+    let spec = crate::game_args::parse_spec(&a.spec)?;
     let mut search_args = a.search.clone();
     if a.seconds.is_some() && search_args.iterations.is_none() {
         search_args.iterations = Some(MAX_ITERATIONS);

@@ -84,7 +84,7 @@ impl GameVisitor for Solve {
 
 /// Solves and writes the value, the counts and the root's strategies.
 pub fn run(a: GameSolveArgs, out: &mut dyn Write) -> CliResult {
-    let spec = crate::game::parse_spec(&a.spec)?;
+    let spec = crate::game_args::parse_spec(&a.spec)?;
     let (mut json, text) = spec.visit(Solve)?;
     let text = if a.json {
         json["game"] = json!(spec.to_string());

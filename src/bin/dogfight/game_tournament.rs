@@ -12,7 +12,7 @@ use smcts_dogfight::search::SearchConfig;
 use smcts_dogfight::{Error, Tactic};
 
 use crate::error::{CliError, CliResult};
-use crate::game::{SearchArgs, SearchJson, finite};
+use crate::game_args::{SearchArgs, SearchJson, finite};
 
 /// Arguments of `dogfight game tournament`.
 #[derive(Args, Debug)]
@@ -89,7 +89,7 @@ impl TournamentJson {
     /// spec that parses (kept canonical), two searches that parse, counts that add up
     /// to the games, rates and intervals in [0, 1], finite numbers.
     pub fn validate(mut self) -> Result<TournamentJson, Error> {
-        self.game = crate::game::spec_field(&self.game)?;
+        self.game = crate::game_args::spec_field(&self.game)?;
         self.p1.validate().map_err(|e| e.within("p1"))?;
         self.p2.validate().map_err(|e| e.within("p2"))?;
         smcts_dogfight::error::Range::integers(1, u64::from(MAX_TOURNAMENT_GAMES))
@@ -156,7 +156,7 @@ impl GameVisitor for Play {
 
 /// Plays the games and writes the first search's results.
 pub fn run(a: GameTournamentArgs, out: &mut dyn Write) -> CliResult {
-    let spec = crate::game::parse_spec(&a.spec)?;
+    let spec = crate::game_args::parse_spec(&a.spec)?;
     let knobs = SearchArgs {
         iterations: a.iterations_per_move,
         ties: a.ties,

@@ -16,6 +16,8 @@ mod fly;
 #[cfg(not(target_arch = "wasm32"))]
 mod game;
 #[cfg(not(target_arch = "wasm32"))]
+mod game_args;
+#[cfg(not(target_arch = "wasm32"))]
 mod game_converge;
 #[cfg(not(target_arch = "wasm32"))]
 mod game_exploitability;

@@ -5,9 +5,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale};
+use crate::engine::game::{MatrixGame, MatrixState, Player};
+use crate::engine::solver;
 use crate::error::{Error, Result};
-use crate::game::{MatrixGame, MatrixState, Player};
-use crate::solver;
 
 /// Exploitability of the strategy pair `(x, y)` in the zero-sum game with row-player
 /// payoffs `a` (row-major `rows x cols`): the mean of what each player would gain by

@@ -67,10 +67,10 @@ pub use tree::{
     merge_snapshots,
 };
 
+use crate::engine::game::{MAX_ACTIONS, Player, SimultaneousGame};
+use crate::engine::rng::Rng;
+use crate::engine::solver;
 use crate::error::{Error, Result};
-use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
-use crate::rng::Rng;
-use crate::solver;
 
 /// Milliseconds from some fixed origin; injected so that the core reads no clock.
 pub trait Clock {

@@ -11,9 +11,9 @@ use super::config::PlayoutPolicy;
 use super::discount::{Discount, normalise_mean, payoff_scale};
 use super::policy::{SMALL, sample};
 use super::trace::PlayoutTrace;
-use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
-use crate::rng::Rng;
-use crate::solver;
+use crate::engine::game::{MAX_ACTIONS, Player, SimultaneousGame};
+use crate::engine::rng::Rng;
+use crate::engine::solver;
 
 /// Most joint actions of a stage matrix the matrix playout solves (the solver's 9 x 9).
 const STAGE: usize = solver::MAX_ACTIONS * solver::MAX_ACTIONS;

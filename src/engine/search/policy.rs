@@ -3,8 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::config::SelectionPolicy;
-use crate::game::MAX_ACTIONS;
-use crate::rng::Rng;
+use crate::engine::game::MAX_ACTIONS;
+use crate::engine::rng::Rng;
 
 /// One player's statistics of one action at one node: the paper's `n_ij` and
 /// `q_ij = sum / n_ij`, plus what UCB1-Tuned, EXP3 and regret matching keep.
@@ -68,7 +68,7 @@ pub fn select(
 /// The size of the stack arrays of small games (the dogfight's 3 actions, a matrix
 /// game's 9): their selections and backups build and zero arrays of this size, not of
 /// [`MAX_ACTIONS`] (512 bytes each).
-pub(super) const SMALL: usize = crate::solver::MAX_ACTIONS;
+pub(super) const SMALL: usize = crate::engine::solver::MAX_ACTIONS;
 
 /// [`select`] with its scores in an array of `N` (at least `m.len()`).
 #[inline(always)]

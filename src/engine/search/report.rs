@@ -4,10 +4,10 @@ use serde::{Deserialize, Serialize};
 
 use super::config::{FinalMove, SearchConfig, SelectionPolicy};
 use super::policy::{Marginal, sample, sampling_distribution};
+use crate::engine::game::{MAX_ACTIONS, Player, SimultaneousGame};
+use crate::engine::rng::Rng;
+use crate::engine::solver;
 use crate::error::{Error, Result};
-use crate::game::{MAX_ACTIONS, Player, SimultaneousGame};
-use crate::rng::Rng;
-use crate::solver;
 
 /// Most visits or iterations statistics from outside may count, and what a merge of
 /// them may add up to: 2^53 - 1, exact as a JS number (a count above it could not be

@@ -19,8 +19,8 @@ use serde::{Deserialize, Serialize};
 use super::config::SelectionPolicy;
 use super::policy::ActionTerms;
 use super::report::{NashReport, RootStats};
+use crate::engine::game::Player;
 use crate::error::{Error, Range, Result};
-use crate::game::Player;
 
 /// Most nodes a snapshot shows by default.
 pub const DEFAULT_SNAPSHOT_NODES: u32 = 2_000;
@@ -177,7 +177,7 @@ pub const MAX_MERGED_SNAPSHOTS: usize = 64;
 const MAX_VISITS: u64 = (1 << 53) - 1;
 
 /// Joint actions a node can have.
-const JOINT_SLOTS: usize = crate::game::MAX_ACTIONS * crate::game::MAX_ACTIONS;
+const JOINT_SLOTS: usize = crate::engine::game::MAX_ACTIONS * crate::engine::game::MAX_ACTIONS;
 
 impl TreeSnapshot {
     /// Checks a snapshot that came from outside (JS): at most [`MAX_SNAPSHOT_NODES`]
@@ -236,7 +236,7 @@ impl TreeSnapshot {
                         return Err(bad(i, "depth", "must be its parent's depth + 1".into()));
                     }
                     let (a1, a2) = (usize::from(t.a1), usize::from(t.a2));
-                    let k = crate::game::MAX_ACTIONS;
+                    let k = crate::engine::game::MAX_ACTIONS;
                     if a1 >= k || a2 >= k {
                         return Err(bad(i, "a1", format!("actions must be below {k}")));
                     }
@@ -333,7 +333,7 @@ pub fn merge_snapshots(snaps: &[TreeSnapshot], limits: &TreeLimits) -> Result<Tr
                 }
                 Some(p) => {
                     let p = at[p as usize];
-                    let slot = t.a1 * crate::game::MAX_ACTIONS as u8 + t.a2;
+                    let slot = t.a1 * crate::engine::game::MAX_ACTIONS as u8 + t.a2;
                     let found = merged[p as usize].kids.iter().find(|k| k.0 == slot);
                     match found {
                         Some(&(_, c)) => c,

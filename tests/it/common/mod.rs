@@ -1,8 +1,9 @@
 //! What several test modules share: the seeded engagements compared between native and
-//! wasm (`fixture`), and running the `dogfight` binary (native only: there is no binary
+//! wasm (`fixture`), the seeded generator of test and bench inputs (`splitmix`), and running the `dogfight` binary (native only: there is no binary
 //! to run under wasm).
 
 pub mod fixture;
+pub mod splitmix;
 
 #[cfg(not(target_arch = "wasm32"))]
 use std::process::Command;
