@@ -3,8 +3,10 @@
 //! their exact solution: biased rock-paper-scissors and any matrix game
 //! ([`matrix`]), Oshi-Zumo ([`oshi_zumo`]), Goofspiel ([`goofspiel`]) and random games
 //! ([`random`]); a game is named by a spec string ([`spec`]) and solved by backward
-//! induction, its strategies measured by best response ([`exact`]). The rules and
-//! their sources are in `docs/games.md`.
+//! induction, its strategies measured by best response ([`exact`]), searched
+//! ([`searched`]) and played turn by turn ([`session`]); [`tasks`] composes them for a
+//! spec, for the CLI and the browser alike. The rules and their sources are in
+//! `docs/games.md`.
 
 use std::hash::Hash;
 
@@ -18,6 +20,7 @@ pub mod random;
 pub mod searched;
 pub mod session;
 pub mod spec;
+pub mod tasks;
 
 pub use exact::{ExactSolution, NashConv, nash_conv, solve};
 pub use goofspiel::{Goofspiel, GoofspielReturns};

@@ -9,8 +9,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::{Deserialize, Serialize};
 
 use smcts_dogfight::Error;
-use smcts_dogfight::games::searched::{self, Convergence, converge};
-use smcts_dogfight::games::{ExactGame, GameVisitor};
+use smcts_dogfight::games::searched::{self, Convergence};
+use smcts_dogfight::games::{GameSpec, tasks};
 use smcts_dogfight::search::SelectionPolicy;
 use smcts_dogfight::search::{MAX_ITERATIONS, SearchConfig};
 
@@ -159,23 +159,31 @@ impl ConvergeJson {
     }
 }
 
-struct Converge(SearchConfig, u64, Option<f64>);
-
-impl GameVisitor for Converge {
-    type Output = Result<Convergence, Error>;
-    fn visit<G: ExactGame>(self, game: &G) -> Self::Output {
-        let total = self.0.budget.iterations.unwrap_or(0);
-        let bar = ProgressBar::new(total);
-        bar.set_style(
-            ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} iterations  ETA {eta}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        let points = converge(game, &self.0, self.1, &WallClock::new(), self.2, |p| {
+/// One search of `config`, measured at its checkpoints, with a progress bar.
+fn converge(
+    spec: &GameSpec,
+    config: &SearchConfig,
+    seed: u64,
+    max_seconds: Option<f64>,
+) -> Result<Convergence, Error> {
+    let total = config.budget.iterations.unwrap_or(0);
+    let bar = ProgressBar::new(total);
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} iterations  ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let points = tasks::converge(
+        spec,
+        config,
+        seed,
+        &WallClock::new(),
+        max_seconds,
+        &mut |p| {
             bar.set_position(p.iterations);
-        });
-        bar.finish_and_clear();
-        points
-    }
+        },
+    );
+    bar.finish_and_clear();
+    points
 }
 
 /// Runs the search and writes the curve.
@@ -187,7 +195,7 @@ pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
     }
     let config = search_args.config("policy", &a.policy)?;
     let started = std::time::Instant::now();
-    let run = spec.visit(Converge(config, a.search.seed, a.seconds))?;
+    let run = converge(&spec, &config, a.search.seed, a.seconds)?;
     let wall = started.elapsed().as_secs_f64();
     let points = &run.points;
     let text = if a.json {

@@ -7,8 +7,7 @@ use std::time::Instant;
 use clap::Args;
 use serde_json::{Value, json};
 
-use smcts_dogfight::Player;
-use smcts_dogfight::games::{ExactGame, GameVisitor, exact};
+use smcts_dogfight::games::tasks::{self, Solved};
 
 use crate::error::{CliError, CliResult};
 
@@ -29,63 +28,44 @@ pub fn count(x: u128) -> Value {
     u64::try_from(x).map_or_else(|_| json!(x as f64), |v| json!(v))
 }
 
-struct Solve;
-
-impl GameVisitor for Solve {
-    type Output = Result<(Value, String), smcts_dogfight::Error>;
-
-    fn visit<G: ExactGame>(self, game: &G) -> Self::Output {
-        let start = Instant::now();
-        let sol = exact::solve(game)?;
-        let seconds = start.elapsed().as_secs_f64();
-        let root = game.initial_state();
-        let (row, col) = sol
-            .table
-            .get(&root)
-            .map(|s| (s.row.clone(), s.col.clone()))
-            .unwrap_or_default();
-        let named = |p: &[f64], pl: Player| -> Vec<(String, f64)> {
-            p.iter()
-                .enumerate()
-                .filter(|(_, x)| **x > 0.0)
-                .map(|(a, x)| (game.state_action_name(&root, pl, a), *x))
-                .collect()
-        };
-        let (row, col) = (named(&row, Player::One), named(&col, Player::Two));
-        let json = json!({
-            "value": sol.value,
-            "nodes_per_depth": sol.nodes_per_depth.iter().map(|&n| count(n)).collect::<Vec<_>>(),
-            "no_saddle_per_depth": sol.no_saddle_per_depth.iter().map(|&n| count(n)).collect::<Vec<_>>(),
-            "states": sol.states(),
-            "seconds": seconds,
-            "max_gap": sol.max_gap,
-            "root": {"player1": row, "player2": col, "stage": sol.stage_game(game, &root)},
-        });
-        let fmt = |v: &[(String, f64)]| {
-            v.iter()
-                .map(|(n, x)| format!("{n} {x:.4}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let per_depth = |v: &[u128]| v.iter().map(u128::to_string).collect::<Vec<_>>().join(" ");
-        let text = format!(
-            "value (player 1): {}\ndistinct non-terminal states: {}\ngame-tree nodes per depth: {}\nwithout a pure saddle point: {}\nat the root, player 1 plays: {}\n             player 2 plays: {}\nsolved in {:.3} s",
-            payoff(sol.value, 9),
-            sol.states(),
-            per_depth(&sol.nodes_per_depth),
-            per_depth(&sol.no_saddle_per_depth),
-            fmt(&row),
-            fmt(&col),
-            seconds
-        );
-        Ok((json, text))
-    }
+/// The solution as JSON and as text.
+fn shown(sol: &Solved, seconds: f64) -> (Value, String) {
+    let [row, col] = &sol.root;
+    let json = json!({
+        "value": sol.value,
+        "nodes_per_depth": sol.nodes_per_depth.iter().map(|&n| count(n)).collect::<Vec<_>>(),
+        "no_saddle_per_depth": sol.no_saddle_per_depth.iter().map(|&n| count(n)).collect::<Vec<_>>(),
+        "states": sol.states,
+        "seconds": seconds,
+        "max_gap": sol.max_gap,
+        "root": {"player1": row, "player2": col, "stage": sol.root_stage},
+    });
+    let fmt = |v: &[(String, f64)]| {
+        v.iter()
+            .map(|(n, x)| format!("{n} {x:.4}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let per_depth = |v: &[u128]| v.iter().map(u128::to_string).collect::<Vec<_>>().join(" ");
+    let text = format!(
+        "value (player 1): {}\ndistinct non-terminal states: {}\ngame-tree nodes per depth: {}\nwithout a pure saddle point: {}\nat the root, player 1 plays: {}\n             player 2 plays: {}\nsolved in {:.3} s",
+        payoff(sol.value, 9),
+        sol.states,
+        per_depth(&sol.nodes_per_depth),
+        per_depth(&sol.no_saddle_per_depth),
+        fmt(row),
+        fmt(col),
+        seconds
+    );
+    (json, text)
 }
 
 /// Solves and writes the value, the counts and the root's strategies.
 pub fn run(a: GameSolveArgs, out: &mut dyn Write) -> CliResult {
     let spec = crate::game_args::parse_spec(&a.spec)?;
-    let (mut json, text) = spec.visit(Solve)?;
+    let start = Instant::now();
+    let sol = tasks::solve(&spec)?;
+    let (mut json, text) = shown(&sol, start.elapsed().as_secs_f64());
     let text = if a.json {
         json["game"] = json!(spec.to_string());
         json.to_string()

@@ -6,8 +6,8 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::{Deserialize, Serialize};
 
-use smcts_dogfight::games::searched::{MAX_TOURNAMENT_GAMES, TournamentResult, tournament};
-use smcts_dogfight::games::{ExactGame, GameVisitor};
+use smcts_dogfight::games::searched::{MAX_TOURNAMENT_GAMES, TournamentResult};
+use smcts_dogfight::games::{GameSpec, tasks};
 use smcts_dogfight::search::SearchConfig;
 use smcts_dogfight::{Error, Tactic};
 
@@ -136,22 +136,23 @@ impl TournamentJson {
     }
 }
 
-struct Play([SearchConfig; 2], u32, u64);
-
-impl GameVisitor for Play {
-    type Output = Result<TournamentResult, Error>;
-    fn visit<G: ExactGame>(self, game: &G) -> Self::Output {
-        let bar = ProgressBar::new(u64::from(self.1));
-        bar.set_style(
-            ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} games  ETA {eta}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        let r = tournament(game, self.0, self.1, self.2, |done| {
-            bar.set_position(u64::from(done))
-        });
-        bar.finish_and_clear();
-        r
-    }
+/// The tournament, with a progress bar.
+fn play(
+    spec: &GameSpec,
+    configs: [SearchConfig; 2],
+    games: u32,
+    seed: u64,
+) -> Result<TournamentResult, Error> {
+    let bar = ProgressBar::new(u64::from(games));
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} games  ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let r = tasks::tournament(spec, configs, games, seed, &mut |done| {
+        bar.set_position(u64::from(done))
+    });
+    bar.finish_and_clear();
+    r
 }
 
 /// Plays the games and writes the first search's results.
@@ -164,7 +165,7 @@ pub fn run(a: GameTournamentArgs, out: &mut dyn Write) -> CliResult {
     };
     let configs = [knobs.config("p1", &a.p1)?, knobs.config("p2", &a.p2)?];
     let t0 = std::time::Instant::now();
-    let r = spec.visit(Play(configs, a.games, a.seed))?;
+    let r = play(&spec, configs, a.games, a.seed)?;
     let seconds = t0.elapsed().as_secs_f64();
     let names = configs.map(|c| Tactic::Smcts(c).name());
     let rates = |count: u32, i: usize| RateJson {

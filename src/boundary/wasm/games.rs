@@ -121,35 +121,19 @@ pub fn game_search(
     #[wasm_bindgen(unchecked_param_type = "string")] tactic: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
 ) -> Result<JsValue, JsValue> {
-    struct Measure(SearchConfig, u64);
-    impl crate::games::GameVisitor for Measure {
-        type Output = crate::error::Result<(u64, u64, bool, crate::games::NashConv)>;
-        fn visit<G: crate::games::ExactGame>(self, game: &G) -> Self::Output {
-            use crate::games::searched::{game_search, search_nash_conv};
-            let mut search = game_search(game, &self.0, self.1)?;
-            search.complete(&JsClock)?;
-            let nc = search_nash_conv(&search)?;
-            Ok((
-                search.iterations(),
-                search.nodes_below_root(),
-                search.ceiling_reached(),
-                nc,
-            ))
-        }
-    }
     let spec = game_spec_of(&spec)?;
     let config = within_page(game_search_config_of(&tactic)?);
     let seed = seed_arg(&seed)?;
-    let (iterations, nodes, ceiling_reached, nc) =
-        spec.visit(Measure(config, seed)).map_err(js_err)?;
+    let m = crate::games::tasks::search_nash_conv_of(&spec, &config, seed, &JsClock, &JsClock)
+        .map_err(js_err)?;
     to_js(&GameSearchResult {
         spec: spec.to_string(),
         tactic: crate::play::tactics::Tactic::Smcts(config).name(),
-        iterations,
-        nodes,
-        ceiling_reached,
-        nash_conv: nc.nash_conv,
-        exploitability: nc.exploitability(),
+        iterations: m.iterations,
+        nodes: m.nodes,
+        ceiling_reached: m.ceiling_reached,
+        nash_conv: m.nash_conv.nash_conv,
+        exploitability: m.nash_conv.exploitability(),
     })
 }
 
@@ -179,24 +163,15 @@ pub(super) struct GameSolution {
 pub fn solve_game(
     #[wasm_bindgen(unchecked_param_type = "string")] spec: JsValue,
 ) -> Result<JsValue, JsValue> {
-    struct Solve;
-    impl crate::games::GameVisitor for Solve {
-        type Output = crate::error::Result<(f64, Vec<u128>, Vec<u128>, usize)>;
-        fn visit<G: crate::games::ExactGame>(self, game: &G) -> Self::Output {
-            let s = crate::games::solve(game)?;
-            let states = s.states();
-            Ok((s.value, s.nodes_per_depth, s.no_saddle_per_depth, states))
-        }
-    }
     let spec = game_spec_of(&spec)?;
-    let (value, nodes, no_saddle, states) = spec.visit(Solve).map_err(js_err)?;
+    let s = crate::games::tasks::solve(&spec).map_err(js_err)?;
     let numbers = |v: Vec<u128>| v.into_iter().map(|n| n as f64).collect();
     to_js(&GameSolution {
         spec: spec.to_string(),
-        value,
-        nodes_per_depth: numbers(nodes),
-        no_saddle_per_depth: numbers(no_saddle),
-        states,
+        value: s.value,
+        nodes_per_depth: numbers(s.nodes_per_depth),
+        no_saddle_per_depth: numbers(s.no_saddle_per_depth),
+        states: s.states,
     })
 }
 
@@ -219,13 +194,6 @@ pub fn exploitability(
     #[wasm_bindgen(unchecked_param_type = "\"uniform\" | \"first\" | \"solved\"")] policy: JsValue,
 ) -> Result<JsValue, JsValue> {
     use crate::games::exact::Baseline;
-    struct Measure(Baseline);
-    impl crate::games::GameVisitor for Measure {
-        type Output = crate::error::Result<crate::games::NashConv>;
-        fn visit<G: crate::games::ExactGame>(self, game: &G) -> Self::Output {
-            self.0.nash_conv(game)
-        }
-    }
     let spec = game_spec_of(&spec)?;
     let name = string_of("policy", &policy)?;
     let baseline = Baseline::from_name(&name).ok_or_else(|| {
@@ -235,7 +203,7 @@ pub fn exploitability(
             &format!("must be one of {}", Baseline::NAMES.join(", ")),
         )
     })?;
-    let nc = spec.visit(Measure(baseline)).map_err(js_err)?;
+    let nc = crate::games::tasks::baseline_nash_conv(&spec, baseline).map_err(js_err)?;
     to_js(&GameExploitability {
         nash_conv: nc.nash_conv,
         exploitability: nc.exploitability(),
