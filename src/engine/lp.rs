@@ -20,6 +20,7 @@
 //! Plain `f64` arithmetic in a fixed order and no randomness: the same input gives
 //! the same bits on every platform.
 
+use crate::engine::solver::MixedSolution;
 use crate::error::{Error, Result};
 
 /// Most rows or columns accepted: the per-node work is `O(m n)` per pivot, and no
@@ -38,15 +39,13 @@ const RESOLVE_GAP: f64 = 1e-12;
 /// Degenerate pivots in a row after which Bland's rule takes over.
 const DEGENERATE_RUN: usize = 16;
 
-/// An optimal pair of mixed strategies and the value of an `m x n` zero-sum game.
+/// An optimal pair of mixed strategies and the value of an `m x n` zero-sum game, with
+/// how well the strategies prove it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LpSolution {
-    /// The value to the row player (who maximises).
-    pub value: f64,
-    /// The row player's maxmin strategy.
-    pub row: Vec<f64>,
-    /// The column player's minmax strategy.
-    pub col: Vec<f64>,
+    /// The value to the row player (who maximises), the row player's maxmin strategy
+    /// and the column player's minmax strategy.
+    pub solution: MixedSolution,
     /// `max_i (A q)_i - min_j (p^T A)_j >= 0`: how far the returned strategies are
     /// from proving the value exactly (0 for a saddle point).
     pub gap: f64,
@@ -174,9 +173,11 @@ pub fn solve_valid(a: &[f64], m: usize, n: usize, tolerance: f64) -> LpSolution 
     // unscaling of the LP's own value.
     let value = if rg <= cg { midpoint(rg, cg) } else { rg };
     LpSolution {
-        value,
-        row: p,
-        col: q,
+        solution: MixedSolution {
+            value,
+            row: p,
+            col: q,
+        },
         gap: (cg - rg).max(0.0),
         saddle: false,
     }
@@ -227,9 +228,11 @@ fn saddle(a: &[f64], m: usize, n: usize, tolerance: f64) -> Option<LpSolution> {
     let rg = row_guarantee(a, m, n, &row);
     let cg = col_guarantee(a, m, n, &col);
     Some(LpSolution {
-        value: maximin,
-        row,
-        col,
+        solution: MixedSolution {
+            value: maximin,
+            row,
+            col,
+        },
         gap: (cg - rg).max(minimax - maximin).max(0.0),
         saddle: true,
     })
@@ -377,8 +380,9 @@ mod tests {
     #[test]
     fn matching_pennies_is_half_half() {
         let s = solve_lp(&[1.0, -1.0, -1.0, 1.0], 2, 2).unwrap();
-        assert!(s.value.abs() < 1e-12);
-        assert!((s.row[0] - 0.5).abs() < 1e-12 && (s.col[1] - 0.5).abs() < 1e-12);
+        let m = &s.solution;
+        assert!(m.value.abs() < 1e-12);
+        assert!((m.row[0] - 0.5).abs() < 1e-12 && (m.col[1] - 0.5).abs() < 1e-12);
         assert!(!s.saddle);
     }
 }

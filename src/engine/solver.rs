@@ -76,7 +76,7 @@
 //! arrays: no allocation, no randomness, no platform-dependent state, so the
 //! same input gives the same bits natively and on `wasm32`.
 
-use serde::{Serialize, Serializer};
+use serde::{Deserialize, Serialize, Serializer};
 
 /// Largest number of actions (rows or columns) a game may have.
 pub const MAX_ACTIONS: usize = 9;
@@ -217,16 +217,33 @@ impl Serialize for Strategy {
     }
 }
 
-/// Solution of a zero-sum game given as the row player's payoff matrix `A`
-/// (row maximises, column minimises).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Solution {
+/// A zero-sum game solved in mixed strategies: its value to the row player (who
+/// maximises) and both players' optimal strategies. The one type of every solution in
+/// the crate: the solver's (with [`Strategy`], no allocation), the LP's, a stage game's,
+/// a search's root, the pages' (with `Vec<f64>`, the default).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MixedSolution<S = Vec<f64>> {
     /// Value of the game to the row player.
     pub value: f64,
     /// Optimal (maximin) strategy of the row player.
-    pub row: Strategy,
+    pub row: S,
     /// Optimal (minimax) strategy of the column player.
-    pub col: Strategy,
+    pub col: S,
+}
+
+/// Solution of a zero-sum game given as the row player's payoff matrix `A`
+/// (row maximises, column minimises), as the solver returns it.
+pub type Solution = MixedSolution<Strategy>;
+
+impl Solution {
+    /// The solution with its strategies as vectors.
+    pub fn to_mixed(&self) -> MixedSolution {
+        MixedSolution {
+            value: self.value,
+            row: self.row.as_slice().to_vec(),
+            col: self.col.as_slice().to_vec(),
+        }
+    }
 }
 
 /// Which non-finite number an entry holds.

@@ -23,6 +23,7 @@ use std::collections::HashMap;
 
 use crate::engine::game::Player;
 use crate::engine::lp;
+use crate::engine::solver::MixedSolution;
 use crate::error::{Error, Result};
 
 use super::ExactGame;
@@ -56,12 +57,8 @@ const SADDLE_TOLERANCE: f64 = 1e-12;
 /// The solved stage game of one state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StageSolution {
-    /// The state's value to player 1.
-    pub value: f64,
-    /// Player 1's optimal strategy.
-    pub row: Vec<f64>,
-    /// Player 2's optimal strategy.
-    pub col: Vec<f64>,
+    /// The state's value to player 1 and both players' optimal strategies.
+    pub solution: MixedSolution,
     /// Does the stage game have a pure saddle point?
     pub saddle: bool,
 }
@@ -95,7 +92,7 @@ impl<S: std::hash::Hash + Eq> ExactSolution<S> {
         if game.is_terminal(state) {
             Some(game.rewards(state)[0])
         } else {
-            self.table.get(state).map(|s| s.value)
+            self.table.get(state).map(|s| s.solution.value)
         }
     }
 
@@ -174,7 +171,7 @@ fn value_of<G: ExactGame>(
         return Ok(game.rewards(state)[0]);
     }
     if let Some(s) = table.get(state) {
-        return Ok(s.value);
+        return Ok(s.solution.value);
     }
     let m = game.num_actions(state, Player::One);
     let n = game.num_actions(state, Player::Two);
@@ -188,7 +185,7 @@ fn value_of<G: ExactGame>(
     let exact = children.iter().all(|c| game.is_terminal(c));
     let stage = stage_solution(&a, m, n, (!exact).then(|| reward_scale(game)));
     *max_gap = max_gap.max(stage.1);
-    let value = stage.0.value;
+    let value = stage.0.solution.value;
     table.insert(state.clone(), stage.0);
     Ok(value)
 }
@@ -209,9 +206,7 @@ fn stage_solution(a: &[f64], m: usize, n: usize, scale: Option<f64>) -> (StageSo
     });
     let sol = lp::solve_valid(a, m, n, tolerance);
     let stage = StageSolution {
-        value: sol.value,
-        row: sol.row,
-        col: sol.col,
+        solution: sol.solution,
         saddle: sol.saddle,
     };
     (stage, sol.gap)
@@ -605,7 +600,7 @@ pub fn solved<'a, G: ExactGame>(
 ) -> impl FnMut(&G::State) -> [Vec<f64>; 2] + 'a {
     let mut fallback = uniform(game);
     move |s| match solution.table.get(s) {
-        Some(st) => [st.row.clone(), st.col.clone()],
+        Some(st) => [st.solution.row.clone(), st.solution.col.clone()],
         None => fallback(s),
     }
 }

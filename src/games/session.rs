@@ -12,6 +12,7 @@ use super::exact::{ExactSolution, solve};
 use super::{ExactGame, GameSpec, GameVisitor};
 use crate::engine::game::Player;
 use crate::engine::search::{Clock, Search, SearchConfig, SearchReport};
+use crate::engine::solver::MixedSolution;
 use crate::error::{Error, Result};
 
 /// Most joint actions a session plays: far beyond any accepted game's length
@@ -86,12 +87,10 @@ pub struct SessionState {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct StageView {
-    /// The position's exact value to player 1.
-    pub value: f64,
-    /// Player 1's optimal (Nash) mixed strategy, by action index.
-    pub row: Vec<f64>,
-    /// Player 2's optimal mixed strategy.
-    pub col: Vec<f64>,
+    /// The position's exact value to player 1 and both players' optimal (Nash) mixed
+    /// strategies, by action index: `value`, `row`, `col`.
+    #[serde(flatten)]
+    pub solution: MixedSolution,
     /// The stage game: each joint action's successor value to player 1, one row per
     /// action of player 1.
     pub matrix: Vec<Vec<f64>>,
@@ -267,9 +266,7 @@ impl<G: ExactGame> GameSession for Session<G> {
         let game = self.game.clone();
         let solution = self.solved()?;
         Ok(solution.table.get(&state).map(|s| StageView {
-            value: s.value,
-            row: s.row.clone(),
-            col: s.col.clone(),
+            solution: s.solution.clone(),
             matrix: solution.stage_game(&game, &state),
         }))
     }
@@ -353,8 +350,8 @@ mod tests {
         let mut m = goofspiel(4);
         let v0 = m.value().unwrap();
         let stage = m.solution().unwrap().unwrap();
-        assert_eq!(stage.value, v0);
-        assert!((stage.row.iter().sum::<f64>() - 1.0).abs() < 1e-9);
+        assert_eq!(stage.solution.value, v0);
+        assert!((stage.solution.row.iter().sum::<f64>() - 1.0).abs() < 1e-9);
         assert!(m.play(4, 0).is_err());
         // Player 1 wins the 4 with the 4 against the 1: the value moves to that child's.
         let child = stage.matrix[3][0];

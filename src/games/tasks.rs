@@ -49,7 +49,7 @@ pub fn solve(spec: &GameSpec) -> Result<Solved> {
             let (row, col) = sol
                 .table
                 .get(&root)
-                .map(|s| (s.row.clone(), s.col.clone()))
+                .map(|s| (s.solution.row.clone(), s.solution.col.clone()))
                 .unwrap_or_default();
             let named = |p: &[f64], pl: Player| -> Vec<(String, f64)> {
                 p.iter()

@@ -116,7 +116,9 @@ fn skewed_chain_by_hand() {
     let s = exact::solve(&g).unwrap();
     assert!((s.value - 0.6).abs() < 1e-12, "{}", s.value);
     let root = s.table.get(&g.initial_state()).unwrap();
-    assert!((root.row[0] - 0.4).abs() < 1e-12 && (root.col[0] - 0.4).abs() < 1e-12);
+    assert!(
+        (root.solution.row[0] - 0.4).abs() < 1e-12 && (root.solution.col[0] - 0.4).abs() < 1e-12
+    );
     // Against uniform each player's best stage reply gains 1/4: NashConv 3 (1/4 + 1/4).
     let nc = exact::nash_conv(&g, exact::uniform(&g)).unwrap();
     assert!((nc.nash_conv - 1.5).abs() < 1e-12, "{nc:?}");
@@ -136,7 +138,7 @@ fn a_dominated_action_is_never_played() {
     assert!(s.value.abs() < 1e-12);
     let root = &s.table[&m.initial_state()];
     assert!(
-        root.row[2].abs() < 1e-12 && (root.row[0] - 0.5).abs() < 1e-12,
+        root.solution.row[2].abs() < 1e-12 && (root.solution.row[0] - 0.5).abs() < 1e-12,
         "{root:?}"
     );
     // A saddle point: the dominated column is the column player's pure choice.
@@ -160,8 +162,13 @@ fn biased_rps_has_the_published_equilibrium() {
     let GameSpec::BiasedRps(m) = g else { panic!() };
     let s = exact::solve(&m).unwrap();
     let root = &s.table[&m.initial_state()];
-    for (p, want) in root.row.iter().zip([1.0 / 16.0, 10.0 / 16.0, 5.0 / 16.0]) {
-        assert!((p - want).abs() < 1e-12, "{:?}", root.row);
+    for (p, want) in root
+        .solution
+        .row
+        .iter()
+        .zip([1.0 / 16.0, 10.0 / 16.0, 5.0 / 16.0])
+    {
+        assert!((p - want).abs() < 1e-12, "{:?}", root.solution.row);
     }
 }
 
@@ -253,7 +260,7 @@ fn the_lp_agrees_with_the_9x9_solver() {
         let ours = lp::solve_lp(&a, m, n).unwrap();
         let theirs = solver::solve(&a, m, n).unwrap();
         assert!(
-            (ours.value - theirs.value).abs() < 1e-9,
+            (ours.solution.value - theirs.value).abs() < 1e-9,
             "{m}x{n} {a:?}: {ours:?} vs {theirs:?}"
         );
         assert_eq!(ours.saddle, lp::saddle_gap(&a, m, n) == 0.0);
@@ -268,20 +275,20 @@ fn the_lp_proves_its_value_on_large_games() {
         let n = 1 + rng.below(40) as usize;
         let a = random_matrix(&mut rng, m, n, k % 3 == 0);
         let s = lp::solve_lp(&a, m, n).unwrap();
-        for p in [&s.row, &s.col] {
+        for p in [&s.solution.row, &s.solution.col] {
             assert!(p.iter().all(|x| *x >= 0.0), "{p:?}");
             assert!((p.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         }
         // Any strategies bracket the true value: so these prove it within 1e-9.
         let (rg, cg) = (
-            row_guarantee(&a, m, n, &s.row),
-            col_guarantee(&a, m, n, &s.col),
+            row_guarantee(&a, m, n, &s.solution.row),
+            col_guarantee(&a, m, n, &s.solution.col),
         );
         assert!(cg - rg < 1e-9, "{m}x{n}: [{rg}, {cg}]");
         assert!(
-            rg - 1e-12 <= s.value && s.value <= cg + 1e-12,
+            rg - 1e-12 <= s.solution.value && s.solution.value <= cg + 1e-12,
             "{rg} {} {cg}",
-            s.value
+            s.solution.value
         );
     }
     // Rock-paper-scissors of 3 and of 25 actions (i beats i - 1, ..., i - 12): value 0,
@@ -300,11 +307,14 @@ fn the_lp_proves_its_value_on_large_games() {
             })
             .collect();
         let s = lp::solve_lp(&a, n, n).unwrap();
-        assert!(s.value.abs() < 1e-12);
+        assert!(s.solution.value.abs() < 1e-12);
         assert!(
-            s.row.iter().all(|p| (p - 1.0 / n as f64).abs() < 1e-9),
+            s.solution
+                .row
+                .iter()
+                .all(|p| (p - 1.0 / n as f64).abs() < 1e-9),
             "{:?}",
-            s.row
+            s.solution.row
         );
     }
 }

@@ -136,7 +136,8 @@ fn root_gap(
 ) -> f64 {
     let root = &s.table[&m.initial_state()];
     let (r, c) = (m.rows(), m.cols());
-    col_guarantee(m.payoff(), r, c, &root.col) - row_guarantee(m.payoff(), r, c, &root.row)
+    col_guarantee(m.payoff(), r, c, &root.solution.col)
+        - row_guarantee(m.payoff(), r, c, &root.solution.row)
 }
 
 #[test]
@@ -145,7 +146,7 @@ fn a_nearly_tied_saddle_is_solved_exactly() {
     let s = exact::solve(&m).unwrap();
     let root = &s.table[&m.initial_state()];
     assert_eq!(
-        (&root.row[..], &root.col[..]),
+        (&root.solution.row[..], &root.solution.col[..]),
         (&[1.0, 0.0][..], &[0.0, 1.0][..]),
         "{root:?}"
     );
@@ -165,7 +166,10 @@ fn tiny_payoffs_are_no_saddle() {
     assert_eq!(s.no_saddle_per_depth, [1]);
     let root = &s.table[&m.initial_state()];
     let half = |p: &[f64]| p.iter().all(|x| (x - 0.5).abs() < 1e-12);
-    assert!(half(&root.row) && half(&root.col), "{root:?}");
+    assert!(
+        half(&root.solution.row) && half(&root.solution.col),
+        "{root:?}"
+    );
     assert!(s.value.abs() < 1e-310, "{}", s.value);
     assert!(
         s.max_gap >= root_gap(&m, &s),
@@ -179,7 +183,7 @@ fn tiny_payoffs_are_no_saddle() {
     let s = exact::solve(&m).unwrap();
     let root = &s.table[&m.initial_state()];
     assert!(
-        (root.row[0] - 0.4).abs() < 1e-12 && (root.col[0] - 0.4).abs() < 1e-12,
+        (root.solution.row[0] - 0.4).abs() < 1e-12 && (root.solution.col[0] - 0.4).abs() < 1e-12,
         "{root:?}"
     );
     assert!(s.value.abs() <= t, "{}", s.value);
@@ -372,19 +376,19 @@ proptest! {
         let s = exact::solve(&m).unwrap();
         let root = &s.table[&m.initial_state()];
         prop_assert!(s.value.is_finite() && s.max_gap.is_finite() && s.max_gap >= 0.0);
-        for p in root.row.iter().chain(&root.col) {
+        for p in root.solution.row.iter().chain(&root.solution.col) {
             prop_assert!(p.is_finite() && (0.0..=1.0).contains(p));
         }
         let gap = root_gap(&m, &s);
         prop_assert!(gap <= s.max_gap, "{} > {}: {:?}", gap, s.max_gap, root);
-        let (lo, hi) = (row_guarantee(m.payoff(), m.rows(), m.cols(), &root.row),
-            col_guarantee(m.payoff(), m.rows(), m.cols(), &root.col));
+        let (lo, hi) = (row_guarantee(m.payoff(), m.rows(), m.cols(), &root.solution.row),
+            col_guarantee(m.payoff(), m.rows(), m.cols(), &root.solution.col));
         // The value lies in what the strategies guarantee, up to the guarantees' own
         // round-off (subnormal products round to whole multiples of 5e-324).
         let slack = 1e-12 * m.payoff().iter().fold(0.0f64, |s, x| s.max(x.abs())) + 2e-323;
         prop_assert!(lo - slack <= s.value && s.value <= hi + slack, "{} not in [{}, {}]", s.value, lo, hi);
         if span_fits {
-            let nc = gains(&m, [root.row.clone(), root.col.clone()]);
+            let nc = gains(&m, [root.solution.row.clone(), root.solution.col.clone()]);
             prop_assert!(nc.is_finite() && nc <= s.max_gap * (1.0 + 1e-9), "{} {}", nc, s.max_gap);
             let solver = smcts_dogfight::solver::solve_rows(&rows).unwrap();
             prop_assert!(solver.value.is_finite());

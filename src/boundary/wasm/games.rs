@@ -3,14 +3,6 @@
 
 use super::*;
 
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-#[derive(Serialize)]
-pub(super) struct MatrixSolution {
-    value: f64,
-    row: Vec<f64>,
-    col: Vec<f64>,
-}
-
 /// Solves a zero-sum matrix game given as the row player's payoff rows
 /// (`number[][]`, 1 to 9 rows of equal length 1 to 9, finite entries).
 /// Returns `{ value, row, col }`: the game's value and both maxmin mixed strategies.
@@ -20,11 +12,7 @@ pub fn solve_matrix_game(
 ) -> Result<JsValue, JsValue> {
     let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
     let sol = crate::engine::solver::solve_rows(&rows).map_err(js_err)?;
-    to_js(&MatrixSolution {
-        value: sol.value,
-        row: sol.row.as_slice().to_vec(),
-        col: sol.col.as_slice().to_vec(),
-    })
+    to_js(&sol.to_mixed())
 }
 
 /// Runs the SMCTS engine on a one-shot matrix game (teaching demo): `options` is

@@ -32,8 +32,10 @@ use crate::play::engagement::Match;
 use crate::play::runner::streams;
 use crate::play::tactics::Tactic;
 
-/// The TypeScript types that no Rust type stands for; every other type of the
-/// declarations is generated from the Rust types (tsify derives on the core's types).
+/// The TypeScript types that no tsify derive writes: those no Rust type stands for,
+/// and the mixed solution (generic in Rust, over the solver's fixed-size strategies and
+/// vectors, and in JS always arrays); every other type of the declarations is generated
+/// from the Rust types (tsify derives on the core's types).
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
 /** Where an engagement stands: `step`, `outcome()` and `state()`. */
@@ -51,6 +53,13 @@ export type GameReplay = GameReplayData & { frames: Float64Array };
 export interface DogfightError extends Error { name: "DogfightError"; path: string; rule: string; }
 /** The paper's presets (as `describe().presets`). */
 export type PaperPresets = Presets;
+/** A zero-sum game solved in mixed strategies: its value to the row player (who
+ * maximises) and both players' optimal strategies, by action index. */
+export interface MixedSolution { value: number; row: number[]; col: number[]; }
+/** The Nash solution of a search's root value matrix (value for player 1, normalised). */
+export type NashReport = MixedSolution;
+/** What `solveMatrixGame` gives. */
+export type MatrixSolution = MixedSolution;
 "#;
 
 /// `TacticName` and `TacticOptions`, generated from the tactic and option tables

@@ -213,11 +213,7 @@ impl RootStats {
 
     /// The Nash solution of player 1's value matrix, as reported.
     pub fn nash_report(&self) -> Option<NashReport> {
-        self.nash().map(|s| NashReport {
-            value: s.value,
-            row: s.row.as_slice().to_vec(),
-            col: s.col.as_slice().to_vec(),
-        })
+        self.nash().map(|s| s.to_mixed())
     }
 
     /// Visits of each joint action, rows player 1's actions.
@@ -347,18 +343,8 @@ pub struct PlayerReport {
     pub probabilities: Vec<f64>,
 }
 
-/// The Nash solution of the root value matrix.
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct NashReport {
-    /// Value for player 1 (normalised).
-    pub value: f64,
-    /// Player 1's strategy.
-    pub row: Vec<f64>,
-    /// Player 2's strategy.
-    pub col: Vec<f64>,
-}
+/// The Nash solution of the root value matrix (value for player 1, normalised).
+pub type NashReport = solver::MixedSolution;
 
 /// What a search found: per-player marginals, the root value matrix and its Nash
 /// strategy, and the search's size.
