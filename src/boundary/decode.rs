@@ -305,7 +305,7 @@ pub fn matrix_search(matrix: &str, options: &str) -> Result<(Vec<Vec<f64>>, Sear
         decode("options", options)?
     };
     let iterations = whole_number("iterations", o.iterations)?;
-    let config = crate::engine::search::matrix::config(
+    let config = crate::games::matrix_search::config(
         &o.policy,
         o.explore,
         o.ties,

@@ -15,6 +15,7 @@ use crate::engine::game::{Player, SimultaneousGame};
 pub mod exact;
 pub mod goofspiel;
 pub mod matrix;
+pub mod matrix_search;
 pub mod oshi_zumo;
 pub mod random;
 pub mod searched;

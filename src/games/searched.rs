@@ -140,6 +140,100 @@ pub struct Convergence {
     pub skipped: Vec<u64>,
 }
 
+/// A search measured at one checkpoint of [`converge_with`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured<M> {
+    /// Iterations run so far.
+    pub iterations: u64,
+    /// Seconds of search so far (the measurements excluded).
+    pub seconds: f64,
+    /// Nodes below the root then.
+    pub nodes: u64,
+    /// What the measurement gave.
+    pub measured: M,
+}
+
+/// The convergence driver of every search measured along its run ([`converge`] on the
+/// benchmark games, the matrix search's strategy path): runs `search` to each of
+/// `checkpoints` (rising; the last is the run's end) without restarting, and measures
+/// it there with `measure`, which is handed a stop test and gives `None` when it gave
+/// up; `each` sees every point as it is measured. Returns the points measured and the
+/// iteration counts of those skipped.
+///
+/// With `until_ms`, a time on `clock`, the whole run, search and measurements, ends
+/// by then: the search looks at the clock every [`CLOCK_CHUNK`] iterations and stops when
+/// what is left is what the last measurement took, to be measured there a last time,
+/// given up at the limit; a checkpoint before is measured only while that leaves the
+/// last one its room. Without a limit, every checkpoint is measured in full, and the
+/// run ends early only where the search's own budget does.
+///
+/// # Errors
+///
+/// As `measure`.
+pub fn converge_with<G: ExactGame, M>(
+    search: &mut Search<G>,
+    checkpoints: &[u64],
+    clock: &dyn Clock,
+    until_ms: Option<f64>,
+    mut measure: impl FnMut(&Search<G>, &mut dyn FnMut() -> bool) -> Result<Option<M>>,
+    mut each: impl FnMut(&Measured<M>),
+) -> Result<(Vec<Measured<M>>, Vec<u64>)> {
+    let total = checkpoints.last().copied().unwrap_or(0);
+    // What the last measurement took: the room the last one is given.
+    let mut measuring_ms = 0.0;
+    let mut ms = 0.0;
+    let mut points = Vec::new();
+    let mut skipped = Vec::new();
+    for &at in checkpoints {
+        let (progress, out_of_time) = loop {
+            let left = at - search.iterations();
+            let chunk = if until_ms.is_some() {
+                left.min(CLOCK_CHUNK)
+            } else {
+                left
+            };
+            let t0 = clock.now_ms();
+            let progress = search.run(chunk, clock);
+            ms += clock.now_ms() - t0;
+            let out_of_time = until_ms.is_some_and(|u| clock.now_ms() + measuring_ms >= u);
+            if out_of_time || progress.done || progress.iterations >= at {
+                break (progress, out_of_time);
+            }
+        };
+        let last = out_of_time || progress.done || progress.iterations >= total;
+        // A checkpoint before the last must leave the last one its room.
+        let deadline = until_ms.map(|u| if last { u } else { u - measuring_ms });
+        let t0 = clock.now_ms();
+        let measured = if deadline.is_some_and(|d| clock.now_ms() >= d) {
+            None
+        } else {
+            measure(search, &mut || {
+                deadline.is_some_and(|d| clock.now_ms() >= d)
+            })?
+        };
+        let Some(measured) = measured else {
+            skipped.push(progress.iterations);
+            if last {
+                break;
+            }
+            continue;
+        };
+        measuring_ms = clock.now_ms() - t0;
+        let point = Measured {
+            iterations: progress.iterations,
+            seconds: ms / 1e3,
+            nodes: progress.nodes,
+            measured,
+        };
+        each(&point);
+        points.push(point);
+        if last {
+            break;
+        }
+    }
+    Ok((points, skipped))
+}
+
 /// One search of `config`'s iterations from `game`'s initial state, measured at each
 /// of [`doubling_checkpoints`] without restarting; `clock` times the search and the
 /// measurements, and `each` sees every point as it is measured (for progress). A
@@ -179,62 +273,34 @@ pub fn converge<G: ExactGame>(
     let mut search = game_search(game, config, seed)?;
     let mut best_response = TreeBestResponse::new(game);
     let total = config.budget.iterations.unwrap_or(DEFAULT_ITERATIONS);
-    let limit_ms = max_seconds.map(|s| s * 1e3);
-    let spent = || clock.now_ms() - begun;
-    // What the last measurement took: the room the last one is given.
-    let mut measuring_ms = 0.0;
-    let mut ms = 0.0;
-    let mut run = Convergence {
-        points: Vec::new(),
-        skipped: Vec::new(),
+    let (measured, skipped) = converge_with(
+        &mut search,
+        &doubling_checkpoints(total),
+        clock,
+        max_seconds.map(|s| begun + s * 1e3),
+        // Given up at its deadline, what it computed is kept for the next one.
+        |search, stop| best_response.nash_conv_until(search, stop),
+        |point| {
+            each(&ConvergencePoint {
+                iterations: point.iterations,
+                seconds: point.seconds,
+                nash_conv: point.measured.nash_conv,
+                nodes: point.nodes,
+            })
+        },
+    )?;
+    let run = Convergence {
+        points: measured
+            .into_iter()
+            .map(|p| ConvergencePoint {
+                iterations: p.iterations,
+                seconds: p.seconds,
+                nash_conv: p.measured.nash_conv,
+                nodes: p.nodes,
+            })
+            .collect(),
+        skipped,
     };
-    for at in doubling_checkpoints(total) {
-        let (progress, out_of_time) = loop {
-            let left = at - search.iterations();
-            let chunk = if limit_ms.is_some() {
-                left.min(CLOCK_CHUNK)
-            } else {
-                left
-            };
-            let t0 = clock.now_ms();
-            let progress = search.run(chunk, clock);
-            ms += clock.now_ms() - t0;
-            let out_of_time = limit_ms.is_some_and(|l| spent() + measuring_ms >= l);
-            if out_of_time || progress.done || progress.iterations >= at {
-                break (progress, out_of_time);
-            }
-        };
-        let last = out_of_time || progress.done || progress.iterations >= total;
-        // A checkpoint before the last must leave the last one its room.
-        let deadline = limit_ms.map(|l| if last { l } else { l - measuring_ms });
-        let t0 = clock.now_ms();
-        let measured = if deadline.is_some_and(|d| spent() >= d) {
-            None
-        } else {
-            // Given up at its deadline, what it computed is kept for the next one.
-            best_response
-                .nash_conv_until(&search, &mut || deadline.is_some_and(|d| spent() >= d))?
-        };
-        let Some(nc) = measured else {
-            run.skipped.push(progress.iterations);
-            if last {
-                break;
-            }
-            continue;
-        };
-        measuring_ms = clock.now_ms() - t0;
-        let point = ConvergencePoint {
-            iterations: progress.iterations,
-            seconds: ms / 1e3,
-            nash_conv: nc.nash_conv,
-            nodes: progress.nodes,
-        };
-        each(&point);
-        run.points.push(point);
-        if last {
-            break;
-        }
-    }
     if run.points.is_empty() {
         return Err(Error::Inconsistent {
             field: "seconds".into(),

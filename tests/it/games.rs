@@ -538,9 +538,10 @@ fn a_tree_strategy_is_measured_by_history_not_by_state() {
 
 #[test]
 fn a_search_of_a_matrix_game_is_measured_by_its_root_strategy() {
+    use smcts_dogfight::games::matrix_search as matrix;
     use smcts_dogfight::games::searched::{game_search, search_nash_conv};
     use smcts_dogfight::play::game_search::search_config;
-    use smcts_dogfight::search::{NoClock, matrix};
+    use smcts_dogfight::search::NoClock;
     let g = smcts_dogfight::games::matrix::biased_rps();
     for policy in ["smcts:policy=rm", "smcts:policy=exp3", "smcts:ties=0.01"] {
         let config = search_config("policy", &format!("{policy},iterations=3000")).unwrap();

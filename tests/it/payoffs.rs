@@ -9,11 +9,11 @@ use std::time::Duration;
 use proptest::prelude::*;
 
 use smcts_dogfight::games::exact::{self, Baseline};
+use smcts_dogfight::games::matrix_search::{MatrixSearchResult, config, matrix_search};
 use smcts_dogfight::games::searched::{game_search, search_nash_conv};
 use smcts_dogfight::games::{ExactGame, GameSpec, GameVisitor};
 use smcts_dogfight::lp::{col_guarantee, row_guarantee};
 use smcts_dogfight::play::game_search::search_config;
-use smcts_dogfight::search::matrix::{MatrixSearchResult, config, matrix_search};
 use smcts_dogfight::search::{NoClock, SelectionPolicy};
 use smcts_dogfight::{Error, MatrixGame, Tactic};
 

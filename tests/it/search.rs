@@ -7,8 +7,8 @@ use std::cell::Cell;
 
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver};
 use smcts_dogfight::game::{MatrixGame, MatrixState};
+use smcts_dogfight::games::matrix_search::{exploitability, matrix_search};
 use smcts_dogfight::runner::InitialConditions;
-use smcts_dogfight::search::matrix::{exploitability, matrix_search};
 use smcts_dogfight::search::{
     Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SelectionPolicy,
 };

@@ -6,7 +6,7 @@ use std::io::Write;
 use clap::Args;
 use serde_json::json;
 
-use smcts_dogfight::search::matrix;
+use smcts_dogfight::games::matrix_search as matrix;
 
 use crate::error::{CliError, CliResult};
 use crate::options::parse_seed;

@@ -28,7 +28,7 @@ pub fn matrix_search(
     let (rows, config, seed) =
         decode::matrix_search(&json_of("matrix", &matrix)?, &json_of("options", &options)?)
             .map_err(js_err)?;
-    let r = crate::engine::search::matrix::matrix_search(&rows, &config, seed).map_err(js_err)?;
+    let r = crate::games::matrix_search::matrix_search(&rows, &config, seed).map_err(js_err)?;
     to_js(&r)
 }
 
@@ -55,7 +55,7 @@ pub fn goofspiel_widget(
 /// their negative).
 #[wasm_bindgen(js_name = matrixPresets, unchecked_return_type = "MatrixPreset[]")]
 pub fn matrix_presets() -> Result<JsValue, JsValue> {
-    to_js(&crate::engine::search::matrix::PRESETS)
+    to_js(&crate::games::matrix_search::PRESETS)
 }
 
 #[wasm_bindgen(typescript_custom_section)]

@@ -42,7 +42,6 @@
 
 mod config;
 mod discount;
-pub mod matrix;
 pub mod options;
 mod playout;
 pub mod policy;

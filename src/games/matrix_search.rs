@@ -1,11 +1,16 @@
 //! The engine on a one-shot matrix game: a teaching demo of what the selection
 //! policies converge to (regret matching to a Nash equilibrium; UCB1, i.e. DUCT, not
-//! necessarily).
+//! necessarily). The run is the games' convergence driver
+//! ([`super::searched::converge_with`]) on the matrix game, measured at its own
+//! checkpoints by the final-move rule's strategies and their exploitability.
 
 use serde::{Deserialize, Serialize};
 
-use super::{Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale};
+use super::searched::converge_with;
 use crate::engine::game::{MatrixGame, MatrixState, Player};
+use crate::engine::search::{
+    Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale,
+};
 use crate::engine::solver;
 use crate::error::{Error, Result};
 
@@ -270,20 +275,26 @@ pub fn matrix_search(
         let (y, _) = stats.final_distribution(Player::Two, config);
         (x, y)
     };
-    let mut path = Vec::new();
-    for at in checkpoints(config.budget.iterations.unwrap_or(0)) {
-        let p = search.run(at - search.iterations(), &NoClock);
-        let (x, y) = strategies(&search);
-        path.push(MatrixCheckpoint {
-            iterations: p.iterations,
-            exploitability: exploitability(game.payoff(), m, n, &x, &y),
-            row: x,
-            col: y,
-        });
-        if p.done {
-            break;
-        }
-    }
+    let (measured, _) = converge_with(
+        &mut search,
+        &checkpoints(config.budget.iterations.unwrap_or(0)),
+        &NoClock,
+        None,
+        |search, _| Ok(Some(strategies(search))),
+        |_| {},
+    )?;
+    let path = measured
+        .into_iter()
+        .map(|p| {
+            let (x, y) = p.measured;
+            MatrixCheckpoint {
+                iterations: p.iterations,
+                exploitability: exploitability(game.payoff(), m, n, &x, &y),
+                row: x,
+                col: y,
+            }
+        })
+        .collect();
     // A budget without an iteration count (or a node cap met first) ends here.
     search.complete(&NoClock)?;
     let (x, y) = strategies(&search);
