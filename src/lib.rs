@@ -5,13 +5,13 @@
 //! paper's one-step matrix-game (MG) player, natively and in WebAssembly.
 //!
 //! The crate is the *pure core*, in layers, each naming only the ones above it in this
-//! table (`model` and `games` side by side; `tests/layers.rs` checks it):
+//! table (`model` and `games` side by side; `tests/it/layers.rs` checks it):
 //!
 //! | folder | what | modules |
 //! |---|---|---|
 //! | [`engine`] | the generic engine, blind to the dogfight (with [`error`] and [`input`] at its level) | [`game`] (the simultaneous-move trait), [`solver`], [`lp`], [`rng`], [`search`] (SMCTS), [`engine::stats`] |
 //! | [`model`] | the paper's engagement model | [`aircraft`] (Algorithm 2), [`geometry`], [`rules`] (win sets, rewards), `tables` (the fast path, internal), [`dogfight`] (the game) |
-//! | [`games`] | the benchmark games, solved exactly and searched | [`games::spec`], [`games::exact`], [`games::searched`], [`games::session`] |
+//! | [`games`] | the benchmark games, solved exactly and searched | [`games::spec`], [`games::exact`], [`games::searched`] (with the convergence driver), [`games::matrix_search`], [`games::session`], [`games::tasks`] (what the CLI and the browser do with a spec) |
 //! | [`play`] | playing games | [`tactics`], [`engagement`] (one game's state machine), [`runner`] (Algorithm 3), [`study`], [`play::game_search`] (search tactics on the games) |
 //! | `plot` | the figures (native, `plot` feature) | one file per figure |
 //! | [`boundary`] | JSON and JavaScript | [`api`] (decoding), `describe`, `wasm` (the bindings, wasm32 only) |

@@ -1137,18 +1137,14 @@ fn simplex_dd(w: &[f64], m: usize, n: usize) -> (Weights, Weights, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    // The crate's own generator: test inputs need only be reproducible.
+    use crate::engine::rng::Rng;
 
     /// Games that reach every path: 2 x 2, f64 simplex, and near-degenerate
     /// ones (integers plus noise) that need the double-double fallback.
     fn games(count: usize) -> impl Iterator<Item = [f64; 9]> {
-        let mut state = 0x1234_5678_9abc_def0_u64;
-        let mut next = move || {
-            // xorshift64*: only needs to be deterministic.
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            (state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = Rng::new(0x1234_5678_9abc_def0);
+        let mut next = move || rng.unit();
         (0..count).map(move |k| {
             let mut a = [0.0; 9];
             for x in &mut a {
@@ -1185,13 +1181,8 @@ mod tests {
     /// Random normalised games of every size, half of them with small
     /// integer entries (ties, degenerate vertices), none with a saddle point.
     fn normalised_games(count: usize, seed: u64) -> Vec<(Vec<f64>, usize, usize)> {
-        let mut state = seed;
-        let mut next = move || {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            state.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11
-        };
+        let mut rng = Rng::new(seed);
+        let mut next = move || rng.next_u64() >> 11;
         let mut out = Vec::new();
         while out.len() < count {
             let (m, n) = (2 + next() as usize % 8, 2 + next() as usize % 8);
@@ -1220,13 +1211,8 @@ mod tests {
 
     #[test]
     fn closed_form_2x2_is_exact_on_its_own() {
-        let mut state = 99u64;
-        let mut next = move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = Rng::new(99);
+        let mut next = move || rng.unit();
         let mut tested = 0;
         while tested < 2000 {
             let a = [next(), next(), next(), next()];

@@ -80,27 +80,12 @@ pub struct MatrixCheckpoint {
 
 /// Checkpoints per doubling of the iteration count: a path of at most
 /// `4 * 64 + 1` points, smooth enough to show a cycle.
-const CHECKPOINTS_PER_DOUBLING: f64 = 4.0;
+const CHECKPOINTS_PER_DOUBLING: u32 = 4;
 
 /// The iteration counts of the checkpoints of a run of `iterations`: 1, then about
 /// four per doubling, strictly increasing, ending at `iterations` (empty for 0).
 pub fn checkpoints(iterations: u64) -> Vec<u64> {
-    let mut out: Vec<u64> = Vec::new();
-    let mut k = 0.0f64;
-    loop {
-        let n = libm::round(libm::exp2(k / CHECKPOINTS_PER_DOUBLING)) as u64;
-        if n >= iterations {
-            break;
-        }
-        if out.last() != Some(&n) {
-            out.push(n);
-        }
-        k += 1.0;
-    }
-    if iterations > 0 {
-        out.push(iterations);
-    }
-    out
+    super::searched::checkpoints(iterations, CHECKPOINTS_PER_DOUBLING)
 }
 
 /// A matrix game to learn from: the row player's payoffs (the column player gets

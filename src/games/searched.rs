@@ -114,9 +114,25 @@ pub struct ConvergencePoint {
 
 /// The checkpoints of a run of `iterations`: 1, 2, 4, ... below it, then `iterations`.
 pub fn doubling_checkpoints(iterations: u64) -> Vec<u64> {
-    let mut out: Vec<u64> = core::iter::successors(Some(1u64), |n| n.checked_mul(2))
-        .take_while(|&n| n < iterations)
-        .collect();
+    checkpoints(iterations, 1)
+}
+
+/// The checkpoints of a run of `iterations`, `per_doubling` of them for each doubling
+/// of the iteration count: the rounded `2^(k / per_doubling)` below it, strictly
+/// increasing from 1, then `iterations` (empty for 0).
+pub fn checkpoints(iterations: u64, per_doubling: u32) -> Vec<u64> {
+    let mut out: Vec<u64> = Vec::new();
+    let mut k = 0.0f64;
+    loop {
+        let n = libm::round(libm::exp2(k / f64::from(per_doubling))) as u64;
+        if n >= iterations {
+            break;
+        }
+        if out.last() != Some(&n) {
+            out.push(n);
+        }
+        k += 1.0;
+    }
     if iterations > 0 {
         out.push(iterations);
     }
@@ -422,5 +438,13 @@ mod tests {
         assert_eq!(doubling_checkpoints(8), vec![1, 2, 4, 8]);
         assert_eq!(doubling_checkpoints(10), vec![1, 2, 4, 8, 10]);
         assert_eq!(doubling_checkpoints(u64::MAX).len(), 65);
+        // The powers of two exactly, whatever the count.
+        for n in (0..64).flat_map(|k| [(1u64 << k) - 1, 1 << k, (1 << k) + 1]) {
+            let powers: Vec<u64> = core::iter::successors(Some(1u64), |n| n.checked_mul(2))
+                .take_while(|&p| p < n)
+                .chain((n > 0).then_some(n))
+                .collect();
+            assert_eq!(doubling_checkpoints(n), powers, "{n}");
+        }
     }
 }
