@@ -20,15 +20,14 @@
 //! node cap: the budget is iterations (the tree grows to the memory ceiling). The final
 //! move is `mixed` (the mean strategy measured above), what a tournament plays.
 
-use crate::error::{Error, Result};
-use crate::game::Player;
-use crate::rng::Rng;
-use crate::search::{
+use crate::engine::game::Player;
+use crate::engine::rng::Rng;
+use crate::engine::search::{
     Budget, Clock, DEFAULT_MEMORY_MB, Discount, FinalMove, NodeId, PlayoutPolicy, Search,
     SearchConfig, SelectionPolicy,
 };
-use crate::study::wilson;
-use crate::tactics::Tactic;
+use crate::engine::stats::wilson;
+use crate::error::{Error, Result};
 
 use super::ExactGame;
 use super::exact::{HistoryTree, NashConv, TreeBestResponse, nash_conv_of_tree};
@@ -58,69 +57,6 @@ pub const GAME_SEARCH: SearchConfig = SearchConfig {
     reuse: false,
     memory_mb: DEFAULT_MEMORY_MB,
 };
-
-/// The configuration of a search tactic string on a game: `smcts`, `smcts-g` or
-/// `smcts-m` (random, greedy or matrix playouts) over [`GAME_SEARCH`], then its
-/// options as the dogfight's tactics read them (`smcts:policy=ucb1,c=0.2,ties=0.01`).
-/// The error names `field`.
-///
-/// # Errors
-///
-/// When the text is not a search tactic, an option is unknown or out of range, or a
-/// time budget is set (game searches are measured by iterations, and the core reads
-/// no clock).
-pub fn search_config(field: &str, text: &str) -> Result<SearchConfig> {
-    let config = search_config_timed(field, text)?;
-    if config.budget.time_ms.is_some() {
-        return Err(Error::Inconsistent {
-            field: format!("{field}.time-ms"),
-            rule: "a game search's budget is iterations (set iterations=N)".into(),
-        });
-    }
-    Ok(config)
-}
-
-/// [`search_config`] where a time budget is allowed too: for callers that have a clock
-/// to pass the search (the browser's `GameMatch.search` and `gameSearch`), so that the
-/// same text means the same search there as in `dogfight game`.
-///
-/// # Errors
-///
-/// As [`search_config`], but for the time budget.
-pub fn search_config_timed(field: &str, text: &str) -> Result<SearchConfig> {
-    let (name, options) = crate::engine::grammar::Spec::split(text);
-    let options = options.unwrap_or("");
-    let not_search = || {
-        Error::parse(
-            field,
-            text,
-            format!(
-                "a search tactic ({}, with options such as smcts:policy=rm)",
-                Tactic::search_names().join(", ")
-            ),
-        )
-    };
-    let Ok(Tactic::Smcts(preset)) = name.parse::<Tactic>() else {
-        return Err(not_search());
-    };
-    let start = Tactic::Smcts(SearchConfig {
-        playout: preset.playout,
-        ..GAME_SEARCH
-    });
-    let Tactic::Smcts(mut config) = start.with_options(options).map_err(|e| e.within(field))?
-    else {
-        unreachable!("options keep a search tactic a search tactic")
-    };
-    // `time-ms=500` alone means 500 ms, not the default iterations or 500 ms, whichever
-    // comes first.
-    let names_iterations =
-        crate::engine::grammar::options(options, "", crate::search::options::canonical_key)
-            .is_ok_and(|pairs| pairs.iter().any(|p| p.canonical == "iterations"));
-    if config.budget.time_ms.is_some() && !names_iterations {
-        config.budget.iterations = None;
-    }
-    Ok(config)
-}
 
 impl<G: ExactGame> HistoryTree<G::State> for Search<G> {
     type Node = NodeId;
@@ -178,9 +114,25 @@ pub struct ConvergencePoint {
 
 /// The checkpoints of a run of `iterations`: 1, 2, 4, ... below it, then `iterations`.
 pub fn doubling_checkpoints(iterations: u64) -> Vec<u64> {
-    let mut out: Vec<u64> = core::iter::successors(Some(1u64), |n| n.checked_mul(2))
-        .take_while(|&n| n < iterations)
-        .collect();
+    checkpoints(iterations, 1)
+}
+
+/// The checkpoints of a run of `iterations`, `per_doubling` of them for each doubling
+/// of the iteration count: the rounded `2^(k / per_doubling)` below it, strictly
+/// increasing from 1, then `iterations` (empty for 0).
+pub fn checkpoints(iterations: u64, per_doubling: u32) -> Vec<u64> {
+    let mut out: Vec<u64> = Vec::new();
+    let mut k = 0.0f64;
+    loop {
+        let n = libm::round(libm::exp2(k / f64::from(per_doubling))) as u64;
+        if n >= iterations {
+            break;
+        }
+        if out.last() != Some(&n) {
+            out.push(n);
+        }
+        k += 1.0;
+    }
     if iterations > 0 {
         out.push(iterations);
     }
@@ -202,6 +154,100 @@ pub struct Convergence {
     /// The iteration counts of the checkpoints the search passed but that were not
     /// measured, to stay within the run's time limit.
     pub skipped: Vec<u64>,
+}
+
+/// A search measured at one checkpoint of [`converge_with`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured<M> {
+    /// Iterations run so far.
+    pub iterations: u64,
+    /// Seconds of search so far (the measurements excluded).
+    pub seconds: f64,
+    /// Nodes below the root then.
+    pub nodes: u64,
+    /// What the measurement gave.
+    pub measured: M,
+}
+
+/// The convergence driver of every search measured along its run ([`converge`] on the
+/// benchmark games, the matrix search's strategy path): runs `search` to each of
+/// `checkpoints` (rising; the last is the run's end) without restarting, and measures
+/// it there with `measure`, which is handed a stop test and gives `None` when it gave
+/// up; `each` sees every point as it is measured. Returns the points measured and the
+/// iteration counts of those skipped.
+///
+/// With `until_ms`, a time on `clock`, the whole run, search and measurements, ends
+/// by then: the search looks at the clock every [`CLOCK_CHUNK`] iterations and stops when
+/// what is left is what the last measurement took, to be measured there a last time,
+/// given up at the limit; a checkpoint before is measured only while that leaves the
+/// last one its room. Without a limit, every checkpoint is measured in full, and the
+/// run ends early only where the search's own budget does.
+///
+/// # Errors
+///
+/// As `measure`.
+pub fn converge_with<G: ExactGame, M>(
+    search: &mut Search<G>,
+    checkpoints: &[u64],
+    clock: &dyn Clock,
+    until_ms: Option<f64>,
+    mut measure: impl FnMut(&Search<G>, &mut dyn FnMut() -> bool) -> Result<Option<M>>,
+    mut each: impl FnMut(&Measured<M>),
+) -> Result<(Vec<Measured<M>>, Vec<u64>)> {
+    let total = checkpoints.last().copied().unwrap_or(0);
+    // What the last measurement took: the room the last one is given.
+    let mut measuring_ms = 0.0;
+    let mut ms = 0.0;
+    let mut points = Vec::new();
+    let mut skipped = Vec::new();
+    for &at in checkpoints {
+        let (progress, out_of_time) = loop {
+            let left = at - search.iterations();
+            let chunk = if until_ms.is_some() {
+                left.min(CLOCK_CHUNK)
+            } else {
+                left
+            };
+            let t0 = clock.now_ms();
+            let progress = search.run(chunk, clock);
+            ms += clock.now_ms() - t0;
+            let out_of_time = until_ms.is_some_and(|u| clock.now_ms() + measuring_ms >= u);
+            if out_of_time || progress.done || progress.iterations >= at {
+                break (progress, out_of_time);
+            }
+        };
+        let last = out_of_time || progress.done || progress.iterations >= total;
+        // A checkpoint before the last must leave the last one its room.
+        let deadline = until_ms.map(|u| if last { u } else { u - measuring_ms });
+        let t0 = clock.now_ms();
+        let measured = if deadline.is_some_and(|d| clock.now_ms() >= d) {
+            None
+        } else {
+            measure(search, &mut || {
+                deadline.is_some_and(|d| clock.now_ms() >= d)
+            })?
+        };
+        let Some(measured) = measured else {
+            skipped.push(progress.iterations);
+            if last {
+                break;
+            }
+            continue;
+        };
+        measuring_ms = clock.now_ms() - t0;
+        let point = Measured {
+            iterations: progress.iterations,
+            seconds: ms / 1e3,
+            nodes: progress.nodes,
+            measured,
+        };
+        each(&point);
+        points.push(point);
+        if last {
+            break;
+        }
+    }
+    Ok((points, skipped))
 }
 
 /// One search of `config`'s iterations from `game`'s initial state, measured at each
@@ -243,62 +289,34 @@ pub fn converge<G: ExactGame>(
     let mut search = game_search(game, config, seed)?;
     let mut best_response = TreeBestResponse::new(game);
     let total = config.budget.iterations.unwrap_or(DEFAULT_ITERATIONS);
-    let limit_ms = max_seconds.map(|s| s * 1e3);
-    let spent = || clock.now_ms() - begun;
-    // What the last measurement took: the room the last one is given.
-    let mut measuring_ms = 0.0;
-    let mut ms = 0.0;
-    let mut run = Convergence {
-        points: Vec::new(),
-        skipped: Vec::new(),
+    let (measured, skipped) = converge_with(
+        &mut search,
+        &doubling_checkpoints(total),
+        clock,
+        max_seconds.map(|s| begun + s * 1e3),
+        // Given up at its deadline, what it computed is kept for the next one.
+        |search, stop| best_response.nash_conv_until(search, stop),
+        |point| {
+            each(&ConvergencePoint {
+                iterations: point.iterations,
+                seconds: point.seconds,
+                nash_conv: point.measured.nash_conv,
+                nodes: point.nodes,
+            })
+        },
+    )?;
+    let run = Convergence {
+        points: measured
+            .into_iter()
+            .map(|p| ConvergencePoint {
+                iterations: p.iterations,
+                seconds: p.seconds,
+                nash_conv: p.measured.nash_conv,
+                nodes: p.nodes,
+            })
+            .collect(),
+        skipped,
     };
-    for at in doubling_checkpoints(total) {
-        let (progress, out_of_time) = loop {
-            let left = at - search.iterations();
-            let chunk = if limit_ms.is_some() {
-                left.min(CLOCK_CHUNK)
-            } else {
-                left
-            };
-            let t0 = clock.now_ms();
-            let progress = search.run(chunk, clock);
-            ms += clock.now_ms() - t0;
-            let out_of_time = limit_ms.is_some_and(|l| spent() + measuring_ms >= l);
-            if out_of_time || progress.done || progress.iterations >= at {
-                break (progress, out_of_time);
-            }
-        };
-        let last = out_of_time || progress.done || progress.iterations >= total;
-        // A checkpoint before the last must leave the last one its room.
-        let deadline = limit_ms.map(|l| if last { l } else { l - measuring_ms });
-        let t0 = clock.now_ms();
-        let measured = if deadline.is_some_and(|d| spent() >= d) {
-            None
-        } else {
-            // Given up at its deadline, what it computed is kept for the next one.
-            best_response
-                .nash_conv_until(&search, &mut || deadline.is_some_and(|d| spent() >= d))?
-        };
-        let Some(nc) = measured else {
-            run.skipped.push(progress.iterations);
-            if last {
-                break;
-            }
-            continue;
-        };
-        measuring_ms = clock.now_ms() - t0;
-        let point = ConvergencePoint {
-            iterations: progress.iterations,
-            seconds: ms / 1e3,
-            nash_conv: nc.nash_conv,
-            nodes: progress.nodes,
-        };
-        each(&point);
-        run.points.push(point);
-        if last {
-            break;
-        }
-    }
     if run.points.is_empty() {
         return Err(Error::Inconsistent {
             field: "seconds".into(),
@@ -374,7 +392,7 @@ pub fn tournament<G: ExactGame>(
             for (p, config) in Player::BOTH.iter().zip(&by_player) {
                 let mut search = Search::new(game.clone(), state.clone(), *config, rng.next_u64())
                     .map_err(|e| e.within(if *p == seat { "p1" } else { "p2" }))?;
-                search.complete(&crate::search::NoClock)?;
+                search.complete(&crate::engine::search::NoClock)?;
                 actions[p.index()] = search.best(*p);
             }
             state = game.transition(&state, actions[0], actions[1]);
@@ -420,31 +438,13 @@ mod tests {
         assert_eq!(doubling_checkpoints(8), vec![1, 2, 4, 8]);
         assert_eq!(doubling_checkpoints(10), vec![1, 2, 4, 8, 10]);
         assert_eq!(doubling_checkpoints(u64::MAX).len(), 65);
-    }
-
-    #[test]
-    fn a_tactic_string_sets_the_game_defaults_then_its_options() {
-        let c = search_config("policy", "smcts:policy=rm").unwrap();
-        assert_eq!(c.policy, SelectionPolicy::RegretMatching { gamma: 0.02 });
-        assert_eq!((c.discount.gamma, c.discount.horizon), (1.0, 1000));
-        assert_eq!(c.budget.iterations, Some(DEFAULT_ITERATIONS));
-        assert_eq!(c.budget.nodes, None);
-        let c = search_config("policy", "smcts:ties=0.01,iterations=5").unwrap();
-        assert_eq!(c.policy, SelectionPolicy::Ucb1 { c: 0.2, ties: 0.01 });
-        assert_eq!(c.budget.iterations, Some(5));
-        for bad in ["mg", "smcts:policy=nope", "smcts:time-ms=5", "smcts:ties=2"] {
-            let e = search_config("policy", bad).unwrap_err().to_string();
-            assert!(e.contains("policy"), "{bad}: {e}");
+        // The powers of two exactly, whatever the count.
+        for n in (0..64).flat_map(|k| [(1u64 << k) - 1, 1 << k, (1 << k) + 1]) {
+            let powers: Vec<u64> = core::iter::successors(Some(1u64), |n| n.checked_mul(2))
+                .take_while(|&p| p < n)
+                .chain((n > 0).then_some(n))
+                .collect();
+            assert_eq!(doubling_checkpoints(n), powers, "{n}");
         }
-        // With a clock at hand a time budget is taken, over the same game defaults.
-        let c = search_config_timed("tactic", "smcts:policy=rm,time-ms=5").unwrap();
-        assert_eq!((c.budget.time_ms, c.budget.iterations), (Some(5.0), None));
-        assert_eq!((c.discount.gamma, c.final_move), (1.0, FinalMove::Mixed));
-        let c = search_config_timed("tactic", "smcts:time-ms=5,iterations=7").unwrap();
-        assert_eq!(
-            (c.budget.time_ms, c.budget.iterations),
-            (Some(5.0), Some(7))
-        );
-        assert!(search_config_timed("tactic", "smcts:ties=2").is_err());
     }
 }

@@ -10,9 +10,10 @@ use serde::Serialize;
 
 use super::exact::{ExactSolution, solve};
 use super::{ExactGame, GameSpec, GameVisitor};
+use crate::engine::game::Player;
+use crate::engine::search::{Clock, Search, SearchConfig, SearchReport};
+use crate::engine::solver::MixedSolution;
 use crate::error::{Error, Result};
-use crate::game::Player;
-use crate::search::{Clock, Search, SearchConfig, SearchReport};
 
 /// Most joint actions a session plays: far beyond any accepted game's length
 /// (Oshi-Zumo's horizon is 1000), so that its history stays bounded.
@@ -86,12 +87,10 @@ pub struct SessionState {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct StageView {
-    /// The position's exact value to player 1.
-    pub value: f64,
-    /// Player 1's optimal (Nash) mixed strategy, by action index.
-    pub row: Vec<f64>,
-    /// Player 2's optimal mixed strategy.
-    pub col: Vec<f64>,
+    /// The position's exact value to player 1 and both players' optimal (Nash) mixed
+    /// strategies, by action index: `value`, `row`, `col`.
+    #[serde(flatten)]
+    pub solution: MixedSolution,
     /// The stage game: each joint action's successor value to player 1, one row per
     /// action of player 1.
     pub matrix: Vec<Vec<f64>>,
@@ -221,7 +220,7 @@ impl<G: ExactGame> GameSession for Session<G> {
             turn: self.turn,
             terminal,
             actions,
-            position: self.game.position(&self.state),
+            position: self.game.presentation().map(|p| p.position(&self.state)),
             tricks: self.tricks.clone(),
             points,
             result: terminal.then(|| self.game.rewards(&self.state)),
@@ -245,7 +244,9 @@ impl<G: ExactGame> GameSession for Session<G> {
                 });
             }
         }
-        self.tricks.extend(self.game.tricks(&self.state, a1, a2));
+        if let Some(p) = self.game.presentation() {
+            self.tricks.extend(p.tricks(&self.state, a1, a2));
+        }
         self.state = self.game.transition(&self.state, a1, a2);
         self.turn += 1;
         Ok(())
@@ -265,9 +266,7 @@ impl<G: ExactGame> GameSession for Session<G> {
         let game = self.game.clone();
         let solution = self.solved()?;
         Ok(solution.table.get(&state).map(|s| StageView {
-            value: s.value,
-            row: s.row.clone(),
-            col: s.col.clone(),
+            solution: s.solution.clone(),
             matrix: solution.stage_game(&game, &state),
         }))
     }
@@ -301,7 +300,7 @@ impl<G: ExactGame> GameSession for Session<G> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::search::NoClock;
+    use crate::engine::search::NoClock;
 
     fn goofspiel(cards: u8) -> Box<dyn GameSession> {
         let spec: GameSpec = format!("goofspiel:cards={cards},returns=pd")
@@ -351,19 +350,19 @@ mod tests {
         let mut m = goofspiel(4);
         let v0 = m.value().unwrap();
         let stage = m.solution().unwrap().unwrap();
-        assert_eq!(stage.value, v0);
-        assert!((stage.row.iter().sum::<f64>() - 1.0).abs() < 1e-9);
+        assert_eq!(stage.solution.value, v0);
+        assert!((stage.solution.row.iter().sum::<f64>() - 1.0).abs() < 1e-9);
         assert!(m.play(4, 0).is_err());
         // Player 1 wins the 4 with the 4 against the 1: the value moves to that child's.
         let child = stage.matrix[3][0];
         m.play(3, 0).unwrap();
         assert_eq!(m.value().unwrap(), child);
-        let c = crate::search::SearchConfig {
-            budget: crate::search::Budget {
+        let c = crate::engine::search::SearchConfig {
+            budget: crate::engine::search::Budget {
                 iterations: Some(500),
-                ..crate::search::Budget::default()
+                ..crate::engine::search::Budget::default()
             },
-            ..crate::search::SearchConfig::default()
+            ..crate::engine::search::SearchConfig::default()
         };
         let r = m.search(Player::Two, c, 7, &NoClock).unwrap();
         assert!(r.action < 3 && r.name.starts_with("card "));

@@ -9,13 +9,13 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::{Deserialize, Serialize};
 
 use smcts_dogfight::Error;
-use smcts_dogfight::games::searched::{self, Convergence, converge};
-use smcts_dogfight::games::{ExactGame, GameVisitor};
+use smcts_dogfight::games::searched::{self, Convergence};
+use smcts_dogfight::games::{GameSpec, tasks};
 use smcts_dogfight::search::SelectionPolicy;
 use smcts_dogfight::search::{MAX_ITERATIONS, SearchConfig};
 
 use crate::error::{CliError, CliResult};
-use crate::game::{SearchArgs, SearchJson};
+use crate::game_args::{SearchArgs, SearchJson};
 use crate::options::WallClock;
 
 /// Arguments of `dogfight game converge`.
@@ -110,8 +110,8 @@ impl ConvergeJson {
     /// `converge` accepts, checkpoints at increasing iteration counts with finite
     /// numbers and non-negative, non-decreasing seconds.
     pub fn validate(mut self) -> Result<ConvergeJson, Error> {
-        self.game = crate::game::spec_field(&self.game)?;
-        searched::search_config_timed("policy", &self.policy)?;
+        self.game = crate::game_args::spec_field(&self.game)?;
+        smcts_dogfight::play::game_search::search_config_timed("policy", &self.policy)?;
         self.search
             .config()
             .validate()
@@ -133,7 +133,7 @@ impl ConvergeJson {
                 ("nash_conv", c.nash_conv),
                 ("exploitability", c.exploitability),
             ] {
-                crate::game::finite(&field(f), x)?;
+                crate::game_args::finite(&field(f), x)?;
             }
             let rising = before.is_none_or(|b| c.iterations > b.iterations);
             if c.iterations == 0 || !rising {
@@ -153,41 +153,49 @@ impl ConvergeJson {
             before = Some(*c);
         }
         if let Some(w) = self.wall_seconds {
-            crate::game::finite("wall_seconds", w)?;
+            crate::game_args::finite("wall_seconds", w)?;
         }
         Ok(self)
     }
 }
 
-struct Converge(SearchConfig, u64, Option<f64>);
-
-impl GameVisitor for Converge {
-    type Output = Result<Convergence, Error>;
-    fn visit<G: ExactGame>(self, game: &G) -> Self::Output {
-        let total = self.0.budget.iterations.unwrap_or(0);
-        let bar = ProgressBar::new(total);
-        bar.set_style(
-            ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} iterations  ETA {eta}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        let points = converge(game, &self.0, self.1, &WallClock::new(), self.2, |p| {
+/// One search of `config`, measured at its checkpoints, with a progress bar.
+fn converge(
+    spec: &GameSpec,
+    config: &SearchConfig,
+    seed: u64,
+    max_seconds: Option<f64>,
+) -> Result<Convergence, Error> {
+    let total = config.budget.iterations.unwrap_or(0);
+    let bar = ProgressBar::new(total);
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} {bar:40} {pos}/{len} iterations  ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let points = tasks::converge(
+        spec,
+        config,
+        seed,
+        &WallClock::new(),
+        max_seconds,
+        &mut |p| {
             bar.set_position(p.iterations);
-        });
-        bar.finish_and_clear();
-        points
-    }
+        },
+    );
+    bar.finish_and_clear();
+    points
 }
 
 /// Runs the search and writes the curve.
 pub fn run(a: GameConvergeArgs, out: &mut dyn Write) -> CliResult {
-    let spec = crate::game::parse_spec(&a.spec)?;
+    let spec = crate::game_args::parse_spec(&a.spec)?;
     let mut search_args = a.search.clone();
     if a.seconds.is_some() && search_args.iterations.is_none() {
         search_args.iterations = Some(MAX_ITERATIONS);
     }
     let config = search_args.config("policy", &a.policy)?;
     let started = std::time::Instant::now();
-    let run = spec.visit(Converge(config, a.search.seed, a.seconds))?;
+    let run = converge(&spec, &config, a.search.seed, a.seconds)?;
     let wall = started.elapsed().as_secs_f64();
     let points = &run.points;
     let text = if a.json {

@@ -1,13 +1,18 @@
 //! The engine on a one-shot matrix game: a teaching demo of what the selection
 //! policies converge to (regret matching to a Nash equilibrium; UCB1, i.e. DUCT, not
-//! necessarily).
+//! necessarily). The run is the games' convergence driver
+//! ([`super::searched::converge_with`]) on the matrix game, measured at its own
+//! checkpoints by the final-move rule's strategies and their exploitability.
 
 use serde::{Deserialize, Serialize};
 
-use super::{Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale};
+use super::searched::converge_with;
+use crate::engine::game::{MatrixGame, MatrixState, Player};
+use crate::engine::search::{
+    Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale,
+};
+use crate::engine::solver;
 use crate::error::{Error, Result};
-use crate::game::{MatrixGame, MatrixState, Player};
-use crate::solver;
 
 /// Exploitability of the strategy pair `(x, y)` in the zero-sum game with row-player
 /// payoffs `a` (row-major `rows x cols`): the mean of what each player would gain by
@@ -75,27 +80,12 @@ pub struct MatrixCheckpoint {
 
 /// Checkpoints per doubling of the iteration count: a path of at most
 /// `4 * 64 + 1` points, smooth enough to show a cycle.
-const CHECKPOINTS_PER_DOUBLING: f64 = 4.0;
+const CHECKPOINTS_PER_DOUBLING: u32 = 4;
 
 /// The iteration counts of the checkpoints of a run of `iterations`: 1, then about
 /// four per doubling, strictly increasing, ending at `iterations` (empty for 0).
 pub fn checkpoints(iterations: u64) -> Vec<u64> {
-    let mut out: Vec<u64> = Vec::new();
-    let mut k = 0.0f64;
-    loop {
-        let n = libm::round(libm::exp2(k / CHECKPOINTS_PER_DOUBLING)) as u64;
-        if n >= iterations {
-            break;
-        }
-        if out.last() != Some(&n) {
-            out.push(n);
-        }
-        k += 1.0;
-    }
-    if iterations > 0 {
-        out.push(iterations);
-    }
-    out
+    super::searched::checkpoints(iterations, CHECKPOINTS_PER_DOUBLING)
 }
 
 /// A matrix game to learn from: the row player's payoffs (the column player gets
@@ -270,20 +260,26 @@ pub fn matrix_search(
         let (y, _) = stats.final_distribution(Player::Two, config);
         (x, y)
     };
-    let mut path = Vec::new();
-    for at in checkpoints(config.budget.iterations.unwrap_or(0)) {
-        let p = search.run(at - search.iterations(), &NoClock);
-        let (x, y) = strategies(&search);
-        path.push(MatrixCheckpoint {
-            iterations: p.iterations,
-            exploitability: exploitability(game.payoff(), m, n, &x, &y),
-            row: x,
-            col: y,
-        });
-        if p.done {
-            break;
-        }
-    }
+    let (measured, _) = converge_with(
+        &mut search,
+        &checkpoints(config.budget.iterations.unwrap_or(0)),
+        &NoClock,
+        None,
+        |search, _| Ok(Some(strategies(search))),
+        |_| {},
+    )?;
+    let path = measured
+        .into_iter()
+        .map(|p| {
+            let (x, y) = p.measured;
+            MatrixCheckpoint {
+                iterations: p.iterations,
+                exploitability: exploitability(game.payoff(), m, n, &x, &y),
+                row: x,
+                col: y,
+            }
+        })
+        .collect();
     // A budget without an iteration count (or a node cap met first) ends here.
     search.complete(&NoClock)?;
     let (x, y) = strategies(&search);
