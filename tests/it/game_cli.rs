@@ -288,13 +288,17 @@ fn converge_with_seconds_counts_its_exact_best_responses() {
     assert!(took < 8.0 + 4.0, "{took} s");
     let points = curve["checkpoints"].as_array().unwrap();
     let skipped = curve["skipped"].as_array().unwrap();
-    assert!(!points.is_empty() && !skipped.is_empty(), "{curve}");
+    // Whether a checkpoint is skipped depends on how fast this machine is right now:
+    // the list is checked for what it says, not for being non-empty.
+    assert!(!points.is_empty(), "{curve}");
     let measured: Vec<u64> = points
         .iter()
         .map(|p| p["iterations"].as_u64().unwrap())
         .collect();
     for s in skipped {
-        assert!(!measured.contains(&s.as_u64().unwrap()), "{curve}");
+        let s = s.as_u64().unwrap();
+        assert!(s.is_power_of_two(), "skipped {s} is no checkpoint: {curve}");
+        assert!(!measured.contains(&s), "{curve}");
     }
     // Where not even one best response fits, the run says so at its limit.
     let started = std::time::Instant::now();
