@@ -10,7 +10,7 @@ use crate::error::{Error, Range, Result};
 use crate::model::aircraft::{AircraftState, Maneuver};
 use crate::model::dogfight::{Dogfight, DogfightState};
 use crate::model::rules::Status;
-use crate::play::runner::{MAX_K_GAME, Outcome, streams};
+use crate::play::outcome::{MAX_K_GAME, Outcome, streams};
 use crate::play::tactics::{MgReasoning, Pilot, Tactic};
 
 /// Allowed game lengths `K_game`, maneuvers.

@@ -4,6 +4,7 @@
 pub mod engagement;
 pub mod explain;
 pub mod game_search;
+pub mod outcome;
 pub mod runner;
 pub mod study;
 pub mod tactics;
