@@ -295,10 +295,12 @@ fn converge_with_seconds_counts_its_exact_best_responses() {
         .iter()
         .map(|p| p["iterations"].as_u64().unwrap())
         .collect();
-    for s in skipped {
-        let s = s.as_u64().unwrap();
-        assert!(s.is_power_of_two(), "skipped {s} is no checkpoint: {curve}");
-        assert!(!measured.contains(&s), "{curve}");
+    // Under --seconds the checkpoints fall on the clock's chunks, so a skipped one is
+    // any iteration count: it must be one that was not measured, in rising order.
+    let skipped: Vec<u64> = skipped.iter().map(|s| s.as_u64().unwrap()).collect();
+    assert!(skipped.windows(2).all(|w| w[0] < w[1]), "{curve}");
+    for s in &skipped {
+        assert!(!measured.contains(s), "{curve}");
     }
     // Where not even one best response fits, the run says so at its limit.
     let started = std::time::Instant::now();
