@@ -8,11 +8,10 @@ use serde::{Deserialize, Serialize};
 
 use super::searched::converge_with;
 use crate::engine::game::{MatrixGame, MatrixState, Player};
-use crate::engine::search::{
-    Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale,
-};
+use crate::engine::search::options::{self, OptionValue};
+use crate::engine::search::{NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale};
 use crate::engine::solver;
-use crate::error::{Error, Result};
+use crate::error::Result;
 
 /// Exploitability of the strategy pair `(x, y)` in the zero-sum game with row-player
 /// payoffs `a` (row-major `rows x cols`): the mean of what each player would gain by
@@ -195,7 +194,8 @@ pub const PRESETS: &[MatrixPreset] = &[
 /// The search configuration of a matrix search: `policy` by name (with its
 /// exploration parameter `explore`, gamma for EXP3 / regret matching, c for UCB1 /
 /// UCB1-Tuned, and UCB1 / UCB1-Tuned's tie window `ties`, if given), `iterations`, and
-/// the final-move rule whose distribution is reported, by name.
+/// the final-move rule whose distribution is reported, by name. Each is set and
+/// checked by its row of the option table, so errors name the option as given here.
 pub fn config(
     policy: &str,
     explore: Option<f64>,
@@ -203,45 +203,21 @@ pub fn config(
     final_move: &str,
     iterations: u64,
 ) -> Result<SearchConfig> {
-    let mut policy = SelectionPolicy::from_name(policy)?;
+    let row = |key: &str| options::option(key).expect("an option of the table");
+    let mut c = row("policy").apply(&SearchConfig::PAPER_M, "policy", policy)?;
     if let Some(w) = ties {
-        match &mut policy {
-            SelectionPolicy::Ucb1 { ties, .. } | SelectionPolicy::Ucb1Tuned { ties, .. } => {
-                *ties = w
-            }
-            p => {
-                return Err(Error::Inconsistent {
-                    field: "ties".into(),
-                    rule: format!("does not apply to policy {}", p.name()),
-                });
-            }
-        }
+        c = row("ties").apply_value(&c, "ties", OptionValue::Number(w))?;
     }
     if let Some(x) = explore {
-        match &mut policy {
-            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                *gamma = x
-            }
-            SelectionPolicy::Ucb1 { c, .. } | SelectionPolicy::Ucb1Tuned { c, .. } => *c = x,
-            SelectionPolicy::Thompson { .. } => {
-                return Err(Error::Inconsistent {
-                    field: "explore".into(),
-                    rule: "does not apply to policy thompson".into(),
-                });
-            }
-        }
+        // One knob for both kinds of exploration: the table keeps UCB's c apart.
+        let key = match c.policy {
+            SelectionPolicy::Ucb1 { .. } | SelectionPolicy::Ucb1Tuned { .. } => "c",
+            _ => "explore",
+        };
+        c = row(key).apply_value(&c, "explore", OptionValue::Number(x))?;
     }
-    let config = SearchConfig {
-        policy,
-        final_move: FinalMove::from_name(final_move)?,
-        budget: Budget {
-            iterations: Some(iterations),
-            ..Budget::default()
-        },
-        ..SearchConfig::PAPER_M
-    };
-    config.validate()?;
-    Ok(config)
+    c = row("final").apply(&c, "final", final_move)?;
+    row("iterations").apply_value(&c, "iterations", OptionValue::Integer(iterations))
 }
 
 /// Runs the SMCTS engine on the one-shot game `rows` and reports each player's final

@@ -185,10 +185,29 @@ fn errors_name_the_path_and_the_rule() {
             json!({"policy": "rm", "ties": 0.01}),
             "ties is not allowed: does not apply to policy rm",
         ),
-        (json!({"policy": "ucb1", "ties": 2}), "policy.ties = 2"),
+        // Set by the option table's rows: a value out of range is named as the
+        // options give it (as a tactic's are), not by the configuration's field
+        // (`policy.ties`, UCB1's `policy.c` for `explore`).
+        (
+            json!({"policy": "ucb1", "ties": 2}),
+            "ties = 2 is not allowed",
+        ),
+        (
+            json!({"policy": "ucb1", "explore": -1}),
+            "explore = -1 is not allowed",
+        ),
+        (
+            json!({"policy": "rm", "explore": 2}),
+            "explore = 2 is not allowed",
+        ),
+        (
+            json!({"policy": "thompson", "explore": 0.1}),
+            "explore is not allowed: does not apply to policy thompson",
+        ),
         (json!({"policy": "ucb1", "ties": "x"}), "options.ties"),
     ] {
         let e = api::matrix_search("[[1,2],[3,4]]", &opts.to_string()).unwrap_err();
         assert!(e.to_string().contains(words), "{opts}: {e}");
+        assert!(!e.to_string().contains("policy."), "{opts}: {e}");
     }
 }

@@ -701,7 +701,8 @@ fn the_tie_window_flag_is_read_by_play_study_and_matrix_search_and_checked() {
         ),
         (
             &["matrix-search", brps, "--policy", "ucb1", "--ties", "1.5"][..],
-            "policy.ties = 1.5 is not allowed: must be a finite number in [0, 1]",
+            // Named as the flag gives it, as play's `p1.ties` below.
+            "error: ties = 1.5 is not allowed: must be a finite number in [0, 1]",
         ),
         (
             &["play", "--p1", "smcts-m", "--ties", "-0.1"][..],

@@ -535,19 +535,38 @@ impl OptionSpec {
     /// `c` with this option set to `text`, then validated; errors name `typed`, the key
     /// as written.
     pub fn apply(&self, c: &SearchConfig, typed: &str, text: &str) -> Result<SearchConfig> {
-        if self.of_policy && (self.get)(c).is_none() {
-            return Err(Error::Inconsistent {
-                field: excerpt(typed),
-                rule: format!("does not apply to policy {}", c.policy.name()),
-            });
-        }
-        let value = self.read(typed, text)?;
+        self.applies(c, typed)?;
+        self.apply_value(c, typed, self.read(typed, text)?)
+    }
+
+    /// `c` with this option set to `value` (already of the option's kind, as
+    /// [`OptionSpec::read`] gives it), then validated; errors name `typed`, the key as
+    /// written. For callers whose values come typed (a JSON number, a CLI flag's `f64`).
+    pub fn apply_value(
+        &self,
+        c: &SearchConfig,
+        typed: &str,
+        value: OptionValue,
+    ) -> Result<SearchConfig> {
+        self.applies(c, typed)?;
         let mut next = *c;
         (self.set)(&mut next, value)?;
         // Every earlier option was checked when it was set, so whatever fails now is
         // this key's value: name it as the user wrote it, not as the field is called.
         next.validate().map_err(|e| e.with_field(typed.trim()))?;
         Ok(next)
+    }
+
+    /// An error naming `typed` if this option is a parameter of a policy other than
+    /// `c`'s.
+    fn applies(&self, c: &SearchConfig, typed: &str) -> Result<()> {
+        if self.of_policy && (self.get)(c).is_none() {
+            return Err(Error::Inconsistent {
+                field: excerpt(typed),
+                rule: format!("does not apply to policy {}", c.policy.name()),
+            });
+        }
+        Ok(())
     }
 }
 
