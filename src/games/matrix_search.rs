@@ -6,6 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::exact;
 use super::searched::converge_with;
 use crate::engine::game::{MatrixGame, MatrixState, Player};
 use crate::engine::search::options::{self, OptionValue};
@@ -13,28 +14,35 @@ use crate::engine::search::{NoClock, Search, SearchConfig, SelectionPolicy, payo
 use crate::engine::solver;
 use crate::error::Result;
 
-/// Exploitability of the strategy pair `(x, y)` in the zero-sum game with row-player
-/// payoffs `a` (row-major `rows x cols`): the mean of what each player would gain by
-/// switching to a best response, `(max_i (A y)_i - min_j (x^T A)_j) / 2`. Zero exactly
-/// at a Nash equilibrium; in the matrix's own payoff units, and finite for every
-/// finite matrix (at most half its span). Never negative: round-off that makes the two
-/// sides cross (they are equal at an equilibrium) is read as 0.
-pub fn exploitability(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &[f64]) -> f64 {
-    let largest = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+/// Exploitability of the strategy pair `(x, y)` (the row and the column player's
+/// mixed strategies) in `game`: the games' NashConv / 2 of the exact best responses,
+/// `(max_i (A y)_i - min_j (x^T A)_j) / 2`. Zero exactly at a Nash equilibrium; in the
+/// matrix's own payoff units, and finite for every finite matrix (at most half its
+/// span). Never negative: round-off that makes the two sides cross (they are equal at
+/// an equilibrium) is read as 0.
+///
+/// # Errors
+///
+/// When `x` or `y` is not a strategy of the game (as [`exact::nash_conv`]).
+pub fn exploitability(game: &MatrixGame, x: &[f64], y: &[f64]) -> Result<f64> {
+    let measure = |g: &MatrixGame| {
+        exact::nash_conv(g, |_| [x.to_vec(), y.to_vec()]).map(|nc| nc.exploitability())
+    };
+    let largest = game.payoff().iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let scale = payoff_scale(largest, 1.0);
     let e = if scale == 1.0 {
-        let best_row = solver::col_guarantee(a, rows, cols, y);
-        let best_col = solver::row_guarantee(a, rows, cols, x);
-        (best_row - best_col) / 2.0
+        measure(game)?
     } else {
         // Payoffs near +-f64::MAX (whose span overflows) or subnormal: measured on the
         // matrix scaled by an exact power of two, and scaled back.
-        let b: Vec<f64> = a.iter().map(|v| v * scale).collect();
-        let best_row = solver::col_guarantee(&b, rows, cols, y);
-        let best_col = solver::row_guarantee(&b, rows, cols, x);
-        (best_row - best_col) / 2.0 / scale
+        let rows: Vec<Vec<f64>> = game
+            .payoff()
+            .chunks(game.cols())
+            .map(|r| r.iter().map(|v| v * scale).collect())
+            .collect();
+        measure(&MatrixGame::new(&rows)?)? / scale
     };
-    e.max(0.0)
+    Ok(e.max(0.0))
 }
 
 /// What [`matrix_search`] found.
@@ -248,20 +256,20 @@ pub fn matrix_search(
         .into_iter()
         .map(|p| {
             let (x, y) = p.measured;
-            MatrixCheckpoint {
+            Ok(MatrixCheckpoint {
                 iterations: p.iterations,
-                exploitability: exploitability(game.payoff(), m, n, &x, &y),
+                exploitability: exploitability(&game, &x, &y)?,
                 row: x,
                 col: y,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_>>()?;
     // A budget without an iteration count (or a node cap met first) ends here.
     search.complete(&NoClock)?;
     let (x, y) = strategies(&search);
     let exact = solver::solve(game.payoff(), m, n)?;
     Ok(MatrixSearchResult {
-        exploitability: exploitability(game.payoff(), m, n, &x, &y),
+        exploitability: exploitability(&game, &x, &y)?,
         row: x,
         col: y,
         value: exact.value,

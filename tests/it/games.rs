@@ -550,7 +550,7 @@ fn a_search_of_a_matrix_game_is_measured_by_its_root_strategy() {
         let nc = search_nash_conv(&s).unwrap();
         let root = s.root_stats();
         let [x, y] = Player::BOTH.map(|p| root.final_distribution(p, &config).0);
-        let e = matrix::exploitability(g.payoff(), 3, 3, &x, &y);
+        let e = matrix::exploitability(&g, &x, &y).unwrap();
         assert!(nc.nash_conv > 1e-3, "{policy}: {nc:?}");
         assert!(
             (nc.nash_conv - 2.0 * e).abs() < 1e-12,

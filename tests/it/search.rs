@@ -161,12 +161,15 @@ fn every_policy_takes_a_dominant_action() {
 
 #[test]
 fn exploitability_of_known_pairs() {
-    let a: Vec<f64> = rps().concat();
+    let g = MatrixGame::new(&rps()).unwrap();
     let u = [1.0 / 3.0; 3];
-    assert!(exploitability(&a, 3, 3, &u, &u).abs() < 1e-12);
+    assert!(exploitability(&g, &u, &u).unwrap().abs() < 1e-12);
     // Pure rock against uniform: paper beats rock (+1), and rock's opponent loses nothing.
     let rock = [1.0, 0.0, 0.0];
-    assert!((exploitability(&a, 3, 3, &rock, &u) - 0.5).abs() < 1e-12);
+    assert!((exploitability(&g, &rock, &u).unwrap() - 0.5).abs() < 1e-12);
+    // Not a strategy of the game: refused, not measured.
+    assert!(exploitability(&g, &[0.5, 0.5], &u).is_err());
+    assert!(exploitability(&g, &[0.5, 0.6, 0.0], &u).is_err());
 }
 
 #[test]
@@ -880,8 +883,11 @@ fn the_engine_searches_multi_stage_matrix_games() {
     let stats = s.root_stats();
     let (x, _) = stats.final_distribution(Player::One, &cfg);
     let (y, _) = stats.final_distribution(Player::Two, &cfg);
-    let stage: Vec<f64> = rps().concat();
-    assert!(exploitability(&stage, 3, 3, &x, &y) < 0.03, "{x:?} {y:?}");
+    let stage = MatrixGame::new(&rps()).unwrap();
+    assert!(
+        exploitability(&stage, &x, &y).unwrap() < 0.03,
+        "{x:?} {y:?}"
+    );
     assert!(s.max_depth() >= 2, "the tree reaches the second stage");
     // A dominant action in every stage is found at the root (and the game ends).
     let dom = StagedMatrixGame::new(
