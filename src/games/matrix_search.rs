@@ -6,36 +6,43 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::exact;
 use super::searched::converge_with;
 use crate::engine::game::{MatrixGame, MatrixState, Player};
-use crate::engine::search::{
-    Budget, FinalMove, NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale,
-};
+use crate::engine::search::options::{self, OptionValue};
+use crate::engine::search::{NoClock, Search, SearchConfig, SelectionPolicy, payoff_scale};
 use crate::engine::solver;
-use crate::error::{Error, Result};
+use crate::error::Result;
 
-/// Exploitability of the strategy pair `(x, y)` in the zero-sum game with row-player
-/// payoffs `a` (row-major `rows x cols`): the mean of what each player would gain by
-/// switching to a best response, `(max_i (A y)_i - min_j (x^T A)_j) / 2`. Zero exactly
-/// at a Nash equilibrium; in the matrix's own payoff units, and finite for every
-/// finite matrix (at most half its span). Never negative: round-off that makes the two
-/// sides cross (they are equal at an equilibrium) is read as 0.
-pub fn exploitability(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &[f64]) -> f64 {
-    let largest = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+/// Exploitability of the strategy pair `(x, y)` (the row and the column player's
+/// mixed strategies) in `game`: the games' NashConv / 2 of the exact best responses,
+/// `(max_i (A y)_i - min_j (x^T A)_j) / 2`. Zero exactly at a Nash equilibrium; in the
+/// matrix's own payoff units, and finite for every finite matrix (at most half its
+/// span). Never negative: round-off that makes the two sides cross (they are equal at
+/// an equilibrium) is read as 0.
+///
+/// # Errors
+///
+/// When `x` or `y` is not a strategy of the game (as [`exact::nash_conv`]).
+pub fn exploitability(game: &MatrixGame, x: &[f64], y: &[f64]) -> Result<f64> {
+    let measure = |g: &MatrixGame| {
+        exact::nash_conv(g, |_| [x.to_vec(), y.to_vec()]).map(|nc| nc.exploitability())
+    };
+    let largest = game.payoff().iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let scale = payoff_scale(largest, 1.0);
     let e = if scale == 1.0 {
-        let best_row = solver::col_guarantee(a, rows, cols, y);
-        let best_col = solver::row_guarantee(a, rows, cols, x);
-        (best_row - best_col) / 2.0
+        measure(game)?
     } else {
         // Payoffs near +-f64::MAX (whose span overflows) or subnormal: measured on the
         // matrix scaled by an exact power of two, and scaled back.
-        let b: Vec<f64> = a.iter().map(|v| v * scale).collect();
-        let best_row = solver::col_guarantee(&b, rows, cols, y);
-        let best_col = solver::row_guarantee(&b, rows, cols, x);
-        (best_row - best_col) / 2.0 / scale
+        let rows: Vec<Vec<f64>> = game
+            .payoff()
+            .chunks(game.cols())
+            .map(|r| r.iter().map(|v| v * scale).collect())
+            .collect();
+        measure(&MatrixGame::new(&rows)?)? / scale
     };
-    e.max(0.0)
+    Ok(e.max(0.0))
 }
 
 /// What [`matrix_search`] found.
@@ -195,7 +202,8 @@ pub const PRESETS: &[MatrixPreset] = &[
 /// The search configuration of a matrix search: `policy` by name (with its
 /// exploration parameter `explore`, gamma for EXP3 / regret matching, c for UCB1 /
 /// UCB1-Tuned, and UCB1 / UCB1-Tuned's tie window `ties`, if given), `iterations`, and
-/// the final-move rule whose distribution is reported, by name.
+/// the final-move rule whose distribution is reported, by name. Each is set and
+/// checked by its row of the option table, so errors name the option as given here.
 pub fn config(
     policy: &str,
     explore: Option<f64>,
@@ -203,45 +211,21 @@ pub fn config(
     final_move: &str,
     iterations: u64,
 ) -> Result<SearchConfig> {
-    let mut policy = SelectionPolicy::from_name(policy)?;
+    let row = |key: &str| options::option(key).expect("an option of the table");
+    let mut c = row("policy").apply(&SearchConfig::PAPER_M, "policy", policy)?;
     if let Some(w) = ties {
-        match &mut policy {
-            SelectionPolicy::Ucb1 { ties, .. } | SelectionPolicy::Ucb1Tuned { ties, .. } => {
-                *ties = w
-            }
-            p => {
-                return Err(Error::Inconsistent {
-                    field: "ties".into(),
-                    rule: format!("does not apply to policy {}", p.name()),
-                });
-            }
-        }
+        c = row("ties").apply_value(&c, "ties", OptionValue::Number(w))?;
     }
     if let Some(x) = explore {
-        match &mut policy {
-            SelectionPolicy::Exp3 { gamma } | SelectionPolicy::RegretMatching { gamma } => {
-                *gamma = x
-            }
-            SelectionPolicy::Ucb1 { c, .. } | SelectionPolicy::Ucb1Tuned { c, .. } => *c = x,
-            SelectionPolicy::Thompson { .. } => {
-                return Err(Error::Inconsistent {
-                    field: "explore".into(),
-                    rule: "does not apply to policy thompson".into(),
-                });
-            }
-        }
+        // One knob for both kinds of exploration: the table keeps UCB's c apart.
+        let key = match c.policy {
+            SelectionPolicy::Ucb1 { .. } | SelectionPolicy::Ucb1Tuned { .. } => "c",
+            _ => "explore",
+        };
+        c = row(key).apply_value(&c, "explore", OptionValue::Number(x))?;
     }
-    let config = SearchConfig {
-        policy,
-        final_move: FinalMove::from_name(final_move)?,
-        budget: Budget {
-            iterations: Some(iterations),
-            ..Budget::default()
-        },
-        ..SearchConfig::PAPER_M
-    };
-    config.validate()?;
-    Ok(config)
+    c = row("final").apply(&c, "final", final_move)?;
+    row("iterations").apply_value(&c, "iterations", OptionValue::Integer(iterations))
 }
 
 /// Runs the SMCTS engine on the one-shot game `rows` and reports each player's final
@@ -272,20 +256,20 @@ pub fn matrix_search(
         .into_iter()
         .map(|p| {
             let (x, y) = p.measured;
-            MatrixCheckpoint {
+            Ok(MatrixCheckpoint {
                 iterations: p.iterations,
-                exploitability: exploitability(game.payoff(), m, n, &x, &y),
+                exploitability: exploitability(&game, &x, &y)?,
                 row: x,
                 col: y,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_>>()?;
     // A budget without an iteration count (or a node cap met first) ends here.
     search.complete(&NoClock)?;
     let (x, y) = strategies(&search);
     let exact = solver::solve(game.payoff(), m, n)?;
     Ok(MatrixSearchResult {
-        exploitability: exploitability(game.payoff(), m, n, &x, &y),
+        exploitability: exploitability(&game, &x, &y)?,
         row: x,
         col: y,
         value: exact.value,
