@@ -184,6 +184,11 @@ test('3. a decision runs in a worker while the main thread stays responsive', { 
   const s = await openPage('p1=smcts-m%3Atime-ms%3D1000');
   // Let the page settle (first paint, worker start-up) before measuring.
   await new Promise((r) => setTimeout(r, 500));
+  // One search worker: on this 2-core machine two workers searching at full speed take
+  // both cores from the main thread (and the other browser's suite runs beside this
+  // one). What is tested is that the search is off the main thread, not how many
+  // workers the page can use at once.
+  await s.evaluate(() => { window.dogfight.session.searchWorkers = 1; });
   // The machine has 2 cores shared by the workers, the browser and whatever else runs
   // (other test files, the other browser): a stall of the main thread can be the load's
   // and not the page's. So an attempt that saw a stall measures the same page idle for
