@@ -713,10 +713,12 @@ const KNOB = {
 
 /**
  * The real core, plus `test-knob`: it reads the knob from tactic strings and objects
- * (any value, so that the range check seen is the page's, from the description) and
- * hands the rest to the wasm.
+ * and hands the rest to the wasm. It refuses a knob outside `KNOB.range` as the core
+ * refuses an option out of its range (a `DogfightError` with `path` and `rule`), unless
+ * `checks` is false: then any value passes, so that a refusal seen with it could only
+ * be the page's own.
  */
-function coreWithKnob() {
+function coreWithKnob({ checks = true } = {}) {
   const split = (spec) => {
     if (typeof spec !== 'string') {
       const { testKnob, ...rest } = spec;
@@ -737,6 +739,11 @@ function coreWithKnob() {
       const p = wasm.parseTactic(rest);
       if (!p.search) return p;
       const v = knob ?? KNOB.default;
+      const { min, max } = KNOB.range;
+      if (checks && !(v > min && v <= max)) {
+        const rule = `must be a finite number in (${min}, ${max}]`;
+        throw Object.assign(new Error(`test-knob = ${v} is not allowed: ${rule}`), { name: 'DogfightError', path: 'test-knob', rule });
+      }
       return {
         ...p,
         name: v === KNOB.default ? p.name : `${p.name}${p.name.includes(':') ? ',' : ':'}test-knob=${v}`,
@@ -771,17 +778,21 @@ test('an option added to the description shows up in the form, the hash and the 
   assert.equal(k.optionOf('testKnob')?.key, 'test-knob');
   assert.equal(k.optionOf('knob')?.key, 'test-knob');
   assert.deepEqual(k.fieldOfPath('p1.test-knob'), { key: 'p1', option: 'test-knob' });
-  // A value outside its range is refused with the description's rule.
+  // A value outside its range is refused by the core, and the page shows the core's words.
   for (const bad of ['0', '10.5', '-1']) {
     const r = k.decodeHash(`p1=smcts-m:test-knob=${bad}`);
     assert.equal(r.errors.length, 1, bad);
     assert.equal(r.errors[0].key, 'p1');
-    assert.match(r.errors[0].message, /test-knob = "?-?[\d.]+"? is not allowed: must be a number in \(0, 10\] kN$/, r.errors[0].message);
+    assert.match(r.errors[0].message, /test-knob = -?[\d.]+ is not allowed: must be a finite number in \(0, 10\]$/, r.errors[0].message);
     assert.equal(r.setup.p1, k.defaultSetup.p1, 'the default stays');
     const e = k.setField(k.defaultSetup, 'p1', `smcts-m:test-knob=${bad}`).error;
-    assert.match(e.message, /must be a number in \(0, 10\] kN/);
+    assert.match(e.message, /must be a finite number in \(0, 10\]/);
   }
   assert.throws(() => k.readTactic('smcts-m:test-knob=11'), (e) => k.optionOf(e.path)?.key === 'test-knob');
+  // The page has no check of its own: what its core takes, it takes.
+  const lax = createSetupModel(d, coreWithKnob({ checks: false }));
+  assert.deepEqual(lax.decodeHash('p1=smcts-m:test-knob=11').errors, []);
+  assert.equal(lax.readTactic('smcts-m:test-knob=-1').parsed.options.testKnob, -1);
   // And the real model knows nothing of it: the page holds no list of its own.
   assert.equal(m.form.options.some((o) => o.key === 'test-knob'), false);
   assert.equal(m.decodeHash('p1=smcts-m:test-knob=7').errors.length, 1);

@@ -20,7 +20,9 @@
  * form show angles (the description's `angle` fields) in degrees because people read
  * degrees. A field is checked against its range from the description; every rule
  * beyond one field's range (d_max above d_min, a start's bank within its aircraft's
- * limit, ...) is the core's, asked through `decodeHash`'s `check`.
+ * limit, ...) is the core's, asked through `decodeHash`'s `check`. A tactic is all the
+ * core's: `parseTactic` refuses an option outside its choices or range, and the page
+ * shows that refusal as it comes.
  */
 
 import { cloneSetup } from './configs.js';
@@ -143,27 +145,7 @@ export function createSetupModel(description, core) {
   // ---- tactics, read by the core
   /** @type {Map<string, ReadTactic | { error: Error & { path?: string } }>} */
   const tactics = new Map();
-  const valueText = (v) => (typeof v === 'number' ? numText(v) : String(v));
   const textOf = (kind, pairs) => (pairs.length ? `${kind}:${pairs.map(([k, v]) => `${k}=${v}`).join(',')}` : kind);
-
-  /** The description's own check of a parsed tactic's values (its choices and ranges). */
-  function checkOptions(parsed) {
-    for (const o of options) {
-      const v = parsed.options[o.jsKey];
-      if (v === null || v === undefined) continue;
-      let rule = null;
-      if (o.kind === 'choice' && !o.choices.some((c) => c.value === v)) rule = `must be one of ${o.choices.map((c) => c.value).join(', ')}`;
-      else if (o.kind === 'boolean' && typeof v !== 'boolean') rule = 'must be true or false';
-      else if ((o.kind === 'number' || o.kind === 'integer') && o.range && !inRange(v, o.range)) rule = rangeRule(o.range, false, o.unit);
-      if (rule) throw tacticError(o.key, notAllowed(o.key, valueText(v), rule));
-    }
-  }
-
-  function tacticError(path, message) {
-    const e = /** @type {Error & { path: string }} */ (new Error(message));
-    e.path = path;
-    return e;
-  }
 
   /**
    * A tactic (a string in the core's syntax, or a tactic object) through the core:
@@ -176,8 +158,8 @@ export function createSetupModel(description, core) {
     let r = tactics.get(key);
     if (!r) {
       try {
+        // The core checks every option (its choices and ranges) as it parses.
         const parsed = core.parseTactic(/** @type {any} */ (tactic));
-        checkOptions(parsed);
         // The fewest options that read back as the tactic are the core's to say.
         const pairs = parsed.shortPairs ?? [];
         r = { parsed, pairs, text: textOf(parsed.kind, pairs) };
