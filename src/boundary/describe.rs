@@ -36,6 +36,9 @@ pub struct Description {
     pub version: &'static str,
     /// Numbers per frame of snapshots, previews and replays.
     pub snapshot_stride: usize,
+    /// Where aircraft 1's and aircraft 2's `x, y, heading, bank` begin in a frame of
+    /// snapshots (the frame's time is its first number).
+    pub frame_aircraft: [usize; 2],
     /// Every tactic, in menu order.
     pub tactics: Vec<TacticInfo>,
     /// Every SMCTS option, in the canonical order of tactic names.
@@ -541,6 +544,7 @@ pub fn describe() -> Description {
     Description {
         version: env!("CARGO_PKG_VERSION"),
         snapshot_stride: SNAPSHOT_STRIDE,
+        frame_aircraft: crate::play::explain::FRAME_AIRCRAFT,
         tactics,
         search_options: search_options(),
         policies: policies(),

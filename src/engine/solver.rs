@@ -377,6 +377,26 @@ pub fn solve_3x3(a: &[[f64; 3]; 3]) -> Result<Solution, SolverError> {
 ///
 /// As [`solve`], plus [`SolverError::RaggedRow`] for rows of unequal length.
 pub fn solve_rows(rows: &[Vec<f64>]) -> Result<Solution, SolverError> {
+    let (flat, m, n) = flatten(rows)?;
+    solve(&flat[..m * n], m, n)
+}
+
+/// Checks payoff rows as [`solve_rows`] takes them (1 to [`MAX_ACTIONS`] rows of one
+/// length 1 to [`MAX_ACTIONS`], finite entries) without solving: a page refuses a bad
+/// game before it starts a search of it, with the solver's own words.
+///
+/// # Errors
+///
+/// The [`SolverError`] that [`solve_rows`] would return.
+pub fn check_rows(rows: &[Vec<f64>]) -> Result<(), SolverError> {
+    let (flat, m, n) = flatten(rows)?;
+    scan(&flat[..m * n], n).map(|_| ())
+}
+
+/// Nested rows as one row-major array, their sizes checked.
+fn flatten(
+    rows: &[Vec<f64>],
+) -> Result<([f64; MAX_ACTIONS * MAX_ACTIONS], usize, usize), SolverError> {
     let m = rows.len();
     if m == 0 {
         return Err(SolverError::Empty { rows: 0, cols: 0 });
@@ -399,7 +419,7 @@ pub fn solve_rows(rows: &[Vec<f64>]) -> Result<Solution, SolverError> {
     for (i, r) in rows.iter().enumerate() {
         flat[i * n..(i + 1) * n].copy_from_slice(r);
     }
-    solve(&flat[..m * n], m, n)
+    Ok((flat, m, n))
 }
 
 /// The payoff the row strategy `p` guarantees: `min_j sum_i p_i a_ij`.

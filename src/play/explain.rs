@@ -33,6 +33,10 @@ use crate::play::runner::K_GAME_PAPER;
 /// to the core's trajectories; the boundary only passes it on.
 pub const SNAPSHOT_STRIDE: usize = 9;
 
+/// Where aircraft 1's and aircraft 2's `x, y, heading, bank` begin in a frame of
+/// [`SNAPSHOT_STRIDE`] numbers (the frame's time is its first number).
+pub const FRAME_AIRCRAFT: [usize; 2] = [1, 5];
+
 /// Numbers per frame of a trajectory's geometry ([`frame_geometry`]): `t, range,
 /// bearing1, angleOff1, bearing2, angleOff2, inWinSet1, inWinSet2`.
 pub const GEOMETRY_STRIDE: usize = 8;
@@ -61,7 +65,7 @@ fn aircraft_of(f: &[f64]) -> [AircraftState; 2] {
         heading: f[k + 2],
         bank: f[k + 3],
     };
-    [a(1), a(5)]
+    FRAME_AIRCRAFT.map(a)
 }
 
 /// Checks a trajectory's frames: a whole number of frames, at most [`MAX_FRAMES`],
@@ -89,7 +93,7 @@ pub fn check_frames(frames: &[f64]) -> Result<()> {
     for (k, f) in frames.chunks_exact(SNAPSHOT_STRIDE).enumerate() {
         let at = |i: usize| format!("frames[{}]", k * SNAPSHOT_STRIDE + i);
         FRAME_TIME.check(&at(0), f[0])?;
-        for base in [1, 5] {
+        for base in FRAME_AIRCRAFT {
             FRAME_POSITION.check(&at(base), f[base])?;
             FRAME_POSITION.check(&at(base + 1), f[base + 1])?;
             AircraftState::HEADING.check(&at(base + 2), f[base + 2])?;

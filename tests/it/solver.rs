@@ -12,8 +12,8 @@
 use microlp::{ComparisonOp, OptimizationDirection, Problem, SolveOptions};
 use proptest::prelude::*;
 use smcts_dogfight::solver::{
-    MAX_ACTIONS, NonFinite, Solution, SolverError, Strategy as Mixed, col_guarantee, row_guarantee,
-    solve, solve_3x3, solve_rows,
+    MAX_ACTIONS, NonFinite, Solution, SolverError, Strategy as Mixed, check_rows, col_guarantee,
+    row_guarantee, solve, solve_3x3, solve_rows,
 };
 
 /// Accuracy asked of the solver, relative to `max(1, max |entry|)`.
@@ -830,4 +830,33 @@ fn tied_saddle_points_are_mixed_uniformly() {
     assert_eq!(r[0], r[2], "{r:?}");
     assert_eq!(c[0], c[2], "{c:?}");
     assert_eq!((sol.value, r[0], c[1]), (0.2, 0.5, 1.0));
+}
+
+/// `check_rows` is `solve_rows`'s own check: it refuses exactly what `solve_rows` refuses,
+/// with the same error, and takes every game `solve_rows` solves.
+#[test]
+fn check_rows_refuses_what_solve_rows_refuses() {
+    let games: Vec<Vec<Vec<f64>>> = vec![
+        vec![],
+        vec![vec![], vec![]],
+        vec![vec![1.0; 3]; 12],
+        vec![vec![1.0; 11]; 2],
+        vec![vec![1.0, 2.0], vec![3.0]],
+        vec![vec![1.0, f64::NAN]],
+        vec![vec![0.0], vec![f64::NEG_INFINITY]],
+        vec![
+            vec![0.0, -1.0, 1.0],
+            vec![1.0, 0.0, -1.0],
+            vec![-1.0, 1.0, 0.0],
+        ],
+        vec![vec![5.0]],
+        vec![vec![1.0; MAX_ACTIONS]; MAX_ACTIONS],
+    ];
+    for g in &games {
+        assert_eq!(check_rows(g), solve_rows(g).map(|_| ()), "{g:?}");
+    }
+    assert!(
+        check_rows(&games[5])
+            .is_err_and(|e| matches!(e, SolverError::NotFinite { row: 0, col: 1, .. }))
+    );
 }

@@ -6,6 +6,7 @@ import init, {
   runGames,
   summarize,
   solveMatrixGame,
+  checkMatrix,
   matrixSearch,
   paperPresets,
   mergeReports,
@@ -99,7 +100,10 @@ export async function demo(): Promise<number> {
   const r = matrixSearch([[0, -1, 1], [1, 0, -1], [-1, 1, 0]], { policy: "exp3", iterations: 1000 });
   const k: number = paperPresets().kGame;
   // The matrix mode: the core's games, a search's strategy path, MG's matrix.
-  const games0: number[][] = matrixPresets()[0].matrix;
+  const games0: number[][] = checkMatrix(matrixPresets()[0].matrix);
+  // @ts-expect-error a matrix is rows of numbers
+  checkMatrix([1, 2]);
+  const aircraft: [number, number] = describe().frameAircraft;
   const pathRow: number[] = r.path[r.path.length - 1].row;
   const mgMix: number[] | undefined = new Engagement().mgReasoning(2, "mg")?.strategy;
   // The benchmark games: the solver, NashConv and a match played card by card.

@@ -124,6 +124,7 @@ test('no hostile value traps the wasm or throws anything but a DogfightError', (
   const entries = [
     ['version', (a) => wasm.version(), []],
     ['solveMatrixGame', (a) => wasm.solveMatrixGame(a[0]), [[[0, -1], [1, 0]]]],
+    ['checkMatrix', (a) => wasm.checkMatrix(a[0]), [[[0, -1], [1, 0]]]],
     ['new Engagement', (a) => new wasm.Engagement(a[0]), [{ seed: 1 }]],
     ['checkTactic', (a) => wasm.checkTactic(a[0]), ['mg']],
     ['snapshotStride', () => wasm.snapshotStride(), []],

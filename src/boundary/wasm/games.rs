@@ -15,6 +15,18 @@ pub fn solve_matrix_game(
     to_js(&sol.to_mixed())
 }
 
+/// A payoff matrix checked as `solveMatrixGame` and `matrixSearch` check it (1 to 9
+/// rows of equal length 1 to 9, finite entries), returned as a copy; or the refusal
+/// naming what is wrong. Lets a page refuse a bad game before it starts a search.
+#[wasm_bindgen(js_name = checkMatrix, unchecked_return_type = "number[][]")]
+pub fn check_matrix(
+    #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
+) -> Result<JsValue, JsValue> {
+    let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
+    crate::engine::solver::check_rows(&rows).map_err(js_err)?;
+    to_js(&rows)
+}
+
 /// Runs the SMCTS engine on a one-shot matrix game (teaching demo): `options` is
 /// `{ policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm", iterations?,
 /// final?, seed? }`; returns `{ row, col, exploitability, value, nashRow, nashCol,
