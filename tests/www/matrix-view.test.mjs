@@ -14,7 +14,6 @@ import {
   policyChoices,
   presetTable,
   actionColor,
-  checkMatrix,
   clampLog,
   convergenceSchedule,
   describeConvergence,
@@ -37,6 +36,7 @@ import {
   renderMatrixView,
 } from '../../www/matrix/matrix-view.js';
 import { readTheme } from '../../www/canvas/canvas.js';
+import { nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 const near = (a, b, eps = 1e-9) => Math.abs(a - b) <= eps;
 
@@ -52,6 +52,11 @@ const PRESETS = [
   { key: 'saddle', label: 'Saddle', rows: ['A', 'B', 'C'], cols: ['X', 'Y', 'Z'], matrix: [[4, 2, 3], [1, 0, -1], [5, 1, 2]], note: 'pure' },
 ];
 const KNOWN = presetTable(PRESETS);
+
+// The core's check of a game (the Node build of the wasm; asked only when a test shows
+// a game of its own, so the panel tests that show presets run without it).
+const wasm = nodeWasm();
+const checkMatrix = (m) => /** @type {NonNullable<typeof wasm>} */ (wasm).checkMatrix(m);
 
 // ----------------------------------------------------------------------------------
 // Schedule and scales
@@ -216,17 +221,27 @@ test('normalizePoints: drops bad points, sorts, fills missing fields', () => {
   assert.deepEqual(normalizePoints(undefined), []);
 });
 
-test('checkMatrix: copies a good matrix, names the problem in a bad one', () => {
+test('checkMatrix: the core copies a good matrix and names the problem in a bad one', { skip: NEEDS_WASM }, () => {
   const m = [[1, 2], [3, 4]];
   const c = checkMatrix(m);
   assert.deepEqual(c, m);
   assert.notEqual(c, m);
   assert.notEqual(c[0], m[0]);
-  assert.throws(() => checkMatrix([]), /1 to 9 rows/);
-  assert.throws(() => checkMatrix([[]]), /1 to 9 columns/);
-  assert.throws(() => checkMatrix([[1, 2], [3]]), /matrix\[1\]: expected 2 entries/);
-  assert.throws(() => checkMatrix([[1, NaN]]), /matrix\[0\]\[1\]: expected a finite number/);
-  assert.throws(() => checkMatrix(Array.from({ length: 10 }, () => [0])), /1 to 9 rows/);
+  const refused = (matrix, path, rule) => assert.throws(() => checkMatrix(matrix), (e) => {
+    assert.ok(wasm?.isDogfightError(e), `a DogfightError: ${e}`);
+    assert.equal(e.path, path);
+    assert.match(e.rule, rule);
+    assert.ok(e.message.includes(e.rule), e.message);
+    return true;
+  });
+  refused([], 'matrix', /needs at least 1 row and 1 column/);
+  refused([[]], 'matrix', /needs at least 1 row and 1 column/);
+  refused([[1, 2], [3]], 'matrix', /row 1 has 1 entries, row 0 has 2/);
+  refused(Array.from({ length: 10 }, () => [0]), 'matrix', /10 rows: 1 to 9 are allowed/);
+  refused([Array(10).fill(0)], 'matrix', /10 columns: 1 to 9 are allowed/);
+  refused([[1, NaN]], '[0][1]', /expected f64/);
+  refused([[1, 'a']], '[0][1]', /expected f64/);
+  refused('x', 'matrix', /expected a sequence/);
 });
 
 test('presetTable: the core\'s list by key, refused when missing; the policies and budgets are as specified', () => {
@@ -468,7 +483,7 @@ function mount(opts) {
   const doc = fakeDocument();
   const container = doc.createElement('div');
   const runs = [];
-  const view = renderMatrixView(container, { presets: PRESETS, policies: POLICIES, onRun: (r) => { runs.push(r); }, ...opts });
+  const view = renderMatrixView(container, { presets: PRESETS, policies: POLICIES, checkMatrix, onRun: (r) => { runs.push(r); }, ...opts });
   return { container, view, runs };
 }
 
@@ -570,7 +585,7 @@ test('renderMatrixView: progress and result fill the Nash cells, the charts and 
   view.destroy();
 });
 
-test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async () => {
+test('renderMatrixView: custom games, bad presets, onRun errors, destroy', { skip: NEEDS_WASM }, async () => {
   const { container, view, runs } = mount();
   view.showGame({ label: 'Two by one', matrix: [[1], [-1]] });
   const game = container.find('matrix-game');
@@ -583,13 +598,21 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   assert.equal(game.value, 'saddle', 'a preset object is recognised');
   assert.ok(!game.children.some((o) => o.getAttribute('value') === 'custom'), 'the custom entry goes');
   assert.throws(() => view.showGame('nope'), RangeError);
-  assert.throws(() => view.showGame({ matrix: [[1, 2], [3]] }), TypeError);
+  // A game of its own is the core's to check, refused in the core's words.
+  assert.throws(() => view.showGame({ matrix: [[1, 2], [3]] }), (e) => wasm?.isDogfightError(e) && e.path === 'matrix' && /row 1 has 1 entries/.test(e.message));
+  assert.equal(game.value, 'saddle', 'a refused game leaves the shown one');
+  // The panel has no check of its own: what its core takes, it shows.
+  const lax = mount({ checkMatrix: (m) => m });
+  lax.view.showGame({ label: 'Ten', matrix: Array.from({ length: 10 }, () => [0]) });
+  assert.equal(lax.container.find('matrix-game').value, 'custom');
+  lax.view.destroy();
+  assert.throws(() => mount({ checkMatrix: undefined }), /checkMatrix: expected the core's checkMatrix/);
   assert.throws(() => view.showGame({ matrix: [[1, 2]], rows: ['a', 'b'] }), /preset\.rows/);
 
   const doc = fakeDocument();
   const box = doc.createElement('div');
   let rejectRun;
-  const v2 = renderMatrixView(box, { presets: PRESETS, policies: POLICIES, onRun: () => new Promise((_, rej) => { rejectRun = rej; }) });
+  const v2 = renderMatrixView(box, { presets: PRESETS, policies: POLICIES, checkMatrix, onRun: () => new Promise((_, rej) => { rejectRun = rej; }) });
   box.find('matrix-run').fire('click');
   rejectRun(new Error('worker died'));
   await new Promise((r) => setTimeout(r, 0));
@@ -597,7 +620,7 @@ test('renderMatrixView: custom games, bad presets, onRun errors, destroy', async
   assert.match(box.find('matrix-result').textContent, /worker died/);
 
   const v3box = doc.createElement('div');
-  const v3 = renderMatrixView(v3box, { presets: PRESETS, policies: POLICIES, onRun: () => { throw new Error('sync boom'); } });
+  const v3 = renderMatrixView(v3box, { presets: PRESETS, policies: POLICIES, checkMatrix, onRun: () => { throw new Error('sync boom'); } });
   v3box.find('matrix-run').fire('click');
   assert.match(v3box.find('matrix-result').textContent, /sync boom/);
 
@@ -648,7 +671,7 @@ test('wasm: every preset is accepted and RM converges on rock-paper-scissors', {
   const MATRIX_PRESETS = presetTable(core);
   for (const key of ['rps', 'biased-rps', 'matching-pennies', 'prisoners-dilemma', 'dominated']) assert.ok(MATRIX_PRESETS[key], key);
   for (const [key, p] of Object.entries(MATRIX_PRESETS)) {
-    checkMatrix(p.matrix);
+    assert.deepEqual(mod.checkMatrix(p.matrix), p.matrix, key);
     assert.ok(p.label && p.note, `${key} labelled, with a note`);
     const sol = mod.solveMatrixGame(p.matrix);
     assert.equal(sol.row.length, p.rows.length, key);
@@ -675,7 +698,7 @@ test('wasm: every preset is accepted and RM converges on rock-paper-scissors', {
   // Every core game is one the view shows.
   const doc = fakeDocument();
   const box = doc.createElement('div');
-  const view = renderMatrixView(box, { presets: core, policies: POLICIES });
+  const view = renderMatrixView(box, { presets: core, policies: POLICIES, checkMatrix: mod.checkMatrix });
   for (const p of core) view.showGame(p.key);
   assert.deepEqual(box.find('matrix-game').children.map((o) => o.getAttribute('value')), core.map((p) => p.key));
   view.destroy();
@@ -797,7 +820,7 @@ test('the lab and the panel: every chart has a text alternative from the start, 
   for (const [id, policy, label] of charts) assert.ok(label && label.length > 10, `${id} ${policy}: aria-label ${JSON.stringify(label)}`);
   lab.destroy();
   const panelBox = doc.createElement('div');
-  const panel = renderMatrixView(panelBox, { presets: PRESETS, policies: POLICIES, onRun: never });
+  const panel = renderMatrixView(panelBox, { presets: PRESETS, policies: POLICIES, checkMatrix, onRun: never });
   await new Promise((r) => setTimeout(r, 0));
   const panelCharts = labelled(panelBox);
   assert.equal(panelCharts.length, 2);

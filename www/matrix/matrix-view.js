@@ -24,7 +24,7 @@
 import { elementMaker } from '../shared/dom.js';
 import { DASH, formatPercent } from '../shared/format.js';
 import {
-  DEFAULT_POLICY, DEFAULT_PRESET, MATRIX_ITERATIONS, checkMatrix, convergenceSchedule, describeConvergence, describeStrategy,
+  DEFAULT_POLICY, DEFAULT_PRESET, MATRIX_ITERATIONS, convergenceSchedule, describeConvergence, describeStrategy,
   formatIterations, formatPayoff, formatResult, normalizePoints, policyChoices, presetTable,
 } from './model.js';
 
@@ -39,7 +39,14 @@ export { legendLayout } from '../canvas/chart-kit.js';
 // ---------------------------------------------------------------------------------
 // The panel
 
-function resolvePreset(preset, known) {
+/**
+ * A preset key or a game object as the panel shows it; the game's matrix is checked by
+ * `checkMatrix` (the core's), so that a bad game fails here in the core's words rather
+ * than later inside a worker.
+ * @param {any} preset
+ * @param {(matrix: number[][]) => number[][]} checkMatrix
+ */
+function resolvePreset(preset, known, checkMatrix) {
   if (typeof preset === 'string') {
     const p = known[preset];
     if (!p) throw new RangeError(`preset: unknown game "${preset}" (known: ${Object.keys(known).join(', ')})`);
@@ -80,15 +87,18 @@ function resolvePreset(preset, known) {
  * shown in the result line (`data-state="error"`).
  *
  * @param {HTMLElement} container
- * `presets` are the core's `matrixPresets()`, `policies` its `describe().policies`.
+ * `presets` are the core's `matrixPresets()`, `policies` its `describe().policies`,
+ * `checkMatrix` its `checkMatrix` (a copy of a good matrix, or the core's refusal).
  *
- * @param {{ presets?: MatrixPreset[], policies?: import('./model.js').PolicyLabel[], onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
+ * @param {{ presets?: MatrixPreset[], policies?: import('./model.js').PolicyLabel[], checkMatrix?: (matrix: number[][]) => number[][], onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
  * @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
  */
-export function renderMatrixView(container, { presets, policies, onRun, preset = DEFAULT_PRESET, policy = DEFAULT_POLICY, iterations = 100000 } = {}) {
+export function renderMatrixView(container, { presets, policies, checkMatrix, onRun, preset = DEFAULT_PRESET, policy = DEFAULT_POLICY, iterations = 100000 } = {}) {
   if (!container || typeof container.appendChild !== 'function') {
     throw new TypeError('renderMatrixView: container must be an element');
   }
+  if (typeof checkMatrix !== 'function') throw new TypeError('checkMatrix: expected the core\'s checkMatrix');
+  const checkGame = checkMatrix;
   const known = presetTable(/** @type {MatrixPreset[]} */ (presets));
   const choices = policyChoices(/** @type {import('./model.js').PolicyLabel[]} */ (policies));
   const el = elementMaker(container.ownerDocument ?? globalThis.document);
@@ -226,7 +236,7 @@ export function renderMatrixView(container, { presets, policies, onRun, preset =
 
   function showGame(p) {
     if (destroyed) return;
-    const g = resolvePreset(p, known);
+    const g = resolvePreset(p, known, checkGame);
     game = g;
     if (g.key === 'custom') {
       if (!customOption) {

@@ -29,6 +29,7 @@ export class MatrixWidget {
     this.view = renderMatrixView(this.box, {
       presets,
       policies,
+      checkMatrix: (m) => wasm.checkMatrix(m),
       preset,
       policy: known ? policy : DEFAULT_POLICY,
       onRun: (req) => this.run(req),

@@ -231,33 +231,6 @@ export function policyLabel(policy, policies = []) {
   return policies.find((p) => p.value === policy)?.short ?? String(policy ?? '');
 }
 
-/**
- * Checks a payoff matrix the way the wasm does (1 to 9 rows of equal length 1 to 9,
- * finite numbers) and returns a copy, so that a bad preset fails here with a clear
- * message rather than later inside a worker.
- * @param {unknown} matrix
- * @returns {number[][]}
- * @throws {TypeError}
- */
-export function checkMatrix(matrix) {
-  if (!Array.isArray(matrix) || matrix.length < 1 || matrix.length > 9) {
-    throw new TypeError('matrix: expected 1 to 9 rows');
-  }
-  const cols = Array.isArray(matrix[0]) ? matrix[0].length : 0;
-  if (cols < 1 || cols > 9) throw new TypeError('matrix: expected 1 to 9 columns');
-  return matrix.map((row, i) => {
-    if (!Array.isArray(row) || row.length !== cols) {
-      throw new TypeError(`matrix[${i}]: expected ${cols} entries like row 0`);
-    }
-    return row.map((v, j) => {
-      if (typeof v !== 'number' || !Number.isFinite(v)) {
-        throw new TypeError(`matrix[${i}][${j}]: expected a finite number`);
-      }
-      return v;
-    });
-  });
-}
-
 function numberArray(a) {
   return Array.isArray(a) ? a.map((v) => (typeof v === 'number' ? v : NaN)) : null;
 }
