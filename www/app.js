@@ -8,6 +8,7 @@ import { loadWasm, acquirePool, engineSize } from './engine/runtime.js';
 import { Playground } from './dogfight/playground.js';
 import { byId } from './shared/dom.js';
 import { stateAt } from './dogfight/arena/arena.js';
+import { layoutOf } from './dogfight/explain.js';
 import { bindFirstVisitHint } from './dogfight/first-hint.js';
 
 async function main() {
@@ -62,7 +63,7 @@ const session = () => /** @type {Playground} */ (pg).session;
   setup: () => session().setup && JSON.parse(JSON.stringify(session().setup)),
   state: () => session().engagement?.state(),
   /** The shown time and both aircraft there (what the arena draws). */
-  shown: () => stateAt(session().frames, session().shownTime, session().stride),
+  shown: () => stateAt(session().frames, session().shownTime, layoutOf(session().wasm).frames),
   decide: (/** @type {1 | 2} */ player) => session().decide(player),
   lastDecision: (/** @type {1 | 2} */ player) => session().lastDecision[player - 1],
   get pool() { return pg?.session.pool; },

@@ -27,6 +27,7 @@ test('describe() carries the policy words, the case labels and the study limit',
   assert.match(d.cases[2].label, /red rolls slower/);
   assert.equal(d.studyGamesMax, 100000);
   assert.equal(d.snapshotStride, 9);
+  assert.deepEqual(d.frameAircraft, [1, 5]);
 });
 
 test('parseTactic gives the short options a link writes, and they read back', () => {

@@ -8,14 +8,16 @@ import { readFileSync } from 'node:fs';
 
 import {
   MIN_SCALE, MAX_SCALE,
-  wrapAngle, lerpAngle, frameCount, frameIndexAt, aircraftAtFrame, stateAt,
+  wrapAngle, lerpAngle, frameCount, frameIndexAt, frameLayout, aircraftAtFrame, stateAt,
   coneGeometry, pointInCone, coneBounds, extendBounds,
   trackBounds, worldToScreen, screenToWorld, zoomAt, fitView, niceStep, timeStampStep,
   wingSpans, bankTag, Arena,
 } from '../../www/dogfight/arena/arena.js';
 
-// The core's numbers a frame (describe().snapshotStride, as description.json holds it).
-const STRIDE = JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')).snapshotStride;
+// The core's frames: numbers a frame and where each aircraft begins (describe()'s
+// snapshotStride and frameAircraft, as description.json holds them).
+const LAYOUT = frameLayout(JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')));
+const STRIDE = LAYOUT.stride;
 const DEG = Math.PI / 180;
 /** A win set to draw cones with (the paper's, m and rad). */
 const PAPER_RULES = Object.freeze({ dMin: 0.1, dMax: 3, bearingMax: 30 * DEG, angleOffMax: 60 * DEG });
@@ -108,21 +110,21 @@ test('frameIndexAt finds the last frame at or before t, clamped', () => {
 
 test('stateAt returns frames exactly and interpolates between them', () => {
   const f = makeTrack(2);
-  assert.equal(stateAt(new Float64Array(0), 0, STRIDE), null);
-  const s0 = stateAt(f, 0, STRIDE);
-  assert.deepEqual(s0.aircraft[0], aircraftAtFrame(f, 0, 1, STRIDE));
-  assert.deepEqual(s0.aircraft[1], aircraftAtFrame(f, 0, 2, STRIDE));
-  const s10 = stateAt(f, f[10 * STRIDE], STRIDE);
+  assert.equal(stateAt(new Float64Array(0), 0, LAYOUT), null);
+  const s0 = stateAt(f, 0, LAYOUT);
+  assert.deepEqual(s0.aircraft[0], aircraftAtFrame(f, 0, 1, LAYOUT));
+  assert.deepEqual(s0.aircraft[1], aircraftAtFrame(f, 0, 2, LAYOUT));
+  const s10 = stateAt(f, f[10 * STRIDE], LAYOUT);
   assert.equal(s10.index, 10);
   assert.equal(s10.aircraft[1].x, f[10 * STRIDE + 5]);
   // Beyond the ends: clamped to the first/last frame.
   const last = frameCount(f, STRIDE) - 1;
-  assert.deepEqual(stateAt(f, 50, STRIDE).aircraft[0], aircraftAtFrame(f, last, 1, STRIDE));
-  assert.equal(stateAt(f, 50, STRIDE).t, f[last * STRIDE]);
-  assert.deepEqual(stateAt(f, -3, STRIDE).aircraft[0], aircraftAtFrame(f, 0, 1, STRIDE));
+  assert.deepEqual(stateAt(f, 50, LAYOUT).aircraft[0], aircraftAtFrame(f, last, 1, LAYOUT));
+  assert.equal(stateAt(f, 50, LAYOUT).t, f[last * STRIDE]);
+  assert.deepEqual(stateAt(f, -3, LAYOUT).aircraft[0], aircraftAtFrame(f, 0, 1, LAYOUT));
   // A quarter of the way between frames 7 and 8.
   const t = f[7 * STRIDE] + 0.25 * (f[8 * STRIDE] - f[7 * STRIDE]);
-  const s = stateAt(f, t, STRIDE);
+  const s = stateAt(f, t, LAYOUT);
   assert.equal(s.index, 7);
   close(s.t, t);
   for (const [k, off] of [[0, 1], [1, 5]]) {
@@ -144,10 +146,10 @@ test('stateAt interpolates the heading on the circle', () => {
     0, 0, 0, 179 * DEG, 0, 1, 1, -179 * DEG, 0,
     0.05, 0, 0, -179 * DEG, 0, 1, 1, 179 * DEG, 0,
   ]);
-  const s = stateAt(f, 0.025, STRIDE);
+  const s = stateAt(f, 0.025, LAYOUT);
   close(Math.abs(s.aircraft[0].heading), Math.PI, 1e-12);
   close(Math.abs(s.aircraft[1].heading), Math.PI, 1e-12);
-  close(Math.cos(stateAt(f, 0.0125, STRIDE).aircraft[0].heading), Math.cos(179.5 * DEG), 1e-12);
+  close(Math.cos(stateAt(f, 0.0125, LAYOUT).aircraft[0].heading), Math.cos(179.5 * DEG), 1e-12);
 });
 
 test('the cone holds the positions within the range limits and the bearing limit', () => {
@@ -198,16 +200,16 @@ test('coneBounds contains the sector and is tight', () => {
 
 test('trackBounds covers both aircraft and merges', () => {
   const f = makeTrack(4);
-  const b = trackBounds(f, STRIDE);
+  const b = trackBounds(f, LAYOUT);
   for (let i = 0; i < frameCount(f, STRIDE); i++) {
     for (const p of [1, 2]) {
-      const a = aircraftAtFrame(f, i, p, STRIDE);
+      const a = aircraftAtFrame(f, i, p, LAYOUT);
       assert.ok(a.x >= b.minX && a.x <= b.maxX && a.y >= b.minY && a.y <= b.maxY);
     }
   }
   assert.equal(b.minX, Math.min(...Array.from({ length: frameCount(f, STRIDE) }, (_, i) => Math.min(f[i * 9 + 1], f[i * 9 + 5]))));
-  assert.equal(trackBounds(new Float64Array(0), STRIDE), null);
-  const m = trackBounds(new Float64Array([0, 100, 100, 0, 0, 100, 100, 0, 0]), STRIDE, { ...b });
+  assert.equal(trackBounds(new Float64Array(0), LAYOUT), null);
+  const m = trackBounds(new Float64Array([0, 100, 100, 0, 0, 100, 100, 0, 0]), LAYOUT, { ...b });
   assert.equal(m.maxX, 100);
   assert.equal(m.minX, b.minX);
 });
@@ -382,7 +384,7 @@ function fakeDom() {
 test('a ghost track is marked at each maneuver end with the core\'s labels, up to its end', () => {
   const dom = fakeDom();
   try {
-    const arena = new Arena(dom.canvas, { stride: STRIDE });
+    const arena = new Arena(dom.canvas, { layout: LAYOUT });
     arena.setFrames(makeTrack(1));
     // A ghost of 3 s from t = 1 s; the third mark lies past its end (a win came first).
     const ghost = makeTrack(3).map((v, i) => (i % STRIDE === 0 ? v + 1 : v));
@@ -406,7 +408,7 @@ test('Arena draws on demand, coalesces calls and owns nothing after destroy', ()
   const dom = fakeDom();
   try {
     let changes = 0;
-    const arena = new Arena(dom.canvas, { stride: STRIDE, onStartChange: () => changes++ });
+    const arena = new Arena(dom.canvas, { layout: LAYOUT, onStartChange: () => changes++ });
     assert.ok(dom.listeners.size >= 8, `listeners registered (${dom.listeners.size})`);
     assert.equal(dom.observers(), 1);
     assert.equal(dom.attrs.get('tabindex'), '0', 'focusable for the keyboard');
@@ -448,7 +450,7 @@ test('Arena editing: dragging the body moves the start and reports it', async ()
   const dom = fakeDom();
   try {
     const seen = [];
-    const arena = new Arena(dom.canvas, { stride: STRIDE, onStartChange: (p, s) => seen.push([p, s]) });
+    const arena = new Arena(dom.canvas, { layout: LAYOUT, onStartChange: (p, s) => seen.push([p, s]) });
     const f = new Float64Array([0, 0, 0, 0, 0.1, 2, 2, 1, 0]);
     arena.setFrames(f);
     arena.setEditable(true);
@@ -480,7 +482,7 @@ test('Arena editing: dragging the body moves the start and reports it', async ()
     assert.equal(seen.length, 2, 'reported on pointerup');
     const [player, start] = seen[1];
     assert.ok(player === 1 || player === 2);
-    const orig = aircraftAtFrame(f, 0, player, STRIDE);
+    const orig = aircraftAtFrame(f, 0, player, LAYOUT);
     // Moved right and down on screen = north and east in the world; heading/bank kept.
     assert.ok(start.x > orig.x + 0.1, `moved north: ${start.x}`);
     assert.ok(start.y > orig.y + 0.01, `moved east: ${start.y}`);
@@ -497,11 +499,21 @@ test('Arena editing: dragging the body moves the start and reports it', async ()
 
 test('the arena draws tracks of the stride it is given (the core\'s snapshotStride), and refuses to guess one', () => {
   assert.throws(() => new Arena(/** @type {any} */ ({}), /** @type {any} */ ({})), /snapshotStride/);
-  assert.throws(() => new Arena(/** @type {any} */ ({}), /** @type {any} */ ({ stride: 4 })), /snapshotStride/);
+  assert.throws(() => new Arena(/** @type {any} */ ({}), /** @type {any} */ ({ layout: { stride: 4, aircraft: [1, 5] } })), /snapshotStride/);
+  assert.throws(() => new Arena(/** @type {any} */ ({}), /** @type {any} */ ({ layout: { stride: 9 } })), /frameAircraft/);
+  assert.throws(() => frameLayout(/** @type {any} */ ({ snapshotStride: 9, frameAircraft: [1, 6] })), /frameAircraft/);
   // A wider frame (a field the core might add at its end) moves nothing the arena reads.
   const wide = new Float64Array([0, 1, 2, 0.5, 0.1, 3, 4, 0.7, 0.2, 99, 1, 5, 6, 0.6, 0.1, 7, 8, 0.8, 0.2, 99]);
+  const wider = frameLayout({ snapshotStride: 10, frameAircraft: LAYOUT.aircraft });
   assert.equal(frameCount(wide, 10), 2);
-  assert.deepEqual(aircraftAtFrame(wide, 1, 2, 10), { x: 7, y: 8, heading: 0.8, bank: 0.2 });
-  assert.equal(stateAt(wide, 0.5, 10).aircraft[0].x, 3);
-  assert.deepEqual(trackBounds(wide, 10), { minX: 1, minY: 2, maxX: 7, maxY: 8 });
+  assert.deepEqual(aircraftAtFrame(wide, 1, 2, wider), { x: 7, y: 8, heading: 0.8, bank: 0.2 });
+  assert.equal(stateAt(wide, 0.5, wider).aircraft[0].x, 3);
+  assert.deepEqual(trackBounds(wide, wider), { minX: 1, minY: 2, maxX: 7, maxY: 8 });
+  // Where each aircraft is in a frame is the core's to say, not the arena's.
+  const swapped = frameLayout({ snapshotStride: 10, frameAircraft: [5, 1] });
+  assert.deepEqual(aircraftAtFrame(wide, 1, 1, swapped), { x: 7, y: 8, heading: 0.8, bank: 0.2 });
+  assert.equal(stateAt(wide, 0.5, swapped).aircraft[1].x, 3);
+  const moved = frameLayout({ snapshotStride: 10, frameAircraft: [2, 6] });
+  assert.deepEqual(aircraftAtFrame(wide, 0, 2, moved), { x: 4, y: 0.7, heading: 0.2, bank: 99 });
+  assert.deepEqual(trackBounds(wide, moved), { minX: 2, minY: 0.5, maxX: 8, maxY: 0.8 });
 });

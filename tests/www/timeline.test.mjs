@@ -10,11 +10,12 @@ import { stepTime, timelineText } from '../../www/dogfight/views/timeline-view.j
 import { PlayLoop } from '../../www/dogfight/play-loop.js';
 import { Session } from '../../www/dogfight/session.js';
 import { statusText } from '../../www/dogfight/views/status-view.js';
-import { Arena, labelStep } from '../../www/dogfight/arena/arena.js';
+import { Arena, frameLayout, labelStep } from '../../www/dogfight/arena/arena.js';
 import { FakeClock, FakePool, nodeWasm, NEEDS_WASM, settle } from './fakes.mjs';
 
 // The core's numbers a frame (describe().snapshotStride, as description.json holds it).
-const STRIDE = JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')).snapshotStride;
+const LAYOUT = frameLayout(JSON.parse(readFileSync(new URL('../../src/boundary/description.json', import.meta.url), 'utf8')));
+const STRIDE = LAYOUT.stride;
 
 const wasm = nodeWasm();
 
@@ -184,7 +185,7 @@ function circling(seconds) {
 test('the arena labels a 70 s trail about a dozen times, and draws only the last 10 s when asked', () => {
   const dom = fakeArenaDom();
   try {
-    const arena = new Arena(/** @type {any} */ (dom.canvas), { stride: STRIDE });
+    const arena = new Arena(/** @type {any} */ (dom.canvas), { layout: LAYOUT });
     arena.setFrames(circling(70));
     arena.setTime(70);
     const all = dom.draw();

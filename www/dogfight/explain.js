@@ -7,15 +7,16 @@
  */
 
 import { shownOutcome } from './outcome.js';
+import { frameLayout } from './arena/geometry.js';
 
 /** @typedef {typeof import('../pkg/smcts_dogfight.js')} Wasm */
 /** @typedef {import('../pkg/smcts_dogfight.js').Explanation} Explanation */
 /** @typedef {import('../pkg/smcts_dogfight.js').WinSet} WinSet */
 
 /**
- * The strides, condition names and default win set of a core, read from its
- * description once.
- * @typedef {{ snapshot: number, geometry: number, conditions: import('../pkg/smcts_dogfight.js').ConditionInfo[], winSet: WinSet }} Layout
+ * The strides, the frames' layout, condition names and default win set of a core, read
+ * from its description once.
+ * @typedef {{ snapshot: number, frames: import('./arena/geometry.js').FrameLayout, geometry: number, conditions: import('../pkg/smcts_dogfight.js').ConditionInfo[], winSet: WinSet }} Layout
  */
 /** @type {WeakMap<object, Layout>} */
 const layouts = new WeakMap();
@@ -29,7 +30,7 @@ export function layoutOf(wasm) {
   if (known) return known;
   const d = wasm.describe();
   /** @type {Layout} */
-  const l = { snapshot: d.snapshotStride, geometry: d.geometryStride, conditions: d.winConditions, winSet: d.presets.rules.winSet };
+  const l = { snapshot: d.snapshotStride, frames: frameLayout(d), geometry: d.geometryStride, conditions: d.winConditions, winSet: d.presets.rules.winSet };
   layouts.set(wasm, l);
   return l;
 }

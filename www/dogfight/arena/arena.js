@@ -19,7 +19,7 @@
 
 import { pixelRatio } from '../../canvas/canvas.js';
 import {
-  aircraftAtFrame, coneBounds, coneGeometry, extendBounds, fitView, frameCount, stateAt, trackBounds,
+  aircraftAtFrame, coneBounds, coneGeometry, extendBounds, fitView, frameCount, frameLayout, stateAt, trackBounds,
 } from './geometry.js';
 import { MAX_BACKING, paintArena } from './paint.js';
 import { onKey, onPointerDown, onPointerMove, onPointerUp, onWheel } from './input.js';
@@ -98,16 +98,14 @@ export class Arena {
 
   /**
    * @param {HTMLCanvasElement} canvas the canvas to draw on (sized by CSS)
-   * @param {{stride: number, onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} options
-   *   `stride` the numbers a frame of the tracks it is given (the core's `snapshotStride`)
+   * @param {{layout: import('./geometry.js').FrameLayout, onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} options
+   *   `layout` the frames of the tracks it is given (the core's, `frameLayout(describe())`)
    */
   constructor(canvas, options) {
-    const stride = options?.stride;
-    if (!Number.isInteger(stride) || /** @type {number} */ (stride) < 9) {
-      throw new RangeError(`arena: stride ${stride} is not the core's snapshotStride (an integer, at least 9)`);
-    }
+    /** The frames of the tracks drawn, checked as the core's. */
+    this.layout = frameLayout({ snapshotStride: options?.layout?.stride, frameAircraft: options?.layout?.aircraft });
     /** Numbers a frame of the tracks drawn. */
-    this.stride = /** @type {number} */ (stride);
+    this.stride = this.layout.stride;
     this.#canvas = canvas;
     this.#ctx = canvas.getContext('2d');
     this.#onStartChange = options.onStartChange ?? null;
@@ -188,7 +186,7 @@ export class Arena {
       throw new RangeError(`arena.setFrames: length ${f.length} is not a multiple of ${this.stride}`);
     }
     this.#frames = f;
-    this.#speed = estimateSpeed(f, this.stride);
+    this.#speed = estimateSpeed(f, this.layout);
     if (!this.#isEditing()) this.#override = [null, null];
     if (this.#autoFit && !this.#isEditing()) this.#fitNow();
     this.#requestDraw();
@@ -430,11 +428,11 @@ export class Arena {
    */
   #contentBounds() {
     const b = emptyBounds();
-    trackBounds(this.#frames, this.stride, b);
-    for (const g of this.#ghosts) trackBounds(g, this.stride, b);
+    trackBounds(this.#frames, this.layout, b);
+    for (const g of this.#ghosts) trackBounds(g, this.layout, b);
     const n = frameCount(this.#frames, this.stride);
     if (n > 0) {
-      const states = [this.#startState(), this.#currentState()?.aircraft, [aircraftAtFrame(this.#frames, n - 1, 1, this.stride), aircraftAtFrame(this.#frames, n - 1, 2, this.stride)]];
+      const states = [this.#startState(), this.#currentState()?.aircraft, [aircraftAtFrame(this.#frames, n - 1, 1, this.layout), aircraftAtFrame(this.#frames, n - 1, 2, this.layout)]];
       for (const pair of states) {
         if (!pair) continue;
         for (const a of pair) {
@@ -455,7 +453,7 @@ export class Arena {
    */
   #startState() {
     if (frameCount(this.#frames, this.stride) === 0) return null;
-    return [this.#override[0] ?? aircraftAtFrame(this.#frames, 0, 1, this.stride), this.#override[1] ?? aircraftAtFrame(this.#frames, 0, 2, this.stride)];
+    return [this.#override[0] ?? aircraftAtFrame(this.#frames, 0, 1, this.layout), this.#override[1] ?? aircraftAtFrame(this.#frames, 0, 2, this.layout)];
   }
 
   /**
@@ -463,7 +461,7 @@ export class Arena {
    * time is still the start.
    */
   #currentState() {
-    const s = stateAt(this.#frames, this.#time, this.stride);
+    const s = stateAt(this.#frames, this.#time, this.layout);
     if (!s) return null;
     if (this.#time <= this.#frames[0]) {
       s.aircraft = [this.#override[0] ?? s.aircraft[0], this.#override[1] ?? s.aircraft[1]];
@@ -516,6 +514,7 @@ export class Arena {
       view: this.#view,
       frames: this.#frames,
       stride: this.stride,
+      layout: this.layout,
       rules: this.#rules,
       inWinSet: this.#inWinSet,
       time: this.#time,
@@ -547,13 +546,14 @@ function emptyBounds() {
  * Mean ground speed over the track (path length / duration), the larger of the two
  * aircraft; used to space the time stamps. 2.5 m/s (the paper's) without motion.
  */
-function estimateSpeed(frames, stride) {
+function estimateSpeed(frames, layout) {
+  const stride = layout.stride;
   const n = frameCount(frames, stride);
   if (n < 2) return 2.5;
   const dur = frames[(n - 1) * stride] - frames[0];
   if (!(dur > 0)) return 2.5;
   let best = 0;
-  for (const o of [1, 5]) {
+  for (const o of layout.aircraft) {
     let len = 0;
     for (let i = 1, p = stride + o; i < n; i++, p += stride) {
       len += Math.hypot(frames[p] - frames[p - stride], frames[p + 1] - frames[p + 1 - stride]);

@@ -11,10 +11,25 @@
  */
 
 /**
- * A track is `stride` numbers a substep (the core's `snapshotStride`, passed in: the
- * page keeps no copy), each frame beginning `t, x1, y1, heading1, bank1, x2, y2,
- * heading2, bank2`.
+ * A track is `stride` numbers a substep, each frame beginning with its time and holding
+ * each aircraft's `x, y, heading, bank` from its offset in `aircraft`: the core's
+ * layout (`describe()`'s `snapshotStride` and `frameAircraft`), passed in: the page
+ * keeps no copy.
+ * @typedef {{ stride: number, aircraft: readonly number[] }} FrameLayout
  */
+
+/**
+ * The frame layout of a core's description.
+ * @param {{ snapshotStride: number, frameAircraft: readonly number[] }} description `describe()`
+ * @returns {FrameLayout}
+ */
+export function frameLayout(description) {
+  const { snapshotStride: stride, frameAircraft: aircraft } = description ?? {};
+  const fits = Number.isInteger(stride) && Array.isArray(aircraft) && aircraft.length === 2
+    && aircraft.every((o) => Number.isInteger(o) && o >= 1 && o + 4 <= stride);
+  if (!fits) throw new RangeError(`frame layout: ${JSON.stringify({ stride, aircraft })} is not the core's (describe().snapshotStride and frameAircraft)`);
+  return Object.freeze({ stride, aircraft: Object.freeze([...aircraft]) });
+}
 
 /**
  * Zoom limits, CSS pixels per metre: a 70 s game at 2.5 m/s spans < 200 m, and
@@ -86,11 +101,11 @@ export function frameIndexAt(frames, t, stride) {
  * @param {ArrayLike<number>} frames
  * @param {number} i frame index
  * @param {1|2} player
- * @param {number} stride numbers a frame
+ * @param {FrameLayout} layout
  * @returns {{x: number, y: number, heading: number, bank: number}}
  */
-export function aircraftAtFrame(frames, i, player, stride) {
-  const o = i * stride + (player === 1 ? 1 : 5);
+export function aircraftAtFrame(frames, i, player, layout) {
+  const o = i * layout.stride + layout.aircraft[player - 1];
   return { x: frames[o], y: frames[o + 1], heading: frames[o + 2], bank: frames[o + 3] };
 }
 
@@ -99,11 +114,12 @@ export function aircraftAtFrame(frames, i, player, stride) {
  * (heading along the shorter arc), clamped to the first and last frames.
  * @param {ArrayLike<number>} frames a track
  * @param {number} t time, s
- * @param {number} stride numbers a frame
+ * @param {FrameLayout} layout
  * @returns {{t: number, index: number, aircraft: [{x:number,y:number,heading:number,bank:number}, {x:number,y:number,heading:number,bank:number}]} | null}
  *   `index` is the frame at or before t; null for an empty track.
  */
-export function stateAt(frames, t, stride) {
+export function stateAt(frames, t, layout) {
+  const stride = layout.stride;
   const n = frameCount(frames, stride);
   if (n === 0) return null;
   const i = frameIndexAt(frames, t, stride);
@@ -112,14 +128,14 @@ export function stateAt(frames, t, stride) {
     return {
       t: ti,
       index: i,
-      aircraft: [aircraftAtFrame(frames, i, 1, stride), aircraftAtFrame(frames, i, 2, stride)],
+      aircraft: [aircraftAtFrame(frames, i, 1, layout), aircraftAtFrame(frames, i, 2, layout)],
     };
   }
   const tj = frames[(i + 1) * stride];
   const u = tj > ti ? (t - ti) / (tj - ti) : 0;
   const lerp = (player) => {
-    const a = aircraftAtFrame(frames, i, player, stride);
-    const b = aircraftAtFrame(frames, i + 1, player, stride);
+    const a = aircraftAtFrame(frames, i, player, layout);
+    const b = aircraftAtFrame(frames, i + 1, player, layout);
     return {
       x: a.x + (b.x - a.x) * u,
       y: a.y + (b.y - a.y) * u,
@@ -207,17 +223,18 @@ export function extendBounds(b, x, y) {
  * Bounding box of both aircraft's positions over a track, merged into `into` when
  * given; null when both are empty.
  * @param {ArrayLike<number>} frames a track
- * @param {number} stride numbers a frame
+ * @param {FrameLayout} layout
  * @param {{minX:number,minY:number,maxX:number,maxY:number}|null} [into]
  * @returns {{minX:number,minY:number,maxX:number,maxY:number}|null}
  */
-export function trackBounds(frames, stride, into = null) {
+export function trackBounds(frames, layout, into = null) {
+  const { stride, aircraft: [a1, a2] } = layout;
   const n = frameCount(frames, stride);
   if (n === 0) return into;
   const b = into ?? { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
   for (let i = 0, o = 0; i < n; i++, o += stride) {
-    extendBounds(b, frames[o + 1], frames[o + 2]);
-    extendBounds(b, frames[o + 5], frames[o + 6]);
+    extendBounds(b, frames[o + a1], frames[o + a1 + 1]);
+    extendBounds(b, frames[o + a2], frames[o + a2 + 1]);
   }
   return b;
 }

@@ -21,7 +21,7 @@ import {
  * What a frame is drawn from: the Arena's fields, read at the start of the frame.
  * @typedef {{
  *   ctx: CanvasRenderingContext2D, canvas: HTMLCanvasElement, cssW: number, cssH: number, dpr: number,
- *   view: import('./geometry.js').View, frames: Float64Array, stride: number, rules: any, inWinSet: ((index: number) => [boolean, boolean]) | null,
+ *   view: import('./geometry.js').View, frames: Float64Array, stride: number, layout: import('./geometry.js').FrameLayout, rules: any, inWinSet: ((index: number) => [boolean, boolean]) | null,
  *   time: number, duration: number, trail: number | null, ghosts: Float64Array[], ghostMarks: any[][],
  *   editable: boolean, highlight: string | null, you: number, speed: number,
  *   currentState: () => any, startState: () => any, placedGhostLabels: any[],
@@ -161,7 +161,7 @@ function drawCone(scene, ac, rules, colour, winning) {
 function tracePath(scene, frames, player, lastIndex, end, begin = null) {
   const ctx = scene.ctx;
   const v = scene.view;
-  const o = player === 1 ? 1 : 5;
+  const o = scene.layout.aircraft[player - 1];
   ctx.beginPath();
   const first = begin ? begin.aircraft[player - 1] : { x: frames[o], y: frames[o + 1] };
   ctx.moveTo(v.ox + first.x * v.scale, v.oy + first.y * v.scale);
@@ -186,7 +186,7 @@ function drawGhosts(scene, colour, col) {
       ctx.strokeStyle = colour[player - 1];
       tracePath(scene, g, player, n - 1, null);
       ctx.stroke();
-      const e = aircraftAtFrame(g, n - 1, player, scene.stride);
+      const e = aircraftAtFrame(g, n - 1, player, scene.layout);
       const [ex, ey] = worldToScreen(scene.view, e.x, e.y);
       ctx.setLineDash([]);
       ctx.beginPath();
@@ -247,7 +247,7 @@ function drawGhostMarks(scene, g, marks, colour, col) {
   const placed = scene.placedGhostLabels;
   for (const m of marks) {
     if (!(m.time <= end + 1e-9)) break;
-    const s = stateAt(g, m.time, scene.stride);
+    const s = stateAt(g, m.time, scene.layout);
     if (!s) break;
     // Below-left of the dot, where the trail's own stamps (above-right) are not.
     markAircraft(scene, s, colour, col, placed, 2, m.label, (sx, sy, tw) => [sx - tw - 7, sy + 1, sx - 3, sy + 13], (box, sx, sy) => [box[0] + 2, sy + 7]);
@@ -295,7 +295,7 @@ function drawTrails(scene, cur, colour, col, placed) {
   const t = Math.min(scene.time, scene.duration);
   // "Last 10 s": the trail (and its labels) begin that long before the shown time.
   const from = scene.trail !== null && t - scene.trail > frames[0] ? t - scene.trail : frames[0];
-  const begin = from > frames[0] ? stateAt(frames, from, scene.stride) : null;
+  const begin = from > frames[0] ? stateAt(frames, from, scene.layout) : null;
   ctx.lineWidth = 1.6;
   ctx.lineJoin = 'round';
   for (const player of PLAYERS) {
@@ -324,7 +324,7 @@ function drawTrails(scene, cur, colour, col, placed) {
   const max = Math.min(Math.floor(t / step + 1e-9), 2000);
   for (let k = Math.max(1, Math.ceil(from / step - 1e-9)); k <= max; k++) {
     const ts = k * step;
-    const s = stateAt(frames, ts, scene.stride);
+    const s = stateAt(frames, ts, scene.layout);
     if (!s) break;
     markAircraft(scene, s, colour, col, placed, 2.6, `${Number(ts.toPrecision(6))} s`, (sx, sy, tw) => [sx + 5, sy - 14, sx + 7 + tw, sy - 2], (_box, sx, sy) => [sx + 6, sy - 8]);
   }

@@ -54,15 +54,15 @@ function throttled(el, clock) {
 /**
  * The arena's description at one frame.
  * @param {Float64Array} frames
- * @param {number} stride numbers a frame of `frames` (the core's `snapshotStride`)
+ * @param {import('../arena/geometry.js').FrameLayout} layout the frames' layout (the core's)
  * @param {number} index
  * @param {NonNullable<ReturnType<typeof geometryAt>>} g
  * @param {string | null} outcome the outcome in words, once shown
  * @returns {string}
  */
-export function arenaDescription(frames, stride, index, g, outcome) {
+export function arenaDescription(frames, layout, index, g, outcome) {
   const at = (/** @type {1 | 2} */ p) => {
-    const a = aircraftAtFrame(frames, index, p, stride);
+    const a = aircraftAtFrame(frames, index, p, layout);
     const heading = ((a.heading * 180) / Math.PI).toFixed(0);
     return `${NAMES[p - 1].toLowerCase()} at x ${a.x.toFixed(1)} m, y ${a.y.toFixed(1)} m, heading ${heading}°`;
   };
@@ -114,7 +114,7 @@ export function bindAnnouncer({ live, description }, session) {
       if (!g) return;
       describedSecond = second;
       describedOutcome = outcome;
-      describe.write(arenaDescription(frames, session.stride, index, g, outcome));
+      describe.write(arenaDescription(frames, layoutOf(session.wasm).frames, index, g, outcome));
     } catch (err) {
       session.reportError(err);
     }

@@ -33,7 +33,7 @@ export function roundStart(start) {
  * @returns {{ arena: Arena, destroy(): void }}
  */
 export function bindArena(canvas, session) {
-  const arena = new Arena(canvas, { stride: session.stride, onStartChange: (player, start) => session.setStart(player, roundStart(start)) });
+  const arena = new Arena(canvas, { layout: layoutOf(session.wasm).frames, onStartChange: (player, start) => session.setStart(player, roundStart(start)) });
   // The ghost tracks fly on from the last maneuver flown: scrubbed back further than
   // that (the timeline), they would start where the aircraft are not.
   /** @type {Float64Array[]} */

@@ -9,6 +9,7 @@
 import { renderControls } from '../setup/controls.js';
 import { byId } from '../../shared/dom.js';
 import { aircraftAtFrame } from '../arena/arena.js';
+import { layoutOf } from '../explain.js';
 
 const SKIPPED = 'Some of the setup could not be used (defaults kept for these):';
 
@@ -28,7 +29,7 @@ export function bindSetup(root, session) {
     // its field rather than in the alert box.
     check: (setup) => session.verdict(setup),
     // The starts the seed drew, for the typed start fields while the setup gives none.
-    drawnStarts: () => (session.frames?.length ? [aircraftAtFrame(session.frames, 0, 1, session.stride), aircraftAtFrame(session.frames, 0, 2, session.stride)] : null),
+    drawnStarts: () => (session.frames?.length ? [aircraftAtFrame(session.frames, 0, 1, layoutOf(session.wasm).frames), aircraftAtFrame(session.frames, 0, 2, layoutOf(session.wasm).frames)] : null),
     onChange: (setup) => {
       fromForm = true;
       try {
