@@ -28,7 +28,7 @@ AXE_VERSION=4.14.1
 # orientation with a BiDi command Firefox 140 ESR lacks. It downloads no browser by itself.
 PUPPETEER_VERSION=24.20.0
 TOOLS=target/e2e-tools
-TIME_BOUND=${E2E_TIME_BOUND:-900}
+TIME_BOUND=${E2E_TIME_BOUND:-1800}
 
 step() { printf '\n==> %s\n' "$*"; }
 
@@ -72,13 +72,14 @@ cargo build --release --bin dogfight
 
 mkdir -p tests/artifacts
 if [ "$#" -eq 0 ]; then set -- tests/e2e/; fi
-# The same files in each browser (E2E_BROWSERS="chromium" for one), each browser under
-# the bound. The browsers run at the same time (E2E_PARALLEL=0: one after the other):
-# much of an e2e test is waiting (animations, time budgets, real-time play, watchdogs),
-# so two suites on 2 cores take much less than the two one after the other. Within a
-# browser the files run one at a time (E2E_JOBS files at a time, default 1), each with
-# its own server on a free port and its own browser. Each line of a browser's output is
-# prefixed with its name.
+# The same files in each browser (E2E_BROWSERS="chromium" for one), the two browsers at
+# the same time (E2E_PARALLEL=0: one after the other), each under the bound; each
+# browser's suite runs to its end even when the other's failed, and the script fails
+# when either did. Measured on this 2-core machine under the same outside load: the two
+# together took 1,180-1,190 s, against 760 s for Chromium alone and more than 900 s for
+# Firefox alone. Each line of a browser's output is prefixed with its name when they
+# run together. Within a browser the files run one at a time (E2E_JOBS files at a
+# time, default 1), each with its own server on a free port and its own browser.
 BROWSERS=${E2E_BROWSERS:-chromium firefox}
 JOBS=${E2E_JOBS:-1}
 run_browser() {
@@ -88,20 +89,25 @@ run_browser() {
   # --kill-after: a test process that ignores SIGTERM (or a stuck browser) still ends.
   E2E_BROWSER=$browser timeout --kill-after=20 "$TIME_BOUND" node --test --test-concurrency="$JOBS" "$@"
 }
-if [ "${E2E_PARALLEL:-1}" = 0 ] || [ "$(echo "$BROWSERS" | wc -w)" -eq 1 ]; then
-  for browser in $BROWSERS; do run_browser "$browser" "$@"; done
-  exit 0
-fi
-pids=()
-for browser in $BROWSERS; do
-  # Line-buffered and prefixed; the exit code of the node run is kept in a file
-  # (a pipeline's status would be sed's).
-  ( set +e; run_browser "$browser" "$@" 2>&1; echo $? > "tests/artifacts/e2e-$browser.rc" ) \
-    | sed -u "s/^/[$browser] /" &
-  pids+=($!)
-done
-for pid in "${pids[@]}"; do wait "$pid"; done
 status=0
+if [ "${E2E_PARALLEL:-1}" = 1 ] && [ "$(echo "$BROWSERS" | wc -w)" -gt 1 ]; then
+  pids=()
+  for browser in $BROWSERS; do
+    # Line-buffered and prefixed; the exit code of the node run is kept in a file
+    # (a pipeline's status would be sed's).
+    ( set +e; run_browser "$browser" "$@" 2>&1; echo $? > "tests/artifacts/e2e-$browser.rc" ) \
+      | sed -u "s/^/[$browser] /" &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid"; done
+else
+  for browser in $BROWSERS; do
+    set +e
+    run_browser "$browser" "$@"
+    echo $? > "tests/artifacts/e2e-$browser.rc"
+    set -e
+  done
+fi
 for browser in $BROWSERS; do
   rc=$(cat "tests/artifacts/e2e-$browser.rc" 2>/dev/null || echo 1)
   rm -f "tests/artifacts/e2e-$browser.rc"
