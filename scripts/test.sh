@@ -60,8 +60,11 @@ cargo test --doc
 step "the benchmark games against OpenSpiel (scripts/openspiel-check.sh; SKIP only if it cannot be installed)"
 bash scripts/openspiel-check.sh
 
-step "wasm tests under Node (wasm-pack test --node)"
-wasm-pack test --node
+# A release build: the same tests and the same fixture bits as a debug build, its tests
+# running in 18-22 s instead of 138 s (their searches in unoptimised wasm), and it
+# shares the release dependencies with the wasm packages built below.
+step "wasm tests under Node (wasm-pack test --node --release)"
+wasm-pack test --node --release
 
 # Each wasm build once per run, used by every step after it: the web build in www/pkg
 # (the page, tests/www, tsc, the npm package, e2e) and the Node build in
