@@ -6,14 +6,14 @@
  * from the theme that canvas.js reads (`readTheme`).
  */
 
+// One measure of text for every chart: the playground's charts use the same.
+import { textWidth } from './chart-base.js';
+
 export function setFont(ctx, theme, size, weight = 'normal') {
   ctx.font = `${weight} ${size}px ${theme.font}`;
 }
 
-export function textWidth(ctx, s) {
-  const m = ctx.measureText(s);
-  return m && Number.isFinite(m.width) ? m.width : s.length * 6;
-}
+export { textWidth };
 
 export function clear(ctx, theme, width, height) {
   ctx.setLineDash([]);

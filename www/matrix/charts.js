@@ -47,6 +47,38 @@ export function actionColor(theme, i) {
 }
 
 /**
+ * Strokes one line through the points whose value is finite, at (iterations, value);
+ * a non-finite value leaves a gap. Returns the points drawn, each with its source.
+ * @template {{ iterations: number }} P
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {P[]} points
+ * @param {(n: number) => number} sx
+ * @param {(v: number) => number} sy
+ * @param {(p: P) => number} valueOf
+ * @returns {{ x: number, y: number, p: P }[]}
+ */
+function strokeSeries(ctx, points, sx, sy, valueOf) {
+  const drawn = [];
+  ctx.beginPath();
+  let pen = false;
+  for (const p of points) {
+    const v = valueOf(p);
+    if (!Number.isFinite(v)) {
+      pen = false;
+      continue;
+    }
+    const x = sx(p.iterations);
+    const y = sy(v);
+    if (pen) ctx.lineTo(x, y);
+    else ctx.moveTo(x, y);
+    pen = true;
+    drawn.push({ x, y, p });
+  }
+  ctx.stroke();
+  return drawn;
+}
+
+/**
  * Draws the convergence chart on `canvas`: exploitability against iterations, both on
  * log scales, as a line with a marker per point (a hollow marker where the value was
  * clamped at `LOG_FLOOR`), with a dotted `1/sqrt(n)` guide from the first point for
@@ -126,23 +158,8 @@ export function drawConvergence(canvas, points, opts = {}) {
   ctx.strokeStyle = theme.accent;
   ctx.lineWidth = 2;
   ctx.lineJoin = 'round';
-  ctx.beginPath();
-  let pen = false;
-  const markers = [];
-  for (const p of pts) {
-    const v = clampLog(p.exploitability);
-    if (!Number.isFinite(v)) {
-      pen = false;
-      continue;
-    }
-    const x = sx(p.iterations);
-    const y = sy(v);
-    if (pen) ctx.lineTo(x, y);
-    else ctx.moveTo(x, y);
-    pen = true;
-    markers.push({ x, y, clamped: !(p.exploitability > LOG_FLOOR) });
-  }
-  ctx.stroke();
+  const markers = strokeSeries(ctx, pts, sx, sy, (p) => clampLog(p.exploitability))
+    .map(({ x, y, p }) => ({ x, y, clamped: !(p.exploitability > LOG_FLOOR) }));
   for (const m of markers) {
     ctx.beginPath();
     ctx.arc(m.x, m.y, 3.5, 0, 2 * Math.PI);
@@ -245,22 +262,7 @@ export function drawStrategy(canvas, points, opts = {}) {
     ctx.strokeStyle = actionColor(theme, i);
     ctx.fillStyle = actionColor(theme, i);
     ctx.lineWidth = 2;
-    ctx.beginPath();
-    let pen = false;
-    for (const p of withRow) {
-      const v = p.row[i];
-      if (!Number.isFinite(v)) {
-        pen = false;
-        continue;
-      }
-      const x = sx(p.iterations);
-      const y = sy(v);
-      if (pen) ctx.lineTo(x, y);
-      else ctx.moveTo(x, y);
-      pen = true;
-      line.push({ x, y });
-    }
-    ctx.stroke();
+    for (const { x, y } of strokeSeries(ctx, withRow, sx, sy, (p) => p.row[i])) line.push({ x, y });
     // A single point is not a line: mark every point so one point still shows.
     for (const { x, y } of line) {
       ctx.beginPath();
