@@ -146,9 +146,11 @@ function fakeDocument({ clientWidth = 600, clientHeight = 224 } = {}) {
 }
 
 test('view: shows the totals in data-nodes / data-depth, draws once per frame, labels cells', () => {
+  // The clock stands still: with the real one a loaded machine (CI) spent the frame's
+  // paint budget on this small tree and the test saw a second frame asked for.
   const doc = fakeDocument();
   const frames = [];
-  const view = createTreeView(/** @type {any} */ (doc), { player: 1, frame: (fn) => { frames.push(fn); return frames.length; }, cancelFrame() {} });
+  const view = createTreeView(/** @type {any} */ (doc), { player: 1, frame: (fn) => { frames.push(fn); return frames.length; }, cancelFrame() {}, now: () => 0 });
   assert.equal(view.element.hidden, true);
   const small = fakeSnapshot({ depth: 1 });
   const big = fakeSnapshot({ depth: 2 });
