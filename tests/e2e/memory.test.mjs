@@ -59,24 +59,32 @@ test('the page\'s search trees share one memory ceiling across its workers, and 
   figure('memory_page_rss_start', rss0.toFixed(0), 'MiB');
   figure('memory_workers_wasm_start', (start.bytes / MiB).toFixed(0), 'MiB');
 
-  await s.byTestId('play').click();
-  let peak = { bytes: 0, rss: 0 };
-  const t0 = Date.now();
-  while (Date.now() - t0 < 20_000) {
-    await sleep(500);
-    const p = await pool();
-    peak = { bytes: Math.max(peak.bytes, p.bytes), rss: Math.max(peak.rss, browserRssMiB()) };
-  }
-  figure('memory_workers_wasm_peak', (peak.bytes / MiB).toFixed(0), 'MiB');
-  figure('memory_page_rss_peak', peak.rss.toFixed(0), 'MiB');
-  // Both sides search on every worker: each worker holds two trees of its share. What
-  // the workers hold beyond their fresh instances stays within the page's ceiling (with
-  // room for each instance's working memory besides the trees).
   const limits = start.limits;
   assert.ok(limits, 'the pool has the core\'s limits');
   const ceiling = limits.pageMemoryMb * MiB;
   const slack = WORKERS * 32 * MiB;
-  assert.ok(peak.bytes - WORKERS * fresh <= ceiling + slack, `the workers' trees hold ${((peak.bytes - WORKERS * fresh) / MiB).toFixed(0)} MiB, more than the page's ${limits.pageMemoryMb} MiB`);
+  const trees = (/** @type {number} */ bytes) => bytes - WORKERS * fresh;
+
+  await s.byTestId('play').click();
+  // Sampled until the trees stand still (2 s without growth: the page of the breach
+  // this test is for grew by gigabytes without pause), pass the ceiling, or 20 s.
+  let peak = { bytes: 0, rss: 0 };
+  let still = 0;
+  const t0 = Date.now();
+  while (Date.now() - t0 < 20_000) {
+    await sleep(500);
+    const p = await pool();
+    still = p.bytes <= peak.bytes ? still + 1 : 0;
+    peak = { bytes: Math.max(peak.bytes, p.bytes), rss: Math.max(peak.rss, browserRssMiB()) };
+    if (trees(peak.bytes) > ceiling + slack || (trees(peak.bytes) > 0 && still >= 4)) break;
+  }
+  figure('memory_workers_wasm_peak', (peak.bytes / MiB).toFixed(0), 'MiB');
+  figure('memory_page_rss_peak', peak.rss.toFixed(0), 'MiB');
+  figure('memory_sampled_ms', Date.now() - t0, 'ms');
+  // Both sides search on every worker: each worker holds two trees of its share. What
+  // the workers hold beyond their fresh instances stays within the page's ceiling (with
+  // room for each instance's working memory besides the trees).
+  assert.ok(trees(peak.bytes) <= ceiling + slack, `the workers' trees hold ${(trees(peak.bytes) / MiB).toFixed(0)} MiB, more than the page's ${limits.pageMemoryMb} MiB`);
   assert.ok(peak.bytes > WORKERS * fresh, 'the searches did grow (or this test proves nothing)');
 
   await s.byTestId('reset').click();

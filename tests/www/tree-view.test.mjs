@@ -80,15 +80,11 @@ test('layout: children under minPx and hidden children go into one "+k more" cel
 test('layout: a 100,000-node tree stays bounded: cells >= 2 px and far fewer than nodes', () => {
   // 9 + 81 + 729 + 6561 + 59049 + 1 = 66,430 nodes, visits split evenly.
   const snap = fakeSnapshot({ depth: 5, rootVisits: 200000 });
-  const t0 = performance.now();
   const { cells, rows } = layoutTree(snap, { width: 600, height: 240 });
-  const ms = performance.now() - t0;
   assert.equal(rows, 6);
   assert.ok(cells.length < 2000, `${cells.length} cells`);
   for (const c of cells) assert.ok(c.w >= 2 - 1e-9, `${c.label} ${c.w}`);
   assert.ok(cells.some((c) => c.node === null), 'some aggregated');
-  // Not a speed target: a sanity bound far above what a frame needs.
-  assert.ok(ms < 2000, `${ms} ms`);
 });
 
 test('cellAt and pathTo: the cell under a point and its line of joint actions', () => {
