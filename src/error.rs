@@ -47,7 +47,7 @@ pub enum Error {
     },
     /// A matrix game that the solver refuses.
     #[error(transparent)]
-    Solver(#[from] crate::engine::solver::SolverError),
+    Solver(#[from] SolverError),
 }
 
 impl Error {
@@ -312,4 +312,92 @@ fn fmt_num(x: f64) -> String {
     } else {
         format!("{x}")
     }
+}
+
+/// Which non-finite number an entry holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NonFinite {
+    /// Not a number.
+    NaN,
+    /// Positive infinity.
+    PosInfinity,
+    /// Negative infinity.
+    NegInfinity,
+}
+
+impl NonFinite {
+    pub(crate) fn of(x: f64) -> NonFinite {
+        if x.is_nan() {
+            NonFinite::NaN
+        } else if x > 0.0 {
+            NonFinite::PosInfinity
+        } else {
+            NonFinite::NegInfinity
+        }
+    }
+}
+
+impl core::fmt::Display for NonFinite {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            NonFinite::NaN => "NaN",
+            NonFinite::PosInfinity => "+infinity",
+            NonFinite::NegInfinity => "-infinity",
+        })
+    }
+}
+
+/// Why a matrix cannot be solved.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SolverError {
+    /// No rows or no columns.
+    #[error("matrix is empty ({rows} rows x {cols} columns): it needs at least 1 row and 1 column")]
+    Empty {
+        /// Rows given.
+        rows: usize,
+        /// Columns given.
+        cols: usize,
+    },
+    /// More rows than the solver's `MAX_ACTIONS` (9).
+    #[error("matrix has {0} rows: 1 to 9 are allowed")]
+    TooManyRows(usize),
+    /// More columns than the solver's `MAX_ACTIONS` (9).
+    #[error("matrix has {0} columns: 1 to 9 are allowed")]
+    TooManyCols(usize),
+    /// Nested rows of different lengths.
+    #[error(
+        "matrix row {row} has {len} entries, row 0 has {expected}: rows must have the same length"
+    )]
+    RaggedRow {
+        /// Index of the first row whose length differs from row 0's.
+        row: usize,
+        /// Its length.
+        len: usize,
+        /// Length of row 0.
+        expected: usize,
+    },
+    /// A row-major slice whose length is not `rows * cols`.
+    #[error(
+        "matrix slice has {len} entries, but {rows} rows x {cols} columns needs {expected}: the slice length must be rows * cols"
+    )]
+    LengthMismatch {
+        /// Length of the slice given.
+        len: usize,
+        /// Rows given.
+        rows: usize,
+        /// Columns given.
+        cols: usize,
+        /// `rows * cols`.
+        expected: usize,
+    },
+    /// An entry that is NaN or infinite.
+    #[error("matrix entry [{row}][{col}] is {kind}: every entry must be a finite number")]
+    NotFinite {
+        /// Row of the first offending entry (row-major order).
+        row: usize,
+        /// Its column.
+        col: usize,
+        /// What it holds.
+        kind: NonFinite,
+    },
 }

@@ -246,93 +246,9 @@ impl Solution {
     }
 }
 
-/// Which non-finite number an entry holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum NonFinite {
-    /// Not a number.
-    NaN,
-    /// Positive infinity.
-    PosInfinity,
-    /// Negative infinity.
-    NegInfinity,
-}
-
-impl NonFinite {
-    fn of(x: f64) -> NonFinite {
-        if x.is_nan() {
-            NonFinite::NaN
-        } else if x > 0.0 {
-            NonFinite::PosInfinity
-        } else {
-            NonFinite::NegInfinity
-        }
-    }
-}
-
-impl core::fmt::Display for NonFinite {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(match self {
-            NonFinite::NaN => "NaN",
-            NonFinite::PosInfinity => "+infinity",
-            NonFinite::NegInfinity => "-infinity",
-        })
-    }
-}
-
-/// Why a matrix cannot be solved.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum SolverError {
-    /// No rows or no columns.
-    #[error("matrix is empty ({rows} rows x {cols} columns): it needs at least 1 row and 1 column")]
-    Empty {
-        /// Rows given.
-        rows: usize,
-        /// Columns given.
-        cols: usize,
-    },
-    /// More than [`MAX_ACTIONS`] rows.
-    #[error("matrix has {0} rows: 1 to 9 are allowed")]
-    TooManyRows(usize),
-    /// More than [`MAX_ACTIONS`] columns.
-    #[error("matrix has {0} columns: 1 to 9 are allowed")]
-    TooManyCols(usize),
-    /// Nested rows of different lengths.
-    #[error(
-        "matrix row {row} has {len} entries, row 0 has {expected}: rows must have the same length"
-    )]
-    RaggedRow {
-        /// Index of the first row whose length differs from row 0's.
-        row: usize,
-        /// Its length.
-        len: usize,
-        /// Length of row 0.
-        expected: usize,
-    },
-    /// A row-major slice whose length is not `rows * cols`.
-    #[error(
-        "matrix slice has {len} entries, but {rows} rows x {cols} columns needs {expected}: the slice length must be rows * cols"
-    )]
-    LengthMismatch {
-        /// Length of the slice given.
-        len: usize,
-        /// Rows given.
-        rows: usize,
-        /// Columns given.
-        cols: usize,
-        /// `rows * cols`.
-        expected: usize,
-    },
-    /// An entry that is NaN or infinite.
-    #[error("matrix entry [{row}][{col}] is {kind}: every entry must be a finite number")]
-    NotFinite {
-        /// Row of the first offending entry (row-major order).
-        row: usize,
-        /// Its column.
-        col: usize,
-        /// What it holds.
-        kind: NonFinite,
-    },
-}
+// The refusals live with the crate's error type (below every layer) so that it needs
+// nothing from the engine; their paths here stay.
+pub use crate::error::{NonFinite, SolverError};
 
 /// Solves the zero-sum game with row-major `rows x cols` payoff matrix `a`
 /// (entries `a[i * cols + j]`, payoffs to the row player, who maximises).

@@ -6,11 +6,12 @@
  * from the theme that canvas.js reads (`readTheme`).
  */
 
-// One measure of text for every chart: the playground's charts use the same.
-import { textWidth } from './chart-base.js';
+// One font rule and one measure of text for every chart: the playground's charts use
+// the same.
+import { font, textWidth } from './chart-base.js';
 
 export function setFont(ctx, theme, size, weight = 'normal') {
-  ctx.font = `${weight} ${size}px ${theme.font}`;
+  ctx.font = font(theme, size, weight);
 }
 
 export { textWidth };
