@@ -11,13 +11,25 @@ pub fn decode<T: DeserializeOwned>(field: &str, json: &str) -> Result<T> {
     let mut de = serde_json::Deserializer::from_str(json);
     let value = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();
+        let inner = e.inner();
+        // The position is in a JSON text the caller may never have written (a JS value
+        // stringified): the path says where, the position goes.
+        let full = inner.to_string();
+        let at = format!(" at line {} column {}", inner.line(), inner.column());
+        let message = full.strip_suffix(&at).unwrap_or(&full);
+        let message = if message.starts_with("invalid type: null, expected f64") {
+            // JSON has no NaN or Infinity: JSON.stringify writes them as null.
+            "must be a finite number, not null (a NaN or an Infinity arrives as null)".to_string()
+        } else {
+            message.to_string()
+        };
         Error::decode(
-            if path == "." {
-                field.to_string()
-            } else {
-                format!("{field}.{path}")
+            match path.as_str() {
+                "." => field.to_string(),
+                p if p.starts_with('[') => format!("{field}{p}"),
+                p => format!("{field}.{p}"),
             },
-            e.inner().to_string(),
+            message,
         )
     })?;
     // Whatever follows the value (`[[1]]garbage`, `[[1]],x=1`) is refused, not ignored.

@@ -211,3 +211,26 @@ fn errors_name_the_path_and_the_rule() {
         assert!(!e.to_string().contains("policy."), "{opts}: {e}");
     }
 }
+
+#[test]
+fn a_number_given_as_null_is_named_as_such_without_json_positions() {
+    // A JS NaN or Infinity reaches the core as JSON null (JSON has neither): the
+    // refusal says what was wrong in the caller's words, not serde's "invalid type:
+    // null, expected f64 at line 1 column 9" of a text the caller never wrote.
+    let e = api::decode::<Vec<Vec<f64>>>("matrix", "[[1,null],[0,1]]")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("matrix[0][1]: "), "{e}");
+    assert!(e.contains("finite number"), "{e}");
+    assert!(e.contains("NaN"), "{e}");
+    assert!(!e.contains("line 1"), "{e}");
+    // Other refusals lose the position too, and keep serde's words.
+    let e = api::decode::<Vec<f64>>("weights", "[1,\"a\"]")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("invalid type: string \"a\", expected f64"),
+        "{e}"
+    );
+    assert!(!e.contains("line 1"), "{e}");
+}
