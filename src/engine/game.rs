@@ -18,8 +18,8 @@ use crate::error::{Error, Result};
 /// (the matrix playout, the Nash final move) refuses a game whose root has more.
 pub const MAX_ACTIONS: usize = 64;
 
-/// A player: aircraft 1 (blue) or aircraft 2 (red), as in the paper.
-#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+/// A player: aircraft 1 (blue) or aircraft 2 (red), as in the paper. (No TS type: JS
+/// names players by the numbers 1 and 2.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Player {
     /// Player (aircraft) 1.

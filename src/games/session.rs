@@ -46,6 +46,7 @@ pub struct Trick {
     /// Player 1's and player 2's bids.
     pub cards: [u8; 2],
     /// Who won it (1 or 2), 0 when the bids were equal and the card was discarded.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "0 | 1 | 2"))]
     pub winner: u8,
 }
 
@@ -102,6 +103,7 @@ pub struct StageView {
 #[serde(rename_all = "camelCase")]
 pub struct SessionSearch {
     /// The player searched for (1 or 2).
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "1 | 2"))]
     pub player: u8,
     /// The action chosen under the tactic's final-move rule.
     pub action: usize,

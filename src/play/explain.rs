@@ -232,6 +232,7 @@ pub struct Condition {
 #[serde(rename_all = "camelCase")]
 pub struct Approach {
     /// 1 or 2.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "1 | 2"))]
     pub player: u8,
     /// Time of the frame, s.
     pub time: f64,
@@ -253,6 +254,7 @@ pub struct Explanation {
     /// The outcome code as given.
     pub outcome: OutcomeCode,
     /// The winner (1 or 2), if any.
+    #[cfg_attr(target_arch = "wasm32", tsify(type = "1 | 2 | null"))]
     pub winner: Option<u8>,
     /// Time of the last frame, s: the end of a finished game.
     pub time: f64,

@@ -178,3 +178,20 @@ export function seen(e: Engagement): number {
   search.treeSnapshot({ maxNodes: "all" });
   return all.treeNodes + hidden + (parent ?? 0) + (bonus ?? 0) + (nash ?? 0) + ghost.length + value;
 }
+
+/** Players are 1 or 2 in every signature and result; the module exports no `start`. */
+export function players(e: Engagement, m: typeof import("../../www/pkg/smcts_dogfight.js")): number {
+  const p: 1 | 2 = e.decide(2, "mg").report ? 2 : 1;
+  // @ts-expect-error: there is no player 3
+  e.decide(3, "mg");
+  // @ts-expect-error: a Search is for player 1 or 2
+  new Search(e, 0, "smcts:iterations=10", 1);
+  const why = explainOutcome(new Float64Array(), { outcome: "draw", kGame: 70, check: "decision" });
+  const closest: (1 | 2)[] = why.closest.map((a) => a.player);
+  const winner: 1 | 2 | null = why.winner;
+  // @ts-expect-error: players are the numbers 1 and 2; there is no type of strings "1" | "2"
+  type Named = import("../../www/pkg/smcts_dogfight.js").Player;
+  // @ts-expect-error: the panic hook is installed when the module starts, by the module
+  m.start();
+  return p + closest.length + (winner ?? 0);
+}

@@ -218,7 +218,7 @@ impl Engagement {
     #[wasm_bindgen(unchecked_return_type = "Decision")]
     pub fn decide(
         &mut self,
-        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "1 | 2")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
         seed: Option<NumberArg>,
     ) -> Result<JsValue, JsValue> {
@@ -365,7 +365,7 @@ impl Engagement {
     #[wasm_bindgen(js_name = mgReasoning, unchecked_return_type = "MgReasoning | null")]
     pub fn mg_reasoning(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "1 | 2")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
     ) -> Result<JsValue, JsValue> {
         let p = player_of(&player)?;

@@ -276,7 +276,7 @@ impl GameMatch {
     #[wasm_bindgen(unchecked_return_type = "SessionSearch")]
     pub fn search(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "1 | 2")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "string")] tactic: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
         heartbeat: Option<HeartbeatArg>,

@@ -68,9 +68,9 @@ export type MatrixSolution = MixedSolution;
 const TACTIC_TYPES: &'static str = include_str!("../tactics.d.ts");
 
 /// Installs the panic hook (when the `console_error_panic_hook` feature is on) once,
-/// when the module is instantiated.
-#[wasm_bindgen(start)]
-pub fn start() {
+/// when the module is instantiated. Private: the glue calls it, no user does.
+#[wasm_bindgen(start, private)]
+fn start() {
     #[cfg(feature = "console_error_panic_hook")]
     console_error_panic_hook::set_once();
 }

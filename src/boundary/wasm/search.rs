@@ -146,7 +146,7 @@ pub(super) fn bounded_list(field: &str, v: JsValue) -> Result<JsValue, JsValue> 
 #[wasm_bindgen(js_name = chooseMove, unchecked_return_type = "Maneuver")]
 pub fn choose_move(
     #[wasm_bindgen(unchecked_param_type = "SearchReport")] report: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "1 | 2")] player: JsValue,
     #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
 ) -> Result<String, JsValue> {
@@ -204,7 +204,7 @@ impl Search {
     #[wasm_bindgen(constructor)]
     pub fn new(
         engagement: &Engagement,
-        #[wasm_bindgen(unchecked_param_type = "number")] player: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "1 | 2")] player: JsValue,
         #[wasm_bindgen(unchecked_param_type = "TacticSpec")] tactic: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
     ) -> Result<Search, JsValue> {
