@@ -1419,7 +1419,7 @@ mod see_the_search {
             (json!([[3, 0]]), "path[0]"),
             // Deeper than the tree: refused at the first step past its leaves.
             (json!(vec![[0, 0]; 13]), "path["),
-            (json!([[0.5, 0]]), "[0][0]"),
+            (json!([[0.5, 0]]), "path[0][0]"),
             (json!("root"), "path"),
         ] {
             let e = s.node_detail(js(bad.clone())).unwrap_err();

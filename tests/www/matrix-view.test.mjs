@@ -239,8 +239,8 @@ test('checkMatrix: the core copies a good matrix and names the problem in a bad 
   refused([[1, 2], [3]], 'matrix', /row 1 has 1 entries, row 0 has 2/);
   refused(Array.from({ length: 10 }, () => [0]), 'matrix', /10 rows: 1 to 9 are allowed/);
   refused([Array(10).fill(0)], 'matrix', /10 columns: 1 to 9 are allowed/);
-  refused([[1, NaN]], '[0][1]', /must be a finite number, not null \(a NaN or an Infinity arrives as null\)/);
-  refused([[1, 'a']], '[0][1]', /expected f64/);
+  refused([[1, NaN]], 'matrix[0][1]', /must be a finite number, not null \(a NaN or an Infinity arrives as null\)/);
+  refused([[1, 'a']], 'matrix[0][1]', /expected f64/);
   refused('x', 'matrix', /expected a sequence/);
 });
 

@@ -53,11 +53,7 @@ pub(super) const ARGUMENTS: [&str; 13] = [
 pub(super) fn js_path(path: &str) -> String {
     let inner = ARGUMENTS
         .iter()
-        .find_map(|a| {
-            let rest = path.strip_prefix(a)?;
-            rest.strip_prefix('.')
-                .or_else(|| rest.starts_with('[').then_some(rest))
-        })
+        .find_map(|a| path.strip_prefix(a).and_then(|r| r.strip_prefix('.')))
         .unwrap_or(path);
     crate::boundary::describe::camel_case(inner, &['_'])
 }
