@@ -96,6 +96,11 @@ export class Arena {
   #pendingStart = null;
   #savedStyle;
 
+  /** Numbers a frame of the tracks drawn (the layout's). */
+  get stride() {
+    return this.layout.stride;
+  }
+
   /**
    * @param {HTMLCanvasElement} canvas the canvas to draw on (sized by CSS)
    * @param {{layout: import('./geometry.js').FrameLayout, onStartChange?: (player: 1|2, start: {x:number,y:number,heading:number,bank:number}) => void}} options
@@ -104,8 +109,6 @@ export class Arena {
   constructor(canvas, options) {
     /** The frames of the tracks drawn, checked as the core's. */
     this.layout = frameLayout({ snapshotStride: options?.layout?.stride, frameAircraft: options?.layout?.aircraft });
-    /** Numbers a frame of the tracks drawn. */
-    this.stride = this.layout.stride;
     this.#canvas = canvas;
     this.#ctx = canvas.getContext('2d');
     this.#onStartChange = options.onStartChange ?? null;
