@@ -103,3 +103,13 @@ export async function assertLastStudy(s, counts) {
     'every game index once',
   );
 }
+
+/// Opens the playground's panel `name` (setup, insight, step, study or play) so that
+/// its controls can be clicked: the panels share one tabbed box beside the arena, and a
+/// hidden tab's controls cannot be. A no-op where the panel has no tab.
+export async function showPanel(s, name) {
+  await s.evaluate((name) => {
+    const tab = document.querySelector(`[data-panel-tab="${name}"]`);
+    if (tab instanceof HTMLElement && tab.getAttribute('aria-selected') !== 'true') tab.click();
+  }, name);
+}
