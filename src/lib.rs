@@ -84,7 +84,7 @@ pub use boundary::decode as api;
 pub use boundary::wasm;
 pub use engine::{game, lp, rng, search, solver};
 pub use model::{aircraft, dogfight, geometry, rules};
-pub use play::{engagement, explain, runner, study, tactics};
+pub use play::{engagement, evaluation, explain, runner, study, tactics};
 
 pub use aircraft::{AircraftParams, AircraftState, Maneuver};
 pub use dogfight::{Dogfight, DogfightState};

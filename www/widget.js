@@ -49,7 +49,7 @@ const viewsLoading = import('./dogfight/playground.js');
 /** @type {typeof import('./engine/runtime.js') | null} */
 let runtime = null;
 
-const STYLES = ['playground.css', 'controls.css', 'insight.css', 'tree-view.css', 'matrix-view.css', 'matrix-lab.css', 'goofspiel.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(`styles/${f}`, import.meta.url).href);
+const STYLES = ['playground.css', 'board.css', 'controls.css', 'insight.css', 'tree-view.css', 'matrix-view.css', 'matrix-lab.css', 'goofspiel.css', 'timeline.css', 'look.css', 'play.css', 'embed.css', 'why.css'].map((f) => new URL(`styles/${f}`, import.meta.url).href);
 
 /**
  * The widget's stylesheets, fetched once and adopted by every widget's shadow root. A

@@ -27,6 +27,19 @@ pub const DESCRIPTION_JSON: &str = include_str!("description.json");
 
 pub use crate::play::explain::SNAPSHOT_STRIDE;
 
+/// What the evaluation of a position is ([`crate::play::evaluation`]).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct EvaluationInfo {
+    /// What it is, in words (a chart's label).
+    pub label: &'static str,
+    /// Maneuvers of look-ahead.
+    pub depth: u8,
+    /// A change between two maneuvers larger than this is a swing (a key moment).
+    pub swing: f64,
+}
+
 /// The whole description.
 #[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
 #[derive(Clone, Debug, Serialize)]
@@ -56,6 +69,8 @@ pub struct Description {
     pub geometry_stride: usize,
     /// The three win conditions, in the order `explainOutcome()` gives them.
     pub win_conditions: Vec<ConditionInfo>,
+    /// The evaluation of a position (`Engagement.evaluation()`, the move list's).
+    pub evaluation: EvaluationInfo,
     /// Reward shaping (`rules.shaping`).
     pub shaping: Vec<FieldInfo>,
     /// When wins are checked (`rules.check`).
@@ -659,6 +674,11 @@ pub fn describe() -> Description {
             ),
         ],
         geometry_stride: crate::play::explain::GEOMETRY_STRIDE,
+        evaluation: EvaluationInfo {
+            label: crate::play::evaluation::EVALUATION_LABEL,
+            depth: crate::play::evaluation::EVALUATION_DEPTH,
+            swing: crate::play::evaluation::SWING,
+        },
         win_conditions: crate::play::explain::CONDITIONS
             .iter()
             .map(|&(key, label, limits)| ConditionInfo {

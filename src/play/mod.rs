@@ -2,6 +2,7 @@
 //! and search tactic strings on the benchmark games.
 
 pub mod engagement;
+pub mod evaluation;
 pub mod explain;
 pub mod game_search;
 pub mod outcome;

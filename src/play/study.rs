@@ -318,6 +318,10 @@ pub struct Replay {
     /// `(tick, both aircraft)`: the initial state, every `stride`-th substep and the
     /// last one.
     pub frames: Vec<(u32, [AircraftState; 2])>,
+    /// The evaluation of the initial state ([`crate::play::evaluation`]).
+    pub start_evaluation: f64,
+    /// The move list: one row per maneuver.
+    pub moves: Vec<crate::play::evaluation::MoveRow>,
 }
 
 /// Substeps per frame so that a game of `k_game` maneuvers of `substeps` substeps has
@@ -375,7 +379,10 @@ pub fn replay_frames(
             Ok(())
         },
     )?;
+    let (start_evaluation, moves) = crate::play::evaluation::move_rows(&game, &start, &maneuvers);
     Ok(Replay {
+        start_evaluation,
+        moves,
         maneuvers,
         outcome,
         win_time,

@@ -17,6 +17,7 @@ mod cli_unix;
 mod describe;
 mod determinism;
 mod dynamics;
+mod evaluation;
 mod fast_path;
 mod finite;
 mod game_cli;

@@ -133,6 +133,32 @@ mod api {
     }
 
     #[wasm_bindgen_test]
+    fn the_move_list_rows_and_the_evaluation_follow_the_steps() {
+        // Blue 3.6 m behind red (out of range yet), both heading north: blue leads.
+        let mut e = Engagement::new(cfg(json!({
+            "start1": {"x": 0.0, "y": 0.0, "heading": 0.0},
+            "start2": {"x": 3.6, "y": 0.2, "heading": 0.0},
+            "kGame": 3
+        })))
+        .unwrap();
+        let v0 = e.evaluation();
+        assert!(v0 > 0.5 && v0 <= 1.0, "{v0}");
+        assert!(e.last_move().unwrap().is_null(), "no row before a maneuver");
+        e.step(JsValue::from("right"), JsValue::from("left"))
+            .unwrap();
+        let row = rs(e.last_move().unwrap());
+        assert_eq!(row["k"], 1);
+        assert_eq!(row["maneuvers"], json!(["right", "left"]));
+        assert_eq!(row["evaluation"].as_f64().unwrap(), e.evaluation());
+        let change = row["change"].as_f64().unwrap();
+        assert!((change - (e.evaluation() - v0)).abs() < 1e-15);
+        assert!(row["marks"].is_array());
+        e.reset();
+        assert!(e.last_move().unwrap().is_null());
+        assert_eq!(e.evaluation(), v0, "the start's evaluation again");
+    }
+
+    #[wasm_bindgen_test]
     fn every_bad_input_is_a_clear_error_and_the_instance_survives() {
         for (config, word) in [
             (json!({"aircraft1": {"speed": -1.0}}), "aircraft1.speed"),

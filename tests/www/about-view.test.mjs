@@ -13,6 +13,7 @@ test('the panel\'s numbers are the description\'s: the paper\'s aircraft, win se
   assert.deepEqual(aboutFacts(DESCRIPTION), {
     speed: '2.5 m/s', maneuver: 'second', rollRate: '45°/s', bankMax: '23°', dMin: '0.1 m', dMax: '3 m',
     bearingMax: '30°', angleOffMax: '60°', kGame: '70', playout: '10 s', substep: '0.05 s', closing: '5 m/s',
+    evaluation: DESCRIPTION.evaluation.label, swing: '0.05',
   });
   // Another core, other words: nothing of the paper is kept here.
   const d = structuredClone(DESCRIPTION);

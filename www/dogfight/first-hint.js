@@ -22,7 +22,7 @@ function storage() {
 }
 
 /**
- * Shows the hint above the arena unless it was dismissed before.
+ * Shows the hint at the top of the side beside the arena unless it was dismissed before.
  * @param {ParentNode} root the playground's markup
  * @param {import('./session.js').Session} session
  * @returns {{ destroy(): void }}
@@ -47,7 +47,8 @@ export function bindFirstVisitHint(root, session) {
   close.dataset.testid = 'first-hint-dismiss';
   close.textContent = 'Got it';
   box.append(text, close);
-  byId(root, 'arena-section').querySelector('.toolbar')?.after(box);
+  // Above the move list and the panels: the arena's column keeps its room.
+  byId(root, 'side').prepend(box);
   const dismiss = () => {
     box.remove();
     off();

@@ -32,6 +32,12 @@ export function applyLayout(c, { controls, show, arenaHeight = '' }) {
   if (toolbar) toolbar.hidden = controls === 'none';
   const human = partOf(c, 'human');
   if (human) human.hidden = controls !== 'full';
+  // The step mode belongs to the insight (a side's search, one iteration at a time);
+  // the move list is the full widget's, as the chart is.
+  const step = partOf(c, 'step');
+  if (step) step.hidden = !show.has('insight');
+  const moves = partOf(c, 'moves');
+  if (moves) moves.hidden = controls !== 'full' || !show.has('arena');
   // The timeline is a control; the chart under it is for the full widget only.
   const timeline = partOf(c, 'timeline');
   if (timeline) timeline.hidden = controls === 'none';
@@ -41,6 +47,8 @@ export function applyLayout(c, { controls, show, arenaHeight = '' }) {
     const el = byId(c, id);
     /** @type {HTMLElement} */ (el.closest('label') ?? el).hidden = controls !== 'full';
   }
+  // The tabs beside the arena follow what is shown (views/tabs-view.js).
+  c.querySelector('#panel-tabs')?.dispatchEvent(new Event('layoutchange'));
   const wrap = c.querySelector('.arena-wrap');
   if (wrap instanceof HTMLElement) {
     // CSSOM, not a style attribute, so a strict CSP (no inline styles) is fine.

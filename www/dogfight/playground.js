@@ -24,6 +24,8 @@ import { bindSetup } from './views/setup-view.js';
 import { bindStudy } from './views/study-view.js';
 import { bindTimeline } from './views/timeline-view.js';
 import { bindEvalChart } from './views/eval-chart-view.js';
+import { bindMoveList } from './views/move-list-view.js';
+import { bindTabs } from './views/tabs-view.js';
 import { bindShare } from './views/share-view.js';
 import { bindKeys } from './keys.js';
 import { bindLook } from './views/look-view.js';
@@ -67,6 +69,8 @@ export class Playground {
     const offs = [
       session.on('decision', ({ player }) => insight.update(player, session.lastDecision[player - 1])),
       session.on('cleared', () => insight.clear()),
+      // The arena is kept in view beside the panels; a narrow screen, where it heads the
+      // page, scrolls back up to it.
       session.on('replaystart', () => byId(container, 'arena-section').scrollIntoView({ behavior: scrollBehavior(), block: 'nearest' })),
     ];
     const announcer = bindAnnouncer({ live: byId(container, 'announcer'), description: byId(container, 'arena-desc') }, session);
@@ -74,7 +78,7 @@ export class Playground {
       arenaView,
       { destroy: () => { for (const off of offs) off(); insight.destroy(); } },
       bindTreeViews(insight.element, session),
-      bindStepPanels(insight.element, session, { say: (text) => announcer.say(text) }),
+      bindStepPanels(byId(container, 'step-panels'), session, { say: (text) => announcer.say(text) }),
       bindSetup(container, session),
       bindToolbar(container, session, { fit: () => this.arena.fit(), signal }),
       bindStatus(byId(container, 'status'), session),
@@ -85,10 +89,14 @@ export class Playground {
       bindStudy(container, session, { signal }),
       bindTimeline(container, session, { arena: this.arena, signal }),
       bindEvalChart(container, session, { signal }),
+      bindMoveList(container, session, { signal }),
       bindLook(container, session),
       bindShare(container, session, { signal }),
       bindAbout(container, session),
     ];
+    /** The tabs beside the arena: `tabs.show('study')`. */
+    this.tabs = bindTabs(container, session, { signal });
+    this.#views.push(this.tabs);
     bindKeys({ target: keyTarget ?? container, container, globalKeys, session, signal });
     // In-page links (#about) scroll instead of replacing the setup in the URL hash.
     container.addEventListener('click', (ev) => {
@@ -109,6 +117,7 @@ export class Playground {
    */
   layout(layout) {
     applyLayout(this.container, layout);
+    this.tabs.refresh();
   }
 
   /** Stops everything this playground runs and frees what it holds. */

@@ -22,13 +22,15 @@
  *   `cleared` (no decision shown any more),
  *   `outcome` `{ outcome, time, maneuvers }`, `change` (`status()`, `canFly` and the
  *   like may read differently), `playing` `{ playing }`, `speed` `{ speed }`,
- *   `replaystart` `{ index }`;
+ *   `replaystart` `{ index }`, `moves` `{ added }` (the move list `record` grew by one
+ *   row, or, -1, was replaced);
  * - the human player's (`prompt`, `flew`, `chosen`, `score`, see human.js) and the study
  *   runner's (`study*`, see study-runner.js), passed on.
  */
 
 import { Cancelled, mixSeed } from '../engine/pool.js';
-import { createSetupModel } from './setup/setup.js';
+import { setupModelOf } from './setup/setup.js';
+import { MoveRecord } from './moves.js';
 import { toEngagementConfig, cloneSetup } from './setup/configs.js';
 import { Emitter } from '../shared/emitter.js';
 import { browserClock, tracked } from '../shared/clock.js';
@@ -42,24 +44,6 @@ import { coreRefusal } from './setup/verdict.js';
 export { outcomeText };
 
 let instances = 0;
-
-/** The setup model of each core, built once from its description (one per page). */
-const models = new WeakMap();
-
-/**
- * The setup model of a core (`createSetupModel(wasm.describe(), wasm)`), made on
- * first use and shared by every session of the page.
- * @param {typeof import('../pkg/smcts_dogfight.js')} wasm
- * @returns {import('./setup/setup.js').SetupModel}
- */
-export function setupModelOf(wasm) {
-  let m = models.get(wasm);
-  if (!m) {
-    m = createSetupModel(wasm.describe(), wasm);
-    models.set(wasm, m);
-  }
-  return m;
-}
 
 /** @typedef {import('../pkg/smcts_dogfight.js').Maneuver} Maneuver */
 /**
@@ -93,6 +77,8 @@ export class Session extends Emitter {
   frames = new Float64Array(0);
   /** @type {Array<[Maneuver, Maneuver]>} */
   moves = [];
+  /** The move list and the evaluations: the core's, of every maneuver flown or replayed. */
+  record = new MoveRecord();
   /** The last decision of each side. @type {[Decision | null, Decision | null]} */
   lastDecision = [null, null];
   /** @type {Replayed | null} */
@@ -270,6 +256,8 @@ export class Session extends Emitter {
     this.engagement = new this.wasm.Engagement(this.config);
     this.frames = this.engagement.snapshot();
     this.emit('frames', { frames: this.frames });
+    this.record.reset([], this.engagement.evaluation());
+    this.emit('moves', { added: -1 });
     this.emit('time', { t: 0 });
   }
 
@@ -392,6 +380,9 @@ export class Session extends Emitter {
       }
       engagement.step(d1.action, d2.action);
       this.moves = [...this.moves, [d1.action, d2.action]];
+      const row = engagement.lastMove();
+      if (row) this.record.add(row);
+      this.emit('moves', { added: 1 });
       this.#appendFrames(engagement.snapshot());
       this.emit('ghosts', { ghosts, labels });
       this.lastDecision = [d1, d2];
@@ -558,6 +549,8 @@ export class Session extends Emitter {
       this.replayed = { index, outcome: r.outcome, maneuvers: r.maneuvers.length, text: /** @type {string} */ (outcomeText(r.outcome, r.winTime ?? end, config.kGame ?? this.setup.kGame)), config };
       this.frames = r.frames;
       this.emit('frames', { frames: r.frames });
+      this.record.reset(r.moves, r.startEvaluation);
+      this.emit('moves', { added: -1 });
       // The study's win set, which may not be the setup's.
       this.emit('rules', { winSet: config.winSet ? { ...this.setup.winSet, ...config.winSet } : this.setup.winSet });
       this.emit('ghosts', { ghosts: [] });

@@ -56,3 +56,32 @@ export function elementMaker(doc) {
     return e;
   };
 }
+
+/**
+ * A view drawn at most once a frame: `schedule()` asks for `draw` at the next animation
+ * frame (asking again before it runs changes nothing), and `watched` changing size asks
+ * too; `stop()` ends both.
+ * @param {() => void} draw
+ * @param {Element} watched
+ * @returns {{ schedule(): void, stop(): void }}
+ */
+export function frameDrawer(draw, watched) {
+  let raf = 0;
+  const run = () => {
+    raf = 0;
+    draw();
+  };
+  const schedule = () => {
+    if (!raf) raf = requestAnimationFrame(run);
+  };
+  const observer = typeof ResizeObserver === 'function' ? new ResizeObserver(schedule) : null;
+  observer?.observe(watched);
+  return {
+    schedule,
+    stop() {
+      observer?.disconnect();
+      if (raf) cancelAnimationFrame(raf);
+      raf = 0;
+    },
+  };
+}

@@ -2,6 +2,7 @@
 //! outcome explained, the paper's presets.
 
 use super::*;
+use crate::play::evaluation::{MoveRow, evaluation, move_row};
 
 /// The state of an engagement.
 #[derive(Serialize, tsify::Tsify)]
@@ -54,6 +55,9 @@ pub(super) fn given<T: Into<JsValue>>(v: Option<T>) -> JsValue {
 pub struct Engagement {
     pub(super) m: Match,
     substeps: Vec<[AircraftState; 2]>,
+    /// The evaluation of the current state, and the move-list row of the last step.
+    evaluation: f64,
+    last_move: Option<MoveRow>,
 }
 
 #[wasm_bindgen]
@@ -74,6 +78,8 @@ impl Engagement {
         } = decode::engagement(&json_of("config", &config)?).map_err(js_err)?;
         Ok(Engagement {
             substeps: vec![initial.aircraft],
+            evaluation: evaluation(&game, &initial),
+            last_move: None,
             m: Match::new(game, initial, seed, k_game).map_err(js_err)?,
         })
     }
@@ -116,8 +122,34 @@ impl Engagement {
     ) -> Result<String, JsValue> {
         let [m1, m2] = joint_of(&a1, &a2)?;
         self.substeps.clear();
+        let (before, k) = (*self.m.state(), self.m.maneuvers());
         self.m.step([m1, m2], Some(&mut self.substeps));
+        if self.m.maneuvers() > k {
+            let row = move_row(
+                self.m.game(),
+                self.m.maneuvers(),
+                [m1, m2],
+                (&before, self.evaluation),
+                self.m.state(),
+            );
+            self.evaluation = row.evaluation;
+            self.last_move = Some(row);
+        }
         Ok(self.outcome_code().to_string())
+    }
+
+    /// Blue's evaluation of the current state in [0, 1], 0.5 even: the two-maneuver
+    /// matrix game value of the paper's shaped reward, the same at every maneuver
+    /// whoever flies (`describe().evaluation` says it in words).
+    pub fn evaluation(&self) -> f64 {
+        self.evaluation
+    }
+
+    /// The move list's row of the last maneuver flown (`{ k, start, end, maneuvers,
+    /// evaluation, change, marks }`), or null at the start.
+    #[wasm_bindgen(js_name = lastMove, unchecked_return_type = "MoveRow | null")]
+    pub fn last_move(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.last_move)
     }
 
     /// Both aircraft's substeps flown by the last `step` (after `reset`: the initial
@@ -204,6 +236,8 @@ impl Engagement {
     pub fn reset(&mut self) {
         self.m.reset();
         self.substeps = vec![self.m.initial().aircraft];
+        self.evaluation = evaluation(self.m.game(), self.m.initial());
+        self.last_move = None;
     }
 
     /// The maneuver `tactic` chooses for `player` (1 or 2) in the current state:

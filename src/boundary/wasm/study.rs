@@ -71,7 +71,7 @@ pub fn replay_game(
     /// A replay without its frames (added as a `Float64Array`).
     #[derive(Serialize, tsify::Tsify)]
     #[serde(rename_all = "camelCase")]
-    struct GameReplayData {
+    struct GameReplayData<'a> {
         #[tsify(type = "[Maneuver, Maneuver][]")]
         maneuvers: Vec<[&'static str; 2]>,
         #[tsify(type = "FinalOutcome")]
@@ -79,6 +79,10 @@ pub fn replay_game(
         win_time: Option<f64>,
         initial: [AircraftState; 2],
         frame_stride: u32,
+        /// The evaluation of the initial state.
+        start_evaluation: f64,
+        /// The move list, one row per maneuver.
+        moves: &'a [crate::play::evaluation::MoveRow],
     }
     let out = to_js(&GameReplayData {
         maneuvers: rec
@@ -90,6 +94,8 @@ pub fn replay_game(
         win_time: rec.win_time,
         initial: rec.initial.aircraft,
         frame_stride: rec.stride,
+        start_evaluation: rec.start_evaluation,
+        moves: &rec.moves,
     })?;
     let dt = cfg.aircraft[0].dt;
     let mut flat = Vec::with_capacity(rec.frames.len() * SNAPSHOT_STRIDE);

@@ -19,7 +19,7 @@
 
 import { pixelRatio } from '../../canvas/canvas.js';
 import {
-  aircraftAtFrame, coneBounds, coneGeometry, extendBounds, fitView, frameCount, frameLayout, stateAt, trackBounds,
+  aircraftAtFrame, coneBounds, worldToScreen, coneGeometry, extendBounds, fitView, frameCount, frameLayout, stateAt, trackBounds,
 } from './geometry.js';
 import { MAX_BACKING, paintArena } from './paint.js';
 import { onKey, onPointerDown, onPointerMove, onPointerUp, onWheel } from './input.js';
@@ -334,6 +334,19 @@ export class Arena {
    * The current picture as a PNG (drawn now, at the device pixel ratio).
    * @returns {Promise<Blob>}
    */
+  /**
+   * Where both aircraft of the shown time are drawn, CSS px, with the canvas' size:
+   * `[[x, y, width, height], ...]` (for tests and scripts: is the pair in the picture?).
+   * @returns {Array<[number, number, number, number]>}
+   */
+  screenPositions() {
+    const s = this.#currentState();
+    return (s?.aircraft ?? []).map((a) => {
+      const [x, y] = worldToScreen(this.#view, a.x, a.y);
+      return /** @type {[number, number, number, number]} */ ([x, y, this.#cssW, this.#cssH]);
+    });
+  }
+
   toPNG() {
     if (this.#destroyed) return Promise.reject(new Error('arena.toPNG: arena destroyed'));
     this.#syncSize();
@@ -443,6 +456,14 @@ export class Arena {
           if (this.#rules) mergeBounds(b, coneBounds(coneGeometry(a, this.#rules)));
         }
       }
+      // At the start, where each aircraft heads in its first seconds is in view too:
+      // the first maneuvers do not fly out of the picture.
+      if (n === 1) {
+        for (const a of this.#startState() ?? []) {
+          const ahead = FIRST_SECONDS * this.#speed;
+          extendBounds(b, a.x + ahead * Math.cos(a.heading), a.y + ahead * Math.sin(a.heading));
+        }
+      }
     }
     if (!(b.maxX >= b.minX && b.maxY >= b.minY)) return { minX: -2.5, minY: -2.5, maxX: 2.5, maxY: 2.5 };
     return b;
@@ -549,6 +570,9 @@ function emptyBounds() {
  * Mean ground speed over the track (path length / duration), the larger of the two
  * aircraft; used to space the time stamps. 2.5 m/s (the paper's) without motion.
  */
+/** Seconds of straight flight from the start kept in view by a fit at the start. */
+const FIRST_SECONDS = 2;
+
 function estimateSpeed(frames, layout) {
   const stride = layout.stride;
   const n = frameCount(frames, stride);

@@ -1,13 +1,15 @@
 // @ts-check
 /**
  * The evaluation chart under the arena, the dogfight's equivalent of a chess site's
- * evaluation graph: over time, the range d (top panel) and the bearing ψ and
- * angle-off φ of both aircraft (middle panel) against the win set's limits, the spans
- * where an aircraft had the other in its win set, and, for a search tactic, the root
- * value of each decision (bottom panel, 0 to 1 for blue). A cursor marks the shown
- * time. The geometry per frame is the core's (`frameGeometry`); this module only
- * draws it. The layout and text helpers are pure (Node tests them); `drawEvalChart`
- * needs a canvas.
+ * evaluation graph: over time, the core's evaluation of the position after every
+ * maneuver (top panel: above the middle line blue leads, below it red; the same value
+ * whoever flies, with a search's own root values as dots beside it), the range d
+ * (middle panel) and the bearing ψ and angle-off φ of both aircraft (bottom panel)
+ * against the win set's limits, and the spans where an aircraft had the other in its
+ * win set. A cursor marks the shown time. Every number is the core's
+ * (`Engagement.evaluation()`, the move list, `frameGeometry`); this module only draws
+ * them. The layout and text helpers are pure (Node tests them); `drawEvalChart` needs
+ * a canvas.
  */
 
 import { fitCanvas, readTheme } from '../../canvas/canvas.js';
@@ -22,6 +24,7 @@ import { formatValue } from '../../shared/format.js';
 export const GEOMETRY = Object.freeze({ t: 0, range: 1, bearing: [2, 4], angleOff: [3, 5], inWinSet: [6, 7] });
 
 /** A search's root value at one decision: blue's (player 1's) normalised value. @typedef {{ t: number, value: number, player: 1 | 2 }} RootValue */
+/** The core's evaluation of the position at time `t` (s): blue's, 0.5 even. @typedef {{ t: number, value: number }} Evaluation */
 /**
  * What the chart shows.
  * @typedef {object} EvalData
@@ -31,33 +34,77 @@ export const GEOMETRY = Object.freeze({ t: 0, range: 1, bearing: [2, 4], angleOf
  * @property {number} duration the time axis' end, s
  * @property {{ dMin: number, dMax: number, bearingMax: number, angleOffMax: number }} winSet m, rad
  * @property {RootValue[]} values
+ * @property {Evaluation[]} [evaluations] the position's evaluation at each maneuver shown
  * @property {number} cursor the shown time, s
  */
 /** A panel: its box in CSS px. @typedef {{ x: number, y: number, w: number, h: number }} Box */
-/** @typedef {{ range: Box, angles: Box, value: Box | null, left: number, right: number, bottom: number }} EvalLayout */
+/** @typedef {{ value: Box, range: Box, angles: Box, left: number, right: number, bottom: number }} EvalLayout */
 
 const DEG = 180 / Math.PI;
 const MARGIN = { left: 44, right: 10, top: 4, bottom: 18 };
 const GAP = 12;
 
 /**
- * The panels of a `width` x `height` chart: range, angles and (with root values)
- * value, stacked, sharing one time axis.
+ * The panels of a `width` x `height` chart: the evaluation, the range and the angles,
+ * stacked, sharing one time axis.
  * @param {number} width CSS px
  * @param {number} height CSS px
- * @param {boolean} withValues
  * @returns {EvalLayout}
  */
-export function evalLayout(width, height, withValues) {
+export function evalLayout(width, height) {
   const x = MARGIN.left;
   const w = Math.max(10, width - MARGIN.left - MARGIN.right);
-  const free = Math.max(30, height - MARGIN.top - MARGIN.bottom - GAP * (withValues ? 2 : 1));
-  const shares = withValues ? [0.34, 0.44, 0.22] : [0.42, 0.58];
-  const hs = shares.map((s) => free * s);
-  const range = { x, y: MARGIN.top, w, h: hs[0] };
-  const angles = { x, y: range.y + range.h + GAP, w, h: hs[1] };
-  const value = withValues ? { x, y: angles.y + angles.h + GAP, w, h: hs[2] } : null;
-  return { range, angles, value, left: x, right: x + w, bottom: (value ?? angles).y + (value ?? angles).h };
+  const free = Math.max(30, height - MARGIN.top - MARGIN.bottom - GAP * 2);
+  const [hv, hr, ha] = [0.36, 0.26, 0.38].map((s) => free * s);
+  const value = { x, y: MARGIN.top, w, h: hv };
+  const range = { x, y: value.y + value.h + GAP, w, h: hr };
+  const angles = { x, y: range.y + range.h + GAP, w, h: ha };
+  return { value, range, angles, left: x, right: x + w, bottom: angles.y + angles.h };
+}
+
+/**
+ * Where an evaluation sits in its panel, 0 (bottom: red sure to win) to 1 (top: blue
+ * sure to win), 0.5 the middle line: the distance from even is stretched by a square
+ * root, because most positions of a game lie within 0.05 of even and a straight scale
+ * would draw them on the middle line.
+ * @param {number} v an evaluation in [0, 1]
+ * @returns {number}
+ */
+export function evaluationScale(v) {
+  const x = Math.min(1, Math.max(-1, 2 * v - 1));
+  return 0.5 + 0.5 * Math.sign(x) * Math.sqrt(Math.abs(x));
+}
+
+/**
+ * Who leads at an evaluation, in words: "blue leads" above even, "red leads" below
+ * it, "even" within `even` of 0.5 (a thousandth: the evaluation's last digits are not
+ * news).
+ * @param {number} v
+ * @param {number} [even]
+ * @returns {{ leader: 0 | 1 | 2, text: string }}
+ */
+export function leaderAt(v, even = 1e-3) {
+  if (v > 0.5 + even) return { leader: 1, text: 'blue leads' };
+  if (v < 0.5 - even) return { leader: 2, text: 'red leads' };
+  return { leader: 0, text: 'even' };
+}
+
+/**
+ * The last evaluation at or before `t`, or null.
+ * @param {Evaluation[]} evaluations in time order
+ * @param {number} t
+ * @returns {Evaluation | null}
+ */
+export function evaluationAt(evaluations, t) {
+  let lo = 0;
+  let hi = evaluations.length - 1;
+  if (hi < 0 || evaluations[0].t > t + 1e-9) return null;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (evaluations[mid].t <= t + 1e-9) lo = mid;
+    else hi = mid - 1;
+  }
+  return evaluations[lo];
 }
 
 /**
@@ -105,6 +152,8 @@ export function describeEval(d) {
     const t = firstInWinSet(d.geometry, d.stride, d.count, p);
     if (t !== null) parts.push(`${name} had the other in its win set at ${t.toFixed(2)} s.`);
   }
+  const shown = evaluationAt(d.evaluations ?? [], d.cursor);
+  if (shown) parts.unshift(`Evaluation for blue at ${shown.t.toFixed(0)} s: ${formatValue(shown.value, 3)}, ${leaderAt(shown.value).text}.`);
   if (d.values.length) {
     const last = d.values[d.values.length - 1];
     parts.push(`${d.values.length} root values of the search; the last, at ${last.t.toFixed(0)} s, ${formatValue(last.value, 2)} for blue.`);
@@ -127,7 +176,7 @@ export function drawEvalChart(canvas, d) {
   const colour = [theme.blue, theme.red];
   ctx.fillStyle = theme.bg;
   ctx.fillRect(0, 0, width, height);
-  const L = evalLayout(width, height, d.values.length > 0);
+  const L = evalLayout(width, height);
   const duration = d.duration > 0 ? d.duration : 1;
   const xOf = (/** @type {number} */ t) => L.left + (t / duration) * (L.right - L.left);
   const small = `11px ${theme.font}`;
@@ -147,7 +196,7 @@ export function drawEvalChart(canvas, d) {
         const x1 = xOf(d.geometry[(i - 1) * d.stride]);
         ctx.globalAlpha = 0.16;
         ctx.fillRect(x0, L.range.y, Math.max(3, x1 - x0), L.bottom - L.range.y);
-        // A mark on top: a span of a few substeps is narrow.
+        // A mark on top of the geometry: a span of a few substeps is narrow.
         ctx.globalAlpha = 1;
         ctx.beginPath();
         ctx.moveTo(x0 - 5, L.range.y);
@@ -186,26 +235,64 @@ export function drawEvalChart(canvas, d) {
   limitLabel(ctx, theme, L.angles, yAngle(d.winSet.angleOffMax), `φ < ${formatValue(d.winSet.angleOffMax * DEG, 0)}°`);
   title(ctx, theme, L.angles, 'bearing ψ — angle-off φ - - (°)');
 
-  // Root values: blue's value as each search saw it, 0.5 even.
-  if (L.value) {
+  // The evaluation: blue's side above the middle line, red's below, filled so that
+  // who leads reads at a glance; a search's root values as dots beside it.
+  {
     const box = L.value;
-    const yValue = (/** @type {number} */ v) => box.y + box.h * (1 - v);
-    frame(ctx, theme, box, [[yValue(0), '0'], [yValue(0.5), '0.5'], [yValue(1), '1']]);
-    for (const p of /** @type {const} */ ([1, 2])) {
-      const pts = d.values.filter((v) => v.player === p);
-      ctx.strokeStyle = colour[p - 1];
-      ctx.fillStyle = colour[p - 1];
-      ctx.lineWidth = 1.2;
+    const yValue = (/** @type {number} */ v) => box.y + box.h * (1 - evaluationScale(v));
+    frame(ctx, theme, box, [[yValue(0.5), '0.5']]);
+    ctx.fillStyle = theme.muted;
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'top';
+    ctx.fillText('blue', box.x - 4, box.y + 1);
+    ctx.textBaseline = 'bottom';
+    ctx.fillText('red', box.x - 4, box.y + box.h - 1);
+    const ev = d.evaluations ?? [];
+    const mid = yValue(0.5);
+    if (ev.length) {
+      // Steps: an evaluation holds from its maneuver to the next.
+      /** @type {Array<[number, number]>} */
+      const pts = [];
+      ev.forEach((e, i) => {
+        const y = yValue(e.value);
+        if (i) pts.push([xOf(e.t), pts[pts.length - 1][1]]);
+        pts.push([xOf(e.t), y]);
+      });
+      const lastX = xOf(Math.min(duration, Math.max(ev[ev.length - 1].t, Math.min(d.cursor, duration))));
+      pts.push([lastX, pts[pts.length - 1][1]]);
+      for (const [side, colourOf] of /** @type {const} */ ([[1, colour[0]], [-1, colour[1]]])) {
+        ctx.save();
+        ctx.beginPath();
+        if (side > 0) ctx.rect(box.x, box.y, box.w, mid - box.y);
+        else ctx.rect(box.x, mid, box.w, box.y + box.h - mid);
+        ctx.clip();
+        ctx.fillStyle = colourOf;
+        ctx.globalAlpha = 0.3;
+        ctx.beginPath();
+        ctx.moveTo(pts[0][0], mid);
+        for (const [x, y] of pts) ctx.lineTo(x, y);
+        ctx.lineTo(pts[pts.length - 1][0], mid);
+        ctx.closePath();
+        ctx.fill();
+        ctx.restore();
+      }
+      ctx.strokeStyle = theme.fg;
+      ctx.lineWidth = 1.8;
       ctx.beginPath();
-      pts.forEach((v, i) => (i ? ctx.lineTo(xOf(v.t), yValue(v.value)) : ctx.moveTo(xOf(v.t), yValue(v.value))));
+      pts.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
       ctx.stroke();
-      for (const v of pts) {
+    }
+    for (const p of /** @type {const} */ ([1, 2])) {
+      ctx.fillStyle = colour[p - 1];
+      for (const v of d.values) {
+        if (v.player !== p) continue;
         ctx.beginPath();
         ctx.arc(xOf(v.t), yValue(v.value), 2.2, 0, 2 * Math.PI);
         ctx.fill();
       }
     }
-    title(ctx, theme, box, 'root value for blue');
+    const now = evaluationAt(ev, d.cursor);
+    title(ctx, theme, box, now ? `evaluation ${formatValue(now.value, 3)}: ${leaderAt(now.value).text}` : 'evaluation for blue');
   }
 
   // Time axis and the cursor at the shown time.
@@ -222,7 +309,7 @@ export function drawEvalChart(canvas, d) {
   ctx.strokeStyle = theme.accent;
   ctx.lineWidth = 1.5;
   ctx.beginPath();
-  ctx.moveTo(cx, L.range.y);
+  ctx.moveTo(cx, L.value.y);
   ctx.lineTo(cx, L.bottom);
   ctx.stroke();
   ctx.textAlign = 'start';

@@ -279,7 +279,7 @@ export function renderInsight(container) {
       + 'joint-value matrix and its Nash strategies, and its line flown in the arena. At the paper\u2019s '
       + 'M_tree = 9 the tree is exactly the root\u2019s 9 joint actions; a bigger budget shows depth.'),
     el('p', '',
-      'Under it, open \u201cOne iteration at a time\u201d: \u201cStep one iteration\u201d runs that side\u2019s search '
+      'In the Step tab, \u201cStep one iteration\u201d runs a searching side\u2019s search '
       + 'yourself from the current position, one iteration per click (the same tactic, seeded as its next '
       + 'decision), and shows the four phases '
       + 'of the paper\u2019s Algorithm 1 one after the other; the phase buttons go back to any of them. '

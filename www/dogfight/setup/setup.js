@@ -449,3 +449,21 @@ export function createSetupModel(description, core) {
 }
 
 /** @typedef {ReturnType<typeof createSetupModel>} SetupModel */
+
+/** The setup model of each core, built once from its description (one per page). */
+const models = new WeakMap();
+
+/**
+ * The setup model of a core (`createSetupModel(wasm.describe(), wasm)`), made on
+ * first use and shared by every session of the page.
+ * @param {typeof import('../../pkg/smcts_dogfight.js')} wasm
+ * @returns {SetupModel}
+ */
+export function setupModelOf(wasm) {
+  let m = models.get(wasm);
+  if (!m) {
+    m = createSetupModel(wasm.describe(), wasm);
+    models.set(wasm, m);
+  }
+  return m;
+}

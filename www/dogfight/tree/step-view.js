@@ -1,6 +1,6 @@
 // @ts-check
 /**
- * The step mode's panel under a searching side's card in the insight panel: "Step one
+ * The step mode's panel of a searching side in the Step tab: "Step one
  * iteration" runs one iteration of that side's search at the current position (a
  * worker's `Search.iterateTraced`) and shows its four phases one after the other
  * (www/dogfight/tree/iteration-step.js): the path on the side's step tree, the new node, the
@@ -88,14 +88,15 @@ function table(doc, caption, heads, rows, testid) {
 export function createStepPanel(doc, session, player, { say } = {}) {
   const id = `step-${++uid}`;
   const colour = player === 1 ? 'blue' : 'red';
-  // Folded until a student opens it: the insight panel stays as short as before.
+  // Open in the Step tab, which holds nothing else; a side can still be folded away.
   const element = /** @type {HTMLDetailsElement} */ (el(doc, 'details', 'step-mode'));
+  element.open = true;
   element.setAttribute('data-testid', 'step-mode');
   element.dataset.player = String(player);
   element.dataset.iteration = '0';
   element.dataset.rootVisits = '0';
   element.hidden = true;
-  const heading = el(doc, 'summary', 'step-heading', `One iteration at a time: step ${colour}\u2019s search yourself`);
+  const heading = el(doc, 'summary', 'step-heading', `${colour === 'blue' ? 'Blue' : 'Red'}\u2019s search, one iteration at a time`);
   heading.setAttribute('data-testid', 'step-open');
   heading.id = `${id}-h`;
   const intro = el(doc, 'p', 'step-intro',
@@ -290,8 +291,7 @@ export function bindStepPanels(root, session, o = {}) {
   const doc = root.ownerDocument;
   const panels = /** @type {const} */ ([1, 2]).map((player) => {
     const panel = createStepPanel(doc, session, player, o);
-    const card = root.querySelector(`.insight-side--${player === 1 ? 'blue' : 'red'}`);
-    (card ?? root).append(panel.element);
+    root.append(panel.element);
     return panel;
   });
   const resetAll = () => {

@@ -33,6 +33,8 @@ export function aboutFacts(d) {
     playout: `${num(Number(d.presets.smctsM.discount.horizon) * maneuver)} s`,
     substep: `${num(a.dt)} s`,
     closing: `${num(2 * a.speed)} m/s`,
+    evaluation: d.evaluation.label,
+    swing: num(d.evaluation.swing),
   };
 }
 

@@ -1,17 +1,19 @@
 // @ts-check
 /**
- * The evaluation chart (eval-chart.js) showing a session: the core's geometry of
- * every frame shown so far (`frameGeometry` under the game's win set), the root
- * values of the search decisions, a cursor at the shown time (the `time` event).
+ * The evaluation chart (eval-chart.js) showing a session: the core's evaluation of the
+ * position after every maneuver shown so far (the move list's), its geometry of every
+ * frame shown (`frameGeometry` under the game's win set), the root values of the
+ * search decisions, a cursor at the shown time (the `time` event).
  * Only what has been shown is drawn, so a replay does not give its end away; clicking
  * or dragging on the chart seeks there. The canvas carries `data-points` (frames
- * drawn), `data-values` (root values drawn) and `data-limits` (the win set's range,
+ * drawn), `data-values` (root values drawn), `data-evaluations` (evaluations drawn),
+ * `data-leader` (0 even, 1 or 2: who leads at the shown time) and `data-limits` (the win set's range,
  * bearing and angle-off limits, m and degrees) for scripts and tests.
  */
 
-import { byId, listener } from '../../shared/dom.js';
+import { byId, frameDrawer, listener } from '../../shared/dom.js';
 import { frameIndexAt } from '../arena/arena.js';
-import { drawEvalChart, describeEval, timeAtX } from '../charts/eval-chart.js';
+import { drawEvalChart, describeEval, timeAtX, evaluationAt, leaderAt } from '../charts/eval-chart.js';
 import { geometryOf as sharedGeometry, rulesShown } from '../explain.js';
 
 /** Maneuvers the time axis of a game still on grows by. */
@@ -63,8 +65,9 @@ export function bindEvalChart(root, session, { signal }) {
     k.append(swatch, text);
     return k;
   };
-  legend.replaceChildren(...LEGEND.map(([cls, words]) => key(cls, words)));
-  const valueKey = key('label dot', 'root value for blue (0 to 1) of each side\'s search');
+  const evaluationKey = key('label', session.model.description.evaluation.label);
+  legend.replaceChildren(evaluationKey, ...LEGEND.map(([cls, words]) => key(cls, words)));
+  const valueKey = key('label dot', 'a search\'s own root value for blue (its budget\'s view, only for a searching side)');
   legend.append(valueKey);
 
   let winSet = { ...session.setup.winSet };
@@ -77,7 +80,6 @@ export function bindEvalChart(root, session, { signal }) {
   let duration = 1;
   let label = '';
   let labelled = -1;
-  let raf = 0;
 
   const stride = () => Number(session.model.description.geometryStride);
   // The same cached geometry as the readout's and the arena's (explain.js): one core
@@ -86,19 +88,22 @@ export function bindEvalChart(root, session, { signal }) {
   const over = () => session.replayed !== null || (session.status()?.outcome ?? 'ongoing') !== 'ongoing';
 
   const draw = () => {
-    raf = 0;
     if (canvas.closest('[hidden]')) return;
     const frames = session.frames;
     if (!frames.length) return;
     const g = frameGeometry();
     const count = frameIndexAt(frames, revealed, session.stride) + 1;
     const shownValues = values.filter((v) => v.t <= revealed + 1e-9);
+    const evaluations = session.record.evaluations.filter((e) => e.t <= revealed + 1e-9);
     duration = axisEnd(session.flownTime, over(), session.maneuverSeconds);
     /** @type {import('../charts/eval-chart.js').EvalData} */
-    const data = { geometry: g, stride: stride(), count, duration, winSet, values: shownValues, cursor: session.shownTime };
+    const data = { geometry: g, stride: stride(), count, duration, winSet, values: shownValues, evaluations, cursor: session.shownTime };
     layout = drawEvalChart(canvas, data);
     canvas.dataset.points = String(count);
     canvas.dataset.values = String(shownValues.length);
+    canvas.dataset.evaluations = String(evaluations.length);
+    const now = evaluationAt(evaluations, session.shownTime);
+    canvas.dataset.leader = now ? String(leaderAt(now.value).leader) : '0';
     const deg = (/** @type {number} */ r) => Number((r * 180 / Math.PI).toFixed(6));
     canvas.dataset.limits = [winSet.dMax, deg(winSet.bearingMax), deg(winSet.angleOffMax)].join(',');
     valueKey.hidden = shownValues.length === 0;
@@ -113,9 +118,7 @@ export function bindEvalChart(root, session, { signal }) {
       }
     }
   };
-  const schedule = () => {
-    if (!raf) raf = requestAnimationFrame(draw);
-  };
+  const { schedule, stop } = frameDrawer(() => draw(), canvas);
 
   /** @param {PointerEvent} e */
   const seekAt = (e) => {
@@ -133,10 +136,9 @@ export function bindEvalChart(root, session, { signal }) {
   on(canvas, 'pointermove', (/** @type {PointerEvent} */ e) => { if (dragging) seekAt(e); });
   for (const type of ['pointerup', 'pointercancel']) on(canvas, type, () => { dragging = false; });
 
-  const observer = typeof ResizeObserver === 'function' ? new ResizeObserver(schedule) : null;
-  observer?.observe(canvas);
   const offs = [
     session.on('frames', schedule),
+    session.on('moves', schedule),
     // Stopped: the text alternative catches up.
     session.on('playing', schedule),
     session.on('time', ({ t }) => {
@@ -162,8 +164,7 @@ export function bindEvalChart(root, session, { signal }) {
   return {
     destroy() {
       for (const off of offs) off();
-      observer?.disconnect();
-      if (raf) cancelAnimationFrame(raf);
+      stop();
     },
   };
 }
