@@ -170,10 +170,5 @@ export function bindMoveList(root, session, { signal }) {
     }),
   ];
   schedule();
-  return {
-    destroy() {
-      for (const off of offs) off();
-      stop();
-    },
-  };
+  return { destroy: () => [stop, ...offs].forEach((f) => f()) };
 }
