@@ -135,43 +135,75 @@ export function explanationShown(session) {
 /** Blue and red, as the page names the aircraft. */
 export const NAMES = /** @type {const} */ (['Blue', 'Red']);
 
+/** The page's usual decimals: metres to 2, degrees to 1. @param {string} unit */
+const usualDecimals = (unit) => (unit === 'm' ? 2 : 1);
+
+/** More decimals than any double near a limit needs to tell it from the limit. */
+const MAX_DECIMALS = 17;
+
 /**
- * A number as the page shows it with its unit: metres to 2 decimals, degrees to 1.
+ * A number as the page shows it with its unit: metres to 2 decimals, degrees to 1, or
+ * `decimals`.
  * @param {number} v
  * @param {string} unit `m` or `°`
+ * @param {number} [decimals]
  */
-export function withUnit(v, unit) {
-  return unit === 'm' ? `${v.toFixed(2)} m` : `${v.toFixed(1)}${unit}`;
+export function withUnit(v, unit, decimals = usualDecimals(unit)) {
+  return unit === 'm' ? `${v.toFixed(decimals)} m` : `${v.toFixed(decimals)}${unit}`;
 }
 
 /**
- * A limit as the page shows it: as few decimals as it needs ("3 m", "0.1 m", "30°").
+ * A limit as the page shows it: as few decimals as it needs ("3 m", "0.1 m", "30°"), at
+ * most the usual or `decimals`.
  * @param {number} v
  * @param {string} unit
+ * @param {number} [decimals]
  */
-export function limitText(v, unit) {
-  const s = String(+v.toFixed(unit === 'm' ? 2 : 1));
+export function limitText(v, unit, decimals = usualDecimals(unit)) {
+  const s = String(+v.toFixed(decimals));
   return unit === 'm' ? `${s} m` : `${s}${unit}`;
+}
+
+/**
+ * The decimals that show a condition's verdict: the usual ones, or as many more as it
+ * takes for the rounded value and limits to say it too. Rounding a value that holds
+ * can carry it onto its limit ("30.0° < 30°" for 29.97°); rounding never moves a value
+ * past a limit, so one that fails needs no more.
+ * @param {{ value: number, min?: number | null, max: number, holds: boolean, unit: string }} c
+ * @returns {number}
+ */
+export function decidingDecimals(c) {
+  const lower = c.min === null || c.min === undefined ? null : c.min;
+  let d = usualDecimals(c.unit);
+  if (!c.holds) return d;
+  for (; d < MAX_DECIMALS; d++) {
+    const r = (/** @type {number} */ x) => Number(x.toFixed(d));
+    if (r(c.value) < r(c.max) && (lower === null || r(c.value) > r(lower))) break;
+  }
+  return d;
 }
 
 /**
  * One condition in words against its limits: "bearing ψ 27.8° < 30°" (the range with
  * its lower limit too: "0.1 m < range d 2.62 m < 3 m"); one that fails says on which
- * side and what it needed: "range d 3.42 m ≥ 3 m (needs 0.1 m to 3 m)".
+ * side and what it needed: "range d 3.42 m ≥ 3 m (needs 0.1 m to 3 m)". The numbers
+ * have the digits that decide it ("bearing ψ 29.97° < 30°").
  * @param {import('../pkg/smcts_dogfight.js').Condition} c
  * @returns {string}
  */
 export function conditionText(c) {
-  const v = `${c.label} ${withUnit(c.value, c.unit)}`;
+  const d = decidingDecimals(c);
+  const lim = (/** @type {number} */ x) => limitText(x, c.unit, d);
+  const v = `${c.label} ${withUnit(c.value, c.unit, d)}`;
   const lower = c.min === null || c.min === undefined ? null : c.min;
   if (c.holds) {
-    const upper = `< ${limitText(c.max, c.unit)}`;
-    return lower === null ? `${v} ${upper}` : `${limitText(lower, c.unit)} < ${v} ${upper}`;
+    const upper = `< ${lim(c.max)}`;
+    return lower === null ? `${v} ${upper}` : `${lim(lower)} < ${v} ${upper}`;
   }
   // A condition that fails says which side it fails on, then what it needed: a chained
   // "0.1 m < d 3.42 m ≥ 3 m" reads as a riddle.
-  const side = lower !== null && !(c.value > lower) ? `≤ ${limitText(lower, c.unit)}` : `≥ ${limitText(c.max, c.unit)}`;
-  const needed = lower === null ? `< ${limitText(c.max, c.unit)}` : `${limitText(lower, c.unit)} to ${limitText(c.max, c.unit)}`;
+  const side = lower !== null && !(c.value > lower) ? `≤ ${lim(lower)}` : `≥ ${lim(c.max)}`;
+  const needed = lower === null ? `< ${lim(c.max)}` : `${lim(lower)} to ${lim(c.max)}`;
   return `${v} ${side} (needs ${needed})`;
 }
 

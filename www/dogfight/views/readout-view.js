@@ -7,20 +7,27 @@
  */
 
 import { frameIndexAt } from '../arena/arena.js';
-import { NAMES, geometryAt, geometryOf, layoutOf, rulesShown, withUnit } from '../explain.js';
+import { NAMES, decidingDecimals, geometryAt, geometryOf, layoutOf, rulesShown, withUnit } from '../explain.js';
 
 /**
- * The readout's lines at one frame: the time, then one line per aircraft.
+ * The readout's lines at one frame: the time, then one line per aircraft. A side in
+ * its win set shows its values with the digits that keep them inside their limits (no
+ * "bearing ψ 30.0°" in a 30° win set).
  * @param {NonNullable<ReturnType<typeof geometryAt>>} g
  * @param {import('../../pkg/smcts_dogfight.js').ConditionInfo[]} conditions
+ * @param {import('../../pkg/smcts_dogfight.js').WinSet} winSet the limits (radians)
  * @returns {{ time: string, lines: [string, string] }}
  */
-export function readoutText(g, conditions) {
+export function readoutText(g, conditions, winSet) {
   const value = (key, k) => {
     const c = conditions.find((x) => x.key === key);
+    const deg = (/** @type {number} */ x) => (c?.angle ? (x * 180) / Math.PI : x);
     const raw = key === 'range' ? g.range : key === 'bearing' ? g.bearing[k] : g.angleOff[k];
-    const v = c?.angle ? (raw * 180) / Math.PI : raw;
-    return `${c?.label ?? key} ${withUnit(v, c?.angle ? '°' : 'm')}`;
+    const unit = c?.angle ? '°' : 'm';
+    const limits = (c?.limits ?? []).map((l) => deg(/** @type {Record<string, number>} */ (winSet)[l]));
+    const [min, max] = limits.length > 1 ? limits : [null, limits[0]];
+    const digits = decidingDecimals({ value: deg(raw), min, max, holds: g.inWinSet[k] && Number.isFinite(max), unit });
+    return `${c?.label ?? key} ${withUnit(deg(raw), unit, digits)}`;
   };
   const line = (k) => {
     const parts = conditions.map((c) => value(c.key, k));
@@ -69,7 +76,7 @@ export function bindReadout(el, session) {
     const layout = layoutOf(session.wasm);
     const g = geometryAt(geometry, index, layout.geometry);
     if (!g) return;
-    const text = readoutText(g, layout.conditions);
+    const text = readoutText(g, layout.conditions, { ...layout.winSet, ...rulesShown(session).winSet });
     time.textContent = text.time;
     lines.forEach((line, k) => {
       line.textContent = text.lines[k];
