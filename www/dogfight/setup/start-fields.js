@@ -28,6 +28,21 @@ import { CONTROLS_CSS_CLASSES as C, h, short } from './form-kit.js';
  *   filled here: the form places the core's refusals of a start on them
  */
 
+/** The decimals a typed start shows: 1 mm, 0.01 deg. @param {string} part */
+const decimalsOf = (part) => (part === 'heading' ? 2 : 3);
+
+/**
+ * The characters of the longest value a typed start field shows: its range's largest
+ * magnitude (an angle in degrees) with a sign and its decimals.
+ * @param {{ key: string, angle: boolean, range: { min: number, max: number } }} q
+ */
+export function longestText(q) {
+  const scale = q.angle ? 180 / Math.PI : 1;
+  const most = Math.max(Math.abs(q.range.min), Math.abs(q.range.max)) * scale;
+  const d = decimalsOf(q.key);
+  return Number(q.range.min < 0) + String(Math.trunc(most)).length + (d > 0 ? 1 + d : 0);
+}
+
 /**
  * Builds the Start fieldset; `refresh()` shows the form's current setup in it,
  * `refreshTyped()` only the typed starts (a new engagement drew new starts).
@@ -56,6 +71,9 @@ export function startFields({ model, idp, on, current, drawnStarts, setupField, 
   // aircraft, with the description's labels, units and help; the bank is kept.
   const parts = (model.description.start ?? []).filter((q) => q.key !== 'bank');
   const typed = h('div', { cls: C.typedStart });
+  // Every box is as wide as the longest value its field takes, as it is shown (the
+  // stylesheet reads --start-ch): a narrow box cut "-95.123" to "-95.".
+  typed.style.setProperty('--start-ch', String(Math.max(...parts.map((q) => longestText(q)))));
   for (const p of /** @type {const} */ ([1, 2])) {
     const fs = h('fieldset', { cls: `${C.fieldset} ${p === 1 ? C.aircraft1 : C.aircraft2}` },
       h('legend', { text: p === 1 ? 'Blue start' : 'Red start' }));
@@ -146,7 +164,7 @@ export function startFields({ model, idp, on, current, drawnStarts, setupField, 
       if (pending.has(t.key)) continue;
       const a = now?.[t.player - 1];
       const v = a ? (t.part === 'heading' ? a.heading * (180 / Math.PI) : a[t.part]) : NaN;
-      t.input.value = Number.isFinite(v) ? String(Number(v.toFixed(t.part === 'heading' ? 2 : 3))) : '';
+      t.input.value = Number.isFinite(v) ? String(Number(v.toFixed(decimalsOf(t.part)))) : '';
     }
   }
 

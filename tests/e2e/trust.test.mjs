@@ -1,0 +1,46 @@
+/// End-to-end tests of small matters of trust in the playground: typed starts show
+/// their whole value, ... Screenshots go to tests/artifacts/trust-*.png.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { useBrowser } from './harness.mjs';
+import { showPanel } from './page.mjs';
+
+const env = useBrowser();
+
+/// Room a number input's spin buttons may take beside its text (Firefox always shows them).
+const SPIN = 18;
+
+test('typed starts show their whole value, the longest a field allows too', { timeout: 90_000 }, async () => {
+  // The longest values the fields take: metres to 1 mm within ±1e6 m, degrees to 0.01°
+  // within ±1000 rad.
+  const hash = '#s1=-999999.999,26.57,-57295.77,0&s2=-95.123,-1000.25,26.57,0';
+  for (const width of [1440, 1280, 1024, 390]) {
+    const s = await env.open(hash, { viewport: { width, height: 900 } });
+    await s.ready();
+    await showPanel(s, 'setup');
+    const fields = await s.evaluate(() => {
+      const ctx = /** @type {CanvasRenderingContext2D} */ (document.createElement('canvas').getContext('2d'));
+      return [...document.querySelectorAll('[data-testid^="start1-"], [data-testid^="start2-"]')].map((el) => {
+        const i = /** @type {HTMLInputElement} */ (el);
+        const cs = getComputedStyle(i);
+        ctx.font = cs.font;
+        return {
+          id: i.dataset.testid, value: i.value, text: ctx.measureText(i.value).width,
+          room: i.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight),
+          inside: i.closest('fieldset').getBoundingClientRect().right >= i.getBoundingClientRect().right,
+        };
+      });
+    });
+    assert.equal(fields.length, 6, 'north, east and heading of both starts');
+    assert.deepEqual(fields.map((f) => f.value), ['-999999.999', '26.57', '-57295.77', '-95.123', '-1000.25', '26.57']);
+    for (const f of fields) {
+      assert.ok(f.room >= f.text + SPIN, `${width} px: ${f.id} "${f.value}" needs ${Math.ceil(f.text + SPIN)} px, has ${Math.floor(f.room)}`);
+      assert.ok(f.inside, `${width} px: ${f.id} stays inside its fieldset`);
+    }
+    await s.byTestId('start1-x').scrollIntoViewIfNeeded();
+    if (width === 1280) await s.screenshot('trust-start-fields');
+    s.assertClean();
+  }
+});
