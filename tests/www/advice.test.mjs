@@ -88,3 +88,20 @@ test('the next decision cancels advice still running; so does a reset', opts, as
   advisor.destroy();
   s.destroy();
 });
+
+test('the advice never calls two maneuvers with the same shown value better and worse', async () => {
+  const { adviceText } = await import('../../www/dogfight/views/human-view.js');
+  const base = { state: 'done', maneuver: 3, tactic: 'smcts-m', label: 'SMCTS-M', opponents: false };
+  // Equal to the shown two decimals: as good as, not "0.00 below".
+  const tie = adviceText({ ...base, yours: 'left', choice: 'right', value: 0.503, chosenValue: 0.5049, best: 0.5049, bestAction: 'right' });
+  assert.doesNotMatch(tie, /0\.00 below|below/, tie);
+  assert.match(tie, /would have flown right \(q = 0\.50, as good as your left\)/, tie);
+  assert.match(tie, /your left: q = 0\.50, as good as its best \(right, q = 0\.50\)/, tie);
+  // A gap is the gap between the values shown: 0.51 - 0.50, not 0.503 - 0.498.
+  const gap = adviceText({ ...base, yours: 'hold', choice: 'right', value: 0.4984, chosenValue: 0.5051, best: 0.5051, bestAction: 'right' });
+  assert.match(gap, /your hold: q = 0\.50, 0\.01 below its best \(right, q = 0\.51\)/, gap);
+  assert.match(gap, /would have flown right \(q = 0\.51\)\./, gap);
+  // Yours the best: said so, whatever the search's own choice.
+  const own = adviceText({ ...base, yours: 'hold', choice: 'hold', value: 0.7, chosenValue: 0.7, best: 0.7, bestAction: 'hold' });
+  assert.equal(own, "In your place SMCTS-M (the paper's search; your opponent does not search) would also have flown hold. Its marginal mean of your hold: q = 0.70, the best of the three.");
+});

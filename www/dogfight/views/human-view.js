@@ -38,7 +38,9 @@ export function endText(outcome, side, time, kGame) {
 const q2 = (q) => q.toFixed(2);
 
 /**
- * The advice as a sentence.
+ * The advice as a sentence. Values are compared as they are shown (two decimals): two
+ * maneuvers whose shown means are equal are "as good as" each other, and a gap is the
+ * difference of the shown means, never "0.00 below".
  * @param {import('../advice.js').Advice} a
  */
 export function adviceText(a) {
@@ -48,17 +50,18 @@ export function adviceText(a) {
     case 'skipped': return `${who} had not finished weighing your maneuver ${a.maneuver} when the next one began: the game goes first.`;
     case 'failed': return `${who} could not weigh your maneuver ${a.maneuver}: ${a.message}`;
     default: {
-      const value = /** @type {number} */ (a.value);
-      const best = /** @type {number} */ (a.best);
-      const same = a.choice === a.yours;
-      const head = same
+      const value = q2(/** @type {number} */ (a.value));
+      const best = q2(/** @type {number} */ (a.best));
+      const chosen = q2(/** @type {number} */ (a.chosenValue));
+      const head = a.choice === a.yours
         ? `In your place ${who} would also have flown ${a.choice}.`
-        : `In your place ${who} would have flown ${a.choice} (q = ${q2(/** @type {number} */ (a.chosenValue))}).`;
-      const gap = best - value;
-      const tail = gap <= 0
-        ? `Its marginal mean of your ${a.yours}: q = ${q2(value)}, the best of the three.`
-        : `Its marginal mean of your ${a.yours}: q = ${q2(value)}, ${q2(gap)} below its best (${a.bestAction}, q = ${q2(best)}).`;
-      return `${head} ${tail}`;
+        : `In your place ${who} would have flown ${a.choice} (q = ${chosen}${chosen === value ? `, as good as your ${a.yours}` : ''}).`;
+      const gap = Number(best) - Number(value);
+      let tail;
+      if (a.bestAction === a.yours || gap < 0) tail = `q = ${value}, the best of the three.`;
+      else if (best === value) tail = `q = ${value}, as good as its best (${a.bestAction}, q = ${best}).`;
+      else tail = `q = ${value}, ${q2(gap)} below its best (${a.bestAction}, q = ${best}).`;
+      return `${head} Its marginal mean of your ${a.yours}: ${tail}`;
     }
   }
 }
