@@ -12,6 +12,7 @@ import path from 'node:path';
 import { createSetupModel } from '../../www/dogfight/setup/setup.js';
 import { cloneSetup, toEngagementConfig, toStudyConfig } from '../../www/dogfight/setup/configs.js';
 import { HASH_KEYS } from '../../www/dogfight/setup/fields.js';
+import { rangeRule } from '../../www/dogfight/setup/units.js';
 import { nodeWasm, NEEDS_WASM } from './fakes.mjs';
 
 const wasm = nodeWasm();
@@ -295,7 +296,7 @@ test('each bad value gives one error naming the key and keeps the default', opts
   }
   // The message gives the rule with its unit.
   assert.equal(decodeHash('roll1=abc').errors[0].message,
-    'roll1 = "abc" is not allowed: must be a number in [0, 572957.8] deg/s');
+    'roll1 = "abc" is not allowed: must be a number in [0, 572957] deg/s ([0, 10000] rad/s)');
   assert.equal(decodeHash('bank1=90').errors[0].message,
     'bank1 = "90" is not allowed: must be a number in [0, 90) deg');
   assert.match(decodeHash('dmax=0.05', { check: coreCheck }).errors[0].message, /the core refuses it \(rules\.winSet\.dMax = 0\.05 is not allowed: .*\(0\.1, /);
@@ -805,4 +806,17 @@ test('a field\'s range is the description\'s: a changed range changes the hash\'
   assert.match(k.decodeHash('k=60').errors[0]?.message ?? '', /^k = "60" is not allowed: must be an integer in \[1, 50\]$/);
   assert.deepEqual(m.decodeHash('k=60').errors, []);
   assert.equal(k.form.fields.find((f) => f.key === 'k').range.max, 50);
+});
+
+test('a range in degrees says its limits round: a limit set in radians is rounded inward, with its radians', () => {
+  const r = (min, max, o = {}) => ({ min, max, minOpen: false, maxOpen: false, integer: false, ...o });
+  // Limits set in degrees read as degrees.
+  assert.equal(rangeRule(r(0, Math.PI / 2, { maxOpen: true }), true, 'deg'), 'must be a number in [0, 90) deg');
+  assert.equal(rangeRule(r(-(23 * Math.PI) / 180, (23 * Math.PI) / 180), true, 'deg'), 'must be a number in [-23, 23] deg');
+  // Limits set in radians: every number shown is allowed, the core's limits follow.
+  assert.equal(rangeRule(r(0, 10000), true, 'deg/s'), 'must be a number in [0, 572957] deg/s ([0, 10000] rad/s)');
+  assert.equal(rangeRule(r(-1.5, 1.5), true, 'deg'), 'must be a number in [-85.9, 85.9] deg ([-1.5, 1.5] rad)');
+  assert.equal(rangeRule(r(-1000, 1000), true, 'deg'), 'must be a number in [-57295, 57295] deg ([-1000, 1000] rad)');
+  // Other units as they are.
+  assert.equal(rangeRule(r(0.001, 10000), false, 'm/s'), 'must be a number in [0.001, 10000] m/s');
 });

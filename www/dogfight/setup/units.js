@@ -37,12 +37,9 @@ export function numText(x) {
  */
 export function angleText(rad) {
   if (typeof rad !== 'number' || !Number.isFinite(rad)) return String(rad);
-  if (rad === 0) return '0';
+  const short = shortDegrees(rad);
+  if (short !== null) return numText(short);
   const deg = toDeg(rad);
-  for (let p = 1; p <= 6; p++) {
-    const r = Number(deg.toPrecision(p));
-    if (Math.abs(toRad(r) - rad) <= 1e-9 * Math.abs(rad)) return numText(r);
-  }
   for (let p = 7; p <= 17; p++) {
     const r = Number(deg.toPrecision(p));
     if (toRad(r) === rad) return numText(r);
@@ -55,6 +52,23 @@ export function angleText(rad) {
     }
   }
   return numText(deg);
+}
+
+/**
+ * An angle (rad, finite) in degrees of at most 6 significant digits that reads back
+ * within 1e-9 relative (a limit set in degrees: 90, 23), else null (one set in
+ * radians: 10000 rad is 572957.795... deg).
+ * @param {number} rad
+ * @returns {number | null}
+ */
+function shortDegrees(rad) {
+  if (rad === 0) return 0;
+  const deg = toDeg(rad);
+  for (let p = 1; p <= 6; p++) {
+    const r = Number(deg.toPrecision(p));
+    if (Math.abs(toRad(r) - rad) <= 1e-9 * Math.abs(rad)) return r;
+  }
+  return null;
 }
 
 /** The double `n` ulps above (n > 0) or below `x` (x finite, non-zero). */
@@ -84,11 +98,29 @@ export function boundText(x) {
  * @param {string} unit the unit shown (for a number)
  */
 export function rangeRule(range, angle, unit) {
-  const conv = (x) => (angle ? toDeg(x) : x);
   const what = range.integer ? 'an integer' : 'a number';
-  const r = `must be ${what} in ${range.minOpen ? '(' : '['}${boundText(conv(range.min))}, `
-    + `${boundText(conv(range.max))}${range.maxOpen ? ')' : ']'}`;
+  const interval = (/** @type {string} */ lo, /** @type {string} */ hi) => `${range.minOpen ? '(' : '['}${lo}, ${hi}${range.maxOpen ? ')' : ']'}`;
+  const [lo, hi] = angle ? [shortDegrees(range.min), shortDegrees(range.max)] : [range.min, range.max];
+  if (lo === null || hi === null) {
+    // A limit set in radians has no short form in degrees ("572957.8 deg/s"): rounded
+    // inward, every number the message shows is allowed, and the core's own limits
+    // follow in its unit.
+    const r = `must be ${what} in ${interval(inward(toDeg(range.min), 1), inward(toDeg(range.max), -1))}`;
+    return `${r} ${unit} (${interval(boundText(range.min), boundText(range.max))} ${unit.replace(/^deg/, 'rad')})`;
+  }
+  const r = `must be ${what} in ${interval(boundText(lo), boundText(hi))}`;
   return unit && !range.integer ? `${r} ${unit}` : r;
+}
+
+/**
+ * A limit rounded towards the inside of its range (`towards` +1 for a lower limit, -1
+ * for an upper one): to 0.1 below 1000, to whole numbers above.
+ * @param {number} x
+ * @param {1 | -1} towards
+ */
+function inward(x, towards) {
+  const f = Math.abs(x) < 1000 ? 10 : 1;
+  return numText((towards > 0 ? Math.ceil(x * f) : Math.floor(x * f)) / f);
 }
 
 /**
