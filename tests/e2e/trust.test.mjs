@@ -1,5 +1,6 @@
 /// End-to-end tests of small matters of trust in the playground: typed starts show
-/// their whole value, ... Screenshots go to tests/artifacts/trust-*.png.
+/// their whole value, labels of close aircraft stand apart. Screenshots go to
+/// tests/artifacts/trust-*.png.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -43,4 +44,12 @@ test('typed starts show their whole value, the longest a field allows too', { ti
     if (width === 1280) await s.screenshot('trust-start-fields');
     s.assertClean();
   }
+});
+
+test('labels of close aircraft in the arena stand apart (a screenshot to look at)', { timeout: 60_000 }, async () => {
+  const s = await env.open('#s1=0,0,0,23&s2=0.25,0.2,10,23', { viewport: { width: 1280, height: 900 } });
+  await s.ready();
+  // At the fitted zoom of their cones the two are a few pixels apart.
+  await s.screenshot('trust-close-labels');
+  s.assertClean();
 });

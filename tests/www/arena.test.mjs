@@ -13,6 +13,7 @@ import {
   trackBounds, worldToScreen, screenToWorld, zoomAt, fitView, niceStep, timeStampStep,
   wingSpans, bankTag, Arena,
 } from '../../www/dogfight/arena/arena.js';
+import { placeLabels, placeAircraftLabels } from '../../www/dogfight/arena/labels.js';
 
 // The core's frames: numbers a frame and where each aircraft begins (describe()'s
 // snapshotStride and frameAircraft, as description.json holds them).
@@ -329,13 +330,20 @@ function fakeDom() {
     },
   });
   const calls = { fillRect: 0, arc: 0, lineTo: 0, stroke: 0, fillText: 0 };
-  /** Every text drawn, in order. */
+  /** Every text drawn, in order; and where, with the alignment it was drawn with. */
   const texts = [];
+  const placedTexts = [];
   const ctx = new Proxy({}, {
     get(obj, key) {
       if (key in obj) return obj[key];
       if (key === 'measureText') return (s) => ({ width: String(s).length * 7 });
-      return (...args) => { if (key in calls) calls[key]++; if (key === 'fillText') texts.push(String(args[0])); };
+      return (...args) => {
+        if (key in calls) calls[key]++;
+        if (key === 'fillText') {
+          texts.push(String(args[0]));
+          placedTexts.push({ text: String(args[0]), x: args[1], y: args[2], align: obj.textAlign ?? 'start' });
+        }
+      };
     },
     set(obj, key, v) { obj[key] = v; return true; },
   });
@@ -374,7 +382,7 @@ function fakeDom() {
   const saved = {};
   for (const k of Object.keys(g)) { saved[k] = globalThis[k]; globalThis[k] = g[k]; }
   return {
-    canvas, ctx, calls, texts, listeners, frames, attrs,
+    canvas, ctx, calls, texts, placedTexts, listeners, frames, attrs,
     observers: () => observers,
     runFrames() { const fs = [...frames.values()]; frames.clear(); for (const f of fs) f(performance.now()); return fs.length; },
     restore() { for (const k of Object.keys(g)) globalThis[k] = saved[k]; },
@@ -516,4 +524,65 @@ test('the arena draws tracks of the stride it is given (the core\'s snapshotStri
   const moved = frameLayout({ snapshotStride: 10, frameAircraft: [2, 6] });
   assert.deepEqual(aircraftAtFrame(wide, 0, 2, moved), { x: 4, y: 0.7, heading: 0.2, bank: 99 });
   assert.deepEqual(trackBounds(wide, moved), { minX: 2, minY: 0.5, maxX: 8, maxY: 0.8 });
+});
+
+/** Do two boxes [x0, y0, x1, y1] share any area? */
+const overlaps = (a, b) => a[0] < b[2] && a[2] > b[0] && a[1] < b[3] && a[3] > b[1];
+
+test('placeLabels: each label takes its first free place, clear of obstacles and of the labels before it', () => {
+  const wall = [[0, 0, 10, 10]];
+  const [a, b, c] = placeLabels(wall, [
+    { w: 4, h: 4, at: [[5, 5], [20, 5]] }, // its first place is on the wall
+    { w: 4, h: 4, at: [[20, 5], [20, 15]] }, // its first place is taken by the label before
+    { w: 4, h: 4, at: [[5, 5], [9, 9]] }, // no free place: the one that covers the least
+  ]);
+  assert.deepEqual(a, [18, 3, 22, 7]);
+  assert.deepEqual(b, [18, 13, 22, 17]);
+  assert.deepEqual(c, [7, 7, 11, 11], 'half off the wall');
+});
+
+test('labels beside close aircraft cover neither glyph nor each other; apart, they keep their usual places', () => {
+  const labels = (pts, headings) => placeAircraftLabels(pts, headings, [26, 26], 40, 1, 24);
+  for (const [pts, headings] of [
+    [[[300, 200], [304, 202]], [0, 0]],
+    [[[300, 200], [318, 200]], [0, Math.PI]],
+    [[[300, 200], [300, 224]], [Math.PI / 2, -Math.PI / 2]],
+    [[[300, 200], [310, 190]], [0.7, 2.5]],
+  ]) {
+    const l = labels(pts, headings);
+    const boxes = [...l.tags, l.range, l.you];
+    for (const [i, a] of boxes.entries()) {
+      for (const b of boxes.slice(i + 1)) assert.ok(!overlaps(a, b), `${JSON.stringify(pts)}: ${a} and ${b}`);
+      for (const [x, y] of pts) assert.ok(!overlaps(a, [x - 12, y - 12, x + 12, y + 12]), `${JSON.stringify(pts)}: ${a} on the glyph at ${x}, ${y}`);
+    }
+  }
+  // Far apart: the bank tag behind the tail, the range label 12 px off the line's middle, YOU above.
+  const far = labels([[100, 200], [500, 200]], [0, 0]);
+  const mid = (b) => [(b[0] + b[2]) / 2, (b[1] + b[3]) / 2];
+  assert.ok(mid(far.tags[0])[0] < 100 - 26 + 1e-9 && mid(far.tags[0])[1] === 200, `tag behind: ${mid(far.tags[0])}`);
+  assert.deepEqual(mid(far.range), [300, 212]);
+  assert.deepEqual(mid(/** @type {number[]} */ (far.you)), [100, 176]);
+});
+
+test('the arena draws the labels of close aircraft apart', () => {
+  const dom = fakeDom();
+  try {
+    const arena = new Arena(dom.canvas, { layout: LAYOUT });
+    // Both banked and heading north, 0.4 m apart at the start; the track spreads far
+    // later, so that at 0 s the two are a few pixels apart.
+    const bank = 23 * DEG;
+    arena.setFrames(new Float64Array([0, 0, 0, 0, bank, 0.3, 0.2, 0, bank, 100, 200, 0, 0, bank, -200, 100, 0, bank]));
+    arena.setYou(1);
+    arena.setTime(0);
+    dom.runFrames();
+    const centred = dom.placedTexts.filter((t) => t.align === 'center' && /^(R23°|\d+\.\d\d m|YOU)$/.test(t.text));
+    assert.deepEqual(centred.map((t) => t.text).sort(), ['0.36 m', 'R23°', 'R23°', 'YOU'], JSON.stringify(centred));
+    const box = (t) => [t.x - (t.text.length * 7) / 2, t.y - 6, t.x + (t.text.length * 7) / 2, t.y + 6];
+    for (const [i, a] of centred.entries()) {
+      for (const b of centred.slice(i + 1)) assert.ok(!overlaps(box(a), box(b)), `${a.text} at ${a.x}, ${a.y} and ${b.text} at ${b.x}, ${b.y}`);
+    }
+    arena.destroy();
+  } finally {
+    dom.restore();
+  }
 });

@@ -5,8 +5,9 @@
  * geometry in numbers and words is the readout's (readout-view.js), from the core; which
  * aircraft is in its win set comes from the core too (`setInWinSet`).
  *
- * The arena is four modules: geometry.js (pure math, no DOM, what the node tests
- * exercise, re-exported here), paint.js (one frame drawn from a scene), input.js
+ * The arena is five modules: geometry.js (pure math, no DOM, what the node tests
+ * exercise, re-exported here), paint.js (one frame drawn from a scene), labels.js
+ * (where the labels beside the aircraft go, clear of each other), input.js
  * (pointer, pinch, wheel and key editing) and this one, `class Arena`, which holds
  * the state, sizes the canvas and wires events; it touches the DOM only when it is
  * constructed (so importing this module in node is safe).

@@ -11,6 +11,7 @@ import {
   TAU, PLAYERS, aircraftAtFrame, bankTag, coneGeometry, frameCount, labelStep, niceStep,
   screenToWorld, stateAt, wingSpans, worldToScreen,
 } from './geometry.js';
+import { centre, placeAircraftLabels } from './labels.js';
 
 /** @typedef {import('./geometry.js').Start} Start */
 /** @typedef {import('./geometry.js').Gesture} Gesture */
@@ -78,14 +79,15 @@ export function paintArena(scene) {
     const winning = scene.inWinSet?.(cur.index) ?? [false, false];
     if (scene.rules) for (let k = 0; k < 2; k++) drawCone(scene, cur.aircraft[k], scene.rules, colour[k], winning[k]);
     drawGhosts(scene, colour, col);
-    drawTrails(scene, cur, colour, col, labelObstacles(scene, cur));
-    drawRange(scene, a1, a2, col);
+    const labels = frameLabels(scene, cur);
+    drawTrails(scene, cur, colour, col, [...labels.obstacles]);
+    drawRange(scene, a1, a2, col, centre(labels.range));
     const start = scene.startState();
     for (let k = 0; k < 2; k++) {
-      drawAircraft(scene, cur.aircraft[k], colour[k], col);
+      drawAircraft(scene, cur.aircraft[k], colour[k], col, labels.tags[k]);
       if (scene.editable && start) drawHandle(scene, start[k], colour[k], col);
     }
-    if (scene.you) drawYou(scene, cur.aircraft[scene.you - 1], colour[scene.you - 1], col);
+    if (scene.you && labels.you) drawYou(scene, colour[scene.you - 1], col, centre(labels.you));
   } else {
     drawGhosts(scene, colour, col);
   }
@@ -255,34 +257,25 @@ function drawGhostMarks(scene, g, marks, colour, col) {
   ctx.restore();
 }
 
-/** Label boxes of the ghost marks drawn in this frame (reset by each draw). */
-
-/**
- * Screen boxes that time-stamp labels must not cover: the glyphs, their bank tags
- * and the range label (all drawn later, on top).
- */
-function labelObstacles(scene, cur) {
+/** The frame's labels beside the aircraft, placed by `placeAircraftLabels`. */
+function frameLabels(scene, cur) {
   const ctx = scene.ctx;
-  ctx.font = FONT;
-  const boxes = [];
   const pts = cur.aircraft.map((a) => worldToScreen(scene.view, a.x, a.y));
-  cur.aircraft.forEach((a, k) => {
-    const [sx, sy] = pts[k];
-    boxes.push([sx - 15, sy - 15, sx + 15, sy + 15]);
+  ctx.font = FONT;
+  const tagWidths = cur.aircraft.map((a) => {
     const tag = bankTag(a.bank);
-    if (tag) {
-      const [tx, ty] = bankTagPos(sx, sy, a.heading);
-      const w = ctx.measureText(tag).width / 2 + 2;
-      boxes.push([tx - w, ty - 8, tx + w, ty + 8]);
-    }
+    return tag ? ctx.measureText(tag).width : null;
   });
-  const [lx, ly] = rangeLabelPos(pts[0], pts[1]);
-  boxes.push([lx - 26, ly - 8, lx + 26, ly + 8]);
-  if (scene.you) {
-    const [yx, yy] = youLabelPos(pts[scene.you - 1]);
-    boxes.push([yx - 16, yy - 8, yx + 16, yy + 8]);
-  }
-  return boxes;
+  const [a1, a2] = cur.aircraft;
+  const rangeWidth = ctx.measureText(rangeText(a1, a2)).width;
+  ctx.font = `700 ${FONT}`;
+  const youWidth = ctx.measureText('YOU').width;
+  return placeAircraftLabels(pts, cur.aircraft.map((a) => a.heading), tagWidths, rangeWidth, scene.you, youWidth);
+}
+
+/** The range label's text. */
+function rangeText(a1, a2) {
+  return `${Math.hypot(a2.x - a1.x, a2.y - a1.y).toFixed(2)} m`;
 }
 
 function drawTrails(scene, cur, colour, col, placed) {
@@ -330,7 +323,7 @@ function drawTrails(scene, cur, colour, col, placed) {
   }
 }
 
-function drawRange(scene, a1, a2, col) {
+function drawRange(scene, a1, a2, col, [lx, ly]) {
   const ctx = scene.ctx;
   const [x1, y1] = worldToScreen(scene.view, a1.x, a1.y);
   const [x2, y2] = worldToScreen(scene.view, a2.x, a2.y);
@@ -344,12 +337,10 @@ function drawRange(scene, a1, a2, col) {
   ctx.stroke();
   ctx.setLineDash([]);
   ctx.globalAlpha = 1;
-  const d = Math.hypot(a2.x - a1.x, a2.y - a1.y);
-  const [lx, ly] = rangeLabelPos([x1, y1], [x2, y2]);
   ctx.font = FONT;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'middle';
-  haloText(ctx, `${d.toFixed(2)} m`, lx, ly, col.fg, col.bg);
+  haloText(ctx, rangeText(a1, a2), lx, ly, col.fg, col.bg);
   ctx.textAlign = 'start';
 }
 
@@ -358,7 +349,7 @@ function drawRange(scene, a1, a2, col) {
  * foreshortening the lowered wing and stretching the raised one (exaggerated so
  * 23 deg is obvious at a glance), plus a small "R23°"/"L23°" tag behind the tail.
  */
-function drawAircraft(scene, a, colour, col) {
+function drawAircraft(scene, a, colour, col, tagBox) {
   const ctx = scene.ctx;
   const [sx, sy] = worldToScreen(scene.view, a.x, a.y);
   const [right, left] = wingSpans(a.bank);
@@ -395,20 +386,19 @@ function drawAircraft(scene, a, colour, col) {
   ctx.fill();
   ctx.restore();
   const tag = bankTag(a.bank);
-  if (tag) {
+  if (tag && tagBox) {
     ctx.font = FONT;
     ctx.textBaseline = 'middle';
     ctx.textAlign = 'center';
-    const [tx, ty] = bankTagPos(sx, sy, a.heading);
+    const [tx, ty] = centre(tagBox);
     haloText(ctx, tag, tx, ty, colour, col.bg);
     ctx.textAlign = 'start';
   }
 }
 
 /** "YOU" above the aircraft a person flies, so that they find it at a glance. */
-function drawYou(scene, a, colour, col) {
+function drawYou(scene, colour, col, [x, y]) {
   const ctx = scene.ctx;
-  const [x, y] = youLabelPos(worldToScreen(scene.view, a.x, a.y));
   ctx.font = `700 ${FONT}`;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'center';
@@ -545,23 +535,4 @@ function arrow(ctx, x0, y0, x1, y1) {
   ctx.lineTo(x1 - 6 * Math.cos(a + 0.45), y1 - 6 * Math.sin(a + 0.45));
   ctx.closePath();
   ctx.fill();
-}
-
-/** Above the glyph (clear of its wings whatever the heading), or below it near the top
- * edge, where the outcome banner is drawn. */
-function youLabelPos([sx, sy]) {
-  return [sx, sy - 24 < 44 ? sy + 26 : sy - 24];
-}
-
-function bankTagPos(sx, sy, heading) {
-  return [sx - 26 * Math.cos(heading), sy - 26 * Math.sin(heading)];
-}
-
-/**
- * Beside the range line's midpoint, off the line (perpendicular), so the label does
- * not sit on the dashes.
- */
-function rangeLabelPos([x1, y1], [x2, y2]) {
-  const len = Math.hypot(x2 - x1, y2 - y1) || 1;
-  return [(x1 + x2) / 2 - ((y2 - y1) / len) * 12, (y1 + y2) / 2 + ((x2 - x1) / len) * 12];
 }
