@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { useBrowser } from './harness.mjs';
-import { showPanel } from './page.mjs';
+import { showPanel, waitManeuvers } from './page.mjs';
 
 const env = useBrowser();
 
@@ -51,5 +51,22 @@ test('labels of close aircraft in the arena stand apart (a screenshot to look at
   await s.ready();
   // At the fitted zoom of their cones the two are a few pixels apart.
   await s.screenshot('trust-close-labels');
+  s.assertClean();
+});
+
+test('Space on the focused timeline plays and pauses', { timeout: 60_000 }, async () => {
+  const s = await env.open('#p1=mg&p2=mg&seed=3&k=8', { viewport: { width: 1280, height: 900 } });
+  await s.ready();
+  await s.byTestId('step').click();
+  await waitManeuvers(s, 1);
+  const playing = () => s.evaluate(() => document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true');
+  await s.byTestId('timeline').focus();
+  assert.equal(await playing(), false, 'paused after a step');
+  await s.page.keyboard.press(' ');
+  await s.waitFor(() => document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') === 'true', undefined, { timeout: 5000, what: 'Space plays' });
+  assert.equal(await s.evaluate(() => document.activeElement?.getAttribute('data-testid')), 'timeline', 'the slider keeps the focus');
+  await s.page.keyboard.press(' ');
+  await s.waitFor(() => document.querySelector('[data-testid="play"]').getAttribute('aria-pressed') !== 'true', undefined, { timeout: 5000, what: 'Space pauses' });
+  assert.equal(await playing(), false);
   s.assertClean();
 });

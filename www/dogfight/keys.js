@@ -1,7 +1,8 @@
 // @ts-check
 /**
- * The playground's keyboard shortcuts: space play / pause, n step, r reset; when a
- * person flies, ← ↓ → or A S D (the arena handles its own keys: 0 fit, arrows pan).
+ * The playground's keyboard shortcuts: space play / pause (on the timeline too), n
+ * step, r reset; when a person flies, ← ↓ → or A S D (the arena handles its own keys:
+ * 0 fit, arrows pan).
  */
 
 const FLY = /** @type {Record<string, import('../pkg/smcts_dogfight.js').Maneuver>} */ ({
@@ -25,8 +26,11 @@ export function bindKeys({ target, container, globalKeys, session, signal }) {
     const path = ev.composedPath?.() ?? [ev.target];
     const t = path[0];
     if (!globalKeys && !path.includes(container)) return;
-    // Typing in a field is not a shortcut.
-    if (t instanceof HTMLElement && (t.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(t.tagName))) return;
+    // Typing in a field is not a shortcut. A slider (the timeline) keeps its arrow and
+    // page keys, but does nothing with space: there it plays and pauses as anywhere.
+    const slider = t instanceof HTMLInputElement && t.type === 'range';
+    if (slider && ev.key !== ' ') return;
+    if (t instanceof HTMLElement && !slider && (t.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(t.tagName))) return;
     if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
     if (session.human.side && Object.hasOwn(FLY, ev.key)) {
       ev.preventDefault();
