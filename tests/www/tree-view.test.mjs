@@ -123,7 +123,12 @@ function fakeDocument({ clientWidth = 600, clientHeight = 224 } = {}) {
   const element = (tag) => {
     if (tag === 'canvas') {
       const { canvas, texts, calls, measured } = stubCanvas({ clientWidth, clientHeight });
-      Object.assign(canvas, { tagName: 'CANVAS', dataset: {}, addEventListener() {}, getBoundingClientRect: () => ({ left: 0, top: 0 }), texts, calls, measured });
+      const listeners = {};
+      Object.assign(canvas, {
+        tagName: 'CANVAS', dataset: {}, getBoundingClientRect: () => ({ left: 0, top: 0 }), texts, calls, measured,
+        addEventListener(type, fn) { (listeners[type] ??= []).push(fn); },
+        dispatch(type, ev) { for (const fn of listeners[type] ?? []) fn(ev); },
+      });
       made.push(canvas);
       return canvas;
     }
@@ -259,4 +264,63 @@ test('node detail: the columns are those the policy fills; an untried action say
   assert.equal(termText('mean', 0.61234), '0.612');
   assert.equal(lineTitle([]), 'root');
   assert.equal(lineTitle([[0, 2], [1, 1]]), 'L/R, H/H');
+});
+
+test('keys move the selection over the drawn cells: up the parent, down the first child, left and right the siblings', async () => {
+  const { moveSelection } = await import('../../www/dogfight/tree/tree-layout.js');
+  const snap = fakeSnapshot({ depth: 2, branching: 3, weights: [3, 2, 1] });
+  const { cells } = layoutTree(snap, { width: 900, height: 300, minPx: 0 });
+  const drawn = (k) => cells.find((c) => c.node === k);
+  const kidsOf = (p) => cells.filter((c) => c.node !== null && snap.nodes[c.node].parent === p).sort((a, b) => a.x - b.x).map((c) => c.node);
+  // From nothing, any key starts at the root.
+  assert.equal(moveSelection(snap, cells, null, 'ArrowDown'), 0);
+  assert.equal(moveSelection(snap, cells, null, 'ArrowRight'), 0);
+  const [first, second, third] = kidsOf(0);
+  assert.equal(moveSelection(snap, cells, 0, 'ArrowDown'), first, 'down: the first child drawn (the most visited)');
+  assert.ok(drawn(first).x < drawn(second).x);
+  assert.equal(moveSelection(snap, cells, first, 'ArrowRight'), second);
+  assert.equal(moveSelection(snap, cells, second, 'ArrowLeft'), first);
+  assert.equal(moveSelection(snap, cells, third, 'ArrowRight'), null, 'no sibling after the last');
+  assert.equal(moveSelection(snap, cells, first, 'ArrowLeft'), null);
+  assert.equal(moveSelection(snap, cells, first, 'ArrowUp'), 0);
+  assert.equal(moveSelection(snap, cells, 0, 'ArrowUp'), null, 'the root has no parent');
+  const grandchild = kidsOf(second)[0];
+  assert.equal(moveSelection(snap, cells, second, 'ArrowDown'), grandchild);
+  assert.equal(moveSelection(snap, cells, grandchild, 'ArrowDown'), null, 'no child drawn below the last row');
+  assert.equal(moveSelection(snap, cells, grandchild, 'Home'), 0);
+  assert.equal(moveSelection(snap, cells, grandchild, 'x'), undefined, 'not a key of the tree');
+});
+
+test('view: the canvas takes the focus; arrows select, Enter opens the selected node, a live region says which', () => {
+  const doc = fakeDocument();
+  const frames = [];
+  const view = createTreeView(/** @type {any} */ (doc), { player: 1, frame: (f) => frames.push(f), cancelFrame: () => {}, now: () => 0 });
+  const snap = fakeSnapshot({ depth: 2, branching: 3, weights: [3, 2, 1] });
+  const opened = [];
+  view.onSelect((cell) => opened.push(cell.node));
+  view.show(snap, { live: false });
+  while (frames.length) frames.shift()(0);
+  const canvas = /** @type {any} */ (view.canvas);
+  assert.equal(canvas.getAttribute('tabindex'), '0', 'in the tab order');
+  const said = doc.made.find((e) => e.getAttribute?.('data-testid') === 'tree-selection');
+  assert.ok(said, 'a line that says the selection');
+  assert.equal(said.getAttribute('aria-live'), 'polite');
+  const press = (key) => {
+    const ev = { key, defaultPrevented: false, preventDefault() { this.defaultPrevented = true; } };
+    canvas.dispatch('keydown', ev);
+    while (frames.length) frames.shift()(0);
+    return ev;
+  };
+  assert.equal(press('ArrowDown').defaultPrevented, true);
+  assert.match(said.textContent, /^Selected: root/);
+  press('ArrowDown');
+  const first = snap.nodes.findIndex((n) => n.parent === 0);
+  assert.match(said.textContent, new RegExp(`^Selected: ${jointLabel(snap.nodes[first].a1, snap.nodes[first].a2)}, depth 1, ${snap.nodes[first].visits} visits`));
+  assert.deepEqual(opened, [], 'moving does not open');
+  press('Enter');
+  assert.deepEqual(opened, [first], 'Enter opens the selected node');
+  assert.match(said.textContent, /opened below/);
+  // While the search runs, its tree is not for picking.
+  view.show({ ...snap }, { live: true });
+  assert.equal(press('ArrowDown').defaultPrevented, false);
 });

@@ -174,3 +174,34 @@ export function cellAt(cells, x, y) {
   }
   return null;
 }
+
+/** The keys that move a tree's selection (the view takes them from the page). */
+export const SELECTION_KEYS = Object.freeze(['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Home']);
+
+/**
+ * The node `key` moves the selection to among the drawn cells: ArrowUp the parent,
+ * ArrowDown the first child drawn (the most visited), ArrowLeft / ArrowRight the
+ * sibling drawn before / after it, Home the root; from no selection every one of them
+ * selects the root. Null where there is no such node, undefined for another key.
+ * @param {TreeSnapshot} snapshot
+ * @param {TreeCell[]} cells the layout's cells
+ * @param {number | null} from the selected node, null for none
+ * @param {string} key
+ * @returns {number | null | undefined}
+ */
+export function moveSelection(snapshot, cells, from, key) {
+  if (!SELECTION_KEYS.includes(key)) return undefined;
+  const list = snapshot?.nodes ?? [];
+  if (!list.length) return null;
+  if (from === null || !list[from] || key === 'Home') return 0;
+  const drawnUnder = (/** @type {number | null | undefined} */ parent) => cells
+    .filter((c) => c.node !== null && list[c.node].parent === parent)
+    .sort((a, b) => a.x - b.x)
+    .map((c) => /** @type {number} */ (c.node));
+  const parent = list[from].parent;
+  if (key === 'ArrowUp') return parent ?? null;
+  if (key === 'ArrowDown') return drawnUnder(from)[0] ?? null;
+  if (parent === null || parent === undefined) return null;
+  const siblings = drawnUnder(parent);
+  return siblings[siblings.indexOf(from) + (key === 'ArrowRight' ? 1 : -1)] ?? null;
+}

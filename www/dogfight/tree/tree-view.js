@@ -21,8 +21,8 @@
 
 import { readTheme, fitCanvas } from '../../canvas/canvas.js';
 import { divergingScale, textColorOn } from '../../canvas/colour.js';
-import { formatCount, formatInteger } from '../../shared/format.js';
-import { cellAt, layoutTree, nodesOnPath, pathTo } from './tree-layout.js';
+import { formatCount, formatInteger, formatValue } from '../../shared/format.js';
+import { SELECTION_KEYS, cellAt, layoutTree, moveSelection, nodesOnPath, pathTo } from './tree-layout.js';
 import { createNodeDetail, lineTitle } from './tree-detail.js';
 
 /** @typedef {import('./tree-layout.js').TreeSnapshot} TreeSnapshot */
@@ -63,7 +63,23 @@ function describe(snapshot, shown) {
   if (!snapshot) return 'Search tree: none yet.';
   return `Search tree (icicle): the root on top, one row per depth, each cell a joint maneuver (blue/red) `
     + `as wide as its share of the visits, coloured by blue's mean value; ${shown} cells drawn of `
-    + `${snapshot.treeNodes ?? 0} nodes, depth ${snapshot.maxDepth ?? 0}.`;
+    + `${snapshot.treeNodes ?? 0} nodes, depth ${snapshot.maxDepth ?? 0}. Arrow keys choose a node, Enter opens it.`;
+}
+
+/** What the selection line says with nothing selected. */
+const SELECTION_HINT = 'Click a node, or focus the tree and choose one with the arrow keys (Enter opens it).';
+
+/**
+ * The selection in words, for the line a screen reader hears: the node's line from
+ * the root, its depth, visits and blue's mean value.
+ * @param {TreeSnapshot} snapshot
+ * @param {number} node
+ * @param {boolean} [opened] it was just opened in the node panel
+ */
+export function selectionText(snapshot, node, opened = false) {
+  const n = snapshot.nodes[node];
+  const what = `${lineTitle(pathTo(snapshot, node))}, depth ${n.depth}, ${formatInteger(n.visits)} visits, blue's mean value ${formatValue(n.value, 2)}`;
+  return `Selected: ${what}. ${opened ? 'Its marginals and matrix are opened below.' : 'Enter opens it.'}`;
 }
 
 /**
@@ -198,7 +214,8 @@ let uid = 0;
  * A tree view element (not attached) and its controls: `show(snapshot, info)` shows a
  * snapshot (drawn in the next animation frame; later calls in the same frame replace
  * it), `clear()`, `redraw()`, `destroy()`; `cellAt(x, y)` the cell under a point in CSS
- * pixels of the canvas; `onSelect(fn)` calls `fn(cell)` when a node's cell is clicked;
+ * pixels of the canvas; `onSelect(fn)` calls `fn(cell)` when a node's cell is clicked
+ * (or chosen with the arrow keys and opened with Enter);
  * `mark(marks)` outlines a path (the step mode's), `null` none: `data-marked` says how
  * many of its cells were drawn. `testid` names the element (default "tree-view").
  * @param {Document} doc
@@ -221,6 +238,9 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
   const canvas = doc.createElement('canvas');
   canvas.className = 'tree-view-canvas';
   canvas.setAttribute('role', 'img');
+  // In the tab order: the arrow keys choose a node of a decided tree (a canvas has no
+  // items to tab through).
+  canvas.setAttribute('tabindex', '0');
   const stats = doc.createElement('figcaption');
   stats.className = 'tree-view-stats';
   stats.id = `${id}-stats`;
@@ -230,7 +250,12 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
   legend.textContent = 'The search tree: the root on top, one row per depth; each cell is a joint maneuver '
     + '(blue\u2019s/red\u2019s: L left, H hold, R right), as wide as its share of the visits, blue when the '
     + 'mean value favours blue, red when it favours red; grey "+k more" cells gather children too narrow to draw.';
-  element.append(stats, canvas, legend);
+  const said = doc.createElement('p');
+  said.className = 'tree-view-selection';
+  said.setAttribute('data-testid', 'tree-selection');
+  said.setAttribute('aria-live', 'polite');
+  said.textContent = SELECTION_HINT;
+  element.append(stats, canvas, said, legend);
 
   /** @type {TreeSnapshot | null} */
   let snapshot = null;
@@ -338,15 +363,38 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     : null;
   observer?.observe(/** @type {Element} */ (/** @type {unknown} */ (canvas)));
 
+  /** Opens cell `c` in the node panel, and says so. @param {TreeCell} c */
+  const openCell = (c) => {
+    if (!select || !snapshot || c.node === null) return;
+    selected = c.node;
+    schedule();
+    said.textContent = selectionText(snapshot, c.node, true);
+    select(c, snapshot);
+  };
   canvas.addEventListener?.('click', (/** @type {MouseEvent} */ ev) => {
-    if (!select || !snapshot) return;
+    if (!select || !snapshot || info.live) return;
     const r = canvas.getBoundingClientRect();
     const c = cellAt(cells, ev.clientX - r.left, ev.clientY - r.top);
-    if (c && c.node !== null && !info.live) {
-      selected = c.node;
-      schedule();
-      select(c, snapshot);
+    if (c) openCell(c);
+  });
+  // A decided tree by keyboard: the arrows move the selection over the drawn cells,
+  // Enter opens it (not space: that plays and pauses the game anywhere on the page).
+  canvas.addEventListener?.('keydown', (/** @type {KeyboardEvent} */ ev) => {
+    if (!snapshot || info.live || ev.ctrlKey || ev.metaKey || ev.altKey) return;
+    if (ev.key === 'Enter') {
+      const c = selected === null ? undefined : cells.find((x) => x.node === selected);
+      if (!c) return;
+      ev.preventDefault();
+      openCell(c);
+      return;
     }
+    if (!SELECTION_KEYS.includes(ev.key)) return;
+    ev.preventDefault();
+    const next = moveSelection(snapshot, cells, selected, ev.key);
+    if (next === null || next === undefined) return;
+    selected = next;
+    schedule();
+    said.textContent = selectionText(snapshot, next);
   });
 
   return {
@@ -355,7 +403,10 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     /** @param {TreeSnapshot | null | undefined} snap @param {TreeInfo} [about] */
     show(snap, about = {}) {
       if (destroyed || !snap || !Array.isArray(snap.nodes)) return;
-      if (snap !== snapshot) selected = null;
+      if (snap !== snapshot && selected !== null) {
+        selected = null;
+        said.textContent = SELECTION_HINT;
+      }
       snapshot = snap;
       info = about;
       element.hidden = false;
@@ -368,6 +419,7 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     clear() {
       snapshot = null;
       selected = null;
+      said.textContent = SELECTION_HINT;
       marks = null;
       element.dataset.marked = '0';
       info = {};
