@@ -72,6 +72,21 @@ pub struct Description {
     pub presets: Presets,
     /// The paper's cases (Table 3).
     pub cases: Vec<CaseInfo>,
+    /// The matrix games' editor (the playground's matrix tab, the matrix widget).
+    pub matrix: MatrixInfo,
+}
+
+/// What a matrix editor may hold and how its searches are seeded.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct MatrixInfo {
+    /// Fewest rows (and columns) of an edited game.
+    pub min_actions: usize,
+    /// Most rows (and columns): the solver's limit.
+    pub max_actions: usize,
+    /// The searches' seed.
+    pub seed: FieldInfo,
 }
 
 /// A tactic.
@@ -772,6 +787,18 @@ pub fn describe() -> Description {
             ),
         ],
         study_games_max: PAGE_STUDY_GAMES,
+        matrix: MatrixInfo {
+            min_actions: crate::games::matrix_search::EDITOR_MIN_ACTIONS,
+            max_actions: crate::engine::solver::MAX_ACTIONS,
+            seed: field(
+                "seed",
+                "Seed",
+                "",
+                crate::input::SEED,
+                crate::games::matrix_search::DEFAULT_SEED as f64,
+                "Seeds every search of the game (the same seed, the same paths).",
+            ),
+        },
         presets: Presets {
             aircraft: AircraftParams::PAPER,
             slow_roll: AircraftParams::PAPER_SLOW_ROLL,

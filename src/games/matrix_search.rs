@@ -95,6 +95,82 @@ pub fn checkpoints(iterations: u64) -> Vec<u64> {
     super::searched::checkpoints(iterations, CHECKPOINTS_PER_DOUBLING)
 }
 
+/// Fewest actions a side of an edited game has: with one action a side has no choice
+/// to learn, and its simplex is a point. The solver takes one ([`solver::MAX_ACTIONS`]
+/// is the other bound).
+pub const EDITOR_MIN_ACTIONS: usize = 2;
+
+/// The seed of the pages' matrix searches unless one is given.
+pub const DEFAULT_SEED: u64 = 1;
+
+/// What a page says of a payoff matrix beside it, worked out from the matrix: its
+/// value, whether it is symmetric and how the solver's equilibrium mixes.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct MatrixNote {
+    /// The game's value to the row player.
+    pub value: f64,
+    /// The row player's maxmin strategy.
+    pub row: Vec<f64>,
+    /// The column player's minmax strategy.
+    pub col: Vec<f64>,
+    /// Square with `a[j][i] == -a[i][j]`: both players face the same game, so the
+    /// value is 0.
+    pub symmetric: bool,
+    /// Both strategies pure (a saddle point).
+    pub pure: bool,
+    /// One sentence: "Symmetric, value 0: the row player mixes 3 of 3 actions, the
+    /// column player 3 of 3."
+    pub text: String,
+}
+
+/// Probabilities above this count as played (the solver's round-off is far below).
+const SUPPORT_EPS: f64 = 1e-9;
+
+/// The note on the game `rows` (row-player payoffs), solved exactly.
+///
+/// # Errors
+///
+/// The solver's refusal of a bad matrix (as [`solver::check_rows`]).
+pub fn matrix_note(rows: &[Vec<f64>]) -> Result<MatrixNote> {
+    let sol = solver::solve_rows(rows)?.to_mixed();
+    let (m, n) = (rows.len(), rows[0].len());
+    let symmetric = m == n && (0..m).all(|i| (0..n).all(|j| rows[j][i] == -rows[i][j]));
+    let support = |p: &[f64]| p.iter().filter(|&&x| x > SUPPORT_EPS).count();
+    let (kr, kc) = (support(&sol.row), support(&sol.col));
+    let pure = kr == 1 && kc == 1;
+    let how = if pure {
+        "a pure equilibrium (a saddle point): each player plays one action".to_string()
+    } else {
+        format!("the row player mixes {kr} of {m} actions, the column player {kc} of {n}")
+    };
+    let kind = if symmetric {
+        "Symmetric"
+    } else {
+        "Not symmetric"
+    };
+    let text = format!("{kind}, value {}: {how}.", payoff_text(sol.value));
+    Ok(MatrixNote {
+        value: sol.value,
+        row: sol.row,
+        col: sol.col,
+        symmetric,
+        pure,
+        text,
+    })
+}
+
+/// A payoff in words: at most 3 decimals, no trailing zeros, a real minus sign.
+fn payoff_text(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    match s {
+        "-0" | "" => "0".to_string(),
+        _ => s.replacen('-', "\u{2212}", 1),
+    }
+}
+
 /// A matrix game to learn from: the row player's payoffs (the column player gets
 /// their negative), the action names and a one-line teaching note.
 #[derive(Clone, Copy, Debug, Serialize)]

@@ -493,3 +493,17 @@ fn the_tie_window_is_an_option_of_the_ucb_policies_off_by_default() {
         "not an option of regret matching"
     );
 }
+
+#[test]
+fn the_matrix_editor_bounds_are_the_solvers() {
+    use smcts_dogfight::games::matrix_search::{EDITOR_MIN_ACTIONS, matrix_note};
+    let m = describe().matrix;
+    assert_eq!(m.min_actions, EDITOR_MIN_ACTIONS);
+    let square = |k: usize| vec![vec![1.0; k]; k];
+    // The largest game the editor makes is solved; one action more is refused.
+    assert!(matrix_note(&square(m.max_actions)).is_ok());
+    assert!(matrix_note(&square(m.max_actions + 1)).is_err());
+    assert!(matrix_note(&vec![vec![1.0; m.max_actions + 1]; 2]).is_err());
+    assert!(matrix_note(&square(m.min_actions)).is_ok());
+    assert_eq!(m.seed.range, smcts_dogfight::input::SEED);
+}

@@ -7,7 +7,7 @@ use std::cell::Cell;
 
 use smcts_dogfight::aircraft::{AircraftParams, AircraftState, Maneuver};
 use smcts_dogfight::game::{MatrixGame, MatrixState};
-use smcts_dogfight::games::matrix_search::{exploitability, matrix_search};
+use smcts_dogfight::games::matrix_search::{PRESETS, exploitability, matrix_note, matrix_search};
 use smcts_dogfight::runner::InitialConditions;
 use smcts_dogfight::search::{
     Budget, Clock, FinalMove, NoClock, PlayoutPolicy, Search, SearchConfig, SelectionPolicy,
@@ -1155,4 +1155,45 @@ fn a_ceiling_above_what_the_allocator_gives_is_no_abort() {
     assert_eq!(p.iterations, 2_000);
     assert!(p.nodes > 1_000, "{p:?}");
     assert!(s.arena_bytes() <= (MAX_MEMORY_MB as usize) << 20);
+}
+
+#[test]
+fn the_matrix_note_is_worked_out_from_the_matrix() {
+    let n = matrix_note(&rps()).unwrap();
+    assert!(n.symmetric && !n.pure);
+    assert_eq!(n.value, 0.0);
+    assert_eq!(
+        n.text,
+        "Symmetric, value 0: the row player mixes 3 of 3 actions, the column player 3 of 3."
+    );
+    // One payoff changed: no longer symmetric, and the value is the solver's.
+    let mut edited = rps();
+    edited[0][2] = 3.0;
+    let n = matrix_note(&edited).unwrap();
+    let exact = smcts_dogfight::solver::solve_rows(&edited).unwrap();
+    assert!(!n.symmetric);
+    assert_eq!(n.value, exact.value);
+    assert!(n.text.starts_with("Not symmetric, value "), "{}", n.text);
+    assert!(
+        n.text.contains(
+            &format!("{:.3}", exact.value)
+                .trim_end_matches('0')
+                .to_string()
+        ),
+        "{}",
+        n.text
+    );
+    // A saddle point and a negative value.
+    let n = matrix_note(&[vec![-1.5, -2.0], vec![-3.0, -4.0]]).unwrap();
+    assert!(n.pure);
+    assert_eq!(
+        n.text,
+        "Not symmetric, value \u{2212}2: a pure equilibrium (a saddle point): each player plays one action."
+    );
+    // Every preset is noted; a bad matrix is refused in the solver's words.
+    for p in PRESETS {
+        let rows: Vec<Vec<f64>> = p.matrix.iter().map(|r| r.to_vec()).collect();
+        assert!(matrix_note(&rows).is_ok(), "{}", p.key);
+    }
+    assert!(matrix_note(&[vec![0.0, f64::NAN]]).is_err());
 }

@@ -7,6 +7,7 @@ import init, {
   summarize,
   solveMatrixGame,
   checkMatrix,
+  matrixNote,
   matrixSearch,
   paperPresets,
   mergeReports,
@@ -103,6 +104,8 @@ export async function demo(): Promise<number> {
   const games0: number[][] = checkMatrix(matrixPresets()[0].matrix);
   // @ts-expect-error a matrix is rows of numbers
   checkMatrix([1, 2]);
+  const noteText: string = matrixNote(games0).text;
+  const maxActions: number = describe().matrix.maxActions;
   const aircraft: [number, number] = describe().frameAircraft;
   const pathRow: number[] = r.path[r.path.length - 1].row;
   const mgMix: number[] | undefined = new Engagement().mgReasoning(2, "mg")?.strategy;

@@ -130,6 +130,7 @@ test('no hostile value traps the wasm or throws anything but a DogfightError', (
     ['snapshotStride', () => wasm.snapshotStride(), []],
     ['paperPresets', () => wasm.paperPresets(), []],
     ['matrixPresets', () => wasm.matrixPresets(), []],
+    ['matrixNote', (a) => wasm.matrixNote(a[0]), [[[0, -1], [1, 0]]]],
     ['mergeReports', (a) => wasm.mergeReports(a[0], a[1]), [[report, report], 'smcts-m']],
     ['mergeTreeSnapshots', (a) => wasm.mergeTreeSnapshots(a[0], a[1]), [[tree, tree], { maxNodes: 30 }]],
     ['mergeNodeDetails', (a) => wasm.mergeNodeDetails(a[0], a[1]), [[detail, detail], 'smcts']],

@@ -27,6 +27,18 @@ pub fn check_matrix(
     to_js(&rows)
 }
 
+/// The note a page shows beside a payoff matrix, worked out by the core from the
+/// matrix itself (checked as `solveMatrixGame` checks it): `{ value, row, col,
+/// symmetric, pure, text }`, `text` one sentence on its symmetry, value and how its
+/// equilibrium mixes.
+#[wasm_bindgen(js_name = matrixNote, unchecked_return_type = "MatrixNote")]
+pub fn matrix_note(
+    #[wasm_bindgen(unchecked_param_type = "number[][]")] matrix: JsValue,
+) -> Result<JsValue, JsValue> {
+    let rows: Vec<Vec<f64>> = from_js("matrix", matrix)?;
+    to_js(&crate::games::matrix_search::matrix_note(&rows).map_err(js_err)?)
+}
+
 /// Runs the SMCTS engine on a one-shot matrix game (teaching demo): `options` is
 /// `{ policy?: "ucb1" | "thompson" | "ucb1-tuned" | "exp3" | "rm", iterations?,
 /// final?, seed? }`; returns `{ row, col, exploitability, value, nashRow, nashCol,
