@@ -10,6 +10,8 @@ import { byId } from './shared/dom.js';
 import { stateAt } from './dogfight/arena/arena.js';
 import { layoutOf } from './dogfight/explain.js';
 import { bindFirstVisitHint } from './dogfight/first-hint.js';
+import { isMatrixHash } from './matrix/matrix-hash.js';
+import { setModeHash } from './shared/mode-hash.js';
 
 async function main() {
   const { wasm } = await loadWasm();
@@ -25,19 +27,19 @@ async function main() {
   const pg = new Playground(byId(document, 'playground'), {
     wasm,
     pool,
-    setup: location.hash,
+    // A matrix link is the matrix tab's (matrix-mode.js): the dogfight starts on its defaults.
+    setup: isMatrixHash(location.hash) ? '' : location.hash,
     globalKeys: true,
     keyTarget: window,
     on: {
-      setupchange: (detail) => {
-        const url = `${location.pathname}${location.search}${detail.text ? `#${detail.text}` : ''}`;
-        // replaceState fires no hashchange, so this does not loop back.
-        if (`${location.pathname}${location.search}${location.hash}` !== url) history.replaceState(null, '', url);
-      },
+      // In the address while the dogfight is shown (mode-hash.js keeps it meanwhile).
+      setupchange: (detail) => setModeHash('dogfight', detail.text),
     },
   });
   bindFirstVisitHint(byId(document, 'playground'), pg.session);
-  window.addEventListener('hashchange', () => pg.session.applySetupString(location.hash));
+  window.addEventListener('hashchange', () => {
+    if (!isMatrixHash(location.hash)) pg.session.applySetupString(location.hash);
+  });
   await pool.ready;
   return pg;
 }

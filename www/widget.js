@@ -285,7 +285,14 @@ export class SmctsDogfightElement extends HTMLElement {
     if (this.getAttribute('mode') === 'matrix') {
       const { MatrixWidget } = await import('./matrix/matrix-widget.js');
       if (gen !== this.#generation) return;
-      this.#modeWidget = new MatrixWidget(this.body, { wasm, pool, host: this });
+      this.#modeWidget = new MatrixWidget(this.body, {
+        wasm,
+        pool,
+        host: this,
+        // The playground's matrix tab with this game, its policy, budget and seed.
+        onHash: (hash) => { this.#link.href = playgroundLink(hash, import.meta.url); },
+      });
+      this.body.append(this.foot);
       this.#unreserve();
       return;
     }

@@ -451,6 +451,12 @@ class FakeElement {
   removeAttribute(k) {
     this.attrs.delete(k);
   }
+  toggleAttribute(k, force) {
+    const on = force ?? !this.attrs.has(k);
+    if (on) this.attrs.set(k, '');
+    else this.attrs.delete(k);
+    return on;
+  }
   addEventListener(type, fn) {
     if (!this.listeners.has(type)) this.listeners.set(type, new Set());
     this.listeners.get(type).add(fn);
@@ -708,7 +714,7 @@ test('wasm: every preset is accepted and RM converges on rock-paper-scissors', {
 // The hands-on lab: the simplex and the editable game (www/matrix/simplex.js, www/matrix/matrix-lab.js)
 
 const { simplexCorners, simplexPoint, strategyGap, drawSimplex } = await import('../../www/matrix/simplex.js');
-const { renderMatrixLab, LAB_POLICIES, LAB_ITERATIONS, parsePayoff } = await import('../../www/matrix/matrix-lab.js');
+const { renderMatrixLab, LAB_POLICIES, LAB_ITERATIONS, cellValue } = await import('../../www/matrix/matrix-lab.js');
 
 test('simplex: corners are pure actions, the uniform mix is the centroid, 2 actions a segment', () => {
   const box = { x0: 0, y0: 0, x1: 200, y1: 200 };
@@ -744,24 +750,25 @@ test('drawSimplex: the path from start to end, the Nash cross, a message for oth
   assert.equal(drawSimplex(stubCanvas({ clientWidth: 0, clientHeight: 0 }), { k: 3 }), null, 'not laid out');
 });
 
-test('parsePayoff: numbers (a typed minus sign too), null for what is not one yet', () => {
-  assert.equal(parsePayoff(' -0.5 '), -0.5);
-  assert.equal(parsePayoff('\u22122'), -2);
-  assert.equal(parsePayoff(''), null);
-  assert.equal(parsePayoff('-'), null);
-  assert.equal(parsePayoff('1e400'), null);
+test('cellValue: numbers (a typed minus sign too), NaN for an empty field or text, for the core to refuse', () => {
+  assert.equal(cellValue(' -0.5 '), -0.5);
+  assert.equal(cellValue('\u22122'), -2);
+  assert.ok(Number.isNaN(cellValue('')));
+  assert.ok(Number.isNaN(cellValue('-')));
+  assert.equal(cellValue('1e400'), Infinity);
 });
 
-test('renderMatrixLab: core presets, editable cells re-solve, one search per policy drawn on its simplex', async () => {
+/** The lab with the core's checks and notes (the Node build) and searches that answer at once. */
+function mountLab(opts = {}) {
+  const core = /** @type {NonNullable<typeof wasm>} */ (wasm);
   const doc = fakeDocument();
   const box = doc.createElement('div');
   const solved = [];
   const runs = [];
+  const states = [];
   const solve = (m) => {
     solved.push(m.map((r) => [...r]));
-    const k = m.length;
-    // Not a solver: a marker of which matrix was solved.
-    return { value: m[0][k - 1], row: Array.from({ length: k }, (_, i) => (i === 0 ? 1 : 0)), col: Array.from({ length: m[0].length }, () => 1 / m[0].length) };
+    return core.solveMatrixGame(m);
   };
   const runPath = async (req) => {
     runs.push(req);
@@ -769,40 +776,124 @@ test('renderMatrixLab: core presets, editable cells re-solve, one search per pol
     const u = Array.from({ length: k }, () => 1 / k);
     return { path: [{ iterations: 1, row: u.map((_, i) => (i === 0 ? 1 : 0)), col: u, exploitability: 1 }, { iterations: req.iterations, row: u, col: u, exploitability: 0.01 }] };
   };
-  const lab = renderMatrixLab(box, { presets: PRESETS, policies: POLICIES, solve, runPath });
-  await new Promise((r) => setTimeout(r, 0));
+  const lab = renderMatrixLab(box, {
+    presets: PRESETS, policies: POLICIES, solve, runPath, seed: 5,
+    check: (m) => core.checkMatrix(m), note: (m) => core.matrixNote(m), limits: core.describe().matrix,
+    onChange: (st) => states.push(st), ...opts,
+  });
+  const cells = () => [...box.walk()].filter((e) => e.getAttribute('data-testid') === 'payoff-cell');
+  const cell = (i, j) => cells().find((c) => c.getAttribute('data-row') === String(i) && c.getAttribute('data-col') === String(j));
+  const type = (i, j, text) => {
+    const c = cell(i, j);
+    c.value = text;
+    c.fire('input');
+  };
+  return { box, lab, solved, runs, states, cells, cell, type };
+}
+
+const settle = (ms = 0) => new Promise((r) => setTimeout(r, ms));
+
+test('renderMatrixLab: core presets, editable cells re-solve, one search per policy drawn on its simplex', { skip: NEEDS_WASM }, async () => {
+  const { box, lab, solved, runs, cells, type } = mountLab();
+  await settle(10);
   assert.deepEqual(box.find('matrix-preset').children.map((o) => o.getAttribute('value')), PRESETS.map((p) => p.key));
-  const cells = [...box.walk()].filter((e) => e.getAttribute('data-testid') === 'payoff-cell');
-  assert.equal(cells.length, 9);
-  assert.deepEqual(cells.map((c) => Number(c.value)), PRESETS[0].matrix.flat());
+  assert.equal(cells().length, 9);
+  assert.deepEqual(cells().map((c) => Number(c.value)), PRESETS[0].matrix.flat());
   assert.deepEqual(runs.map((r) => r.policy), LAB_POLICIES.map((p) => p.value));
   assert.deepEqual(LAB_POLICIES.map((p) => p.value), ['ucb1', 'rm', 'exp3']);
-  assert.ok(runs.every((r) => r.iterations === LAB_ITERATIONS));
+  assert.ok(runs.every((r) => r.iterations === LAB_ITERATIONS && r.seed === 5), 'the budget and the seed given');
   const simplexes = [...box.walk()].filter((e) => e.getAttribute('data-testid') === 'simplex');
   assert.deepEqual(simplexes.map((s) => s.getAttribute('data-policy')), ['ucb1', 'rm', 'exp3']);
   assert.deepEqual(JSON.parse(simplexes[1].getAttribute('data-end')), [1 / 3, 1 / 3, 1 / 3]);
   assert.equal(box.find('matrix-lab').getAttribute('data-state'), 'done');
-  assert.equal(box.find('matrix-nash').getAttribute('data-row'), '[1,0,0]');
+  assert.equal(box.find('matrix-lab-note').textContent, 'uniform', 'the preset\'s own note while unedited');
 
   // An edit re-solves at once (the cell's matrix), searches again after a pause.
-  cells[2].value = '3';
-  cells[2].fire('input');
+  type(0, 2, '3');
   assert.deepEqual(solved[solved.length - 1], [[0, -1, 3], [1, 0, -1], [-1, 1, 0]]);
-  assert.equal(box.find('matrix-nash').getAttribute('data-value'), '3');
-  cells[2].value = '-';
-  cells[2].fire('input');
-  assert.equal(solved.length, 2, 'a half-typed number does not re-solve');
-  await new Promise((r) => setTimeout(r, 350));
+  const exact = /** @type {any} */ (wasm).solveMatrixGame([[0, -1, 3], [1, 0, -1], [-1, 1, 0]]);
+  assert.equal(box.find('matrix-nash').getAttribute('data-value'), String(exact.value));
+  // The note is the core's of the edited matrix, the picker says "edited".
+  assert.equal(box.find('matrix-lab-note').textContent, `Edited from Rock-paper-scissors. ${/** @type {any} */ (wasm).matrixNote([[0, -1, 3], [1, 0, -1], [-1, 1, 0]]).text}`);
+  assert.match(box.find('matrix-lab-note').textContent, /Not symmetric, value 0\.133/);
+  assert.equal(box.find('matrix-preset').value, 'edited');
+  await settle(350);
   assert.equal(runs.length, 6);
   assert.deepEqual(runs[5].matrix, [[0, -1, 3], [1, 0, -1], [-1, 1, 0]]);
+  // Edited back: the preset again.
+  type(0, 2, '1');
+  assert.equal(box.find('matrix-lab-note').textContent, 'uniform');
+  assert.equal(box.find('matrix-preset').value, 'rps');
 
   // Another preset: its own size.
   box.find('matrix-preset').value = 'matching-pennies';
   box.find('matrix-preset').fire('change');
-  assert.equal([...box.walk()].filter((e) => e.getAttribute('data-testid') === 'payoff-cell').length, 4);
+  assert.equal(cells().length, 4);
   assert.equal(box.find('matrix-lab-note').textContent, 'pennies');
   lab.destroy();
   assert.equal(box.children.length, 0);
+});
+
+test('renderMatrixLab: an emptied or bad cell is marked, named and not used; fixed, it is', { skip: NEEDS_WASM }, async () => {
+  const { box, lab, solved, runs, states, cell, type } = mountLab();
+  await settle(10);
+  const before = { solved: solved.length, runs: runs.length };
+  type(1, 2, '');
+  assert.equal(cell(1, 2).getAttribute('aria-invalid'), 'true');
+  assert.equal(cell(0, 0).getAttribute('aria-invalid'), null);
+  const err = box.find('matrix-cell-error');
+  assert.equal(err.getAttribute('hidden'), null);
+  assert.match(err.textContent, /Row 2 \(paper\), column 3 \(scissors\): empty is not used: must be a finite number/);
+  assert.equal(solved.length, before.solved, 'not solved');
+  assert.equal(states.at(-1).matrix, null, 'the lab holds no matrix');
+  assert.match(states.at(-1).invalid, /Row 2/);
+  type(0, 0, 'abc');
+  assert.equal(cell(0, 0).getAttribute('aria-invalid'), 'true', 'each refused cell is marked');
+  assert.match(err.textContent, /Row 1 \(rock\), column 1 \(rock\): \u201cabc\u201d is not used/);
+  await settle(350);
+  assert.equal(runs.length, before.runs, 'not searched');
+  assert.equal(box.find('matrix-lab').getAttribute('data-state'), 'invalid');
+  type(1, 2, '-1');
+  type(0, 0, '0');
+  assert.equal(cell(1, 2).getAttribute('aria-invalid'), null);
+  assert.equal(err.getAttribute('hidden'), '');
+  assert.deepEqual(states.at(-1).matrix, PRESETS[0].matrix);
+  await settle(350);
+  assert.equal(runs.length, before.runs + 3);
+  lab.destroy();
+});
+
+test('renderMatrixLab: rows and columns added and removed within the core\'s bounds', { skip: NEEDS_WASM }, async () => {
+  const limits = /** @type {any} */ (wasm).describe().matrix;
+  const { box, lab, cells, states, cell } = mountLab({ preset: 'matching-pennies' });
+  await settle(10);
+  const button = (id) => box.find(id);
+  assert.equal(button('matrix-remove-row').disabled, true, `at ${limits.minActions} rows`);
+  assert.equal(button('matrix-remove-col').disabled, true);
+  button('matrix-add-row').fire('click');
+  button('matrix-add-col').fire('click');
+  assert.equal(cells().length, 9);
+  assert.equal(cell(2, 2).value, '0', 'a new cell is 0');
+  assert.deepEqual(states.at(-1).rows, ['heads', 'tails', 'row 3']);
+  assert.deepEqual(states.at(-1).cols, ['heads', 'tails', 'column 3']);
+  assert.equal(states.at(-1).edited, true);
+  assert.match(box.find('matrix-lab-note').textContent, /^Edited from Matching pennies\. /);
+  for (let k = 3; k < limits.maxActions + 2; k++) {
+    button('matrix-add-row').fire('click');
+    button('matrix-add-col').fire('click');
+  }
+  assert.equal(states.at(-1).matrix.length, limits.maxActions, 'no more rows than the core\'s limit');
+  assert.equal(states.at(-1).matrix[0].length, limits.maxActions);
+  assert.equal(button('matrix-add-row').disabled, true);
+  assert.equal(button('matrix-add-col').disabled, true);
+  for (let k = 0; k < limits.maxActions; k++) {
+    button('matrix-remove-row').fire('click');
+    button('matrix-remove-col').fire('click');
+  }
+  assert.equal(cells().length, limits.minActions ** 2);
+  assert.deepEqual(states.at(-1).matrix, [[1, -1], [-1, 1]], 'back to the pennies');
+  assert.equal(states.at(-1).edited, false);
+  lab.destroy();
 });
 
 test('the lab and the panel: every chart has a text alternative from the start, also while its search runs', async () => {
@@ -813,7 +904,10 @@ test('the lab and the panel: every chart has a text alternative from the start, 
   // Searches that never end: what a reader meets while they run.
   const never = () => new Promise(() => {});
   const box = doc.createElement('div');
-  const lab = renderMatrixLab(box, { presets: PRESETS, policies: POLICIES, solve: () => ({ value: 0, row: [1, 0, 0], col: [1, 0, 0] }), runPath: never });
+  const lab = renderMatrixLab(box, {
+    presets: PRESETS, policies: POLICIES, solve: () => ({ value: 0, row: [1, 0, 0], col: [1, 0, 0] }), runPath: never, seed: 1,
+    check: (m) => m, note: () => ({ text: '' }), limits: { minActions: 2, maxActions: 9 },
+  });
   await new Promise((r) => setTimeout(r, 0));
   const charts = labelled(box);
   assert.equal(charts.length, 3);

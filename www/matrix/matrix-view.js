@@ -90,10 +90,17 @@ function resolvePreset(preset, known, checkMatrix) {
  * `presets` are the core's `matrixPresets()`, `policies` its `describe().policies`,
  * `checkMatrix` its `checkMatrix` (a copy of a good matrix, or the core's refusal).
  *
- * @param {{ presets?: MatrixPreset[], policies?: import('./model.js').PolicyLabel[], checkMatrix?: (matrix: number[][]) => number[][], onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string}) => unknown, preset?: string, policy?: string, iterations?: number }} [options]
- * @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
+ * `linked`: the game comes from an editor beside the panel (the lab), so the panel
+ * shows no game picker, note or table of its own; `setGame(game)` hands it the
+ * editor's game, or `setGame(null, why)` blocks Run while the editor holds a refused
+ * cell. With `checkSeed` (the core's) the panel has a seed field, checked by the core
+ * as it is typed; Run refuses while it is refused. `onChange({ policy, iterations,
+ * seed })` hears each change of the pickers and the seed.
+ *
+ * @param {{ presets?: MatrixPreset[], policies?: import('./model.js').PolicyLabel[], checkMatrix?: (matrix: number[][]) => number[][], checkSeed?: (seed: number) => number, onRun?: (run: {matrix: number[][], policy: string, iterations: number, schedule: number[], presetKey: string, seed: number}) => unknown, onChange?: (o: { policy: string, iterations: number, seed: number | null }) => void, preset?: string, policy?: string, iterations?: number, seed?: number, linked?: boolean }} [options]
+ * @returns {{ showGame(preset: string | {label?: string, rows?: string[], cols?: string[], matrix: number[][]}): void, setGame(game: {label?: string, rows?: string[], cols?: string[], matrix: number[][]} | null, why?: string): void, run(): void, settings(): { policy: string, iterations: number, seed: number | null }, showProgress(points: object[]): void, showResult(points: object[]): void, showError(error: unknown): void, setBusy(busy: boolean): void, redraw(): void, destroy(): void }}
  */
-export function renderMatrixView(container, { presets, policies, checkMatrix, onRun, preset = DEFAULT_PRESET, policy = DEFAULT_POLICY, iterations = 100000 } = {}) {
+export function renderMatrixView(container, { presets, policies, checkMatrix, checkSeed, onRun, onChange, preset = DEFAULT_PRESET, policy = DEFAULT_POLICY, iterations = 100000, seed = 1, linked = false } = {}) {
   if (!container || typeof container.appendChild !== 'function') {
     throw new TypeError('renderMatrixView: container must be an element');
   }
@@ -125,7 +132,12 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
   for (const n of MATRIX_ITERATIONS) iterSelect.append(el('option', { value: String(n) }, n.toLocaleString('en-US')));
   iterSelect.value = String(MATRIX_ITERATIONS.includes(iterations) ? iterations : 100000);
   const runButton = el('button', { type: 'button', class: 'mv-run', 'data-testid': 'matrix-run' }, 'Run');
-  controls.append(field('Game', gameSelect), field('Policy', policySelect), field('Iterations', iterSelect), runButton);
+  const seedInput = /** @type {HTMLInputElement} */ (el('input', { type: 'text', inputmode: 'numeric', autocomplete: 'off', class: 'mv-seed', 'data-testid': 'matrix-seed' }));
+  seedInput.value = String(seed);
+  if (!linked) controls.append(field('Game', gameSelect));
+  controls.append(field('Policy', policySelect), field('Iterations', iterSelect));
+  if (checkSeed) controls.append(field('Seed', seedInput));
+  controls.append(runButton);
 
   const note = el('p', { class: 'mv-note', 'data-testid': 'matrix-note' });
 
@@ -143,7 +155,9 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
 
   const result = el('p', { class: 'mv-result', 'data-testid': 'matrix-result', 'aria-live': 'polite', 'data-state': 'idle' });
 
-  root.append(controls, note, tableWrap, charts, result);
+  const seedError = el('p', { class: 'mv-seed-error', 'data-testid': 'matrix-seed-error', role: 'alert', hidden: '', id: `${uid}-seed-error` });
+  if (linked) root.append(controls, seedError, charts, result);
+  else root.append(controls, seedError, note, tableWrap, charts, result);
   container.appendChild(root);
 
   let game = null;
@@ -152,6 +166,11 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
   let runPolicy = policySelect.value;
   let busy = false;
   let destroyed = false;
+  /** Why Run is refused now (a refused cell of the editor, a refused seed), or null. */
+  /** @type {string | null} */
+  let blocked = null;
+  /** @type {string | null} */
+  let seedRefused = null;
   /** @type {{ rows: HTMLElement[], cols: HTMLElement[] }} */
   let nashCells = { rows: [], cols: [] };
 
@@ -257,10 +276,43 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
     updateResult('idle');
   }
 
+  /** The seed the core takes from the field, or null (and the refusal shown). */
+  function readSeed() {
+    if (!checkSeed) return seed;
+    const text = seedInput.value.trim();
+    try {
+      const v = checkSeed(text === '' ? NaN : Number(text));
+      seedRefused = null;
+      return v;
+    } catch (e) {
+      seedRefused = `Seed ${text === '' ? '(empty)' : `\u201c${text}\u201d`}: ${/** @type {any} */ (e)?.rule ?? (e instanceof Error ? e.message : String(e))}.`;
+      return null;
+    } finally {
+      seedError.textContent = seedRefused ?? '';
+      seedError.toggleAttribute('hidden', !seedRefused);
+      if (seedRefused) {
+        seedInput.setAttribute('aria-invalid', 'true');
+        seedInput.setAttribute('aria-describedby', seedError.id);
+      } else {
+        seedInput.removeAttribute('aria-invalid');
+        seedInput.removeAttribute('aria-describedby');
+      }
+    }
+  }
+
+  function settings() {
+    return { policy: policySelect.value, iterations: Number(iterSelect.value), seed: readSeed() };
+  }
+
+  function refreshRun() {
+    runButton.disabled = busy || blocked !== null || seedRefused !== null;
+  }
+
   function setBusy(b) {
     if (destroyed) return;
     busy = Boolean(b);
-    for (const c of [gameSelect, policySelect, iterSelect, runButton]) c.disabled = busy;
+    for (const c of [gameSelect, policySelect, iterSelect, seedInput]) c.disabled = busy;
+    refreshRun();
     runButton.textContent = busy ? 'Running\u2026' : 'Run';
     if (busy) root.setAttribute('aria-busy', 'true');
     else root.removeAttribute('aria-busy');
@@ -268,6 +320,13 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
 
   function onRunClick() {
     if (destroyed || busy || !game) return;
+    const runSeed = readSeed();
+    refreshRun();
+    if (blocked !== null || runSeed === null) {
+      result.textContent = blocked ?? seedRefused ?? '';
+      result.setAttribute('data-state', 'invalid');
+      return;
+    }
     const n = Number(iterSelect.value);
     runPolicy = policySelect.value;
     schedule = convergenceSchedule(n);
@@ -282,6 +341,7 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
       iterations: n,
       schedule: [...schedule],
       presetKey: game.key,
+      seed: runSeed,
     };
     try {
       const r = onRun(run);
@@ -298,8 +358,36 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
     showGame(gameSelect.value);
   }
 
+  /** A picker or the seed changed. */
+  function onSettings() {
+    readSeed();
+    refreshRun();
+    onChange?.(settings());
+  }
+
+  /** The editor's game, or null while it holds a refused cell (`why` says which). */
+  function setGame(g, why = '') {
+    if (destroyed) return;
+    if (g) {
+      blocked = null;
+      showGame(g);
+    } else {
+      blocked = why || 'The game has a refused cell.';
+      points = [];
+      schedule = [];
+      redraw();
+      result.textContent = blocked;
+      result.setAttribute('data-state', 'invalid');
+      result.removeAttribute('data-exploitability');
+    }
+    refreshRun();
+  }
+
   runButton.addEventListener('click', onRunClick);
   gameSelect.addEventListener('change', onGameChange);
+  policySelect.addEventListener('change', onSettings);
+  iterSelect.addEventListener('change', onSettings);
+  seedInput.addEventListener('input', onSettings);
 
   // Redraw on resize (coalesced to one per frame: drawing inside the observer callback
   // would also risk a "ResizeObserver loop" error) and on a colour-scheme switch, as
@@ -323,6 +411,9 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
 
   return {
     showGame,
+    setGame,
+    settings,
+    run: onRunClick,
     showProgress: (p) => show(p, 'running'),
     showResult: (p) => show(p, 'done'),
     showError,
@@ -337,6 +428,9 @@ export function renderMatrixView(container, { presets, policies, checkMatrix, on
       frameId = 0;
       runButton.removeEventListener('click', onRunClick);
       gameSelect.removeEventListener('change', onGameChange);
+      policySelect.removeEventListener('change', onSettings);
+      iterSelect.removeEventListener('change', onSettings);
+      seedInput.removeEventListener('input', onSettings);
       root.remove();
     },
   };
