@@ -10,8 +10,8 @@
 // it), `autoplay`, `controls` (none | minimal | full), `show` (comma list of arena,
 // insight, study, setup, about; default "arena"), `speed` (0.5-16), `width` / `height`
 // (positive CSS lengths up to a few screens, see MAX_LENGTH; responsive by default), `mode` ("dogfight", or "matrix" for the
-// matrix-game engine demo with `game` = a key of the core's matrixPresets() and
-// `policy`; or "goofspiel": the student plays Goofspiel against the search, with
+// matrix-game engine demo with `game` = a key of the core's matrixPresets(), `policy`
+// and `seed`; its link opens the playground's matrix tab on the same game); or "goofspiel": the student plays Goofspiel against the search, with
 // `cards` (default 5, at most 5), `returns` ("pd" points, default, or "wl") and `p2`
 // (the computer's search tactic, a game search within a turn's budget; defaults and
 // limits are the core's `goofspielWidget`) and `seed`).

@@ -218,6 +218,11 @@ test('the matrix mode\u2019s payoffs, policy, iterations and seed are in the add
   t.assertClean();
   await t.close();
 
+  // The hidden dogfight hears none of its shortcuts (n steps, r resets) while the matrix tab is shown.
+  await s.evaluate(() => document.activeElement instanceof HTMLElement && document.activeElement.blur());
+  await s.page.keyboard.press('n');
+  await s.page.waitForTimeout(300);
+  assert.equal(await s.byTestId('status').getAttribute('data-maneuvers'), '0', 'no maneuver flown from the matrix tab');
   // The dogfight tab shows the dogfight's own hash; back on the matrix tab, the matrix's.
   await s.byTestId('dogfight-tab').click();
   await s.waitFor(() => !location.hash.startsWith('#matrix'), undefined, { what: 'the dogfight\u2019s hash' });

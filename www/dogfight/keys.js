@@ -25,6 +25,8 @@ export function bindKeys({ target, container, globalKeys, session, signal }) {
     const path = ev.composedPath?.() ?? [ev.target];
     const t = path[0];
     if (!globalKeys && !path.includes(container)) return;
+    // A playground out of sight (the page's other tab is shown) hears no shortcut.
+    if (container instanceof Element && container.closest('[hidden]')) return;
     // Typing in a field is not a shortcut.
     if (t instanceof HTMLElement && (t.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(t.tagName))) return;
     if (ev.ctrlKey || ev.metaKey || ev.altKey) return;

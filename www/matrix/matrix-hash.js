@@ -6,14 +6,16 @@
  * preset the matrix was edited from (its action names), `m` the payoffs, rows split by
  * `;` and cells by `,` (left out while they are the preset's). Written by hand rather
  * than by URLSearchParams, which would spell every `,` and `;` as `%2C` / `%3B` and
- * read a `+` (of `1e+21`) as a space.
+ * read a `+` (of `1e+21`) as a space. Which mode a hash is is the page's to say
+ * (shared/mode-hash.js); this module reads and writes the matrix mode's.
  *
  * This module reads only the syntax: whether the payoffs, policy, budget and seed are
  * allowed is the core's to say (the lab and the view check them with it).
  */
 
-/** The hash's first token. */
-export const MATRIX_TOKEN = 'matrix';
+import { MATRIX_TOKEN, isMatrixHash } from '../shared/mode-hash.js';
+
+export { MATRIX_TOKEN, isMatrixHash };
 
 /** Longest hash read (81 cells of 24 characters and the rest, with room to spare). */
 const MAX_LENGTH = 4096;
@@ -25,15 +27,6 @@ export const MATRIX_HASH_KEYS = Object.freeze(['game', 'm', 'policy', 'iteration
 function body(hash) {
   const text = typeof hash === 'string' ? hash : '';
   return text.startsWith('#') ? text.slice(1) : text;
-}
-
-/**
- * Is `hash` (with or without '#') the matrix mode's?
- * @param {unknown} hash
- */
-export function isMatrixHash(hash) {
-  const t = body(hash);
-  return t === MATRIX_TOKEN || t.startsWith(`${MATRIX_TOKEN}&`);
 }
 
 /**

@@ -8,7 +8,19 @@
  * one module instance is what they share.
  */
 
-import { isMatrixHash } from '../matrix/matrix-hash.js';
+/** The first token of the matrix mode's hash: no key of the dogfight's setup (whose
+ * hash is `key=value` pairs only), so it tells the two apart by itself. */
+export const MATRIX_TOKEN = 'matrix';
+
+/**
+ * Is `hash` (with or without '#') the matrix mode's?
+ * @param {unknown} hash
+ */
+export function isMatrixHash(hash) {
+  const text = typeof hash === 'string' ? hash : '';
+  const t = text.startsWith('#') ? text.slice(1) : text;
+  return t === MATRIX_TOKEN || t.startsWith(`${MATRIX_TOKEN}&`);
+}
 
 /** @typedef {'dogfight' | 'matrix'} Mode */
 
