@@ -370,8 +370,12 @@ test('the matrix widget on a phone: no sideways overflow, a finished run without
       }
       return true;
     }).map((e) => `${e.tagName.toLowerCase()}.${e.className} right ${Math.round(e.getBoundingClientRect().right)}`);
-    return { scrollWidth: document.documentElement.scrollWidth, width, out, hostRight: host.getBoundingClientRect().right };
+    // Rock-paper-scissors reflows: no region of it even scrolls (a clipped table would).
+    const scrolling = [...host.shadowRoot.querySelectorAll('*')].filter((e) => e.scrollWidth > e.clientWidth + 1 && ['auto', 'scroll'].includes(getComputedStyle(e).overflowX))
+      .map((e) => `${e.className} ${e.scrollWidth} > ${e.clientWidth}`);
+    return { scrollWidth: document.documentElement.scrollWidth, width, out, scrolling, hostRight: host.getBoundingClientRect().right };
   }, sel);
+  assert.deepEqual(fit.scrolling, [], 'nothing of the 3 x 3 game is cut off');
   assert.ok(fit.scrollWidth <= fit.width, `no sideways scroll (${fit.scrollWidth} > ${fit.width})`);
   assert.ok(fit.hostRight <= fit.width + 0.5, `the widget ends at ${fit.hostRight}`);
   assert.deepEqual(fit.out, [], 'nothing past the edge outside a scroll region');
