@@ -1,5 +1,5 @@
 /// End-to-end tests of human play as a game (the YOU mark, the prompt, the move
-/// buttons right under the arena, the end text, the search's advice after each move)
+/// buttons in view with the arena, the end text, the search's advice after each move)
 /// and of the four-cases study view (one row per case, the paper's findings next to
 /// the bars, the games list labelled with its case, focus on the result, rows
 /// replayed by keyboard). Screenshots: human-desk/phone, study-cases-desk/phone.
@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { useBrowser, figure } from './harness.mjs';
-import { pageHelpers, maneuvers, waitManeuvers, state, setNumber } from './page.mjs';
+import { pageHelpers, maneuvers, waitManeuvers, state, setNumber, showPanel } from './page.mjs';
 
 const env = useBrowser();
 const { openPage } = pageHelpers(env);
@@ -46,11 +46,12 @@ async function drawnTexts(s) {
   });
 }
 
-test('human play: YOU, the prompt, the buttons under the arena, advice after each move, the end text', { timeout: 120_000 }, async () => {
+test('human play: YOU, the prompt, the buttons in view with the arena, advice after each move, the end text', { timeout: 120_000 }, async () => {
   const s = await openPage(SHORT_GAME);
   await s.page.setViewportSize(DESK);
   await recordCanvasText(s);
   assert.ok(!(await drawnTexts(s)).includes('YOU'), 'no YOU while nobody flies');
+  await showPanel(s, 'play');
 
   await s.byTestId('human-side').selectOption('1');
   await s.evaluate(() => document.activeElement?.blur());
@@ -60,13 +61,12 @@ test('human play: YOU, the prompt, the buttons under the arena, advice after eac
   await prompt.waitFor({ state: 'visible', timeout: 5000 });
   assert.equal((await prompt.textContent()).trim(), 'Your move: left, hold or right?');
 
-  // The buttons come first under the canvas: nothing but a small gap between them.
+  // The buttons are in view with the arena, beside it in the Play tab.
+  const view = await s.evaluate(() => ({ w: innerWidth, h: innerHeight }));
   const arena = await s.byTestId('arena').boundingBox();
   const boxes = await Promise.all(['human-left', 'human-hold', 'human-right'].map((id) => s.byTestId(id).boundingBox()));
-  for (const b of boxes) {
-    assert.ok(b.y >= arena.y + arena.height - 1, `a button (top ${b.y}) is below the arena (bottom ${arena.y + arena.height})`);
-    assert.ok(b.y - (arena.y + arena.height) < 60, `a button is ${b.y - (arena.y + arena.height)} px under the arena`);
-    assert.ok(b.x >= arena.x - 1 && b.x + b.width <= arena.x + arena.width + 1, 'the buttons are within the arena\'s width');
+  for (const b of [arena, ...boxes]) {
+    assert.ok(b.y >= 0 && b.y + b.height <= view.h && b.x >= 0 && b.x + b.width <= view.w, `${JSON.stringify(b)} in the ${view.w}x${view.h} view`);
   }
 
   const outcomeShown = () => s.evaluate(() => {
@@ -121,6 +121,7 @@ test('human play: YOU, the prompt, the buttons under the arena, advice after eac
 test('the advice gives way to the next decision, and a reset cancels it', { timeout: 90_000 }, async () => {
   // A search that takes long: the advice uses the opponent's tactic (a search).
   const s = await openPage('s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0&p2=smcts-m:time-ms=1500&seed=3');
+  await showPanel(s, 'play');
   await s.byTestId('human-side').selectOption('1');
   await s.evaluate(() => document.activeElement?.blur());
   const thinking = (n) => s.waitFor(
@@ -168,6 +169,7 @@ test('the advice gives way to the next decision, and a reset cancels it', { time
 test('four cases: one row per case, the paper\'s findings, the games list labelled, focus, keyboard replay', { timeout: 180_000 }, async () => {
   const s = await openPage();
   await s.page.setViewportSize(DESK);
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption('all');
   await setNumber(s, 'study-games', 2);
   await setNumber(s, 'study-seed', 5);
@@ -241,6 +243,7 @@ test('four cases: one row per case, the paper\'s findings, the games list labell
 
 test('a single study puts the focus on its result; the playground links to the course page and its matrix mode', { timeout: 90_000 }, async () => {
   const s = await openPage();
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption('I');
   await setNumber(s, 'study-games', 2);
   await s.byTestId('study-run').click();

@@ -60,6 +60,8 @@ async function overflow(page) {
 
 test('the legend explains the arena glyphs, and Play is the primary button', async () => {
   const s = await openPage('');
+  // Folded under the chart until opened: the board keeps its room for the arena.
+  await s.page.locator('.legends summary').click();
   const items = await s.evaluate(() => [...document.querySelectorAll('[data-testid="arena-legend"] li')].map((li) => ({
     key: li.dataset.legend,
     text: li.textContent.trim(),
@@ -166,7 +168,7 @@ test('the first-visit hint shows once and is remembered when dismissed', async (
   s.assertClean();
 });
 
-test('phones and tablets: no sideways overflow, one column in the order arena, insight, study, setup', async () => {
+test('phones and tablets: no sideways overflow, one column: the arena on top, the tabs under it', async () => {
   const figures = [];
   for (const [name, vp] of [['phone', PHONE], ['small-phone', SMALL_PHONE], ['tablet', TABLET]]) {
     const { context, page } = await openWith('', { viewport: vp });
@@ -187,6 +189,7 @@ test('phones and tablets: no sideways overflow, one column in the order arena, i
       if (name === 'small-phone') {
         // With a study's result and its games list open, the page still does not scroll
         // sideways: the tables fit, or scroll inside their own boxes.
+        await page.locator('[data-panel-tab="study"]').click();
         await page.locator('[data-testid="study-case"]').selectOption('I');
         await page.locator('[data-testid="study-games"]').fill('2');
         await page.locator('[data-testid="study-games"]').dispatchEvent('change');
@@ -203,9 +206,14 @@ test('phones and tablets: no sideways overflow, one column in the order arena, i
         }));
         for (const [sel, visible, ok] of boxes) assert.ok(visible && ok, `${sel} sits in a box inside the screen`);
       }
-      if (vp.width < 900) {
-        const tops = await page.evaluate(() => Object.fromEntries(['arena', 'insight', 'study', 'setup'].map((p) => [p, document.querySelector(`[data-part="${p}"]`).getBoundingClientRect().top])));
-        assert.ok(tops.arena < tops.insight && tops.insight < tops.study && tops.study < tops.setup, `one-column order at ${vp.width}: ${JSON.stringify(tops)}`);
+      if (vp.width < 1024) {
+        // One column: the arena first, then the tabs of the panels, the shown panel under them.
+        const tops = await page.evaluate(() => {
+          const top = (sel) => document.querySelector(sel).getBoundingClientRect();
+          const shown = document.querySelector('[data-tab-panel]:not([hidden])');
+          return { arena: top('[data-testid="arena"]').top, tabs: top('#panel-tabs').top, panel: shown.getBoundingClientRect().top, arenaRight: top('[data-testid="arena"]').right, tabsLeft: top('#panel-tabs').left };
+        });
+        assert.ok(tops.arena < tops.tabs && tops.tabs < tops.panel, `one-column order at ${vp.width}: ${JSON.stringify(tops)}`);
       }
       const shot = (file, o = {}) => page.screenshot({ path: path.join(REPO, 'tests', 'artifacts', `${file}.png`), ...o });
       // The phone as a first visit shows it (hint, arena, legend), then the whole page.
@@ -273,6 +281,7 @@ test('touch: a start drags with a finger, and the human-play buttons take taps',
     // dragged one may already be a win).
     await page.evaluate(() => { location.hash = '#case=I&seed=5'; });
     await page.waitForFunction(() => !/(^|&)s1=/.test(location.hash.slice(1)) && window.dogfight.session.engagement.outcome() === 'ongoing', undefined, { timeout: 5000 });
+    await page.locator('[data-panel-tab="play"]').tap();
     await page.locator('[data-testid="human-side"]').selectOption('1');
     const left = page.locator('[data-testid="human-left"]');
     await left.scrollIntoViewIfNeeded();

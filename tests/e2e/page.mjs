@@ -52,6 +52,7 @@ export async function setNumber(s, id, value) {
 /// Runs a study from the study panel and waits for its result; returns the result's
 /// data-* counts, the wall time from the click and dogfight.lastStudy().
 export async function runStudy(s, { caseName, games, seed, timeout }) {
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption(caseName);
   await setNumber(s, 'study-games', games);
   await setNumber(s, 'study-seed', seed);

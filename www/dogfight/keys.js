@@ -26,6 +26,8 @@ export function bindKeys({ target, container, globalKeys, session, signal }) {
     const path = ev.composedPath?.() ?? [ev.target];
     const t = path[0];
     if (!globalKeys && !path.includes(container)) return;
+    // A playground out of sight (the page's other tab is shown) hears no shortcut.
+    if (container instanceof Element && container.closest('[hidden]')) return;
     // Typing in a field is not a shortcut. A slider (the timeline) keeps its arrow and
     // page keys, but does nothing with space: there it plays and pauses as anywhere.
     const slider = t instanceof HTMLInputElement && t.type === 'range';
@@ -38,8 +40,9 @@ export function bindKeys({ target, container, globalKeys, session, signal }) {
       session.humanInput(FLY[ev.key]);
       return;
     }
-    // A focused button or link already acts on space and Enter.
-    if (t instanceof HTMLElement && ['BUTTON', 'A', 'SUMMARY'].includes(t.tagName) && (ev.key === ' ' || ev.key === 'Enter')) return;
+    // A focused button or link already acts on space and Enter, and so does an element
+    // that says it handles them itself (a row of the move list).
+    if (t instanceof HTMLElement && (['BUTTON', 'A', 'SUMMARY'].includes(t.tagName) || 'ownKeys' in t.dataset) && (ev.key === ' ' || ev.key === 'Enter')) return;
     if (ev.key === ' ') {
       ev.preventDefault();
       session.toggle();

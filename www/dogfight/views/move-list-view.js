@@ -53,6 +53,7 @@ export function bindMoveList(root, session, { signal }) {
     li.dataset.k = String(r.k);
     li.dataset.time = String(r.end);
     li.dataset.index = String(i);
+    li.dataset.ownKeys = '';
     li.tabIndex = i === Math.max(0, current) ? 0 : -1;
     li.style.top = `${i * ROW}px`;
     const lead = leaderAt(r.evaluation);
