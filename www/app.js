@@ -13,6 +13,20 @@ import { bindFirstVisitHint } from './dogfight/first-hint.js';
 import { isMatrixHash } from './matrix/matrix-hash.js';
 import { setModeHash } from './shared/mode-hash.js';
 
+/**
+ * On a narrow screen the arena sticks to the top of the page: whatever the page
+ * scrolls into view (a focused field, a link's target) goes under it, not behind it.
+ * @param {HTMLElement} root
+ */
+function keepScrollTargetsClear(root) {
+  const top = root.querySelector('.board-top');
+  if (!(top instanceof HTMLElement) || typeof ResizeObserver !== 'function') return;
+  new ResizeObserver(() => {
+    const sticky = getComputedStyle(top).position === 'sticky';
+    document.documentElement.style.scrollPaddingTop = sticky ? `${top.offsetHeight + 8}px` : '';
+  }).observe(top);
+}
+
 async function main() {
   const { wasm } = await loadWasm();
   const pool = await acquirePool();
@@ -37,6 +51,7 @@ async function main() {
     },
   });
   bindFirstVisitHint(byId(document, 'playground'), pg.session);
+  keepScrollTargetsClear(byId(document, 'playground'));
   window.addEventListener('hashchange', () => {
     if (!isMatrixHash(location.hash)) pg.session.applySetupString(location.hash);
   });

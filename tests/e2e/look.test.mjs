@@ -389,7 +389,7 @@ test('axe-core finds no violations on the playground and the course page, deskto
   figure('look: axe-core violations', counts.join('; '));
 });
 
-test('keyboard only: Tab to Play and Enter starts a game; Tab to the study and Enter runs it', async () => {
+test('keyboard only: Tab to Play and Enter starts a game; the arrows to the Study tab, Tab to the study and Enter runs it', async () => {
   const s = await openPage('case=I&seed=3');
   const page = s.page;
   /** Presses Tab until the element with `testid` has focus (at most `max` times). */
@@ -408,8 +408,13 @@ test('keyboard only: Tab to Play and Enter starts a game; Tab to the study and E
   await waitManeuvers(s, 1);
   assert.equal(await s.byTestId('play').getAttribute('aria-pressed'), 'true', 'playing');
   await page.keyboard.press('Enter'); // pause again, still on Play
-  // The study: Case I, 4 games, all from the keyboard.
-  await tabTo('study-case');
+  // The study: its tab, then Case I, 4 games, all from the keyboard. The tabs are one
+  // Tab stop; the arrows move between them and show each.
+  await tabTo('panel-tab-setup');
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+  assert.equal(await s.evaluate(() => document.activeElement?.dataset.panelTab), 'study', 'the arrows reach the Study tab');
+  assert.equal(await s.evaluate(() => document.querySelector('#side').dataset.tab), 'study', 'and show it');
+  await tabTo('study-case', 10);
   await s.evaluate(() => document.activeElement.matches(':focus-visible')).then((v) => assert.ok(v, 'the study select shows focus'));
   for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowUp');
   assert.equal(await s.byTestId('study-case').inputValue(), 'current', 'the first choice');

@@ -15,7 +15,7 @@ import { readFileSync } from 'node:fs';
 import path from 'node:path';
 
 import { useBrowser, figure, REPO } from './harness.mjs';
-import { pageHelpers } from './page.mjs';
+import { pageHelpers, showPanel } from './page.mjs';
 
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
 const { openPage } = pageHelpers(env);
@@ -117,6 +117,7 @@ const mgCard = (s) => s.evaluate(() => {
 
 test('MG\u2019s card shows the 3 x 3 matrix it solved, its maxmin mix and the sampled maneuver', { timeout: 90_000 }, async () => {
   const s = await openPage('p1=mg2&p2=mg&seed=3');
+  await showPanel(s, 'insight');
   await s.byTestId('step').click();
   await s.waitFor(() => document.querySelector('[data-testid="status"]')?.dataset.maneuvers === '1', undefined, { timeout: 30_000, what: 'one maneuver' });
   const card = await mgCard(s);

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 
 import { useBrowser, figure, nativeStudyCsv } from './harness.mjs';
 import {
-  pageHelpers, maneuvers, waitManeuvers, canvasDigest, state, setup, setNumber, runStudy, resultCounts, assertMatchesNative, assertLastStudy,
+  pageHelpers, maneuvers, waitManeuvers, canvasDigest, state, setup, setNumber, runStudy, resultCounts, assertMatchesNative, assertLastStudy, showPanel,
 } from './page.mjs';
 
 const env = useBrowser();
@@ -304,6 +304,7 @@ test('4. a 20-game study matches the native CLI; a 100-game study is timed', { t
 
 test('4c. "Cases I-IV" runs the four paper cases into one chart, each equal to native', { timeout: 240_000 }, async () => {
   const s = await openPage();
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption('all');
   await setNumber(s, 'study-games', 12);
   await setNumber(s, 'study-seed', 5);
@@ -352,6 +353,7 @@ test('4b. a study row replays its game in the arena', { timeout: 120_000 }, asyn
 test('5. a worker killed mid-study is replaced and the study completes with all games', { timeout: 180_000 }, async () => {
   const s = await openPage('', { poolOptions: { testHooks: true } });
   const spec = { caseName: 'II', games: 40, seed: 43 };
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption(spec.caseName);
   await setNumber(s, 'study-games', spec.games);
   await setNumber(s, 'study-seed', spec.seed);
@@ -565,6 +567,7 @@ test('7c. #v1=5e-324 is refused by the real core and listed (the core\'s own che
 
 test('8. human mode accepts keys', { timeout: 120_000 }, async () => {
   const s = await openPage(`${FAR_STARTS}&p2=hold`);
+  await showPanel(s, 'play');
   await s.byTestId('human-side').selectOption('1');
   await s.byTestId('human-mode').selectOption('turn');
   // Keys go to the page, not to the select that still has the focus.
@@ -608,6 +611,7 @@ test('8. human mode accepts keys', { timeout: 120_000 }, async () => {
 
 test('8b. real-time human play: one maneuver a second, hold without a key, the last key counts', { timeout: 120_000 }, async () => {
   const s = await openPage(`${FAR_STARTS}&p2=hold`);
+  await showPanel(s, 'play');
   await s.byTestId('human-side').selectOption('1');
   await s.byTestId('human-mode').selectOption('realtime');
   await s.evaluate(() => document.activeElement?.blur());
@@ -677,6 +681,7 @@ test('9. paper-preset SMCTS-M decision speed in the page', { timeout: 240_000 },
 
 test('10. a 100,000-game study renders without a long task, its games table stays small, and rows replay their game', { timeout: 180_000 }, async () => {
   const s = await openPage();
+  await showPanel(s, 'study');
   // Playing 100,000 Case I games takes about 45 s in the page (2 workers), too long
   // here: 200 real games are played and repeated, re-indexed, to 100,000 results
   // shown through the study view's seam (showStudyResults). Games 0-199 are the real
@@ -755,6 +760,7 @@ test('11. a replay of a game too long for every substep (frameStride > 1) flies 
   // Hold against hold for 12,000 maneuvers: 240,000 substeps, more than a replay keeps,
   // so its frames are thinned (each frame carries its own time).
   const s = await openPage('p1=hold&p2=hold&k=12000&seed=2');
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption('current');
   const r = await runStudy(s, { caseName: 'current', games: 2, seed: 2, timeout: 60_000 });
   assert.equal(r.games, 2);
@@ -795,6 +801,7 @@ test('11. a replay of a game too long for every substep (frameStride > 1) flies 
 
 test('12. the insight panel says when a search hit its memory ceiling', { timeout: 90_000 }, async () => {
   const s = await openPage(FAR_STARTS);
+  await showPanel(s, 'insight');
   // 20,000 iterations with a 1 MiB ceiling: the tree stops at about 2,300 nodes. (The
   // page's tactic menu does not offer memory-mb, so the decision is asked directly.)
   const panel = await s.evaluate(async () => {

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 
 import { useBrowser, figure, BROWSER } from './harness.mjs';
-import { pageHelpers, waitManeuvers, setNumber, resultCounts, assertMatchesNative, assertLastStudy } from './page.mjs';
+import { pageHelpers, waitManeuvers, setNumber, resultCounts, assertMatchesNative, assertLastStudy, showPanel } from './page.mjs';
 
 const env = useBrowser();
 const { openPage } = pageHelpers(env);
@@ -152,6 +152,7 @@ test('R2. test hooks do nothing unless the pool was created for tests', { timeou
 async function faultyStudy(fault, name) {
   const s = await openPage('', { poolOptions: FAST });
   const spec = { caseName: 'II', games: 40, seed: 45 };
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption(spec.caseName);
   await setNumber(s, 'study-games', spec.games);
   await setNumber(s, 'study-seed', spec.seed);
@@ -252,6 +253,7 @@ const ALL_IDLE = 'const p = window.dogfight.pool; return p.slots.every((s) => !s
 
 test('R7. Cancel stops a study whose games cannot finish within a second; the next step completes', { timeout: 120_000 }, async () => {
   const s = await openPage('p1=smcts-m%3Aiterations%3D1000000000&p2=mg&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0', { poolOptions: SLOW_WATCHDOG });
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption('current');
   await setNumber(s, 'study-games', 4);
   await s.byTestId('study-run').click();
@@ -293,6 +295,7 @@ test('R8. Reset during a long decision whose worker does not listen frees the wo
 
 test('R8b. Reset during a study whose games cannot finish stops the study within a second', { timeout: 120_000 }, async () => {
   const s = await openPage('p1=smcts-m%3Aiterations%3D1000000000&p2=mg&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0', { poolOptions: SLOW_WATCHDOG });
+  await showPanel(s, 'study');
   await s.byTestId('study-case').selectOption('current');
   await setNumber(s, 'study-games', 4);
   await s.byTestId('study-run').click();

@@ -11,7 +11,7 @@ import { readFileSync } from 'node:fs';
 import path from 'node:path';
 
 import { useBrowser, figure, REPO } from './harness.mjs';
-import { pageHelpers } from './page.mjs';
+import { pageHelpers, showPanel } from './page.mjs';
 
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
 const { openPage } = pageHelpers(env);
@@ -82,7 +82,7 @@ function assertIterations(seen, n) {
 
 test('four clicks of "step one iteration": four iterations, each through selection, expansion, playout and backup; the root one visit more each', async () => {
   const s = await openPage(HASH);
-  await s.byTestId('step-open').first().click();
+  await showPanel(s, 'step');
   await s.waitFor((sel) => document.querySelector(sel)?.open && !document.querySelector(sel).hidden, PANEL, { what: 'the step panel open' });
   await watch(s);
   const step = s.page.locator(`${PANEL} [data-testid="iteration-step"]`);
@@ -183,7 +183,7 @@ test('four clicks of "step one iteration": four iterations, each through selecti
 test('a maneuver flown starts stepping again from the new position; a side that does not search has no step panel', async () => {
   const s = await openPage(HASH);
   assert.equal(await s.page.locator('[data-testid="step-mode"][data-player="2"]').isHidden(), true, 'hold does not search');
-  await s.byTestId('step-open').first().click();
+  await showPanel(s, 'step');
   const step = s.page.locator(`${PANEL} [data-testid="iteration-step"]`);
   await step.click();
   await step.click();
@@ -199,7 +199,7 @@ test('a maneuver flown starts stepping again from the new position; a side that 
 test('reduced motion: the four phases show at once, in order', async () => {
   const s = await openPage(HASH);
   await s.page.emulateMedia({ reducedMotion: 'reduce' });
-  await s.byTestId('step-open').first().click();
+  await showPanel(s, 'step');
   await watch(s);
   await s.page.locator(`${PANEL} [data-testid="iteration-step"]`).click();
   await s.waitFor((p) => document.querySelector(`${p} [data-testid="iteration-phase"]`).dataset.phase === 'backup', PANEL, { what: 'the backup' });
@@ -212,7 +212,8 @@ test('the course page\'s step-mode widget: the same four phases inside a widget'
   const host = 'smcts-dogfight[p1="smcts-m:iterations=2000"]';
   await s.waitFor((h) => !!document.querySelector(h)?.shadowRoot?.querySelector('[data-testid="step-mode"][data-player="1"]:not([hidden])'), host, { timeout: 30_000, what: 'the widget\'s step panel' });
   const w = s.page.locator(host);
-  await w.locator('[data-testid="step-open"]').first().click();
+  // The widget's Step tab holds the step panels, open.
+  await w.locator('[data-panel-tab="step"]').click();
   await watch(s, host);
   const step = w.locator(`${PANEL} [data-testid="iteration-step"]`);
   for (let k = 1; k <= 4; k++) {

@@ -7,7 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { useBrowser, figure } from './harness.mjs';
-import { pageHelpers } from './page.mjs';
+import { pageHelpers, showPanel } from './page.mjs';
 
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
 const { openPage } = pageHelpers(env);
@@ -35,6 +35,7 @@ async function stepOnce(s) {
 
 test('a 2,000-iteration search shows a tree of more than 9 nodes and depth >= 2', async () => {
   const s = await openPage(hash(BIG));
+  await showPanel(s, 'insight');
   await stepOnce(s);
   await s.waitFor((sel) => Number(document.querySelector(sel)?.dataset.nodes) > 0, BLUE_TREE, { what: 'the blue tree view filled' });
   const t = await treeState(s);
@@ -57,6 +58,7 @@ test('a 2,000-iteration search shows a tree of more than 9 nodes and depth >= 2'
 
 test('the tree grows while a timed search runs: data-nodes rises between progress updates', async () => {
   const s = await openPage(hash(TIMED));
+  await showPanel(s, 'insight');
   // Every value data-nodes takes while the search is live, with the time it took it.
   await s.evaluate((sel) => {
     const seen = [];
@@ -86,6 +88,7 @@ test('the tree grows while a timed search runs: data-nodes rises between progres
 
 test('clicking a node of the tree shows its two marginal tables and its matrix, and flies its line', async () => {
   const s = await openPage(hash(BIG));
+  await showPanel(s, 'insight');
   await stepOnce(s);
   await s.waitFor((sel) => document.querySelector(sel)?.dataset.live === 'false' && Number(document.querySelector(sel).dataset.nodes) > 9, BLUE_TREE, { what: 'the final blue tree' });
   await s.evaluate(() => {
@@ -149,6 +152,7 @@ test('"bigger search" sets a 2,000-iteration budget next to the paper\'s', async
 
 test('the principal line is spelled out by the core after a search decision, as long as the report\'s line', async () => {
   const s = await openPage(hash(BIG));
+  await showPanel(s, 'insight');
   await stepOnce(s);
   await s.waitFor(() => document.querySelector('[data-testid="insight-line-1"]')?.textContent.includes(' s: '), undefined, { what: 'the spelled-out line' });
   const got = await s.evaluate(() => {
@@ -170,6 +174,7 @@ test('the principal line is spelled out by the core after a search decision, as 
 
 test('two workers in parallel: the merged tree, its counts, and a node merged from both', async () => {
   const s = await openPage(hash(BIG));
+  await showPanel(s, 'insight');
   const size = await s.evaluate(() => window.dogfight.session.pool.size);
   assert.ok(size >= 2, `the pool has ${size} workers`);
   await s.evaluate(() => { window.dogfight.session.searchWorkers = 2; });

@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { useBrowser, figure } from './harness.mjs';
-import { pageHelpers, state, runStudy } from './page.mjs';
+import { pageHelpers, state, runStudy, showPanel } from './page.mjs';
 
 const env = useBrowser({ viewport: { width: 1440, height: 900 } });
 const { openPage } = pageHelpers(env);
@@ -215,6 +215,7 @@ test('the live region speaks once per decision: at most 10 changes in 3 s of pla
 
 test('a human game: its decisions are spoken and its card shows at the end', { timeout: 60_000 }, async () => {
   const s = await openPage('p2=hold&k=2&s1=-2.5,-2.5,0,0&s2=2.5,2.5,0,0');
+  await showPanel(s, 'play');
   await s.byTestId('human-side').selectOption('1');
   await s.byTestId('human-mode').selectOption('turn');
   await s.evaluate(() => document.activeElement?.blur());
