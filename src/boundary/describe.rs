@@ -72,6 +72,9 @@ pub struct Description {
     pub presets: Presets,
     /// The paper's cases (Table 3).
     pub cases: Vec<CaseInfo>,
+    /// The base of links into the repository's files (the package's repository, its
+    /// main branch): a comparison's `doc` is relative to it.
+    pub docs_base: String,
 }
 
 /// A tactic.
@@ -794,6 +797,7 @@ pub fn describe() -> Description {
                 }
             })
             .collect(),
+        docs_base: format!("{}/blob/main/", env!("CARGO_PKG_REPOSITORY")),
     }
 }
 

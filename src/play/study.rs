@@ -93,6 +93,15 @@ impl Case {
         }
     }
 
+    /// The paper's case that `cfg` plays, if it is one: its tactics, aircraft and
+    /// everything else as [`Case::config`] makes them (a custom setup that happens to
+    /// equal a case is that case).
+    pub fn of(cfg: &StudyConfig) -> Option<Case> {
+        Case::ALL
+            .into_iter()
+            .find(|c| c.config(cfg.games, cfg.seed, cfg.rules.check) == *cfg)
+    }
+
     /// The case as a study.
     pub fn config(self, games: u32, seed: u64, check: TerminalCheck) -> StudyConfig {
         let (tactics, aircraft) = self.setup();
@@ -116,6 +125,219 @@ impl Case {
                 [smcts_m, Tactic::Mg],
                 [AircraftParams::PAPER_SLOW_ROLL, AircraftParams::PAPER],
             ),
+        }
+    }
+}
+
+/// Whether a study's measurement bears out what the paper reports of its case.
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// The paper's figure lies inside the 95% interval, or the direction it states is
+    /// not contradicted.
+    Agrees,
+    /// The measurement is significantly on the other side of the paper's figure or
+    /// direction.
+    Differs,
+}
+
+/// The paper's finding of a case set beside a study of it: the finding, the figure the
+/// verdict reads it as, the measured shares with their intervals, the verdict and why
+/// (docs/results.md, "Verdicts on the page", states the rule).
+#[cfg_attr(target_arch = "wasm32", derive(tsify::Tsify))]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PaperComparison {
+    /// `"I"` to `"IV"`.
+    pub case: &'static str,
+    /// What the paper reports, in its words ([`Case::paper_finding`]).
+    pub finding: &'static str,
+    /// The figure or direction the verdict checks.
+    pub claim: String,
+    /// The measured shares with their Wilson 95% intervals (and Case I's, where the
+    /// claim is relative to it).
+    pub measured: String,
+    /// Agrees or differs.
+    pub verdict: Verdict,
+    /// Why, in one or two sentences.
+    pub reason: String,
+    /// Where docs/results.md explains it: a path from the repository's root with its
+    /// anchor.
+    pub doc: &'static str,
+}
+
+/// The paper's Case III figure: aircraft 1 wins "about 70%".
+pub const PAPER_CASE_III_P_W1: f64 = 0.70;
+
+/// Where docs/results.md sets the agreeing cases beside the paper.
+const DOC_AGREES: &str = "docs/results.md#where-it-agrees";
+/// Where docs/results.md explains Case II.
+const DOC_CASE_II: &str = "docs/results.md#case-ii-smcts-m-exploits-mg";
+/// Where docs/results.md explains Case III.
+const DOC_CASE_III: &str = "docs/results.md#case-iii-the-check-mode";
+
+/// `a` lies significantly above `b`: its interval starts above the other's end.
+fn above(a: [f64; 2], b: [f64; 2]) -> bool {
+    a[0] > b[1]
+}
+
+/// A share with its interval: "blue 57.0% (47.2–66.3%)".
+fn share_text(who: &str, p: f64, ci: [f64; 2]) -> String {
+    format!(
+        "{who} {:.1}% ({:.1}\u{2013}{:.1}%)",
+        100.0 * p,
+        100.0 * ci[0],
+        100.0 * ci[1]
+    )
+}
+
+/// Both aircraft's win shares of a summary.
+fn wins_text(s: &Summary) -> String {
+    let [blue, red] = crate::play::explain::PLAYER_NAMES;
+    format!(
+        "{}, {}",
+        share_text(blue, s.p_w1, s.ci.p_w1),
+        share_text(red, s.p_w2, s.ci.p_w2)
+    )
+}
+
+/// Why Case II's SMCTS-M beats MG by far: the reason docs/results.md gives.
+const EXPLOITS_MG: &str = "With the paper's M_tree = 9 the search never selects: it rates each of the nine joint maneuvers by one 10-maneuver playout in which the opponent plays MG, so it exploits MG and wins far more than MG does against MG. A bigger tree makes it the conservative player the paper describes.";
+
+impl Case {
+    /// The paper's finding of this case beside `summary`, a study of it with wins
+    /// checked as `check`; `case_i`, Case I's summary from the same run (same games,
+    /// seed and check mode), where Cases II and IV are set against it.
+    ///
+    /// The rule: Case I agrees when the two aircraft's intervals overlap; Case III when
+    /// the paper's 70% lies inside aircraft 1's interval; Cases II and IV when the share
+    /// the paper says falls against Case I (aircraft 1's wins in II, both aircraft's
+    /// wins in II, aircraft 1's losses in IV) is not significantly above Case I's (its
+    /// interval starts at or below the end of Case I's). Without Case I they are set
+    /// against one half, the most either aircraft can win in Case I, where both win
+    /// alike.
+    pub fn compare(
+        self,
+        check: TerminalCheck,
+        summary: &Summary,
+        case_i: Option<&Summary>,
+    ) -> PaperComparison {
+        let s = summary;
+        let half = [0.5, 0.5];
+        let with_i = |text: String| match case_i {
+            Some(i) => format!("{text}; Case I: {}", wins_text(i)),
+            None => text,
+        };
+        let (claim, measured, agrees, reason, doc): (String, String, bool, String, &str) =
+            match self {
+                Case::I => {
+                    let agrees = !above(s.ci.p_w1, s.ci.p_w2) && !above(s.ci.p_w2, s.ci.p_w1);
+                    let reason = if agrees {
+                        "Both aircraft fly MG from the same starts (each played both ways round), so their shares differ only by chance: the two 95% intervals overlap."
+                    } else {
+                        "The two 95% intervals do not overlap, yet both aircraft fly MG from the same starts (each played both ways round): chance, or too few games."
+                    };
+                    (
+                        "blue and red win alike (their 95% intervals overlap)".into(),
+                        wins_text(s),
+                        agrees,
+                        reason.into(),
+                        DOC_AGREES,
+                    )
+                }
+                Case::II => {
+                    let (w1, w2) = match case_i {
+                        Some(i) => (i.ci.p_w1, i.ci.p_w2),
+                        None => (half, half),
+                    };
+                    let more1 = above(s.ci.p_w1, w1);
+                    let more2 = above(s.ci.p_w2, w2);
+                    let reason = match (more1, more2, case_i.is_some()) {
+                        (true, _, true) => format!(
+                            "Blue wins significantly more than in Case I, not slightly less. {EXPLOITS_MG}"
+                        ),
+                        (true, _, false) => format!(
+                            "Blue wins more than half the games, more than either aircraft can win in Case I (both win alike there). {EXPLOITS_MG}"
+                        ),
+                        (false, true, _) => "Red (MG) wins significantly more than against MG in Case I, where the paper has its wins turn into draws: chance, or too few games.".into(),
+                        (false, false, true) => "Neither aircraft wins significantly more than in Case I, as the paper says. With the paper's M_tree = 9 blue usually wins far more: with few games the intervals are wide.".into(),
+                        (false, false, false) => "Blue wins at most half the games, no more than either aircraft can win in Case I; run Cases I\u{2013}IV side by side to set it against Case I itself.".into(),
+                    };
+                    (
+                        match case_i {
+                            Some(_) => "blue and red win no more than in Case I (their intervals start at or below Case I's ends)".into(),
+                            None => "blue wins no more than in Case I, so at most half the games (its interval starts at or below 50%)".into(),
+                        },
+                        with_i(wins_text(s)),
+                        !more1 && !more2,
+                        reason,
+                        DOC_CASE_II,
+                    )
+                }
+                Case::III => {
+                    let p = PAPER_CASE_III_P_W1;
+                    let [lo, hi] = s.ci.p_w1;
+                    let agrees = lo <= p && p <= hi;
+                    let [blue, _] = crate::play::explain::PLAYER_NAMES;
+                    let reason = match (agrees, lo > p, check) {
+                        (true, _, _) => "The paper's 70% lies inside blue's 95% interval.".into(),
+                        (false, true, TerminalCheck::Substep) => "Wins are checked after every substep here; the paper checks only between maneuvers and so misses the wins flown through between two checks. With checks between maneuvers blue wins less than 70%: the paper's figure lies between the two check modes.".into(),
+                        (false, false, TerminalCheck::Decision) => "Wins are checked between maneuvers only, as in the paper, which misses the wins flown through between two checks; with checks after every substep blue wins more than 70%: the paper's figure lies between the two check modes.".into(),
+                        (false, _, _) => "The paper's 70% lies outside blue's 95% interval, on the side the check mode does not explain: chance, or too few games.".into(),
+                    };
+                    (
+                        format!(
+                            "{blue} wins about {:.0}% (inside its 95% interval)",
+                            100.0 * p
+                        ),
+                        share_text(blue, s.p_w1, s.ci.p_w1),
+                        agrees,
+                        reason,
+                        DOC_CASE_III,
+                    )
+                }
+                Case::IV => {
+                    let w2 = case_i.map_or(half, |i| i.ci.p_w2);
+                    let more = above(s.ci.p_w2, w2);
+                    let reason = match (more, case_i.is_some()) {
+                        (false, true) => {
+                            "Blue rolls at half the rate and still loses no more often than in Case I: its search turns the losses into draws."
+                        }
+                        (false, false) => {
+                            "Blue loses at most half the games, all that can be judged without Case I (both aircraft win alike there, at most half each); run Cases I\u{2013}IV side by side to set it against Case I itself."
+                        }
+                        (true, true) => {
+                            "Blue loses significantly more often than in Case I: its slower roll costs it more than its search gains. Chance, or too few games: docs/results.md finds it losing less."
+                        }
+                        (true, false) => {
+                            "Blue loses more than half the games, more than either aircraft loses in Case I (both win alike there): chance, or too few games."
+                        }
+                    };
+                    (
+                        match case_i {
+                            Some(_) => "red wins no more than in Case I (its interval starts at or below Case I's end)".into(),
+                            None => "red wins no more than in Case I, so at most half the games (its interval starts at or below 50%)".into(),
+                        },
+                        with_i(wins_text(s)),
+                        !more,
+                        reason.into(),
+                        DOC_AGREES,
+                    )
+                }
+            };
+        PaperComparison {
+            case: self.name(),
+            finding: self.paper_finding(),
+            claim,
+            measured,
+            verdict: if agrees {
+                Verdict::Agrees
+            } else {
+                Verdict::Differs
+            },
+            reason,
+            doc,
         }
     }
 }
@@ -257,6 +479,19 @@ pub fn play_game_with_clock(
     index: u32,
     clock: &dyn Fn() -> Box<dyn Clock + Send>,
 ) -> Result<GameResult> {
+    play_game_observed(cfg, game, index, clock, &mut |_| {})
+}
+
+/// Plays game `index` of the study as [`play_game_with_clock`] does, telling
+/// `on_maneuver` the joint maneuvers flown after each one (a page's progress within a
+/// long game). The same game, draw for draw.
+pub fn play_game_observed(
+    cfg: &StudyConfig,
+    game: &Dogfight,
+    index: u32,
+    clock: &dyn Fn() -> Box<dyn Clock + Send>,
+    on_maneuver: &mut dyn FnMut(u32),
+) -> Result<GameResult> {
     let (start, seed) = setup(cfg, game, index)?;
     let mut p1 = cfg.tactics[0].pilot(clock()).map_err(|e| e.within("p1"))?;
     let mut p2 = cfg.tactics[1].pilot(clock()).map_err(|e| e.within("p2"))?;
@@ -276,6 +511,7 @@ pub fn play_game_with_clock(
         },
         &mut |f| {
             maneuvers = f.k;
+            on_maneuver(f.k);
             ticker.tick();
             Ok(())
         },

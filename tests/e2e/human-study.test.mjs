@@ -173,14 +173,14 @@ test('four cases: one row per case, the paper\'s findings, the games list labell
   await setNumber(s, 'study-seed', 5);
   await s.byTestId('study-run').click();
   await s.waitFor(
-    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr').length === 4 && window.dogfight.session.study.running === null,
+    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr[data-case]').length === 4 && window.dogfight.session.study.running === null,
     undefined,
     { timeout: 150_000, what: 'four case rows' },
   );
   const view = await s.evaluate(() => {
     const t = document.querySelector('[data-testid="study-cases"]');
     const head = [...t.querySelectorAll('thead th')].map((th) => th.textContent.trim());
-    const rows = [...t.tBodies[0].rows].map((r) => [...r.cells].map((c) => c.textContent.trim()));
+    const rows = [...t.tBodies[0].querySelectorAll('tr[data-case]')].map((r) => [...r.cells].map((c) => c.textContent.trim()));
     const cases = window.dogfight.session.wasm.describe().cases;
     const findings = cases.map((c) => document.querySelector(`[data-testid="study-finding-${c.name}"]`)?.textContent ?? null);
     const visible = cases.map((c) => document.querySelector(`[data-testid="study-finding-${c.name}"]`)?.checkVisibility() ?? false);

@@ -224,3 +224,199 @@ fn direction_of_the_papers_findings_case_i_and_iii() {
     counts.insert("III", iii);
     eprintln!("{counts:#?}");
 }
+
+/// A summary of `games` games with `w1` and `w2` wins (no win times): what a study of
+/// those counts reports.
+fn counts(w1: u64, w2: u64, games: u64) -> smcts_dogfight::study::Summary {
+    use smcts_dogfight::study::{Intervals, Summary};
+    let frac = |k: u64| k as f64 / games as f64;
+    let d = games - w1 - w2;
+    Summary {
+        games,
+        wins1: w1,
+        wins2: w2,
+        draws: d,
+        p_w1: frac(w1),
+        p_w2: frac(w2),
+        p_d: frac(d),
+        ci: Intervals {
+            p_w1: wilson(w1, games),
+            p_w2: wilson(w2, games),
+            p_d: wilson(d, games),
+        },
+        mean_win_time1: None,
+        mean_win_time2: None,
+        mean_win_time: None,
+        decisions: 0,
+    }
+}
+
+#[test]
+fn the_papers_verdicts_follow_the_rule_on_the_measured_intervals() {
+    use smcts_dogfight::study::Verdict::{Agrees, Differs};
+    let sub = TerminalCheck::Substep;
+    let dec = TerminalCheck::Decision;
+    let i = counts(11, 13, 100);
+    // (case, check, aircraft 1's wins, aircraft 2's, games, Case I of the run, verdict)
+    let edge = (1..100).find(|&k| wilson(k, 100)[1] >= 0.70).unwrap();
+    let table = [
+        // Case III: the paper's 70% inside aircraft 1's interval, or not (the page's 90
+        // of 100; the interval's very edge still agrees, just outside does not).
+        (Case::III, sub, 90, 4, 100, None, Differs),
+        (Case::III, sub, 70, 4, 100, None, Agrees),
+        (Case::III, sub, edge, 0, 100, None, Agrees),
+        (Case::III, sub, edge - 1, 0, 100, None, Differs),
+        (Case::III, dec, 530, 4, 1000, None, Differs),
+        // Case II against Case I of the run (the page's 57% against 11%); red winning
+        // significantly more than in Case I differs too.
+        (Case::II, sub, 57, 4, 100, Some(&i), Differs),
+        (Case::II, sub, 14, 5, 100, Some(&i), Agrees),
+        (Case::II, sub, 10, 40, 100, Some(&i), Differs),
+        // Without Case I: one half, the most either aircraft wins in Case I.
+        (Case::II, sub, 540, 46, 1000, None, Differs),
+        (Case::II, sub, 40, 4, 100, None, Agrees),
+        // Case I: the two aircraft's intervals overlap, or not.
+        (Case::I, sub, 11, 13, 100, None, Agrees),
+        (Case::I, sub, 30, 5, 100, None, Differs),
+        // Case IV: aircraft 1's losses against Case I's, or one half.
+        (Case::IV, sub, 44, 8, 100, Some(&i), Agrees),
+        (Case::IV, sub, 10, 45, 100, Some(&i), Differs),
+        (Case::IV, sub, 10, 70, 100, None, Differs),
+    ];
+    for (case, check, w1, w2, n, base, want) in table {
+        let v = case.compare(check, &counts(w1, w2, n), base);
+        assert_eq!(
+            v.verdict, want,
+            "{case:?} {check:?} {w1}/{w2} of {n}: {v:?}"
+        );
+    }
+
+    // The texts: what was measured and why it differs.
+    let iii = Case::III.compare(sub, &counts(90, 4, 100), None);
+    assert!(
+        iii.measured.contains("90.0% (82.6\u{2013}94.5%)"),
+        "{}",
+        iii.measured
+    );
+    assert!(iii.claim.contains("70%"), "{}", iii.claim);
+    assert!(
+        iii.reason.contains("between maneuvers") && iii.reason.contains("substep"),
+        "{}",
+        iii.reason
+    );
+    let low = Case::III.compare(dec, &counts(530, 4, 1000), None);
+    assert!(
+        low.reason.contains("between maneuvers only"),
+        "{}",
+        low.reason
+    );
+    let odd = Case::III.compare(dec, &counts(900, 4, 1000), None);
+    assert!(odd.reason.contains("does not explain"), "{}", odd.reason);
+    let ii = Case::II.compare(sub, &counts(57, 4, 100), Some(&i));
+    assert!(
+        ii.reason.contains("M_tree = 9") && ii.reason.contains("exploits MG"),
+        "{}",
+        ii.reason
+    );
+    assert!(
+        ii.measured.contains("Case I: blue 11.0%"),
+        "{}",
+        ii.measured
+    );
+    assert_eq!(ii.doc, "docs/results.md#case-ii-smcts-m-exploits-mg");
+    let alone = Case::II.compare(sub, &counts(40, 4, 100), None);
+    assert!(
+        alone.reason.contains("Cases I\u{2013}IV"),
+        "{}",
+        alone.reason
+    );
+    assert!(!alone.measured.contains("Case I"), "{}", alone.measured);
+    let skew = Case::I.compare(sub, &counts(30, 5, 100), None);
+    assert!(skew.reason.contains("do not overlap"), "{}", skew.reason);
+
+    // Every comparison names its case and the paper's own words.
+    for c in Case::ALL {
+        let v = c.compare(sub, &counts(10, 10, 100), Some(&i));
+        assert_eq!((v.case, v.finding), (c.name(), c.paper_finding()));
+        assert!(!v.reason.is_empty() && !v.claim.is_empty());
+    }
+}
+
+#[test]
+fn a_study_is_known_as_its_case_only_when_it_is_one() {
+    for c in Case::ALL {
+        for check in [TerminalCheck::Substep, TerminalCheck::Decision] {
+            assert_eq!(Case::of(&c.config(12, 5, check)), Some(c));
+        }
+    }
+    let mut ii = Case::II.config(12, 5, TerminalCheck::Substep);
+    assert_eq!(
+        Case::of(&custom(Tactic::Mg, Tactic::Mg, 12, 5)),
+        Some(Case::I)
+    );
+    ii.k_game = 30;
+    assert_eq!(
+        Case::of(&ii),
+        None,
+        "a case with another K_game is a custom study"
+    );
+    assert_eq!(Case::of(&custom(Tactic::MgK(2), Tactic::Mg, 12, 5)), None);
+}
+
+/// GitHub's anchor of a Markdown heading: lower case, spaces to hyphens, other
+/// punctuation dropped.
+fn github_anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn every_verdicts_link_is_a_heading_of_its_document() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let i = counts(11, 13, 100);
+    let mut docs = std::collections::BTreeSet::new();
+    for c in Case::ALL {
+        for s in [counts(90, 4, 100), counts(10, 10, 100), counts(30, 60, 100)] {
+            for base in [None, Some(&i)] {
+                for check in [TerminalCheck::Substep, TerminalCheck::Decision] {
+                    docs.insert(c.compare(check, &s, base).doc);
+                }
+            }
+        }
+    }
+    assert!(docs.len() >= 3, "{docs:?}");
+    for doc in docs {
+        let (path, anchor) = doc.split_once('#').expect("a link with an anchor");
+        let text = std::fs::read_to_string(format!("{root}/{path}")).unwrap();
+        let anchors: Vec<String> = text
+            .lines()
+            .filter_map(|l| {
+                l.trim_start_matches('#')
+                    .strip_prefix(' ')
+                    .filter(|_| l.starts_with('#'))
+            })
+            .map(github_anchor)
+            .collect();
+        assert!(
+            anchors.iter().any(|a| a == anchor),
+            "{doc}: no heading with that anchor in {path}"
+        );
+        // The discussion file the generator reads has the heading too.
+        let discussion =
+            std::fs::read_to_string(format!("{root}/docs/results-discussion.md")).unwrap();
+        assert!(
+            discussion.lines().any(
+                |l| l.starts_with("####") && github_anchor(l.trim_start_matches('#')) == anchor
+            ),
+            "{anchor}: not a heading of docs/results-discussion.md (a rerun of the results would drop it)"
+        );
+    }
+}

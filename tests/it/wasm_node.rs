@@ -834,7 +834,9 @@ mod api_bounds {
             slow,
             JsValue::from(0),
             JsValue::from(1),
-            Some((beat.as_ref().clone()).unchecked_into::<smcts_dogfight::wasm::HeartbeatArg>()),
+            Some(
+                (beat.as_ref().clone()).unchecked_into::<smcts_dogfight::wasm::GamesHeartbeatArg>(),
+            ),
         )
         .unwrap();
         assert!(count.get() >= 1, "beats: {}", count.get());
@@ -849,6 +851,90 @@ mod api_bounds {
         )
         .unwrap();
         assert!(count.get() >= 2, "beats in an MG game: {}", count.get());
+        // Each beat of a study says how far the game in play has flown: counts that
+        // grow within the game, up to its length, so a page sees progress in a long game.
+        let flown = std::rc::Rc::new(std::cell::RefCell::new(Vec::<f64>::new()));
+        let f = flown.clone();
+        let tell = wasm_bindgen::closure::Closure::<dyn FnMut(JsValue)>::new(move |k: JsValue| {
+            f.borrow_mut().push(k.as_f64().unwrap_or(f64::NAN));
+        });
+        let quick = js(json!({"p1": "mg3", "p2": "mg3", "games": 1, "kGame": 3000}));
+        let r = rs(run_games(
+            quick,
+            JsValue::from(0),
+            JsValue::from(1),
+            Some(tell.as_ref().clone().unchecked_into()),
+        )
+        .unwrap());
+        let seen = flown.borrow().clone();
+        let last = r[0]["maneuvers"].as_f64().unwrap();
+        assert!(seen.len() >= 2, "beats: {seen:?}");
+        assert!(
+            seen.iter().all(|k| k.is_finite() && *k <= last),
+            "{seen:?} (game of {last})"
+        );
+        assert!(seen.windows(2).all(|w| w[0] <= w[1]), "{seen:?}");
+        assert!(seen.last().unwrap() > &0.0, "{seen:?}");
+    }
+
+    #[wasm_bindgen_test]
+    fn a_case_study_is_set_beside_the_paper_and_a_custom_one_is_not() {
+        use smcts_dogfight::wasm::{compare_paper, summarize};
+        let results = run_games(
+            js(json!({"case": "III", "games": 4})),
+            JsValue::from(0),
+            JsValue::from(4),
+            None,
+        )
+        .unwrap();
+        let summary = summarize(results.clone()).unwrap();
+        let v = rs(compare_paper(
+            js(json!({"case": "III", "games": 4})),
+            summary.clone(),
+            JsValue::NULL,
+        )
+        .unwrap());
+        assert_eq!(v["case"], "III");
+        assert!(v["verdict"] == "agrees" || v["verdict"] == "differs", "{v}");
+        assert!(
+            v["doc"].as_str().unwrap().starts_with("docs/results.md#"),
+            "{v}"
+        );
+        for k in ["finding", "claim", "measured", "reason"] {
+            assert!(!v[k].as_str().unwrap().is_empty(), "{k}: {v}");
+        }
+        // The same setup spelt out is the case; another tactic is a custom study.
+        let spelt = rs(compare_paper(js(json!({"p1": "smcts-m", "p2": "mg", "aircraft2": {"rollRate": 22.5f64.to_radians()}, "games": 4})), summary.clone(), JsValue::UNDEFINED).unwrap());
+        assert_eq!(spelt["case"], "III", "{spelt}");
+        assert!(
+            compare_paper(
+                js(json!({"p1": "mg2", "p2": "mg", "games": 4})),
+                summary.clone(),
+                JsValue::NULL
+            )
+            .unwrap()
+            .is_null()
+        );
+        // Case II set against Case I's summary names it.
+        let with_i = rs(compare_paper(
+            js(json!({"case": "II", "games": 4})),
+            summary.clone(),
+            summary.clone(),
+        )
+        .unwrap());
+        assert!(
+            with_i["measured"].as_str().unwrap().contains("Case I:"),
+            "{with_i}"
+        );
+        let msg = err_text(
+            compare_paper(
+                js(json!({"case": "II", "games": 4})),
+                js(json!({"games": "x"})),
+                JsValue::NULL,
+            )
+            .unwrap_err(),
+        );
+        assert!(msg.contains("summary"), "{msg}");
     }
 
     #[wasm_bindgen_test]

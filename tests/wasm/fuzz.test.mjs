@@ -140,6 +140,7 @@ test('no hostile value traps the wasm or throws anything but a DogfightError', (
     ['replayGame', (a) => wasm.replayGame(a[0], a[1], a[2]), [study, 0, undefined]],
     ['summarize', (a) => wasm.summarize(a[0]), [[]]],
     ['studyCsv', (a) => wasm.studyCsv(a[0]), [[]]],
+    ['comparePaper', (a) => wasm.comparePaper(a[0], a[1], a[2]), [study, wasm.summarize([]), null]],
     ['describe', () => wasm.describe(), []],
     ['randomSeed', () => wasm.randomSeed(), []],
     ['parseTactic', (a) => wasm.parseTactic(a[0]), ['smcts-m']],

@@ -5,7 +5,8 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
 
-import { StudyRunner, HISTORY } from '../../www/dogfight/study-runner.js';
+import { StudyRunner, HISTORY, gamesWorth, estimateMs } from '../../www/dogfight/study-runner.js';
+import { Cancelled } from '../../www/engine/pool.js';
 import { readFileSync } from 'node:fs';
 
 import { createSetupModel } from '../../www/dogfight/setup/setup.js';
@@ -37,6 +38,8 @@ const fakeCore = {
   },
   studyCsv: (results) => `csv of ${results.length}`,
   describe: () => DESCRIPTION,
+  // The paper's comparison is the core's: here only who asked with what.
+  comparePaper: (config, summary, caseI) => (config.case ? { case: config.case, caseI, verdict: 'agrees' } : null),
 };
 
 function runner({ setup = cloneSetup(DEFAULT_SETUP) } = {}) {
@@ -58,7 +61,7 @@ test('a study of a paper case: its config, its events in order, the last study a
   assert.deepEqual(pool.calls[0].config, { case: 'II', games: 6, seed: 3, check: DEFAULT_SETUP.check });
   assert.deepEqual(heard.map(([t]) => t), ['studychoice', 'studystart', 'studyprogress', 'studyfinished', 'studyresults', 'studydone', 'studyidle']);
   assert.deepEqual(heard[1][1].caseName, null);
-  assert.deepEqual(heard[2][1], { done: 6, games: 6, elapsedMs: 0 });
+  assert.deepEqual(heard[2][1], { done: 6, games: 6, worth: 6, elapsedMs: 0 });
   assert.deepEqual(heard[3][1], { games: 6, wallSeconds: 0, workers: 2 });
   assert.equal(study.summary.games, 6);
   assert.equal(r.lastStudy, study);
@@ -185,4 +188,97 @@ test('a study starts at the core\'s default number of games', () => {
   const core = { ...fakeCore, describe: () => ({ ...DESCRIPTION, study: DESCRIPTION.study.map((f) => (f.key === 'games' ? { ...f, default: 40 } : f)) }) };
   const other = new StudyRunner({ pool: new FakePool(core), group: 'g', clock: new FakeClock(), wasm: () => core, setup: () => cloneSetup(DEFAULT_SETUP) });
   assert.equal(other.choice.games, '40');
+});
+
+test('a game in play counts as its share of kGame, and the estimate scales what was done to all games', () => {
+  assert.equal(gamesWorth({ done: 3, inPlay: 35 }, 70), 3.5);
+  assert.equal(gamesWorth({ done: 3 }, 70), 3);
+  assert.equal(estimateMs({ worth: 0.5, games: 10, elapsedMs: 1000 }), 20_000);
+  assert.ok(Number.isNaN(estimateMs({ worth: 0, games: 10, elapsedMs: 1000 })));
+});
+
+/** A pool whose studies report one slow maneuver of each of its two workers after 1 s
+ * (the clock moved on), then finish unless cancelled. */
+class SlowPool extends FakePool {
+  constructor(core, clock) {
+    super(core);
+    this.clock = clock;
+  }
+
+  study(config, { group, onProgress } = {}) {
+    this.calls.push({ type: 'study', config, group });
+    return new Promise((resolve, reject) => {
+      let stopped = false;
+      this.stop = () => { stopped = true; reject(new Cancelled()); };
+      setImmediate(() => {
+        this.clock.t += 1000;
+        // One worker's report first: the estimate waits for the other's.
+        onProgress?.({ done: 0, games: config.games, inPlay: 1, reporting: 1, busy: 2 });
+        if (stopped) return;
+        onProgress?.({ done: 0, games: config.games, inPlay: 2, reporting: 2, busy: 2 });
+        if (stopped) return;
+        resolve(this.wasm.runGames(config, 0, config.games));
+      });
+    });
+  }
+
+  cancel(group) {
+    super.cancel(group);
+    this.stop?.();
+  }
+}
+
+test('a study the first maneuvers estimate at over a minute stops and waits for a yes; confirm runs it, decline drops it', async () => {
+  const clock = new FakeClock();
+  const pool = new SlowPool(fakeCore, clock);
+  const r = new StudyRunner({ pool, group: 'g:study', clock, wasm: () => fakeCore, setup: () => cloneSetup(DEFAULT_SETUP) });
+  const heard = [];
+  for (const type of ['studystart', 'studyprogress', 'studyconfirm', 'studycancelled', 'studyresults', 'studyidle']) r.on(type, (d) => heard.push([type, d]));
+  r.setChoice({ which: 'II', games: '100', seed: 3 });
+  assert.equal(await r.run(), null, 'nothing played to the end');
+  const types = heard.map(([t]) => t);
+  assert.deepEqual(types, ['studystart', 'studyprogress', 'studyprogress', 'studyconfirm'], 'asked, neither cancelled nor idle');
+  // Two maneuvers of 70 in 1 s on two workers: 100 games of 70 maneuvers, 35 s each.
+  const kGame = DESCRIPTION.presets.kGame;
+  const want = (1000 * 100 * kGame) / 2;
+  assert.deepEqual(heard[3][1], { estimateMs: want, workers: 2 });
+  assert.deepEqual(r.waiting, { estimateMs: want, workers: 2 });
+  assert.ok(pool.cancelled.includes('g:study'), 'its work was stopped while it waits');
+  assert.ok(heard[1][1].worth > 0 && heard[1][1].done === 0, 'progress before the first game ends');
+
+  heard.length = 0;
+  const study = await r.confirm();
+  assert.equal(study?.summary.games, 100, 'a yes runs the whole study');
+  assert.deepEqual(heard.map(([t]) => t).filter((t) => t !== 'studyprogress'), ['studystart', 'studyresults', 'studyidle']);
+  assert.equal(r.waiting, null);
+
+  // Asked again, then declined: idle, nothing waits.
+  heard.length = 0;
+  await r.run();
+  assert.ok(r.waiting);
+  r.decline();
+  assert.equal(r.waiting, null);
+  assert.equal(heard.at(-1)[0], 'studyidle');
+  // Another choice drops a question too.
+  await r.run();
+  assert.ok(r.waiting);
+  r.setChoice({ games: '50' });
+  assert.equal(r.waiting, null, 'a yes is for the study asked about');
+  // A short study is not asked about.
+  heard.length = 0;
+  r.setChoice({ games: '1' });
+  assert.equal((await r.run())?.summary.games, 1);
+  assert.ok(!heard.some(([t]) => t === 'studyconfirm'));
+});
+
+test('the paper\'s comparison of each case is the core\'s, Cases II and IV set against the run\'s Case I', async () => {
+  const { r } = runner();
+  r.setChoice({ which: 'all', games: 4 });
+  await r.run();
+  const byCase = Object.fromEntries(r.cases.map((c) => [c.config.case, c.paper]));
+  assert.equal(byCase.I.caseI, null, 'Case I is set against nothing');
+  for (const c of ['II', 'III', 'IV']) assert.equal(byCase[c].caseI, r.cases[0].summary, `Case ${c} gets the run's Case I`);
+  r.setChoice({ which: 'current', games: 2 });
+  const custom = await r.run();
+  assert.equal(custom.paper, null, 'a custom setup has no comparison');
 });

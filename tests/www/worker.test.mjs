@@ -116,6 +116,18 @@ test('a long study game beats while it runs, from inside runGames', { skip }, as
   assert.ok(beats >= 1, `beats during the game: ${beats}`);
 });
 
+test('a study slice tells how far the game in play has flown, before the game ends', { skip }, async () => {
+  const w = await startWorker();
+  // Slow decisions (about 40 ms a maneuver): the first maneuvers come long before the end.
+  const study = { p1: 'smcts-m:time-ms=40', p2: 'mg', games: 1, seed: 1, kGame: 12 };
+  w.send({ type: 'games', id: 2, study, from: 0, to: 1 });
+  const done = await w.next((r) => r.id === 2 && r.type === 'result', 'the game');
+  const told = w.replies.filter((r) => r.type === 'progress' && r.id === 2);
+  assert.ok(told.length >= 1, `progress during the game: ${JSON.stringify(told)}`);
+  assert.ok(told.every((p) => p.done === 0 && p.maneuvers >= 1 && p.maneuvers <= done.results[0].maneuvers), JSON.stringify(told));
+  assert.ok(told.every((p, k) => k === 0 || p.maneuvers > told[k - 1].maneuvers), 'each report flew further');
+});
+
 test('step: one traced iteration per request; a worker without that search rebuilds it from the seed to the same iteration', { skip }, async () => {
   const STEP = { type: 'step', config: null, moves: [], player: 1, tactic: 'smcts-m:iterations=2000', seed: 5 };
   const a = await startWorker();

@@ -121,6 +121,11 @@ export const PLAYGROUND_HTML = `
       <progress id="study-progress" data-testid="study-progress" value="0" max="100" aria-label="Study progress"></progress>
       <span id="study-eta" aria-live="polite"></span>
     </div>
+    <div class="study-confirm" id="study-confirm" data-testid="study-confirm" role="group" aria-labelledby="study-confirm-text" hidden>
+      <p id="study-confirm-text" data-testid="study-confirm-text" aria-live="polite"></p>
+      <button type="button" id="study-confirm-run" data-testid="study-confirm-run">Run it</button>
+      <button type="button" id="study-confirm-cancel" data-testid="study-confirm-cancel">Cancel</button>
+    </div>
     <p class="error-text" id="study-error" role="alert" hidden></p>
     <div id="study-result" data-testid="study-result" hidden>
       <h3 class="study-result-title" id="study-result-title" data-testid="study-result-title" tabindex="-1"></h3>
@@ -138,6 +143,7 @@ export const PLAYGROUND_HTML = `
         <thead><tr><th scope="col">outcome</th><th scope="col">games</th><th scope="col">share</th><th scope="col">95% interval</th><th scope="col">mean time to win</th></tr></thead>
         <tbody></tbody>
       </table>
+      <div class="study-paper" id="study-paper" data-testid="study-paper" hidden></div>
       <div class="exports">
         <button type="button" id="export-json" data-testid="export-json">Export JSON</button>
         <button type="button" id="export-csv" data-testid="export-csv">Export CSV</button>

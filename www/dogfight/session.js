@@ -145,7 +145,7 @@ export class Session extends Emitter {
     this.loop.on('playing', (d) => this.emit('playing', d));
     for (const type of ['prompt', 'flew', 'chosen', 'score']) this.human.on(type, (d) => this.emit(type, d));
     this.human.on('prompt', () => this.emit('change'));
-    for (const type of ['studychoice', 'studystart', 'studyprogress', 'studyfinished', 'studyresults', 'studydone', 'studyset', 'studycancelled', 'studyfailed', 'studyidle']) {
+    for (const type of ['studychoice', 'studystart', 'studyprogress', 'studyconfirm', 'studyfinished', 'studyresults', 'studydone', 'studyset', 'studycancelled', 'studyfailed', 'studyidle']) {
       this.study.on(type, (d) => this.emit(type, d));
     }
   }

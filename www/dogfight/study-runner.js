@@ -12,7 +12,29 @@ import { Emitter } from '../shared/emitter.js';
 
 /** Studies kept side by side in the chart. */
 export const HISTORY = 6;
-/** The paper's cases, in the order "Cases I-IV" plays them. */
+/** A study estimated to take longer than this (ms) waits for a person's yes. */
+export const LONG_STUDY_MS = 60_000;
+
+/**
+ * How far a study has got, in games: the games finished and, for each game in play,
+ * the share of `kGame` maneuvers it has flown. A game in play counts as if it will last
+ * all `kGame` maneuvers, so that what is left is never underestimated; it is a whole
+ * game once it ends.
+ * @param {{ done: number, inPlay?: number }} p
+ * @param {number} kGame
+ */
+export function gamesWorth({ done, inPlay = 0 }, kGame) {
+  return done + (kGame > 0 ? inPlay / kGame : 0);
+}
+
+/**
+ * A whole study's time, ms, from its first decisions: what `worth` games took in
+ * `elapsedMs` across the pool, scaled to all `games`.
+ * @param {{ worth: number, games: number, elapsedMs: number }} p
+ */
+export function estimateMs({ worth, games, elapsedMs }) {
+  return worth > 0 ? (elapsedMs * games) / worth : NaN;
+}
 
 /**
  * A choice's text as the core reads it: a number where it is one (the core then
@@ -32,14 +54,19 @@ function numberOrText(text) {
  * @typedef {{ which: string, games: string, seed: string }} StudyChoice
  */
 /**
- * A finished study.
- * @typedef {{ config: import('../pkg/smcts_dogfight.js').StudyConfig, summary: import('../pkg/smcts_dogfight.js').Summary, results: import('../pkg/smcts_dogfight.js').GameResult[], wallSeconds: number }} Study
+ * A finished study, with what the paper reports of its case beside it (the core's
+ * comparison; null for a setup that is none of the paper's cases).
+ * @typedef {{ config: import('../pkg/smcts_dogfight.js').StudyConfig, summary: import('../pkg/smcts_dogfight.js').Summary, results: import('../pkg/smcts_dogfight.js').GameResult[], wallSeconds: number, paper: import('../pkg/smcts_dogfight.js').PaperComparison | null }} Study
  */
 /** One bar group of the chart (`caseName` the paper's case it plays, or null). @typedef {import('../pkg/smcts_dogfight.js').Summary & { label: string, caseName: string | null }} HistoryEntry */
+/** A study that waits for a yes: its estimate and the pool it would run on. @typedef {{ estimateMs: number, workers: number }} LongStudy */
 
 /**
  * Events: `studychoice` (the choice changed), `studystart` `{ config, caseName }`,
- * `studyprogress` `{ done, games, elapsedMs }` (at every report of the pool),
+ * `studyprogress` `{ done, games, worth, elapsedMs }` (at every report of the pool;
+ * `worth`, see gamesWorth), `studyconfirm` (a LongStudy: the first decisions estimate
+ * the study at more than LONG_STUDY_MS; its work is stopped until `confirm()` runs it
+ * or `decline()` drops it),
  * `studyfinished` `{ games, wallSeconds, workers }` (all games played),
  * `studyresults` (a Study: the last study and `history` are updated), `studydone`
  * `{ config, summary, wallSeconds }`, `studyset` `{ cases }` (the four cases of "Cases
@@ -59,6 +86,14 @@ export class StudyRunner extends Emitter {
   /** The studies of the last "Cases I-IV" run, in the description's order; empty
    * once a single study has run since. @type {Study[]} */
   cases = [];
+  /** The study that waits for a yes, or null. @type {LongStudy | null} */
+  waiting = null;
+  /** The games override of the run that waits. @type {number | undefined} */
+  #waitingGames;
+  /** A yes was given: the run in flight is not stopped for its estimate. */
+  #confirmed = false;
+  /** The last Case I summary of each check mode: what Cases II and IV are set against. @type {Map<string, import('../pkg/smcts_dogfight.js').Summary>} */
+  #caseI = new Map();
   #pool;
   #group;
   #clock;
@@ -90,9 +125,14 @@ export class StudyRunner extends Emitter {
    * @param {Partial<StudyChoice>} choice
    */
   setChoice(choice) {
+    let changed = false;
     for (const k of /** @type {const} */ (['which', 'games', 'seed'])) {
-      if (choice[k] !== undefined) this.choice[k] = String(choice[k]);
+      if (choice[k] === undefined || this.choice[k] === String(choice[k])) continue;
+      this.choice[k] = String(choice[k]);
+      changed = true;
     }
+    // A yes is for the study that was asked about, not another.
+    if (changed) this.decline();
     this.emit('studychoice', { ...this.choice });
   }
 
@@ -113,6 +153,7 @@ export class StudyRunner extends Emitter {
    */
   run(games) {
     if (this.running) return this.running;
+    this.waiting = null;
     if (this.choice.which !== 'all') {
       this.cases = [];
       return this.#runOne(games);
@@ -141,6 +182,23 @@ export class StudyRunner extends Emitter {
   /** Stops the running study (it resolves null). */
   cancel() {
     this.#pool.cancel(this.#group);
+  }
+
+  /** Runs the study that waits for a yes, all of it (resolves as `run`). */
+  confirm() {
+    if (!this.waiting || this.running) return this.running ?? Promise.resolve(null);
+    this.#confirmed = true;
+    const run = this.run(this.#waitingGames);
+    const off = () => { this.#confirmed = false; };
+    run.then(off, off);
+    return run;
+  }
+
+  /** Drops the study that waits for a yes. */
+  decline() {
+    if (!this.waiting) return;
+    this.waiting = null;
+    this.emit('studyidle');
   }
 
   /**
@@ -175,18 +233,44 @@ export class StudyRunner extends Emitter {
     }
     this.emit('studystart', { config, caseName: caseName ?? null });
     const t0 = this.#clock.now();
+    const kGame = Number(config.kGame ?? this.#wasm().describe().presets.kGame);
+    // The estimate: the study's own first maneuvers, timed once every worker busy with
+    // it has told some progress (or twice the time of the first such report has
+    // passed), scaled to all its games as if each lasted kGame maneuvers.
+    /** @type {number | null} */
+    let firstMs = null;
+    let judged = this.#confirmed;
+    /** @type {LongStudy | null} */
+    let long = null;
     const run = (async () => {
       try {
         const results = await this.#pool.study(config, {
           group: this.#group,
-          onProgress: ({ done, games: total }) => {
-            this.emit('studyprogress', { done, games: total, elapsedMs: this.#clock.now() - t0 });
+          onProgress: ({ done, games: total, inPlay = 0, reporting = 0, busy = 1 }) => {
+            const elapsedMs = this.#clock.now() - t0;
+            const worth = gamesWorth({ done, inPlay }, kGame);
+            this.emit('studyprogress', { done, games: total, worth, elapsedMs });
+            if (judged || !(worth > 0) || done >= total) return;
+            firstMs ??= elapsedMs;
+            if (reporting < busy && elapsedMs < 2 * firstMs) return;
+            judged = true;
+            const ms = estimateMs({ worth, games: total, elapsedMs });
+            if (ms > LONG_STUDY_MS) {
+              long = { estimateMs: ms, workers: this.#pool.size };
+              this.#pool.cancel(this.#group);
+            }
           },
         });
         const wallSeconds = (this.#clock.now() - t0) / 1000;
         this.emit('studyfinished', { games: config.games, wallSeconds, workers: this.#pool.size });
         return await this.show({ config, results, wallSeconds });
       } catch (e) {
+        if (e instanceof Cancelled && long) {
+          this.waiting = long;
+          this.#waitingGames = games;
+          this.emit('studyconfirm', long);
+          return null;
+        }
         if (e instanceof Cancelled) {
           this.emit('studycancelled');
           return null;
@@ -194,7 +278,8 @@ export class StudyRunner extends Emitter {
         this.emit('studyfailed', { message: e.message });
         return null;
       } finally {
-        if (!this.#destroyed) this.emit('studyidle');
+        // A study that waits for a yes is not over yet.
+        if (!this.#destroyed && !this.waiting) this.emit('studyidle');
         this.running = null;
       }
     })();
@@ -212,12 +297,26 @@ export class StudyRunner extends Emitter {
   async show({ config, results, wallSeconds = NaN }) {
     const summary = await this.#pool.summarize(results, { group: this.#group });
     if (this.#destroyed) return null;
-    this.lastStudy = { config, summary, results, wallSeconds };
+    const paper = this.#paper(config, summary);
+    this.lastStudy = { config, summary, results, wallSeconds, paper };
     const label = config.case ? `Case ${config.case}` : `${config.p1} vs ${config.p2}`;
     this.history = [...this.history, { label, caseName: config.case ?? null, ...summary }].slice(-HISTORY);
     this.emit('studyresults', this.lastStudy);
     this.emit('studydone', { config, summary, wallSeconds });
     return this.lastStudy;
+  }
+
+  /**
+   * The core's comparison of a study with what the paper reports of its case, set
+   * against the last Case I of the same check mode (this run's, in "Cases I-IV").
+   * @param {import('../pkg/smcts_dogfight.js').StudyConfig} config
+   * @param {import('../pkg/smcts_dogfight.js').Summary} summary
+   */
+  #paper(config, summary) {
+    const check = String(config.check);
+    const paper = this.#wasm().comparePaper(config, summary, this.#caseI.get(check) ?? null);
+    if (paper?.case === 'I') this.#caseI.set(check, summary);
+    return paper;
   }
 
   /** The stem of the last study's file names ("case-II-100"), or null. */

@@ -32,7 +32,9 @@
  *   not hold that search at `done` iterations rebuilds it from the seed first (the
  *   same iterations).
  * - `step-end` -> `result {}` (the step search is freed).
- * - `games` -> `progress { done }`* then `result { results }`.
+ * - `games` -> `progress { done, maneuvers }`* then `result { results }`: `done`
+ *   games of the slice finished, `maneuvers` the joint maneuvers the game in play has
+ *   flown (0 between games), a GamesProgress.
  * - `matrix` -> `progress { points }`* then `result { points }`.
  * - `replay` -> `result { replay }` (one study game's frames).
  * - `summarize` then `part { items }`* until `count` items have come -> `result { summary }`.
@@ -76,6 +78,12 @@
  *   | { type: 'error', message: string, cancelled?: boolean, fatal?: boolean }
  *   | { type: 'fatal', message: string }
  * )} Reply
+ */
+
+/**
+ * The progress of a `games` request (a study slice): games finished and how far the
+ * game in play has flown.
+ * @typedef {{ done: number, maneuvers: number }} GamesProgress
  */
 
 /** A 32-bit mix of a few integers: decorrelated seeds for workers and decisions. */

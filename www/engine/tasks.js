@@ -73,12 +73,16 @@ function mergeTrees(pool, trees) {
 
 /**
  * A Monte Carlo study across the pool: resolves with every game's result in index
- * order. `onProgress({ done, games })` after each game.
+ * order. `onProgress` after each report of a worker: `done` games finished, `inPlay`
+ * the joint maneuvers flown so far by the games still in play, `reporting` how many
+ * slices have told any progress and `busy` how many run at once (the pool's size, or
+ * fewer slices): what a page needs to see a long study move before its first game ends.
+ * @typedef {{ done: number, games: number, inPlay: number, reporting: number, busy: number }} StudyProgress
  */
 /**
  * @param {PoolLike} pool
  * @param {import('../pkg/smcts_dogfight.js').StudyConfig} config
- * @param {{ onProgress?: (p: { done: number, games: number }) => void, group?: string }} [opts]
+ * @param {{ onProgress?: (p: StudyProgress) => void, group?: string }} [opts]
  * @returns {Promise<import('../pkg/smcts_dogfight.js').GameResult[]>}
  */
 export async function study(pool, config, { onProgress, group } = {}) {
@@ -87,22 +91,29 @@ export async function study(pool, config, { onProgress, group } = {}) {
   // get bigger ones, so that the page is not flooded with messages.
   const most = Math.max(5, Math.ceil(games / 2000));
   const slice = Math.max(1, Math.min(most, Math.ceil(games / (pool.size * 6))));
-  // A running total: summing every slice on each update would cost O(slices) each.
+  const busy = Math.min(pool.size, Math.ceil(games / slice));
+  // Running totals: summing every slice on each update would cost O(slices) each.
   let done = 0;
-  const doneBy = new Map();
-  const report = (from, n) => {
-    done += n - (doneBy.get(from) ?? 0);
-    doneBy.set(from, n);
-    onProgress?.({ done, games });
+  let inPlay = 0;
+  /** @type {Map<number, import('./protocol.js').GamesProgress>} */
+  const bySlice = new Map();
+  const report = (/** @type {number} */ from, /** @type {import('./protocol.js').GamesProgress | null} */ p) => {
+    const was = bySlice.get(from);
+    const now = p ?? { done: 0, maneuvers: 0 };
+    done += now.done - (was?.done ?? 0);
+    inPlay += now.maneuvers - (was?.maneuvers ?? 0);
+    if (p) bySlice.set(from, now);
+    else bySlice.delete(from);
+    onProgress?.({ done, games, inPlay, reporting: bySlice.size, busy });
   };
   const slices = [];
   for (let from = 0; from < games; from += slice) {
     const to = Math.min(games, from + slice);
     slices.push(pool.run({ type: 'games', study: config, from, to }, {
       group,
-      onProgress: (p) => report(from, p.done),
-      onRestart: () => report(from, 0),
-    }).then((r) => { report(from, to - from); return r.results; }));
+      onProgress: (p) => report(from, { done: Number(p.done) || 0, maneuvers: Number(p.maneuvers) || 0 }),
+      onRestart: () => report(from, null),
+    }).then((r) => { report(from, { done: to - from, maneuvers: 0 }); return r.results; }));
   }
   try {
     return (await Promise.all(slices)).flat();

@@ -371,14 +371,24 @@ async function games(msg) {
   const beat = beater(msg.id);
   const results = [];
   let lastPost = performance.now();
-  for (let g = msg.from; g < msg.to; g++) {
-    results.push(...wasm.runGames(msg.study, g, g + 1, beat));
-    // Fast games would flood the page with a message each: at most one every 50 ms.
+  // Fast games would flood the page with a message each: at most one every 50 ms.
+  const tell = (maneuvers) => {
     const now = performance.now();
-    if (now - lastPost >= 50 && g + 1 < msg.to) {
-      post({ type: 'progress', id: msg.id, done: results.length });
-      lastPost = now;
-    }
+    if (now - lastPost < 50) return false;
+    post({ type: 'progress', id: msg.id, done: results.length, maneuvers });
+    lastPost = now;
+    return true;
+  };
+  for (let g = msg.from; g < msg.to; g++) {
+    let told = 0;
+    // The core's heartbeat says how far the game in play has flown: a study of slow
+    // searches shows progress from its first maneuver, not only from its first game.
+    const onBeat = (/** @type {number} */ maneuvers) => {
+      if (typeof maneuvers === 'number' && maneuvers > told && tell(maneuvers)) told = maneuvers;
+      else beat();
+    };
+    results.push(...wasm.runGames(msg.study, g, g + 1, onBeat));
+    if (g + 1 < msg.to) tell(0);
     await yieldNow();
     checkCancel(msg.id);
   }

@@ -31,6 +31,11 @@ extern "C" {
     #[wasm_bindgen(typescript_type = "(() => void)")]
     pub type HeartbeatArg;
 
+    /// An optional heartbeat of `runGames`, typed in the declarations: called with the
+    /// maneuvers the game in play has flown.
+    #[wasm_bindgen(typescript_type = "((maneuvers: number) => void)")]
+    pub type GamesHeartbeatArg;
+
     /// An optional win set, typed in the declarations.
     #[wasm_bindgen(typescript_type = "WinSet")]
     pub type WinSetArg;

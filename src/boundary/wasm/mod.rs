@@ -162,7 +162,14 @@ impl Clock for JsClock {
     }
 }
 
-/// Calls the heartbeat if one is set and it last beat at least [`HEARTBEAT_MS`] ago.
+thread_local! {
+    /// The joint maneuvers the game in play has flown, while `runGames` plays one: what
+    /// its heartbeat is called with.
+    static FLOWN: core::cell::Cell<Option<u32>> = const { core::cell::Cell::new(None) };
+}
+
+/// Calls the heartbeat if one is set and it last beat at least [`HEARTBEAT_MS`] ago,
+/// with the maneuvers the game in play has flown when a study plays one.
 fn beat() {
     let due = HEARTBEAT.with(|h| {
         let mut h = h.borrow_mut();
@@ -176,7 +183,10 @@ fn beat() {
     // Called outside the borrow: the heartbeat may call back into the module. What it
     // throws is its own business and does not stop the work.
     if let Some(f) = due {
-        let _ = f.call0(&JsValue::NULL);
+        let _ = match FLOWN.get() {
+            Some(k) => f.call1(&JsValue::NULL, &JsValue::from(k)),
+            None => f.call0(&JsValue::NULL),
+        };
     }
 }
 
@@ -199,6 +209,7 @@ impl Heartbeat {
 impl Drop for Heartbeat {
     fn drop(&mut self) {
         HEARTBEAT.with(|h| h.borrow_mut().take());
+        FLOWN.set(None);
     }
 }
 

@@ -16,15 +16,16 @@ pub const MAX_GAMES_PER_CALL: u32 = 100_000;
 /// `study`: `{ case?: "I" | "II" | "III" | "IV", p1?, p2?, aircraft1?, aircraft2?,
 /// winSet?, shaping?, check?, initialConditions?, kGame?, games, seed? }`; at most
 /// [`MAX_GAMES_PER_CALL`] games a call. `heartbeat`, if given, is called at least every
-/// few hundred ms of work (between search chunks and games) so that a watchdog can tell
-/// a long game from a hung one. Results do not depend on how a study is sliced: game
-/// seeds derive from (seed, game index).
+/// few hundred ms of work (between search chunks, maneuvers and games) so that a
+/// watchdog can tell a long game from a hung one, with the joint maneuvers the game in
+/// play has flown so far (progress within a long game). Results do not depend on how a
+/// study is sliced: game seeds derive from (seed, game index).
 #[wasm_bindgen(js_name = runGames, unchecked_return_type = "GameResult[]")]
 pub fn run_games(
     #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] from: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] to: JsValue,
-    heartbeat: Option<HeartbeatArg>,
+    heartbeat: Option<GamesHeartbeatArg>,
 ) -> Result<JsValue, JsValue> {
     let heartbeat = given(heartbeat);
     let cfg = study_of(study)?;
@@ -42,8 +43,18 @@ pub fn run_games(
     let game = cfg.validate().map_err(js_err)?;
     let results: Result<Vec<_>, _> = (from..to)
         .map(|g| {
+            FLOWN.set(Some(0));
             beat();
-            crate::play::study::play_game_with_clock(&cfg, &game, g, &|| Box::new(JsClock))
+            crate::play::study::play_game_observed(
+                &cfg,
+                &game,
+                g,
+                &|| Box::new(JsClock),
+                &mut |k| {
+                    FLOWN.set(Some(k));
+                    beat();
+                },
+            )
         })
         .collect();
     to_js(&results.map_err(js_err)?)
@@ -138,4 +149,29 @@ pub fn check_study(
     let cfg = study_of(study)?;
     cfg.validate().map_err(js_err)?;
     Ok(cfg.games)
+}
+
+/// What the paper reports of the case a study plays, beside the study's summary: `{
+/// case, finding, claim, measured, verdict: "agrees" | "differs", reason, doc }`
+/// (`doc`: where docs/results.md explains it, from the repository's root, its base in
+/// `describe().docsBase`), or `null` for a study that is not one of the paper's cases.
+/// `caseI`, Case I's summary of the same run, is what Cases II and IV are set against;
+/// without it, the half that bounds Case I's shares.
+#[wasm_bindgen(js_name = comparePaper, unchecked_return_type = "PaperComparison | null")]
+pub fn compare_paper(
+    #[wasm_bindgen(unchecked_param_type = "StudyConfig")] study: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Summary")] summary: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Summary | null | undefined")] case_i: JsValue,
+) -> Result<JsValue, JsValue> {
+    let cfg = decode::study(&json_of("study", &study)?).map_err(js_err)?;
+    let summary: crate::play::study::Summary = from_js("summary", summary)?;
+    let case_i: Option<crate::play::study::Summary> = if case_i.is_undefined() || case_i.is_null() {
+        None
+    } else {
+        Some(from_js("caseI", case_i)?)
+    };
+    match crate::play::study::Case::of(&cfg) {
+        Some(c) => to_js(&c.compare(cfg.rules.check, &summary, case_i.as_ref())),
+        None => Ok(JsValue::NULL),
+    }
 }

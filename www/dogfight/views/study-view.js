@@ -34,14 +34,54 @@ const share = (p, ci) => `${pct(p)} (${pct(ci[0])} – ${pct(ci[1])})`;
 const studyName = (config) => (config.case ? `Case ${config.case}` : `${config.p1} vs ${config.p2}`);
 
 /**
- * The text of the progress line while a study runs.
- * @param {{ done: number, games: number, elapsedMs: number, caseName: string | null }} p
+ * A long time in words: seconds up to two minutes, then minutes, then hours.
+ * @param {number} seconds
+ */
+export function durationText(seconds) {
+  if (seconds < 120) return `${Math.ceil(seconds)} s`;
+  if (seconds < 120 * 60) return `${Math.round(seconds / 60)} min`;
+  return `${(seconds / 3600).toFixed(1)} h`;
+}
+
+/**
+ * The text of the progress line while a study runs: `worth` (games finished plus the
+ * share flown of those in play, see study-runner.js gamesWorth) makes the time left
+ * known from the first maneuver on.
+ * @param {{ done: number, games: number, worth?: number, elapsedMs: number, caseName: string | null }} p
  * @returns {string}
  */
-export function progressText({ done, games, elapsedMs, caseName }) {
+export function progressText({ done, games, worth = done, elapsedMs, caseName }) {
   const el = elapsedMs / 1000;
-  const left = done > 0 ? (el / done) * (games - done) : NaN;
-  return `${caseName ? `Case ${caseName}: ` : ''}${done} / ${games} games · ${el.toFixed(1)} s${Number.isFinite(left) && done < games ? ` · about ${Math.ceil(left)} s left` : ''}`;
+  const left = worth > 0 ? (el / worth) * (games - worth) : NaN;
+  return `${caseName ? `Case ${caseName}: ` : ''}${done} / ${games} games · ${el.toFixed(1)} s${Number.isFinite(left) && done < games ? ` · about ${durationText(left)} left` : ''}`;
+}
+
+/**
+ * What a study that waits for a yes says.
+ * @param {import('../study-runner.js').LongStudy} long
+ */
+export function confirmText({ estimateMs, workers }) {
+  return `This study will take about ${durationText(estimateMs / 1000)} on this machine's ${workers} workers.`;
+}
+
+/**
+ * The paper's finding of a case beside what a study measured: the core's comparison,
+ * its verdict in words with the reason and a link to where docs/results.md explains it.
+ * @param {(tag: string, attrs?: Record<string, string>, text?: string) => HTMLElement} el
+ * @param {import('../../pkg/smcts_dogfight.js').PaperComparison} c
+ * @param {string} docsBase
+ */
+function paperVerdict(el, c, docsBase) {
+  const box = el('div', { class: 'paper-verdict', 'data-testid': `study-verdict-${c.case}`, 'data-verdict': c.verdict });
+  const head = el('p', { class: 'verdict-head' });
+  head.append(el('strong', { class: 'verdict-word' }, c.verdict === 'agrees' ? 'Agrees with the paper' : 'Differs from the paper'), ' · the paper: ', el('q', {}, c.finding));
+  const numbers = el('p', { class: 'verdict-numbers' });
+  numbers.append(el('span', {}, `Checked: ${c.claim}. `), el('span', {}, `Measured: ${c.measured}.`));
+  const why = el('p', { class: 'verdict-reason', 'data-testid': `study-verdict-reason-${c.case}` }, `${c.reason} `);
+  const link = el('a', { href: new URL(c.doc, docsBase).href, 'data-testid': `study-verdict-link-${c.case}`, target: '_blank', rel: 'noopener' }, `Why: ${c.doc.replace('#', ', ')}`);
+  why.append(link);
+  box.append(head, numbers, why);
+  return box;
 }
 
 /**
@@ -83,6 +123,9 @@ export function bindStudy(root, session, { signal }) {
   const findings = $('study-findings');
   const casesBox = $('study-cases-box');
   const casesBody = byId(root, 'study-cases', HTMLTableElement).tBodies[0];
+  const paperBox = $('study-paper');
+  const confirmBox = $('study-confirm');
+  const confirmRun = byId(root, 'study-confirm-run', HTMLButtonElement);
   const gamesCaseBox = $('study-games-case-box');
   const gamesCase = byId(root, 'study-games-case', HTMLSelectElement);
   const gamesCaption = /** @type {HTMLTableCaptionElement} */ (byId(root, 'study-games-table', HTMLTableElement).caption);
@@ -125,7 +168,12 @@ export function bindStudy(root, session, { signal }) {
     pushForm();
     study.run();
   });
-  on(cancelBtn, 'click', () => study.cancel());
+  on(cancelBtn, 'click', () => {
+    study.cancel();
+    study.decline();
+  });
+  on(confirmRun, 'click', () => study.confirm());
+  on($('study-confirm-cancel'), 'click', () => study.decline());
 
   const drawChart = () => {
     const h = study.history;
@@ -161,25 +209,34 @@ export function bindStudy(root, session, { signal }) {
     }));
   };
 
-  /** @param {string[]} texts @param {boolean} [rowHeader] the first cell heads its row */
-  const cellRow = (texts, rowHeader = false) => {
+  /** @param {string[]} texts @param {boolean} [rowHeader] the first cell heads its row @param {string[]} [labels] each cell's column, shown when the row is a card */
+  const cellRow = (texts, rowHeader = false, labels = []) => {
     const tr = document.createElement('tr');
     texts.forEach((text, k) => {
       const td = document.createElement(rowHeader && k === 0 ? 'th' : 'td');
       if (rowHeader && k === 0) td.setAttribute('scope', 'row');
+      if (labels[k]) td.dataset.label = labels[k];
       td.textContent = text;
       tr.append(td);
     });
     return tr;
   };
+  const caseColumns = [...byId(root, 'study-cases', HTMLTableElement).tHead?.rows[0].cells ?? []].map((th) => th.textContent ?? '');
 
-  /** The four cases, one row each. */
+  /** The four cases, a row each with the paper's finding and the verdict in a row under it. */
   const showCases = () => {
-    casesBody.replaceChildren(...study.cases.map(({ config, summary }) => {
+    casesBody.replaceChildren(...study.cases.flatMap(({ config, summary, paper }) => {
       const c = description.cases.find((x) => x.name === config.case);
       const m = c ? caseMatchup(session.model, c) : null;
-      return cellRow([String(config.case), m ? `${m.tactics}; ${m.roll}` : DASH, String(summary.games),
-        share(summary.pW1, summary.ci.pW1), share(summary.pW2, summary.ci.pW2), share(summary.pD, summary.ci.pD)], true);
+      const row = cellRow([String(config.case), m ? `${m.tactics}; ${m.roll}` : DASH, String(summary.games),
+        share(summary.pW1, summary.ci.pW1), share(summary.pW2, summary.ci.pW2), share(summary.pD, summary.ci.pD)], true, ['', ...caseColumns.slice(1)]);
+      row.dataset.case = String(config.case);
+      if (!paper) return [row];
+      const under = el('tr', { class: 'paper-row' });
+      const cell = el('td', { colspan: String(caseColumns.length || 6) });
+      cell.append(paperVerdict(el, paper, description.docsBase));
+      under.append(cell);
+      return [row, under];
     }));
     casesBox.hidden = study.cases.length === 0;
     summaryTable.hidden = study.cases.length > 0;
@@ -292,6 +349,7 @@ export function bindStudy(root, session, { signal }) {
     }),
     session.on('studystart', ({ config, caseName: c }) => {
       err.hidden = true;
+      confirmBox.hidden = true;
       caseName = c;
       progress.max = config.games;
       progress.value = 0;
@@ -299,12 +357,21 @@ export function bindStudy(root, session, { signal }) {
       cancelBtn.disabled = false;
       shownAt = -Infinity;
     }),
-    session.on('studyprogress', ({ done, games, elapsedMs }) => {
+    session.on('studyprogress', ({ done, games, worth, elapsedMs }) => {
       const now = performance.now();
       if (now - shownAt < PROGRESS_MS && done < games) return;
       shownAt = now;
-      progress.value = done;
-      eta.textContent = progressText({ done, games, elapsedMs, caseName });
+      progress.value = worth ?? done;
+      progress.dataset.done = String(done);
+      eta.textContent = progressText({ done, games, worth, elapsedMs, caseName });
+    }),
+    session.on('studyconfirm', (/** @type {import('../study-runner.js').LongStudy} */ long) => {
+      progress.value = 0;
+      eta.textContent = '';
+      $('study-confirm-text').textContent = confirmText(long);
+      confirmBox.dataset.estimateMs = String(Math.round(long.estimateMs));
+      confirmBox.hidden = false;
+      confirmRun.focus();
     }),
     session.on('studyfinished', ({ games, wallSeconds, workers }) => {
       eta.textContent = `${games} games in ${wallSeconds.toFixed(2)} s on ${workers} workers`;
@@ -315,10 +382,11 @@ export function bindStudy(root, session, { signal }) {
       err.hidden = false;
     }),
     session.on('studyidle', () => {
+      confirmBox.hidden = true;
       runBtn.disabled = false;
       cancelBtn.disabled = true;
     }),
-    session.on('studyresults', (/** @type {import('../study-runner.js').Study} */ { summary }) => {
+    session.on('studyresults', (/** @type {import('../study-runner.js').Study} */ { summary, paper }) => {
       box.dataset.games = String(summary.games);
       box.dataset.wins1 = String(summary.wins1);
       box.dataset.wins2 = String(summary.wins2);
@@ -336,6 +404,9 @@ export function bindStudy(root, session, { signal }) {
       summaryBody.replaceChildren(...rows.map(([name, n, p, ci, t]) => cellRow(
         [name, String(n), pct(p), `${pct(ci[0])} – ${pct(ci[1])}`, t == null ? DASH : `${t.toFixed(2)} s`],
       )));
+      // One study's verdict under its table; the four cases have theirs in their rows.
+      paperBox.replaceChildren(...(paper && !caseName ? [paperVerdict(el, paper, description.docsBase)] : []));
+      paperBox.hidden = !paper || Boolean(caseName);
       showPage(0);
       showTitle();
       // Where a keyboard or screen-reader user goes on from (after the last case).
