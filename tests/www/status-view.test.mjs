@@ -5,7 +5,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 
 import { statusText, shownOutcome } from '../../www/dogfight/views/status-view.js';
-import { progressText, gamesPage, PAGE_ROWS } from '../../www/dogfight/views/study-view.js';
+import { progressText, gamesPage, PAGE_ROWS, durationText, confirmText } from '../../www/dogfight/views/study-view.js';
 
 const info = (o) => ({ outcome: 'ongoing', maneuvers: 0, shown: 0, time: 0, deciding: false, kGame: 70, replay: null, ...o });
 
@@ -32,6 +32,16 @@ test('the study progress line', () => {
   assert.equal(progressText({ done: 0, games: 10, elapsedMs: 0, caseName: null }), '0 / 10 games · 0.0 s');
   assert.equal(progressText({ done: 4, games: 10, elapsedMs: 2000, caseName: 'III' }), 'Case III: 4 / 10 games · 2.0 s · about 3 s left');
   assert.equal(progressText({ done: 10, games: 10, elapsedMs: 5000, caseName: null }), '10 / 10 games · 5.0 s');
+  // Before the first game ends, the share flown of the games in play gives the time left.
+  assert.equal(progressText({ done: 0, games: 100, worth: 0.05, elapsedMs: 3000, caseName: null }), '0 / 100 games · 3.0 s · about 100 min left');
+  assert.equal(progressText({ done: 0, games: 100, worth: 0, elapsedMs: 3000, caseName: null }), '0 / 100 games · 3.0 s');
+});
+
+test('a long study\'s estimate in words', () => {
+  assert.equal(durationText(59.2), '60 s');
+  assert.equal(durationText(3500), '58 min');
+  assert.equal(durationText(3 * 3600), '3.0 h');
+  assert.equal(confirmText({ estimateMs: 3_500_000, workers: 2, kGame: 70 }), 'This study will take about 58 min on this machine\'s 2 workers.');
 });
 
 test('pages of the games table are clamped and hold PAGE_ROWS games', () => {

@@ -241,8 +241,8 @@ test('a study the first maneuvers estimate at over a minute stops and waits for 
   // Two maneuvers of 70 in 1 s on two workers: 100 games of 70 maneuvers, 35 s each.
   const kGame = DESCRIPTION.presets.kGame;
   const want = (1000 * 100 * kGame) / 2;
-  assert.deepEqual(heard[3][1], { estimateMs: want, workers: 2 });
-  assert.deepEqual(r.waiting, { estimateMs: want, workers: 2 });
+  assert.deepEqual(heard[3][1], { estimateMs: want, workers: 2, kGame });
+  assert.deepEqual(r.waiting, { estimateMs: want, workers: 2, kGame });
   assert.ok(pool.cancelled.includes('g:study'), 'its work was stopped while it waits');
   assert.ok(heard[1][1].worth > 0 && heard[1][1].done === 0, 'progress before the first game ends');
 

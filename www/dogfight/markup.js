@@ -123,6 +123,7 @@ export const PLAYGROUND_HTML = `
     </div>
     <div class="study-confirm" id="study-confirm" data-testid="study-confirm" role="group" aria-labelledby="study-confirm-text" hidden>
       <p id="study-confirm-text" data-testid="study-confirm-text" aria-live="polite"></p>
+      <p class="hint" id="study-confirm-note"></p>
       <button type="button" id="study-confirm-run" data-testid="study-confirm-run">Run it</button>
       <button type="button" id="study-confirm-cancel" data-testid="study-confirm-cancel">Cancel</button>
     </div>

@@ -59,7 +59,7 @@ function numberOrText(text) {
  * @typedef {{ config: import('../pkg/smcts_dogfight.js').StudyConfig, summary: import('../pkg/smcts_dogfight.js').Summary, results: import('../pkg/smcts_dogfight.js').GameResult[], wallSeconds: number, paper: import('../pkg/smcts_dogfight.js').PaperComparison | null }} Study
  */
 /** One bar group of the chart (`caseName` the paper's case it plays, or null). @typedef {import('../pkg/smcts_dogfight.js').Summary & { label: string, caseName: string | null }} HistoryEntry */
-/** A study that waits for a yes: its estimate and the pool it would run on. @typedef {{ estimateMs: number, workers: number }} LongStudy */
+/** A study that waits for a yes: its estimate, the pool it would run on and the game length the estimate counts every game at. @typedef {{ estimateMs: number, workers: number, kGame: number }} LongStudy */
 
 /**
  * Events: `studychoice` (the choice changed), `studystart` `{ config, caseName }`,
@@ -256,7 +256,7 @@ export class StudyRunner extends Emitter {
             judged = true;
             const ms = estimateMs({ worth, games: total, elapsedMs });
             if (ms > LONG_STUDY_MS) {
-              long = { estimateMs: ms, workers: this.#pool.size };
+              long = { estimateMs: ms, workers: this.#pool.size, kGame };
               this.#pool.cancel(this.#group);
             }
           },

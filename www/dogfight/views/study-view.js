@@ -78,7 +78,7 @@ function paperVerdict(el, c, docsBase) {
   const numbers = el('p', { class: 'verdict-numbers' });
   numbers.append(el('span', {}, `Checked: ${c.claim}. `), el('span', {}, `Measured: ${c.measured}.`));
   const why = el('p', { class: 'verdict-reason', 'data-testid': `study-verdict-reason-${c.case}` }, `${c.reason} `);
-  const link = el('a', { href: new URL(c.doc, docsBase).href, 'data-testid': `study-verdict-link-${c.case}`, target: '_blank', rel: 'noopener' }, `Why: ${c.doc.replace('#', ', ')}`);
+  const link = el('a', { href: new URL(c.doc, docsBase).href, 'data-testid': `study-verdict-link-${c.case}`, target: '_blank', rel: 'noopener' }, `See ${c.doc.split('#')[0]}`);
   why.append(link);
   box.append(head, numbers, why);
   return box;
@@ -369,6 +369,7 @@ export function bindStudy(root, session, { signal }) {
       progress.value = 0;
       eta.textContent = '';
       $('study-confirm-text').textContent = confirmText(long);
+      $('study-confirm-note').textContent = `Timed from its first maneuvers, every game counted at all ${long.kGame} maneuvers: a game won sooner takes less.`;
       confirmBox.dataset.estimateMs = String(Math.round(long.estimateMs));
       confirmBox.hidden = false;
       confirmRun.focus();
