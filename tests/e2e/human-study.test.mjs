@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { useBrowser, figure } from './harness.mjs';
-import { pageHelpers, maneuvers, waitManeuvers, state, setNumber } from './page.mjs';
+import { pageHelpers, maneuvers, waitManeuvers, state, setNumber, runFourCases } from './page.mjs';
 
 const env = useBrowser();
 const { openPage } = pageHelpers(env);
@@ -168,15 +168,7 @@ test('the advice gives way to the next decision, and a reset cancels it', { time
 test('four cases: one row per case, the paper\'s findings, the games list labelled, focus, keyboard replay', { timeout: 180_000 }, async () => {
   const s = await openPage();
   await s.page.setViewportSize(DESK);
-  await s.byTestId('study-case').selectOption('all');
-  await setNumber(s, 'study-games', 2);
-  await setNumber(s, 'study-seed', 5);
-  await s.byTestId('study-run').click();
-  await s.waitFor(
-    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr[data-case]').length === 4 && window.dogfight.session.study.running === null,
-    undefined,
-    { timeout: 150_000, what: 'four case rows' },
-  );
+  await runFourCases(s, { games: 2, seed: 5, timeout: 150_000 });
   const view = await s.evaluate(() => {
     const t = document.querySelector('[data-testid="study-cases"]');
     const head = [...t.querySelectorAll('thead th')].map((th) => th.textContent.trim());

@@ -113,3 +113,18 @@ export async function showPanel(s, name) {
     if (tab instanceof HTMLElement && tab.getAttribute('aria-selected') !== 'true') tab.click();
   }, name);
 }
+
+/// Runs "Cases I-IV" from the study panel, `games` games a case from `seed`, and waits
+/// until the four cases' rows are in and the run is over.
+export async function runFourCases(s, { games, seed, timeout = 200_000 }) {
+  await showPanel(s, 'study');
+  await s.byTestId('study-case').selectOption('all');
+  await setNumber(s, 'study-games', games);
+  await setNumber(s, 'study-seed', seed);
+  await s.byTestId('study-run').click();
+  await s.waitFor(
+    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr[data-case]').length === 4 && window.dogfight.session.study.running === null,
+    undefined,
+    { timeout, what: 'four case rows' },
+  );
+}

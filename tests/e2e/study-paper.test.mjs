@@ -11,7 +11,7 @@ import { readFileSync } from 'node:fs';
 import path from 'node:path';
 
 import { useBrowser, REPO } from './harness.mjs';
-import { pageHelpers, setNumber, showPanel } from './page.mjs';
+import { pageHelpers, setNumber, showPanel, runFourCases } from './page.mjs';
 
 const env = useBrowser();
 const { openPage } = pageHelpers(env);
@@ -51,16 +51,7 @@ const verdicts = (s, names) => s.evaluate((names) => names.map((n) => {
 test('four cases, then one: each case\'s finding, measured shares, verdict and reason, linked to docs/results.md', { timeout: 240_000 }, async () => {
   const s = await openPage();
   await s.page.setViewportSize(DESK);
-  await showPanel(s, 'study');
-  await s.byTestId('study-case').selectOption('all');
-  await setNumber(s, 'study-games', 4);
-  await setNumber(s, 'study-seed', 5);
-  await s.byTestId('study-run').click();
-  await s.waitFor(
-    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr[data-case]').length === 4 && window.dogfight.session.study.running === null,
-    undefined,
-    { timeout: 200_000, what: 'four case rows' },
-  );
+  await runFourCases(s, { games: 4, seed: 5 });
   const { names, docsBase, wanted } = await s.evaluate(() => {
     const d = window.dogfight.session.wasm.describe();
     const cases = window.dogfight.session.study.cases;
@@ -105,16 +96,7 @@ test('four cases, then one: each case\'s finding, measured shares, verdict and r
 test('on a phone the four cases are cards: nothing wider than the panel, every button a touch target', { timeout: 240_000 }, async () => {
   const s = await openPage();
   await s.page.setViewportSize(PHONE);
-  await showPanel(s, 'study');
-  await s.byTestId('study-case').selectOption('all');
-  await setNumber(s, 'study-games', 2);
-  await setNumber(s, 'study-seed', 5);
-  await s.byTestId('study-run').click();
-  await s.waitFor(
-    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr[data-case]').length === 4 && window.dogfight.session.study.running === null,
-    undefined,
-    { timeout: 200_000, what: 'four case rows' },
-  );
+  await runFourCases(s, { games: 2, seed: 5 });
   await s.byTestId('study-result-title').evaluate((el) => el.scrollIntoView({ block: 'start' }));
   await s.screenshot('study-paper-phone');
   const fit = await s.evaluate(() => {
@@ -178,7 +160,7 @@ test('a study of 1 s per move says its estimate and asks first; after a yes its 
   // Cancel: nothing runs, the panel is idle again.
   await s.byTestId('study-confirm-cancel').click();
   assert.ok(!(await confirm.isVisible()), 'the question goes');
-  assert.equal(await s.byTestId('study-run').isEnabled(), true, 'Run is back');
+  assert.equal(await s.evaluate(() => document.querySelector('[data-testid="study-run"]').disabled), false, 'Run is back');
 
   // Asked again, and a yes: the progress moves from the first maneuvers on.
   await s.byTestId('study-run').click();
