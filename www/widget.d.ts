@@ -9,7 +9,8 @@ export interface WidgetStudy { config: StudyConfig; summary: Summary; results: G
 export interface WidgetEventMap {
   outcome: CustomEvent<{ outcome: Exclude<Outcome, "ongoing">; time: number; maneuvers: number }>;
   decision: CustomEvent<{ player: 1 | 2; action: Maneuver; report: SearchReport | null; elapsedMs: number; workers: number; maneuver: number }>;
-  studyprogress: CustomEvent<{ done: number; games: number; elapsedMs: number }>;
+  /** `worth`: games finished plus the share of `kGame` maneuvers flown by those in play. */
+  studyprogress: CustomEvent<{ done: number; games: number; worth: number; elapsedMs: number }>;
   studydone: CustomEvent<{ config: StudyConfig; summary: Summary; wallSeconds: number }>;
 }
 

@@ -408,10 +408,11 @@ export class SmctsDogfightElement extends HTMLElement {
   /** Back to the start. */
   reset() { this.#pg?.session.reset(); }
 
-  /** Runs a study of `n` games of the widget's setup (or its study panel's choice). */
+  /** Runs a study of `n` games of the widget's setup (or its study panel's choice); a
+   * script's call runs a long study without the panel's question. */
   async runStudy(n) {
     await this.ready;
-    return this.#pg ? this.#pg.session.study.run(n) : null;
+    return this.#pg ? this.#pg.session.study.run(n, { ask: false }) : null;
   }
 
   /** The current setup as a setup string (the playground's URL-hash syntax). */

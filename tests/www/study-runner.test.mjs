@@ -282,3 +282,16 @@ test('the paper\'s comparison of each case is the core\'s, Cases II and IV set a
   const custom = await r.run();
   assert.equal(custom.paper, null, 'a custom setup has no comparison');
 });
+
+test('a script\'s run (ask: false) plays a long study without asking', async () => {
+  const clock = new FakeClock();
+  const pool = new SlowPool(fakeCore, clock);
+  const r = new StudyRunner({ pool, group: 'g:study', clock, wasm: () => fakeCore, setup: () => cloneSetup(DEFAULT_SETUP) });
+  const asked = [];
+  r.on('studyconfirm', (d) => asked.push(d));
+  r.setChoice({ which: 'II', games: '100', seed: 3 });
+  assert.equal((await r.run(undefined, { ask: false }))?.summary.games, 100);
+  assert.deepEqual(asked, []);
+  assert.equal(await r.run(), null, 'a click is asked again');
+  assert.equal(asked.length, 1);
+});

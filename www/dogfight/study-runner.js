@@ -146,14 +146,17 @@ export class StudyRunner extends Emitter {
 
   /**
    * Plays the chosen study (`games` overrides the choice's); resolves with the Study,
-   * or null when it was refused, failed or cancelled. For "Cases I-IV", the last
-   * case's, after all four are in `history`.
+   * or null when it was refused, failed or cancelled (or waits for a yes: `waiting`).
+   * For "Cases I-IV", the last case's, after all four are in `history`. `ask: false`
+   * runs a long study without asking (a script's call, not a person's click).
    * @param {number} [games]
+   * @param {{ ask?: boolean }} [o]
    * @returns {Promise<Study | null>}
    */
-  run(games) {
+  run(games, { ask = true } = {}) {
     if (this.running) return this.running;
     this.waiting = null;
+    if (!ask) return this.#unasked(() => this.run(games));
     if (this.choice.which !== 'all') {
       this.cases = [];
       return this.#runOne(games);
@@ -187,8 +190,14 @@ export class StudyRunner extends Emitter {
   /** Runs the study that waits for a yes, all of it (resolves as `run`). */
   confirm() {
     if (!this.waiting || this.running) return this.running ?? Promise.resolve(null);
+    const games = this.#waitingGames;
+    return this.#unasked(() => this.run(games));
+  }
+
+  /** `start()`'s run, not stopped for its estimate. @param {() => Promise<Study | null>} start */
+  #unasked(start) {
     this.#confirmed = true;
-    const run = this.run(this.#waitingGames);
+    const run = start();
     const off = () => { this.#confirmed = false; };
     run.then(off, off);
     return run;
