@@ -420,3 +420,31 @@ fn every_verdicts_link_is_a_heading_of_its_document() {
         );
     }
 }
+
+#[test]
+fn the_pages_default_four_cases_set_case_ii_and_iii_apart_from_the_paper() {
+    // 100 games a case from the page's default seed, substep checks: the numbers the
+    // page showed with no word beside them (Case I 11%, Case II 57%, Case III 90%).
+    use smcts_dogfight::study::Verdict::Differs;
+    let sub = TerminalCheck::Substep;
+    let play = |c: Case| {
+        let cfg = c.config(100, 1, sub);
+        let g = cfg.validate().unwrap();
+        let rows: Vec<_> = (0..100u32)
+            .into_par_iter()
+            .map(|k| play_game(&cfg, &g, k).unwrap())
+            .collect();
+        summarize(&rows)
+    };
+    let i = play(Case::I);
+    let ii = Case::II.compare(sub, &play(Case::II), Some(&i));
+    let iii = Case::III.compare(sub, &play(Case::III), None);
+    assert_eq!(ii.verdict, Differs, "{ii:?}");
+    assert!(ii.reason.contains("exploits MG"), "{}", ii.reason);
+    assert_eq!(iii.verdict, Differs, "{iii:?}");
+    assert!(
+        iii.reason.contains("between the two check modes"),
+        "{}",
+        iii.reason
+    );
+}
