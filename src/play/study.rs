@@ -203,7 +203,7 @@ fn wins_text(s: &Summary) -> String {
 }
 
 /// Why Case II's SMCTS-M beats MG by far: the reason docs/results.md gives.
-const EXPLOITS_MG: &str = "With the paper's M_tree = 9 the search never selects: it rates each of the nine joint maneuvers by one 10-maneuver playout in which the opponent plays MG, so it exploits MG and wins far more than MG does against MG. A bigger tree makes it the conservative player the paper describes.";
+const EXPLOITS_MG: &str = "With the paper's M_tree = 9 the search never selects but rates each of the nine joint maneuvers by one 10-maneuver playout against MG, so it exploits MG; a bigger tree makes it the conservative player the paper describes.";
 
 impl Case {
     /// The paper's finding of this case beside `summary`, a study of it with wins
@@ -308,7 +308,7 @@ impl Case {
                             "Blue loses at most half the games, all that can be judged without Case I (both aircraft win alike there, at most half each); run Cases I\u{2013}IV side by side to set it against Case I itself."
                         }
                         (true, true) => {
-                            "Blue loses significantly more often than in Case I: its slower roll costs it more than its search gains. Chance, or too few games: docs/results.md finds it losing less."
+                            "Blue loses significantly more often than in Case I, where docs/results.md finds it losing less: chance, or too few games."
                         }
                         (true, false) => {
                             "Blue loses more than half the games, more than either aircraft loses in Case I (both win alike there): chance, or too few games."

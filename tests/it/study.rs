@@ -379,7 +379,7 @@ fn github_anchor(heading: &str) -> String {
 }
 
 #[test]
-fn every_verdicts_link_is_a_heading_of_its_document() {
+fn every_verdicts_reason_is_short_and_its_link_a_heading_of_its_document() {
     let root = env!("CARGO_MANIFEST_DIR");
     let i = counts(11, 13, 100);
     let mut docs = std::collections::BTreeSet::new();
@@ -387,7 +387,15 @@ fn every_verdicts_link_is_a_heading_of_its_document() {
         for s in [counts(90, 4, 100), counts(10, 10, 100), counts(30, 60, 100)] {
             for base in [None, Some(&i)] {
                 for check in [TerminalCheck::Substep, TerminalCheck::Decision] {
-                    docs.insert(c.compare(check, &s, base).doc);
+                    let v = c.compare(check, &s, base);
+                    // The reason is one or two sentences.
+                    let sentences = v.reason.matches(". ").count() + 1;
+                    assert!(
+                        sentences <= 2 && v.reason.ends_with('.'),
+                        "{c:?}: {}",
+                        v.reason
+                    );
+                    docs.insert(v.doc);
                 }
             }
         }
