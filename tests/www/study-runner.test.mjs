@@ -264,6 +264,11 @@ test('a study the first maneuvers estimate at over a minute stops and waits for 
   assert.ok(r.waiting);
   r.setChoice({ games: '50' });
   assert.equal(r.waiting, null, 'a yes is for the study asked about');
+  await r.run();
+  assert.ok(r.waiting);
+  // The same case, another setup (say, its seed): the question goes too.
+  r.follow(presetSetup('II', 9));
+  assert.equal(r.waiting, null, 'a new setup drops the question');
   // A short study is not asked about.
   heard.length = 0;
   r.setChoice({ games: '1' });

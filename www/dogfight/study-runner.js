@@ -141,7 +141,10 @@ export class StudyRunner extends Emitter {
    * @param {import('./setup/setup.js').Setup} setup
    */
   follow(setup) {
-    if (!this.running) this.setChoice({ which: setup.case ?? 'current' });
+    if (this.running) return;
+    // A new setup is another study than the one asked about.
+    this.decline();
+    this.setChoice({ which: setup.case ?? 'current' });
   }
 
   /**
