@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { useBrowser, figure } from './harness.mjs';
-import { pageHelpers, maneuvers, waitManeuvers, state, setNumber, showPanel } from './page.mjs';
+import { pageHelpers, maneuvers, waitManeuvers, state, setNumber, runFourCases, showPanel } from './page.mjs';
 
 const env = useBrowser();
 const { openPage } = pageHelpers(env);
@@ -169,20 +169,11 @@ test('the advice gives way to the next decision, and a reset cancels it', { time
 test('four cases: one row per case, the paper\'s findings, the games list labelled, focus, keyboard replay', { timeout: 180_000 }, async () => {
   const s = await openPage();
   await s.page.setViewportSize(DESK);
-  await showPanel(s, 'study');
-  await s.byTestId('study-case').selectOption('all');
-  await setNumber(s, 'study-games', 2);
-  await setNumber(s, 'study-seed', 5);
-  await s.byTestId('study-run').click();
-  await s.waitFor(
-    () => document.querySelectorAll('[data-testid="study-cases"] tbody tr').length === 4 && window.dogfight.session.study.running === null,
-    undefined,
-    { timeout: 150_000, what: 'four case rows' },
-  );
+  await runFourCases(s, { games: 2, seed: 5, timeout: 150_000 });
   const view = await s.evaluate(() => {
     const t = document.querySelector('[data-testid="study-cases"]');
     const head = [...t.querySelectorAll('thead th')].map((th) => th.textContent.trim());
-    const rows = [...t.tBodies[0].rows].map((r) => [...r.cells].map((c) => c.textContent.trim()));
+    const rows = [...t.tBodies[0].querySelectorAll('tr[data-case]')].map((r) => [...r.cells].map((c) => c.textContent.trim()));
     const cases = window.dogfight.session.wasm.describe().cases;
     const findings = cases.map((c) => document.querySelector(`[data-testid="study-finding-${c.name}"]`)?.textContent ?? null);
     const visible = cases.map((c) => document.querySelector(`[data-testid="study-finding-${c.name}"]`)?.checkVisibility() ?? false);
