@@ -297,10 +297,45 @@ impl Range {
         Ok(value)
     }
 
+    /// [`Range::check`] of an angle (`per_second`: an angular rate) in radians: the
+    /// rule says the interval in radians and in degrees, rounded, with the value given
+    /// in degrees, so a form in degrees and a caller in radians both read their units.
+    pub fn check_angle(&self, field: &str, value: f64, per_second: bool) -> Result<f64> {
+        if value.is_finite() && !self.contains(value) {
+            let unit = if per_second { "°/s" } else { "°" };
+            let rad = if per_second { "rad/s" } else { "rad" };
+            let (l, h) = (
+                if self.min_open { "(" } else { "[" },
+                if self.max_open { ")" } else { "]" },
+            );
+            return Err(Error::range(
+                field,
+                value,
+                format!(
+                    "must be in {l}{}, {}{h} {rad}, that is {l}{}{unit}, {}{unit}{h} ({}{unit} given)",
+                    fmt_num(self.min),
+                    fmt_num(self.max),
+                    degrees(self.min),
+                    degrees(self.max),
+                    degrees(value)
+                ),
+            ));
+        }
+        self.check(field, value)
+    }
+
     /// [`Range::check`] of an integer field.
     pub fn check_int(&self, field: &str, value: u64) -> Result<u64> {
         self.check(field, value as f64).map(|_| value)
     }
+}
+
+/// Radians in degrees as people read them: at most two decimals, none when whole
+/// (0.4014 rad is "23", 10000 rad/s "572957.8").
+fn degrees(rad: f64) -> String {
+    let d = rad.to_degrees();
+    let r = (d * 100.0).round() / 100.0;
+    if r == 0.0 { "0".into() } else { format!("{r}") }
 }
 
 fn fmt_num(x: f64) -> String {

@@ -184,8 +184,8 @@ impl AircraftParams {
     /// Checks every field; the error names the field and its allowed range.
     pub fn validate(&self) -> Result<()> {
         Self::SPEED.check("speed", self.speed)?;
-        Self::ROLL_RATE.check("roll_rate", self.roll_rate)?;
-        Self::BANK_MAX.check("bank_max", self.bank_max)?;
+        Self::ROLL_RATE.check_angle("roll_rate", self.roll_rate, true)?;
+        Self::BANK_MAX.check_angle("bank_max", self.bank_max, false)?;
         Self::DT.check("dt", self.dt)?;
         Self::SUBSTEPS.check_int("substeps", u64::from(self.substeps))?;
         Ok(())
@@ -239,8 +239,8 @@ impl AircraftState {
     pub fn validate(&self, params: &AircraftParams) -> Result<()> {
         Self::POSITION.check("x", self.x)?;
         Self::POSITION.check("y", self.y)?;
-        Self::HEADING.check("heading", self.heading)?;
-        Self::bank_range(params.bank_max).check("bank", self.bank)?;
+        Self::HEADING.check_angle("heading", self.heading, false)?;
+        Self::bank_range(params.bank_max).check_angle("bank", self.bank, false)?;
         Ok(())
     }
 

@@ -68,8 +68,8 @@ impl WinSet {
         Self::DISTANCE
             .above(self.d_min)
             .check("d_max", self.d_max)?;
-        Self::ANGLE.check("bearing_max", self.bearing_max)?;
-        Self::ANGLE.check("angle_off_max", self.angle_off_max)?;
+        Self::ANGLE.check_angle("bearing_max", self.bearing_max, false)?;
+        Self::ANGLE.check_angle("angle_off_max", self.angle_off_max, false)?;
         if libm::cos(self.bearing_max) + libm::cos(self.angle_off_max) < 0.0 {
             return Err(Error::Inconsistent {
                 field: "bearing_max + angle_off_max".into(),

@@ -50,7 +50,7 @@ impl InitialConditions {
     /// Checks ranges; the error names the field.
     pub fn validate(&self) -> Result<()> {
         Self::HALF_WIDTH.check("half_width", self.half_width)?;
-        Self::BANK.check("bank", self.bank)?;
+        Self::BANK.check_angle("bank", self.bank, false)?;
         Ok(())
     }
 

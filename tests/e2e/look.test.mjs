@@ -209,6 +209,8 @@ test('phones and tablets: no sideways overflow, one column: the arena on top, th
       if (vp.width < 1024) {
         // One column: the arena first, then the tabs of the panels, the shown panel under them.
         const tops = await page.evaluate(() => {
+          // Measured from the top of the page: the arena sticks there once it scrolls.
+          scrollTo(0, 0);
           const top = (sel) => document.querySelector(sel).getBoundingClientRect();
           const shown = document.querySelector('[data-tab-panel]:not([hidden])');
           return { arena: top('[data-testid="arena"]').top, tabs: top('#panel-tabs').top, panel: shown.getBoundingClientRect().top, arenaRight: top('[data-testid="arena"]').right, tabsLeft: top('#panel-tabs').left };

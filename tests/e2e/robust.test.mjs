@@ -260,6 +260,7 @@ test('R7. Cancel stops a study whose games cannot finish within a second; the ne
   await s.waitFor(() => window.dogfight.pool.slots.every((slot) => slot.task), undefined, { what: 'both workers busy with the study' });
   await new Promise((r) => setTimeout(r, 300));
   // The engagement gets a quick tactic; the study keeps its own setup.
+  await showPanel(s, 'setup');
   await s.byTestId('p1-tactic').selectOption('mg');
   const cancelled = await latency(
     s,
@@ -287,6 +288,7 @@ test('R8. Reset during a long decision whose worker does not listen frees the wo
   figure('reset_hung_decision_workers_free_ms', freed, 'ms');
   assert.ok(freed < 1500, `the workers were free ${freed} ms after Reset`);
   assert.doesNotMatch(await s.byTestId('status').textContent(), /deciding/);
+  await showPanel(s, 'setup');
   await s.byTestId('p1-tactic').selectOption('mg');
   await s.byTestId('step').click();
   await waitManeuvers(s, 1, 10_000);

@@ -330,9 +330,13 @@ test('2. attributes apply live; the JS API and the events', { timeout: 180_000 }
   const parts = () =>
     pg(() => {
       const root = document.getElementById('w').shadowRoot;
+      // A panel is there when it shows, or when its tab does (the panels beside the
+      // arena share one tabbed box: Play holds the human part).
+      const tabOf = { setup: 'setup', insight: 'insight', study: 'study', human: 'play' };
       const shown = (name) => {
         const el = root.querySelector(`[data-part="${name}"]`);
-        return !!el && el.checkVisibility();
+        const tab = tabOf[name] && root.querySelector(`[data-panel-tab="${tabOf[name]}"]`);
+        return (!!el && el.checkVisibility()) || (!!tab && tab.checkVisibility());
       };
       const play = root.querySelector('[data-testid="play"]');
       return {

@@ -326,3 +326,20 @@ fn game_length_tactics_players_and_matrices() {
         &["substep or decision"],
     );
 }
+
+#[test]
+fn an_angle_refused_is_told_in_radians_and_in_round_degrees() {
+    use smcts_dogfight::{AircraftParams, AircraftState, Dogfight, Rules};
+    let g = Dogfight::new([AircraftParams::PAPER; 2], Rules::PAPER).unwrap();
+    let ok = AircraftState::new(0.0, 0.0, 0.0, 0.0, &AircraftParams::PAPER);
+    let banked = AircraftState::new(0.0, 0.0, 0.0, 30f64.to_radians(), &AircraftParams::PAPER);
+    let e = g.initial_state(banked, ok).unwrap_err().to_string();
+    assert!(e.contains("[-23°, 23°]") && e.contains("30° given") && e.contains(" rad"), "{e}");
+    let fast = AircraftParams {
+        roll_rate: 20_000.0,
+        ..AircraftParams::PAPER
+    };
+    let e = fast.validate().unwrap_err().to_string();
+    assert!(e.contains("°/s") && e.contains("rad/s"), "{e}");
+    assert!(!e.contains("572957.795"), "degrees rounded: {e}");
+}

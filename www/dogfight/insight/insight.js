@@ -182,6 +182,10 @@ function buildSide(side, uid) {
   body.hidden = true;
   const mg = el('div', 'insight-mg');
   mg.hidden = true;
+  // It scrolls sideways in a narrow card: a keyboard must reach it to scroll it.
+  mg.tabIndex = 0;
+  mg.setAttribute('role', 'region');
+  mg.setAttribute('aria-label', `The matrix game ${side.name} solved`);
   section.append(h, chosen, tactic, note, mg, body);
   return { side, section, chosenValue, tacticValue, note, body, bars, heat, tbody, lineValue, lineShort, mg, decision: null, drawn: new Map() };
 }

@@ -256,6 +256,8 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
   said.setAttribute('aria-live', 'polite');
   said.textContent = SELECTION_HINT;
   element.append(stats, canvas, said, legend);
+  /** A live region speaks at each change: only a new selection changes it. @param {string} text */
+  const say = (text) => { if (said.textContent !== text) said.textContent = text; };
 
   /** @type {TreeSnapshot | null} */
   let snapshot = null;
@@ -368,7 +370,7 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     if (!select || !snapshot || c.node === null) return;
     selected = c.node;
     schedule();
-    said.textContent = selectionText(snapshot, c.node, true);
+    say(selectionText(snapshot, c.node, true));
     select(c, snapshot);
   };
   canvas.addEventListener?.('click', (/** @type {MouseEvent} */ ev) => {
@@ -394,7 +396,7 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     if (next === null || next === undefined) return;
     selected = next;
     schedule();
-    said.textContent = selectionText(snapshot, next);
+    say(selectionText(snapshot, next));
   });
 
   return {
@@ -405,7 +407,7 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
       if (destroyed || !snap || !Array.isArray(snap.nodes)) return;
       if (snap !== snapshot && selected !== null) {
         selected = null;
-        said.textContent = SELECTION_HINT;
+        say(SELECTION_HINT);
       }
       snapshot = snap;
       info = about;
@@ -419,7 +421,7 @@ export function createTreeView(doc, { player, testid = 'tree-view', frame, cance
     clear() {
       snapshot = null;
       selected = null;
-      said.textContent = SELECTION_HINT;
+      say(SELECTION_HINT);
       marks = null;
       element.dataset.marked = '0';
       info = {};
