@@ -69,13 +69,17 @@ fn the_move_list_of_a_replayed_game_is_the_game_that_was_flown() {
                 rows[i - 1].evaluation
             };
             assert!((row.change - (row.evaluation - before)).abs() < 1e-15);
-            let swing = row.marks.iter().any(|m| m.kind == MarkKind::Swing);
-            assert_eq!(
-                swing,
-                row.change.abs() > smcts_dogfight::evaluation::SWING,
-                "row {}",
-                row.k
-            );
+            let swing = row.marks.iter().find(|m| m.kind == MarkKind::Swing);
+            assert_eq!(swing.is_some(), row.change.abs() > SWING, "row {}", row.k);
+            if let Some(m) = swing {
+                // The size in the words is over the threshold as written, too.
+                let shown: f64 = m
+                    .text
+                    .split_whitespace()
+                    .find_map(|w| w.parse().ok())
+                    .unwrap();
+                assert!(shown.abs() > SWING, "{}", m.text);
+            }
         }
         let last = rows.last().unwrap();
         let end = r.frames.last().unwrap().0 as f64 * cfg.aircraft[0].dt;

@@ -334,7 +334,10 @@ fn an_angle_refused_is_told_in_radians_and_in_round_degrees() {
     let ok = AircraftState::new(0.0, 0.0, 0.0, 0.0, &AircraftParams::PAPER);
     let banked = AircraftState::new(0.0, 0.0, 0.0, 30f64.to_radians(), &AircraftParams::PAPER);
     let e = g.initial_state(banked, ok).unwrap_err().to_string();
-    assert!(e.contains("[-23°, 23°]") && e.contains("30° given") && e.contains(" rad"), "{e}");
+    assert!(
+        e.contains("[-23°, 23°]") && e.contains("30° given") && e.contains(" rad"),
+        "{e}"
+    );
     let fast = AircraftParams {
         roll_rate: 20_000.0,
         ..AircraftParams::PAPER
