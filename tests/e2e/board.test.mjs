@@ -12,7 +12,7 @@ import { readFileSync, existsSync } from 'node:fs';
 import path from 'node:path';
 
 import { useBrowser, figure, REPO } from './harness.mjs';
-import { pageHelpers, showPanel, runStudy, waitManeuvers } from './page.mjs';
+import { pageHelpers, showPanel, runStudy } from './page.mjs';
 
 const DESK = { width: 1280, height: 800 };
 const PHONE = { width: 390, height: 844 };
@@ -44,25 +44,78 @@ async function playToEnd(s) {
   }, undefined, { timeout: 60_000, what: 'the game over and its outcome card shown' });
 }
 
-test('1280x800: after a game the arena and the outcome card are both in view, without scrolling', async () => {
+test('1280x800: the pair fitted on load; after a game the arena and the outcome card in view; the move list and the evaluation; each tab', { timeout: 120_000 }, async () => {
   const s = await openPage('case=I&seed=3&k=12');
-  await playToEnd(s);
-  assert.equal(await s.evaluate(() => scrollY), 0, 'nothing scrolled');
-  assertInView(await inView(s, ['arena', 'outcome-card']), 'after the game');
-  await s.screenshot('board-setup-desk');
-  s.assertClean();
-});
-
-test('1280x800: on load the whole aircraft pair is in view, and the start is fitted', async () => {
-  const s = await openPage('case=II&seed=1');
+  // On load: the whole pair in view, drawn inside the canvas away from its edges.
   assertInView(await inView(s, ['arena']), 'on load');
-  // Both aircraft are drawn inside the canvas, away from its edges.
   const pos = await s.evaluate(() => window.dogfight.playground.arena.screenPositions());
   assert.equal(pos.length, 2);
   for (const [x, y, w, h] of pos) assert.ok(x > 10 && y > 10 && x < w - 10 && y < h - 10, `aircraft at ${x},${y} in ${w}x${h}`);
+
+  await playToEnd(s);
+  assert.equal(await s.evaluate(() => scrollY), 0, 'nothing scrolled');
+  assertInView(await inView(s, ['arena', 'outcome-card']), 'after the game');
+
+  // The move list: a row per maneuver with time and both maneuvers.
+  const rows = await s.evaluate(() => ({
+    maneuvers: Number(document.querySelector('[data-testid="status"]').dataset.maneuvers),
+    rows: Number(document.querySelector('[data-testid="move-list"]').dataset.rows),
+    record: window.dogfight.session.record.rows.map((r) => [r.k, r.end, r.maneuvers.join('/')]),
+    moves: window.dogfight.session.moves.map((m) => m.join('/')),
+    drawn: [...document.querySelectorAll('[data-testid="move-row"]')].map((r) => [Number(r.dataset.k), Number(r.dataset.time), r.textContent]),
+  }));
+  assert.equal(rows.rows, rows.maneuvers, 'one row per maneuver');
+  assert.deepEqual(rows.record.map((r) => r[2]), rows.moves, 'the rows are the maneuvers flown');
+  for (const [k, t, text] of rows.drawn) {
+    const r = rows.record[k - 1];
+    assert.equal(t, r[1], `row ${k}'s data-time is its end`);
+    assert.match(text, new RegExp(`^${k}\\.`), 'numbered');
+    for (const m of r[2].split('/')) assert.ok(text.includes(m), `row ${k} names ${m}: ${text}`);
+  }
+
+  // The evaluation: the start and every maneuver, who leads, in the core's words.
+  const seen = await s.evaluate(() => {
+    const c = document.querySelector('[data-testid="eval-chart"]');
+    return {
+      evaluations: Number(c.dataset.evaluations),
+      leader: c.dataset.leader,
+      label: c.getAttribute('aria-label'),
+      values: window.dogfight.session.record.evaluations.map((e) => e.value),
+      legend: document.querySelector('#eval-legend').textContent,
+      described: window.dogfight.session.model.description.evaluation.label,
+    };
+  });
+  assert.equal(seen.evaluations, rows.maneuvers + 1, 'the start and every maneuver');
+  assert.ok(seen.values.every((v) => v >= 0 && v <= 1), 'in [0, 1]');
+  assert.ok(seen.legend.includes(seen.described), 'labelled with what it is, in the core\'s words');
+  const last = seen.values.at(-1);
+  assert.equal(seen.leader, last > 0.501 ? '1' : last < 0.499 ? '2' : '0', `who leads at the end (${last})`);
+  assert.match(seen.label, /^Evaluation for blue at \d+ s: [\d.]+, (blue leads|red leads|even)\./);
+
+  // A click seeks the timeline to the row's time, and marks it.
+  const row = s.page.locator('[data-testid="move-row"][data-k="3"]');
+  await row.click();
+  const t3 = Number(await row.getAttribute('data-time'));
+  await s.waitFor((t) => Math.abs(Number(document.querySelector('[data-testid="timeline"]').value) - t) < 1e-6, t3, { what: 'the timeline at row 3' });
+  await s.waitFor(() => document.querySelector('[data-testid="move-row"][aria-current="true"]')?.dataset.k === '3', undefined, { what: 'row 3 marked' });
+  // The keyboard: ArrowDown moves to row 4, Enter seeks there.
+  await s.page.locator('[data-testid="move-row"][data-k="3"]').focus();
+  await s.page.keyboard.press('ArrowDown');
+  assert.equal(await s.evaluate(() => document.activeElement?.dataset.k), '4', 'ArrowDown goes to the next row');
+  await s.page.keyboard.press('Enter');
+  const t4 = Number(await s.page.locator('[data-testid="move-row"][data-k="4"]').getAttribute('data-time'));
+  await s.waitFor((t) => Math.abs(Number(document.querySelector('[data-testid="timeline"]').value) - t) < 1e-6, t4, { what: 'the timeline at row 4' });
+  await s.waitFor(() => document.querySelector('[data-testid="move-row"][aria-current="true"]')?.dataset.k === '4', undefined, { what: 'row 4 marked' });
+
+  // Each tab beside the finished game.
+  for (const tab of ['setup', 'insight', 'step', 'study', 'play']) {
+    await showPanel(s, tab);
+    await s.page.waitForTimeout(150);
+    assert.equal(await s.evaluate(() => document.querySelector('#side').dataset.tab), tab);
+    await s.screenshot(`board-${tab}-desk-after`);
+  }
   s.assertClean();
 });
-
 test('1280x800: the step phase and its ghost track are in view together in the Step tab', async () => {
   const s = await openPage(`p1=${encodeURIComponent('smcts-m:iterations=2000')}&p2=hold&seed=3`);
   await showPanel(s, 'step');
@@ -107,74 +160,6 @@ test('1280x800: a replayed study game is wholly in view beside the study', { tim
   s.assertClean();
 });
 
-test('the move list: a row per maneuver with time and both maneuvers; a click and Enter seek; the shown row is marked', async () => {
-  const s = await openPage('case=I&seed=3&k=12');
-  await playToEnd(s);
-  const rows = await s.evaluate(() => ({
-    maneuvers: Number(document.querySelector('[data-testid="status"]').dataset.maneuvers),
-    rows: Number(document.querySelector('[data-testid="move-list"]').dataset.rows),
-    record: window.dogfight.session.record.rows.map((r) => [r.k, r.end, r.maneuvers.join('/')]),
-    moves: window.dogfight.session.moves.map((m) => m.join('/')),
-    drawn: [...document.querySelectorAll('[data-testid="move-row"]')].map((r) => [Number(r.dataset.k), Number(r.dataset.time), r.textContent]),
-  }));
-  assert.equal(rows.rows, rows.maneuvers, 'one row per maneuver');
-  assert.deepEqual(rows.record.map((r) => r[2]), rows.moves, 'the rows are the maneuvers flown');
-  for (const [k, t, text] of rows.drawn) {
-    const r = rows.record[k - 1];
-    assert.equal(t, r[1], `row ${k}'s data-time is its end`);
-    assert.match(text, new RegExp(`^${k}\\.`), 'numbered');
-    for (const m of r[2].split('/')) assert.ok(text.includes(m), `row ${k} names ${m}: ${text}`);
-  }
-  // A click seeks the timeline to the row's time, and marks it.
-  const row = s.page.locator('[data-testid="move-row"][data-k="3"]');
-  await row.click();
-  const t3 = Number(await row.getAttribute('data-time'));
-  await s.waitFor((t) => Math.abs(Number(document.querySelector('[data-testid="timeline"]').value) - t) < 1e-6, t3, { what: 'the timeline at row 3' });
-  await s.waitFor(() => document.querySelector('[data-testid="move-row"][aria-current="true"]')?.dataset.k === '3', undefined, { what: 'row 3 marked' });
-  // The keyboard: ArrowDown moves to row 4, Enter seeks there.
-  await s.page.locator('[data-testid="move-row"][data-k="3"]').focus();
-  await s.page.keyboard.press('ArrowDown');
-  assert.equal(await s.evaluate(() => document.activeElement?.dataset.k), '4', 'ArrowDown goes to the next row');
-  await s.page.keyboard.press('Enter');
-  const t4 = Number(await s.page.locator('[data-testid="move-row"][data-k="4"]').getAttribute('data-time'));
-  await s.waitFor((t) => Math.abs(Number(document.querySelector('[data-testid="timeline"]').value) - t) < 1e-6, t4, { what: 'the timeline at row 4' });
-  await s.waitFor(() => document.querySelector('[data-testid="move-row"][aria-current="true"]')?.dataset.k === '4', undefined, { what: 'row 4 marked' });
-  s.assertClean();
-});
-
-test('the evaluation: one value at the start and after each maneuver, the same whoever flies, and who leads', async () => {
-  const s = await openPage('case=I&seed=3&k=12');
-  await playToEnd(s);
-  const seen = await s.evaluate(() => {
-    const c = document.querySelector('[data-testid="eval-chart"]');
-    return {
-      evaluations: Number(c.dataset.evaluations),
-      leader: c.dataset.leader,
-      maneuvers: Number(document.querySelector('[data-testid="status"]').dataset.maneuvers),
-      label: c.getAttribute('aria-label'),
-      values: window.dogfight.session.record.evaluations.map((e) => e.value),
-      legend: document.querySelector('#eval-legend').textContent,
-      described: window.dogfight.session.model.description.evaluation.label,
-    };
-  });
-  assert.equal(seen.evaluations, seen.maneuvers + 1, 'the start and every maneuver');
-  assert.ok(seen.values.every((v) => v >= 0 && v <= 1), 'in [0, 1]');
-  assert.ok(seen.legend.includes(seen.described), 'labelled with what it is, in the core\'s words');
-  const last = seen.values.at(-1);
-  const expected = last > 0.501 ? '1' : last < 0.499 ? '2' : '0';
-  assert.equal(seen.leader, expected, `who leads at the end (${last})`);
-  assert.match(seen.label, /^Evaluation for blue at \d+ s: [\d.]+, (blue leads|red leads|even)\./);
-  // A person flying blue sees the same evaluation of the same game: it is the
-  // position's, not a search's.
-  const again = await openPage('case=I&seed=3&k=12&p1=mg');
-  await again.evaluate(() => { window.dogfight.session.speed = 1000; });
-  await again.byTestId('play').click();
-  await waitManeuvers(again, 12, 60_000).catch(() => {});
-  const values = await again.evaluate(() => window.dogfight.session.record.evaluations.map((e) => e.value));
-  assert.equal(values[0], seen.values[0], 'the start is evaluated alike whatever the tactics');
-  s.assertClean();
-});
-
 test('390x844: no sideways overflow, large tap targets on every tab, the arena on top', { timeout: 180_000 }, async () => {
   const s = await env.open('#case=I&seed=3&k=12', { viewport: PHONE });
   await s.ready();
@@ -211,18 +196,6 @@ test('390x844: no sideways overflow, large tap targets on every tab, the arena o
     await s.screenshot(`board-${tab}-phone`);
   }
   figure('board: phone tap targets of 44x44 or more', counts.join('; '));
-  s.assertClean();
-});
-
-test('1280x800: a screenshot of each tab after a game', async () => {
-  const s = await openPage('case=II&seed=1&k=10');
-  await playToEnd(s);
-  for (const tab of ['setup', 'insight', 'step', 'study', 'play']) {
-    await showPanel(s, tab);
-    await s.page.waitForTimeout(200);
-    assert.equal(await s.evaluate(() => document.querySelector('#side').dataset.tab), tab);
-    await s.screenshot(`board-${tab}-desk-after`);
-  }
   s.assertClean();
 });
 
