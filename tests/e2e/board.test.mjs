@@ -112,6 +112,8 @@ test('1280x800: the pair fitted on load; after a game the arena and the outcome 
     await showPanel(s, tab);
     await s.page.waitForTimeout(150);
     assert.equal(await s.evaluate(() => document.querySelector('#side').dataset.tab), tab);
+    // MG against MG: nothing searches, and the Step tab says so.
+    if (tab === 'step') assert.ok(await s.evaluate(() => document.querySelector('[data-testid="step-none"]').checkVisibility()), 'the Step tab says neither side searches');
     await s.screenshot(`board-${tab}-desk-after`);
   }
   s.assertClean();
@@ -119,6 +121,7 @@ test('1280x800: the pair fitted on load; after a game the arena and the outcome 
 test('1280x800: the step phase and its ghost track are in view together in the Step tab', async () => {
   const s = await openPage(`p1=${encodeURIComponent('smcts-m:iterations=2000')}&p2=hold&seed=3`);
   await showPanel(s, 'step');
+  assert.equal(await s.evaluate(() => document.querySelector('[data-testid="step-none"]').checkVisibility()), false, 'blue searches: no "neither searches"');
   const panel = '[data-testid="step-mode"][data-player="1"]';
   await s.page.locator(`${panel} [data-testid="iteration-step"]`).click();
   await s.waitFor((p) => document.querySelector(`${p} [data-testid="iteration-phase"]`)?.dataset.phase === 'backup', panel, { what: 'an iteration shown to its backup' });

@@ -294,6 +294,13 @@ export function bindStepPanels(root, session, o = {}) {
     root.append(panel.element);
     return panel;
   });
+  // A setup where neither side searches has nothing to step: say so, and where to go.
+  const none = doc.createElement('p');
+  none.className = 'hint';
+  none.dataset.testid = 'step-none';
+  none.textContent = 'Neither aircraft searches in this setup (MG, MG-k, greedy, random and hold decide without a tree): choose an SMCTS tactic for one of them in the Setup tab.';
+  root.prepend(none);
+  const showNone = () => { none.hidden = panels.some((p) => !p.element.hidden); };
   const resetAll = () => {
     for (const p of panels) {
       p.mode.reset();
@@ -305,9 +312,13 @@ export function bindStepPanels(root, session, o = {}) {
     session.on('decision', ({ player }) => { if (player === 2) resetAll(); }),
     session.on('setupchange', resetAll),
     session.on('cleared', resetAll),
-    session.on('change', () => { for (const p of panels) p.refresh(); }),
+    session.on('change', () => {
+      for (const p of panels) p.refresh();
+      showNone();
+    }),
   ];
   for (const p of panels) p.refresh();
+  showNone();
   return {
     panels,
     redraw() { for (const p of panels) p.tree.redraw(); },
