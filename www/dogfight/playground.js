@@ -117,7 +117,6 @@ export class Playground {
    */
   layout(layout) {
     applyLayout(this.container, layout);
-    this.tabs.refresh();
   }
 
   /** Stops everything this playground runs and frees what it holds. */
